@@ -1,0 +1,42 @@
+# SPDX-License-Identifier: MIT
+cmake_minimum_required(VERSION 3.21)
+project(illum VERSION 0.1.0 LANGUAGES C CXX)
+
+option(ILLUM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(ILLUM_BUILD_TESTS "Build the test suite" ON)
+set(ILLUM_WITH_OSMESA AUTO CACHE STRING "Build the OSMesa fallback: AUTO, ON or OFF")
+set_property(CACHE ILLUM_WITH_OSMESA PROPERTY STRINGS AUTO ON OFF)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+
+# Everything comes from Debian 12 packages; scripts/setup installs them.
+find_package(PkgConfig REQUIRED)
+find_package(glm REQUIRED)
+find_package(TinyGLTF REQUIRED)
+pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)
+pkg_check_modules(LIBDEFLATE REQUIRED IMPORTED_TARGET libdeflate)
+pkg_check_modules(GLFW REQUIRED IMPORTED_TARGET glfw3)
+if(NOT ILLUM_WITH_OSMESA STREQUAL "OFF")
+  pkg_check_modules(OSMESA IMPORTED_TARGET osmesa)
+  if(NOT OSMESA_FOUND AND ILLUM_WITH_OSMESA STREQUAL "ON")
+    message(FATAL_ERROR "ILLUM_WITH_OSMESA=ON but libOSMesa was not found")
+  endif()
+endif()
+
+add_library(illum_warnings INTERFACE)
+target_compile_options(illum_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow
+                       -Wnon-virtual-dtor -Wconversion -Wno-sign-conversion)
+if(ILLUM_SANITIZE)
+  target_compile_options(illum_warnings INTERFACE -fsanitize=address,undefined
+                         -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  target_link_options(illum_warnings INTERFACE -fsanitize=address,undefined)
+endif()
+
+add_subdirectory(src)
+add_subdirectory(app)
+if(ILLUM_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,77 @@
+// SPDX-License-Identifier: MIT
+#include "options.h"
+
+#include "render/render_job.h"
+#include "scene/default_scene.h"
+#include "scene/gltf_loader.h"
+#include "viewer/viewer.h"
+
+#include <cstdio>
+
+namespace illum {
+namespace {
+
+void say(const std::string& line) {
+  std::fprintf(stderr, "illum: %s\n", line.c_str());
+}
+
+int fail(const Error& error) {
+  std::fprintf(stderr, "%s\n", error.line().c_str());
+  return exitCodeFor(error.kind);
+}
+
+Expected<Scene> sceneFor(const std::optional<std::filesystem::path>& path) {
+  if (!path) return defaultScene();
+  auto scene = loadGltfScene(*path);
+  if (scene)
+    for (const std::string& warning : scene->warnings)
+      say("warning: " + path->string() + ": " + warning);
+  return scene;
+}
+
+int render(const RenderJob& job) {
+  auto scene = sceneFor(job.scene);
+  if (!scene) return fail(scene.error());
+  std::string notes;
+  auto context = createHeadlessContext(job.backend, &notes);
+  if (!notes.empty()) std::fputs(notes.c_str(), stderr);
+  if (!context) return fail(context.error());
+  say((*context)->description());
+  if (Status status = runRenderJob(job, *scene, say); !status) return fail(status.error());
+  return 0;
+}
+
+int run(const std::vector<std::string>& arguments) {
+  auto commandLine = parseCommandLine(arguments);
+  if (!commandLine) return fail(commandLine.error());
+  switch (commandLine->command) {
+    case CommandLine::Command::Help:
+      std::fputs(usageText(), stdout);
+      return 0;
+    case CommandLine::Command::Version:
+      std::printf("illum %s\n", ILLUM_VERSION);
+      return 0;
+    case CommandLine::Command::Render:
+      return render(commandLine->render);
+    case CommandLine::Command::ExportShaders:
+      if (Status status = exportShaders(commandLine->exportShaders, embeddedShaderFiles()); !status)
+        return fail(status.error());
+      say("wrote the vertex and fragment shaders of each program to " +
+          commandLine->exportShaders.out.string());
+      return 0;
+    case CommandLine::Command::View: {
+      auto scene = sceneFor(commandLine->view.scene);
+      if (!scene) return fail(scene.error());
+      if (Status status = runViewer(*scene); !status) return fail(status.error());
+      return 0;
+    }
+  }
+  return 1;
+}
+
+}  // namespace
+}  // namespace illum
+
+int main(int argc, char** argv) {
+  return illum::run(std::vector<std::string>(argv + 1, argv + argc));
+}

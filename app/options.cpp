@@ -1,0 +1,221 @@
+// SPDX-License-Identifier: MIT
+#include "options.h"
+
+#include <charconv>
+
+namespace illum {
+namespace {
+
+Error badOption(const std::string& option, const std::string& message) {
+  return Error{ErrorKind::BadOption, option, message};
+}
+
+std::optional<int> parseInt(const std::string& text, int min, int max) {
+  int value = 0;
+  const char* end = text.data() + text.size();
+  const auto [at, error] = std::from_chars(text.data(), end, value);
+  if (error != std::errc() || at != end || value < min || value > max) return std::nullopt;
+  return value;
+}
+
+// Walks the arguments, splitting "--name=value" and fetching separate values.
+class ArgumentCursor {
+ public:
+  explicit ArgumentCursor(const std::vector<std::string>& arguments) : arguments_(arguments) {}
+
+  bool done() const { return index_ >= arguments_.size(); }
+
+  // The next argument; for "--name=value" the name, with the value kept for value().
+  std::string next() {
+    std::string argument = arguments_[index_++];
+    inlineValue_.reset();
+    if (argument.rfind("--", 0) == 0) {
+      if (const auto equals = argument.find('='); equals != std::string::npos) {
+        inlineValue_ = argument.substr(equals + 1);
+        argument.resize(equals);
+      }
+    }
+    return argument;
+  }
+
+  Expected<std::string> value(const std::string& option) {
+    if (inlineValue_) return *std::exchange(inlineValue_, std::nullopt);
+    if (done()) return badOption(option, "needs a value");
+    return arguments_[index_++];
+  }
+
+  bool hasInlineValue() const { return inlineValue_.has_value(); }
+
+ private:
+  const std::vector<std::string>& arguments_;
+  std::size_t index_ = 0;
+  std::optional<std::string> inlineValue_;
+};
+
+Expected<std::vector<ShadingModel>> parseModels(const std::string& text) {
+  if (text == "all")
+    return std::vector<ShadingModel>(kAllShadingModels.begin(), kAllShadingModels.end());
+  if (auto model = shadingModelNamed(text)) return std::vector<ShadingModel>{*model};
+  return badOption("--model", "unknown model '" + text +
+                                  "' (expected gouraud, phong, blinn, gouraud-blinn or all)");
+}
+
+Status parseRenderOption(const std::string& option, ArgumentCursor& cursor, RenderJob& render) {
+  if (option == "--srgb") {
+    if (cursor.hasInlineValue()) return badOption(option, "takes no value");
+    render.srgb = true;
+    return success();
+  }
+  auto value = cursor.value(option);
+  if (!value) return value.error();
+  const std::string& text = *value;
+  if (option == "--model") {
+    auto models = parseModels(text);
+    if (!models) return models.error();
+    render.models = *models;
+  } else if (option == "--size") {
+    auto size = parseSize(text);
+    if (!size) return size.error();
+    std::tie(render.width, render.height) = *size;
+  } else if (option == "--frames") {
+    auto frames = parseInt(text, 1, kMaxFrames);
+    if (!frames)
+      return badOption(option, "expected a whole number from 1 to " + std::to_string(kMaxFrames) +
+                                   ", got '" + text + "'");
+    render.frames = *frames;
+  } else if (option == "--out") {
+    if (text.empty()) return badOption(option, "expected a folder, got ''");
+    render.out = text;
+  } else if (option == "--backend") {
+    auto backend = backendNamed(text);
+    if (!backend)
+      return badOption(option, "unknown backend '" + text + "' (expected auto, egl or osmesa)");
+    render.backend = *backend;
+  } else {
+    return badOption(option, "unknown option for 'illum render'");
+  }
+  return success();
+}
+
+Status parseExportOption(const std::string& option, ArgumentCursor& cursor, ExportJob& options) {
+  auto value = cursor.value(option);
+  if (!value) return value.error();
+  const std::string& text = *value;
+  if (option == "--target") {
+    if (text == "glsl330") {
+      options.target = GlslTarget::Glsl330;
+    } else if (text == "es300") {
+      options.target = GlslTarget::Es300;
+    } else {
+      return badOption(option, "unknown target '" + text + "' (expected glsl330 or es300)");
+    }
+  } else if (option == "--out") {
+    if (text.empty()) return badOption(option, "expected a folder, got ''");
+    options.out = text;
+  } else if (option == "--lights") {
+    auto count = parseInt(text, 1, 16);
+    if (!count)
+      return badOption(option, "expected a whole number from 1 to 16, got '" + text + "'");
+    options.lightCount = *count;
+  } else {
+    return badOption(option, "unknown option for 'illum export-shaders'");
+  }
+  return success();
+}
+
+}  // namespace
+
+Expected<std::pair<int, int>> parseSize(const std::string& text) {
+  const auto x = text.find('x');
+  const std::string limit = std::to_string(kMaxFrameSide);
+  if (x != std::string::npos) {
+    const auto width = parseInt(text.substr(0, x), 1, kMaxFrameSide);
+    const auto height = parseInt(text.substr(x + 1), 1, kMaxFrameSide);
+    if (width && height) return std::pair{*width, *height};
+  }
+  return badOption("--size",
+                   "expected WxH with each side from 1 to " + limit + ", got '" + text + "'");
+}
+
+Expected<CommandLine> parseCommandLine(const std::vector<std::string>& arguments) {
+  CommandLine result;
+  ArgumentCursor cursor(arguments);
+  std::optional<std::filesystem::path>* scene = &result.view.scene;
+  if (!cursor.done()) {
+    const std::string first = cursor.next();
+    if (first == "render") {
+      result.command = CommandLine::Command::Render;
+      scene = &result.render.scene;
+    } else if (first == "export-shaders") {
+      result.command = CommandLine::Command::ExportShaders;
+      scene = nullptr;
+    } else if (first == "view") {
+      result.command = CommandLine::Command::View;
+    } else if (first == "help" || first == "--help" || first == "-h") {
+      result.command = CommandLine::Command::Help;
+      return result;
+    } else if (first == "--version") {
+      result.command = CommandLine::Command::Version;
+      return result;
+    } else if (first.rfind("-", 0) == 0) {
+      return badOption(first, "unknown option (see 'illum --help')");
+    } else {
+      return badOption(first, "unknown command (expected view, render or export-shaders)");
+    }
+  }
+
+  while (!cursor.done()) {
+    const std::string argument = cursor.next();
+    if (argument == "--help" || argument == "-h") {
+      result.command = CommandLine::Command::Help;
+      return result;
+    }
+    if (argument.rfind("-", 0) != 0) {
+      if (scene == nullptr) return badOption(argument, "unexpected argument");
+      if (*scene) return badOption(argument, "only one scene file may be given");
+      *scene = argument;
+      continue;
+    }
+    Status status = success();
+    switch (result.command) {
+      case CommandLine::Command::Render:
+        status = parseRenderOption(argument, cursor, result.render);
+        break;
+      case CommandLine::Command::ExportShaders:
+        status = parseExportOption(argument, cursor, result.exportShaders);
+        break;
+      default:
+        status = badOption(argument, "unknown option for 'illum view'");
+    }
+    if (!status) return status.error();
+  }
+  return result;
+}
+
+const char* usageText() {
+  return R"(illum: the Phong illumination model, its Blinn-Phong variant and Gouraud shading
+
+usage:
+  illum [view] [SCENE]             open the viewer (the built-in scene without SCENE)
+  illum render [SCENE] [options]   render frames headless to PNG
+  illum export-shaders [options]   write each program's GLSL, ready to paste elsewhere
+
+render options:
+  --model M        gouraud, phong, blinn, gouraud-blinn or all   (all)
+  --size WxH       frame size in pixels, each side up to 16384   (1280x720)
+  --frames N       orbit the camera about the scene in N frames  (1)
+  --out DIR        write DIR/<model>-<frame>.png                 (out)
+  --backend B      auto, egl or osmesa                           (auto)
+  --srgb           encode the frames as sRGB instead of linear
+
+export-shaders options:
+  --target T       glsl330 or es300                              (glsl330)
+  --out DIR        write DIR/<program>.vert and .frag            (out/shaders)
+  --lights N       number of point lights compiled in, 1..16     (4)
+
+SCENE is a glTF 2.0 file (.gltf or .glb). Exit codes: 0 success, 1 runtime failure,
+2 bad input (one line: "illum: error: <file or option>: <what>").
+)";
+}
+
+}  // namespace illum

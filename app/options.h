@@ -1,0 +1,39 @@
+// SPDX-License-Identifier: MIT
+//
+// The command line of DESIGN.md, "The executable", parsed into plain structs.
+#pragma once
+
+#include "core/error.h"
+#include "headless/headless.h"
+#include "lighting/shading_model.h"
+#include "render/export_shaders.h"
+#include "render/render_job.h"
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace illum {
+
+struct ViewOptions {
+  std::optional<std::filesystem::path> scene;
+};
+
+struct CommandLine {
+  enum class Command { View, Render, ExportShaders, Help, Version };
+  Command command = Command::View;
+  RenderJob render;
+  ExportJob exportShaders;
+  ViewOptions view;
+};
+
+// Never prints or exits; a bad argument comes back as a BadOption Error naming it.
+Expected<CommandLine> parseCommandLine(const std::vector<std::string>& arguments);
+
+// "WxH" with both sides in 1..kMaxFrameSide.
+Expected<std::pair<int, int>> parseSize(const std::string& text);
+
+const char* usageText();
+
+}  // namespace illum

@@ -1,0 +1,111 @@
+// SPDX-License-Identifier: MIT
+//
+// illum's lighting model as pure GLSL functions: no #version, no uniforms, no in/out.
+// Valid in GLSL 330 core and GLSL ES 300. Paste it into your own shader after defining
+//   #define LIGHT_COUNT n        (the number of point lights, 0..16)
+//   #define LIGHT_ARRAY_SIZE m   (max(n, 1): GLSL has no empty arrays)
+// All vectors are in one space with the eye at the origin (view space in illum).
+// src/lighting/lighting.cpp is the same model in double precision, function for function.
+
+const float PI = 3.14159265358979323846;
+
+// Below these squared lengths a direction does not exist: a zero normal, a light on the
+// shaded point, L + V = 0. Never hand such a vector to normalize(): normalize(0) is NaN.
+const float MIN_DIRECTION_LENGTH2 = 1e-12;
+const float MIN_HALFWAY_LENGTH2 = 1e-6;
+
+struct Material {
+  vec3 baseColor;   // C, glTF baseColorFactor; tints ambient and diffuse, not specular
+  float kAmbient;   // k_a
+  float kDiffuse;   // k_d
+  float kSpecular;  // k_s
+  float shininess;  // n >= 0, finite
+  bool normalized;  // multiply the lobe by f(n); false gives the unnormalized equations
+};
+
+struct PointLight {
+  vec3 position;   // same space as the shaded point
+  vec3 intensity;  // I_in = color * intensity
+};
+
+// (1) Ambient: I_a k_a C
+vec3 ambientTerm(vec3 ambientIntensity, float kAmbient, vec3 baseColor) {
+  return ambientIntensity * kAmbient * baseColor;
+}
+
+// (2) Lambert diffuse: k_d C max(N.L, 0)
+vec3 diffuseTerm(float NoL, float kDiffuse, vec3 baseColor) {
+  return kDiffuse * baseColor * max(NoL, 0.0);
+}
+
+// (3) Phong normalization: f_P(n) = (n + 2) / (2 pi)
+float phongNormalization(float n) {
+  return (n + 2.0) / (2.0 * PI);
+}
+
+// (4) Blinn normalization: f_B(n) = (n + 8) / (8 pi), so that f_B(4n) = f_P(n)
+float blinnNormalization(float n) {
+  return (n + 8.0) / (8.0 * PI);
+}
+
+// (5) max(x, 0)^n with x^0 = 1.
+// GLSL leaves pow(x < 0, n) and pow(0, 0) undefined, and drivers disagree on both.
+float powGuarded(float x, float n) {
+  if (n == 0.0) return 1.0;
+  return pow(max(x, 0.0), n);
+}
+
+// (6) Phong lobe: max(R.V, 0)^n with R = 2 (N.L) N - L, the mirror direction of L
+float phongLobe(vec3 N, vec3 L, vec3 V, float n) {
+  vec3 R = 2.0 * dot(N, L) * N - L;
+  return powGuarded(dot(R, V), n);
+}
+
+// (7) Blinn lobe: max(N.H, 0)^n with H = normalize(L + V), the halfway vector
+float blinnLobe(vec3 N, vec3 L, vec3 V, float n) {
+  vec3 halfway = L + V;
+  float length2 = dot(halfway, halfway);
+  if (length2 < MIN_HALFWAY_LENGTH2) return 0.0;  // V = -L: H does not exist
+  vec3 H = halfway * inversesqrt(length2);
+  return powGuarded(dot(N, H), n);
+}
+
+// (8) Specular: S = f(n) lobe, with f = f_P or f_B when normalized and 1 otherwise;
+// S = 0 where N.L <= 0, so no highlight comes from a light behind the surface.
+float specularTerm(vec3 N, vec3 L, vec3 V, float n, bool normalized, bool useBlinnLobe) {
+  if (dot(N, L) <= 0.0) return 0.0;
+  float lobe = useBlinnLobe ? blinnLobe(N, L, V, n) : phongLobe(N, L, V, n);
+  if (lobe <= 0.0) return 0.0;  // a huge f(n) times a zero lobe stays exactly zero
+  float factor = normalized ? (useBlinnLobe ? blinnNormalization(n) : phongNormalization(n)) : 1.0;
+  return factor * lobe;
+}
+
+// normalize(v), or fallback where v has no direction.
+vec3 safeNormalize(vec3 v, vec3 fallback) {
+  float length2 = dot(v, v);
+  return length2 > MIN_DIRECTION_LENGTH2 ? v * inversesqrt(length2) : fallback;
+}
+
+// The unit normal to shade with. Interpolation can cancel a normal out and a file can hold a
+// zero one; such a point is shaded as if it faced the eye rather than turning into NaN.
+vec3 shadingNormal(vec3 normal, vec3 positionView) {
+  return safeNormalize(normal, safeNormalize(-positionView, vec3(0.0, 0.0, 1.0)));
+}
+
+// (9) The sum over lights, with the eye at the origin and N of unit length:
+//   I_out = I_a k_a C + sum_j I_in_j (k_d C max(N.L_j, 0) + k_s S_j)
+// The result is not clamped: clamping happens once, when the frame stores it.
+vec3 illuminate(Material material, vec3 ambientIntensity, PointLight lights[LIGHT_ARRAY_SIZE],
+                vec3 N, vec3 positionView, bool useBlinnLobe) {
+  vec3 V = safeNormalize(-positionView, N);
+  vec3 result = ambientTerm(ambientIntensity, material.kAmbient, material.baseColor);
+  for (int j = 0; j < LIGHT_COUNT; ++j) {
+    // A light exactly on the point has no direction; treat it as straight above.
+    vec3 L = safeNormalize(lights[j].position - positionView, N);
+    float NoL = dot(N, L);
+    float S = specularTerm(N, L, V, material.shininess, material.normalized, useBlinnLobe);
+    result += lights[j].intensity *
+              (diffuseTerm(NoL, material.kDiffuse, material.baseColor) + material.kSpecular * S);
+  }
+  return result;
+}

@@ -1,0 +1,19 @@
+// SPDX-License-Identifier: MIT
+// Per-pixel (Phong) shading: the model is evaluated at every fragment with the interpolated
+// normal, renormalized, since interpolation shortens it and flattens the highlight.
+
+in vec3 positionView;
+in vec3 normalView;
+
+uniform Material material;
+uniform vec3 ambientIntensity;
+uniform PointLight lights[LIGHT_ARRAY_SIZE];
+
+layout(location = 0) out vec4 fragColor;
+
+void main() {
+  vec3 N = shadingNormal(normalView, positionView);
+  if (DOUBLE_SIDED && !gl_FrontFacing) N = -N;
+  vec3 color = illuminate(material, ambientIntensity, lights, N, positionView, USE_BLINN_LOBE);
+  fragColor = vec4(color, 1.0);  // unclamped: the framebuffer clamps, once
+}

@@ -1,0 +1,58 @@
+# SPDX-License-Identifier: MIT
+# Dependencies point down: lighting <- scene <- reference, and illum_core on top, the only
+# target that knows GL. The build enforces it: lighting and scene do not link GL.
+
+add_library(illum_lighting STATIC
+  core/error.cpp
+  lighting/lighting.cpp
+  lighting/shading_model.cpp)
+target_include_directories(illum_lighting PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(illum_lighting PUBLIC glm::glm PRIVATE illum_warnings)
+
+add_library(illum_scene STATIC
+  scene/scene.cpp
+  scene/shapes.cpp
+  scene/default_scene.cpp
+  scene/gltf_loader.cpp)
+target_link_libraries(illum_scene PUBLIC illum_lighting PRIVATE TinyGLTF::TinyGLTF illum_warnings)
+
+add_library(illum_reference STATIC
+  reference/reference_renderer.cpp)
+target_link_libraries(illum_reference PUBLIC illum_scene PRIVATE illum_warnings)
+
+# The shaders, embedded in the binary; editing one re-embeds it.
+file(GLOB ILLUM_SHADERS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/shaders/*.glsl
+     ${PROJECT_SOURCE_DIR}/shaders/*.vert ${PROJECT_SOURCE_DIR}/shaders/*.frag)
+set(ILLUM_EMBEDDED_SHADERS ${CMAKE_CURRENT_BINARY_DIR}/generated/embedded_shaders.cpp)
+add_custom_command(
+  OUTPUT ${ILLUM_EMBEDDED_SHADERS}
+  COMMAND ${CMAKE_COMMAND} -DSHADER_DIR=${PROJECT_SOURCE_DIR}/shaders -DOUTPUT=${ILLUM_EMBEDDED_SHADERS}
+          -P ${PROJECT_SOURCE_DIR}/cmake/EmbedShaders.cmake
+  DEPENDS ${ILLUM_SHADERS} ${PROJECT_SOURCE_DIR}/cmake/EmbedShaders.cmake
+  COMMENT "Embedding shaders")
+
+add_library(illum_core STATIC
+  core/atomic_file.cpp
+  image/png.cpp
+  gl/gl.cpp
+  gl/program.cpp
+  gl/render_target.cpp
+  render/shader_library.cpp
+  render/renderer.cpp
+  render/render_job.cpp
+  render/export_shaders.cpp
+  headless/headless.cpp
+  headless/egl_context.cpp
+  headless/egl_device.cpp
+  headless/egl_surfaceless.cpp
+  headless/osmesa.cpp
+  viewer/viewer.cpp
+  ${ILLUM_EMBEDDED_SHADERS})
+target_link_libraries(illum_core
+  PUBLIC illum_scene
+  PRIVATE PkgConfig::EGL PkgConfig::LIBDEFLATE PkgConfig::GLFW illum_warnings)
+target_compile_definitions(illum_core PUBLIC ILLUM_VERSION="${PROJECT_VERSION}")
+if(OSMESA_FOUND)
+  target_compile_definitions(illum_core PRIVATE ILLUM_HAVE_OSMESA)
+  target_link_libraries(illum_core PRIVATE PkgConfig::OSMESA)
+endif()

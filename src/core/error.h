@@ -1,0 +1,80 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include <cassert>
+#include <string>
+#include <utility>
+#include <variant>
+
+namespace illum {
+
+// Every failure illum reports. Tests assert the kind, not the wording.
+enum class ErrorKind {
+  BadOption,     // a command-line option or its value
+  FileNotFound,  // an input file that does not exist
+  FileUnreadable,
+  BadJson,   // not parseable as glTF JSON/GLB at all
+  BadScene,  // parseable, but breaks the glTF schema or illum's extras
+  BadValue,  // a value outside what the model allows (negative shininess, ...)
+  ShaderCompile,
+  OutputFailed,  // could not write an output file
+  NoBackend,     // no GL context could be created
+  GlFailure,     // the driver refused something it should not
+};
+
+// Bad input exits with 2, runtime failures with 1 (DESIGN.md, "The executable").
+int exitCodeFor(ErrorKind kind);
+const char* toString(ErrorKind kind);
+
+struct Error {
+  ErrorKind kind;
+  std::string subject;  // the file or option the message is about
+  std::string message;
+
+  // "illum: error: <subject>: <message>", the one line the user sees.
+  std::string line() const;
+};
+
+// A value or the Error that prevented it; never a half-built value.
+template <typename T>
+class [[nodiscard]] Expected {
+ public:
+  Expected(T value) : state_(std::move(value)) {}
+  Expected(Error error) : state_(std::move(error)) {}
+
+  bool ok() const { return std::holds_alternative<T>(state_); }
+  explicit operator bool() const { return ok(); }
+
+  T& value() & {
+    assert(ok());
+    return std::get<T>(state_);
+  }
+  T&& value() && {
+    assert(ok());
+    return std::get<T>(std::move(state_));
+  }
+  const T& value() const& {
+    assert(ok());
+    return std::get<T>(state_);
+  }
+  T* operator->() { return &value(); }
+  const T* operator->() const { return &value(); }
+  T& operator*() & { return value(); }
+
+  const Error& error() const {
+    assert(!ok());
+    return std::get<Error>(state_);
+  }
+
+ private:
+  std::variant<T, Error> state_;
+};
+
+// For operations that return nothing but may fail.
+struct Done {};
+using Status = Expected<Done>;
+inline Status success() {
+  return Done{};
+}
+
+}  // namespace illum

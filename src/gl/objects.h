@@ -1,0 +1,104 @@
+// SPDX-License-Identifier: MIT
+//
+// Move-only owners of GL object names. The only code in illum that creates or deletes GL
+// objects lives in src/gl/. An object is either valid or empty (id 0), never half-built.
+#pragma once
+
+#include "core/error.h"
+#include "gl/gl.h"
+
+#include <string>
+#include <utility>
+
+namespace illum::gl {
+
+template <typename Traits>
+class Object {
+ public:
+  Object() = default;
+  static Object create() { return Object(Traits::create()); }
+
+  Object(Object&& other) noexcept : id_(std::exchange(other.id_, 0)) {}
+  Object& operator=(Object&& other) noexcept {
+    if (this != &other) {
+      reset();
+      id_ = std::exchange(other.id_, 0);
+    }
+    return *this;
+  }
+  Object(const Object&) = delete;
+  Object& operator=(const Object&) = delete;
+  ~Object() { reset(); }
+
+  GLuint id() const { return id_; }
+  explicit operator bool() const { return id_ != 0; }
+
+ private:
+  explicit Object(GLuint id) : id_(id) {}
+  void reset() {
+    if (id_ != 0) Traits::destroy(id_);
+    id_ = 0;
+  }
+
+  GLuint id_ = 0;
+};
+
+struct BufferTraits {
+  static GLuint create() {
+    GLuint id = 0;
+    glGenBuffers(1, &id);
+    return id;
+  }
+  static void destroy(GLuint id) { glDeleteBuffers(1, &id); }
+};
+struct VertexArrayTraits {
+  static GLuint create() {
+    GLuint id = 0;
+    glGenVertexArrays(1, &id);
+    return id;
+  }
+  static void destroy(GLuint id) { glDeleteVertexArrays(1, &id); }
+};
+struct RenderbufferTraits {
+  static GLuint create() {
+    GLuint id = 0;
+    glGenRenderbuffers(1, &id);
+    return id;
+  }
+  static void destroy(GLuint id) { glDeleteRenderbuffers(1, &id); }
+};
+struct FramebufferTraits {
+  static GLuint create() {
+    GLuint id = 0;
+    glGenFramebuffers(1, &id);
+    return id;
+  }
+  static void destroy(GLuint id) { glDeleteFramebuffers(1, &id); }
+};
+struct ProgramTraits {
+  static GLuint create() { return glCreateProgram(); }
+  static void destroy(GLuint id) { glDeleteProgram(id); }
+};
+
+using Buffer = Object<BufferTraits>;
+using VertexArray = Object<VertexArrayTraits>;
+using Renderbuffer = Object<RenderbufferTraits>;
+using Framebuffer = Object<FramebufferTraits>;
+
+// A linked program. Uniform locations are looked up once by the code that owns it.
+class Program {
+ public:
+  // Compiles and links; on failure the Error carries the driver's log (ShaderCompile) with
+  // `name` as its subject, and nothing is left behind.
+  static Expected<Program> link(const std::string& name, const std::string& vertexSource,
+                                const std::string& fragmentSource);
+
+  GLuint id() const { return object_.id(); }
+  GLint uniform(const char* name) const { return glGetUniformLocation(object_.id(), name); }
+
+ private:
+  explicit Program(Object<ProgramTraits> object) : object_(std::move(object)) {}
+  Object<ProgramTraits> object_;
+};
+
+}  // namespace illum::gl

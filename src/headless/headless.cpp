@@ -1,0 +1,52 @@
+// SPDX-License-Identifier: MIT
+#include "headless/headless.h"
+
+#include "gl/gl.h"
+
+#include <vector>
+
+namespace illum {
+
+std::optional<Backend> backendNamed(std::string_view name) {
+  if (name == "auto") return Backend::Auto;
+  if (name == "egl") return Backend::Egl;
+  if (name == "osmesa") return Backend::OsMesa;
+  return std::nullopt;
+}
+
+std::string HeadlessContext::description() const {
+  const auto text = [](GLenum name) {
+    const auto* value = reinterpret_cast<const char*>(glGetString(name));
+    return std::string(value ? value : "?");
+  };
+  return platform() + ": " + text(GL_RENDERER) + ", OpenGL " + text(GL_VERSION);
+}
+
+Expected<std::unique_ptr<HeadlessContext>> createHeadlessContext(Backend backend,
+                                                                 std::string* notes) {
+  using Constructor = std::unique_ptr<HeadlessContext> (*)(std::string&);
+  struct Attempt {
+    const char* name;
+    Constructor create;
+  };
+  std::vector<Attempt> attempts;
+  if (backend != Backend::OsMesa) {
+    attempts.push_back({"EGL device", createEglDeviceContext});
+    attempts.push_back({"EGL surfaceless", createEglSurfacelessContext});
+  }
+  if (backend != Backend::Egl) attempts.push_back({"OSMesa", createOsMesaContext});
+
+  std::string tried;
+  for (const Attempt& attempt : attempts) {
+    std::string whyNot;
+    if (auto context = attempt.create(whyNot)) return context;
+    tried += (tried.empty() ? "" : "; ") + std::string(attempt.name) + ": " + whyNot;
+    // The device platform is only a preference; falling back from it is not news.
+    if (notes && attempt.create != createEglDeviceContext)
+      *notes += std::string(attempt.name) + " unavailable (" + whyNot + "), trying the next\n";
+  }
+  return Error{ErrorKind::NoBackend, "--backend",
+               "no OpenGL 3.3 context could be created (" + tried + ")"};
+}
+
+}  // namespace illum

@@ -1,0 +1,85 @@
+// SPDX-License-Identifier: MIT
+// OSMesa: Mesa's off-screen API, the fallback where EGL is unusable. Mesa 25.1 removed it, so
+// it is compiled in only when the build finds libOSMesa (ILLUM_HAVE_OSMESA).
+#include "headless/headless.h"
+
+#ifdef ILLUM_HAVE_OSMESA
+// osmesa.h pulls in GL/gl.h, whose prototypes would collide with src/gl/gl.h; this file
+// therefore talks only OSMesa and hands its loader to gl::loadFunctions.
+#include <GL/osmesa.h>
+
+#include "gl/loader.h"
+#endif
+
+namespace illum {
+
+#ifdef ILLUM_HAVE_OSMESA
+namespace {
+
+class OsMesaContext final : public HeadlessContext {
+ public:
+  explicit OsMesaContext(OSMesaContext context) : context_(context) {}
+  ~OsMesaContext() override { OSMesaDestroyContext(context_); }
+  std::string platform() const override { return "OSMesa"; }
+
+  // OSMesa must be made current on a colour buffer, though illum draws into framebuffer
+  // objects; one pixel is enough.
+  unsigned char pixel[4] = {};
+
+ private:
+  OSMesaContext context_;
+};
+
+void* osMesaProcAddress(const char* name) {
+  return reinterpret_cast<void*>(OSMesaGetProcAddress(name));
+}
+
+}  // namespace
+
+bool osMesaCompiledIn() {
+  return true;
+}
+
+std::unique_ptr<HeadlessContext> createOsMesaContext(std::string& whyNot) {
+  const int attributes[] = {OSMESA_FORMAT,
+                            OSMESA_RGBA,
+                            OSMESA_DEPTH_BITS,
+                            24,
+                            OSMESA_PROFILE,
+                            OSMESA_CORE_PROFILE,
+                            OSMESA_CONTEXT_MAJOR_VERSION,
+                            3,
+                            OSMESA_CONTEXT_MINOR_VERSION,
+                            3,
+                            0};
+  OSMesaContext context = OSMesaCreateContextAttribs(attributes, nullptr);
+  if (context == nullptr) {
+    whyNot = "no OpenGL 3.3 core context";
+    return nullptr;
+  }
+  auto result = std::make_unique<OsMesaContext>(context);
+  if (!OSMesaMakeCurrent(context, result->pixel, GL_UNSIGNED_BYTE, 1, 1)) {
+    whyNot = "cannot make the context current";
+    return nullptr;
+  }
+  if (const char* missing = gl::loadFunctions(osMesaProcAddress)) {
+    whyNot = std::string("the context lacks ") + missing;
+    return nullptr;
+  }
+  return result;
+}
+
+#else
+
+bool osMesaCompiledIn() {
+  return false;
+}
+
+std::unique_ptr<HeadlessContext> createOsMesaContext(std::string& whyNot) {
+  whyNot = "not compiled in (libOSMesa was not found at build time)";
+  return nullptr;
+}
+
+#endif
+
+}  // namespace illum

@@ -1,0 +1,81 @@
+// SPDX-License-Identifier: MIT
+#include "lighting/lighting.h"
+
+#include <glm/geometric.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+namespace illum::lighting {
+
+dvec3 ambientTerm(dvec3 ambientIntensity, double kAmbient, dvec3 baseColor) {
+  return ambientIntensity * kAmbient * baseColor;
+}
+
+dvec3 diffuseTerm(double NoL, double kDiffuse, dvec3 baseColor) {
+  return kDiffuse * baseColor * std::max(NoL, 0.0);
+}
+
+double phongNormalization(double n) {
+  return (n + 2.0) / (2.0 * kPi);
+}
+
+double blinnNormalization(double n) {
+  return (n + 8.0) / (8.0 * kPi);
+}
+
+double powGuarded(double x, double n) {
+  // pow(0, 0) and pow(x < 0, n) are undefined in GLSL; the model says x^0 = 1 (STABILITY F1, F2).
+  if (n == 0.0) return 1.0;
+  return std::pow(std::max(x, 0.0), n);
+}
+
+double phongLobe(dvec3 N, dvec3 L, dvec3 V, double n) {
+  const dvec3 R = 2.0 * glm::dot(N, L) * N - L;
+  return powGuarded(glm::dot(R, V), n);
+}
+
+double blinnLobe(dvec3 N, dvec3 L, dvec3 V, double n) {
+  const dvec3 halfway = L + V;
+  const double length2 = glm::dot(halfway, halfway);
+  if (length2 < kMinHalfwayLength2) return 0.0;  // V = -L: H does not exist (STABILITY F3)
+  const dvec3 H = halfway / std::sqrt(length2);
+  return powGuarded(glm::dot(N, H), n);
+}
+
+double specularTerm(dvec3 N, dvec3 L, dvec3 V, double n, bool normalized, bool useBlinnLobe) {
+  if (glm::dot(N, L) <= 0.0) return 0.0;  // no highlight from behind the surface (F6)
+  const double lobe = useBlinnLobe ? blinnLobe(N, L, V, n) : phongLobe(N, L, V, n);
+  if (lobe <= 0.0) return 0.0;  // keeps a huge factor away from a zero lobe (F8)
+  const double factor =
+      normalized ? (useBlinnLobe ? blinnNormalization(n) : phongNormalization(n)) : 1.0;
+  return factor * lobe;
+}
+
+dvec3 safeNormalize(dvec3 v, dvec3 fallback) {
+  const double length2 = glm::dot(v, v);
+  return length2 > kMinDirectionLength2 ? v / std::sqrt(length2) : fallback;
+}
+
+dvec3 shadingNormal(dvec3 normal, dvec3 positionView) {
+  return safeNormalize(normal, safeNormalize(-positionView, dvec3(0.0, 0.0, 1.0)));
+}
+
+dvec3 illuminate(const MaterialConstants& material, dvec3 ambientIntensity,
+                 const std::vector<PointLight>& lights, dvec3 N, dvec3 positionView,
+                 bool useBlinnLobe) {
+  const dvec3 V = safeNormalize(-positionView, N);
+  dvec3 result = ambientTerm(ambientIntensity, material.kAmbient, material.baseColor);
+  for (const PointLight& light : lights) {
+    // A light exactly on the point has no direction; treat it as straight above (F10).
+    const dvec3 L = safeNormalize(light.position - positionView, N);
+    const double NoL = glm::dot(N, L);
+    result +=
+        light.intensity * (diffuseTerm(NoL, material.kDiffuse, material.baseColor) +
+                           material.kSpecular * specularTerm(N, L, V, material.shininess,
+                                                             material.normalized, useBlinnLobe));
+  }
+  return result;
+}
+
+}  // namespace illum::lighting

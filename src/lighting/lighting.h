@@ -1,0 +1,65 @@
+// SPDX-License-Identifier: MIT
+//
+// The CPU reference of illum's lighting model, in double precision.
+// Every function mirrors the one of the same name in shaders/lighting.glsl, with the same
+// arguments in the same order, so the two can be read side by side. Equation numbers refer to
+// DESIGN.md, "The lighting model", and to the headers in lighting.glsl.
+#pragma once
+
+#include <glm/vec3.hpp>
+
+#include <vector>
+
+namespace illum::lighting {
+
+using glm::dvec3;
+
+inline constexpr double kPi = 3.14159265358979323846;
+
+// Below this squared length a direction does not exist (zero normal, light on the point,
+// L + V = 0). The GLSL uses the same thresholds, so both sides take the same branch.
+inline constexpr double kMinDirectionLength2 = 1e-12;
+inline constexpr double kMinHalfwayLength2 = 1e-6;
+
+struct MaterialConstants {
+  dvec3 baseColor{1.0};
+  double kAmbient = 0.1;
+  double kDiffuse = 0.6;
+  double kSpecular = 0.3;
+  double shininess = 32.0;
+  bool normalized = true;
+};
+
+// A point light in the space the shading happens in (view space in illum).
+struct PointLight {
+  dvec3 position{0.0};
+  dvec3 intensity{1.0};  // I_in = color * intensity
+};
+
+// (1) I_a k_a C
+dvec3 ambientTerm(dvec3 ambientIntensity, double kAmbient, dvec3 baseColor);
+// (2) k_d C max(N.L, 0)
+dvec3 diffuseTerm(double NoL, double kDiffuse, dvec3 baseColor);
+// (3) f_P(n) = (n + 2) / (2 pi)
+double phongNormalization(double n);
+// (4) f_B(n) = (n + 8) / (8 pi)
+double blinnNormalization(double n);
+// (5) max(x, 0)^n with x^0 = 1
+double powGuarded(double x, double n);
+// (6) max(R.V, 0)^n, R = 2 (N.L) N - L
+double phongLobe(dvec3 N, dvec3 L, dvec3 V, double n);
+// (7) max(N.H, 0)^n, H = normalize(L + V); 0 where L + V vanishes
+double blinnLobe(dvec3 N, dvec3 L, dvec3 V, double n);
+// (8) S = f(n) lobe, 0 where N.L <= 0
+double specularTerm(dvec3 N, dvec3 L, dvec3 V, double n, bool normalized, bool useBlinnLobe);
+// normalize(v), or fallback where v has no direction
+dvec3 safeNormalize(dvec3 v, dvec3 fallback);
+// The unit normal to shade with; a normal with no direction faces the eye.
+dvec3 shadingNormal(dvec3 normal, dvec3 positionView);
+// (9) I_out = I_a k_a C + sum_j I_in_j (k_d C max(N.L_j, 0) + k_s S_j), at positionView with
+// the eye at the origin. N must be unit length.
+dvec3 illuminate(const MaterialConstants& material, dvec3 ambientIntensity,
+                 const std::vector<PointLight>& lights, dvec3 N, dvec3 positionView,
+                 bool useBlinnLobe);
+
+}  // namespace illum::lighting

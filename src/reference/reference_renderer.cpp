@@ -1,0 +1,191 @@
+// SPDX-License-Identifier: MIT
+#include "reference/reference_renderer.h"
+
+#include <glm/geometric.hpp>
+#include <glm/matrix.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace illum::reference {
+namespace {
+
+using glm::dvec3;
+
+// One draw's vertices in view space, with what each program needs per vertex.
+struct ViewSpaceDraw {
+  std::vector<dvec3> positions;
+  std::vector<dvec3> normals;      // unit, as the vertex stage leaves them
+  std::vector<dvec3> colorsFront;  // per-vertex lighting (Gouraud)
+  std::vector<dvec3> colorsBack;   // the same lit with -N (double-sided)
+};
+
+struct Hit {
+  double t = std::numeric_limits<double>::infinity();
+  int draw = -1;
+  std::size_t triangle = 0;
+  double u = 0.0, v = 0.0;  // barycentric weights of the triangle's second and third vertex
+  bool front = true;
+};
+
+// Moller-Trumbore; returns t along origin + t direction, or nothing.
+bool intersect(dvec3 origin, dvec3 direction, dvec3 a, dvec3 b, dvec3 c, double& t, double& u,
+               double& v) {
+  const dvec3 edge1 = b - a, edge2 = c - a;
+  const dvec3 p = glm::cross(direction, edge2);
+  const double determinant = glm::dot(edge1, p);
+  if (std::abs(determinant) < 1e-300) return false;
+  const double inverse = 1.0 / determinant;
+  const dvec3 s = origin - a;
+  u = glm::dot(s, p) * inverse;
+  if (u < 0.0 || u > 1.0) return false;
+  const dvec3 q = glm::cross(s, edge1);
+  v = glm::dot(direction, q) * inverse;
+  if (v < 0.0 || u + v > 1.0) return false;
+  t = glm::dot(edge2, q) * inverse;
+  return t >= 0.0;
+}
+
+}  // namespace
+
+std::uint8_t toByte(double value) {
+  return std::uint8_t(std::lround(255.0 * std::clamp(value, 0.0, 1.0)));
+}
+
+Frame render(const Scene& scene, const Camera& camera, ShadingModel model, int width, int height) {
+  const bool blinn = usesBlinnLobe(model);
+  const glm::dmat4 view = viewFromWorld(camera);
+  const glm::dmat4 projection = clipFromView(camera, double(width) / height);
+  const glm::dmat4 unproject = glm::inverse(projection);
+
+  std::vector<lighting::PointLight> lights;
+  for (const Light& light : scene.lights)
+    lights.push_back({dvec3(view * glm::dvec4(light.positionWorld, 1.0)), light.radiance()});
+
+  std::vector<ViewSpaceDraw> draws;
+  for (const Draw& draw : scene.draws) {
+    const Mesh& mesh = scene.meshes[draw.mesh];
+    const Material& material = scene.materials[draw.material];
+    const glm::dmat4 viewFromLocal = view * draw.worldFromLocal;
+    const glm::dmat3 normalMatrix = glm::transpose(glm::inverse(glm::dmat3(viewFromLocal)));
+    ViewSpaceDraw out;
+    for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
+      const dvec3 position(viewFromLocal * glm::dvec4(dvec3(mesh.positions[i]), 1.0));
+      const dvec3 N = lighting::shadingNormal(normalMatrix * dvec3(mesh.normals[i]), position);
+      out.positions.push_back(position);
+      out.normals.push_back(N);
+      if (isPerVertex(model)) {
+        out.colorsFront.push_back(
+            lighting::illuminate(material.constants, scene.ambient, lights, N, position, blinn));
+        out.colorsBack.push_back(
+            lighting::illuminate(material.constants, scene.ambient, lights, -N, position, blinn));
+      }
+    }
+    draws.push_back(std::move(out));
+  }
+
+  // Rays through pixel centres: from the near plane (NDC z = -1) towards NDC z = 0, which
+  // serves perspective, infinite perspective and orthographic cameras alike.
+  std::vector<dvec3> origins(std::size_t(width) * height), directions(origins.size());
+  for (int y = 0; y < height; ++y) {
+    for (int x = 0; x < width; ++x) {
+      const double ndcX = (x + 0.5) / width * 2.0 - 1.0;
+      const double ndcY = 1.0 - (y + 0.5) / height * 2.0;  // row 0 is the top
+      const glm::dvec4 nearPoint = unproject * glm::dvec4(ndcX, ndcY, -1.0, 1.0);
+      const glm::dvec4 midPoint = unproject * glm::dvec4(ndcX, ndcY, 0.0, 1.0);
+      const dvec3 origin = dvec3(nearPoint) / nearPoint.w;
+      origins[std::size_t(y) * width + x] = origin;
+      directions[std::size_t(y) * width + x] = dvec3(midPoint) / midPoint.w - origin;
+    }
+  }
+
+  // Each triangle visits only the pixels its screen rectangle covers, and keeps the nearest
+  // hit: the same result as testing every pixel against every triangle, much faster.
+  std::vector<Hit> hits(origins.size());
+  const bool perspective = camera.projection == Camera::Projection::Perspective;
+  for (std::size_t d = 0; d < draws.size(); ++d) {
+    const Mesh& mesh = scene.meshes[scene.draws[d].mesh];
+    const bool doubleSided = scene.materials[scene.draws[d].material].doubleSided;
+    const std::vector<dvec3>& p = draws[d].positions;
+    for (std::size_t tri = 0; tri * 3 + 2 < mesh.indices.size(); ++tri) {
+      const dvec3 a = p[mesh.indices[3 * tri]], b = p[mesh.indices[3 * tri + 1]],
+                  c = p[mesh.indices[3 * tri + 2]];
+      // OpenGL decides facing by winding in window space; for a triangle in front of the
+      // eye that is the side of its plane the eye is on.
+      const dvec3 faceNormal = glm::cross(b - a, c - a);
+      const bool front = perspective ? glm::dot(faceNormal, -a) > 0.0 : faceNormal.z > 0.0;
+      if (!front && !doubleSided) continue;
+
+      int x0 = 0, x1 = width - 1, y0 = 0, y1 = height - 1;
+      bool inFront = true;
+      double minX = 1e300, maxX = -1e300, minY = 1e300, maxY = -1e300;
+      for (const dvec3& vertex : {a, b, c}) {
+        const glm::dvec4 clip = projection * glm::dvec4(vertex, 1.0);
+        if (clip.w <= 0.0) inFront = false;
+        const double sx = (clip.x / clip.w * 0.5 + 0.5) * width;
+        const double sy = (0.5 - clip.y / clip.w * 0.5) * height;
+        minX = std::min(minX, sx), maxX = std::max(maxX, sx);
+        minY = std::min(minY, sy), maxY = std::max(maxY, sy);
+      }
+      if (inFront) {
+        x0 = std::max(x0, int(std::floor(minX)) - 1), x1 = std::min(x1, int(std::ceil(maxX)));
+        y0 = std::max(y0, int(std::floor(minY)) - 1), y1 = std::min(y1, int(std::ceil(maxY)));
+      }
+      for (int y = y0; y <= y1; ++y) {
+        for (int x = x0; x <= x1; ++x) {
+          const std::size_t i = std::size_t(y) * width + x;
+          double t, u, v;
+          if (intersect(origins[i], directions[i], a, b, c, t, u, v) && t < hits[i].t)
+            hits[i] = {t, int(d), tri, u, v, front};
+        }
+      }
+    }
+  }
+
+  Frame frame;
+  frame.width = width;
+  frame.height = height;
+  frame.color.assign(hits.size(), scene.background);
+  frame.draw.assign(hits.size(), -1);
+  for (std::size_t i = 0; i < hits.size(); ++i) {
+    const Hit& hit = hits[i];
+    if (hit.draw < 0) continue;
+    const ViewSpaceDraw& draw = draws[hit.draw];
+    const Mesh& mesh = scene.meshes[scene.draws[hit.draw].mesh];
+    const std::uint32_t* corner = &mesh.indices[3 * hit.triangle];
+    const double w0 = 1.0 - hit.u - hit.v;
+    const auto interpolate = [&](const std::vector<dvec3>& values) {
+      return w0 * values[corner[0]] + hit.u * values[corner[1]] + hit.v * values[corner[2]];
+    };
+    frame.draw[i] = hit.draw;
+    if (isPerVertex(model)) {
+      frame.color[i] = interpolate(hit.front ? draw.colorsFront : draw.colorsBack);
+    } else {
+      const dvec3 position = interpolate(draw.positions);
+      dvec3 N = lighting::shadingNormal(interpolate(draw.normals), position);
+      if (!hit.front) N = -N;
+      const Material& material = scene.materials[scene.draws[hit.draw].material];
+      frame.color[i] =
+          lighting::illuminate(material.constants, scene.ambient, lights, N, position, blinn);
+    }
+  }
+  return frame;
+}
+
+std::vector<bool> interiorPixels(const Frame& frame) {
+  std::vector<bool> interior(frame.draw.size(), false);
+  for (int y = 1; y + 1 < frame.height; ++y) {
+    for (int x = 1; x + 1 < frame.width; ++x) {
+      const int center = frame.draw[frame.index(x, y)];
+      bool same = center >= 0;
+      for (int dy = -1; dy <= 1 && same; ++dy)
+        for (int dx = -1; dx <= 1 && same; ++dx)
+          same = frame.draw[frame.index(x + dx, y + dy)] == center;
+      interior[frame.index(x, y)] = same;
+    }
+  }
+  return interior;
+}
+
+}  // namespace illum::reference

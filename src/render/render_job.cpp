@@ -1,0 +1,63 @@
+// SPDX-License-Identifier: MIT
+#include "render/render_job.h"
+
+#include "gl/render_target.h"
+#include "image/png.h"
+#include "render/renderer.h"
+
+#include <cstdio>
+
+namespace illum {
+
+std::filesystem::path framePath(const std::filesystem::path& folder, ShadingModel model,
+                                int frame) {
+  char number[16];
+  std::snprintf(number, sizeof number, "%04d", frame);
+  return folder / (std::string(nameOf(model)) + "-" + number + ".png");
+}
+
+Camera frameCamera(const Scene& scene, int frame, int frameCount) {
+  const Camera camera = sceneCamera(scene);
+  if (frame == 0) return camera;
+  const Bounds bounds = worldBounds(scene);
+  const glm::dvec3 center = bounds.empty() ? glm::dvec3(0.0) : bounds.center();
+  return orbited(camera, center, 2.0 * lighting::kPi * frame / frameCount);
+}
+
+Status runRenderJob(const RenderJob& job, const Scene& scene,
+                    const std::function<void(const std::string&)>& log) {
+  std::error_code ec;
+  std::filesystem::create_directories(job.out, ec);
+  if (ec || !std::filesystem::is_directory(job.out))
+    return Error{ErrorKind::OutputFailed, job.out.string(),
+                 "cannot create the output folder" + (ec ? " (" + ec.message() + ")" : "")};
+
+  auto target = gl::RenderTarget::create(
+      job.width, job.height, job.srgb ? gl::ColorFormat::Srgb8 : gl::ColorFormat::Rgba8);
+  if (!target) return target.error();
+  Renderer renderer;
+  renderer.upload(scene);
+  if (job.srgb) glEnable(GL_FRAMEBUFFER_SRGB);
+
+  for (ShadingModel model : job.models) {
+    if (Status status = renderer.prepare(scene, model); !status) return status;
+    for (int frame = 0; frame < job.frames; ++frame) {
+      target->bind();
+      if (Status status = renderer.draw(scene, frameCamera(scene, frame, job.frames), model,
+                                        job.width, job.height);
+          !status)
+        return status;
+      const Image image{job.width, job.height, target->readRgba8()};
+      const std::filesystem::path path = framePath(job.out, model, frame);
+      if (Status status = writePng(path, image, job.srgb); !status) return status;
+      if (job.frames == 1 || frame + 1 == job.frames)
+        log("wrote " + (job.frames == 1 ? path.string()
+                                        : framePath(job.out, model, 0).string() + " .. " +
+                                              path.filename().string()));
+    }
+  }
+  if (job.srgb) glDisable(GL_FRAMEBUFFER_SRGB);
+  return success();
+}
+
+}  // namespace illum

@@ -1,0 +1,46 @@
+// SPDX-License-Identifier: MIT
+//
+// `illum render`: frames of a scene, each program, an orbit of the camera, written as PNG.
+#pragma once
+
+#include "core/error.h"
+#include "headless/headless.h"
+#include "lighting/shading_model.h"
+#include "scene/scene.h"
+
+#include <filesystem>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace illum {
+
+// The largest frame side `illum render` accepts; the GL's own limit may be lower.
+inline constexpr int kMaxFrameSide = 16384;
+inline constexpr int kMaxFrames = 100000;
+
+struct RenderJob {
+  std::optional<std::filesystem::path> scene;  // none: the embedded default scene
+  std::vector<ShadingModel> models{kAllShadingModels.begin(), kAllShadingModels.end()};
+  int width = 1280;
+  int height = 720;
+  int frames = 1;
+  std::filesystem::path out = "out";
+  Backend backend = Backend::Auto;
+  bool srgb = false;
+};
+
+// DIR/<model>-<frame, 4 digits>.png
+std::filesystem::path framePath(const std::filesystem::path& folder, ShadingModel model, int frame);
+
+// The camera of frame i of n: frame 0 is the scene's camera, frame i orbits it about the
+// bounding-box centre around +Y by 360 degrees * i / n.
+Camera frameCamera(const Scene& scene, int frame, int frameCount);
+
+// Renders every frame of the job with the current context into folder job.out (created if
+// missing). Each file is written whole or not at all. `log` receives progress lines.
+Status runRenderJob(const RenderJob& job, const Scene& scene,
+                    const std::function<void(const std::string&)>& log);
+
+}  // namespace illum

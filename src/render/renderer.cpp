@@ -1,0 +1,187 @@
+// SPDX-License-Identifier: MIT
+#include "render/renderer.h"
+
+#include <glm/gtc/type_ptr.hpp>
+#include <glm/matrix.hpp>
+
+#include <cassert>
+#include <set>
+#include <string>
+
+namespace illum {
+
+// A linked program and its uniform locations, looked up once after linking.
+struct Renderer::CompiledProgram {
+  gl::Program program;
+  GLint clipFromLocal, viewFromLocal, normalViewFromLocal, ambientIntensity;
+  GLint baseColor, kAmbient, kDiffuse, kSpecular, shininess, normalized;
+  std::vector<GLint> lightPosition, lightIntensity;
+
+  explicit CompiledProgram(gl::Program linked, int lightCount) : program(std::move(linked)) {
+    clipFromLocal = program.uniform("clipFromLocal");
+    viewFromLocal = program.uniform("viewFromLocal");
+    normalViewFromLocal = program.uniform("normalViewFromLocal");
+    ambientIntensity = program.uniform("ambientIntensity");
+    baseColor = program.uniform("material.baseColor");
+    kAmbient = program.uniform("material.kAmbient");
+    kDiffuse = program.uniform("material.kDiffuse");
+    kSpecular = program.uniform("material.kSpecular");
+    shininess = program.uniform("material.shininess");
+    normalized = program.uniform("material.normalized");
+    for (int j = 0; j < lightCount; ++j) {
+      const std::string light = "lights[" + std::to_string(j) + "].";
+      lightPosition.push_back(program.uniform((light + "position").c_str()));
+      lightIntensity.push_back(program.uniform((light + "intensity").c_str()));
+    }
+  }
+};
+
+Renderer::Renderer(std::vector<ShaderFile> shaders) : shaders_(std::move(shaders)) {}
+Renderer::~Renderer() = default;
+Renderer::Renderer(Renderer&&) noexcept = default;
+Renderer& Renderer::operator=(Renderer&&) noexcept = default;
+
+void Renderer::upload(const Scene& scene) {
+  meshes_.clear();
+  for (const Mesh& mesh : scene.meshes) {
+    GpuMesh gpu;
+    gpu.vertexArray = gl::VertexArray::create();
+    gpu.positions = gl::Buffer::create();
+    gpu.normals = gl::Buffer::create();
+    gpu.indices = gl::Buffer::create();
+    gpu.indexCount = GLsizei(mesh.indices.size());
+    glBindVertexArray(gpu.vertexArray.id());
+    const auto attribute = [](GLuint location, const gl::Buffer& buffer,
+                              const std::vector<glm::vec3>& data) {
+      glBindBuffer(GL_ARRAY_BUFFER, buffer.id());
+      glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(data.size() * sizeof(glm::vec3)), data.data(),
+                   GL_STATIC_DRAW);
+      glEnableVertexAttribArray(location);
+      glVertexAttribPointer(location, 3, GL_FLOAT, GL_FALSE, sizeof(glm::vec3), nullptr);
+    };
+    attribute(0, gpu.positions, mesh.positions);
+    attribute(1, gpu.normals, mesh.normals);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, gpu.indices.id());
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(mesh.indices.size() * sizeof(std::uint32_t)),
+                 mesh.indices.data(), GL_STATIC_DRAW);
+    glBindVertexArray(0);
+    meshes_.push_back(std::move(gpu));
+  }
+}
+
+Expected<const Renderer::CompiledProgram*> Renderer::program(const ProgramVariant& variant) {
+  if (auto found = programs_.find(variant); found != programs_.end()) return found->second.get();
+  auto source = assembleProgram(shaders_, variant, GlslTarget::Glsl330, true);
+  if (!source) return source.error();
+  auto linked =
+      gl::Program::link(std::string(nameOf(variant.model)), source->vertex, source->fragment);
+  if (!linked) {
+    Error error = linked.error();
+    const std::string stage = isPerVertex(variant.model) ? "per_vertex" : "per_pixel";
+    const bool vertexStage = error.subject.size() > 5 &&
+                             error.subject.compare(error.subject.size() - 5, 5, ".vert") == 0;
+    error.message = describeCompileLog(error.message, stage + (vertexStage ? ".vert" : ".frag"));
+    return error;
+  }
+  auto compiled = std::make_unique<CompiledProgram>(std::move(linked.value()), variant.lightCount);
+  const CompiledProgram* result = compiled.get();
+  programs_.emplace(variant, std::move(compiled));
+  return result;
+}
+
+namespace {
+
+std::set<ProgramVariant> variantsFor(const Scene& scene, ShadingModel model) {
+  std::set<ProgramVariant> variants;
+  for (const Draw& draw : scene.draws)
+    variants.insert({model, int(scene.lights.size()), scene.materials[draw.material].doubleSided});
+  return variants;
+}
+
+}  // namespace
+
+Status Renderer::prepare(const Scene& scene, ShadingModel model) {
+  for (const ProgramVariant& variant : variantsFor(scene, model))
+    if (auto compiled = program(variant); !compiled) return compiled.error();
+  return success();
+}
+
+Status Renderer::reloadShaders(std::vector<ShaderFile> shaders, const Scene& scene,
+                               ShadingModel model) {
+  std::swap(shaders_, shaders);
+  auto previous = std::move(programs_);
+  programs_.clear();
+  if (Status status = prepare(scene, model); !status) {
+    std::swap(shaders_, shaders);
+    programs_ = std::move(previous);
+    return status;
+  }
+  return success();
+}
+
+Status Renderer::draw(const Scene& scene, const Camera& camera, ShadingModel model, int width,
+                      int height) {
+  assert(meshes_.size() == scene.meshes.size());
+  assert(scene.lights.size() <= kMaxLights);
+  const glm::dmat4 view = viewFromWorld(camera);
+  const glm::dmat4 projection = clipFromView(camera, double(width) / double(height));
+
+  glViewport(0, 0, width, height);
+  glClearColor(float(scene.background.r), float(scene.background.g), float(scene.background.b),
+               1.0f);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LESS);
+  glFrontFace(GL_CCW);
+  glCullFace(GL_BACK);
+
+  std::vector<glm::vec3> lightPositions, lightIntensities;
+  for (const Light& light : scene.lights) {
+    lightPositions.emplace_back(view * glm::dvec4(light.positionWorld, 1.0));
+    lightIntensities.emplace_back(light.radiance());
+  }
+
+  for (const Draw& draw : scene.draws) {
+    const Material& material = scene.materials[draw.material];
+    auto compiled = program({model, int(scene.lights.size()), material.doubleSided});
+    if (!compiled) return compiled.error();
+    const CompiledProgram& p = **compiled;
+    glUseProgram(p.program.id());
+
+    // Matrices are composed in double and rounded once, so a far-away scene keeps precision.
+    const glm::dmat4 viewFromLocal = view * draw.worldFromLocal;
+    const glm::mat4 clipFromLocal(projection * viewFromLocal);
+    const glm::mat4 viewFromLocalF(viewFromLocal);
+    const glm::mat3 normalMatrix(glm::transpose(glm::inverse(glm::dmat3(viewFromLocal))));
+    glUniformMatrix4fv(p.clipFromLocal, 1, GL_FALSE, glm::value_ptr(clipFromLocal));
+    glUniformMatrix4fv(p.viewFromLocal, 1, GL_FALSE, glm::value_ptr(viewFromLocalF));
+    glUniformMatrix3fv(p.normalViewFromLocal, 1, GL_FALSE, glm::value_ptr(normalMatrix));
+
+    const lighting::MaterialConstants& c = material.constants;
+    const glm::vec3 baseColor(c.baseColor), ambient(scene.ambient);
+    glUniform3fv(p.baseColor, 1, glm::value_ptr(baseColor));
+    glUniform3fv(p.ambientIntensity, 1, glm::value_ptr(ambient));
+    glUniform1f(p.kAmbient, float(c.kAmbient));
+    glUniform1f(p.kDiffuse, float(c.kDiffuse));
+    glUniform1f(p.kSpecular, float(c.kSpecular));
+    glUniform1f(p.shininess, float(c.shininess));
+    glUniform1i(p.normalized, c.normalized ? 1 : 0);
+    for (std::size_t j = 0; j < lightPositions.size(); ++j) {
+      glUniform3fv(p.lightPosition[j], 1, glm::value_ptr(lightPositions[j]));
+      glUniform3fv(p.lightIntensity[j], 1, glm::value_ptr(lightIntensities[j]));
+    }
+
+    if (material.doubleSided)
+      glDisable(GL_CULL_FACE);
+    else
+      glEnable(GL_CULL_FACE);
+    const GpuMesh& mesh = meshes_[draw.mesh];
+    glBindVertexArray(mesh.vertexArray.id());
+    glDrawElements(GL_TRIANGLES, mesh.indexCount, GL_UNSIGNED_INT, nullptr);
+  }
+  glBindVertexArray(0);
+  glUseProgram(0);
+  return success();
+}
+
+}  // namespace illum

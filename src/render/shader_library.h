@@ -1,0 +1,53 @@
+// SPDX-License-Identifier: MIT
+//
+// Turns the files in shaders/ into complete program sources for one variant.
+#pragma once
+
+#include "core/error.h"
+#include "lighting/shading_model.h"
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace illum {
+
+struct ShaderFile {
+  std::string name;  // file name in shaders/, e.g. "lighting.glsl"
+  std::string text;
+};
+
+// The shaders compiled into the binary.
+const std::vector<ShaderFile>& embeddedShaderFiles();
+
+// The same files read from a folder (hot reload, --shader-dir).
+Expected<std::vector<ShaderFile>> loadShaderFiles(const std::filesystem::path& folder);
+
+enum class GlslTarget { Glsl330, Es300 };
+
+// What a compiled program is specialised on. The light count is compiled in: on llvmpipe a
+// loop bounded by a uniform costs as much as its maximum, whatever the scene holds.
+struct ProgramVariant {
+  ShadingModel model = ShadingModel::Phong;
+  int lightCount = 1;  // 0..kMaxLights
+  bool doubleSided = false;
+
+  bool operator<(const ProgramVariant& other) const;
+};
+
+struct ProgramSource {
+  std::string vertex;
+  std::string fragment;
+};
+
+// Complete sources: version line, precision, the variant's constants, lighting.glsl, then the
+// entry file. With lineDirectives, each part starts with "#line 1 <part>" so a driver's
+// message can be traced back to a file (see describeCompileLog).
+Expected<ProgramSource> assembleProgram(const std::vector<ShaderFile>& files,
+                                        const ProgramVariant& variant, GlslTarget target,
+                                        bool lineDirectives);
+
+// Rewrites the "<part>:<line>" prefixes of a driver's compile log to "<file>:<line>".
+std::string describeCompileLog(const std::string& log, const std::string& stageFile);
+
+}  // namespace illum

@@ -1,0 +1,20 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include "core/error.h"
+#include "scene/scene.h"
+
+#include <filesystem>
+
+namespace illum {
+
+// Limits that keep a hostile file from exhausting memory before it is refused.
+inline constexpr std::uintmax_t kMaxSceneFileBytes = 512ull << 20;
+inline constexpr std::size_t kMaxSceneVertices = 16u << 20;
+inline constexpr std::size_t kMaxSceneIndices = 3u * (16u << 20);
+
+// Reads a glTF 2.0 scene (.gltf with embedded or external buffers, or .glb). Everything is
+// validated before it is used; an Error names the file and the element at fault.
+Expected<Scene> loadGltfScene(const std::filesystem::path& path);
+
+}  // namespace illum

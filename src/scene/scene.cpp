@@ -1,0 +1,92 @@
+// SPDX-License-Identifier: MIT
+#include "scene/scene.h"
+
+#include <glm/geometric.hpp>
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/matrix.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+namespace illum {
+
+void Bounds::add(glm::dvec3 point) {
+  min = glm::min(min, point);
+  max = glm::max(max, point);
+}
+
+Bounds worldBounds(const Scene& scene) {
+  Bounds bounds;
+  for (const Draw& draw : scene.draws)
+    for (const glm::vec3& position : scene.meshes[draw.mesh].positions)
+      bounds.add(glm::dvec3(draw.worldFromLocal * glm::dvec4(glm::dvec3(position), 1.0)));
+  return bounds;
+}
+
+Camera sceneCamera(const Scene& scene) {
+  if (scene.camera) return *scene.camera;
+  // Look at the bounding sphere from the front and a little above, far enough to see all of
+  // it with the default field of view.
+  Camera camera;
+  const Bounds bounds = worldBounds(scene);
+  const glm::dvec3 center = bounds.empty() ? glm::dvec3(0.0) : bounds.center();
+  const double radius =
+      bounds.empty() ? 1.0 : std::max(0.5 * glm::length(bounds.max - bounds.min), 1e-3);
+  const double distance = 1.1 * radius / std::sin(0.5 * camera.yfov);
+  const glm::dvec3 eye = center + distance * glm::normalize(glm::dvec3(0.0, 0.35, 1.0));
+  camera.worldFromCamera = glm::inverse(glm::lookAt(eye, center, glm::dvec3(0.0, 1.0, 0.0)));
+  camera.znear = std::max(distance - 2.0 * radius, distance * 1e-3);
+  camera.zfar = distance + 2.0 * radius;
+  return camera;
+}
+
+Camera orbited(const Camera& camera, glm::dvec3 center, double angleRadians) {
+  Camera result = camera;
+  const glm::dmat4 orbit = glm::translate(glm::dmat4(1.0), center) *
+                           glm::rotate(glm::dmat4(1.0), angleRadians, glm::dvec3(0.0, 1.0, 0.0)) *
+                           glm::translate(glm::dmat4(1.0), -center);
+  result.worldFromCamera = orbit * camera.worldFromCamera;
+  return result;
+}
+
+glm::dmat4 viewFromWorld(const Camera& camera) {
+  return glm::inverse(camera.worldFromCamera);
+}
+
+glm::dmat4 clipFromView(const Camera& camera, double aspect) {
+  const double n = camera.znear;
+  if (camera.projection == Camera::Projection::Orthographic) {
+    const double f = camera.zfar.value_or(n + 1000.0);
+    const double ymag = camera.ymag;
+    return glm::ortho(-ymag * aspect, ymag * aspect, -ymag, ymag, n, f);
+  }
+  if (camera.zfar) return glm::perspective(camera.yfov, aspect, n, *camera.zfar);
+  // glTF's infinite projection: the limit of glm::perspective as zfar goes to infinity.
+  const double t = std::tan(0.5 * camera.yfov);
+  glm::dmat4 m(0.0);
+  m[0][0] = 1.0 / (aspect * t);
+  m[1][1] = 1.0 / t;
+  m[2][2] = -1.0;
+  m[2][3] = -1.0;
+  m[3][2] = -2.0 * n;
+  return m;
+}
+
+void computeNormals(Mesh& mesh) {
+  std::vector<glm::dvec3> sums(mesh.positions.size(), glm::dvec3(0.0));
+  for (std::size_t i = 0; i + 2 < mesh.indices.size(); i += 3) {
+    const std::uint32_t a = mesh.indices[i], b = mesh.indices[i + 1], c = mesh.indices[i + 2];
+    const glm::dvec3 pa(mesh.positions[a]), pb(mesh.positions[b]), pc(mesh.positions[c]);
+    // The cross product's length is twice the area: summing it weights by area, and a
+    // zero-area face adds nothing.
+    const glm::dvec3 areaNormal = glm::cross(pb - pa, pc - pa);
+    sums[a] += areaNormal;
+    sums[b] += areaNormal;
+    sums[c] += areaNormal;
+  }
+  mesh.normals.resize(mesh.positions.size());
+  for (std::size_t v = 0; v < sums.size(); ++v)
+    mesh.normals[v] = glm::vec3(lighting::safeNormalize(sums[v], glm::dvec3(0.0)));
+}
+
+}  // namespace illum

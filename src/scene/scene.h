@@ -1,0 +1,98 @@
+// SPDX-License-Identifier: MIT
+//
+// A scene as plain data: what the lighting model needs and nothing more. No GL, no glTF types.
+#pragma once
+
+#include "lighting/lighting.h"
+
+#include <glm/mat4x4.hpp>
+#include <glm/vec3.hpp>
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace illum {
+
+// An indexed triangle list in its own (local) space, with one unit normal per vertex.
+struct Mesh {
+  std::vector<glm::vec3> positions;
+  std::vector<glm::vec3> normals;
+  std::vector<std::uint32_t> indices;  // three per triangle
+
+  std::size_t triangleCount() const { return indices.size() / 3; }
+};
+
+struct Material {
+  std::string name;
+  lighting::MaterialConstants constants;
+  bool doubleSided = false;
+};
+
+// One mesh placed in the world with one material (a glTF primitive under a node).
+struct Draw {
+  std::size_t mesh = 0;
+  std::size_t material = 0;
+  glm::dmat4 worldFromLocal{1.0};
+};
+
+struct Light {
+  std::string name;
+  glm::dvec3 positionWorld{0.0};
+  glm::dvec3 color{1.0};
+  double intensity = 1.0;
+
+  glm::dvec3 radiance() const { return color * intensity; }  // I_in of the model
+};
+
+struct Camera {
+  enum class Projection { Perspective, Orthographic };
+
+  glm::dmat4 worldFromCamera{1.0};  // the camera looks down its local -Z, +Y up (glTF)
+  Projection projection = Projection::Perspective;
+  double yfov = 0.7;  // radians, perspective
+  double ymag = 1.0;  // half height, orthographic
+  double znear = 0.05;
+  std::optional<double> zfar;  // none: infinite perspective (glTF)
+};
+
+struct Bounds {
+  glm::dvec3 min{1e300};
+  glm::dvec3 max{-1e300};
+
+  bool empty() const { return min.x > max.x; }
+  glm::dvec3 center() const { return 0.5 * (min + max); }
+  void add(glm::dvec3 point);
+};
+
+struct Scene {
+  std::vector<Mesh> meshes;
+  std::vector<Material> materials;
+  std::vector<Draw> draws;
+  std::vector<Light> lights;
+  std::optional<Camera> camera;
+  glm::dvec3 ambient{1.0};  // I_a; with the default k_a = 0.1 a dim grey
+  glm::dvec3 background{0.08, 0.08, 0.1};
+  std::vector<std::string> warnings;  // things read but not used, repaired or skipped
+};
+
+inline constexpr std::size_t kMaxLights = 16;
+
+Bounds worldBounds(const Scene& scene);
+
+// The camera frame 0 uses: the scene's own, or one that frames its bounding box.
+Camera sceneCamera(const Scene& scene);
+
+// The camera turned about centre, around world +Y, by angleRadians (right-handed).
+Camera orbited(const Camera& camera, glm::dvec3 center, double angleRadians);
+
+glm::dmat4 viewFromWorld(const Camera& camera);
+// OpenGL clip space, depth -1..1; aspect = width / height of the viewport.
+glm::dmat4 clipFromView(const Camera& camera, double aspect);
+
+// Normals from faces, weighted by area; zero-area faces do not contribute. A vertex that no
+// face gives a direction keeps a zero normal, which the shaders treat as facing the eye.
+void computeNormals(Mesh& mesh);
+
+}  // namespace illum
