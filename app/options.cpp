@@ -40,7 +40,8 @@ class ArgumentCursor {
 
   Expected<std::string> value(const std::string& option) {
     if (inlineValue_) return *std::exchange(inlineValue_, std::nullopt);
-    if (done()) return badOption(option, "needs a value");
+    // "--frames --out x" means the value was forgotten, not that it is "--out".
+    if (done() || arguments_[index_].rfind("--", 0) == 0) return badOption(option, "needs a value");
     return arguments_[index_++];
   }
 
@@ -66,6 +67,9 @@ Status parseRenderOption(const std::string& option, ArgumentCursor& cursor, Rend
     render.srgb = true;
     return success();
   }
+  if (option != "--model" && option != "--size" && option != "--frames" && option != "--out" &&
+      option != "--backend")
+    return badOption(option, "unknown option for 'illum render'");
   auto value = cursor.value(option);
   if (!value) return value.error();
   const std::string& text = *value;
@@ -86,18 +90,18 @@ Status parseRenderOption(const std::string& option, ArgumentCursor& cursor, Rend
   } else if (option == "--out") {
     if (text.empty()) return badOption(option, "expected a folder, got ''");
     render.out = text;
-  } else if (option == "--backend") {
+  } else {  // --backend
     auto backend = backendNamed(text);
     if (!backend)
       return badOption(option, "unknown backend '" + text + "' (expected auto, egl or osmesa)");
     render.backend = *backend;
-  } else {
-    return badOption(option, "unknown option for 'illum render'");
   }
   return success();
 }
 
 Status parseExportOption(const std::string& option, ArgumentCursor& cursor, ExportJob& options) {
+  if (option != "--target" && option != "--out" && option != "--lights")
+    return badOption(option, "unknown option for 'illum export-shaders'");
   auto value = cursor.value(option);
   if (!value) return value.error();
   const std::string& text = *value;
@@ -112,13 +116,11 @@ Status parseExportOption(const std::string& option, ArgumentCursor& cursor, Expo
   } else if (option == "--out") {
     if (text.empty()) return badOption(option, "expected a folder, got ''");
     options.out = text;
-  } else if (option == "--lights") {
+  } else {  // --lights
     auto count = parseInt(text, 1, 16);
     if (!count)
       return badOption(option, "expected a whole number from 1 to 16, got '" + text + "'");
     options.lightCount = *count;
-  } else {
-    return badOption(option, "unknown option for 'illum export-shaders'");
   }
   return success();
 }

@@ -1,1 +1,50 @@
-# placeholder
+# SPDX-License-Identifier: MIT
+# Three tiers: unit (no GL), gl (a real headless context), cli (the illum binary as users
+# run it). Test data is found through paths configured here, never through "../".
+find_package(GTest REQUIRED)
+find_package(PNG REQUIRED)
+find_program(ILLUM_GLSLANG_VALIDATOR glslangValidator REQUIRED)
+include(GoogleTest)
+
+add_library(illum_test_support STATIC support/test_support.cpp)
+target_include_directories(illum_test_support PUBLIC support)
+target_link_libraries(illum_test_support PUBLIC illum_core GTest::gtest PNG::PNG
+                      PRIVATE illum_warnings)
+target_compile_definitions(illum_test_support PUBLIC
+  ILLUM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  ILLUM_EXECUTABLE="$<TARGET_FILE:illum>"
+  ILLUM_TEST_OUTPUT_DIR="${PROJECT_BINARY_DIR}/test-output"
+  ILLUM_GLSLANG_VALIDATOR="${ILLUM_GLSLANG_VALIDATOR}")
+if(OSMESA_FOUND)
+  target_compile_definitions(illum_test_support PUBLIC ILLUM_HAVE_OSMESA)
+endif()
+
+add_executable(unit_tests
+  unit/lighting_test.cpp
+  unit/options_test.cpp
+  unit/gltf_schema_test.cpp
+  unit/png_test.cpp
+  unit/shader_library_test.cpp
+  unit/reference_renderer_test.cpp)
+target_link_libraries(unit_tests PRIVATE illum_cli illum_reference illum_test_support
+                      GTest::gtest_main illum_warnings)
+gtest_discover_tests(unit_tests DISCOVERY_TIMEOUT 30)
+
+add_executable(gl_tests
+  gl/gl_main.cpp
+  gl/exact_frames_test.cpp
+  gl/golden_test.cpp
+  stability/stability_test.cpp
+  support/gl_support.cpp
+  support/test_scenes.cpp)
+target_link_libraries(gl_tests PRIVATE illum_reference illum_test_support illum_warnings)
+# One process for the whole tier: a context is made once, not once per test.
+add_test(NAME gl_tests COMMAND gl_tests)
+
+add_executable(cli_tests
+  cli/bad_input_test.cpp
+  cli/render_test.cpp
+  cli/export_shaders_test.cpp)
+target_link_libraries(cli_tests PRIVATE illum_test_support GTest::gtest_main illum_warnings)
+add_dependencies(cli_tests illum)
+gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 30)

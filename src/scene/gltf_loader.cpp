@@ -318,6 +318,8 @@ std::size_t Reader::defaultMaterial() {
   return *defaultMaterial_;
 }
 
+// A node with both a matrix and TRS breaks the spec; tinygltf keeps only the matrix, and so
+// the file is drawn as the matrix says.
 glm::dmat4 localTransform(const tinygltf::Node& node) {
   if (node.matrix.size() == 16) return glm::make_mat4(node.matrix.data());
   glm::dmat4 m(1.0);
@@ -346,9 +348,6 @@ std::optional<Fault> Reader::readNode(int index, const glm::dmat4& parentWorld,
   if (!visitedNodes_.insert(index).second)
     return Fault{ErrorKind::BadScene, where + ": has more than one parent"};
   const tinygltf::Node& node = model_.nodes[index];
-  if (node.matrix.size() == 16 &&
-      (!node.translation.empty() || !node.rotation.empty() || !node.scale.empty()))
-    return Fault{ErrorKind::BadScene, where + ": has both matrix and TRS"};
   const glm::dmat4 world = parentWorld * localTransform(node);
   if (!allFinite(world)) return Fault{ErrorKind::BadScene, where + ": transform is not finite"};
 
@@ -612,10 +611,18 @@ Expected<Scene> loadGltfScene(const std::filesystem::path& path) {
   const std::string baseDir = path.parent_path().string();
   const auto* data = reinterpret_cast<const unsigned char*>(bytes.data());
   const bool isBinary = bytes.size() >= 4 && bytes.compare(0, 4, "glTF") == 0;
-  const bool loaded = isBinary ? loader.LoadBinaryFromMemory(&model, &error, &warning, data,
-                                                             unsigned(size), baseDir)
-                               : loader.LoadASCIIFromString(&model, &error, &warning, bytes.data(),
-                                                            unsigned(size), baseDir);
+  bool loaded = false;
+  try {
+    loaded = isBinary ? loader.LoadBinaryFromMemory(&model, &error, &warning, data, unsigned(size),
+                                                    baseDir)
+                      : loader.LoadASCIIFromString(&model, &error, &warning, bytes.data(),
+                                                   unsigned(size), baseDir);
+  } catch (const std::exception& exception) {
+    // tinygltf 2.7 throws on some malformed files (bad_alloc on a malformed percent-encoded
+    // image URI, for one): a bad file, not a crash.
+    return Error{ErrorKind::BadScene, name,
+                 std::string("cannot be parsed (") + exception.what() + ")"};
+  }
   if (!loaded) {
     const bool syntax =
         error.find("JSON") != std::string::npos || error.find("json") != std::string::npos;

@@ -1,0 +1,188 @@
+// SPDX-License-Identifier: MIT
+// The cases of shared/STABILITY.md, one named scene each, rendered by every program into an
+// RGBA32F target: no NaN or Inf anywhere (an 8-bit target would hide them), and agreement
+// with the CPU reference on interior pixels wherever the model is defined and well
+// conditioned. Inputs are uniforms, never constants, so nothing is folded away (F16).
+#include "gl_support.h"
+#include "scene/shapes.h"
+
+#include <gtest/gtest.h>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include <cmath>
+#include <functional>
+
+namespace illum {
+namespace {
+
+struct StabilityCase {
+  std::string id;  // the STABILITY.md number
+  std::string description;
+  std::function<void(Scene&, Camera&)> build;
+  bool compareWithReference = true;  // false where the case is ill-conditioned by design
+};
+
+Camera lookingAt(glm::dvec3 eye, glm::dvec3 center, glm::dvec3 up = {0, 1, 0}) {
+  Camera camera;
+  camera.yfov = 0.8;
+  camera.znear = 0.1;
+  camera.zfar = 50.0;
+  camera.worldFromCamera = glm::inverse(glm::lookAt(eye, center, up));
+  return camera;
+}
+
+// A sphere in front of the camera with one light; the cases vary it.
+void sphereScene(Scene& scene, Camera& camera, double shininess, glm::dvec3 light) {
+  scene.meshes.push_back(uvSphere(1.0, 24, 12));
+  Material material;
+  material.constants.shininess = shininess;
+  scene.materials.push_back(material);
+  scene.draws.push_back({0, 0, glm::dmat4(1.0)});
+  scene.lights.push_back({"light", light, {1, 1, 1}, 1.0});
+  camera = lookingAt({0, 0.5, 3.0}, {0, 0, 0});
+}
+
+// A quad facing +Z at z = 0, seen from +Z: the centre pixel's ray is the Z axis, since the
+// frame has odd sides.
+void quadScene(Scene& scene, Camera& camera, glm::vec3 normal, glm::dvec3 light) {
+  Mesh quad = grid(2.0, 2);
+  for (glm::vec3& p : quad.positions) p = glm::vec3(p.x, -p.z, 0.0f);  // XZ plane to XY plane
+  for (glm::vec3& n : quad.normals) n = normal;
+  scene.meshes.push_back(quad);
+  scene.materials.push_back({});
+  scene.materials[0].constants.shininess = 8.0;
+  scene.draws.push_back({0, 0, glm::dmat4(1.0)});
+  scene.lights.push_back({"light", light, {1, 1, 1}, 1.0});
+  camera = lookingAt({0, 0, 3}, {0, 0, 0});
+}
+
+std::vector<StabilityCase> cases() {
+  return {
+      {"F1", "pow of a negative base: R.V < 0 over most of the sphere",
+       [](Scene& s, Camera& c) {
+         sphereScene(s, c, 7.3, {-3, 1, -2});
+       }},
+      {"F2", "n = 0: x^0 = 1 everywhere the light reaches",
+       [](Scene& s, Camera& c) {
+         sphereScene(s, c, 0.0, {2, 2, 3});
+       }},
+      {"F3", "V = -L: normals turned away, light straight behind the centre point",
+       [](Scene& s, Camera& c) {
+         quadScene(s, c, {0, 0, -1}, {0, 0, -2});
+       },
+       // The centre pixel sits exactly on the V = -L singularity; everywhere else the lobe
+       // is well defined, so the comparison stays on.
+       true},
+      {"F4", "zero vertex normals, and a zero-area triangle",
+       [](Scene& s, Camera& c) {
+         sphereScene(s, c, 16.0, {2, 2, 3});
+         Mesh& mesh = s.meshes[0];
+         for (std::size_t i = 0; i < mesh.normals.size(); i += 5) mesh.normals[i] = glm::vec3(0.0f);
+         mesh.indices.insert(mesh.indices.end(), {0, 0, 0});
+       },
+       false},  // a zero normal is repaired to face the eye: defined, but not the sphere
+      {"F4s", "non-uniform scale: normals through the inverse transpose",
+       [](Scene& s, Camera& c) {
+         sphereScene(s, c, 32.0, {2, 2, 3});
+         s.draws[0].worldFromLocal = glm::scale(glm::dmat4(1.0), glm::dvec3(1.6, 0.5, 1.0));
+       }},
+      {"F5", "coarse mesh, n = 128: the renormalized per-pixel normal",
+       [](Scene& s, Camera& c) {
+         sphereScene(s, c, 128.0, {2, 2, 3});
+         s.meshes[0] = uvSphere(1.0, 8, 4);
+       }},
+      {"F6", "light behind the object",
+       [](Scene& s, Camera& c) {
+         sphereScene(s, c, 32.0, {0.3, 0.2, -4});
+       }},
+      {"F7", "back faces of a double-sided quad",
+       [](Scene& s, Camera& c) {
+         quadScene(s, c, {0, 0, 1}, {0.5, 0.5, -2});
+         s.materials[0].doubleSided = true;
+         c = lookingAt({0.3, 0.2, -3}, {0, 0, 0});
+       }},
+      {"F8a", "n = 1e6",
+       [](Scene& s, Camera& c) {
+         sphereScene(s, c, 1e6, {2, 2, 3});
+       },
+       false},
+      {"F8b", "n = 1e30, beyond any lobe a float can hold",
+       [](Scene& s, Camera& c) {
+         sphereScene(s, c, 1e30, {2, 2, 3});
+       },
+       false},
+      {"F9", "n = 0.001: hypersensitive near the terminator",
+       [](Scene& s, Camera& c) {
+         sphereScene(s, c, 0.001, {2, 2, 3});
+       },
+       false},
+      {"F10", "light exactly on a visible vertex",
+       [](Scene& s, Camera& c) {
+         quadScene(s, c, {0, 0, 1}, {0, 0, 0});
+       }},
+      {"F11", "light at the centre of the sphere",
+       [](Scene& s, Camera& c) {
+         sphereScene(s, c, 32.0, {0, 0, 0});
+       }},
+      {"F17", "vertex intensity far above 1: clamped once, at output",
+       [](Scene& s, Camera& c) {
+         sphereScene(s, c, 8.0, {2, 2, 3});
+         s.lights[0].intensity = 6.0;
+       }},
+      {"L0", "no lights: ambient only",
+       [](Scene& s, Camera& c) {
+         sphereScene(s, c, 32.0, {2, 2, 3});
+         s.lights.clear();
+       }},
+  };
+}
+
+class Stability : public ::testing::TestWithParam<std::tuple<int, ShadingModel>> {};
+
+TEST_P(Stability, NoNonFiniteValueAndAgreementWithTheReference) {
+  const auto [index, model] = GetParam();
+  const StabilityCase stabilityCase = cases()[std::size_t(index)];
+  Scene scene;
+  Camera camera;
+  stabilityCase.build(scene, camera);
+  const int width = 65, height = 49;  // odd, so a ray runs through the frame's exact centre
+
+  const std::vector<float> pixels = test::renderRgba32F(scene, camera, model, width, height);
+  std::size_t nonFinite = 0;
+  for (float value : pixels) nonFinite += std::isfinite(value) ? 0 : 1;
+  EXPECT_EQ(nonFinite, 0u) << stabilityCase.id << " (" << stabilityCase.description << ")";
+
+  if (!stabilityCase.compareWithReference) return;
+  const auto expected = reference::render(scene, camera, model, width, height);
+  const auto interior = reference::interiorPixels(expected);
+  int maxLevels = 0;
+  std::size_t compared = 0;
+  for (std::size_t i = 0; i < interior.size(); ++i) {
+    if (!interior[i]) continue;
+    ++compared;
+    for (int c = 0; c < 3; ++c) {
+      const int actual = reference::toByte(double(pixels[4 * i + c]));
+      maxLevels =
+          std::max(maxLevels, std::abs(actual - int(reference::toByte(expected.color[i][c]))));
+    }
+  }
+  EXPECT_GT(compared, std::size_t(width * height) / 10) << stabilityCase.id;
+  EXPECT_LE(maxLevels, 2) << stabilityCase.id << " (" << stabilityCase.description << ") on "
+                          << test::glDescription();
+}
+
+INSTANTIATE_TEST_SUITE_P(EveryCaseAndProgram, Stability,
+                         ::testing::Combine(::testing::Range(0, int(cases().size())),
+                                            ::testing::ValuesIn(kAllShadingModels)),
+                         [](const auto& testInfo) {
+                           std::string name = cases()[std::size_t(std::get<0>(testInfo.param))].id +
+                                              "_" +
+                                              std::string(nameOf(std::get<1>(testInfo.param)));
+                           for (char& c : name)
+                             if (c == '-') c = '_';
+                           return name;
+                         });
+
+}  // namespace
+}  // namespace illum

@@ -1,0 +1,88 @@
+// SPDX-License-Identifier: MIT
+#include "test_scenes.h"
+
+#include "scene/default_scene.h"
+#include "scene/shapes.h"
+
+#include <glm/gtc/matrix_transform.hpp>
+
+namespace illum::test {
+namespace {
+
+Camera lookingAt(glm::dvec3 eye, glm::dvec3 center, double yfov = 0.8) {
+  Camera camera;
+  camera.yfov = yfov;
+  camera.znear = 0.1;
+  camera.zfar = 50.0;
+  camera.worldFromCamera = glm::inverse(glm::lookAt(eye, center, glm::dvec3(0, 1, 0)));
+  return camera;
+}
+
+Material shiny(double shininess, glm::dvec3 color = {0.9, 0.6, 0.3}) {
+  Material material;
+  material.constants.baseColor = color;
+  material.constants.kAmbient = 0.15;
+  material.constants.kDiffuse = 0.5;
+  material.constants.kSpecular = 0.3;
+  material.constants.shininess = shininess;
+  return material;
+}
+
+}  // namespace
+
+TestScene flatGrid() {
+  TestScene test{"flat-grid", {}, lookingAt({0.5, 2.2, 3.0}, {0, 0, 0}), 160, 120};
+  test.scene.meshes.push_back(grid(4.0, 6));
+  test.scene.materials.push_back(shiny(24.0));
+  test.scene.draws.push_back({0, 0, glm::dmat4(1.0)});
+  test.scene.lights.push_back({"white", {-0.8, 1.2, 0.6}, {1, 1, 1}, 1.0});
+  test.scene.lights.push_back({"blue", {1.5, 0.8, -0.5}, {0.3, 0.5, 1.0}, 0.8});
+  return test;
+}
+
+TestScene coarseSphere() {
+  TestScene test{"coarse-sphere", {}, lookingAt({0.0, 0.6, 3.2}, {0, 0, 0}), 160, 120};
+  test.scene.meshes.push_back(uvSphere(1.0, 12, 6));
+  test.scene.materials.push_back(shiny(40.0, {0.3, 0.5, 0.9}));
+  test.scene.draws.push_back({0, 0, glm::dmat4(1.0)});
+  test.scene.lights.push_back({"key", {2.0, 2.5, 3.0}, {1, 1, 1}, 1.0});
+  test.scene.lights.push_back({"rim", {-3.0, 0.5, -1.0}, {1.0, 0.8, 0.6}, 0.7});
+  test.scene.lights.push_back({"fill", {0.0, -2.0, 2.0}, {0.4, 0.4, 0.5}, 0.5});
+  return test;
+}
+
+TestScene stretchedGrid() {
+  TestScene test{"stretched-grid", {}, lookingAt({0.3, 3.0, 2.0}, {0, 0, 0}, 0.9), 160, 120};
+  test.scene.meshes.push_back(grid(2.0, 4));
+  test.scene.materials.push_back(shiny(20.0));
+  test.scene.draws.push_back(
+      {0, 0,
+       glm::scale(glm::dmat4(1.0), glm::dvec3(3.0, 1.0, 1.0)) *
+           glm::rotate(glm::dmat4(1.0), glm::radians(30.0), glm::dvec3(0, 0, 1))});
+  test.scene.lights.push_back({"a", {0.5, 2.0, 1.0}, {1, 1, 1}, 1.0});
+  return test;
+}
+
+TestScene backFacingQuad() {
+  TestScene test{"back-facing-quad", {}, lookingAt({0.4, -2.5, 0.8}, {0, 0, 0}), 160, 120};
+  test.scene.meshes.push_back(grid(3.0, 3));
+  Material material = shiny(16.0);
+  material.doubleSided = true;
+  test.scene.materials.push_back(material);
+  test.scene.draws.push_back({0, 0, glm::dmat4(1.0)});
+  test.scene.lights.push_back({"below", {-0.5, -1.5, 0.5}, {1, 1, 1}, 1.0});
+  test.scene.lights.push_back({"above", {0.0, 2.0, 0.0}, {1, 0, 0}, 1.0});  // lights the other side
+  return test;
+}
+
+TestScene defaultFrame() {
+  TestScene test{"default-scene", defaultScene(), {}, 320, 180};
+  test.camera = sceneCamera(test.scene);
+  return test;
+}
+
+std::vector<TestScene> exactScenes() {
+  return {flatGrid(), coarseSphere(), stretchedGrid(), backFacingQuad(), defaultFrame()};
+}
+
+}  // namespace illum::test

@@ -1,0 +1,36 @@
+// SPDX-License-Identifier: MIT
+//
+// Scenes whose exact image the CPU reference computes, shared by the exact-frame and
+// stability suites.
+#pragma once
+
+#include "scene/scene.h"
+
+#include <string>
+#include <vector>
+
+namespace illum::test {
+
+struct TestScene {
+  std::string name;
+  Scene scene;
+  Camera camera;
+  int width = 160;
+  int height = 120;
+};
+
+// A flat grid under a perspective camera and two lights: per-pixel lighting is exact there,
+// and Gouraud is the barycentric interpolation of the vertex values.
+TestScene flatGrid();
+// A coarse sphere, where Gouraud and per-pixel differ most.
+TestScene coarseSphere();
+// A grid rotated and stretched: right only with the inverse-transpose normal matrix.
+TestScene stretchedGrid();
+// A double-sided quad seen from behind, lit from behind (STABILITY F7).
+TestScene backFacingQuad();
+// The embedded default scene.
+TestScene defaultFrame();
+
+std::vector<TestScene> exactScenes();
+
+}  // namespace illum::test

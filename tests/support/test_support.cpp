@@ -1,0 +1,86 @@
+// SPDX-License-Identifier: MIT
+#include "test_support.h"
+
+#include <png.h>
+
+#include <array>
+#include <cstdio>
+#include <cstdlib>
+#include <memory>
+#include <random>
+
+#include <sys/wait.h>
+
+namespace illum::test {
+
+std::filesystem::path sourceDir() {
+  return ILLUM_SOURCE_DIR;
+}
+std::filesystem::path executable() {
+  return ILLUM_EXECUTABLE;
+}
+std::filesystem::path outputDir() {
+  std::filesystem::create_directories(ILLUM_TEST_OUTPUT_DIR);
+  return ILLUM_TEST_OUTPUT_DIR;
+}
+
+ScratchDir::ScratchDir() {
+  std::random_device random;
+  path_ = std::filesystem::temp_directory_path() /
+          ("illum-test-" + std::to_string(random()) + std::to_string(random()));
+  std::filesystem::create_directories(path_);
+}
+
+ScratchDir::~ScratchDir() {
+  std::error_code ignored;
+  std::filesystem::remove_all(path_, ignored);
+}
+
+ProcessResult runCommand(const std::string& commandLine) {
+  ProcessResult result;
+  FILE* pipe = popen((commandLine + " 2>&1").c_str(), "r");
+  if (pipe == nullptr) return result;
+  std::array<char, 4096> buffer;
+  for (std::size_t n; (n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0;)
+    result.output.append(buffer.data(), n);
+  const int status = pclose(pipe);
+  result.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  return result;
+}
+
+ProcessResult runIllum(const std::vector<std::string>& arguments, const std::string& environment) {
+  std::string line =
+      environment + (environment.empty() ? "" : " ") + "'" + executable().string() + "'";
+  for (const std::string& argument : arguments) {
+    std::string quoted;
+    for (char c : argument) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
+    line += " '" + quoted + "'";
+  }
+  return runCommand(line);
+}
+
+std::optional<Image> readPng(const std::filesystem::path& path) {
+  png_image png{};
+  png.version = PNG_IMAGE_VERSION;
+  if (!png_image_begin_read_from_file(&png, path.c_str())) return std::nullopt;
+  png.format = PNG_FORMAT_RGBA;
+  Image image;
+  image.width = int(png.width);
+  image.height = int(png.height);
+  image.rgba.resize(PNG_IMAGE_SIZE(png));
+  if (!png_image_finish_read(&png, nullptr, image.rgba.data(), 0, nullptr)) {
+    png_image_free(&png);
+    return std::nullopt;
+  }
+  return image;
+}
+
+std::size_t entryCount(const std::filesystem::path& folder) {
+  std::error_code ec;
+  if (!std::filesystem::is_directory(folder, ec)) return 0;
+  std::size_t count = 0;
+  for ([[maybe_unused]] const auto& entry : std::filesystem::directory_iterator(folder)) ++count;
+  return count;
+}
+
+}  // namespace illum::test

@@ -1,0 +1,52 @@
+// SPDX-License-Identifier: MIT
+//
+// Helpers shared by the test tiers: paths configured by CMake (never found through "../"),
+// a scratch folder, a child process, and PNG decoding with libpng, which is independent of
+// illum's own encoder.
+#pragma once
+
+#include "image/png.h"
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace illum::test {
+
+std::filesystem::path sourceDir();   // the repository
+std::filesystem::path executable();  // the illum binary under test
+std::filesystem::path outputDir();   // where failing tests leave frames for a human to see
+
+// A fresh empty folder, removed with everything in it at the end of the test.
+class ScratchDir {
+ public:
+  ScratchDir();
+  ~ScratchDir();
+  ScratchDir(const ScratchDir&) = delete;
+  ScratchDir& operator=(const ScratchDir&) = delete;
+  const std::filesystem::path& path() const { return path_; }
+  std::filesystem::path operator/(const std::string& name) const { return path_ / name; }
+
+ private:
+  std::filesystem::path path_;
+};
+
+struct ProcessResult {
+  int exitCode = -1;   // the status, or 128 + signal when it was killed
+  std::string output;  // stdout and stderr together
+};
+
+// Runs a shell command line.
+ProcessResult runCommand(const std::string& commandLine);
+// Runs illum with the arguments, each quoted for the shell; `environment` comes first as-is
+// ("LP_NUM_THREADS=1").
+ProcessResult runIllum(const std::vector<std::string>& arguments,
+                       const std::string& environment = "");
+
+std::optional<Image> readPng(const std::filesystem::path& path);
+
+// Number of entries in a folder; 0 when it does not exist.
+std::size_t entryCount(const std::filesystem::path& folder);
+
+}  // namespace illum::test

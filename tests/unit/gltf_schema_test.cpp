@@ -1,0 +1,242 @@
+// SPDX-License-Identifier: MIT
+// The glTF schema as DESIGN.md fixes it: extras.illum constants, ambient, lights, cameras,
+// node transforms, and the errors that name file and element.
+#include "scene/gltf_loader.h"
+#include "test_support.h"
+
+#include <gtest/gtest.h>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include <cstring>
+#include <fstream>
+
+namespace illum {
+namespace {
+
+std::string base64(const std::vector<std::uint8_t>& bytes) {
+  static const char* alphabet = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string out;
+  for (std::size_t i = 0; i < bytes.size(); i += 3) {
+    std::uint32_t chunk = std::uint32_t(bytes[i]) << 16;
+    if (i + 1 < bytes.size()) chunk |= std::uint32_t(bytes[i + 1]) << 8;
+    if (i + 2 < bytes.size()) chunk |= bytes[i + 2];
+    out += alphabet[(chunk >> 18) & 63];
+    out += alphabet[(chunk >> 12) & 63];
+    out += i + 1 < bytes.size() ? alphabet[(chunk >> 6) & 63] : '=';
+    out += i + 2 < bytes.size() ? alphabet[chunk & 63] : '=';
+  }
+  return out;
+}
+
+// One triangle in the XY plane facing +Z, positions then normals in one buffer.
+std::string triangleBuffer() {
+  const float data[] = {0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 1, 0, 0, 1};
+  std::vector<std::uint8_t> bytes(sizeof data);
+  std::memcpy(bytes.data(), data, sizeof data);
+  return "data:application/octet-stream;base64," + base64(bytes);
+}
+
+struct Parts {
+  std::string material = R"({"name": "m"})";
+  std::string node = R"("mesh": 0)";
+  std::string extraNodes;
+  std::string sceneExtras;
+  std::string top;
+};
+
+std::string gltf(const Parts& parts) {
+  return R"({"asset": {"version": "2.0"}, "scene": 0,
+  "scenes": [{"nodes": [0)" +
+         std::string(parts.extraNodes.empty() ? "" : ", 1") + "]" + parts.sceneExtras + R"(}],
+  "nodes": [{)" +
+         parts.node + "}" + parts.extraNodes + R"(],
+  "meshes": [{"primitives": [{"attributes": {"POSITION": 0, "NORMAL": 1}, "material": 0}]}],
+  "materials": [)" +
+         parts.material + R"(],
+  "buffers": [{"byteLength": 72, "uri": ")" +
+         triangleBuffer() + R"("}],
+  "bufferViews": [{"buffer": 0, "byteLength": 72}],
+  "accessors": [
+    {"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3",
+     "min": [0, 0, 0], "max": [1, 1, 0]},
+    {"bufferView": 0, "byteOffset": 36, "componentType": 5126, "count": 3, "type": "VEC3"}]
+  )" + parts.top +
+         "}";
+}
+
+class GltfSchema : public ::testing::Test {
+ protected:
+  Expected<Scene> load(const std::string& text) {
+    const auto path = scratch_ / "scene.gltf";
+    std::ofstream(path) << text;
+    return loadGltfScene(path);
+  }
+  void expectError(const std::string& text, ErrorKind kind, const std::string& messagePart) {
+    auto scene = load(text);
+    ASSERT_FALSE(scene) << "accepted:\n" << text;
+    EXPECT_EQ(scene.error().kind, kind) << scene.error().line();
+    EXPECT_EQ(scene.error().subject, (scratch_ / "scene.gltf").string());
+    EXPECT_NE(scene.error().message.find(messagePart), std::string::npos) << scene.error().line();
+  }
+  test::ScratchDir scratch_;
+};
+
+TEST_F(GltfSchema, ReadsATriangleWithDefaults) {
+  auto scene = load(gltf({}));
+  ASSERT_TRUE(scene) << scene.error().line();
+  ASSERT_EQ(scene->draws.size(), 1u);
+  const Mesh& mesh = scene->meshes[scene->draws[0].mesh];
+  EXPECT_EQ(mesh.positions.size(), 3u);
+  EXPECT_EQ(mesh.indices, (std::vector<std::uint32_t>{0, 1, 2}));
+  EXPECT_EQ(mesh.normals[1], glm::vec3(0, 0, 1));
+  const lighting::MaterialConstants defaults;
+  const lighting::MaterialConstants& c = scene->materials[0].constants;
+  EXPECT_EQ(c.kAmbient, defaults.kAmbient);
+  EXPECT_EQ(c.kDiffuse, defaults.kDiffuse);
+  EXPECT_EQ(c.kSpecular, defaults.kSpecular);
+  EXPECT_EQ(c.shininess, defaults.shininess);
+  EXPECT_TRUE(c.normalized);
+  EXPECT_EQ(scene->ambient, glm::dvec3(1.0));
+  EXPECT_FALSE(scene->camera);
+  EXPECT_TRUE(scene->warnings.empty());
+}
+
+TEST_F(GltfSchema, ReadsExtrasIllumAndBaseColor) {
+  Parts parts;
+  parts.material = R"({"pbrMetallicRoughness": {"baseColorFactor": [0.5, 0.25, 1, 1]},
+    "doubleSided": true,
+    "extras": {"illum": {"k_ambient": 0.3, "k_diffuse": 0.4, "k_specular": 0.5,
+                         "shininess": 128, "normalize": false}}})";
+  parts.sceneExtras = R"(, "extras": {"illum": {"ambient": [0.1, 0.2, 0.3]}})";
+  auto scene = load(gltf(parts));
+  ASSERT_TRUE(scene) << scene.error().line();
+  const Material& m = scene->materials[0];
+  EXPECT_EQ(m.constants.baseColor, glm::dvec3(0.5, 0.25, 1.0));
+  EXPECT_TRUE(m.doubleSided);
+  EXPECT_EQ(m.constants.kAmbient, 0.3);
+  EXPECT_EQ(m.constants.kDiffuse, 0.4);
+  EXPECT_EQ(m.constants.kSpecular, 0.5);
+  EXPECT_EQ(m.constants.shininess, 128.0);
+  EXPECT_FALSE(m.constants.normalized);
+  EXPECT_EQ(scene->ambient, glm::dvec3(0.1, 0.2, 0.3));
+}
+
+TEST_F(GltfSchema, AmbientMayBeOneNumber) {
+  Parts parts;
+  parts.sceneExtras = R"(, "extras": {"illum": {"ambient": 0.25}})";
+  auto scene = load(gltf(parts));
+  ASSERT_TRUE(scene) << scene.error().line();
+  EXPECT_EQ(scene->ambient, glm::dvec3(0.25));
+}
+
+TEST_F(GltfSchema, ConstantsBeyondTheSeedsAdviceWarn) {
+  Parts parts;
+  parts.material = R"({"extras": {"illum": {"k_diffuse": 0.8, "k_specular": 0.5}}})";
+  auto scene = load(gltf(parts));
+  ASSERT_TRUE(scene) << scene.error().line();
+  ASSERT_EQ(scene->warnings.size(), 1u);
+  EXPECT_NE(scene->warnings[0].find("k_diffuse + k_specular > 1"), std::string::npos);
+}
+
+TEST_F(GltfSchema, WrongTypesAndNegativeValuesAreErrors) {
+  Parts parts;
+  parts.material = R"({"extras": {"illum": {"shininess": "high"}}})";
+  expectError(gltf(parts), ErrorKind::BadScene,
+              "materials[0].extras.illum.shininess: expected a number");
+  parts.material = R"({"extras": {"illum": {"shininess": -4}}})";
+  expectError(gltf(parts), ErrorKind::BadValue,
+              "materials[0].extras.illum.shininess: must not be negative");
+  parts.material = R"({"extras": {"illum": {"k_diffuse": -0.1}}})";
+  expectError(gltf(parts), ErrorKind::BadValue, "k_diffuse: must not be negative");
+  parts.material = R"({"extras": {"illum": {"normalize": 1}}})";
+  expectError(gltf(parts), ErrorKind::BadScene, "normalize: expected true or false");
+  parts.material = R"({"extras": {"illum": [1, 2]}})";
+  expectError(gltf(parts), ErrorKind::BadScene, "extras.illum: expected an object");
+  parts = {};
+  parts.sceneExtras = R"(, "extras": {"illum": {"ambient": [1, 2]}})";
+  expectError(gltf(parts), ErrorKind::BadScene, "ambient: expected a number or an array of 3");
+}
+
+TEST_F(GltfSchema, NodeTransformsComposeAndTrsFollowsTheSpec) {
+  Parts parts;
+  parts.node = R"("children": [1], "translation": [1, 2, 3])";
+  parts.extraNodes = R"(, {"mesh": 0, "rotation": [0, 0.7071067811865476, 0, 0.7071067811865476],
+                          "scale": [2, 2, 2]})";
+  // Node 1 is a child of node 0 here, so the scene lists only node 0.
+  std::string text = gltf(parts);
+  text.replace(text.find("[0, 1]"), 6, "[0]");
+  auto scene = load(text);
+  ASSERT_TRUE(scene) << scene.error().line();
+  ASSERT_EQ(scene->draws.size(), 1u);
+  // T * R(90 degrees about Y) * S(2): local +X goes to world -Z, doubled, then shifted.
+  const glm::dvec3 x = scene->draws[0].worldFromLocal * glm::dvec4(1, 0, 0, 1);
+  EXPECT_NEAR(x.x, 1.0, 1e-9);
+  EXPECT_NEAR(x.y, 2.0, 1e-9);
+  EXPECT_NEAR(x.z, 1.0, 1e-9);
+}
+
+TEST_F(GltfSchema, MatrixIsColumnMajor) {
+  Parts parts;
+  parts.node = R"("mesh": 0, "matrix": [1,0,0,0, 0,1,0,0, 0,0,1,0, 4,5,6,1])";
+  auto scene = load(gltf(parts));
+  ASSERT_TRUE(scene) << scene.error().line();
+  EXPECT_EQ(glm::dvec3(scene->draws[0].worldFromLocal[3]), glm::dvec3(4, 5, 6));
+}
+
+TEST_F(GltfSchema, PointLightsAndCamerasComeFromTheirNodes) {
+  Parts parts;
+  parts.extraNodes = R"(, {"children": [2, 3, 4]},
+    {"translation": [0, 4, 0], "extensions": {"KHR_lights_punctual": {"light": 0}}},
+    {"extensions": {"KHR_lights_punctual": {"light": 1}}},
+    {"translation": [0, 0, 5], "camera": 0})";
+  parts.top = R"(, "extensionsUsed": ["KHR_lights_punctual"],
+    "extensions": {"KHR_lights_punctual": {"lights": [
+      {"type": "point", "color": [1, 0.5, 0.25], "intensity": 3, "range": 2},
+      {"type": "spot", "spot": {}}]}},
+    "cameras": [{"type": "perspective",
+                 "perspective": {"yfov": 0.5, "znear": 0.1, "zfar": 100, "aspectRatio": 1}}])";
+  auto scene = load(gltf(parts));
+  ASSERT_TRUE(scene) << scene.error().line();
+  ASSERT_EQ(scene->lights.size(), 1u);
+  EXPECT_EQ(scene->lights[0].positionWorld, glm::dvec3(0, 4, 0));
+  EXPECT_EQ(scene->lights[0].radiance(), glm::dvec3(3, 1.5, 0.75));
+  ASSERT_EQ(scene->warnings.size(), 1u);
+  EXPECT_NE(scene->warnings[0].find("spot lights are not in the model; skipped"),
+            std::string::npos);
+  ASSERT_TRUE(scene->camera);
+  EXPECT_EQ(scene->camera->yfov, 0.5);
+  EXPECT_EQ(*scene->camera->zfar, 100.0);
+  EXPECT_EQ(glm::dvec3(scene->camera->worldFromCamera[3]), glm::dvec3(0, 0, 5));
+}
+
+TEST_F(GltfSchema, MissingNormalsAreComputedWithAWarning) {
+  std::string text = gltf({});
+  text.replace(text.find(R"(, "NORMAL": 1)"), 13, "");
+  auto scene = load(text);
+  ASSERT_TRUE(scene) << scene.error().line();
+  EXPECT_EQ(scene->meshes[0].normals[0], glm::vec3(0, 0, 1));
+  ASSERT_EQ(scene->warnings.size(), 1u);
+  EXPECT_NE(scene->warnings[0].find("has no normals; computed from the faces"), std::string::npos);
+}
+
+TEST_F(GltfSchema, BrokenReferencesNameTheElement) {
+  std::string text = gltf({});
+  text.replace(text.find(R"("NORMAL": 1)"), 11, R"("NORMAL": 7)");
+  expectError(text, ErrorKind::BadScene, "accessors[7]: does not exist");
+  text = gltf({});
+  text.replace(text.find(R"("count": 3, "type": "VEC3",)"), 10, R"("count": 9)");
+  expectError(text, ErrorKind::BadScene, "accessors[0]: 9 elements exceed bufferViews[0]");
+}
+
+TEST_F(GltfSchema, FileLevelErrors) {
+  EXPECT_EQ(loadGltfScene(scratch_ / "missing.gltf").error().kind, ErrorKind::FileNotFound);
+  expectError("", ErrorKind::BadJson, "file is empty");
+  expectError("not json at all", ErrorKind::BadJson, "");
+  const std::string whole = gltf({});
+  expectError(whole.substr(0, whole.size() / 2), ErrorKind::BadJson, "");
+  expectError(R"({"asset": {"version": "1.0"}})", ErrorKind::BadScene, "asset.version is '1.0'");
+}
+
+}  // namespace
+}  // namespace illum

@@ -1,0 +1,136 @@
+// SPDX-License-Identifier: MIT
+// The reference equations against values worked out by hand from DESIGN.md.
+#include "lighting/lighting.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+namespace illum::lighting {
+namespace {
+
+constexpr double kTolerance = 1e-12;
+const double s = 1.0 / std::sqrt(2.0);  // cos 45 degrees
+
+TEST(Lighting, AmbientIsIntensityTimesConstantTimesBaseColor) {
+  const dvec3 result = ambientTerm({1.0, 0.5, 0.25}, 0.2, {0.5, 1.0, 1.0});
+  EXPECT_NEAR(result.r, 0.1, kTolerance);
+  EXPECT_NEAR(result.g, 0.1, kTolerance);
+  EXPECT_NEAR(result.b, 0.05, kTolerance);
+}
+
+TEST(Lighting, DiffuseIsLambertAndZeroFacingAway) {
+  EXPECT_NEAR(diffuseTerm(0.5, 0.6, dvec3(1.0)).g, 0.3, kTolerance);
+  EXPECT_EQ(diffuseTerm(-0.5, 0.6, dvec3(1.0)), dvec3(0.0));
+}
+
+TEST(Lighting, NormalizationFactors) {
+  EXPECT_NEAR(phongNormalization(0.0), 1.0 / kPi, kTolerance);
+  EXPECT_NEAR(phongNormalization(8.0), 5.0 / kPi, kTolerance);
+  EXPECT_NEAR(blinnNormalization(0.0), 1.0 / kPi, kTolerance);
+  // f_B(4n) = f_P(n): the reason "match Phong" uses 4n.
+  for (double n : {0.0, 1.0, 7.5, 32.0, 1000.0})
+    EXPECT_NEAR(blinnNormalization(4.0 * n), phongNormalization(n), kTolerance) << n;
+}
+
+TEST(Lighting, PowGuardedDefinesTheUndefinedCases) {
+  EXPECT_EQ(powGuarded(0.0, 0.0), 1.0);  // STABILITY F2: x^0 = 1
+  EXPECT_EQ(powGuarded(-0.5, 0.0), 1.0);
+  EXPECT_EQ(powGuarded(-0.5, 2.0), 0.0);  // F1: the base is clamped first
+  EXPECT_EQ(powGuarded(0.0, 3.0), 0.0);
+  EXPECT_NEAR(powGuarded(0.5, 2.0), 0.25, kTolerance);
+}
+
+TEST(Lighting, PhongLobeUsesTheMirrorDirection) {
+  const dvec3 N(0, 0, 1), L(s, 0, s);
+  EXPECT_NEAR(phongLobe(N, L, {-s, 0, s}, 50.0), 1.0, kTolerance);  // V = R
+  EXPECT_NEAR(phongLobe(N, L, {0, 0, 1}, 2.0), 0.5, kTolerance);    // R.V = cos 45
+  EXPECT_EQ(phongLobe(N, L, {s, 0, -s}, 2.0), 0.0);                 // R.V < 0
+}
+
+TEST(Lighting, BlinnLobeUsesTheHalfwayVector) {
+  const dvec3 N(0, 0, 1), L(s, 0, s);
+  // H is 22.5 degrees from N: cos^2(22.5) = (1 + cos 45) / 2.
+  EXPECT_NEAR(blinnLobe(N, L, {0, 0, 1}, 2.0), (1.0 + s) / 2.0, kTolerance);
+  EXPECT_EQ(blinnLobe(N, L, -L, 2.0), 0.0);  // F3: V = -L, H does not exist
+}
+
+TEST(Lighting, SpecularIsZeroBehindTheSurface) {
+  // The mirror direction would point straight at the eye, but the light is behind (F6).
+  const dvec3 N(0, 0, 1), L(0, 0, -1), V(0, 0, -1);
+  EXPECT_NEAR(phongLobe(N, L, V, 8.0), 1.0, kTolerance);
+  EXPECT_EQ(specularTerm(N, L, V, 8.0, true, false), 0.0);
+  EXPECT_EQ(specularTerm(N, L, V, 8.0, true, true), 0.0);
+}
+
+TEST(Lighting, SpecularNormalizationSwitch) {
+  const dvec3 N(0, 0, 1);
+  EXPECT_NEAR(specularTerm(N, N, N, 8.0, true, false), 5.0 / kPi, kTolerance);
+  EXPECT_NEAR(specularTerm(N, N, N, 8.0, false, false), 1.0, kTolerance);
+  EXPECT_NEAR(specularTerm(N, N, N, 32.0, true, true), 40.0 / (8.0 * kPi), kTolerance);
+}
+
+TEST(Lighting, HugeShininessStaysFinite) {
+  const dvec3 N(0, 0, 1), L(s, 0, s);
+  // F8: a lobe that underflows to 0 keeps the huge factor out.
+  EXPECT_EQ(specularTerm(N, L, {0, 0, 1}, 1e6, true, false), 0.0);
+  const double peak = specularTerm(N, N, N, 1e300, true, false);
+  EXPECT_TRUE(std::isfinite(peak));
+  EXPECT_NEAR(peak / phongNormalization(1e300), 1.0, kTolerance);
+}
+
+TEST(Lighting, SafeNormalizeFallsBack) {
+  EXPECT_EQ(safeNormalize(dvec3(0.0), dvec3(1, 0, 0)), dvec3(1, 0, 0));
+  EXPECT_NEAR(safeNormalize(dvec3(0, 3, 4), dvec3(1, 0, 0)).y, 0.6, kTolerance);
+  // F4: a zero normal is shaded as facing the eye.
+  EXPECT_EQ(shadingNormal(dvec3(0.0), {0, 0, -2}), dvec3(0, 0, 1));
+  EXPECT_EQ(shadingNormal(dvec3(0.0), dvec3(0.0)), dvec3(0, 0, 1));
+}
+
+MaterialConstants handMaterial() {
+  MaterialConstants m;
+  m.baseColor = {1.0, 0.5, 0.25};
+  m.kAmbient = 0.1;
+  m.kDiffuse = 0.6;
+  m.kSpecular = 0.3;
+  m.shininess = 8.0;
+  m.normalized = true;
+  return m;
+}
+
+TEST(Lighting, IlluminateSumsAmbientDiffuseAndSpecular) {
+  // Eye, light and normal all aligned: N.L = R.V = 1, so
+  // I_out = 0.1 C + 2 (0.6 C + 0.3 * 5/pi) = 1.3 C + 3/pi.
+  const std::vector<PointLight> lights = {{{0, 0, 0}, dvec3(2.0)}};
+  const dvec3 result = illuminate(handMaterial(), dvec3(1.0), lights, {0, 0, 1}, {0, 0, -2}, false);
+  EXPECT_NEAR(result.r, 1.3 * 1.0 + 3.0 / kPi, kTolerance);
+  EXPECT_NEAR(result.g, 1.3 * 0.5 + 3.0 / kPi, kTolerance);
+  EXPECT_NEAR(result.b, 1.3 * 0.25 + 3.0 / kPi, kTolerance);
+}
+
+TEST(Lighting, LightOnThePointShinesAlongTheNormal) {
+  // F10: L = 0 would be NaN; it is treated as L = N, the same as the aligned case above.
+  const std::vector<PointLight> lights = {{{0, 0, -2}, dvec3(2.0)}};
+  const dvec3 result = illuminate(handMaterial(), dvec3(1.0), lights, {0, 0, 1}, {0, 0, -2}, true);
+  EXPECT_NEAR(result.r, 1.3 + 2.0 * 0.3 * blinnNormalization(8.0), kTolerance);
+}
+
+TEST(Lighting, LightBehindLeavesOnlyAmbient) {
+  const std::vector<PointLight> lights = {{{0, 0, -5}, dvec3(1.0)}};
+  for (bool blinn : {false, true}) {
+    const dvec3 result =
+        illuminate(handMaterial(), dvec3(1.0), lights, {0, 0, 1}, {0, 0, -2}, blinn);
+    EXPECT_NEAR(result.r, 0.1, kTolerance);
+    EXPECT_NEAR(result.b, 0.025, kTolerance);
+  }
+}
+
+TEST(Lighting, NoLightsIsAmbientOnly) {
+  const dvec3 result =
+      illuminate(handMaterial(), {0.5, 0.5, 0.5}, {}, {0, 0, 1}, {0, 0, -2}, false);
+  EXPECT_NEAR(result.g, 0.025, kTolerance);
+}
+
+}  // namespace
+}  // namespace illum::lighting

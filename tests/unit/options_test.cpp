@@ -1,0 +1,101 @@
+// SPDX-License-Identifier: MIT
+#include "options.h"
+
+#include <gtest/gtest.h>
+
+namespace illum {
+namespace {
+
+Expected<CommandLine> parse(std::vector<std::string> arguments) {
+  return parseCommandLine(arguments);
+}
+
+void expectBadOption(std::vector<std::string> arguments, const std::string& subject,
+                     const std::string& messagePart) {
+  auto result = parse(arguments);
+  ASSERT_FALSE(result) << "accepted: " << ::testing::PrintToString(arguments);
+  EXPECT_EQ(result.error().kind, ErrorKind::BadOption);
+  EXPECT_EQ(result.error().subject, subject);
+  EXPECT_NE(result.error().message.find(messagePart), std::string::npos) << result.error().line();
+  EXPECT_EQ(exitCodeFor(result.error().kind), 2);
+}
+
+TEST(Options, NoArgumentsOpensTheViewerOnTheDefaultScene) {
+  auto result = parse({});
+  ASSERT_TRUE(result);
+  EXPECT_EQ(result->command, CommandLine::Command::View);
+  EXPECT_FALSE(result->view.scene);
+}
+
+TEST(Options, RenderDefaultsFollowTheDesign) {
+  auto result = parse({"render"});
+  ASSERT_TRUE(result);
+  const RenderJob& job = result->render;
+  EXPECT_EQ(job.models.size(), 4u);
+  EXPECT_EQ(job.width, 1280);
+  EXPECT_EQ(job.height, 720);
+  EXPECT_EQ(job.frames, 1);
+  EXPECT_EQ(job.out, "out");
+  EXPECT_EQ(job.backend, Backend::Auto);
+  EXPECT_FALSE(job.srgb);
+  EXPECT_FALSE(job.scene);
+}
+
+TEST(Options, RenderTakesEveryOptionInBothSpellings) {
+  auto result = parse({"render", "scene.gltf", "--model", "gouraud-blinn", "--size=640x360",
+                       "--frames", "12", "--out=frames", "--backend", "osmesa", "--srgb"});
+  ASSERT_TRUE(result) << result.error().line();
+  const RenderJob& job = result->render;
+  EXPECT_EQ(*job.scene, "scene.gltf");
+  ASSERT_EQ(job.models.size(), 1u);
+  EXPECT_EQ(job.models[0], ShadingModel::GouraudBlinn);
+  EXPECT_EQ(job.width, 640);
+  EXPECT_EQ(job.height, 360);
+  EXPECT_EQ(job.frames, 12);
+  EXPECT_EQ(job.out, "frames");
+  EXPECT_EQ(job.backend, Backend::OsMesa);
+  EXPECT_TRUE(job.srgb);
+}
+
+TEST(Options, BadRenderOptionsNameTheOption) {
+  expectBadOption({"render", "--model", "toon"}, "--model", "unknown model 'toon'");
+  expectBadOption({"render", "--backend", "vulkan"}, "--backend", "unknown backend 'vulkan'");
+  expectBadOption({"render", "--size", "0x5"}, "--size", "got '0x5'");
+  expectBadOption({"render", "--size", "640"}, "--size", "expected WxH");
+  expectBadOption({"render", "--size", "640x360x2"}, "--size", "expected WxH");
+  expectBadOption({"render", "--size", "20000x10"}, "--size", "16384");
+  expectBadOption({"render", "--size", "-4x4"}, "--size", "expected WxH");
+  expectBadOption({"render", "--frames", "0"}, "--frames", "got '0'");
+  expectBadOption({"render", "--frames", "2.5"}, "--frames", "got '2.5'");
+  expectBadOption({"render", "--frames"}, "--frames", "needs a value");
+  expectBadOption({"render", "--srgb=yes"}, "--srgb", "takes no value");
+  expectBadOption({"render", "--fast"}, "--fast", "unknown option");
+  expectBadOption({"render", "a.gltf", "b.gltf"}, "b.gltf", "only one scene");
+}
+
+TEST(Options, BadCommandsAndFlags) {
+  expectBadOption({"paint"}, "paint", "unknown command");
+  expectBadOption({"--fast"}, "--fast", "unknown option");
+  expectBadOption({"view", "--model", "phong"}, "--model", "unknown option");
+}
+
+TEST(Options, ExportShaders) {
+  auto result = parse({"export-shaders", "--target", "es300", "--out", "glsl", "--lights", "2"});
+  ASSERT_TRUE(result) << result.error().line();
+  EXPECT_EQ(result->command, CommandLine::Command::ExportShaders);
+  EXPECT_EQ(result->exportShaders.target, GlslTarget::Es300);
+  EXPECT_EQ(result->exportShaders.out, "glsl");
+  EXPECT_EQ(result->exportShaders.lightCount, 2);
+  expectBadOption({"export-shaders", "--target", "hlsl"}, "--target", "unknown target 'hlsl'");
+  expectBadOption({"export-shaders", "--lights", "17"}, "--lights", "got '17'");
+  expectBadOption({"export-shaders", "scene.gltf"}, "scene.gltf", "unexpected argument");
+}
+
+TEST(Options, HelpAndVersion) {
+  EXPECT_EQ(parse({"--help"})->command, CommandLine::Command::Help);
+  EXPECT_EQ(parse({"render", "-h"})->command, CommandLine::Command::Help);
+  EXPECT_EQ(parse({"--version"})->command, CommandLine::Command::Version);
+}
+
+}  // namespace
+}  // namespace illum
