@@ -14,10 +14,12 @@ class EglContext final : public HeadlessContext {
  public:
   EglContext(EGLDisplay display, EGLContext context, std::string platform)
       : display_(display), context_(context), platform_(std::move(platform)) {}
+  // The display is deliberately not terminated: eglTerminate unloads Mesa's driver, and the
+  // few bytes the driver never frees then show up as leaks LeakSanitizer cannot attribute
+  // (or suppress). The display is a process-wide singleton; the context is what we own.
   ~EglContext() override {
     eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
     eglDestroyContext(display_, context_);
-    eglTerminate(display_);
   }
   std::string platform() const override { return platform_; }
 
