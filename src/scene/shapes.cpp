@@ -5,6 +5,26 @@
 #include <cmath>
 
 namespace illum {
+namespace {
+
+// Indices for a (rows + 1) x (columns + 1) vertex lattice whose row index runs "down" and
+// column index "right" as seen from outside; skipFirst and skipLast drop the triangle that
+// collapses at a sphere's poles.
+void addLatticeTriangles(Mesh& mesh, int rows, int columns, bool skipFirst, bool skipLast) {
+  const auto vertex = [columns](int row, int column) {
+    return static_cast<std::uint32_t>(row * (columns + 1) + column);
+  };
+  for (int row = 0; row < rows; ++row) {
+    for (int column = 0; column < columns; ++column) {
+      const std::uint32_t a = vertex(row, column), b = vertex(row + 1, column),
+                          c = vertex(row + 1, column + 1), d = vertex(row, column + 1);
+      if (!(skipFirst && row == 0)) mesh.indices.insert(mesh.indices.end(), {a, b, d});
+      if (!(skipLast && row == rows - 1)) mesh.indices.insert(mesh.indices.end(), {d, b, c});
+    }
+  }
+}
+
+}  // namespace
 
 Mesh uvSphere(double radius, int segments, int rings) {
   assert(segments >= 3 && rings >= 2);
@@ -21,19 +41,27 @@ Mesh uvSphere(double radius, int segments, int rings) {
       mesh.normals.emplace_back(normal);
     }
   }
-  const auto vertex = [segments](int ring, int segment) {
-    return static_cast<std::uint32_t>(ring * (segments + 1) + segment);
-  };
-  for (int ring = 0; ring < rings; ++ring) {
-    for (int segment = 0; segment < segments; ++segment) {
-      const std::uint32_t a = vertex(ring, segment), b = vertex(ring + 1, segment),
-                          c = vertex(ring + 1, segment + 1), d = vertex(ring, segment + 1);
-      // Counter-clockwise seen from outside; the triangle that would collapse at a pole is left
-      // out.
-      if (ring != 0) mesh.indices.insert(mesh.indices.end(), {a, b, d});
-      if (ring != rings - 1) mesh.indices.insert(mesh.indices.end(), {d, b, c});
+  addLatticeTriangles(mesh, rings, segments, true, true);
+  return mesh;
+}
+
+Mesh torus(double majorRadius, double minorRadius, int segments, int sides) {
+  assert(segments >= 3 && sides >= 3);
+  Mesh mesh;
+  for (int side = 0; side <= sides; ++side) {
+    // The tube angle runs from the outer equator downwards, like a sphere's rings.
+    const double tube = 2.0 * lighting::kPi * side / sides;
+    for (int segment = 0; segment <= segments; ++segment) {
+      const double azimuth = 2.0 * lighting::kPi * segment / segments;
+      const glm::dvec3 normal(std::cos(tube) * std::sin(azimuth), -std::sin(tube),
+                              std::cos(tube) * std::cos(azimuth));
+      const glm::dvec3 center(majorRadius * std::sin(azimuth), 0.0,
+                              majorRadius * std::cos(azimuth));
+      mesh.positions.emplace_back(center + minorRadius * normal);
+      mesh.normals.emplace_back(normal);
     }
   }
+  addLatticeTriangles(mesh, sides, segments, false, false);
   return mesh;
 }
 
@@ -48,17 +76,8 @@ Mesh grid(double size, int cells) {
       mesh.normals.emplace_back(0.0f, 1.0f, 0.0f);
     }
   }
-  const auto vertex = [cells](int row, int column) {
-    return static_cast<std::uint32_t>(row * (cells + 1) + column);
-  };
-  for (int row = 0; row < cells; ++row) {
-    for (int column = 0; column < cells; ++column) {
-      const std::uint32_t a = vertex(row, column), b = vertex(row + 1, column),
-                          c = vertex(row + 1, column + 1), d = vertex(row, column + 1);
-      // +Z is "down" the rows, so a -> b -> c runs counter-clockwise seen from +Y.
-      mesh.indices.insert(mesh.indices.end(), {a, b, c, a, c, d});
-    }
-  }
+  // Rows run along +Z, which is "down" seen from +Y: the lattice faces +Y.
+  addLatticeTriangles(mesh, cells, cells, false, false);
   return mesh;
 }
 

@@ -14,4 +14,8 @@ Mesh uvSphere(double radius, int segments, int rings);
 // A square in the XZ plane, centred at the origin, facing +Y, split into cells x cells quads.
 Mesh grid(double size, int cells);
 
+// A torus about +Y: the tube of radius minorRadius runs around a circle of majorRadius.
+// Its inner half is concave, where highlights bend the other way. segments, sides >= 3.
+Mesh torus(double majorRadius, double minorRadius, int segments, int sides);
+
 }  // namespace illum
