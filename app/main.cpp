@@ -1,15 +1,21 @@
 // SPDX-License-Identifier: MIT
 #include "options.h"
 
+#include "core/atomic_file.h"
 #include "render/render_job.h"
 #include "scene/default_scene.h"
 #include "scene/gltf_loader.h"
+#include "scene/gltf_writer.h"
+#include "scene/lecture_assets.h"
 #include "viewer/viewer.h"
 
 #include <cstdio>
 
 namespace illum {
 namespace {
+
+// Names the generator without its version, so regenerated assets stay byte-identical.
+constexpr const char* kGenerator = "illum make-assets";
 
 void say(const std::string& line) {
   std::fprintf(stderr, "illum: %s\n", line.c_str());
@@ -41,6 +47,22 @@ int render(const RenderJob& job) {
   return 0;
 }
 
+int makeAssets(const std::filesystem::path& folder) {
+  std::error_code ec;
+  std::filesystem::create_directories(folder, ec);
+  for (const LectureAsset& asset : lectureAssets()) {
+    if (Status status = writeGltfScene(folder / asset.fileName, asset.scene, kGenerator); !status)
+      return fail(status.error());
+  }
+  const std::string readme = lectureAssetsReadme();
+  if (Status status = writeFileAtomically(folder / "README.md", {readme.begin(), readme.end()});
+      !status)
+    return fail(status.error());
+  say("wrote " + std::to_string(lectureAssets().size()) + " lecture scenes and README.md to " +
+      folder.string());
+  return 0;
+}
+
 int run(const std::vector<std::string>& arguments) {
   auto commandLine = parseCommandLine(arguments);
   if (!commandLine) return fail(commandLine.error());
@@ -59,6 +81,8 @@ int run(const std::vector<std::string>& arguments) {
       say("wrote the vertex and fragment shaders of each program to " +
           commandLine->exportShaders.out.string());
       return 0;
+    case CommandLine::Command::MakeAssets:
+      return makeAssets(commandLine->assetsOut);
     case CommandLine::Command::View: {
       auto scene = sceneFor(commandLine->view.scene);
       if (!scene) return fail(scene.error());

@@ -61,6 +61,15 @@ Expected<std::vector<ShadingModel>> parseModels(const std::string& text) {
                                   "' (expected gouraud, phong, blinn, gouraud-blinn or all)");
 }
 
+Status parseFolder(const std::string& option, ArgumentCursor& cursor,
+                   std::filesystem::path& folder) {
+  auto value = cursor.value(option);
+  if (!value) return value.error();
+  if (value->empty()) return badOption(option, "expected a folder, got ''");
+  folder = *value;
+  return success();
+}
+
 Status parseRenderOption(const std::string& option, ArgumentCursor& cursor, RenderJob& render) {
   if (option == "--srgb") {
     if (cursor.hasInlineValue()) return badOption(option, "takes no value");
@@ -151,6 +160,9 @@ Expected<CommandLine> parseCommandLine(const std::vector<std::string>& arguments
     } else if (first == "export-shaders") {
       result.command = CommandLine::Command::ExportShaders;
       scene = nullptr;
+    } else if (first == "make-assets") {
+      result.command = CommandLine::Command::MakeAssets;
+      scene = nullptr;
     } else if (first == "view") {
       result.command = CommandLine::Command::View;
     } else if (first == "help" || first == "--help" || first == "-h") {
@@ -162,7 +174,8 @@ Expected<CommandLine> parseCommandLine(const std::vector<std::string>& arguments
     } else if (first.rfind("-", 0) == 0) {
       return badOption(first, "unknown option (see 'illum --help')");
     } else {
-      return badOption(first, "unknown command (expected view, render or export-shaders)");
+      return badOption(first,
+                       "unknown command (expected view, render, export-shaders or make-assets)");
     }
   }
 
@@ -186,6 +199,11 @@ Expected<CommandLine> parseCommandLine(const std::vector<std::string>& arguments
       case CommandLine::Command::ExportShaders:
         status = parseExportOption(argument, cursor, result.exportShaders);
         break;
+      case CommandLine::Command::MakeAssets:
+        status = argument == "--out"
+                     ? parseFolder(argument, cursor, result.assetsOut)
+                     : badOption(argument, "unknown option for 'illum make-assets'");
+        break;
       default:
         status = badOption(argument, "unknown option for 'illum view'");
     }
@@ -201,6 +219,7 @@ usage:
   illum [view] [SCENE]             open the viewer (the built-in scene without SCENE)
   illum render [SCENE] [options]   render frames headless to PNG
   illum export-shaders [options]   write each program's GLSL, ready to paste elsewhere
+  illum make-assets [--out DIR]    regenerate the lecture scenes (assets/)
 
 render options:
   --model M        gouraud, phong, blinn, gouraud-blinn or all   (all)

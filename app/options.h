@@ -21,11 +21,12 @@ struct ViewOptions {
 };
 
 struct CommandLine {
-  enum class Command { View, Render, ExportShaders, Help, Version };
+  enum class Command { View, Render, ExportShaders, MakeAssets, Help, Version };
   Command command = Command::View;
   RenderJob render;
   ExportJob exportShaders;
   ViewOptions view;
+  std::filesystem::path assetsOut = "assets";  // make-assets --out
 };
 
 // Never prints or exits; a bad argument comes back as a BadOption Error naming it.

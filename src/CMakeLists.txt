@@ -1,19 +1,25 @@
 # SPDX-License-Identifier: MIT
-# Dependencies point down: lighting <- scene <- reference, and illum_core on top, the only
-# target that knows GL. The build enforces it: lighting and scene do not link GL.
+# Dependencies point down: base <- lighting <- scene <- reference, and illum_core on top, the
+# only target that knows GL. The build enforces it: base, lighting and scene do not link GL.
+
+add_library(illum_base STATIC
+  core/error.cpp
+  core/atomic_file.cpp)
+target_include_directories(illum_base PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(illum_base PRIVATE illum_warnings)
 
 add_library(illum_lighting STATIC
-  core/error.cpp
   lighting/lighting.cpp
   lighting/shading_model.cpp)
-target_include_directories(illum_lighting PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(illum_lighting PUBLIC glm::glm PRIVATE illum_warnings)
+target_link_libraries(illum_lighting PUBLIC illum_base glm::glm PRIVATE illum_warnings)
 
 add_library(illum_scene STATIC
   scene/scene.cpp
   scene/shapes.cpp
   scene/default_scene.cpp
-  scene/gltf_loader.cpp)
+  scene/gltf_loader.cpp
+  scene/gltf_writer.cpp
+  scene/lecture_assets.cpp)
 target_link_libraries(illum_scene PUBLIC illum_lighting PRIVATE TinyGLTF::TinyGLTF illum_warnings)
 
 add_library(illum_reference STATIC
@@ -32,7 +38,6 @@ add_custom_command(
   COMMENT "Embedding shaders")
 
 add_library(illum_core STATIC
-  core/atomic_file.cpp
   image/png.cpp
   gl/gl.cpp
   gl/program.cpp

@@ -4,6 +4,7 @@
 find_package(GTest REQUIRED)
 find_package(PNG REQUIRED)
 find_program(ILLUM_GLSLANG_VALIDATOR glslangValidator REQUIRED)
+find_program(ILLUM_NODE node REQUIRED)
 include(GoogleTest)
 
 add_library(illum_test_support STATIC support/test_support.cpp)
@@ -14,7 +15,8 @@ target_compile_definitions(illum_test_support PUBLIC
   ILLUM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   ILLUM_EXECUTABLE="$<TARGET_FILE:illum>"
   ILLUM_TEST_OUTPUT_DIR="${PROJECT_BINARY_DIR}/test-output"
-  ILLUM_GLSLANG_VALIDATOR="${ILLUM_GLSLANG_VALIDATOR}")
+  ILLUM_GLSLANG_VALIDATOR="${ILLUM_GLSLANG_VALIDATOR}"
+  ILLUM_NODE="${ILLUM_NODE}")
 if(OSMESA_FOUND)
   target_compile_definitions(illum_test_support PUBLIC ILLUM_HAVE_OSMESA)
 endif()
@@ -23,6 +25,7 @@ add_executable(unit_tests
   unit/lighting_test.cpp
   unit/options_test.cpp
   unit/gltf_schema_test.cpp
+  unit/gltf_import_test.cpp
   unit/png_test.cpp
   unit/shader_library_test.cpp
   unit/reference_renderer_test.cpp)
@@ -44,7 +47,8 @@ add_test(NAME gl_tests COMMAND gl_tests)
 add_executable(cli_tests
   cli/bad_input_test.cpp
   cli/render_test.cpp
-  cli/export_shaders_test.cpp)
+  cli/export_shaders_test.cpp
+  cli/scenes_test.cpp)
 target_link_libraries(cli_tests PRIVATE illum_test_support GTest::gtest_main illum_warnings)
 add_dependencies(cli_tests illum)
 gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 30)

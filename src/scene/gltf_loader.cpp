@@ -438,7 +438,8 @@ std::optional<Fault> Reader::readPrimitive(int meshIndex, int primitiveIndex,
       const glm::dvec3 n(values[3 * v], values[3 * v + 1], values[3 * v + 2]);
       const double length2 = glm::dot(n, n);
       repair = repair || !std::isfinite(length2) || length2 < lighting::kMinDirectionLength2;
-      mesh.normals.emplace_back(lighting::safeNormalize(n, glm::dvec3(0.0)));
+      // Kept as stored: the shaders normalize, and a round trip stays exact.
+      mesh.normals.emplace_back(values[3 * v], values[3 * v + 1], values[3 * v + 2]);
     }
     if (repair) note(where + ": zero or non-finite normals; recomputed from the faces");
   }
@@ -564,10 +565,73 @@ std::optional<Fault> Reader::read() {
     if (auto fault = readNode(root, glm::dmat4(1.0), onPath)) return fault;
   }
   if (!model_.textures.empty()) note("textures are ignored: the model uses baseColorFactor only");
+  for (const tinygltf::Material& material : model_.materials) {
+    const auto& pbr = material.pbrMetallicRoughness;
+    const bool defaultPbr = pbr.metallicFactor == 1.0 && pbr.roughnessFactor == 1.0 &&
+                            material.emissiveFactor == std::vector<double>{0.0, 0.0, 0.0};
+    // illum's own files set metallicFactor 0 for other viewers; that is no news either.
+    if (!defaultPbr && !material.extras.Has("illum")) {
+      note("PBR parameters other than baseColorFactor are ignored");
+      break;
+    }
+  }
   if (!model_.animations.empty()) note("animations are ignored: frames are still poses");
   if (!model_.skins.empty()) note("skins are ignored: meshes are drawn in their bind pose");
   if (scene_.draws.empty()) note("the scene has no triangles to draw");
   return std::nullopt;
+}
+
+// External files (buffers; images are never decoded) are read only from inside the model's
+// folder: tinygltf's defaults would expand "~" and environment variables and follow any path.
+struct ExternalFiles {
+  std::filesystem::path folder;  // canonical
+  std::uintmax_t bytesLeft = kMaxSceneFileBytes;
+};
+
+bool externalFileExists(const std::string& path, void*) {
+  // Say yes to anything that exists, so that readExternalFile gets to explain a refusal
+  // instead of tinygltf reporting "file not found".
+  std::error_code ec;
+  return std::filesystem::exists(path, ec);
+}
+
+std::string keepPath(const std::string& path, void*) {
+  return path;
+}
+
+bool readExternalFile(std::vector<unsigned char>* out, std::string* error, const std::string& path,
+                      void* userData) {
+  auto& files = *static_cast<ExternalFiles*>(userData);
+  std::error_code ec;
+  const std::filesystem::path resolved = std::filesystem::weakly_canonical(path, ec);
+  const auto relative = resolved.lexically_relative(files.folder);
+  if (ec || relative.empty() || *relative.begin() == "..") {
+    *error = "'" + path + "' is outside the model's folder (absolute, '..' or a symbolic link)";
+    return false;
+  }
+  if (!std::filesystem::is_regular_file(resolved, ec)) {
+    *error = "'" + path + "' is not a regular file";
+    return false;
+  }
+  const auto size = std::filesystem::file_size(resolved, ec);
+  if (ec || size > files.bytesLeft) {
+    *error = "'" + path + "' would exceed illum's limit of " +
+             std::to_string(kMaxSceneFileBytes >> 20) + " MiB per scene";
+    return false;
+  }
+  files.bytesLeft -= size;
+  std::ifstream file(resolved, std::ios::binary);
+  out->resize(size);
+  if (!file.read(reinterpret_cast<char*>(out->data()), std::streamsize(size))) {
+    *error = "'" + path + "' cannot be read";
+    return false;
+  }
+  return true;
+}
+
+bool refuseWrite(std::string* error, const std::string&, const std::vector<unsigned char>&, void*) {
+  *error = "illum never writes through the glTF reader";
+  return false;
 }
 
 // tinygltf would decode images with stb; illum never uses them, so they are not decoded.
@@ -604,8 +668,13 @@ Expected<Scene> loadGltfScene(const std::filesystem::path& path) {
     return Error{ErrorKind::FileUnreadable, name, "read failed"};
   if (bytes.empty()) return Error{ErrorKind::BadJson, name, "file is empty"};
 
+  ExternalFiles externalFiles{
+      std::filesystem::weakly_canonical(std::filesystem::absolute(path).parent_path(), ec)};
+  externalFiles.bytesLeft -= size;
   tinygltf::TinyGLTF loader;
   loader.SetImageLoader(skipImage, nullptr);
+  loader.SetFsCallbacks(
+      {externalFileExists, keepPath, readExternalFile, refuseWrite, &externalFiles});
   tinygltf::Model model;
   std::string error, warning;
   const std::string baseDir = path.parent_path().string();

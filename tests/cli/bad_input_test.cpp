@@ -66,7 +66,8 @@ std::vector<BadInput> badInputs() {
        {"paint"},
        "",
        2,
-       "illum: error: paint: unknown command (expected view, render or export-shaders)"},
+       "illum: error: paint: unknown command (expected view, render, export-shaders or "
+       "make-assets)"},
       {"bad_size",
        {"render", "--size", "1280by720"},
        "",
