@@ -59,7 +59,7 @@ std::string caseName(const ::testing::TestParamInfo<ExactFrames::ParamType>& inf
 }
 
 INSTANTIATE_TEST_SUITE_P(EveryProgram, ExactFrames,
-                         ::testing::Combine(::testing::Range(0, 5),
+                         ::testing::Combine(::testing::Range(0, int(test::exactScenes().size())),
                                             ::testing::ValuesIn(kAllShadingModels)),
                          caseName);
 

@@ -75,6 +75,14 @@ TestScene backFacingQuad() {
   return test;
 }
 
+TestScene orthographicGrid() {
+  TestScene test = flatGrid();
+  test.name = "orthographic-grid";
+  test.camera.projection = Camera::Projection::Orthographic;
+  test.camera.ymag = 1.6;
+  return test;
+}
+
 TestScene defaultFrame() {
   TestScene test{"default-scene", defaultScene(), {}, 320, 180};
   test.camera = sceneCamera(test.scene);
@@ -82,7 +90,8 @@ TestScene defaultFrame() {
 }
 
 std::vector<TestScene> exactScenes() {
-  return {flatGrid(), coarseSphere(), stretchedGrid(), backFacingQuad(), defaultFrame()};
+  return {flatGrid(),       coarseSphere(),      stretchedGrid(),
+          backFacingQuad(), orthographicGrid(), defaultFrame()};
 }
 
 }  // namespace illum::test

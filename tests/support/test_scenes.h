@@ -28,6 +28,8 @@ TestScene coarseSphere();
 TestScene stretchedGrid();
 // A double-sided quad seen from behind, lit from behind (STABILITY F7).
 TestScene backFacingQuad();
+// The flat grid through an orthographic camera.
+TestScene orthographicGrid();
 // The embedded default scene.
 TestScene defaultFrame();
 

@@ -210,6 +210,26 @@ TEST_F(GltfSchema, PointLightsAndCamerasComeFromTheirNodes) {
   EXPECT_EQ(glm::dvec3(scene->camera->worldFromCamera[3]), glm::dvec3(0, 0, 5));
 }
 
+TEST_F(GltfSchema, OrthographicCamera) {
+  Parts parts;
+  parts.extraNodes = R"(, {"camera": 0, "translation": [0, 0, 4]})";
+  parts.top = R"(, "cameras": [{"type": "orthographic",
+                 "orthographic": {"xmag": 3, "ymag": 2, "znear": 0.5, "zfar": 9}}])";
+  auto scene = load(gltf(parts));
+  ASSERT_TRUE(scene) << scene.error().line();
+  ASSERT_TRUE(scene->camera);
+  EXPECT_EQ(scene->camera->projection, Camera::Projection::Orthographic);
+  EXPECT_EQ(scene->camera->ymag, 2.0);
+  EXPECT_EQ(scene->camera->znear, 0.5);
+  EXPECT_EQ(*scene->camera->zfar, 9.0);
+}
+
+TEST_F(GltfSchema, HugeCountsAreRefusedBeforeAnyAllocation) {
+  std::string text = gltf({});
+  text.replace(text.find(R"("count": 3, "type": "VEC3",)"), 10, R"("count": 999999999)");
+  expectError(text, ErrorKind::BadScene, "accessors[0]: 999999999 elements exceed illum's limit of 16777216");
+}
+
 TEST_F(GltfSchema, MissingNormalsAreComputedWithAWarning) {
   std::string text = gltf({});
   text.replace(text.find(R"(, "NORMAL": 1)"), 13, "");
