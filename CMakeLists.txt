@@ -18,6 +18,10 @@ find_package(TinyGLTF REQUIRED)
 pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)
 pkg_check_modules(LIBDEFLATE REQUIRED IMPORTED_TARGET libdeflate)
 pkg_check_modules(GLFW REQUIRED IMPORTED_TARGET glfw3)
+pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+# Debian's libimgui-dev ships the GLFW and OpenGL 3 backends as sources among its examples.
+find_path(ILLUM_IMGUI_BACKENDS imgui_impl_glfw.cpp
+          PATHS /usr/share/doc/libimgui-dev/examples/backends REQUIRED NO_DEFAULT_PATH)
 if(NOT ILLUM_WITH_OSMESA STREQUAL "OFF")
   pkg_check_modules(OSMESA IMPORTED_TARGET osmesa)
   if(NOT OSMESA_FOUND AND ILLUM_WITH_OSMESA STREQUAL "ON")

@@ -6,3 +6,4 @@ target_link_libraries(illum_cli PUBLIC illum_core PRIVATE illum_warnings)
 
 add_executable(illum main.cpp)
 target_link_libraries(illum PRIVATE illum_cli illum_warnings)
+target_compile_definitions(illum PRIVATE ILLUM_SHADER_SOURCE_DIR="${PROJECT_SOURCE_DIR}/shaders")

@@ -86,7 +86,13 @@ int run(const std::vector<std::string>& arguments) {
     case CommandLine::Command::View: {
       auto scene = sceneFor(commandLine->view.scene);
       if (!scene) return fail(scene.error());
-      if (Status status = runViewer(*scene); !status) return fail(status.error());
+      ViewerOptions viewer = commandLine->view.viewer;
+      viewer.builtInScene = !commandLine->view.scene;
+      // Lecturers edit the repository's shaders live; an installed binary has none to watch.
+      if (!viewer.shaderDir && std::filesystem::is_directory(ILLUM_SHADER_SOURCE_DIR))
+        viewer.shaderDir = ILLUM_SHADER_SOURCE_DIR;
+      if (Status status = runViewer(std::move(scene.value()), viewer); !status)
+        return fail(status.error());
       return 0;
     }
   }

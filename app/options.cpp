@@ -70,6 +70,40 @@ Status parseFolder(const std::string& option, ArgumentCursor& cursor,
   return success();
 }
 
+Status parseViewOption(const std::string& option, ArgumentCursor& cursor, ViewerOptions& viewer) {
+  if (option == "--no-panel") {
+    viewer.showPanel = false;
+    return success();
+  }
+  if (option != "--size" && option != "--shader-dir" && option != "--screenshot" &&
+      option != "--exit-after-frames" && option != "--actions")
+    return badOption(option, "unknown option for 'illum view'");
+  auto value = cursor.value(option);
+  if (!value) return value.error();
+  const std::string& text = *value;
+  if (option == "--size") {
+    auto size = parseSize(text);
+    if (!size) return size.error();
+    std::tie(viewer.width, viewer.height) = *size;
+  } else if (option == "--shader-dir") {
+    if (!std::filesystem::is_directory(text))
+      return badOption(option, "'" + text + "' is not a folder");
+    viewer.shaderDir = text;
+  } else if (option == "--screenshot") {
+    if (text.empty()) return badOption(option, "expected a file name, got ''");
+    viewer.screenshot = text;
+  } else if (option == "--exit-after-frames") {
+    auto frames = parseInt(text, 1, kMaxFrames);
+    if (!frames)
+      return badOption(option, "expected a whole number from 1 to " + std::to_string(kMaxFrames) +
+                                   ", got '" + text + "'");
+    viewer.exitAfterFrames = *frames;
+  } else {  // --actions
+    viewer.actions = text;
+  }
+  return success();
+}
+
 Status parseRenderOption(const std::string& option, ArgumentCursor& cursor, RenderJob& render) {
   if (option == "--srgb") {
     if (cursor.hasInlineValue()) return badOption(option, "takes no value");
@@ -152,8 +186,20 @@ Expected<CommandLine> parseCommandLine(const std::vector<std::string>& arguments
   CommandLine result;
   ArgumentCursor cursor(arguments);
   std::optional<std::filesystem::path>* scene = &result.view.scene;
-  if (!cursor.done()) {
-    const std::string first = cursor.next();
+  // A first word that is no option names the command; without one, the viewer's options or
+  // a scene file may follow directly ("illum scene.gltf", "illum --size 800x600").
+  const bool commandGiven = !arguments.empty() && arguments[0].rfind("-", 0) != 0;
+  const std::string first = arguments.empty() ? "" : arguments[0];
+  if (first == "--help" || first == "-h" || first == "help") {
+    result.command = CommandLine::Command::Help;
+    return result;
+  }
+  if (first == "--version") {
+    result.command = CommandLine::Command::Version;
+    return result;
+  }
+  if (commandGiven) {
+    cursor.next();
     if (first == "render") {
       result.command = CommandLine::Command::Render;
       scene = &result.render.scene;
@@ -165,14 +211,8 @@ Expected<CommandLine> parseCommandLine(const std::vector<std::string>& arguments
       scene = nullptr;
     } else if (first == "view") {
       result.command = CommandLine::Command::View;
-    } else if (first == "help" || first == "--help" || first == "-h") {
-      result.command = CommandLine::Command::Help;
-      return result;
-    } else if (first == "--version") {
-      result.command = CommandLine::Command::Version;
-      return result;
-    } else if (first.rfind("-", 0) == 0) {
-      return badOption(first, "unknown option (see 'illum --help')");
+    } else if (std::filesystem::path(first).has_extension()) {
+      result.view.scene = first;  // "illum scene.gltf"
     } else {
       return badOption(first,
                        "unknown command (expected view, render, export-shaders or make-assets)");
@@ -205,10 +245,12 @@ Expected<CommandLine> parseCommandLine(const std::vector<std::string>& arguments
                      : badOption(argument, "unknown option for 'illum make-assets'");
         break;
       default:
-        status = badOption(argument, "unknown option for 'illum view'");
+        status = parseViewOption(argument, cursor, result.view.viewer);
     }
     if (!status) return status.error();
   }
+  if (result.view.viewer.screenshot && result.view.viewer.exitAfterFrames == 0)
+    result.view.viewer.exitAfterFrames = 3;  // a few frames, so the panel has laid itself out
   return result;
 }
 
@@ -228,6 +270,15 @@ render options:
   --out DIR        write DIR/<model>-<frame>.png                 (out)
   --backend B      auto, egl or osmesa                           (auto)
   --srgb           encode the frames as sRGB instead of linear
+
+view options:
+  --size WxH       window size                                   (1280x720)
+  --shader-dir DIR rebuild the programs when DIR's shaders change (and on Ctrl+R)
+  --screenshot F   write the window to F after --exit-after-frames frames, then exit
+  --exit-after-frames N                                          (3 with --screenshot)
+  --actions "..."  scripted input: key 2; wait 3; set k_specular 0.8; add-light;
+                   panel off; reload [DIR]; save FILE; screenshot FILE; quit
+  --no-panel       start with the panel hidden (H toggles it)
 
 export-shaders options:
   --target T       glsl330 or es300                              (glsl330)

@@ -8,6 +8,7 @@
 #include "lighting/shading_model.h"
 #include "render/export_shaders.h"
 #include "render/render_job.h"
+#include "viewer/viewer.h"
 
 #include <filesystem>
 #include <optional>
@@ -18,6 +19,7 @@ namespace illum {
 
 struct ViewOptions {
   std::optional<std::filesystem::path> scene;
+  ViewerOptions viewer;
 };
 
 struct CommandLine {

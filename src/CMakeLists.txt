@@ -37,6 +37,13 @@ add_custom_command(
   DEPENDS ${ILLUM_SHADERS} ${PROJECT_SOURCE_DIR}/cmake/EmbedShaders.cmake
   COMMENT "Embedding shaders")
 
+# Third-party code, built without illum's warning flags.
+add_library(illum_imgui_backends STATIC
+  ${ILLUM_IMGUI_BACKENDS}/imgui_impl_glfw.cpp
+  ${ILLUM_IMGUI_BACKENDS}/imgui_impl_opengl3.cpp)
+target_include_directories(illum_imgui_backends SYSTEM PUBLIC /usr/include/imgui/backends)
+target_link_libraries(illum_imgui_backends PUBLIC PkgConfig::IMGUI PkgConfig::GLFW ${CMAKE_DL_LIBS})
+
 add_library(illum_core STATIC
   image/png.cpp
   gl/gl.cpp
@@ -52,10 +59,15 @@ add_library(illum_core STATIC
   headless/egl_surfaceless.cpp
   headless/osmesa.cpp
   viewer/viewer.cpp
+  viewer/orbit_camera.cpp
+  ui/settings.cpp
+  ui/panel.cpp
+  render/presenter.cpp
   ${ILLUM_EMBEDDED_SHADERS})
 target_link_libraries(illum_core
   PUBLIC illum_scene
-  PRIVATE PkgConfig::EGL PkgConfig::LIBDEFLATE PkgConfig::GLFW illum_warnings)
+  PRIVATE PkgConfig::EGL PkgConfig::LIBDEFLATE PkgConfig::GLFW illum_imgui_backends
+          illum_warnings)
 target_compile_definitions(illum_core PUBLIC ILLUM_VERSION="${PROJECT_VERSION}")
 if(OSMESA_FOUND)
   target_compile_definitions(illum_core PRIVATE ILLUM_HAVE_OSMESA)

@@ -48,7 +48,8 @@ add_executable(cli_tests
   cli/bad_input_test.cpp
   cli/render_test.cpp
   cli/export_shaders_test.cpp
-  cli/scenes_test.cpp)
+  cli/scenes_test.cpp
+  cli/viewer_test.cpp)
 target_link_libraries(cli_tests PRIVATE illum_test_support GTest::gtest_main illum_warnings)
 add_dependencies(cli_tests illum)
 gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 30)

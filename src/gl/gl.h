@@ -65,7 +65,23 @@
   X(PFNGLGENRENDERBUFFERSPROC, glGenRenderbuffers)               \
   X(PFNGLDELETERENDERBUFFERSPROC, glDeleteRenderbuffers)         \
   X(PFNGLBINDRENDERBUFFERPROC, glBindRenderbuffer)               \
-  X(PFNGLRENDERBUFFERSTORAGEPROC, glRenderbufferStorage)
+  X(PFNGLRENDERBUFFERSTORAGEPROC, glRenderbufferStorage)         \
+  X(PFNGLGENTEXTURESPROC, glGenTextures)                         \
+  X(PFNGLDELETETEXTURESPROC, glDeleteTextures)                   \
+  X(PFNGLBINDTEXTUREPROC, glBindTexture)                         \
+  X(PFNGLTEXIMAGE2DPROC, glTexImage2D)                           \
+  X(PFNGLTEXPARAMETERIPROC, glTexParameteri)                     \
+  X(PFNGLACTIVETEXTUREPROC, glActiveTexture)                     \
+  X(PFNGLFRAMEBUFFERTEXTURE2DPROC, glFramebufferTexture2D)       \
+  X(PFNGLDRAWARRAYSPROC, glDrawArrays)                           \
+  X(PFNGLPOLYGONMODEPROC, glPolygonMode)                         \
+  X(PFNGLPOLYGONOFFSETPROC, glPolygonOffset)                     \
+  X(PFNGLUNIFORM2FPROC, glUniform2f)                             \
+  X(PFNGLGENQUERIESPROC, glGenQueries)                           \
+  X(PFNGLDELETEQUERIESPROC, glDeleteQueries)                     \
+  X(PFNGLBEGINQUERYPROC, glBeginQuery)                           \
+  X(PFNGLENDQUERYPROC, glEndQuery)                               \
+  X(PFNGLGETQUERYOBJECTUI64VPROC, glGetQueryObjectui64v)
 
 namespace illum {
 

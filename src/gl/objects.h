@@ -75,6 +75,22 @@ struct FramebufferTraits {
   }
   static void destroy(GLuint id) { glDeleteFramebuffers(1, &id); }
 };
+struct TextureTraits {
+  static GLuint create() {
+    GLuint id = 0;
+    glGenTextures(1, &id);
+    return id;
+  }
+  static void destroy(GLuint id) { glDeleteTextures(1, &id); }
+};
+struct QueryTraits {
+  static GLuint create() {
+    GLuint id = 0;
+    glGenQueries(1, &id);
+    return id;
+  }
+  static void destroy(GLuint id) { glDeleteQueries(1, &id); }
+};
 struct ProgramTraits {
   static GLuint create() { return glCreateProgram(); }
   static void destroy(GLuint id) { glDeleteProgram(id); }
@@ -84,6 +100,8 @@ using Buffer = Object<BufferTraits>;
 using VertexArray = Object<VertexArrayTraits>;
 using Renderbuffer = Object<RenderbufferTraits>;
 using Framebuffer = Object<FramebufferTraits>;
+using Texture = Object<TextureTraits>;
+using Query = Object<QueryTraits>;
 
 // A linked program. Uniform locations are looked up once by the code that owns it.
 class Program {

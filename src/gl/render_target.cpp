@@ -47,17 +47,22 @@ Expected<RenderTarget> RenderTarget::create(int width, int height, ColorFormat f
   target.width_ = width;
   target.height_ = height;
   target.format_ = format;
-  target.color_ = Renderbuffer::create();
+  target.color_ = Texture::create();
   target.depth_ = Renderbuffer::create();
   target.framebuffer_ = Framebuffer::create();
-  glBindRenderbuffer(GL_RENDERBUFFER, target.color_.id());
-  glRenderbufferStorage(GL_RENDERBUFFER, internalFormat(format), width, height);
+  // A texture rather than a renderbuffer, so the viewer's present pass can sample the frame.
+  glBindTexture(GL_TEXTURE_2D, target.color_.id());
+  glTexImage2D(GL_TEXTURE_2D, 0, GLint(internalFormat(format)), width, height, 0, GL_RGBA,
+               format == ColorFormat::Rgba32F ? GL_FLOAT : GL_UNSIGNED_BYTE, nullptr);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  glBindTexture(GL_TEXTURE_2D, 0);
   glBindRenderbuffer(GL_RENDERBUFFER, target.depth_.id());
   glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, width, height);
   glBindRenderbuffer(GL_RENDERBUFFER, 0);
   glBindFramebuffer(GL_FRAMEBUFFER, target.framebuffer_.id());
-  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER,
-                            target.color_.id());
+  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, target.color_.id(),
+                         0);
   glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER,
                             target.depth_.id());
   const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
@@ -74,17 +79,21 @@ void RenderTarget::bind() const {
   glViewport(0, 0, width_, height_);
 }
 
-std::vector<std::uint8_t> RenderTarget::readRgba8() const {
-  assert(format_ != ColorFormat::Rgba32F);
-  std::vector<std::uint8_t> pixels(std::size_t(width_) * height_ * 4);
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, framebuffer_.id());
-  glReadBuffer(GL_COLOR_ATTACHMENT0);
+std::vector<std::uint8_t> readFramebufferRgba8(GLuint framebuffer, int width, int height) {
+  std::vector<std::uint8_t> pixels(std::size_t(width) * height * 4);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, framebuffer);
+  glReadBuffer(framebuffer == 0 ? GL_BACK : GL_COLOR_ATTACHMENT0);
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
   // RGBA / UNSIGNED_BYTE is the layout llvmpipe copies out fastest (BGRA and RGB are 2-4x
   // slower), and it is what the PNG encoder takes.
-  glReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, pixels.data());
-  flipRows(pixels, std::size_t(width_) * 4, height_);
+  glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, pixels.data());
+  flipRows(pixels, std::size_t(width) * 4, height);
   return pixels;
+}
+
+std::vector<std::uint8_t> RenderTarget::readRgba8() const {
+  assert(format_ != ColorFormat::Rgba32F);
+  return readFramebufferRgba8(framebuffer_.id(), width_, height_);
 }
 
 std::vector<float> RenderTarget::readRgba32F() const {

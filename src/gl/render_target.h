@@ -25,6 +25,7 @@ class RenderTarget {
   int height() const { return height_; }
   ColorFormat format() const { return format_; }
   GLuint framebuffer() const { return framebuffer_.id(); }
+  GLuint colorTexture() const { return color_.id(); }  // for a pass that reads the frame
 
   // RGBA bytes, row 0 at the top (PNG order). Rgba8 or Srgb8 targets only.
   std::vector<std::uint8_t> readRgba8() const;
@@ -35,11 +36,15 @@ class RenderTarget {
   RenderTarget() = default;
 
   Framebuffer framebuffer_;
-  Renderbuffer color_;
+  Texture color_;
   Renderbuffer depth_;
   int width_ = 0;
   int height_ = 0;
   ColorFormat format_ = ColorFormat::Rgba8;
 };
+
+// Reads the colour buffer of a framebuffer (0: the window's back buffer) as RGBA bytes,
+// row 0 at the top.
+std::vector<std::uint8_t> readFramebufferRgba8(GLuint framebuffer, int width, int height);
 
 }  // namespace illum::gl

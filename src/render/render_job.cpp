@@ -44,7 +44,7 @@ Status runRenderJob(const RenderJob& job, const Scene& scene,
     for (int frame = 0; frame < job.frames; ++frame) {
       target->bind();
       if (Status status = renderer.draw(scene, frameCamera(scene, frame, job.frames), model,
-                                        job.width, job.height);
+                                        {0, 0, job.width, job.height});
           !status)
         return status;
       const Image image{job.width, job.height, target->readRgba8()};

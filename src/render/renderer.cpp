@@ -1,6 +1,9 @@
 // SPDX-License-Identifier: MIT
 #include "render/renderer.h"
 
+#include "scene/shapes.h"
+
+#include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/type_ptr.hpp>
 #include <glm/matrix.hpp>
 
@@ -41,32 +44,34 @@ Renderer::~Renderer() = default;
 Renderer::Renderer(Renderer&&) noexcept = default;
 Renderer& Renderer::operator=(Renderer&&) noexcept = default;
 
+Renderer::GpuMesh Renderer::uploadMesh(const Mesh& mesh) {
+  GpuMesh gpu;
+  gpu.vertexArray = gl::VertexArray::create();
+  gpu.positions = gl::Buffer::create();
+  gpu.normals = gl::Buffer::create();
+  gpu.indices = gl::Buffer::create();
+  gpu.indexCount = GLsizei(mesh.indices.size());
+  glBindVertexArray(gpu.vertexArray.id());
+  const auto attribute = [](GLuint location, const gl::Buffer& buffer,
+                            const std::vector<glm::vec3>& data) {
+    glBindBuffer(GL_ARRAY_BUFFER, buffer.id());
+    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(data.size() * sizeof(glm::vec3)), data.data(),
+                 GL_STATIC_DRAW);
+    glEnableVertexAttribArray(location);
+    glVertexAttribPointer(location, 3, GL_FLOAT, GL_FALSE, sizeof(glm::vec3), nullptr);
+  };
+  attribute(0, gpu.positions, mesh.positions);
+  attribute(1, gpu.normals, mesh.normals);
+  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, gpu.indices.id());
+  glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(mesh.indices.size() * sizeof(std::uint32_t)),
+               mesh.indices.data(), GL_STATIC_DRAW);
+  glBindVertexArray(0);
+  return gpu;
+}
+
 void Renderer::upload(const Scene& scene) {
   meshes_.clear();
-  for (const Mesh& mesh : scene.meshes) {
-    GpuMesh gpu;
-    gpu.vertexArray = gl::VertexArray::create();
-    gpu.positions = gl::Buffer::create();
-    gpu.normals = gl::Buffer::create();
-    gpu.indices = gl::Buffer::create();
-    gpu.indexCount = GLsizei(mesh.indices.size());
-    glBindVertexArray(gpu.vertexArray.id());
-    const auto attribute = [](GLuint location, const gl::Buffer& buffer,
-                              const std::vector<glm::vec3>& data) {
-      glBindBuffer(GL_ARRAY_BUFFER, buffer.id());
-      glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(data.size() * sizeof(glm::vec3)), data.data(),
-                   GL_STATIC_DRAW);
-      glEnableVertexAttribArray(location);
-      glVertexAttribPointer(location, 3, GL_FLOAT, GL_FALSE, sizeof(glm::vec3), nullptr);
-    };
-    attribute(0, gpu.positions, mesh.positions);
-    attribute(1, gpu.normals, mesh.normals);
-    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, gpu.indices.id());
-    glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(mesh.indices.size() * sizeof(std::uint32_t)),
-                 mesh.indices.data(), GL_STATIC_DRAW);
-    glBindVertexArray(0);
-    meshes_.push_back(std::move(gpu));
-  }
+  for (const Mesh& mesh : scene.meshes) meshes_.push_back(uploadMesh(mesh));
 }
 
 Expected<const Renderer::CompiledProgram*> Renderer::program(const ProgramVariant& variant) {
@@ -106,30 +111,47 @@ Status Renderer::prepare(const Scene& scene, ShadingModel model) {
   return success();
 }
 
-Status Renderer::reloadShaders(std::vector<ShaderFile> shaders, const Scene& scene,
-                               ShadingModel model) {
+Status Renderer::reloadShaders(std::vector<ShaderFile> shaders, const Scene& scene) {
   std::swap(shaders_, shaders);
-  auto previous = std::move(programs_);
-  programs_.clear();
-  if (Status status = prepare(scene, model); !status) {
+  auto previousPrograms = std::exchange(programs_, {});
+  auto previousFlat = std::exchange(flat_, nullptr);
+  Status status = success();
+  for (ShadingModel model : kAllShadingModels)
+    if (status) status = prepare(scene, model);
+  if (status)
+    if (auto flat = flatProgram(); !flat) status = flat.error();
+  if (!status) {  // keep drawing with what worked before
     std::swap(shaders_, shaders);
-    programs_ = std::move(previous);
-    return status;
+    programs_ = std::move(previousPrograms);
+    flat_ = std::move(previousFlat);
   }
-  return success();
+  return status;
 }
 
-Status Renderer::draw(const Scene& scene, const Camera& camera, ShadingModel model, int width,
-                      int height) {
-  assert(meshes_.size() == scene.meshes.size());
+namespace {
+
+glm::dmat4 clipFromWorld(const Camera& camera, const Viewport& viewport) {
+  return clipFromView(camera, double(viewport.width) / double(viewport.height)) *
+         viewFromWorld(camera);
+}
+
+}  // namespace
+
+Status Renderer::draw(const Scene& scene, const Camera& camera, ShadingModel model,
+                      const Viewport& viewport) {
   assert(scene.lights.size() <= kMaxLights);
   const glm::dmat4 view = viewFromWorld(camera);
-  const glm::dmat4 projection = clipFromView(camera, double(width) / double(height));
+  const glm::dmat4 projection =
+      clipFromView(camera, double(viewport.width) / double(viewport.height));
 
-  glViewport(0, 0, width, height);
+  glViewport(viewport.x, viewport.y, viewport.width, viewport.height);
+  // The scissor keeps the clear inside the viewport, so split views can share a target.
+  glScissor(viewport.x, viewport.y, viewport.width, viewport.height);
+  glEnable(GL_SCISSOR_TEST);
   glClearColor(float(scene.background.r), float(scene.background.g), float(scene.background.b),
                1.0f);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  glDisable(GL_SCISSOR_TEST);
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
   glFrontFace(GL_CCW);
@@ -175,9 +197,75 @@ Status Renderer::draw(const Scene& scene, const Camera& camera, ShadingModel mod
       glDisable(GL_CULL_FACE);
     else
       glEnable(GL_CULL_FACE);
+    assert(draw.mesh < meshes_.size());
     const GpuMesh& mesh = meshes_[draw.mesh];
     glBindVertexArray(mesh.vertexArray.id());
     glDrawElements(GL_TRIANGLES, mesh.indexCount, GL_UNSIGNED_INT, nullptr);
+  }
+  glBindVertexArray(0);
+  glUseProgram(0);
+  return success();
+}
+
+Expected<const gl::Program*> Renderer::flatProgram() {
+  if (!flat_) {
+    auto source = assembleUtilityProgram(shaders_, "flat");
+    if (!source) return source.error();
+    auto linked = gl::Program::link("flat", source->vertex, source->fragment);
+    if (!linked) return linked.error();
+    flat_ = std::make_unique<gl::Program>(std::move(linked.value()));
+  }
+  return flat_.get();
+}
+
+void Renderer::drawFlat(const gl::Program& flat, const GpuMesh& mesh,
+                        const glm::dmat4& clipFromLocal, glm::vec3 color) const {
+  const glm::mat4 matrix(clipFromLocal);
+  glUniformMatrix4fv(flat.uniform("clipFromLocal"), 1, GL_FALSE, glm::value_ptr(matrix));
+  glUniform3fv(flat.uniform("color"), 1, glm::value_ptr(color));
+  glBindVertexArray(mesh.vertexArray.id());
+  glDrawElements(GL_TRIANGLES, mesh.indexCount, GL_UNSIGNED_INT, nullptr);
+}
+
+Status Renderer::drawWireframe(const Scene& scene, const Camera& camera, const Viewport& viewport,
+                               glm::vec3 color) {
+  auto flat = flatProgram();
+  if (!flat) return flat.error();
+  glViewport(viewport.x, viewport.y, viewport.width, viewport.height);
+  glUseProgram((*flat)->id());
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LEQUAL);
+  glDisable(GL_CULL_FACE);
+  // Pulled towards the eye so the edges win the depth test against their own faces.
+  glEnable(GL_POLYGON_OFFSET_LINE);
+  glPolygonOffset(-1.0f, -1.0f);
+  glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
+  const glm::dmat4 clip = clipFromWorld(camera, viewport);
+  for (const Draw& draw : scene.draws)
+    drawFlat(**flat, meshes_[draw.mesh], clip * draw.worldFromLocal, color);
+  glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+  glDisable(GL_POLYGON_OFFSET_LINE);
+  glDepthFunc(GL_LESS);
+  glBindVertexArray(0);
+  glUseProgram(0);
+  return success();
+}
+
+Status Renderer::drawMarkers(const std::vector<glm::dvec3>& positions,
+                             const std::vector<glm::vec3>& colors, double radius,
+                             const Camera& camera, const Viewport& viewport) {
+  auto flat = flatProgram();
+  if (!flat) return flat.error();
+  if (!marker_) marker_ = uploadMesh(uvSphere(1.0, 12, 6));
+  glViewport(viewport.x, viewport.y, viewport.width, viewport.height);
+  glUseProgram((*flat)->id());
+  glEnable(GL_DEPTH_TEST);
+  glEnable(GL_CULL_FACE);
+  const glm::dmat4 clip = clipFromWorld(camera, viewport);
+  for (std::size_t i = 0; i < positions.size(); ++i) {
+    const glm::dmat4 model =
+        glm::scale(glm::translate(glm::dmat4(1.0), positions[i]), glm::dvec3(radius));
+    drawFlat(**flat, *marker_, clip * model, colors[i]);
   }
   glBindVertexArray(0);
   glUseProgram(0);

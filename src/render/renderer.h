@@ -11,9 +11,18 @@
 
 #include <map>
 #include <memory>
+#include <optional>
 #include <vector>
 
 namespace illum {
+
+// A rectangle of the bound framebuffer, in pixels from its bottom-left corner.
+struct Viewport {
+  int x = 0;
+  int y = 0;
+  int width = 0;
+  int height = 0;
+};
 
 class Renderer {
  public:
@@ -30,14 +39,24 @@ class Renderer {
   // does not pay for it (and a bad shader is reported before anything is drawn).
   Status prepare(const Scene& scene, ShadingModel model);
 
-  // Clears and draws the scene as seen by camera into the bound framebuffer, whose viewport
-  // is width x height. The scene's meshes must have been uploaded; materials and lights are
-  // read on every call, so they may change between frames.
-  Status draw(const Scene& scene, const Camera& camera, ShadingModel model, int width, int height);
+  // Clears the viewport and draws the scene as seen by camera into it (the bound
+  // framebuffer). Meshes are those uploaded last (the scene's own mesh list is not read, so
+  // a copy without it will do); materials and lights are read on every call, so they may
+  // change between frames.
+  Status draw(const Scene& scene, const Camera& camera, ShadingModel model,
+              const Viewport& viewport);
 
-  // Replaces the shader files; compiled programs are rebuilt on demand. The old programs stay
-  // in use if the new ones fail to compile (the Error says where).
-  Status reloadShaders(std::vector<ShaderFile> shaders, const Scene& scene, ShadingModel model);
+  // Draws every triangle's edges in one colour over what is in the viewport.
+  Status drawWireframe(const Scene& scene, const Camera& camera, const Viewport& viewport,
+                       glm::vec3 color);
+
+  // Draws a small unlit sphere of the given colour at each world position (light markers).
+  Status drawMarkers(const std::vector<glm::dvec3>& positions, const std::vector<glm::vec3>& colors,
+                     double radius, const Camera& camera, const Viewport& viewport);
+
+  // Replaces the shader files and rebuilds every program the scene needs. If any fails to
+  // compile, the old files and programs stay in use and the Error says where.
+  Status reloadShaders(std::vector<ShaderFile> shaders, const Scene& scene);
 
  private:
   struct CompiledProgram;
@@ -50,10 +69,16 @@ class Renderer {
   };
 
   Expected<const CompiledProgram*> program(const ProgramVariant& variant);
+  Expected<const gl::Program*> flatProgram();
+  static GpuMesh uploadMesh(const Mesh& mesh);
+  void drawFlat(const gl::Program& program, const GpuMesh& mesh, const glm::dmat4& clipFromLocal,
+                glm::vec3 color) const;
 
   std::vector<ShaderFile> shaders_;
   std::map<ProgramVariant, std::unique_ptr<CompiledProgram>> programs_;
   std::vector<GpuMesh> meshes_;
+  std::unique_ptr<gl::Program> flat_;
+  std::optional<GpuMesh> marker_;
 };
 
 }  // namespace illum

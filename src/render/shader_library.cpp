@@ -79,6 +79,18 @@ Expected<ProgramSource> assembleProgram(const std::vector<ShaderFile>& files,
   return ProgramSource{common + part(2, vertex->text), common + part(2, fragment->text)};
 }
 
+Expected<ProgramSource> assembleUtilityProgram(const std::vector<ShaderFile>& files,
+                                               const std::string& name) {
+  const ShaderFile* vertex = find(files, name + ".vert");
+  const ShaderFile* fragment = find(files, name + ".frag");
+  if (vertex == nullptr)
+    return Error{ErrorKind::FileNotFound, name + ".vert", "shader file missing"};
+  if (fragment == nullptr)
+    return Error{ErrorKind::FileNotFound, name + ".frag", "shader file missing"};
+  const std::string prefix = header(GlslTarget::Glsl330) + "#line 1 2\n";
+  return ProgramSource{prefix + vertex->text, prefix + fragment->text};
+}
+
 std::string describeCompileLog(const std::string& log, const std::string& stageFile) {
   // Mesa writes "1:42(7): error: ...", other drivers "ERROR: 1:42: ...".
   static const std::regex location(R"((^|[^0-9])([0-9]+):([0-9]+))");

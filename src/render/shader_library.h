@@ -47,6 +47,11 @@ Expected<ProgramSource> assembleProgram(const std::vector<ShaderFile>& files,
                                         const ProgramVariant& variant, GlslTarget target,
                                         bool lineDirectives);
 
+// The sources of a program that does not light: "flat" or "present" (shaders/<name>.vert and
+// .frag, with the version header only).
+Expected<ProgramSource> assembleUtilityProgram(const std::vector<ShaderFile>& files,
+                                               const std::string& name);
+
 // Rewrites the "<part>:<line>" prefixes of a driver's compile log to "<file>:<line>".
 std::string describeCompileLog(const std::string& log, const std::string& stageFile);
 

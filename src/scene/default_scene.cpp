@@ -5,9 +5,12 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include <algorithm>
+#include <cmath>
+
 namespace illum {
 
-Scene defaultScene() {
+Scene defaultScene(double tessellation) {
   Scene scene;
   scene.ambient = glm::dvec3(1.0);
 
@@ -37,7 +40,8 @@ Scene defaultScene() {
     double x;
   } spheres[] = {{10, -2.3}, {20, 0.0}, {64, 2.3}};
   for (const auto& sphere : spheres) {
-    scene.meshes.push_back(uvSphere(1.0, sphere.segments, sphere.segments / 2));
+    const int segments = std::max(4, int(std::lround(sphere.segments * tessellation)) / 2 * 2);
+    scene.meshes.push_back(uvSphere(1.0, segments, segments / 2));
     scene.draws.push_back({scene.meshes.size() - 1, 1,
                            glm::translate(glm::dmat4(1.0), glm::dvec3(sphere.x, 1.0, 0.0))});
   }

@@ -44,7 +44,7 @@ gl::RenderTarget drawn(const Scene& scene, const Camera& camera, ShadingModel mo
   Renderer renderer;
   renderer.upload(scene);
   target->bind();
-  const Status status = renderer.draw(scene, camera, model, width, height);
+  const Status status = renderer.draw(scene, camera, model, {0, 0, width, height});
   EXPECT_TRUE(status) << status.error().line();
   return std::move(target.value());
 }

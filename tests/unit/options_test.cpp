@@ -75,8 +75,9 @@ TEST(Options, BadRenderOptionsNameTheOption) {
 
 TEST(Options, BadCommandsAndFlags) {
   expectBadOption({"paint"}, "paint", "unknown command");
-  expectBadOption({"--fast"}, "--fast", "unknown option");
+  expectBadOption({"--fast"}, "--fast", "unknown option for 'illum view'");
   expectBadOption({"view", "--model", "phong"}, "--model", "unknown option");
+  expectBadOption({"view", "--exit-after-frames", "0"}, "--exit-after-frames", "got '0'");
 }
 
 TEST(Options, ExportShaders) {
@@ -89,6 +90,20 @@ TEST(Options, ExportShaders) {
   expectBadOption({"export-shaders", "--target", "hlsl"}, "--target", "unknown target 'hlsl'");
   expectBadOption({"export-shaders", "--lights", "17"}, "--lights", "got '17'");
   expectBadOption({"export-shaders", "scene.gltf"}, "scene.gltf", "unexpected argument");
+}
+
+TEST(Options, ViewTakesItsOptionsWithOrWithoutTheWord) {
+  auto result = parse({"--size", "800x600", "--no-panel", "--actions", "key 2; quit"});
+  ASSERT_TRUE(result) << result.error().line();
+  EXPECT_EQ(result->command, CommandLine::Command::View);
+  EXPECT_EQ(result->view.viewer.width, 800);
+  EXPECT_FALSE(result->view.viewer.showPanel);
+  EXPECT_EQ(result->view.viewer.actions, "key 2; quit");
+  result = parse({"scene.gltf", "--screenshot", "a.png"});
+  ASSERT_TRUE(result) << result.error().line();
+  EXPECT_EQ(*result->view.scene, "scene.gltf");
+  EXPECT_EQ(*result->view.viewer.screenshot, "a.png");
+  EXPECT_EQ(result->view.viewer.exitAfterFrames, 3);
 }
 
 TEST(Options, HelpAndVersion) {

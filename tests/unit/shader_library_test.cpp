@@ -13,8 +13,9 @@ bool contains(const std::string& text, const std::string& part) {
 TEST(ShaderLibrary, EmbedsEveryShaderFile) {
   std::vector<std::string> names;
   for (const ShaderFile& file : embeddedShaderFiles()) names.push_back(file.name);
-  EXPECT_EQ(names, (std::vector<std::string>{"lighting.glsl", "per_pixel.frag", "per_pixel.vert",
-                                             "per_vertex.frag", "per_vertex.vert"}));
+  EXPECT_EQ(names, (std::vector<std::string>{"flat.frag", "flat.vert", "lighting.glsl",
+                                             "per_pixel.frag", "per_pixel.vert", "per_vertex.frag",
+                                             "per_vertex.vert", "present.frag", "present.vert"}));
 }
 
 TEST(ShaderLibrary, ProgramsDifferInWhereAndWhichLobe) {
@@ -55,7 +56,7 @@ TEST(ShaderLibrary, LineDirectivesMapBackToFiles) {
 
 TEST(ShaderLibrary, MissingFileIsReported) {
   std::vector<ShaderFile> files = embeddedShaderFiles();
-  files.erase(files.begin());  // lighting.glsl
+  files.erase(files.begin() + 2);  // lighting.glsl
   auto source = assembleProgram(files, {ShadingModel::Phong, 1, false}, GlslTarget::Glsl330, true);
   ASSERT_FALSE(source);
   EXPECT_EQ(source.error().subject, "lighting.glsl");

@@ -1,0 +1,45 @@
+// SPDX-License-Identifier: MIT
+#include "ui/settings.h"
+
+#include <algorithm>
+
+namespace illum {
+
+Scene sceneToDraw(const Scene& scene, const ViewerSettings& settings, ShadingModel model) {
+  Scene drawn;  // without meshes: the renderer draws the uploaded ones
+  drawn.materials = scene.materials;
+  drawn.draws = scene.draws;
+  drawn.camera = scene.camera;
+  drawn.ambient = scene.ambient;
+  drawn.background = scene.background;
+  for (std::size_t j = 0; j < scene.lights.size(); ++j)
+    if (j >= settings.lights.size() || settings.lights[j].enabled)
+      drawn.lights.push_back(scene.lights[j]);
+  for (Material& material : drawn.materials) {
+    lighting::MaterialConstants& c = material.constants;
+    if (settings.matchPhong && usesBlinnLobe(model)) c.shininess *= 4.0;
+    switch (settings.term) {
+      case Term::All:
+        break;
+      case Term::Ambient:
+        c.kDiffuse = c.kSpecular = 0.0;
+        break;
+      case Term::Diffuse:
+        c.kAmbient = c.kSpecular = 0.0;
+        break;
+      case Term::Specular:
+        c.kAmbient = c.kDiffuse = 0.0;
+        break;
+    }
+  }
+  return drawn;
+}
+
+void keepWithinConstraint(lighting::MaterialConstants& constants, bool diffuseEdited) {
+  double& other = diffuseEdited ? constants.kSpecular : constants.kDiffuse;
+  const double edited = diffuseEdited ? constants.kDiffuse : constants.kSpecular;
+  other = std::clamp(other, 0.0, std::max(0.0, 1.0 - edited));
+  constants.kAmbient = std::min(constants.kAmbient, 1.0);
+}
+
+}  // namespace illum

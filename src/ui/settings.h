@@ -1,0 +1,53 @@
+// SPDX-License-Identifier: MIT
+//
+// What the viewer's panel edits: plain values the viewer owns. The panel owns no GL objects.
+#pragma once
+
+#include "lighting/shading_model.h"
+#include "scene/scene.h"
+
+#include <array>
+#include <string>
+#include <vector>
+
+namespace illum {
+
+enum class Layout { Single, SideBySide, Grid, Difference };
+enum class Term { All, Ambient, Diffuse, Specular };
+
+struct LightState {
+  bool enabled = true;
+  bool orbiting = false;
+  double orbitSpeed = 0.6;  // radians per second, about the scene's vertical axis
+};
+
+struct ViewerSettings {
+  ShadingModel model = ShadingModel::Phong;
+  Layout layout = Layout::Single;
+  Term term = Term::All;
+  bool wireframe = false;
+  bool markNonFinite = false;
+  bool showPanel = true;
+  bool showMarkers = true;
+  bool keepConstraint = false;  // hold k_d + k_s <= 1 while editing
+  bool matchPhong = false;      // Blinn programs use 4n (f_B(4n) = f_P(n))
+  float differenceScale = 0.25f;
+  int material = 0;           // the one the sliders edit
+  float tessellation = 1.0f;  // built-in scene only: multiplies every sphere's segments
+  std::vector<LightState> lights;
+  std::string savePath = "illum-scene.gltf";
+};
+
+// The programs the split views show, left to right, top to bottom.
+inline constexpr std::array<ShadingModel, 4> kGridModels = {
+    ShadingModel::Gouraud, ShadingModel::Phong, ShadingModel::Blinn, ShadingModel::GouraudBlinn};
+
+// The scene as the programs should draw it under these settings: disabled lights removed,
+// one term isolated, the Blinn exponent matched to Phong's. The copy has no meshes; the
+// renderer draws those it uploaded.
+Scene sceneToDraw(const Scene& scene, const ViewerSettings& settings, ShadingModel model);
+
+// Keeps k_d + k_s <= 1 by lowering the constant that was not just edited.
+void keepWithinConstraint(lighting::MaterialConstants& constants, bool diffuseEdited);
+
+}  // namespace illum

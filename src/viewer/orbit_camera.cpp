@@ -1,0 +1,69 @@
+// SPDX-License-Identifier: MIT
+#include "viewer/orbit_camera.h"
+
+#include <glm/geometric.hpp>
+#include <glm/gtc/matrix_transform.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+namespace illum {
+namespace {
+
+constexpr double kMaxPitch = 1.55;  // just short of straight up or down, where lookAt fails
+
+}  // namespace
+
+OrbitCamera::OrbitCamera(const Camera& camera, glm::dvec3 pivot) : lens_(camera) {
+  const glm::dvec3 eye(camera.worldFromCamera[3]);
+  const glm::dvec3 forward = -glm::normalize(glm::dvec3(camera.worldFromCamera[2]));
+  distance_ = std::max(glm::dot(pivot - eye, forward), 1e-3);
+  target_ = eye + distance_ * forward;
+  yaw_ = std::atan2(-forward.x, -forward.z);
+  pitch_ = std::clamp(std::asin(std::clamp(-forward.y, -1.0, 1.0)), -kMaxPitch, kMaxPitch);
+}
+
+Camera OrbitCamera::camera() const {
+  Camera camera = lens_;
+  const glm::dvec3 offset(std::cos(pitch_) * std::sin(yaw_), std::sin(pitch_),
+                          std::cos(pitch_) * std::cos(yaw_));
+  camera.worldFromCamera =
+      glm::inverse(glm::lookAt(target_ + distance_ * offset, target_, glm::dvec3(0.0, 1.0, 0.0)));
+  if (camera.projection == Camera::Projection::Perspective) {
+    // Keep the clip planes around the target as the camera moves in and out.
+    camera.znear = std::max(1e-3, std::min(lens_.znear, 0.05 * distance_));
+  }
+  return camera;
+}
+
+void OrbitCamera::orbit(double yawRadians, double pitchRadians) {
+  yaw_ += yawRadians;
+  pitch_ = std::clamp(pitch_ + pitchRadians, -kMaxPitch, kMaxPitch);
+}
+
+void OrbitCamera::pan(double dx, double dy) {
+  const Camera current = camera();
+  const double height = lens_.projection == Camera::Projection::Perspective
+                            ? 2.0 * distance_ * std::tan(0.5 * lens_.yfov)
+                            : 2.0 * lens_.ymag;
+  const glm::dvec3 right(current.worldFromCamera[0]), up(current.worldFromCamera[1]);
+  target_ -= height * (dx * right + dy * up);
+}
+
+void OrbitCamera::zoom(double steps) {
+  if (lens_.projection == Camera::Projection::Orthographic)
+    lens_.ymag = std::max(1e-4, lens_.ymag * std::pow(0.9, steps));
+  else
+    distance_ = std::max(1e-3, distance_ * std::pow(0.9, steps));
+}
+
+void OrbitCamera::frame(const Bounds& bounds) {
+  if (bounds.empty()) return;
+  target_ = bounds.center();
+  const double radius = std::max(0.5 * glm::length(bounds.max - bounds.min), 1e-3);
+  distance_ = 1.1 * radius / std::sin(0.5 * lens_.yfov);
+  if (lens_.projection == Camera::Projection::Orthographic) lens_.ymag = 1.1 * radius;
+  if (lens_.zfar) lens_.zfar = std::max(*lens_.zfar, distance_ + 2.0 * radius);
+}
+
+}  // namespace illum

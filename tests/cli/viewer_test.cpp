@@ -1,0 +1,178 @@
+// SPDX-License-Identifier: MIT
+// The real viewer window under Xvfb, driven by scripted input that goes through the same
+// key handler as the keyboard (--actions). scripts/test provides the display.
+#include "scene/gltf_loader.h"
+#include "test_support.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <fstream>
+#include <iterator>
+#include <regex>
+
+namespace illum {
+namespace {
+
+int maxDifference(const Image& a, const Image& b) {
+  if (a.width != b.width || a.height != b.height) return 256;
+  int largest = 0;
+  for (std::size_t i = 0; i < a.rgba.size(); ++i)
+    if (i % 4 != 3) largest = std::max(largest, std::abs(int(a.rgba[i]) - int(b.rgba[i])));
+  return largest;
+}
+
+class Viewer : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    if (!std::getenv("DISPLAY")) GTEST_SKIP() << "no display: scripts/test runs these under Xvfb";
+  }
+  // Runs the viewer on the built-in scene at 320x180 with the actions given.
+  test::ProcessResult view(const std::string& actions, std::vector<std::string> extra = {}) {
+    std::vector<std::string> arguments = {"view", "--size", "320x180", "--actions", actions};
+    arguments.insert(arguments.end(), extra.begin(), extra.end());
+    return test::runIllum(arguments, "timeout 60");
+  }
+  Image shot(const std::string& name) {
+    auto image = test::readPng(scratch_ / name);
+    EXPECT_TRUE(image) << name << " was not written";
+    return image ? *image : Image{};
+  }
+  Image headless(const std::string& model) {
+    const auto result = test::runIllum({"render", "--model", model, "--size", "320x180", "--out",
+                                        (scratch_ / "headless").string()});
+    EXPECT_EQ(result.exitCode, 0) << result.output;
+    auto image = test::readPng(scratch_ / "headless" / (model + "-0000.png"));
+    return image ? *image : Image{};
+  }
+  std::string at(const std::string& name) const { return (scratch_ / name).string(); }
+  test::ScratchDir scratch_;
+};
+
+TEST_F(Viewer, OpensAndShowsTheSceneAndThePanel) {
+  const auto result = view("wait 3; screenshot " + at("panel.png") +
+                           "; panel off; wait 1; screenshot " + at("bare.png") + "; quit");
+  ASSERT_EQ(result.exitCode, 0) << result.output;
+  const Image panel = shot("panel.png"), bare = shot("bare.png");
+  ASSERT_EQ(panel.width, 320);
+  ASSERT_EQ(panel.height, 180);
+  // The scene: the red spheres are there (many pixels far redder than green).
+  std::size_t red = 0;
+  for (std::size_t i = 0; i < bare.rgba.size(); i += 4) red += bare.rgba[i] > bare.rgba[i + 1] + 60;
+  EXPECT_GT(red, bare.rgba.size() / 4 / 20) << "no spheres in the frame";
+  // The panel: its top-left corner differs from the bare frame, and its title bar is ImGui's
+  // blue (about 41, 74, 122).
+  std::size_t changed = 0, blue = 0;
+  for (int y = 0; y < 60; ++y)
+    for (int x = 0; x < 120; ++x) {
+      const std::size_t i = (std::size_t(y) * 320 + x) * 4;
+      changed += panel.rgba[i] != bare.rgba[i] || panel.rgba[i + 2] != bare.rgba[i + 2];
+      blue += panel.rgba[i + 2] > panel.rgba[i] + 40;
+    }
+  EXPECT_GT(changed, 3000u) << "no panel in the corner";
+  EXPECT_GT(blue, 200u) << "no ImGui title bar";
+}
+
+TEST_F(Viewer, KeysSwitchProgramsAndTheSceneMatchesTheHeadlessFrame) {
+  const auto result = view("panel off; key L; key 1; screenshot " + at("1.png") +
+                           "; key 2; screenshot " + at("2.png") + "; key 3; screenshot " +
+                           at("3.png") + "; key 4; screenshot " + at("4.png") + "; quit");
+  ASSERT_EQ(result.exitCode, 0) << result.output;
+  const char* models[] = {"gouraud", "phong", "blinn", "gouraud-blinn"};
+  Image frames[4];
+  for (int i = 0; i < 4; ++i) frames[i] = shot(std::to_string(i + 1) + ".png");
+  for (int i = 0; i < 4; ++i) {
+    for (int j = i + 1; j < 4; ++j)
+      EXPECT_GT(maxDifference(frames[i], frames[j]), 20) << models[i] << " vs " << models[j];
+    // One renderer, two front ends: within 1/255 of `illum render`.
+    EXPECT_LE(maxDifference(frames[i], headless(models[i])), 1) << models[i];
+  }
+}
+
+TEST_F(Viewer, MaterialChangesAndAddedLightsAlterTheFrame) {
+  const auto result = view("panel off; key L; screenshot " + at("before.png") +
+                           "; set k_specular 0.9; screenshot " + at("specular.png") +
+                           "; add-light; screenshot " + at("light.png") + "; quit");
+  ASSERT_EQ(result.exitCode, 0) << result.output;
+  const Image before = shot("before.png"), specular = shot("specular.png"),
+              light = shot("light.png");
+  EXPECT_GT(maxDifference(before, specular), 20);
+  EXPECT_GT(maxDifference(specular, light), 20);
+}
+
+void writeText(const std::filesystem::path& path, const std::string& text) {
+  std::ofstream(path) << text;
+}
+
+std::string readText(const std::filesystem::path& path) {
+  std::ifstream file(path);
+  return {std::istreambuf_iterator<char>(file), {}};
+}
+
+TEST_F(Viewer, HotReloadKeepsTheLastGoodProgramAndRecovers) {
+  const auto shaders = test::sourceDir() / "shaders";
+  for (const char* folder : {"good", "broken"}) {
+    std::filesystem::create_directories(scratch_ / folder);
+    for (const auto& entry : std::filesystem::directory_iterator(shaders))
+      std::filesystem::copy_file(entry.path(), scratch_ / folder / entry.path().filename());
+  }
+  // Break lighting.glsl: phongNormalization now returns an undeclared name.
+  std::string library = readText(scratch_ / "broken" / "lighting.glsl");
+  const auto at = library.find("return (n + 2.0) / (2.0 * PI);");
+  ASSERT_NE(at, std::string::npos);
+  const int line = int(std::count(library.begin(), library.begin() + long(at), '\n')) + 1;
+  library.replace(at, 30, "return undeclaredName;");
+  writeText(scratch_ / "broken" / "lighting.glsl", library);
+
+  const auto result =
+      view("panel off; key L; screenshot " + this->at("a.png") + "; reload " + this->at("broken") +
+               "; screenshot " + this->at("b.png") + "; reload " + this->at("good") +
+               "; key 3; screenshot " + this->at("c.png") + "; quit",
+           {"--shader-dir", this->at("good")});
+  ASSERT_EQ(result.exitCode, 0) << result.output;
+  // The error names the file and the line.
+  EXPECT_NE(result.output.find("lighting.glsl:" + std::to_string(line)), std::string::npos)
+      << result.output;
+  EXPECT_NE(result.output.find("shaders reloaded from " + this->at("good")), std::string::npos)
+      << result.output;
+  EXPECT_EQ(maxDifference(shot("a.png"), shot("b.png")), 0) << "the last good program was not kept";
+  EXPECT_LE(maxDifference(shot("c.png"), headless("blinn")), 1)
+      << "the fixed shaders were not used";
+}
+
+TEST_F(Viewer, SaveThenLoadRoundTripsLightsAndMaterials) {
+  const auto file = scratch_ / "saved.gltf";
+  const auto result =
+      view("set k_specular 0.77; set shininess 123.25; set k_diffuse 0.1; add-light; save " +
+           file.string() + "; quit");
+  ASSERT_EQ(result.exitCode, 0) << result.output;
+  auto scene = loadGltfScene(file);
+  ASSERT_TRUE(scene) << scene.error().line();
+  ASSERT_EQ(scene->materials.size(), 2u);
+  const lighting::MaterialConstants& shiny = scene->materials[1].constants;
+  EXPECT_EQ(shiny.kSpecular, 0.77);
+  EXPECT_EQ(shiny.kDiffuse, 0.1);
+  EXPECT_EQ(shiny.shininess, 123.25);
+  EXPECT_EQ(scene->materials[0].constants.kDiffuse, 0.7);  // the floor, untouched
+  ASSERT_EQ(scene->lights.size(), 3u);
+  EXPECT_EQ(scene->lights[0].positionWorld, glm::dvec3(-3.0, 5.0, 4.0));
+  EXPECT_EQ(scene->lights[1].color, glm::dvec3(1.0, 0.7, 0.4));
+  EXPECT_EQ(scene->lights[1].intensity, 0.6);
+  EXPECT_EQ(scene->lights[2].positionWorld, glm::dvec3(0.0, 1.5, 3.0));
+  EXPECT_EQ(scene->lights[2].color, glm::dvec3(0.3, 0.6, 1.0));
+  // And it renders headless with the same look.
+  const auto render = test::runIllum(
+      {"render", file.string(), "--model", "phong", "--size", "64x36", "--out", at("out")});
+  EXPECT_EQ(render.exitCode, 0) << render.output;
+}
+
+TEST_F(Viewer, BadActionIsABadOption) {
+  const auto result = view("dance");
+  EXPECT_EQ(result.exitCode, 2) << result.output;
+  EXPECT_NE(result.output.find("illum: error: --actions: unknown action 'dance'"),
+            std::string::npos)
+      << result.output;
+}
+
+}  // namespace
+}  // namespace illum
