@@ -4,6 +4,7 @@ project(illum VERSION 0.1.0 LANGUAGES C CXX)
 
 option(ILLUM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(ILLUM_BUILD_TESTS "Build the test suite" ON)
+option(ILLUM_FUZZ "Build the libFuzzer target (clang only; see scripts/fuzz)" OFF)
 set(ILLUM_WITH_OSMESA AUTO CACHE STRING "Build the OSMesa fallback: AUTO, ON or OFF")
 set_property(CACHE ILLUM_WITH_OSMESA PROPERTY STRINGS AUTO ON OFF)
 
@@ -14,7 +15,9 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 # Everything comes from Debian 12 packages; scripts/setup installs them.
 find_package(PkgConfig REQUIRED)
 find_package(glm REQUIRED)
-find_package(TinyGLTF REQUIRED)
+if(NOT ILLUM_FUZZ)
+  find_package(TinyGLTF REQUIRED)
+endif()
 pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)
 pkg_check_modules(LIBDEFLATE REQUIRED IMPORTED_TARGET libdeflate)
 pkg_check_modules(GLFW REQUIRED IMPORTED_TARGET glfw3)
@@ -38,9 +41,18 @@ if(ILLUM_SANITIZE)
   target_link_options(illum_warnings INTERFACE -fsanitize=address,undefined)
 endif()
 
+if(ILLUM_FUZZ)
+  # Every target is instrumented for coverage and checked by ASan and UBSan.
+  target_compile_options(illum_warnings INTERFACE -fsanitize=fuzzer-no-link,address,undefined
+                         -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  target_link_options(illum_warnings INTERFACE -fsanitize=address,undefined)
+endif()
+
 add_subdirectory(src)
 add_subdirectory(app)
-if(ILLUM_BUILD_TESTS)
+if(ILLUM_FUZZ)
+  add_subdirectory(tests/fuzz)
+elseif(ILLUM_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()

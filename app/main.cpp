@@ -9,6 +9,7 @@
 #include "scene/lecture_assets.h"
 #include "viewer/viewer.h"
 
+#include <csignal>
 #include <cstdio>
 
 namespace illum {
@@ -21,8 +22,13 @@ void say(const std::string& line) {
   std::fprintf(stderr, "illum: %s\n", line.c_str());
 }
 
+volatile std::sig_atomic_t gStopSignal = 0;
+
 int fail(const Error& error) {
-  std::fprintf(stderr, "%s\n", error.line().c_str());
+  // One line: a driver's compile log goes on for as many lines as it finds errors.
+  const std::string line = error.line();
+  std::fprintf(stderr, "%s\n", line.substr(0, line.find('\n')).c_str());
+  if (error.kind == ErrorKind::Interrupted && gStopSignal != 0) return 128 + gStopSignal;
   return exitCodeFor(error.kind);
 }
 
@@ -43,7 +49,15 @@ int render(const RenderJob& job) {
   if (!notes.empty()) std::fputs(notes.c_str(), stderr);
   if (!context) return fail(context.error());
   say((*context)->description());
-  if (Status status = runRenderJob(job, *scene, say); !status) return fail(status.error());
+  // A long --frames run stops at the next frame boundary on Ctrl+C or a kill, leaving only
+  // whole frames behind.
+  struct sigaction stop {};
+  stop.sa_handler = [](int signal) { gStopSignal = signal; };
+  sigemptyset(&stop.sa_mask);
+  sigaction(SIGINT, &stop, nullptr);
+  sigaction(SIGTERM, &stop, nullptr);
+  if (Status status = runRenderJob(job, *scene, say, [] { return gStopSignal != 0; }); !status)
+    return fail(status.error());
   return 0;
 }
 

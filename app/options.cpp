@@ -110,6 +110,14 @@ Status parseRenderOption(const std::string& option, ArgumentCursor& cursor, Rend
     render.srgb = true;
     return success();
   }
+  if (option == "--shader-dir") {
+    auto value = cursor.value(option);
+    if (!value) return value.error();
+    if (!std::filesystem::is_directory(*value))
+      return badOption(option, "'" + *value + "' is not a folder");
+    render.shaderDir = *value;
+    return success();
+  }
   if (option != "--model" && option != "--size" && option != "--frames" && option != "--out" &&
       option != "--backend")
     return badOption(option, "unknown option for 'illum render'");
@@ -270,6 +278,7 @@ render options:
   --out DIR        write DIR/<model>-<frame>.png                 (out)
   --backend B      auto, egl or osmesa                           (auto)
   --srgb           encode the frames as sRGB instead of linear
+  --shader-dir DIR compile the programs from DIR instead of the built-in shaders
 
 view options:
   --size WxH       window size                                   (1280x720)

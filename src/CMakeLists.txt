@@ -4,7 +4,8 @@
 
 add_library(illum_base STATIC
   core/error.cpp
-  core/atomic_file.cpp)
+  core/atomic_file.cpp
+  core/process_stats.cpp)
 target_include_directories(illum_base PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(illum_base PRIVATE illum_warnings)
 
@@ -20,7 +21,14 @@ add_library(illum_scene STATIC
   scene/gltf_loader.cpp
   scene/gltf_writer.cpp
   scene/lecture_assets.cpp)
-target_link_libraries(illum_scene PUBLIC illum_lighting PRIVATE TinyGLTF::TinyGLTF illum_warnings)
+if(ILLUM_FUZZ)
+  # The parser itself, instrumented, instead of Debian's prebuilt library.
+  target_sources(illum_scene PRIVATE ${PROJECT_SOURCE_DIR}/tests/fuzz/tinygltf_implementation.cpp)
+  target_compile_definitions(illum_scene PRIVATE TINYGLTF_NO_STB_IMAGE TINYGLTF_NO_STB_IMAGE_WRITE)
+  target_link_libraries(illum_scene PUBLIC illum_lighting PRIVATE illum_warnings)
+else()
+  target_link_libraries(illum_scene PUBLIC illum_lighting PRIVATE TinyGLTF::TinyGLTF illum_warnings)
+endif()
 
 add_library(illum_reference STATIC
   reference/reference_renderer.cpp)

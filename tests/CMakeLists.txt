@@ -37,6 +37,7 @@ add_executable(gl_tests
   gl/gl_main.cpp
   gl/exact_frames_test.cpp
   gl/golden_test.cpp
+  gl/long_run_test.cpp
   stability/stability_test.cpp
   support/gl_support.cpp
   support/test_scenes.cpp)
@@ -49,7 +50,8 @@ add_executable(cli_tests
   cli/render_test.cpp
   cli/export_shaders_test.cpp
   cli/scenes_test.cpp
-  cli/viewer_test.cpp)
+  cli/viewer_test.cpp
+  cli/faults_test.cpp)
 target_link_libraries(cli_tests PRIVATE illum_test_support GTest::gtest_main illum_warnings)
 add_dependencies(cli_tests illum)
 gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 30)

@@ -17,34 +17,10 @@ int exitCodeFor(ErrorKind kind) {
     case ErrorKind::NoBackend:
     case ErrorKind::GlFailure:
       return 1;
+    case ErrorKind::Interrupted:
+      return 130;
   }
   return 1;
-}
-
-const char* toString(ErrorKind kind) {
-  switch (kind) {
-    case ErrorKind::BadOption:
-      return "bad option";
-    case ErrorKind::FileNotFound:
-      return "file not found";
-    case ErrorKind::FileUnreadable:
-      return "file unreadable";
-    case ErrorKind::BadJson:
-      return "bad JSON";
-    case ErrorKind::BadScene:
-      return "bad scene";
-    case ErrorKind::BadValue:
-      return "bad value";
-    case ErrorKind::ShaderCompile:
-      return "shader compile";
-    case ErrorKind::OutputFailed:
-      return "output failed";
-    case ErrorKind::NoBackend:
-      return "no GL backend";
-    case ErrorKind::GlFailure:
-      return "GL failure";
-  }
-  return "unknown";
 }
 
 std::string Error::line() const {

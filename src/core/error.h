@@ -20,11 +20,12 @@ enum class ErrorKind {
   OutputFailed,  // could not write an output file
   NoBackend,     // no GL context could be created
   GlFailure,     // the driver refused something it should not
+  Interrupted,   // SIGINT or SIGTERM: stopped at a frame boundary
 };
 
-// Bad input exits with 2, runtime failures with 1 (DESIGN.md, "The executable").
+// Bad input exits with 2, runtime failures with 1 (DESIGN.md, "The executable"), an
+// interrupted run with 130 (128 + SIGINT; main uses the signal that actually came).
 int exitCodeFor(ErrorKind kind);
-const char* toString(ErrorKind kind);
 
 struct Error {
   ErrorKind kind;

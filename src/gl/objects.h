@@ -12,11 +12,21 @@
 
 namespace illum::gl {
 
+// How many GL objects illum holds right now: long runs must keep it constant.
+inline long gLiveObjects = 0;
+inline long liveObjectCount() {
+  return gLiveObjects;
+}
+
 template <typename Traits>
 class Object {
  public:
   Object() = default;
-  static Object create() { return Object(Traits::create()); }
+  static Object create() {
+    Object object(Traits::create());
+    if (object.id_ != 0) ++gLiveObjects;
+    return object;
+  }
 
   Object(Object&& other) noexcept : id_(std::exchange(other.id_, 0)) {}
   Object& operator=(Object&& other) noexcept {
@@ -36,7 +46,10 @@ class Object {
  private:
   explicit Object(GLuint id) : id_(id) {}
   void reset() {
-    if (id_ != 0) Traits::destroy(id_);
+    if (id_ != 0) {
+      Traits::destroy(id_);
+      --gLiveObjects;
+    }
     id_ = 0;
   }
 

@@ -42,8 +42,10 @@ Expected<std::unique_ptr<HeadlessContext>> createHeadlessContext(Backend backend
     if (auto context = attempt.create(whyNot)) return context;
     tried += (tried.empty() ? "" : "; ") + std::string(attempt.name) + ": " + whyNot;
     // The device platform is only a preference; falling back from it is not news.
-    if (notes && attempt.create != createEglDeviceContext)
-      *notes += std::string(attempt.name) + " unavailable (" + whyNot + "), trying the next\n";
+    const bool last = &attempt == &attempts.back();
+    if (notes && attempt.create != createEglDeviceContext && !last)
+      *notes += "illum: " + std::string(attempt.name) + " unavailable (" + whyNot +
+                "); falling back to " + (&attempt + 1)->name + "\n";
   }
   return Error{ErrorKind::NoBackend, "--backend",
                "no OpenGL 3.3 context could be created (" + tried + ")"};

@@ -6,6 +6,7 @@
 #include "render/renderer.h"
 
 #include <cstdio>
+#include <utility>
 
 namespace illum {
 
@@ -25,23 +26,36 @@ Camera frameCamera(const Scene& scene, int frame, int frameCount) {
 }
 
 Status runRenderJob(const RenderJob& job, const Scene& scene,
-                    const std::function<void(const std::string&)>& log) {
+                    const std::function<void(const std::string&)>& log,
+                    const std::function<bool()>& stopRequested) {
+  std::vector<ShaderFile> shaders = embeddedShaderFiles();
+  if (job.shaderDir) {
+    auto loaded = loadShaderFiles(*job.shaderDir);
+    if (!loaded) return loaded.error();
+    shaders = std::move(loaded.value());
+  }
+  auto target = gl::RenderTarget::create(
+      job.width, job.height, job.srgb ? gl::ColorFormat::Srgb8 : gl::ColorFormat::Rgba8);
+  if (!target) return target.error();
+  Renderer renderer(std::move(shaders));
+  renderer.upload(scene);
+  // Every program is compiled before the output folder is touched: a bad shader writes nothing.
+  for (ShadingModel model : job.models)
+    if (Status status = renderer.prepare(scene, model); !status) return status;
   std::error_code ec;
   std::filesystem::create_directories(job.out, ec);
   if (ec || !std::filesystem::is_directory(job.out))
     return Error{ErrorKind::OutputFailed, job.out.string(),
                  "cannot create the output folder" + (ec ? " (" + ec.message() + ")" : "")};
-
-  auto target = gl::RenderTarget::create(
-      job.width, job.height, job.srgb ? gl::ColorFormat::Srgb8 : gl::ColorFormat::Rgba8);
-  if (!target) return target.error();
-  Renderer renderer;
-  renderer.upload(scene);
   if (job.srgb) glEnable(GL_FRAMEBUFFER_SRGB);
+  int written = 0;
 
   for (ShadingModel model : job.models) {
-    if (Status status = renderer.prepare(scene, model); !status) return status;
     for (int frame = 0; frame < job.frames; ++frame) {
+      if (stopRequested())
+        return Error{
+            ErrorKind::Interrupted, job.out.string(),
+            "interrupted after " + std::to_string(written) + " frames; each of them is complete"};
       target->bind();
       if (Status status = renderer.draw(scene, frameCamera(scene, frame, job.frames), model,
                                         {0, 0, job.width, job.height});
@@ -50,6 +64,7 @@ Status runRenderJob(const RenderJob& job, const Scene& scene,
       const Image image{job.width, job.height, target->readRgba8()};
       const std::filesystem::path path = framePath(job.out, model, frame);
       if (Status status = writePng(path, image, job.srgb); !status) return status;
+      ++written;
       if (job.frames == 1 || frame + 1 == job.frames)
         log("wrote " + (job.frames == 1 ? path.string()
                                         : framePath(job.out, model, 0).string() + " .. " +

@@ -29,6 +29,7 @@ struct RenderJob {
   std::filesystem::path out = "out";
   Backend backend = Backend::Auto;
   bool srgb = false;
+  std::optional<std::filesystem::path> shaderDir;  // none: the shaders built into the binary
 };
 
 // DIR/<model>-<frame, 4 digits>.png
@@ -40,7 +41,10 @@ Camera frameCamera(const Scene& scene, int frame, int frameCount);
 
 // Renders every frame of the job with the current context into folder job.out (created if
 // missing). Each file is written whole or not at all. `log` receives progress lines.
-Status runRenderJob(const RenderJob& job, const Scene& scene,
-                    const std::function<void(const std::string&)>& log);
+// stopRequested is polled between frames: when it says so, the job ends with an
+// Interrupted error, every frame written so far complete.
+Status runRenderJob(
+    const RenderJob& job, const Scene& scene, const std::function<void(const std::string&)>& log,
+    const std::function<bool()>& stopRequested = [] { return false; });
 
 }  // namespace illum

@@ -666,10 +666,19 @@ Expected<Scene> loadGltfScene(const std::filesystem::path& path) {
   std::string bytes(size, '\0');
   if (!file.read(bytes.data(), std::streamsize(size)))
     return Error{ErrorKind::FileUnreadable, name, "read failed"};
-  if (bytes.empty()) return Error{ErrorKind::BadJson, name, "file is empty"};
+  return parseGltfScene(bytes, std::filesystem::absolute(path).parent_path(), name);
+}
 
-  ExternalFiles externalFiles{
-      std::filesystem::weakly_canonical(std::filesystem::absolute(path).parent_path(), ec)};
+Expected<Scene> parseGltfScene(const std::string& bytes, const std::filesystem::path& folder,
+                               const std::string& name) {
+  if (bytes.empty()) return Error{ErrorKind::BadJson, name, "file is empty"};
+  if (bytes.size() > kMaxSceneFileBytes)
+    return Error{
+        ErrorKind::BadScene, name,
+        "larger than illum's limit of " + std::to_string(kMaxSceneFileBytes >> 20) + " MiB"};
+  const auto size = bytes.size();
+  std::error_code ec;
+  ExternalFiles externalFiles{std::filesystem::weakly_canonical(folder, ec)};
   externalFiles.bytesLeft -= size;
   tinygltf::TinyGLTF loader;
   loader.SetImageLoader(skipImage, nullptr);
@@ -677,7 +686,7 @@ Expected<Scene> loadGltfScene(const std::filesystem::path& path) {
       {externalFileExists, keepPath, readExternalFile, refuseWrite, &externalFiles});
   tinygltf::Model model;
   std::string error, warning;
-  const std::string baseDir = path.parent_path().string();
+  const std::string baseDir = folder.string();
   const auto* data = reinterpret_cast<const unsigned char*>(bytes.data());
   const bool isBinary = bytes.size() >= 4 && bytes.compare(0, 4, "glTF") == 0;
   bool loaded = false;

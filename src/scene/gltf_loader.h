@@ -17,4 +17,9 @@ inline constexpr std::size_t kMaxSceneIndices = 3u * (16u << 20);
 // validated before it is used; an Error names the file and the element at fault.
 Expected<Scene> loadGltfScene(const std::filesystem::path& path);
 
+// The same from bytes already in memory; external files resolve inside folder, and name is
+// the subject of any Error. (The fuzzer's entry point.)
+Expected<Scene> parseGltfScene(const std::string& bytes, const std::filesystem::path& folder,
+                               const std::string& name);
+
 }  // namespace illum

@@ -4,6 +4,7 @@
 // and presented to a GLFW window, with the ImGui panel on top.
 #include "viewer/viewer.h"
 
+#include "core/process_stats.h"
 #include "gl/gl.h"
 #include "gl/render_target.h"
 #include "image/png.h"
@@ -113,6 +114,7 @@ class Viewer {
   std::filesystem::file_time_type shaderStamp_{};
   std::deque<std::string> actions_;
   int waitFrames_ = 0;
+  int frameCount_ = 0;
   bool quit_ = false;
   int captures_ = 0;
   // Mouse: which button drags what.
@@ -383,6 +385,11 @@ Status Viewer::runActions(bool& captureNow, std::filesystem::path& capturePath) 
       capturePath =
           argument.empty() ? "illum-capture-" + std::to_string(captures_++) + ".png" : argument;
       return success();
+    } else if (verb == "orbit-lights") {
+      for (LightState& light : settings_.lights) light.orbiting = true;
+    } else if (verb == "report") {
+      std::fprintf(stderr, "illum: frame %d: RSS %zu KiB, GL objects %ld\n", frameCount_,
+                   residentKiB(), gl::liveObjectCount());
     } else if (verb == "quit") {
       quit_ = true;
       return success();
@@ -532,7 +539,7 @@ Status Viewer::run() {
       continue;
     }
     if (Status status = drawFrame(width, height); !status) return status;
-    ++frames;
+    frameCount_ = ++frames;
     if (captureNow) capture(capturePath, width, height);
     if (options_.exitAfterFrames > 0 && frames >= options_.exitAfterFrames) {
       if (options_.screenshot) capture(*options_.screenshot, width, height);

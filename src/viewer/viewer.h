@@ -22,7 +22,8 @@ struct ViewerOptions {
   int exitAfterFrames = 0;  // 0: run until the window closes
   // Scripted input, ';'-separated, run from the first frame: "key 2", "wait 3",
   // "set k_specular 0.8", "add-light", "panel off", "reload [DIR]", "save FILE",
-  // "screenshot FILE", "quit". Keys go through the same handler as the keyboard.
+  // "screenshot FILE", "orbit-lights", "report" (RSS and GL object count to stderr),
+  // "quit". Keys go through the same handler as the keyboard.
   std::string actions;
 };
 

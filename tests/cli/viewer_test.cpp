@@ -176,3 +176,27 @@ TEST_F(Viewer, BadActionIsABadOption) {
 
 }  // namespace
 }  // namespace illum
+
+namespace illum {
+namespace {
+
+TEST(ViewerLongRun, TwoThousandFramesWithLightsOrbitingKeepMemoryAndObjectsFlat) {
+  if (!std::getenv("DISPLAY")) GTEST_SKIP() << "no display: scripts/test runs these under Xvfb";
+  const auto result = test::runIllum({"view", "--size", "160x90", "--actions",
+                                      "orbit-lights; wait 100; report; wait 1900; report; quit"},
+                                     "timeout 240");
+  ASSERT_EQ(result.exitCode, 0) << result.output;
+  const std::regex report(R"(frame (\d+): RSS (\d+) KiB, GL objects (\d+))");
+  std::vector<std::smatch> reports;
+  for (auto it = std::sregex_iterator(result.output.begin(), result.output.end(), report);
+       it != std::sregex_iterator(); ++it)
+    reports.push_back(*it);
+  ASSERT_EQ(reports.size(), 2u) << result.output;
+  std::printf("viewer: %s; %s\n", reports[0].str().c_str(), reports[1].str().c_str());
+  EXPECT_EQ(reports[1][1], "2000");
+  EXPECT_EQ(reports[0][3], reports[1][3]) << "GL objects changed";
+  EXPECT_LE(std::stol(reports[1][2]), std::stol(reports[0][2]) + 4096) << "RSS grew";
+}
+
+}  // namespace
+}  // namespace illum
