@@ -50,7 +50,9 @@ struct WindowSession {
       ImGui::DestroyContext();
     }
     if (window) glfwDestroyWindow(window);
-    glfwTerminate();
+    // No glfwTerminate: it closes the X display, which unloads Mesa's driver, and the few
+    // bytes the driver never frees then surface as leaks that LeakSanitizer can neither
+    // attribute nor suppress. The process ends right after; the OS takes the rest.
   }
 };
 

@@ -184,7 +184,8 @@ TEST(ViewerLongRun, TwoThousandFramesWithLightsOrbitingKeepMemoryAndObjectsFlat)
   if (!std::getenv("DISPLAY")) GTEST_SKIP() << "no display: scripts/test runs these under Xvfb";
   const auto result = test::runIllum({"view", "--size", "160x90", "--actions",
                                       "orbit-lights; wait 100; report; wait 1900; report; quit"},
-                                     "timeout 240");
+                                     // ASan keeps freed memory in quarantine, which would read as growth.
+                                     "ASAN_OPTIONS=\"$ASAN_OPTIONS:quarantine_size_mb=0\" timeout 240");
   ASSERT_EQ(result.exitCode, 0) << result.output;
   const std::regex report(R"(frame (\d+): RSS (\d+) KiB, GL objects (\d+))");
   std::vector<std::smatch> reports;

@@ -230,6 +230,15 @@ TEST_F(GltfSchema, HugeCountsAreRefusedBeforeAnyAllocation) {
   expectError(text, ErrorKind::BadScene, "accessors[0]: 999999999 elements exceed illum's limit of 16777216");
 }
 
+TEST_F(GltfSchema, FilesAboveTheSizeLimitAreRefusedUnread) {
+  const auto path = scratch_ / "huge.gltf";
+  std::ofstream(path) << "{";
+  std::filesystem::resize_file(path, kMaxSceneFileBytes + 1);  // sparse: costs no disk
+  auto scene = loadGltfScene(path);
+  ASSERT_FALSE(scene);
+  EXPECT_EQ(scene.error().line(), "illum: error: " + path.string() + ": larger than illum's limit of 512 MiB");
+}
+
 TEST_F(GltfSchema, MissingNormalsAreComputedWithAWarning) {
   std::string text = gltf({});
   text.replace(text.find(R"(, "NORMAL": 1)"), 13, "");
