@@ -97,6 +97,14 @@ int run(const std::vector<std::string>& arguments) {
       return 0;
     case CommandLine::Command::MakeAssets:
       return makeAssets(commandLine->assetsOut);
+    case CommandLine::Command::Bench: {
+      auto context = createHeadlessContext(Backend::Auto);
+      if (!context) return fail(context.error());
+      BenchJob job = commandLine->bench;
+      job.executable = std::filesystem::read_symlink("/proc/self/exe");
+      if (Status status = runBench(job, say); !status) return fail(status.error());
+      return 0;
+    }
     case CommandLine::Command::View: {
       auto scene = sceneFor(commandLine->view.scene);
       if (!scene) return fail(scene.error());

@@ -217,13 +217,16 @@ Expected<CommandLine> parseCommandLine(const std::vector<std::string>& arguments
     } else if (first == "make-assets") {
       result.command = CommandLine::Command::MakeAssets;
       scene = nullptr;
+    } else if (first == "bench") {
+      result.command = CommandLine::Command::Bench;
+      scene = nullptr;
     } else if (first == "view") {
       result.command = CommandLine::Command::View;
     } else if (std::filesystem::path(first).has_extension()) {
       result.view.scene = first;  // "illum scene.gltf"
     } else {
-      return badOption(first,
-                       "unknown command (expected view, render, export-shaders or make-assets)");
+      return badOption(
+          first, "unknown command (expected view, render, export-shaders, bench or make-assets)");
     }
   }
 
@@ -246,6 +249,15 @@ Expected<CommandLine> parseCommandLine(const std::vector<std::string>& arguments
         break;
       case CommandLine::Command::ExportShaders:
         status = parseExportOption(argument, cursor, result.exportShaders);
+        break;
+      case CommandLine::Command::Bench:
+        if (argument == "--quick") {
+          result.bench.quick = true;
+        } else if (argument == "--out") {
+          status = parseFolder(argument, cursor, result.bench.out);
+        } else {
+          status = badOption(argument, "unknown option for 'illum bench'");
+        }
         break;
       case CommandLine::Command::MakeAssets:
         status = argument == "--out"
@@ -270,6 +282,7 @@ usage:
   illum render [SCENE] [options]   render frames headless to PNG
   illum export-shaders [options]   write each program's GLSL, ready to paste elsewhere
   illum make-assets [--out DIR]    regenerate the lecture scenes (assets/)
+  illum bench [--quick] [--out DIR]  cost and error of every program (out/bench)
 
 render options:
   --model M        gouraud, phong, blinn, gouraud-blinn or all   (all)

@@ -3,6 +3,7 @@
 // The command line of DESIGN.md, "The executable", parsed into plain structs.
 #pragma once
 
+#include "bench/bench.h"
 #include "core/error.h"
 #include "headless/headless.h"
 #include "lighting/shading_model.h"
@@ -23,12 +24,13 @@ struct ViewOptions {
 };
 
 struct CommandLine {
-  enum class Command { View, Render, ExportShaders, MakeAssets, Help, Version };
+  enum class Command { View, Render, ExportShaders, MakeAssets, Bench, Help, Version };
   Command command = Command::View;
   RenderJob render;
   ExportJob exportShaders;
   ViewOptions view;
   std::filesystem::path assetsOut = "assets";  // make-assets --out
+  BenchJob bench;
 };
 
 // Never prints or exits; a bad argument comes back as a BadOption Error naming it.

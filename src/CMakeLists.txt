@@ -71,6 +71,9 @@ add_library(illum_core STATIC
   ui/settings.cpp
   ui/panel.cpp
   render/presenter.cpp
+  bench/bench.cpp
+  bench/exact_sphere.cpp
+  bench/lobe_studies.cpp
   ${ILLUM_EMBEDDED_SHADERS})
 target_link_libraries(illum_core
   PUBLIC illum_scene

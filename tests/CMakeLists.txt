@@ -51,7 +51,8 @@ add_executable(cli_tests
   cli/export_shaders_test.cpp
   cli/scenes_test.cpp
   cli/viewer_test.cpp
-  cli/faults_test.cpp)
+  cli/faults_test.cpp
+  cli/bench_test.cpp)
 target_link_libraries(cli_tests PRIVATE illum_test_support GTest::gtest_main illum_warnings)
 add_dependencies(cli_tests illum)
-gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 30)
+gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 600)

@@ -210,24 +210,48 @@ Status Renderer::draw(const Scene& scene, const Camera& camera, ShadingModel mod
   return success();
 }
 
-Expected<const gl::Program*> Renderer::flatProgram() {
+Expected<const Renderer::FlatProgram*> Renderer::flatProgram() {
   if (!flat_) {
     auto source = assembleUtilityProgram(shaders_, "flat");
     if (!source) return source.error();
     auto linked = gl::Program::link("flat", source->vertex, source->fragment);
     if (!linked) return linked.error();
-    flat_ = std::make_unique<gl::Program>(std::move(linked.value()));
+    const GLint clip = linked->uniform("clipFromLocal"), color = linked->uniform("color");
+    flat_ = std::make_unique<FlatProgram>(FlatProgram{std::move(linked.value()), clip, color});
   }
   return flat_.get();
 }
 
-void Renderer::drawFlat(const gl::Program& flat, const GpuMesh& mesh,
-                        const glm::dmat4& clipFromLocal, glm::vec3 color) const {
+void Renderer::drawFlat(const FlatProgram& flat, const GpuMesh& mesh,
+                        const glm::dmat4& clipFromLocal, glm::vec3 color) {
   const glm::mat4 matrix(clipFromLocal);
-  glUniformMatrix4fv(flat.uniform("clipFromLocal"), 1, GL_FALSE, glm::value_ptr(matrix));
-  glUniform3fv(flat.uniform("color"), 1, glm::value_ptr(color));
+  glUniformMatrix4fv(flat.clipFromLocal, 1, GL_FALSE, glm::value_ptr(matrix));
+  glUniform3fv(flat.color, 1, glm::value_ptr(color));
   glBindVertexArray(mesh.vertexArray.id());
   glDrawElements(GL_TRIANGLES, mesh.indexCount, GL_UNSIGNED_INT, nullptr);
+}
+
+Status Renderer::drawUnlit(const Scene& scene, const Camera& camera, const Viewport& viewport) {
+  auto flat = flatProgram();
+  if (!flat) return flat.error();
+  glViewport(viewport.x, viewport.y, viewport.width, viewport.height);
+  glScissor(viewport.x, viewport.y, viewport.width, viewport.height);
+  glEnable(GL_SCISSOR_TEST);
+  glClearColor(float(scene.background.r), float(scene.background.g), float(scene.background.b),
+               1.0f);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  glDisable(GL_SCISSOR_TEST);
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LESS);
+  glEnable(GL_CULL_FACE);
+  glUseProgram((*flat)->program.id());
+  const glm::dmat4 clip = clipFromWorld(camera, viewport);
+  for (const Draw& draw : scene.draws)
+    drawFlat(**flat, meshes_[draw.mesh], clip * draw.worldFromLocal,
+             glm::vec3(scene.materials[draw.material].constants.baseColor));
+  glBindVertexArray(0);
+  glUseProgram(0);
+  return success();
 }
 
 Status Renderer::drawWireframe(const Scene& scene, const Camera& camera, const Viewport& viewport,
@@ -235,7 +259,7 @@ Status Renderer::drawWireframe(const Scene& scene, const Camera& camera, const V
   auto flat = flatProgram();
   if (!flat) return flat.error();
   glViewport(viewport.x, viewport.y, viewport.width, viewport.height);
-  glUseProgram((*flat)->id());
+  glUseProgram((*flat)->program.id());
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LEQUAL);
   glDisable(GL_CULL_FACE);
@@ -261,7 +285,7 @@ Status Renderer::drawMarkers(const std::vector<glm::dvec3>& positions,
   if (!flat) return flat.error();
   if (!marker_) marker_ = uploadMesh(uvSphere(1.0, 12, 6));
   glViewport(viewport.x, viewport.y, viewport.width, viewport.height);
-  glUseProgram((*flat)->id());
+  glUseProgram((*flat)->program.id());
   glEnable(GL_DEPTH_TEST);
   glEnable(GL_CULL_FACE);
   const glm::dmat4 clip = clipFromWorld(camera, viewport);

@@ -46,6 +46,9 @@ class Renderer {
   Status draw(const Scene& scene, const Camera& camera, ShadingModel model,
               const Viewport& viewport);
 
+  // The cost floor: clears and draws every draw in its base colour, with no lighting at all.
+  Status drawUnlit(const Scene& scene, const Camera& camera, const Viewport& viewport);
+
   // Draws every triangle's edges in one colour over what is in the viewport.
   Status drawWireframe(const Scene& scene, const Camera& camera, const Viewport& viewport,
                        glm::vec3 color);
@@ -69,15 +72,20 @@ class Renderer {
   };
 
   Expected<const CompiledProgram*> program(const ProgramVariant& variant);
-  Expected<const gl::Program*> flatProgram();
+  // The unlit program and its two uniforms.
+  struct FlatProgram {
+    gl::Program program;
+    GLint clipFromLocal, color;
+  };
+  Expected<const FlatProgram*> flatProgram();
   static GpuMesh uploadMesh(const Mesh& mesh);
-  void drawFlat(const gl::Program& program, const GpuMesh& mesh, const glm::dmat4& clipFromLocal,
-                glm::vec3 color) const;
+  static void drawFlat(const FlatProgram& flat, const GpuMesh& mesh,
+                       const glm::dmat4& clipFromLocal, glm::vec3 color);
 
   std::vector<ShaderFile> shaders_;
   std::map<ProgramVariant, std::unique_ptr<CompiledProgram>> programs_;
   std::vector<GpuMesh> meshes_;
-  std::unique_ptr<gl::Program> flat_;
+  std::unique_ptr<FlatProgram> flat_;
   std::optional<GpuMesh> marker_;
 };
 

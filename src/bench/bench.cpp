@@ -1,0 +1,494 @@
+// SPDX-License-Identifier: MIT
+#include "bench/bench.h"
+
+#include "bench/exact_sphere.h"
+#include "bench/lobe_studies.h"
+#include "core/atomic_file.h"
+#include "gl/render_target.h"
+#include "image/png.h"
+#include "render/renderer.h"
+#include "scene/shapes.h"
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <optional>
+#include <sstream>
+#include <thread>
+
+namespace illum {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// The programs measured; "flat" is the unlit cost floor.
+struct Program {
+  std::string name;
+  std::optional<ShadingModel> model;  // none: flat
+};
+
+const std::vector<Program>& programs() {
+  static const std::vector<Program> all = {{"flat", std::nullopt},
+                                           {"gouraud", ShadingModel::Gouraud},
+                                           {"gouraud-blinn", ShadingModel::GouraudBlinn},
+                                           {"phong", ShadingModel::Phong},
+                                           {"blinn", ShadingModel::Blinn}};
+  return all;
+}
+
+constexpr double kRadius = 1.0;
+// Marks pixels no triangle covered, in the float target: no lit value is negative.
+const glm::dvec3 kUncovered(-1.0);
+
+lighting::MaterialConstants benchMaterial(double shininess) {
+  lighting::MaterialConstants material;
+  material.baseColor = {0.8, 0.4, 0.3};
+  material.kAmbient = 0.1;
+  material.kDiffuse = 0.5;
+  material.kSpecular = 0.4;
+  material.shininess = shininess;
+  return material;
+}
+
+// A sphere covering about a third of the frame, lit by `lights` point lights spread over the
+// front, their total intensity 1.2 whatever their number.
+Scene benchScene(int segments, int lights, double shininess) {
+  Scene scene;
+  scene.meshes.push_back(uvSphere(kRadius, segments, std::max(2, segments / 2)));
+  scene.materials.push_back({"bench", benchMaterial(shininess), false});
+  scene.draws.push_back({0, 0, glm::dmat4(1.0)});
+  scene.ambient = glm::dvec3(1.0);
+  scene.background = kUncovered;
+  for (int j = 0; j < lights; ++j) {
+    const double azimuth = glm::radians(-50.0 + 100.0 * (j + 0.5) / lights);
+    const double elevation = glm::radians(15.0 + 45.0 * double((j * 5) % lights) / lights);
+    const glm::dvec3 direction(std::cos(elevation) * std::sin(azimuth), std::sin(elevation),
+                               std::cos(elevation) * std::cos(azimuth));
+    scene.lights.push_back({"bench", 5.0 * direction, {1, 1, 1}, 1.2 / lights});
+  }
+  Camera camera;
+  camera.yfov = glm::radians(40.0);
+  camera.znear = 0.5;
+  camera.zfar = 20.0;
+  const double distance = kRadius / (0.87 * std::tan(0.5 * camera.yfov));
+  camera.worldFromCamera = glm::inverse(
+      glm::lookAt(glm::dvec3(0.0, 0.0, distance), glm::dvec3(0.0), glm::dvec3(0.0, 1.0, 0.0)));
+  scene.camera = camera;
+  return scene;
+}
+
+double percentile(std::vector<double> values, double p) {
+  if (values.empty()) return 0.0;
+  std::sort(values.begin(), values.end());
+  const double at = p * double(values.size() - 1);
+  const std::size_t below = std::size_t(std::floor(at));
+  const std::size_t above = std::min(below + 1, values.size() - 1);
+  return values[below] + (at - double(below)) * (values[above] - values[below]);
+}
+
+struct Timing {
+  double medianA = 0.0, p10A = 0.0, p90A = 0.0, medianB = 0.0, ratio = 0.0, firstA = 0.0;
+};
+
+// Frames of A and B in alternation (A, B, A, B, ...) in this one process: on a shared machine
+// the ratio of neighbours stays within a few percent while plain timings wander by 3-5x.
+Timing alternate(const std::function<void()>& a, const std::function<void()>& b, int pairs) {
+  const auto timed = [](const std::function<void()>& frame) {
+    const auto start = Clock::now();
+    frame();
+    glFinish();
+    return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+  };
+  Timing timing;
+  timing.firstA = timed(a);
+  timed(b);
+  std::vector<double> as, bs, ratios;
+  for (int i = 0; i < pairs; ++i) {
+    as.push_back(timed(a));
+    bs.push_back(timed(b));
+    ratios.push_back(as.back() / bs.back());
+  }
+  timing.medianA = percentile(as, 0.5);
+  timing.p10A = percentile(as, 0.1);
+  timing.p90A = percentile(as, 0.9);
+  timing.medianB = percentile(bs, 0.5);
+  timing.ratio = percentile(ratios, 0.5);
+  return timing;
+}
+
+struct Accuracy {
+  double rmse = 0.0, maxError = 0.0, p99 = 0.0, badShare = 0.0, highlightKept = 0.0;
+  std::size_t pixels = 0;
+};
+
+// Levels of 8 bits between a float frame and the exact answer, on pixels inside both the
+// exact silhouette (by 1.5 pixels) and the mesh.
+Accuracy compare(const std::vector<float>& frame, const bench::ExactFrame& exact,
+                 const std::vector<float>& specularFrame, const bench::ExactFrame& exactSpecular) {
+  Accuracy accuracy;
+  std::vector<double> worst;
+  double sum2 = 0.0, peakFrame = 0.0, peakExact = 0.0;
+  for (std::size_t i = 0; i < exact.interior.size(); ++i) {
+    if (!exact.interior[i] || frame[4 * i] < -0.5f) continue;
+    double pixelWorst = 0.0;
+    for (int c = 0; c < 3; ++c) {
+      const double a = std::clamp(double(frame[4 * i + c]), 0.0, 1.0) * 255.0;
+      const double b = std::clamp(exact.color[i][c], 0.0, 1.0) * 255.0;
+      sum2 += (a - b) * (a - b);
+      pixelWorst = std::max(pixelWorst, std::abs(a - b));
+    }
+    worst.push_back(pixelWorst);
+    if (!specularFrame.empty()) {
+      // The highlight unclamped: a normalized peak is far above 1.
+      peakFrame = std::max(peakFrame, double(specularFrame[4 * i + 1]));
+      peakExact = std::max(peakExact, exactSpecular.color[i].g);
+    }
+  }
+  accuracy.pixels = worst.size();
+  if (worst.empty()) return accuracy;
+  accuracy.rmse = std::sqrt(sum2 / (3.0 * double(worst.size())));
+  accuracy.maxError = *std::max_element(worst.begin(), worst.end());
+  accuracy.p99 = percentile(worst, 0.99);
+  accuracy.badShare =
+      double(std::count_if(worst.begin(), worst.end(), [](double e) { return e > 2.0; })) /
+      double(worst.size());
+  accuracy.highlightKept = peakExact > 0.0 ? peakFrame / peakExact : 0.0;
+  return accuracy;
+}
+
+std::string glText(GLenum name) {
+  const auto* value = reinterpret_cast<const char*>(glGetString(name));
+  return value ? value : "?";
+}
+
+std::string cpuName() {
+  std::ifstream info("/proc/cpuinfo");
+  for (std::string line; std::getline(info, line);)
+    if (line.rfind("model name", 0) == 0) return line.substr(line.find(':') + 2);
+  return "unknown";
+}
+
+std::string quoted(const std::string& text) {
+  return "\"" + text + "\"";
+}
+
+Status writeText(const std::filesystem::path& path, const std::string& text) {
+  return writeFileAtomically(path, std::vector<std::uint8_t>(text.begin(), text.end()));
+}
+
+// Everything a cell needs, uploaded once per tessellation and light count.
+class Bench {
+ public:
+  explicit Bench(const std::function<void(const std::string&)>& log) : log_(log) {}
+
+  Status run(const BenchJob& job);
+
+ private:
+  struct Cell {
+    std::string program;
+    std::size_t triangles;
+    int segments, lights, width, height;
+    Timing timing;
+    Accuracy accuracy;
+  };
+
+  Status measure(int segments, int lights, int width, int height, int pairs, bool withError);
+  const bench::ExactFrame& exact(const Scene& scene, int width, int height, bool blinn,
+                                 bool specularOnly);
+  Status targets(const BenchJob& job, std::ostringstream& csv);
+
+  const std::function<void(const std::string&)>& log_;
+  std::vector<Cell> cells_;
+  std::map<std::tuple<int, int, int, bool, bool, double>, bench::ExactFrame> exact_;
+  std::size_t cellsTotal_ = 0;
+};
+
+const bench::ExactFrame& Bench::exact(const Scene& scene, int width, int height, bool blinn,
+                                      bool specularOnly) {
+  const auto key = std::tuple{int(scene.lights.size()),
+                              width,
+                              height,
+                              blinn,
+                              specularOnly,
+                              scene.materials[0].constants.shininess};
+  auto found = exact_.find(key);
+  if (found == exact_.end()) {
+    lighting::MaterialConstants material = scene.materials[0].constants;
+    if (specularOnly) material.kAmbient = material.kDiffuse = 0.0;
+    found = exact_
+                .emplace(key, bench::exactSphere(kRadius, material, scene, *scene.camera, width,
+                                                 height, blinn))
+                .first;
+  }
+  return found->second;
+}
+
+Status Bench::measure(int segments, int lights, int width, int height, int pairs, bool withError) {
+  const Scene scene = benchScene(segments, lights, 32.0);
+  Scene specular = scene;
+  specular.materials[0].constants.kAmbient = specular.materials[0].constants.kDiffuse = 0.0;
+  Renderer renderer;
+  renderer.upload(scene);
+  for (ShadingModel model : kAllShadingModels)
+    if (Status status = renderer.prepare(scene, model); !status) return status;
+  auto target = gl::RenderTarget::create(width, height, gl::ColorFormat::Rgba8);
+  if (!target) return target.error();
+  auto floatTarget = gl::RenderTarget::create(width, height, gl::ColorFormat::Rgba32F);
+  if (!floatTarget) return floatTarget.error();
+  const Camera& camera = *scene.camera;
+  const Viewport viewport{0, 0, width, height};
+  const auto flat = [&] {
+    target->bind();
+    (void)renderer.drawUnlit(scene, camera, viewport);
+  };
+  for (const Program& program : programs()) {
+    Cell cell{
+        program.name, scene.meshes[0].triangleCount(), segments, lights, width, height, {}, {}};
+    Status status = success();
+    const auto frame = [&] {
+      target->bind();
+      status = program.model ? renderer.draw(scene, camera, *program.model, viewport)
+                             : renderer.drawUnlit(scene, camera, viewport);
+    };
+    cell.timing = alternate(frame, flat, pairs);
+    if (!status) return status;
+    if (withError) {
+      const bool blinn = program.model && usesBlinnLobe(*program.model);
+      floatTarget->bind();
+      if (program.model) {
+        if (Status s = renderer.draw(scene, camera, *program.model, viewport); !s) return s;
+      } else if (Status s = renderer.drawUnlit(scene, camera, viewport); !s) {
+        return s;
+      }
+      const std::vector<float> pixels = floatTarget->readRgba32F();
+      std::vector<float> specularPixels;
+      if (program.model) {
+        floatTarget->bind();
+        if (Status s = renderer.draw(specular, camera, *program.model, viewport); !s) return s;
+        specularPixels = floatTarget->readRgba32F();
+      }
+      cell.accuracy = compare(pixels, exact(scene, width, height, blinn, false), specularPixels,
+                              exact(scene, width, height, blinn, true));
+    }
+    cells_.push_back(cell);
+    char line[200];
+    std::snprintf(line, sizeof line,
+                  "bench: [%zu/%zu] %-13s %7zu triangles %2d lights %4dx%-4d %8.2f ms  x%.2f flat"
+                  "  rmse %.2f  highlight %.2f",
+                  cells_.size(), cellsTotal_, program.name.c_str(), cell.triangles, lights, width,
+                  height, cell.timing.medianA, cell.timing.ratio, cell.accuracy.rmse,
+                  cell.accuracy.highlightKept);
+    log_(line);
+  }
+  return success();
+}
+
+Status Bench::targets(const BenchJob& job, std::ostringstream& csv) {
+  // The probe's setting: 1080p, a 9.8k-triangle sphere over a third of the frame.
+  const int width = 1920, height = 1080, segments = 70;
+  csv << "figure,value,target\n";
+  const int pairs = job.quick ? 8 : 20;
+  auto target = gl::RenderTarget::create(width, height, gl::ColorFormat::Rgba8);
+  if (!target) return target.error();
+  const Viewport viewport{0, 0, width, height};
+  std::map<int, std::unique_ptr<Renderer>> renderers;
+  std::map<int, Scene> scenes;
+  for (int lights : {1, 4, 8}) {
+    scenes[lights] = benchScene(segments, lights, 32.0);
+    renderers[lights] = std::make_unique<Renderer>();
+    renderers[lights]->upload(scenes[lights]);
+  }
+  const auto drawer = [&](int lights, std::optional<ShadingModel> model) {
+    return std::function<void()>([&, lights, model] {
+      target->bind();
+      if (model)
+        (void)renderers[lights]->draw(scenes[lights], *scenes[lights].camera, *model, viewport);
+      else
+        (void)renderers[lights]->drawUnlit(scenes[lights], *scenes[lights].camera, viewport);
+    });
+  };
+  for (auto [lights, goal] : {std::pair{1, 2.35}, {4, 4.1}, {8, 6.1}}) {
+    const Timing t =
+        alternate(drawer(lights, ShadingModel::Phong), drawer(lights, std::nullopt), pairs);
+    csv << "phong/flat " << lights << " lights," << t.ratio << ",<= " << goal << "\n";
+  }
+  const Timing blinn =
+      alternate(drawer(4, ShadingModel::Blinn), drawer(4, ShadingModel::Phong), pairs);
+  csv << "blinn/phong 4 lights," << blinn.ratio << ",<= 1.0\n";
+  const Timing lightCost =
+      alternate(drawer(1, ShadingModel::Phong), drawer(8, ShadingModel::Phong), pairs);
+  csv << "phong 1 light/8 lights," << lightCost.ratio << ",<= 0.4\n";
+
+  // PNG encoding and capture: a real 4-light Phong frame.
+  drawer(4, ShadingModel::Phong)();
+  const Image frame{width, height, target->readRgba8()};
+  std::vector<double> encode, capture;
+  for (int i = 0; i < 5; ++i) {
+    auto start = Clock::now();
+    const auto png = encodePng(frame, false);
+    encode.push_back(std::chrono::duration<double, std::milli>(Clock::now() - start).count());
+    start = Clock::now();
+    drawer(4, ShadingModel::Phong)();
+    const Image captured{width, height, target->readRgba8()};
+    (void)encodePng(captured, false);
+    capture.push_back(std::chrono::duration<double, std::milli>(Clock::now() - start).count());
+  }
+  csv << "png encode 1080p ms," << percentile(encode, 0.5) << ",<= 40\n";
+  csv << "capture 1080p 4-light phong fps," << 1000.0 / percentile(capture, 0.5) << ",>= 13\n";
+
+  // A whole `illum render` process for one 1080p frame, with Mesa's shader cache warm.
+  if (!job.executable.empty()) {
+    const auto folder = job.out / "process-frame";
+    const std::string command = "'" + job.executable.string() +
+                                "' render --model phong --size 1920x1080 --out '" +
+                                folder.string() + "' >/dev/null 2>&1";
+    std::vector<double> seconds;
+    for (int i = 0; i < 4; ++i) {
+      const auto start = Clock::now();
+      if (std::system(command.c_str()) != 0)
+        return Error{ErrorKind::GlFailure, "bench", "the child illum render failed"};
+      if (i > 0) seconds.push_back(std::chrono::duration<double>(Clock::now() - start).count());
+    }
+    std::error_code ec;
+    std::filesystem::remove_all(folder, ec);
+    csv << "one illum render process 1080p s," << percentile(seconds, 0.5) << ",<= 0.35\n";
+  }
+  return success();
+}
+
+Status Bench::run(const BenchJob& job) {
+  std::error_code ec;
+  std::filesystem::create_directories(job.out, ec);
+  if (ec || !std::filesystem::is_directory(job.out))
+    return Error{ErrorKind::OutputFailed, job.out.string(), "cannot create the output folder"};
+  const std::string renderer = glText(GL_RENDERER), version = glText(GL_VERSION);
+  const std::string mesa =
+      version.find("Mesa") != std::string::npos ? version.substr(version.find("Mesa")) : version;
+  const char* threadsEnv = std::getenv("LP_NUM_THREADS");
+  const std::string threads =
+      threadsEnv ? threadsEnv : std::to_string(std::thread::hardware_concurrency());
+
+  // Triangles: about 100, 1k, 10k, 100k and (full run only) 1M.
+  const std::vector<int> segments =
+      job.quick ? std::vector<int>{10, 32, 100, 316} : std::vector<int>{10, 32, 100, 316, 1000};
+  const std::vector<int> lights = {1, 4, 8, 16};
+  const std::vector<std::pair<int, int>> sizes =
+      job.quick ? std::vector<std::pair<int, int>>{{640, 360}}
+                : std::vector<std::pair<int, int>>{{640, 360}, {1280, 720}, {1920, 1080}};
+  const int pairs = job.quick ? 4 : 15;
+  cellsTotal_ = segments.size() * lights.size() * sizes.size() * programs().size();
+  log_("bench: " + renderer + ", " + version + (job.quick ? "; quick matrix" : "; full matrix"));
+
+  // Mesa 22.3's llvmpipe answers about 0 for GL_TIME_ELAPSED: say so rather than use it.
+  {
+    const Scene scene = benchScene(100, 4, 32.0);
+    Renderer r;
+    r.upload(scene);
+    auto target = gl::RenderTarget::create(640, 360, gl::ColorFormat::Rgba8);
+    if (!target) return target.error();
+    auto query = gl::Query::create();
+    const auto start = Clock::now();
+    glBeginQuery(GL_TIME_ELAPSED, query.id());
+    target->bind();
+    (void)r.draw(scene, *scene.camera, ShadingModel::Phong, {0, 0, 640, 360});
+    glEndQuery(GL_TIME_ELAPSED);
+    glFinish();
+    const double wall = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+    GLuint64 nanoseconds = 0;
+    glGetQueryObjectui64v(query.id(), GL_QUERY_RESULT, &nanoseconds);
+    char line[200];
+    std::snprintf(line, sizeof line, "bench: GL_TIME_ELAPSED read %.3f ms for a %.2f ms frame: %s",
+                  double(nanoseconds) * 1e-6, wall,
+                  double(nanoseconds) * 1e-6 > 0.1 * wall
+                      ? "usable, but wall time is what is reported"
+                      : "unusable here; wall time around glFinish is used");
+    log_(line);
+  }
+
+  for (auto [width, height] : sizes)
+    for (int segment : segments)
+      for (int count : lights)
+        if (Status status = measure(segment, count, width, height, pairs, true); !status)
+          return status;
+
+  std::ostringstream csv;
+  csv << "program,triangles,segments,lights,width,height,shininess,ms_median,ms_p10,ms_p90,"
+         "first_frame_ms,ratio_to_flat,rmse,max_error,p99_error,bad_pixel_share,highlight_kept,"
+         "renderer,mesa_version,cpu,threads\n";
+  for (const Cell& cell : cells_) {
+    csv << cell.program << ',' << cell.triangles << ',' << cell.segments << ',' << cell.lights
+        << ',' << cell.width << ',' << cell.height << ",32," << cell.timing.medianA << ','
+        << cell.timing.p10A << ',' << cell.timing.p90A << ',' << cell.timing.firstA << ','
+        << cell.timing.ratio << ',' << cell.accuracy.rmse << ',' << cell.accuracy.maxError << ','
+        << cell.accuracy.p99 << ',' << cell.accuracy.badShare << ',' << cell.accuracy.highlightKept
+        << ',' << quoted(renderer) << ',' << quoted(mesa) << ',' << quoted(cpuName()) << ','
+        << threads << '\n';
+  }
+  if (Status status = writeText(job.out / "bench.csv", csv.str()); !status) return status;
+
+  // Highlight kept against tessellation, per shininess (error only, at 640x360, one light).
+  log_("bench: highlight kept against tessellation");
+  std::ostringstream highlight;
+  highlight << "program,segments,triangles,shininess,highlight_kept,rmse\n";
+  for (double n : {8.0, 32.0, 128.0, 512.0}) {
+    for (int segment : {16, 32, 64, 128, 256}) {
+      Scene scene = benchScene(segment, 1, n);
+      Scene specular = scene;
+      specular.materials[0].constants.kAmbient = specular.materials[0].constants.kDiffuse = 0.0;
+      Renderer r;
+      r.upload(scene);
+      auto target = gl::RenderTarget::create(640, 360, gl::ColorFormat::Rgba32F);
+      if (!target) return target.error();
+      for (ShadingModel model : {ShadingModel::Gouraud, ShadingModel::Phong}) {
+        target->bind();
+        if (Status s = r.draw(scene, *scene.camera, model, {0, 0, 640, 360}); !s) return s;
+        const auto pixels = target->readRgba32F();
+        target->bind();
+        if (Status s = r.draw(specular, *scene.camera, model, {0, 0, 640, 360}); !s) return s;
+        const auto specularPixels = target->readRgba32F();
+        const Accuracy a = compare(pixels, exact(scene, 640, 360, false, false), specularPixels,
+                                   exact(scene, 640, 360, false, true));
+        highlight << nameOf(model) << ',' << segment << ',' << scene.meshes[0].triangleCount()
+                  << ',' << n << ',' << a.highlightKept << ',' << a.rmse << '\n';
+      }
+    }
+  }
+  if (Status status = writeText(job.out / "highlight.csv", highlight.str()); !status) return status;
+
+  log_("bench: the Blinn exponent rule and the model's albedo (numerical integration)");
+  std::ostringstream rule;
+  rule << "psi_degrees,error_m4,best_m,error_best_m\n";
+  for (const auto& p : bench::blinnExponentRule(32.0))
+    rule << p.psiDegrees << ',' << p.errorAt4 << ',' << p.bestM << ',' << p.errorAtBest << '\n';
+  if (Status status = writeText(job.out / "blinn_rule.csv", rule.str()); !status) return status;
+  std::ostringstream albedo;
+  albedo << "incidence_degrees,diffuse_kd1,specular_n8,specular_n32,specular_n128\n";
+  for (const auto& p : bench::directionalAlbedo({8.0, 32.0, 128.0}))
+    albedo << p.incidenceDegrees << ',' << p.diffuse << ',' << p.specular[0] << ',' << p.specular[1]
+           << ',' << p.specular[2] << '\n';
+  if (Status status = writeText(job.out / "albedo.csv", albedo.str()); !status) return status;
+
+  log_("bench: performance targets at 1920x1080");
+  std::ostringstream targetCsv;
+  if (Status status = targets(job, targetCsv); !status) return status;
+  if (Status status = writeText(job.out / "targets.csv", targetCsv.str()); !status) return status;
+  std::istringstream lines(targetCsv.str());
+  for (std::string line; std::getline(lines, line);) log_("bench:   " + line);
+  log_("bench: wrote bench.csv, highlight.csv, blinn_rule.csv, albedo.csv and targets.csv to " +
+       job.out.string());
+  return success();
+}
+
+}  // namespace
+
+Status runBench(const BenchJob& job, const std::function<void(const std::string&)>& log) {
+  Bench bench(log);
+  return bench.run(job);
+}
+
+}  // namespace illum

@@ -1,0 +1,179 @@
+// SPDX-License-Identifier: MIT
+// `illum bench --quick` as CI runs it: the CSV is complete and its figures make sense. No
+// timing is asserted except one ordering that holds by a wide margin.
+#include "test_support.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+namespace illum {
+namespace {
+
+// Splits a CSV line, keeping quoted fields (the renderer string has commas) whole.
+std::vector<std::string> fields(const std::string& line) {
+  std::vector<std::string> out(1);
+  bool quoted = false;
+  for (char c : line) {
+    if (c == '"')
+      quoted = !quoted;
+    else if (c == ',' && !quoted)
+      out.emplace_back();
+    else
+      out.back() += c;
+  }
+  return out;
+}
+
+using Row = std::map<std::string, std::string>;
+
+std::vector<Row> readCsv(const std::filesystem::path& path) {
+  std::ifstream file(path);
+  std::string line;
+  std::getline(file, line);
+  const auto header = fields(line);
+  std::vector<Row> rows;
+  while (std::getline(file, line)) {
+    const auto values = fields(line);
+    EXPECT_EQ(values.size(), header.size()) << path << ": " << line;
+    Row row;
+    for (std::size_t i = 0; i < header.size() && i < values.size(); ++i) row[header[i]] = values[i];
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+double number(const Row& row, const std::string& column) {
+  return std::stod(row.at(column));
+}
+
+class Bench : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+#if defined(__SANITIZE_ADDRESS__)
+    GTEST_SKIP() << "timings mean nothing under AddressSanitizer; the release run checks them";
+#endif
+    scratch_ = new test::ScratchDir;
+    result_ = new test::ProcessResult(
+        test::runIllum({"bench", "--quick", "--out", scratch_->path().string()}, "timeout 280"));
+  }
+  static void TearDownTestSuite() {
+    delete scratch_;
+    delete result_;
+  }
+  void SetUp() override {
+#if defined(__SANITIZE_ADDRESS__)
+    GTEST_SKIP() << "timings mean nothing under AddressSanitizer; the release run checks them";
+#endif
+    ASSERT_EQ(result_->exitCode, 0) << result_->output;
+  }
+  static test::ScratchDir* scratch_;
+  static test::ProcessResult* result_;
+};
+
+test::ScratchDir* Bench::scratch_ = nullptr;
+test::ProcessResult* Bench::result_ = nullptr;
+
+TEST_F(Bench, CsvHasEveryCellAndColumn) {
+  const auto rows = readCsv(scratch_->path() / "bench.csv");
+  EXPECT_EQ(rows.size(), 5u * 4u * 4u * 1u);  // programs x tessellations x light counts x sizes
+  for (const Row& row : rows) {
+    for (const char* column : {"program", "triangles", "lights", "width", "height", "ms_median",
+                               "ratio_to_flat", "rmse", "max_error", "p99_error", "bad_pixel_share",
+                               "highlight_kept", "renderer", "mesa_version", "cpu", "threads"})
+      EXPECT_FALSE(row.at(column).empty()) << column;
+    for (const char* column : {"ms_median", "ratio_to_flat", "rmse", "max_error", "p99_error"})
+      EXPECT_TRUE(std::isfinite(number(row, column)) && number(row, column) >= 0.0) << column;
+  }
+  EXPECT_NE(result_->output.find("bench: [80/80]"), std::string::npos) << "no progress shown";
+}
+
+TEST_F(Bench, GouraudErrorFallsAsTessellationRises) {
+  std::map<std::pair<int, std::string>, std::vector<std::pair<int, double>>> series;
+  for (const Row& row : readCsv(scratch_->path() / "bench.csv"))
+    if (row.at("program") == "gouraud" || row.at("program") == "gouraud-blinn")
+      series[{int(number(row, "lights")), row.at("program")}].push_back(
+          {int(number(row, "triangles")), number(row, "rmse")});
+  ASSERT_EQ(series.size(), 8u);
+  for (auto& [key, points] : series) {
+    std::sort(points.begin(), points.end());
+    for (std::size_t i = 1; i < points.size(); ++i)
+      EXPECT_LT(points[i].second, points[i - 1].second)
+          << key.second << ", " << key.first << " lights: " << points[i].first << " triangles";
+  }
+}
+
+TEST_F(Bench, PerPixelErrorNeverExceedsGouraudsAtEqualTessellation) {
+  std::map<std::tuple<std::string, int, int>, double> rmse;
+  for (const Row& row : readCsv(scratch_->path() / "bench.csv"))
+    rmse[{row.at("program"), int(number(row, "triangles")), int(number(row, "lights"))}] =
+        number(row, "rmse");
+  std::size_t compared = 0;
+  for (const auto& [key, value] : rmse) {
+    const auto& [program, triangles, lights] = key;
+    if (program == "phong") {
+      EXPECT_LE(value, rmse.at({"gouraud", triangles, lights})) << triangles;
+    }
+    if (program == "blinn") {
+      EXPECT_LE(value, rmse.at({"gouraud-blinn", triangles, lights})) << triangles;
+    }
+    compared += program == "phong" || program == "blinn";
+  }
+  EXPECT_EQ(compared, 32u);
+}
+
+TEST_F(Bench, TheFloorIsTheCheapest) {
+  // From the alternating-frame ratios, the figures that stay stable on a shared machine.
+  // Frames under a millisecond (about 100 triangles, where flat and Gouraud both write one
+  // interpolated colour per fragment) are dominated by fixed per-frame costs and scatter by
+  // 20% either way, so a cell is held to 0.85 only when the floor itself takes 1 ms or more;
+  // across the matrix every lit program must cost more than the floor.
+  std::map<std::string, std::vector<double>> ratios;
+  for (const Row& row : readCsv(scratch_->path() / "bench.csv")) {
+    if (row.at("program") == "flat") continue;
+    const double ratio = number(row, "ratio_to_flat");
+    ratios[row.at("program")].push_back(ratio);
+    if (number(row, "ms_median") / ratio >= 1.0) {
+      EXPECT_GE(ratio, 0.85) << row.at("program") << " at " << row.at("triangles") << " triangles, "
+                             << row.at("lights") << " lights";
+    }
+  }
+  ASSERT_EQ(ratios.size(), 4u);
+  for (auto& [program, values] : ratios) {
+    std::sort(values.begin(), values.end());
+    EXPECT_GT(values[values.size() / 2], 1.0) << program;
+  }
+}
+
+TEST_F(Bench, TheModelStudiesMatchStability) {
+  // shared/STABILITY.md: with m = 4 the Blinn lobe is off by 11% at 60 degrees and 27% at 90;
+  // the specular albedo at 80 degrees for n = 32 is 1.08.
+  for (const Row& row : readCsv(scratch_->path() / "blinn_rule.csv")) {
+    if (number(row, "psi_degrees") == 60.0) {
+      EXPECT_NEAR(number(row, "error_m4"), 0.11, 0.02);
+    }
+    if (number(row, "psi_degrees") == 90.0) {
+      EXPECT_NEAR(number(row, "error_m4"), 0.27, 0.03);
+    }
+    if (number(row, "psi_degrees") == 0.0) {
+      EXPECT_NEAR(number(row, "best_m"), 4.0, 0.1);
+    }
+  }
+  for (const Row& row : readCsv(scratch_->path() / "albedo.csv")) {
+    if (number(row, "incidence_degrees") == 0.0) {
+      EXPECT_NEAR(number(row, "specular_n32"), 1.0, 0.01);
+    }
+    if (number(row, "incidence_degrees") == 80.0) {
+      EXPECT_NEAR(number(row, "specular_n32"), 1.08, 0.02);
+    }
+    EXPECT_NEAR(number(row, "diffuse_kd1"), 3.14159, 1e-4);
+  }
+  EXPECT_EQ(readCsv(scratch_->path() / "highlight.csv").size(), 40u);
+  EXPECT_EQ(readCsv(scratch_->path() / "targets.csv").size(), 8u);
+}
+
+}  // namespace
+}  // namespace illum
