@@ -66,8 +66,8 @@ float blinnLobe(vec3 N, vec3 L, vec3 V, float n) {
   vec3 halfway = L + V;
   float length2 = dot(halfway, halfway);
   if (length2 < MIN_HALFWAY_LENGTH2) return 0.0;  // V = -L: H does not exist
-  vec3 H = halfway * inversesqrt(length2);
-  return powGuarded(dot(N, H), n);
+  float NoH = dot(N, halfway) * inversesqrt(length2);  // H itself is never needed
+  return powGuarded(NoH, n);
 }
 
 // (8) Specular: S = f(n) lobe, with f = f_P or f_B when normalized and 1 otherwise;
@@ -86,18 +86,24 @@ vec3 safeNormalize(vec3 v, vec3 fallback) {
   return length2 > MIN_DIRECTION_LENGTH2 ? v * inversesqrt(length2) : fallback;
 }
 
-// The unit normal to shade with. Interpolation can cancel a normal out and a file can hold a
-// zero one; such a point is shaded as if it faced the eye rather than turning into NaN.
-vec3 shadingNormal(vec3 normal, vec3 positionView) {
-  return safeNormalize(normal, safeNormalize(-positionView, vec3(0.0, 0.0, 1.0)));
+// The unit vector from the shaded point to the eye at the origin. The eye's own position
+// has none; it is taken to look down -Z, as a view-space camera does.
+vec3 viewDirection(vec3 positionView) {
+  return safeNormalize(-positionView, vec3(0.0, 0.0, 1.0));
 }
 
-// (9) The sum over lights, with the eye at the origin and N of unit length:
+// The unit normal to shade with. Interpolation can cancel a normal out and a file can hold a
+// zero one; such a point is shaded as if it faced the eye (N = V) rather than turning NaN.
+vec3 shadingNormal(vec3 normal, vec3 V) {
+  return safeNormalize(normal, V);
+}
+
+// (9) The sum over lights, with the eye at the origin, N and V = viewDirection(positionView)
+// of unit length:
 //   I_out = I_a k_a C + sum_j I_in_j (k_d C max(N.L_j, 0) + k_s S_j)
 // The result is not clamped: clamping happens once, when the frame stores it.
 vec3 illuminate(Material material, vec3 ambientIntensity, PointLight lights[LIGHT_ARRAY_SIZE],
-                vec3 N, vec3 positionView, bool useBlinnLobe) {
-  vec3 V = safeNormalize(-positionView, N);
+                vec3 N, vec3 V, vec3 positionView, bool useBlinnLobe) {
   vec3 result = ambientTerm(ambientIntensity, material.kAmbient, material.baseColor);
   for (int j = 0; j < LIGHT_COUNT; ++j) {
     // A light exactly on the point has no direction; treat it as straight above.

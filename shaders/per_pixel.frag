@@ -12,8 +12,9 @@ uniform PointLight lights[LIGHT_ARRAY_SIZE];
 layout(location = 0) out vec4 fragColor;
 
 void main() {
-  vec3 N = shadingNormal(normalView, positionView);
+  vec3 V = viewDirection(positionView);
+  vec3 N = shadingNormal(normalView, V);
   if (DOUBLE_SIDED && !gl_FrontFacing) N = -N;
-  vec3 color = illuminate(material, ambientIntensity, lights, N, positionView, USE_BLINN_LOBE);
+  vec3 color = illuminate(material, ambientIntensity, lights, N, V, positionView, USE_BLINN_LOBE);
   fragColor = vec4(color, 1.0);  // unclamped: the framebuffer clamps, once
 }

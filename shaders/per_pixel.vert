@@ -13,6 +13,6 @@ out vec3 normalView;
 
 void main() {
   positionView = (viewFromLocal * vec4(position, 1.0)).xyz;
-  normalView = shadingNormal(normalViewFromLocal * normal, positionView);
+  normalView = shadingNormal(normalViewFromLocal * normal, viewDirection(positionView));
   gl_Position = clipFromLocal * vec4(position, 1.0);
 }

@@ -19,10 +19,11 @@ out vec3 colorBack;  // lit with -N for the back faces of double-sided materials
 
 void main() {
   vec3 positionView = (viewFromLocal * vec4(position, 1.0)).xyz;
-  vec3 N = shadingNormal(normalViewFromLocal * normal, positionView);
-  colorFront = illuminate(material, ambientIntensity, lights, N, positionView, USE_BLINN_LOBE);
+  vec3 V = viewDirection(positionView);
+  vec3 N = shadingNormal(normalViewFromLocal * normal, V);
+  colorFront = illuminate(material, ambientIntensity, lights, N, V, positionView, USE_BLINN_LOBE);
   colorBack = DOUBLE_SIDED
-      ? illuminate(material, ambientIntensity, lights, -N, positionView, USE_BLINN_LOBE)
+      ? illuminate(material, ambientIntensity, lights, -N, V, positionView, USE_BLINN_LOBE)
       : colorFront;
   gl_Position = clipFromLocal * vec4(position, 1.0);
 }

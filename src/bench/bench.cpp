@@ -323,6 +323,23 @@ Status Bench::targets(const BenchJob& job, std::ostringstream& csv) {
   const Timing lightCost =
       alternate(drawer(1, ShadingModel::Phong), drawer(8, ShadingModel::Phong), pairs);
   csv << "phong 1 light/8 lights," << lightCost.ratio << ",<= 0.4\n";
+  // What compiling the light count saves: the same 1- and 4-light frames from a loop
+  // bounded by a uniform over arrays of 16 (the design illum rejected).
+  for (int lights : {1, 4}) {
+    Renderer uniformLoop;
+    uniformLoop.useUniformLightLoop(true);
+    uniformLoop.upload(scenes[lights]);
+    const Timing loop = alternate(
+        drawer(lights, ShadingModel::Phong),
+        [&, lights] {
+          target->bind();
+          (void)uniformLoop.draw(scenes[lights], *scenes[lights].camera, ShadingModel::Phong,
+                                 viewport);
+        },
+        pairs);
+    csv << "phong " << lights << " light(s) compiled count/uniform loop," << loop.ratio
+        << ",< 1\n";
+  }
 
   // PNG encoding and capture: a real 4-light Phong frame.
   drawer(4, ShadingModel::Phong)();

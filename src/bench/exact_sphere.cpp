@@ -47,7 +47,8 @@ ExactFrame exactSphere(double radius, const lighting::MaterialConstants& materia
       const std::size_t i = std::size_t(y) * width + x;
       frame.covered[i] = true;
       frame.color[i] =
-          lighting::illuminate(material, lightsAndAmbient.ambient, lights, N, point, useBlinnLobe);
+          lighting::illuminate(material, lightsAndAmbient.ambient, lights, N,
+                                           lighting::viewDirection(point), point, useBlinnLobe);
       frame.interior[i] = radius - std::sqrt(miss2) > 1.5 * pixel;
     }
   }

@@ -39,8 +39,8 @@ double blinnLobe(dvec3 N, dvec3 L, dvec3 V, double n) {
   const dvec3 halfway = L + V;
   const double length2 = glm::dot(halfway, halfway);
   if (length2 < kMinHalfwayLength2) return 0.0;  // V = -L: H does not exist (STABILITY F3)
-  const dvec3 H = halfway / std::sqrt(length2);
-  return powGuarded(glm::dot(N, H), n);
+  const double NoH = glm::dot(N, halfway) / std::sqrt(length2);
+  return powGuarded(NoH, n);
 }
 
 double specularTerm(dvec3 N, dvec3 L, dvec3 V, double n, bool normalized, bool useBlinnLobe) {
@@ -57,14 +57,15 @@ dvec3 safeNormalize(dvec3 v, dvec3 fallback) {
   return length2 > kMinDirectionLength2 ? v / std::sqrt(length2) : fallback;
 }
 
-dvec3 shadingNormal(dvec3 normal, dvec3 positionView) {
-  return safeNormalize(normal, safeNormalize(-positionView, dvec3(0.0, 0.0, 1.0)));
+dvec3 viewDirection(dvec3 positionView) {
+  return safeNormalize(-positionView, dvec3(0.0, 0.0, 1.0));
 }
 
+dvec3 shadingNormal(dvec3 normal, dvec3 V) { return safeNormalize(normal, V); }
+
 dvec3 illuminate(const MaterialConstants& material, dvec3 ambientIntensity,
-                 const std::vector<PointLight>& lights, dvec3 N, dvec3 positionView,
+                 const std::vector<PointLight>& lights, dvec3 N, dvec3 V, dvec3 positionView,
                  bool useBlinnLobe) {
-  const dvec3 V = safeNormalize(-positionView, N);
   dvec3 result = ambientTerm(ambientIntensity, material.kAmbient, material.baseColor);
   for (const PointLight& light : lights) {
     // A light exactly on the point has no direction; treat it as straight above (F10).

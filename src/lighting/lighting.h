@@ -54,12 +54,14 @@ double blinnLobe(dvec3 N, dvec3 L, dvec3 V, double n);
 double specularTerm(dvec3 N, dvec3 L, dvec3 V, double n, bool normalized, bool useBlinnLobe);
 // normalize(v), or fallback where v has no direction
 dvec3 safeNormalize(dvec3 v, dvec3 fallback);
-// The unit normal to shade with; a normal with no direction faces the eye.
-dvec3 shadingNormal(dvec3 normal, dvec3 positionView);
+// The unit vector to the eye at the origin; at the eye itself, +Z.
+dvec3 viewDirection(dvec3 positionView);
+// The unit normal to shade with; a normal with no direction faces the eye (N = V).
+dvec3 shadingNormal(dvec3 normal, dvec3 V);
 // (9) I_out = I_a k_a C + sum_j I_in_j (k_d C max(N.L_j, 0) + k_s S_j), at positionView with
-// the eye at the origin. N must be unit length.
+// the eye at the origin. N and V = viewDirection(positionView) must be unit length.
 dvec3 illuminate(const MaterialConstants& material, dvec3 ambientIntensity,
-                 const std::vector<PointLight>& lights, dvec3 N, dvec3 positionView,
+                 const std::vector<PointLight>& lights, dvec3 N, dvec3 V, dvec3 positionView,
                  bool useBlinnLobe);
 
 }  // namespace illum::lighting

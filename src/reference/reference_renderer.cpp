@@ -72,14 +72,15 @@ Frame render(const Scene& scene, const Camera& camera, ShadingModel model, int w
     ViewSpaceDraw out;
     for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
       const dvec3 position(viewFromLocal * glm::dvec4(dvec3(mesh.positions[i]), 1.0));
-      const dvec3 N = lighting::shadingNormal(normalMatrix * dvec3(mesh.normals[i]), position);
+      const dvec3 V = lighting::viewDirection(position);
+      const dvec3 N = lighting::shadingNormal(normalMatrix * dvec3(mesh.normals[i]), V);
       out.positions.push_back(position);
       out.normals.push_back(N);
       if (isPerVertex(model)) {
         out.colorsFront.push_back(
-            lighting::illuminate(material.constants, scene.ambient, lights, N, position, blinn));
+            lighting::illuminate(material.constants, scene.ambient, lights, N, V, position, blinn));
         out.colorsBack.push_back(
-            lighting::illuminate(material.constants, scene.ambient, lights, -N, position, blinn));
+            lighting::illuminate(material.constants, scene.ambient, lights, -N, V, position, blinn));
       }
     }
     draws.push_back(std::move(out));
@@ -163,11 +164,12 @@ Frame render(const Scene& scene, const Camera& camera, ShadingModel model, int w
       frame.color[i] = interpolate(hit.front ? draw.colorsFront : draw.colorsBack);
     } else {
       const dvec3 position = interpolate(draw.positions);
-      dvec3 N = lighting::shadingNormal(interpolate(draw.normals), position);
+      const dvec3 V = lighting::viewDirection(position);
+      dvec3 N = lighting::shadingNormal(interpolate(draw.normals), V);
       if (!hit.front) N = -N;
       const Material& material = scene.materials[scene.draws[hit.draw].material];
       frame.color[i] =
-          lighting::illuminate(material.constants, scene.ambient, lights, N, position, blinn);
+          lighting::illuminate(material.constants, scene.ambient, lights, N, V, position, blinn);
     }
   }
   return frame;

@@ -17,10 +17,10 @@ namespace illum {
 struct Renderer::CompiledProgram {
   gl::Program program;
   GLint clipFromLocal, viewFromLocal, normalViewFromLocal, ambientIntensity;
-  GLint baseColor, kAmbient, kDiffuse, kSpecular, shininess, normalized;
+  GLint baseColor, kAmbient, kDiffuse, kSpecular, shininess, normalized, lightCount;
   std::vector<GLint> lightPosition, lightIntensity;
 
-  explicit CompiledProgram(gl::Program linked, int lightCount) : program(std::move(linked)) {
+  explicit CompiledProgram(gl::Program linked, int lightSlots) : program(std::move(linked)) {
     clipFromLocal = program.uniform("clipFromLocal");
     viewFromLocal = program.uniform("viewFromLocal");
     normalViewFromLocal = program.uniform("normalViewFromLocal");
@@ -31,7 +31,8 @@ struct Renderer::CompiledProgram {
     kSpecular = program.uniform("material.kSpecular");
     shininess = program.uniform("material.shininess");
     normalized = program.uniform("material.normalized");
-    for (int j = 0; j < lightCount; ++j) {
+    lightCount = program.uniform("lightCount");  // only in a uniform-loop variant
+    for (int j = 0; j < lightSlots; ++j) {
       const std::string light = "lights[" + std::to_string(j) + "].";
       lightPosition.push_back(program.uniform((light + "position").c_str()));
       lightIntensity.push_back(program.uniform((light + "intensity").c_str()));
@@ -91,7 +92,8 @@ Expected<const Renderer::CompiledProgram*> Renderer::program(const ProgramVarian
     error.subject.clear();
     return error;
   }
-  auto compiled = std::make_unique<CompiledProgram>(std::move(linked.value()), variant.lightCount);
+  auto compiled = std::make_unique<CompiledProgram>(
+      std::move(linked.value()), variant.uniformLightLoop ? int(kMaxLights) : variant.lightCount);
   const CompiledProgram* result = compiled.get();
   programs_.emplace(variant, std::move(compiled));
   return result;
@@ -168,7 +170,8 @@ Status Renderer::draw(const Scene& scene, const Camera& camera, ShadingModel mod
 
   for (const Draw& draw : scene.draws) {
     const Material& material = scene.materials[draw.material];
-    auto compiled = program({model, int(scene.lights.size()), material.doubleSided});
+    auto compiled = program({model, uniformLightLoop_ ? int(kMaxLights) : int(scene.lights.size()),
+                             material.doubleSided, uniformLightLoop_});
     if (!compiled) return compiled.error();
     const CompiledProgram& p = **compiled;
     glUseProgram(p.program.id());
@@ -191,6 +194,7 @@ Status Renderer::draw(const Scene& scene, const Camera& camera, ShadingModel mod
     glUniform1f(p.kSpecular, float(c.kSpecular));
     glUniform1f(p.shininess, float(c.shininess));
     glUniform1i(p.normalized, c.normalized ? 1 : 0);
+    if (p.lightCount >= 0) glUniform1i(p.lightCount, GLint(lightPositions.size()));
     for (std::size_t j = 0; j < lightPositions.size(); ++j) {
       glUniform3fv(p.lightPosition[j], 1, glm::value_ptr(lightPositions[j]));
       glUniform3fv(p.lightIntensity[j], 1, glm::value_ptr(lightIntensities[j]));

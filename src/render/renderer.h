@@ -57,6 +57,10 @@ class Renderer {
   Status drawMarkers(const std::vector<glm::dvec3>& positions, const std::vector<glm::vec3>& colors,
                      double radius, const Camera& camera, const Viewport& viewport);
 
+  // Benchmark only: draw with a loop bounded by a uniform over arrays of kMaxLights, instead
+  // of programs compiled for the scene's light count.
+  void useUniformLightLoop(bool enabled) { uniformLightLoop_ = enabled; }
+
   // Replaces the shader files and rebuilds every program the scene needs. If any fails to
   // compile, the old files and programs stay in use and the Error says where.
   Status reloadShaders(std::vector<ShaderFile> shaders, const Scene& scene);
@@ -86,6 +90,7 @@ class Renderer {
   std::map<ProgramVariant, std::unique_ptr<CompiledProgram>> programs_;
   std::vector<GpuMesh> meshes_;
   std::unique_ptr<FlatProgram> flat_;
+  bool uniformLightLoop_ = false;
   std::optional<GpuMesh> marker_;
 };
 

@@ -29,8 +29,13 @@ std::string header(GlslTarget target) {
 
 std::string variantConstants(const ProgramVariant& variant) {
   std::ostringstream out;
-  out << "#define LIGHT_COUNT " << variant.lightCount << "\n"
-      << "#define LIGHT_ARRAY_SIZE " << std::max(variant.lightCount, 1) << "\n"
+  if (variant.uniformLightLoop)
+    out << "uniform int lightCount;\n#define LIGHT_COUNT lightCount\n#define LIGHT_ARRAY_SIZE "
+        << kMaxLights << "\n";
+  else
+    out << "#define LIGHT_COUNT " << variant.lightCount << "\n"
+        << "#define LIGHT_ARRAY_SIZE " << std::max(variant.lightCount, 1) << "\n";
+  out
       << "#define USE_BLINN_LOBE " << (usesBlinnLobe(variant.model) ? "true" : "false") << "\n"
       << "#define DOUBLE_SIDED " << (variant.doubleSided ? "true" : "false") << "\n";
   return out.str();
@@ -39,8 +44,8 @@ std::string variantConstants(const ProgramVariant& variant) {
 }  // namespace
 
 bool ProgramVariant::operator<(const ProgramVariant& other) const {
-  return std::tie(model, lightCount, doubleSided) <
-         std::tie(other.model, other.lightCount, other.doubleSided);
+  return std::tie(model, lightCount, doubleSided, uniformLightLoop) <
+         std::tie(other.model, other.lightCount, other.doubleSided, other.uniformLightLoop);
 }
 
 Expected<std::vector<ShaderFile>> loadShaderFiles(const std::filesystem::path& folder) {

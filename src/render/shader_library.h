@@ -31,6 +31,9 @@ struct ProgramVariant {
   ShadingModel model = ShadingModel::Phong;
   int lightCount = 1;  // 0..kMaxLights
   bool doubleSided = false;
+  // The alternative the light count replaces: arrays of kMaxLights and a loop bounded by the
+  // uniform lightCount. Kept only so the benchmark can show what compiling the count saves.
+  bool uniformLightLoop = false;
 
   bool operator<(const ProgramVariant& other) const;
 };

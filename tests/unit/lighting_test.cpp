@@ -84,8 +84,9 @@ TEST(Lighting, SafeNormalizeFallsBack) {
   EXPECT_EQ(safeNormalize(dvec3(0.0), dvec3(1, 0, 0)), dvec3(1, 0, 0));
   EXPECT_NEAR(safeNormalize(dvec3(0, 3, 4), dvec3(1, 0, 0)).y, 0.6, kTolerance);
   // F4: a zero normal is shaded as facing the eye.
-  EXPECT_EQ(shadingNormal(dvec3(0.0), {0, 0, -2}), dvec3(0, 0, 1));
-  EXPECT_EQ(shadingNormal(dvec3(0.0), dvec3(0.0)), dvec3(0, 0, 1));
+  EXPECT_EQ(shadingNormal(dvec3(0.0), viewDirection({0, 0, -2})), dvec3(0, 0, 1));
+  EXPECT_EQ(shadingNormal(dvec3(0.0), viewDirection({3, 0, 4})), dvec3(-0.6, 0, -0.8));
+  EXPECT_EQ(viewDirection(dvec3(0.0)), dvec3(0, 0, 1));  // at the eye itself
 }
 
 MaterialConstants handMaterial() {
@@ -103,7 +104,7 @@ TEST(Lighting, IlluminateSumsAmbientDiffuseAndSpecular) {
   // Eye, light and normal all aligned: N.L = R.V = 1, so
   // I_out = 0.1 C + 2 (0.6 C + 0.3 * 5/pi) = 1.3 C + 3/pi.
   const std::vector<PointLight> lights = {{{0, 0, 0}, dvec3(2.0)}};
-  const dvec3 result = illuminate(handMaterial(), dvec3(1.0), lights, {0, 0, 1}, {0, 0, -2}, false);
+  const dvec3 result = illuminate(handMaterial(), dvec3(1.0), lights, {0, 0, 1}, {0, 0, 1}, {0, 0, -2}, false);
   EXPECT_NEAR(result.r, 1.3 * 1.0 + 3.0 / kPi, kTolerance);
   EXPECT_NEAR(result.g, 1.3 * 0.5 + 3.0 / kPi, kTolerance);
   EXPECT_NEAR(result.b, 1.3 * 0.25 + 3.0 / kPi, kTolerance);
@@ -112,7 +113,7 @@ TEST(Lighting, IlluminateSumsAmbientDiffuseAndSpecular) {
 TEST(Lighting, LightOnThePointShinesAlongTheNormal) {
   // F10: L = 0 would be NaN; it is treated as L = N, the same as the aligned case above.
   const std::vector<PointLight> lights = {{{0, 0, -2}, dvec3(2.0)}};
-  const dvec3 result = illuminate(handMaterial(), dvec3(1.0), lights, {0, 0, 1}, {0, 0, -2}, true);
+  const dvec3 result = illuminate(handMaterial(), dvec3(1.0), lights, {0, 0, 1}, {0, 0, 1}, {0, 0, -2}, true);
   EXPECT_NEAR(result.r, 1.3 + 2.0 * 0.3 * blinnNormalization(8.0), kTolerance);
 }
 
@@ -120,7 +121,7 @@ TEST(Lighting, LightBehindLeavesOnlyAmbient) {
   const std::vector<PointLight> lights = {{{0, 0, -5}, dvec3(1.0)}};
   for (bool blinn : {false, true}) {
     const dvec3 result =
-        illuminate(handMaterial(), dvec3(1.0), lights, {0, 0, 1}, {0, 0, -2}, blinn);
+        illuminate(handMaterial(), dvec3(1.0), lights, {0, 0, 1}, {0, 0, 1}, {0, 0, -2}, blinn);
     EXPECT_NEAR(result.r, 0.1, kTolerance);
     EXPECT_NEAR(result.b, 0.025, kTolerance);
   }
@@ -128,7 +129,7 @@ TEST(Lighting, LightBehindLeavesOnlyAmbient) {
 
 TEST(Lighting, NoLightsIsAmbientOnly) {
   const dvec3 result =
-      illuminate(handMaterial(), {0.5, 0.5, 0.5}, {}, {0, 0, 1}, {0, 0, -2}, false);
+      illuminate(handMaterial(), {0.5, 0.5, 0.5}, {}, {0, 0, 1}, {0, 0, 1}, {0, 0, -2}, false);
   EXPECT_NEAR(result.g, 0.025, kTolerance);
 }
 

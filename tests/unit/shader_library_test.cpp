@@ -31,7 +31,7 @@ TEST(ShaderLibrary, ProgramsDifferInWhereAndWhichLobe) {
   EXPECT_TRUE(contains(blinn->fragment, "#define LIGHT_COUNT 0\n#define LIGHT_ARRAY_SIZE 1\n"));
   EXPECT_TRUE(contains(blinn->fragment, "#define USE_BLINN_LOBE true\n"));
   EXPECT_TRUE(contains(blinn->fragment, "#define DOUBLE_SIDED true\n"));
-  EXPECT_TRUE(contains(blinn->fragment, "vec3 N = shadingNormal(normalView, positionView);"));
+  EXPECT_TRUE(contains(blinn->fragment, "vec3 N = shadingNormal(normalView, V);"));
   EXPECT_FALSE(contains(blinn->fragment, "#line"));
 }
 
