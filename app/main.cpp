@@ -98,9 +98,12 @@ int run(const std::vector<std::string>& arguments) {
     case CommandLine::Command::MakeAssets:
       return makeAssets(commandLine->assetsOut);
     case CommandLine::Command::Bench: {
-      auto context = createHeadlessContext(Backend::Auto);
+      // A compatibility profile, so the fixed-function peer can run beside the programs.
+      auto context = createHeadlessContext(Backend::Auto, nullptr, GlProfile::Compatibility);
+      if (!context) context = createHeadlessContext(Backend::Auto);
       if (!context) return fail(context.error());
       BenchJob job = commandLine->bench;
+      job.context = context->get();
       job.executable = std::filesystem::read_symlink("/proc/self/exe");
       if (Status status = runBench(job, say); !status) return fail(status.error());
       return 0;

@@ -56,3 +56,7 @@ add_executable(cli_tests
 target_link_libraries(cli_tests PRIVATE illum_test_support GTest::gtest_main illum_warnings)
 add_dependencies(cli_tests illum)
 gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 600)
+
+add_executable(peer_tests peer/fixed_function_test.cpp)
+target_link_libraries(peer_tests PRIVATE illum_reference illum_test_support illum_warnings)
+add_test(NAME peer_tests COMMAND peer_tests)

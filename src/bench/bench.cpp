@@ -2,6 +2,7 @@
 #include "bench/bench.h"
 
 #include "bench/exact_sphere.h"
+#include "bench/fixed_function.h"
 #include "bench/lobe_studies.h"
 #include "core/atomic_file.h"
 #include "gl/render_target.h"
@@ -337,8 +338,31 @@ Status Bench::targets(const BenchJob& job, std::ostringstream& csv) {
                                  viewport);
         },
         pairs);
-    csv << "phong " << lights << " light(s) compiled count/uniform loop," << loop.ratio
-        << ",< 1\n";
+    csv << "phong " << lights << " light(s) compiled count/uniform loop," << loop.ratio << ",< 1\n";
+  }
+
+  // The peer: gouraud-blinn with normalization off against Mesa's fixed-function lighting,
+  // which computes the same per vertex (tests/peer checks the pixels agree within 1/255).
+  if (job.context) {
+    auto peer = bench::FixedFunctionPeer::load(*job.context);
+    if (peer) {
+      Scene unnormalized = scenes[4];
+      unnormalized.materials[0].constants.normalized = false;
+      const Timing t = alternate(
+          [&] {
+            target->bind();
+            (void)renderers[4]->draw(unnormalized, *unnormalized.camera, ShadingModel::GouraudBlinn,
+                                     viewport);
+          },
+          [&] {
+            target->bind();
+            peer->draw(unnormalized, *unnormalized.camera, viewport);
+          },
+          pairs);
+      csv << "gouraud-blinn/fixed-function 4 lights," << t.ratio << ",<= 1.0\n";
+    } else {
+      log_("bench: no fixed-function peer: " + peer.error().line());
+    }
   }
 
   // PNG encoding and capture: a real 4-light Phong frame.

@@ -5,6 +5,7 @@
 #pragma once
 
 #include "core/error.h"
+#include "headless/headless.h"
 
 #include <filesystem>
 #include <functional>
@@ -16,6 +17,8 @@ struct BenchJob {
   bool quick = false;  // CI's matrix: under two minutes on two cores
   std::filesystem::path out = "out/bench";
   std::filesystem::path executable;  // this binary, for the whole-process timing
+  // The current context; a compatibility-profile one adds the fixed-function peer.
+  const HeadlessContext* context = nullptr;
 };
 
 // Needs a current GL context. Writes DIR/bench.csv (one row per cell), DIR/highlight.csv,

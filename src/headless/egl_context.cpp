@@ -10,6 +10,10 @@
 namespace illum {
 namespace {
 
+void* eglProcAddress(const char* name) {
+  return reinterpret_cast<void*>(eglGetProcAddress(name));
+}
+
 class EglContext final : public HeadlessContext {
  public:
   EglContext(EGLDisplay display, EGLContext context, std::string platform)
@@ -22,16 +26,13 @@ class EglContext final : public HeadlessContext {
     eglDestroyContext(display_, context_);
   }
   std::string platform() const override { return platform_; }
+  void* procAddress(const char* name) const override { return eglProcAddress(name); }
 
  private:
   EGLDisplay display_;
   EGLContext context_;
   std::string platform_;
 };
-
-void* eglProcAddress(const char* name) {
-  return reinterpret_cast<void*>(eglGetProcAddress(name));
-}
 
 std::string eglErrorText() {
   char text[32];
@@ -51,7 +52,7 @@ bool hasExtension(const char* extensions, const char* name) {
 }
 
 std::unique_ptr<HeadlessContext> makeEglContext(EGLDisplay display, std::string platform,
-                                                std::string& whyNot) {
+                                                std::string& whyNot, GlProfile profile) {
   const auto fail = [&](const std::string& why) {
     whyNot = why;
     eglTerminate(display);
@@ -77,7 +78,9 @@ std::unique_ptr<HeadlessContext> makeEglContext(EGLDisplay display, std::string 
                                       EGL_CONTEXT_MINOR_VERSION,
                                       3,
                                       EGL_CONTEXT_OPENGL_PROFILE_MASK,
-                                      EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
+                                      profile == GlProfile::Core
+                                          ? EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT
+                                          : EGL_CONTEXT_OPENGL_COMPATIBILITY_PROFILE_BIT,
                                       EGL_NONE};
   EGLContext context = eglCreateContext(display, config, EGL_NO_CONTEXT, contextAttributes);
   if (context == EGL_NO_CONTEXT) return fail("no OpenGL 3.3 core context (" + eglErrorText() + ")");

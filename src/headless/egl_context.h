@@ -10,7 +10,7 @@ namespace illum {
 
 // Takes an initialised display; on failure it is terminated and nullptr returned.
 std::unique_ptr<HeadlessContext> makeEglContext(EGLDisplay display, std::string platform,
-                                                std::string& whyNot);
+                                                std::string& whyNot, GlProfile profile);
 
 // Looks up an EGL extension function by name; nullptr when the library lacks it.
 template <typename Function>

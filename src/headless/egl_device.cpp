@@ -9,7 +9,7 @@
 
 namespace illum {
 
-std::unique_ptr<HeadlessContext> createEglDeviceContext(std::string& whyNot) {
+std::unique_ptr<HeadlessContext> createEglDeviceContext(std::string& whyNot, GlProfile profile) {
   const char* clientExtensions = eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
   if (!hasExtension(clientExtensions, "EGL_EXT_platform_device")) {
     whyNot = "no EGL_EXT_platform_device";
@@ -38,7 +38,7 @@ std::unique_ptr<HeadlessContext> createEglDeviceContext(std::string& whyNot) {
     EGLDisplay display = platformDisplay(EGL_PLATFORM_DEVICE_EXT, device, nullptr);
     EGLint major = 0, minor = 0;
     if (display == EGL_NO_DISPLAY || !eglInitialize(display, &major, &minor)) continue;
-    if (auto context = makeEglContext(display, "EGL device", whyNot)) return context;
+    if (auto context = makeEglContext(display, "EGL device", whyNot, profile)) return context;
   }
   return nullptr;
 }

@@ -6,7 +6,8 @@
 
 namespace illum {
 
-std::unique_ptr<HeadlessContext> createEglSurfacelessContext(std::string& whyNot) {
+std::unique_ptr<HeadlessContext> createEglSurfacelessContext(std::string& whyNot,
+                                                             GlProfile profile) {
   if (!hasExtension(eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS),
                     "EGL_MESA_platform_surfaceless")) {
     whyNot = "no EGL_MESA_platform_surfaceless";
@@ -21,7 +22,7 @@ std::unique_ptr<HeadlessContext> createEglSurfacelessContext(std::string& whyNot
     whyNot = "cannot initialise the surfaceless display";
     return nullptr;
   }
-  return makeEglContext(display, "EGL surfaceless", whyNot);
+  return makeEglContext(display, "EGL surfaceless", whyNot, profile);
 }
 
 }  // namespace illum

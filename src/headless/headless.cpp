@@ -23,8 +23,9 @@ std::string HeadlessContext::description() const {
 }
 
 Expected<std::unique_ptr<HeadlessContext>> createHeadlessContext(Backend backend,
-                                                                 std::string* notes) {
-  using Constructor = std::unique_ptr<HeadlessContext> (*)(std::string&);
+                                                                 std::string* notes,
+                                                                 GlProfile profile) {
+  using Constructor = std::unique_ptr<HeadlessContext> (*)(std::string&, GlProfile);
   struct Attempt {
     const char* name;
     Constructor create;
@@ -39,7 +40,7 @@ Expected<std::unique_ptr<HeadlessContext>> createHeadlessContext(Backend backend
   std::string tried;
   for (const Attempt& attempt : attempts) {
     std::string whyNot;
-    if (auto context = attempt.create(whyNot)) return context;
+    if (auto context = attempt.create(whyNot, profile)) return context;
     tried += (tried.empty() ? "" : "; ") + std::string(attempt.name) + ": " + whyNot;
     // The device platform is only a preference; falling back from it is not news.
     const bool last = &attempt == &attempts.back();

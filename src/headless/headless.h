@@ -14,6 +14,10 @@ namespace illum {
 
 enum class Backend { Auto, Egl, OsMesa };
 
+// Core 3.3+ for everything illum draws; a compatibility profile only for the benchmark's
+// peer, Mesa's legacy fixed-function lighting.
+enum class GlProfile { Core, Compatibility };
+
 std::optional<Backend> backendNamed(std::string_view name);  // auto, egl, osmesa
 
 class HeadlessContext {
@@ -21,6 +25,8 @@ class HeadlessContext {
   virtual ~HeadlessContext() = default;
   // Which API and platform made the context, e.g. "EGL surfaceless".
   virtual std::string platform() const = 0;
+  // Any GL entry point by name, legacy ones included (for the fixed-function peer).
+  virtual void* procAddress(const char* name) const = 0;
   // "<platform>: <GL_RENDERER>, OpenGL <GL_VERSION>"
   std::string description() const;
 };
@@ -29,13 +35,14 @@ class HeadlessContext {
 // and OsMesa try only theirs. On success the context is current and the GL functions loaded.
 // A NoBackend error lists every attempt and why it failed. `notes` receives a line for each
 // fallback taken, so a user learns why the frame came from where it did.
-Expected<std::unique_ptr<HeadlessContext>> createHeadlessContext(Backend backend,
-                                                                 std::string* notes = nullptr);
+Expected<std::unique_ptr<HeadlessContext>> createHeadlessContext(
+    Backend backend, std::string* notes = nullptr, GlProfile profile = GlProfile::Core);
 
 // Each platform's own constructor, in its own file; nullptr with the reason in whyNot.
-std::unique_ptr<HeadlessContext> createEglDeviceContext(std::string& whyNot);
-std::unique_ptr<HeadlessContext> createEglSurfacelessContext(std::string& whyNot);
-std::unique_ptr<HeadlessContext> createOsMesaContext(std::string& whyNot);
+std::unique_ptr<HeadlessContext> createEglDeviceContext(std::string& whyNot, GlProfile profile);
+std::unique_ptr<HeadlessContext> createEglSurfacelessContext(std::string& whyNot,
+                                                             GlProfile profile);
+std::unique_ptr<HeadlessContext> createOsMesaContext(std::string& whyNot, GlProfile profile);
 
 bool osMesaCompiledIn();
 

@@ -16,11 +16,16 @@ namespace illum {
 #ifdef ILLUM_HAVE_OSMESA
 namespace {
 
+void* osMesaProcAddress(const char* name) {
+  return reinterpret_cast<void*>(OSMesaGetProcAddress(name));
+}
+
 class OsMesaContext final : public HeadlessContext {
  public:
   explicit OsMesaContext(OSMesaContext context) : context_(context) {}
   ~OsMesaContext() override { OSMesaDestroyContext(context_); }
   std::string platform() const override { return "OSMesa"; }
+  void* procAddress(const char* name) const override { return osMesaProcAddress(name); }
 
   // OSMesa must be made current on a colour buffer, though illum draws into framebuffer
   // objects; one pixel is enough.
@@ -30,28 +35,25 @@ class OsMesaContext final : public HeadlessContext {
   OSMesaContext context_;
 };
 
-void* osMesaProcAddress(const char* name) {
-  return reinterpret_cast<void*>(OSMesaGetProcAddress(name));
-}
-
 }  // namespace
 
 bool osMesaCompiledIn() {
   return true;
 }
 
-std::unique_ptr<HeadlessContext> createOsMesaContext(std::string& whyNot) {
-  const int attributes[] = {OSMESA_FORMAT,
-                            OSMESA_RGBA,
-                            OSMESA_DEPTH_BITS,
-                            24,
-                            OSMESA_PROFILE,
-                            OSMESA_CORE_PROFILE,
-                            OSMESA_CONTEXT_MAJOR_VERSION,
-                            3,
-                            OSMESA_CONTEXT_MINOR_VERSION,
-                            3,
-                            0};
+std::unique_ptr<HeadlessContext> createOsMesaContext(std::string& whyNot, GlProfile profile) {
+  const int attributes[] = {
+      OSMESA_FORMAT,
+      OSMESA_RGBA,
+      OSMESA_DEPTH_BITS,
+      24,
+      OSMESA_PROFILE,
+      profile == GlProfile::Core ? OSMESA_CORE_PROFILE : OSMESA_COMPAT_PROFILE,
+      OSMESA_CONTEXT_MAJOR_VERSION,
+      3,
+      OSMESA_CONTEXT_MINOR_VERSION,
+      3,
+      0};
   OSMesaContext context = OSMesaCreateContextAttribs(attributes, nullptr);
   if (context == nullptr) {
     whyNot = "no OpenGL 3.3 core context";
@@ -75,7 +77,7 @@ bool osMesaCompiledIn() {
   return false;
 }
 
-std::unique_ptr<HeadlessContext> createOsMesaContext(std::string& whyNot) {
+std::unique_ptr<HeadlessContext> createOsMesaContext(std::string& whyNot, GlProfile profile) {
   whyNot = "not compiled in (libOSMesa was not found at build time)";
   return nullptr;
 }

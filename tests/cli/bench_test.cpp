@@ -172,7 +172,7 @@ TEST_F(Bench, TheModelStudiesMatchStability) {
     EXPECT_NEAR(number(row, "diffuse_kd1"), 3.14159, 1e-4);
   }
   EXPECT_EQ(readCsv(scratch_->path() / "highlight.csv").size(), 40u);
-  EXPECT_EQ(readCsv(scratch_->path() / "targets.csv").size(), 10u);
+  EXPECT_EQ(readCsv(scratch_->path() / "targets.csv").size(), 11u);
 }
 
 }  // namespace
