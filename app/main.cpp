@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "options.h"
 
+#include "bench/model_choice.h"
 #include "core/atomic_file.h"
 #include "render/render_job.h"
 #include "scene/default_scene.h"
@@ -9,6 +10,8 @@
 #include "scene/lecture_assets.h"
 #include "viewer/viewer.h"
 
+#include <algorithm>
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 
@@ -49,6 +52,16 @@ int render(const RenderJob& job) {
   if (!notes.empty()) std::fputs(notes.c_str(), stderr);
   if (!context) return fail(context.error());
   say((*context)->description());
+  RenderJob chosen = job;
+  if (job.maxError) {
+    auto picked = bench::pickForScene(*scene, !job.scene, *job.maxError, job.width, job.height,
+                                      bench::defaultCalibrationCache(), say);
+    if (!picked) return fail(picked.error());
+    {
+      chosen.models = {picked->model};
+      if (!job.scene) *scene = defaultScene(picked->segments / 10.0);  // its coarsest sphere has 10
+    }
+  }
   // A long --frames run stops at the next frame boundary on Ctrl+C or a kill, leaving only
   // whole frames behind.
   struct sigaction stop {};
@@ -56,7 +69,7 @@ int render(const RenderJob& job) {
   sigemptyset(&stop.sa_mask);
   sigaction(SIGINT, &stop, nullptr);
   sigaction(SIGTERM, &stop, nullptr);
-  if (Status status = runRenderJob(job, *scene, say, [] { return gStopSignal != 0; }); !status)
+  if (Status status = runRenderJob(chosen, *scene, say, [] { return gStopSignal != 0; }); !status)
     return fail(status.error());
   return 0;
 }

@@ -2,6 +2,7 @@
 #include "options.h"
 
 #include <charconv>
+#include <cstdlib>
 
 namespace illum {
 namespace {
@@ -108,6 +109,19 @@ Status parseRenderOption(const std::string& option, ArgumentCursor& cursor, Rend
   if (option == "--srgb") {
     if (cursor.hasInlineValue()) return badOption(option, "takes no value");
     render.srgb = true;
+    return success();
+  }
+  if (option == "--max-error") {
+    auto value = cursor.value(option);
+    if (!value) return value.error();
+    char* end = nullptr;
+    const double fraction = std::strtod(value->c_str(), &end);
+    if (value->empty() || *end != '\0' || !(fraction > 0.0 && fraction <= 1.0))
+      return badOption(option,
+                       "expected a fraction in (0, 1], e.g. 0.01 for RMSE within 2.55 "
+                       "levels and 1% of the highlight, got '" +
+                           *value + "'");
+    render.maxError = fraction;
     return success();
   }
   if (option == "--shader-dir") {
@@ -292,6 +306,9 @@ render options:
   --backend B      auto, egl or osmesa                           (auto)
   --srgb           encode the frames as sRGB instead of linear
   --shader-dir DIR compile the programs from DIR instead of the built-in shaders
+  --max-error E    render only with the cheapest program (and tessellation of the
+                   built-in scene) whose RMSE stays within 255 E levels and whose
+                   highlight loss stays within E, as measured on this machine
 
 view options:
   --size WxH       window size                                   (1280x720)

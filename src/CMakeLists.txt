@@ -74,6 +74,8 @@ add_library(illum_core STATIC
   bench/bench.cpp
   bench/exact_sphere.cpp
   bench/lobe_studies.cpp
+  bench/measure.cpp
+  bench/model_choice.cpp
   bench/fixed_function.cpp
   ${ILLUM_EMBEDDED_SHADERS})
 target_link_libraries(illum_core

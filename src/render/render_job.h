@@ -30,6 +30,9 @@ struct RenderJob {
   Backend backend = Backend::Auto;
   bool srgb = false;
   std::optional<std::filesystem::path> shaderDir;  // none: the shaders built into the binary
+  // --max-error: pick the cheapest program (and tessellation, for the built-in scene) whose
+  // RMSE stays within 255 maxError levels and highlight loss within maxError.
+  std::optional<double> maxError;
 };
 
 // DIR/<model>-<frame, 4 digits>.png

@@ -175,6 +175,11 @@ PanelRequests drawPanel(ViewerSettings& settings, Scene& scene, const PanelInfo&
   ImGui::Checkbox("NaN/Inf in magenta", &settings.markNonFinite);
   ImGui::SameLine();
   ImGui::Checkbox("light markers (L)", &settings.showMarkers);
+  requests.autoPick = ImGui::Button("auto: the cheapest within");
+  ImGui::SameLine();
+  ImGui::SetNextItemWidth(ImGui::GetFontSize() * 6.0f);
+  ImGui::SliderFloat("error", &settings.autoError, 0.002f, 0.2f, "%.3f",
+                     ImGuiSliderFlags_Logarithmic);
   if (info.canTessellate)
     requests.tessellationChanged = ImGui::SliderFloat("tessellation", &settings.tessellation, 0.3f,
                                                       4.0f, "x %.2f", ImGuiSliderFlags_Logarithmic);

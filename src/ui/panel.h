@@ -24,6 +24,7 @@ struct PanelRequests {
   bool resetCamera = false;
   bool frameScene = false;
   bool tessellationChanged = false;
+  bool autoPick = false;  // the cheapest program (and tessellation) within settings.autoError
 };
 
 // Draws the ImGui panel that edits settings and the scene's materials and lights in place.

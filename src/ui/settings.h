@@ -34,6 +34,7 @@ struct ViewerSettings {
   float differenceScale = 0.25f;
   int material = 0;           // the one the sliders edit
   float tessellation = 1.0f;  // built-in scene only: multiplies every sphere's segments
+  float autoError = 0.01f;    // the bound of the "auto" choice, as for --max-error
   std::vector<LightState> lights;
   std::string savePath = "illum-scene.gltf";
 };

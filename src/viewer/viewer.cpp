@@ -4,6 +4,7 @@
 // and presented to a GLFW window, with the ImGui panel on top.
 #include "viewer/viewer.h"
 
+#include "bench/model_choice.h"
 #include "core/process_stats.h"
 #include "gl/gl.h"
 #include "gl/render_target.h"
@@ -101,6 +102,7 @@ class Viewer {
   void capture(const std::filesystem::path& path, int width, int height);
   void animateLights(double seconds);
   void retessellate();
+  void autoPick(int width, int height);
   int lightUnderCursor(double x, double y) const;
 
   GLFWwindow* window_;
@@ -328,6 +330,25 @@ void Viewer::retessellate() {
   renderer_->upload(scene_);
 }
 
+void Viewer::autoPick(int width, int height) {
+  std::string said;
+  auto picked = bench::pickForScene(scene_, options_.builtInScene, settings_.autoError, width,
+                                    height, bench::defaultCalibrationCache(),
+                                    [&said](const std::string& line) { said = line; });
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  if (!picked) {
+    info_.status = picked.error().line();
+    return;
+  }
+  settings_.model = picked->model;
+  if (options_.builtInScene) {
+    settings_.tessellation = float(picked->segments / 10.0);  // the coarsest sphere has 10
+    retessellate();
+  }
+  info_.status = said;
+  std::fprintf(stderr, "illum: %s\n", said.c_str());
+}
+
 Status Viewer::runActions(bool& captureNow, std::filesystem::path& capturePath) {
   if (waitFrames_ > 0) {
     --waitFrames_;
@@ -387,6 +408,11 @@ Status Viewer::runActions(bool& captureNow, std::filesystem::path& capturePath) 
       capturePath =
           argument.empty() ? "illum-capture-" + std::to_string(captures_++) + ".png" : argument;
       return success();
+    } else if (verb == "auto") {
+      if (!argument.empty()) settings_.autoError = float(std::atof(argument.c_str()));
+      int width = 0, height = 0;
+      glfwGetFramebufferSize(window_, &width, &height);
+      autoPick(width, height);
     } else if (verb == "orbit-lights") {
       for (LightState& light : settings_.lights) light.orbiting = true;
     } else if (verb == "report") {
@@ -500,6 +526,7 @@ void Viewer::drawPanel(int width, int height) {
     if (requests.capture) actions_.push_front("screenshot");
     if (requests.resetCamera) orbit_.reset();
     if (requests.tessellationChanged) retessellate();
+    if (requests.autoPick) autoPick(width, height);
   }
   ImGui::Render();
   glBindFramebuffer(GL_FRAMEBUFFER, 0);

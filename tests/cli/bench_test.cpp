@@ -175,5 +175,32 @@ TEST_F(Bench, TheModelStudiesMatchStability) {
   EXPECT_EQ(readCsv(scratch_->path() / "targets.csv").size(), 11u);
 }
 
+TEST(MaxError, PicksOneProgramSaysWhyAndCachesTheCalibration) {
+  test::ScratchDir scratch;
+  const std::string environment = "XDG_CACHE_HOME='" + (scratch / "cache").string() + "'";
+  const std::vector<std::string> arguments = {
+      "render", "--max-error", "0.02", "--size", "160x90", "--out", (scratch / "out").string()};
+  const auto first = test::runIllum(arguments, environment);
+  ASSERT_EQ(first.exitCode, 0) << first.output;
+  EXPECT_NE(first.output.find("calibrating on this machine"), std::string::npos) << first.output;
+  EXPECT_NE(first.output.find("illum: --max-error 0.02: picked "), std::string::npos)
+      << first.output;
+  EXPECT_EQ(test::entryCount(scratch / "out"), 1u);  // one program, the one picked
+  const auto second = test::runIllum(arguments, environment);
+  ASSERT_EQ(second.exitCode, 0) << second.output;
+  EXPECT_NE(second.output.find("calibration for this machine read from"), std::string::npos)
+      << second.output;
+}
+
+TEST(MaxError, BadBoundsAreBadOptions) {
+  for (const char* bound : {"0", "-0.1", "1.5", "much", ""}) {
+    const auto result = test::runIllum({"render", "--max-error", bound});
+    EXPECT_EQ(result.exitCode, 2) << bound << ": " << result.output;
+    EXPECT_EQ(result.output.rfind("illum: error: --max-error: expected a fraction in (0, 1]", 0),
+              0u)
+        << result.output;
+  }
+}
+
 }  // namespace
 }  // namespace illum
