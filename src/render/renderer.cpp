@@ -135,6 +135,20 @@ Status Renderer::reloadShaders(std::vector<ShaderFile> shaders, const Scene& sce
 
 namespace {
 
+// Sets the viewport, clears it to the background, and sets the depth test up. The scissor
+// keeps the clear inside the viewport, so split views can share one target.
+void clearViewport(const Scene& scene, const Viewport& viewport) {
+  glViewport(viewport.x, viewport.y, viewport.width, viewport.height);
+  glScissor(viewport.x, viewport.y, viewport.width, viewport.height);
+  glEnable(GL_SCISSOR_TEST);
+  glClearColor(float(scene.background.r), float(scene.background.g), float(scene.background.b),
+               1.0f);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  glDisable(GL_SCISSOR_TEST);
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LESS);
+}
+
 glm::dmat4 clipFromWorld(const Camera& camera, const Viewport& viewport) {
   return clipFromView(camera, double(viewport.width) / double(viewport.height)) *
          viewFromWorld(camera);
@@ -149,16 +163,7 @@ Status Renderer::draw(const Scene& scene, const Camera& camera, ShadingModel mod
   const glm::dmat4 projection =
       clipFromView(camera, double(viewport.width) / double(viewport.height));
 
-  glViewport(viewport.x, viewport.y, viewport.width, viewport.height);
-  // The scissor keeps the clear inside the viewport, so split views can share a target.
-  glScissor(viewport.x, viewport.y, viewport.width, viewport.height);
-  glEnable(GL_SCISSOR_TEST);
-  glClearColor(float(scene.background.r), float(scene.background.g), float(scene.background.b),
-               1.0f);
-  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  glDisable(GL_SCISSOR_TEST);
-  glEnable(GL_DEPTH_TEST);
-  glDepthFunc(GL_LESS);
+  clearViewport(scene, viewport);
   glFrontFace(GL_CCW);
   glCullFace(GL_BACK);
 
@@ -238,15 +243,7 @@ void Renderer::drawFlat(const FlatProgram& flat, const GpuMesh& mesh,
 Status Renderer::drawUnlit(const Scene& scene, const Camera& camera, const Viewport& viewport) {
   auto flat = flatProgram();
   if (!flat) return flat.error();
-  glViewport(viewport.x, viewport.y, viewport.width, viewport.height);
-  glScissor(viewport.x, viewport.y, viewport.width, viewport.height);
-  glEnable(GL_SCISSOR_TEST);
-  glClearColor(float(scene.background.r), float(scene.background.g), float(scene.background.b),
-               1.0f);
-  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  glDisable(GL_SCISSOR_TEST);
-  glEnable(GL_DEPTH_TEST);
-  glDepthFunc(GL_LESS);
+  clearViewport(scene, viewport);
   glEnable(GL_CULL_FACE);
   glUseProgram((*flat)->program.id());
   const glm::dmat4 clip = clipFromWorld(camera, viewport);
