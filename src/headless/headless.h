@@ -44,6 +44,4 @@ std::unique_ptr<HeadlessContext> createEglSurfacelessContext(std::string& whyNot
                                                              GlProfile profile);
 std::unique_ptr<HeadlessContext> createOsMesaContext(std::string& whyNot, GlProfile profile);
 
-bool osMesaCompiledIn();
-
 }  // namespace illum

@@ -37,10 +37,6 @@ class OsMesaContext final : public HeadlessContext {
 
 }  // namespace
 
-bool osMesaCompiledIn() {
-  return true;
-}
-
 std::unique_ptr<HeadlessContext> createOsMesaContext(std::string& whyNot, GlProfile profile) {
   const int attributes[] = {
       OSMESA_FORMAT,
@@ -72,10 +68,6 @@ std::unique_ptr<HeadlessContext> createOsMesaContext(std::string& whyNot, GlProf
 }
 
 #else
-
-bool osMesaCompiledIn() {
-  return false;
-}
 
 std::unique_ptr<HeadlessContext> createOsMesaContext(std::string& whyNot, GlProfile profile) {
   whyNot = "not compiled in (libOSMesa was not found at build time)";

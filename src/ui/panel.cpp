@@ -10,8 +10,9 @@ namespace illum {
 namespace {
 
 const char* const kModelLabels[] = {"1 Gouraud", "2 Phong", "3 Blinn", "4 Gouraud-Blinn"};
-const char* const kLayoutLabels[] = {"single program", "side by side: Gouraud | Phong | Blinn",
-                                     "all four", "difference from per-pixel Phong"};
+const char* const kLayoutLabels[] = {"single program", "two: this program | Phong",
+                                     "side by side: Gouraud | Phong | Blinn", "all four",
+                                     "difference from per-pixel Phong"};
 const char* const kTermLabels[] = {"all terms", "ambient only", "diffuse only", "specular only"};
 
 // Edits a double through ImGui's float slider; true when it changed.
@@ -161,7 +162,7 @@ PanelRequests drawPanel(ViewerSettings& settings, Scene& scene, const PanelInfo&
   }
   settings.model = kGridModels[std::size_t(model)];
   int layout = int(settings.layout), term = int(settings.term);
-  ImGui::Combo("view", &layout, kLayoutLabels, 4);
+  ImGui::Combo("view", &layout, kLayoutLabels, 5);
   ImGui::Combo("terms", &term, kTermLabels, 4);
   settings.layout = Layout(layout);
   settings.term = Term(term);

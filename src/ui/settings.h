@@ -12,7 +12,8 @@
 
 namespace illum {
 
-enum class Layout { Single, SideBySide, Grid, Difference };
+// Pair: the current program beside per-pixel Phong (Gouraud beside it when Phong is current).
+enum class Layout { Single, Pair, SideBySide, Grid, Difference };
 enum class Term { All, Ambient, Diffuse, Specular };
 
 struct LightState {

@@ -192,7 +192,8 @@ void Viewer::onKey(int key, int mods) {
           settings_.layout == Layout::Difference ? Layout::Single : Layout::Difference;
       break;
     case GLFW_KEY_S:
-      settings_.layout = settings_.layout == Layout::Single       ? Layout::SideBySide
+      settings_.layout = settings_.layout == Layout::Single       ? Layout::Pair
+                         : settings_.layout == Layout::Pair       ? Layout::SideBySide
                          : settings_.layout == Layout::SideBySide ? Layout::Grid
                                                                   : Layout::Single;
       break;
@@ -446,6 +447,13 @@ Status Viewer::drawScene(int width, int height) {
     case Layout::Difference:
       panes.push_back({settings_.model, {0, 0, width, height}});
       break;
+    case Layout::Pair: {
+      const ShadingModel left =
+          settings_.model == ShadingModel::Phong ? ShadingModel::Gouraud : settings_.model;
+      panes.push_back({left, {0, 0, width / 2, height}});
+      panes.push_back({ShadingModel::Phong, {width / 2, 0, width / 2, height}});
+      break;
+    }
     case Layout::SideBySide:
       for (int i = 0; i < 3; ++i)
         panes.push_back({kGridModels[std::size_t(i)], {i * width / 3, 0, width / 3, height}});

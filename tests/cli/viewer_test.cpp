@@ -89,6 +89,28 @@ TEST_F(Viewer, KeysSwitchProgramsAndTheSceneMatchesTheHeadlessFrame) {
   }
 }
 
+TEST_F(Viewer, SplitAndDifferenceViewsShowMoreThanOneProgram) {
+  const auto result =
+      view("panel off; key L; key 1; screenshot " + at("single.png") + "; key S; screenshot " +
+           at("pair.png") + "; key S; screenshot " + at("three.png") + "; key S; screenshot " +
+           at("four.png") + "; key S; key D; screenshot " + at("difference.png") + "; quit");
+  ASSERT_EQ(result.exitCode, 0) << result.output;
+  const Image single = shot("single.png"), pair = shot("pair.png"), three = shot("three.png"),
+              four = shot("four.png"), difference = shot("difference.png");
+  EXPECT_GT(maxDifference(single, pair), 20);
+  EXPECT_GT(maxDifference(pair, three), 20);
+  EXPECT_GT(maxDifference(three, four), 20);
+  // The heat map is black where Gouraud equals Phong (the background among them) and bright
+  // where it loses the highlight.
+  std::size_t black = 0, bright = 0;
+  for (std::size_t i = 0; i < difference.rgba.size(); i += 4) {
+    black += difference.rgba[i] == 0 && difference.rgba[i + 1] == 0 && difference.rgba[i + 2] == 0;
+    bright += difference.rgba[i] == 255;
+  }
+  EXPECT_GT(black, difference.rgba.size() / 4 / 4);
+  EXPECT_GT(bright, 20u);
+}
+
 TEST_F(Viewer, MaterialChangesAndAddedLightsAlterTheFrame) {
   const auto result = view("panel off; key L; screenshot " + at("before.png") +
                            "; set k_specular 0.9; screenshot " + at("specular.png") +
@@ -182,10 +204,11 @@ namespace {
 
 TEST(ViewerLongRun, TwoThousandFramesWithLightsOrbitingKeepMemoryAndObjectsFlat) {
   if (!std::getenv("DISPLAY")) GTEST_SKIP() << "no display: scripts/test runs these under Xvfb";
-  const auto result = test::runIllum({"view", "--size", "160x90", "--actions",
-                                      "orbit-lights; wait 100; report; wait 1900; report; quit"},
-                                     // ASan keeps freed memory in quarantine, which would read as growth.
-                                     "ASAN_OPTIONS=\"$ASAN_OPTIONS:quarantine_size_mb=0\" timeout 240");
+  const auto result =
+      test::runIllum({"view", "--size", "160x90", "--actions",
+                      "orbit-lights; wait 100; report; wait 1900; report; quit"},
+                     // ASan keeps freed memory in quarantine, which would read as growth.
+                     "ASAN_OPTIONS=\"$ASAN_OPTIONS:quarantine_size_mb=0\" timeout 240");
   ASSERT_EQ(result.exitCode, 0) << result.output;
   const std::regex report(R"(frame (\d+): RSS (\d+) KiB, GL objects (\d+))");
   std::vector<std::smatch> reports;
