@@ -53,8 +53,7 @@ add_executable(cli_tests
   cli/export_shaders_test.cpp
   cli/scenes_test.cpp
   cli/viewer_test.cpp
-  cli/faults_test.cpp
-  cli/bench_test.cpp)
+  cli/faults_test.cpp)
 target_link_libraries(cli_tests PRIVATE illum_test_support GTest::gtest_main illum_warnings)
 add_dependencies(cli_tests illum)
 gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 600)
@@ -62,3 +61,11 @@ gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 600)
 add_executable(peer_tests peer/fixed_function_test.cpp)
 target_link_libraries(peer_tests PRIVATE illum_reference illum_test_support illum_warnings)
 add_test(NAME peer_tests COMMAND peer_tests)
+
+# The benchmark's own check: one process runs `illum bench --quick` once for all its tests,
+# alone, since frames timed beside other tests would measure the other tests.
+add_executable(bench_tests cli/bench_test.cpp)
+target_link_libraries(bench_tests PRIVATE illum_test_support GTest::gtest_main illum_warnings)
+add_dependencies(bench_tests illum)
+add_test(NAME bench_tests COMMAND bench_tests)
+set_tests_properties(bench_tests PROPERTIES RUN_SERIAL TRUE TIMEOUT 600)

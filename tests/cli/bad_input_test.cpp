@@ -66,7 +66,7 @@ std::vector<BadInput> badInputs() {
        {"paint"},
        "",
        2,
-       "illum: error: paint: unknown command (expected view, render, export-shaders or "
+       "illum: error: paint: unknown command (expected view, render, export-shaders, bench or "
        "make-assets)"},
       {"bad_size",
        {"render", "--size", "1280by720"},
