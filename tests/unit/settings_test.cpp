@@ -12,12 +12,14 @@ TEST(ViewerSettings, TermViewsIsolateOneTerm) {
   const Scene scene = defaultScene();
   ViewerSettings settings;
   settings.term = Term::Specular;
-  const auto& specular = sceneToDraw(scene, settings, ShadingModel::Phong).materials[1].constants;
+  const Scene specularScene = sceneToDraw(scene, settings, ShadingModel::Phong);
+  const auto& specular = specularScene.materials[1].constants;
   EXPECT_EQ(specular.kAmbient, 0.0);
   EXPECT_EQ(specular.kDiffuse, 0.0);
   EXPECT_EQ(specular.kSpecular, scene.materials[1].constants.kSpecular);
   settings.term = Term::Diffuse;
-  const auto& diffuse = sceneToDraw(scene, settings, ShadingModel::Phong).materials[1].constants;
+  const Scene diffuseScene = sceneToDraw(scene, settings, ShadingModel::Phong);
+  const auto& diffuse = diffuseScene.materials[1].constants;
   EXPECT_EQ(diffuse.kAmbient + diffuse.kSpecular, 0.0);
   EXPECT_EQ(diffuse.kDiffuse, scene.materials[1].constants.kDiffuse);
 }
