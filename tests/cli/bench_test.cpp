@@ -130,21 +130,22 @@ TEST_F(Bench, TheFloorIsTheCheapest) {
   // Frames under a millisecond (about 100 triangles, where flat and Gouraud both write one
   // interpolated colour per fragment) are dominated by fixed per-frame costs and scatter by
   // 20% either way, so a cell is held to 0.85 only when the floor itself takes 1 ms or more;
-  // across the matrix every lit program must cost more than the floor.
-  std::map<std::string, std::vector<double>> ratios;
+  // over the whole matrix, every lit program must take longer than the floor.
+  std::map<std::string, double> total;
   for (const Row& row : readCsv(scratch_->path() / "bench.csv")) {
-    if (row.at("program") == "flat") continue;
     const double ratio = number(row, "ratio_to_flat");
-    ratios[row.at("program")].push_back(ratio);
-    if (number(row, "ms_median") / ratio >= 1.0) {
-      EXPECT_GE(ratio, 0.85) << row.at("program") << " at " << row.at("triangles") << " triangles, "
-                             << row.at("lights") << " lights";
+    const double flatMs = number(row, "ms_median") / ratio;
+    total[row.at("program")] += number(row, "ms_median");
+    if (row.at("program") != "flat" && flatMs >= 1.0) {
+      EXPECT_GE(ratio, 0.85) << row.at("program") << " at " << row.at("triangles")
+                             << " triangles, " << row.at("lights") << " lights";
     }
   }
-  ASSERT_EQ(ratios.size(), 4u);
-  for (auto& [program, values] : ratios) {
-    std::sort(values.begin(), values.end());
-    EXPECT_GT(values[values.size() / 2], 1.0) << program;
+  ASSERT_EQ(total.size(), 5u);
+  for (const auto& [program, ms] : total) {
+    if (program != "flat") {
+      EXPECT_GT(ms, total.at("flat")) << program;
+    }
   }
 }
 
