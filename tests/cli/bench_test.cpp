@@ -137,8 +137,8 @@ TEST_F(Bench, TheFloorIsTheCheapest) {
     const double flatMs = number(row, "ms_median") / ratio;
     total[row.at("program")] += number(row, "ms_median");
     if (row.at("program") != "flat" && flatMs >= 1.0) {
-      EXPECT_GE(ratio, 0.85) << row.at("program") << " at " << row.at("triangles")
-                             << " triangles, " << row.at("lights") << " lights";
+      EXPECT_GE(ratio, 0.85) << row.at("program") << " at " << row.at("triangles") << " triangles, "
+                             << row.at("lights") << " lights";
     }
   }
   ASSERT_EQ(total.size(), 5u);

@@ -108,17 +108,3 @@ TEST(Render, BackendLoggedAndSceneWarningsShown) {
 
 }  // namespace
 }  // namespace illum
-
-namespace illum {
-namespace {
-
-TEST(View, WithoutADisplaySaysSoAndPointsToRender) {
-  const auto result = test::runIllum({}, "env -u DISPLAY -u WAYLAND_DISPLAY");
-  EXPECT_EQ(result.exitCode, 1) << result.output;
-  EXPECT_EQ(result.output,
-            "illum: error: display: no display to open a window on; 'illum render' renders "
-            "headless to PNG\n");
-}
-
-}  // namespace
-}  // namespace illum

@@ -49,6 +49,14 @@ class Viewer : public ::testing::Test {
   test::ScratchDir scratch_;
 };
 
+TEST(View, WithoutADisplaySaysSoAndPointsToRender) {
+  const auto result = test::runIllum({}, "env -u DISPLAY -u WAYLAND_DISPLAY");
+  EXPECT_EQ(result.exitCode, 1) << result.output;
+  EXPECT_EQ(result.output,
+            "illum: error: display: no display to open a window on; 'illum render' renders "
+            "headless to PNG\n");
+}
+
 TEST_F(Viewer, OpensAndShowsTheSceneAndThePanel) {
   const auto result = view("wait 3; screenshot " + at("panel.png") +
                            "; panel off; wait 1; screenshot " + at("bare.png") + "; quit");
@@ -195,12 +203,6 @@ TEST_F(Viewer, BadActionIsABadOption) {
             std::string::npos)
       << result.output;
 }
-
-}  // namespace
-}  // namespace illum
-
-namespace illum {
-namespace {
 
 TEST(ViewerLongRun, TwoThousandFramesWithLightsOrbitingKeepMemoryAndObjectsFlat) {
   if (!std::getenv("DISPLAY")) GTEST_SKIP() << "no display: scripts/test runs these under Xvfb";
