@@ -296,7 +296,7 @@ usage:
   illum render [SCENE] [options]   render frames headless to PNG
   illum export-shaders [options]   write each program's GLSL, ready to paste elsewhere
   illum make-assets [--out DIR]    regenerate the lecture scenes (assets/)
-  illum bench [--quick] [--out DIR]  cost and error of every program (out/bench)
+  illum bench [--quick] [--out DIR] cost and error of every program (out/bench)
 
 render options:
   --model M        gouraud, phong, blinn, gouraud-blinn or all   (all)
@@ -325,7 +325,8 @@ export-shaders options:
   --lights N       number of point lights compiled in, 1..16     (4)
 
 SCENE is a glTF 2.0 file (.gltf or .glb). Exit codes: 0 success, 1 runtime failure,
-2 bad input (one line: "illum: error: <file or option>: <what>").
+2 bad input (one line: "illum: error: <file or option>: <what>"), 128 + the signal when
+SIGINT or SIGTERM stopped a render at a frame boundary.
 )";
 }
 
