@@ -81,9 +81,7 @@ int makeAssets(const std::filesystem::path& folder) {
     if (Status status = writeGltfScene(folder / asset.fileName, asset.scene, kGenerator); !status)
       return fail(status.error());
   }
-  const std::string readme = lectureAssetsReadme();
-  if (Status status = writeFileAtomically(folder / "README.md", {readme.begin(), readme.end()});
-      !status)
+  if (Status status = writeFileAtomically(folder / "README.md", lectureAssetsReadme()); !status)
     return fail(status.error());
   say("wrote " + std::to_string(lectureAssets().size()) + " lecture scenes and README.md to " +
       folder.string());

@@ -50,11 +50,6 @@ const std::vector<Program>& programs() {
   return all;
 }
 
-std::string glText(GLenum name) {
-  const auto* value = reinterpret_cast<const char*>(glGetString(name));
-  return value ? value : "?";
-}
-
 std::string cpuName() {
   std::ifstream info("/proc/cpuinfo");
   for (std::string line; std::getline(info, line);)
@@ -64,10 +59,6 @@ std::string cpuName() {
 
 std::string quoted(const std::string& text) {
   return "\"" + text + "\"";
-}
-
-Status writeText(const std::filesystem::path& path, const std::string& text) {
-  return writeFileAtomically(path, std::vector<std::uint8_t>(text.begin(), text.end()));
 }
 
 // Everything a cell needs, uploaded once per tessellation and light count.
@@ -295,7 +286,7 @@ Status Bench::run(const BenchJob& job) {
   std::filesystem::create_directories(job.out, ec);
   if (ec || !std::filesystem::is_directory(job.out))
     return Error{ErrorKind::OutputFailed, job.out.string(), "cannot create the output folder"};
-  const std::string renderer = glText(GL_RENDERER), version = glText(GL_VERSION);
+  const std::string renderer = gl::text(GL_RENDERER), version = gl::text(GL_VERSION);
   const std::string mesa =
       version.find("Mesa") != std::string::npos ? version.substr(version.find("Mesa")) : version;
   const char* threadsEnv = std::getenv("LP_NUM_THREADS");
@@ -358,7 +349,7 @@ Status Bench::run(const BenchJob& job) {
         << ',' << quoted(renderer) << ',' << quoted(mesa) << ',' << quoted(cpuName()) << ','
         << threads << '\n';
   }
-  if (Status status = writeText(job.out / "bench.csv", csv.str()); !status) return status;
+  if (Status status = writeFileAtomically(job.out / "bench.csv", csv.str()); !status) return status;
 
   // Highlight kept against tessellation, per shininess (error only, at 640x360, one light).
   log_("bench: highlight kept against tessellation");
@@ -387,25 +378,29 @@ Status Bench::run(const BenchJob& job) {
       }
     }
   }
-  if (Status status = writeText(job.out / "highlight.csv", highlight.str()); !status) return status;
+  if (Status status = writeFileAtomically(job.out / "highlight.csv", highlight.str()); !status)
+    return status;
 
   log_("bench: the Blinn exponent rule and the model's albedo (numerical integration)");
   std::ostringstream rule;
   rule << "psi_degrees,error_m4,best_m,error_best_m\n";
   for (const auto& p : bench::blinnExponentRule(32.0))
     rule << p.psiDegrees << ',' << p.errorAt4 << ',' << p.bestM << ',' << p.errorAtBest << '\n';
-  if (Status status = writeText(job.out / "blinn_rule.csv", rule.str()); !status) return status;
+  if (Status status = writeFileAtomically(job.out / "blinn_rule.csv", rule.str()); !status)
+    return status;
   std::ostringstream albedo;
   albedo << "incidence_degrees,diffuse_kd1,specular_n8,specular_n32,specular_n128\n";
   for (const auto& p : bench::directionalAlbedo({8.0, 32.0, 128.0}))
     albedo << p.incidenceDegrees << ',' << p.diffuse << ',' << p.specular[0] << ',' << p.specular[1]
            << ',' << p.specular[2] << '\n';
-  if (Status status = writeText(job.out / "albedo.csv", albedo.str()); !status) return status;
+  if (Status status = writeFileAtomically(job.out / "albedo.csv", albedo.str()); !status)
+    return status;
 
   log_("bench: performance targets at 1920x1080");
   std::ostringstream targetCsv;
   if (Status status = targets(job, targetCsv); !status) return status;
-  if (Status status = writeText(job.out / "targets.csv", targetCsv.str()); !status) return status;
+  if (Status status = writeFileAtomically(job.out / "targets.csv", targetCsv.str()); !status)
+    return status;
   std::istringstream lines(targetCsv.str());
   for (std::string line; std::getline(lines, line);) log_("bench:   " + line);
   log_("bench: wrote bench.csv, highlight.csv, blinn_rule.csv, albedo.csv and targets.csv to " +

@@ -19,14 +19,9 @@ namespace {
 
 const int kSegments[] = {12, 24, 48, 96, 192};
 
-std::string glText(GLenum name) {
-  const auto* value = reinterpret_cast<const char*>(glGetString(name));
-  return value ? value : "?";
-}
-
 // The cache is a CSV whose first column is the key; commas in the renderer become ';'.
 std::string cacheKey(int lights, double shininess, int width, int height) {
-  std::string key = glText(GL_RENDERER) + " " + glText(GL_VERSION) +
+  std::string key = gl::text(GL_RENDERER) + " " + gl::text(GL_VERSION) +
                     " lights=" + std::to_string(lights) + " n=" + std::to_string(shininess) +
                     " size=" + std::to_string(width) + "x" + std::to_string(height);
   for (char& c : key)
@@ -129,7 +124,7 @@ Expected<std::vector<Candidate>> calibrate(int lights, double shininess, int wid
     std::string all;
     if (std::ifstream old(*cacheFile); old) all.assign(std::istreambuf_iterator<char>(old), {});
     all += rows.str();
-    (void)writeFileAtomically(*cacheFile, {all.begin(), all.end()});  // a cache: best effort
+    (void)writeFileAtomically(*cacheFile, all);  // a cache: best effort
   }
   return candidates;
 }

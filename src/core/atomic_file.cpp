@@ -15,7 +15,7 @@ namespace illum {
 namespace {
 
 // 0 on success, else the errno of the failed write.
-int writeAll(int fd, const std::vector<std::uint8_t>& bytes) {
+int writeAll(int fd, std::string_view bytes) {
   for (std::size_t written = 0; written < bytes.size();) {
     const ssize_t n = ::write(fd, bytes.data() + written, bytes.size() - written);
     if (n < 0 && errno == EINTR) continue;
@@ -27,7 +27,7 @@ int writeAll(int fd, const std::vector<std::uint8_t>& bytes) {
 
 // A device or pipe given as the output (/dev/null, /dev/full, a FIFO) is written in place:
 // renaming over it would replace the device node itself.
-Status writeInPlace(const std::string& name, const std::vector<std::uint8_t>& bytes) {
+Status writeInPlace(const std::string& name, std::string_view bytes) {
   const int fd = ::open(name.c_str(), O_WRONLY | O_CLOEXEC);
   if (fd < 0) return Error{ErrorKind::OutputFailed, name, std::strerror(errno)};
   int error = writeAll(fd, bytes);
@@ -38,8 +38,7 @@ Status writeInPlace(const std::string& name, const std::vector<std::uint8_t>& by
 
 }  // namespace
 
-Status writeFileAtomically(const std::filesystem::path& path,
-                           const std::vector<std::uint8_t>& bytes) {
+Status writeFileAtomically(const std::filesystem::path& path, std::string_view bytes) {
   const std::string name = path.string();
   std::error_code ec;
   const auto status = std::filesystem::status(path, ec);
@@ -72,6 +71,12 @@ Status writeFileAtomically(const std::filesystem::path& path,
     return Error{ErrorKind::OutputFailed, name, std::strerror(error)};
   }
   return success();
+}
+
+Status writeFileAtomically(const std::filesystem::path& path,
+                           const std::vector<std::uint8_t>& bytes) {
+  return writeFileAtomically(
+      path, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
 }
 
 }  // namespace illum

@@ -18,5 +18,14 @@ const char* loadFunctions(ProcAddressFunction getProcAddress) {
   return nullptr;
 }
 
+std::string text(GLenum name) {
+  const auto* value = reinterpret_cast<const char*>(glGetString(name));
+  return value ? value : "?";
+}
+
+std::string rendererDescription() {
+  return text(GL_RENDERER) + ", OpenGL " + text(GL_VERSION);
+}
+
 }  // namespace gl
 }  // namespace illum

@@ -9,6 +9,8 @@
 
 #include "gl/loader.h"
 
+#include <string>
+
 #define ILLUM_GL_FUNCTIONS(X)                                    \
   X(PFNGLGETSTRINGPROC, glGetString)                             \
   X(PFNGLGETERRORPROC, glGetError)                               \
@@ -92,4 +94,12 @@ namespace illum {
 ILLUM_GL_FUNCTIONS(ILLUM_GL_DECLARE)
 #undef ILLUM_GL_DECLARE
 
+namespace gl {
+
+// glGetString as text, "?" where the driver answers nothing.
+std::string text(GLenum name);
+// "<GL_RENDERER>, OpenGL <GL_VERSION>", what illum logs at start-up and beside test failures.
+std::string rendererDescription();
+
+}  // namespace gl
 }  // namespace illum

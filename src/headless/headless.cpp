@@ -15,11 +15,7 @@ std::optional<Backend> backendNamed(std::string_view name) {
 }
 
 std::string HeadlessContext::description() const {
-  const auto text = [](GLenum name) {
-    const auto* value = reinterpret_cast<const char*>(glGetString(name));
-    return std::string(value ? value : "?");
-  };
-  return platform() + ": " + text(GL_RENDERER) + ", OpenGL " + text(GL_VERSION);
+  return platform() + ": " + gl::rendererDescription();
 }
 
 Expected<std::unique_ptr<HeadlessContext>> createHeadlessContext(Backend backend,

@@ -4,14 +4,6 @@
 #include "core/atomic_file.h"
 
 namespace illum {
-namespace {
-
-std::vector<std::uint8_t> bytesOf(const std::string& text) {
-  return {text.begin(), text.end()};
-}
-
-}  // namespace
-
 Status exportShaders(const ExportJob& job, const std::vector<ShaderFile>& files) {
   std::error_code ec;
   std::filesystem::create_directories(job.out, ec);
@@ -21,10 +13,8 @@ Status exportShaders(const ExportJob& job, const std::vector<ShaderFile>& files)
     auto source = assembleProgram(files, {model, job.lightCount, false}, job.target, false);
     if (!source) return source.error();
     const std::string name(nameOf(model));
-    if (Status s = writeFileAtomically(job.out / (name + ".vert"), bytesOf(source->vertex)); !s)
-      return s;
-    if (Status s = writeFileAtomically(job.out / (name + ".frag"), bytesOf(source->fragment)); !s)
-      return s;
+    if (Status s = writeFileAtomically(job.out / (name + ".vert"), source->vertex); !s) return s;
+    if (Status s = writeFileAtomically(job.out / (name + ".frag"), source->fragment); !s) return s;
   }
   return success();
 }

@@ -17,14 +17,6 @@ std::filesystem::path framePath(const std::filesystem::path& folder, ShadingMode
   return folder / (std::string(nameOf(model)) + "-" + number + ".png");
 }
 
-Camera frameCamera(const Scene& scene, int frame, int frameCount) {
-  const Camera camera = sceneCamera(scene);
-  if (frame == 0) return camera;
-  const Bounds bounds = worldBounds(scene);
-  const glm::dvec3 center = bounds.empty() ? glm::dvec3(0.0) : bounds.center();
-  return orbited(camera, center, 2.0 * lighting::kPi * frame / frameCount);
-}
-
 Status runRenderJob(const RenderJob& job, const Scene& scene,
                     const std::function<void(const std::string&)>& log,
                     const std::function<bool()>& stopRequested) {
@@ -49,6 +41,12 @@ Status runRenderJob(const RenderJob& job, const Scene& scene,
                  "cannot create the output folder" + (ec ? " (" + ec.message() + ")" : "")};
   if (job.srgb) glEnable(GL_FRAMEBUFFER_SRGB);
   int written = 0;
+  // Frame 0 uses the scene's camera; frame i orbits it about the bounding-box centre, around
+  // +Y, by 360 degrees * i / N (DESIGN.md). Both are found once, not per frame: the bounds
+  // walk every vertex.
+  const Camera first = sceneCamera(scene);
+  const Bounds bounds = worldBounds(scene);
+  const glm::dvec3 center = bounds.empty() ? glm::dvec3(0.0) : bounds.center();
 
   for (ShadingModel model : job.models) {
     for (int frame = 0; frame < job.frames; ++frame) {
@@ -57,8 +55,10 @@ Status runRenderJob(const RenderJob& job, const Scene& scene,
             ErrorKind::Interrupted, job.out.string(),
             "interrupted after " + std::to_string(written) + " frames; each of them is complete"};
       target->bind();
-      if (Status status = renderer.draw(scene, frameCamera(scene, frame, job.frames), model,
-                                        {0, 0, job.width, job.height});
+      if (Status status = renderer.draw(
+              scene,
+              frame == 0 ? first : orbited(first, center, 2.0 * lighting::kPi * frame / job.frames),
+              model, {0, 0, job.width, job.height});
           !status)
         return status;
       const Image image{job.width, job.height, target->readRgba8()};

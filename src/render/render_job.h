@@ -38,10 +38,6 @@ struct RenderJob {
 // DIR/<model>-<frame, 4 digits>.png
 std::filesystem::path framePath(const std::filesystem::path& folder, ShadingModel model, int frame);
 
-// The camera of frame i of n: frame 0 is the scene's camera, frame i orbits it about the
-// bounding-box centre around +Y by 360 degrees * i / n.
-Camera frameCamera(const Scene& scene, int frame, int frameCount);
-
 // Renders every frame of the job with the current context into folder job.out (created if
 // missing). Each file is written whole or not at all. `log` receives progress lines.
 // stopRequested is polled between frames: when it says so, the job ends with an

@@ -222,8 +222,7 @@ std::string gltfText(const Scene& scene, const std::string& generator) {
 
 Status writeGltfScene(const std::filesystem::path& path, const Scene& scene,
                       const std::string& generator) {
-  const std::string text = gltfText(scene, generator);
-  return writeFileAtomically(path, std::vector<std::uint8_t>(text.begin(), text.end()));
+  return writeFileAtomically(path, gltfText(scene, generator));
 }
 
 }  // namespace illum

@@ -91,7 +91,8 @@ class Viewer {
   void onScroll(double dy);
 
  private:
-  Camera camera() const { return orbit_ ? orbit_->camera() : sceneCamera(scene_); }
+  Camera camera() const { return orbit_ ? orbit_->camera() : sceneView_; }
+  glm::dvec3 center() const { return bounds_.empty() ? glm::dvec3(0.0) : bounds_.center(); }
   OrbitCamera& orbit();
   Status drawFrame(int width, int height);
   Status drawScene(int width, int height);
@@ -107,6 +108,9 @@ class Viewer {
 
   GLFWwindow* window_;
   Scene scene_;
+  // Found once (and again when the meshes are rebuilt), not per frame: both walk every vertex.
+  Bounds bounds_ = worldBounds(scene_);
+  Camera sceneView_ = sceneCamera(scene_);
   ViewerOptions options_;
   ViewerSettings settings_;
   PanelInfo info_;
@@ -132,8 +136,7 @@ class Viewer {
 
 OrbitCamera& Viewer::orbit() {
   if (!orbit_) {
-    const Bounds bounds = worldBounds(scene_);
-    orbit_.emplace(sceneCamera(scene_), bounds.empty() ? glm::dvec3(0.0) : bounds.center());
+    orbit_.emplace(sceneView_, center());
   }
   return *orbit_;
 }
@@ -148,11 +151,7 @@ Status Viewer::start() {
   if (!presenter) return presenter.error();
   presenter_.emplace(std::move(presenter.value()));
   timer_ = gl::Query::create();
-  const auto text = [](GLenum name) {
-    const auto* value = reinterpret_cast<const char*>(glGetString(name));
-    return std::string(value ? value : "?");
-  };
-  info_.renderer = text(GL_RENDERER) + ", OpenGL " + text(GL_VERSION);
+  info_.renderer = gl::rendererDescription();
   info_.canTessellate = options_.builtInScene;
   std::fprintf(stderr, "illum: window: %s\n", info_.renderer.c_str());
   return success();
@@ -167,7 +166,7 @@ void Viewer::onKey(int key, int mods) {
   }
   switch (key) {
     case GLFW_KEY_F:
-      orbit().frame(worldBounds(scene_));
+      orbit().frame(bounds_);
       break;
     case GLFW_KEY_R:
       orbit_.reset();
@@ -314,20 +313,20 @@ void Viewer::capture(const std::filesystem::path& path, int width, int height) {
 }
 
 void Viewer::animateLights(double seconds) {
-  const Bounds bounds = worldBounds(scene_);
-  const glm::dvec3 center = bounds.empty() ? glm::dvec3(0.0) : bounds.center();
+  const glm::dvec3 pivot = center();
   for (std::size_t j = 0; j < scene_.lights.size(); ++j) {
     if (!settings_.lights[j].orbiting) continue;
     const glm::dmat4 turn = glm::rotate(glm::dmat4(1.0), settings_.lights[j].orbitSpeed * seconds,
                                         glm::dvec3(0.0, 1.0, 0.0));
     glm::dvec3& p = scene_.lights[j].positionWorld;
-    p = center + glm::dvec3(turn * glm::dvec4(p - center, 0.0));
+    p = pivot + glm::dvec3(turn * glm::dvec4(p - pivot, 0.0));
   }
 }
 
 void Viewer::retessellate() {
   const Scene rebuilt = defaultScene(settings_.tessellation);
   scene_.meshes = rebuilt.meshes;
+  bounds_ = worldBounds(scene_);
   renderer_->upload(scene_);
 }
 
@@ -473,8 +472,8 @@ Status Viewer::drawScene(int width, int height) {
                                   ? glm::clamp(scene_.lights[j].color, 0.0, 1.0)
                                   : glm::dvec3(0.25));
   }
-  const Bounds bounds = worldBounds(scene_);
-  const double markerRadius = bounds.empty() ? 0.05 : 0.012 * glm::length(bounds.max - bounds.min);
+  const double markerRadius =
+      bounds_.empty() ? 0.05 : 0.012 * glm::length(bounds_.max - bounds_.min);
 
   const auto drawPanes = [&](const gl::RenderTarget& target, bool reference) -> Status {
     target.bind();
