@@ -5,6 +5,7 @@
 add_library(illum_base STATIC
   core/error.cpp
   core/atomic_file.cpp
+  core/file_read.cpp
   core/process_stats.cpp)
 target_include_directories(illum_base PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(illum_base PRIVATE illum_warnings)
@@ -19,6 +20,8 @@ add_library(illum_scene STATIC
   scene/shapes.cpp
   scene/default_scene.cpp
   scene/gltf_loader.cpp
+  scene/gltf_accessors.cpp
+  scene/gltf_guard.cpp
   scene/gltf_writer.cpp
   scene/lecture_assets.cpp)
 if(ILLUM_FUZZ)

@@ -10,8 +10,12 @@
 
 namespace illum {
 
-// Writes bytes to a temporary file beside path, then renames it into place: a reader sees
-// either the old file or the whole new one, and a failed write leaves nothing behind.
+// Writes bytes to an unnamed file in path's folder (Linux O_TMPFILE), then links it into
+// place: a reader sees either the old file or the whole new one, and a failed or killed run
+// (SIGKILL included) leaves nothing behind. Where the file system refuses O_TMPFILE, a named
+// temporary beside path is renamed into place instead. An existing character device
+// (/dev/null) is written in place, a FIFO only while something reads it; other kinds of file
+// are refused by name.
 Status writeFileAtomically(const std::filesystem::path& path, std::string_view bytes);
 Status writeFileAtomically(const std::filesystem::path& path,
                            const std::vector<std::uint8_t>& bytes);

@@ -4,17 +4,19 @@
 // every index, range and type on the way, so nothing downstream sees a half-valid file.
 #include "scene/gltf_loader.h"
 
+#include "core/file_read.h"
+#include "scene/gltf_accessors.h"
+#include "scene/gltf_guard.h"
+
 #include <tiny_gltf.h>
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/quaternion.hpp>
 #include <glm/gtc/type_ptr.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
-#include <fstream>
-#include <functional>
-#include <set>
 
 namespace illum {
 namespace {
@@ -22,242 +24,62 @@ namespace {
 using tinygltf::Model;
 using tinygltf::Value;
 
-// An error in the file's contents: "accessors[3]: count exceeds bufferViews[1]".
-struct Fault {
-  ErrorKind kind;
-  std::string message;
+// One line per kind of problem, however often it occurs: a file with ten thousand lights
+// gets one warning about the skipped ones, not ten thousand.
+class Notes {
+ public:
+  void add(const std::string& kind, std::string text) {
+    for (Entry& entry : entries_)
+      if (entry.kind == kind) {
+        ++entry.more;
+        return;
+      }
+    entries_.push_back({kind, std::move(text), 0});
+  }
+  void appendTo(std::vector<std::string>& warnings) const {
+    for (const Entry& entry : entries_)
+      warnings.push_back(entry.text + (entry.more == 0 ? ""
+                                                        : " (and " + std::to_string(entry.more) +
+                                                              " more like it)"));
+  }
+
+ private:
+  struct Entry {
+    std::string kind;
+    std::string text;
+    std::size_t more;
+  };
+  std::vector<Entry> entries_;
 };
 
 class Reader {
  public:
-  Reader(const Model& model, Scene& scene) : model_(model), scene_(scene) {}
+  Reader(const Model& model, Scene& scene) : model_(model), accessors_(model), scene_(scene) {}
 
   std::optional<Fault> read();
 
  private:
   std::optional<Fault> readMaterials();
-  std::optional<Fault> readNode(int index, const glm::dmat4& parentWorld, std::set<int>& onPath);
+  std::optional<Fault> readNodes(const std::vector<int>& roots);
+  std::optional<Fault> readNode(int index, const glm::dmat4& world);
   std::optional<Fault> readPrimitive(int meshIndex, int primitiveIndex, const glm::dmat4& world);
+  std::optional<Fault> readNormals(const tinygltf::Primitive& primitive, const std::string& where,
+                                   Mesh& mesh);
   std::optional<Fault> readLight(int nodeIndex, const glm::dmat4& world);
   std::optional<Fault> readCamera(int cameraIndex, const glm::dmat4& world);
-  std::optional<Fault> readAccessor(int index, int components, std::vector<float>& out);
-  std::optional<Fault> readIndices(int index, std::size_t vertexCount,
-                                   std::vector<std::uint32_t>& out);
-  std::optional<Fault> checkedView(int accessorIndex, std::size_t count, std::size_t elementSize,
-                                   int viewIndex, std::size_t byteOffset,
-                                   const unsigned char*& data, std::size_t& stride);
   std::size_t defaultMaterial();
-  void note(const std::string& text) { scene_.warnings.push_back(text); }
+  void note(const std::string& kind, const std::string& text) { notes_.add(kind, text); }
 
   const Model& model_;
+  AccessorReader accessors_;
   Scene& scene_;
+  Notes notes_;
   std::optional<std::size_t> defaultMaterial_;
-  std::set<int> visitedNodes_;
+  // Scene-wide budgets, checked before each allocation: many primitives sharing one large
+  // accessor must not multiply past them.
   std::size_t vertexTotal_ = 0;
+  std::size_t indexTotal_ = 0;
 };
-
-std::string element(const char* array, int index) {
-  return std::string(array) + "[" + std::to_string(index) + "]";
-}
-
-std::size_t componentSize(int componentType) {
-  switch (componentType) {
-    case TINYGLTF_COMPONENT_TYPE_BYTE:
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
-      return 1;
-    case TINYGLTF_COMPONENT_TYPE_SHORT:
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT:
-      return 2;
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT:
-    case TINYGLTF_COMPONENT_TYPE_FLOAT:
-      return 4;
-    default:
-      return 0;
-  }
-}
-
-// One component as a float, with glTF's rules for normalized integers.
-float componentAsFloat(const unsigned char* p, int componentType, bool normalized) {
-  switch (componentType) {
-    case TINYGLTF_COMPONENT_TYPE_FLOAT: {
-      float v;
-      std::memcpy(&v, p, 4);
-      return v;
-    }
-    case TINYGLTF_COMPONENT_TYPE_BYTE: {
-      const auto v = static_cast<std::int8_t>(*p);
-      return normalized ? std::max(v / 127.0f, -1.0f) : float(v);
-    }
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
-      return normalized ? *p / 255.0f : float(*p);
-    case TINYGLTF_COMPONENT_TYPE_SHORT: {
-      std::int16_t v;
-      std::memcpy(&v, p, 2);
-      return normalized ? std::max(v / 32767.0f, -1.0f) : float(v);
-    }
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: {
-      std::uint16_t v;
-      std::memcpy(&v, p, 2);
-      return normalized ? v / 65535.0f : float(v);
-    }
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: {
-      std::uint32_t v;
-      std::memcpy(&v, p, 4);
-      return normalized ? float(v / 4294967295.0) : float(v);
-    }
-  }
-  return 0.0f;
-}
-
-std::optional<std::uint32_t> indexAt(const unsigned char* p, int componentType) {
-  switch (componentType) {
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
-      return *p;
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: {
-      std::uint16_t v;
-      std::memcpy(&v, p, 2);
-      return v;
-    }
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: {
-      std::uint32_t v;
-      std::memcpy(&v, p, 4);
-      return v;
-    }
-  }
-  return std::nullopt;
-}
-
-std::optional<Fault> Reader::checkedView(int accessorIndex, std::size_t count,
-                                         std::size_t elementSize, int viewIndex,
-                                         std::size_t byteOffset, const unsigned char*& data,
-                                         std::size_t& stride) {
-  const std::string where = element("accessors", accessorIndex);
-  if (viewIndex < 0 || std::size_t(viewIndex) >= model_.bufferViews.size())
-    return Fault{ErrorKind::BadScene,
-                 where + ": bufferView " + std::to_string(viewIndex) + " does not exist"};
-  const tinygltf::BufferView& view = model_.bufferViews[viewIndex];
-  const std::string viewName = element("bufferViews", viewIndex);
-  if (view.buffer < 0 || std::size_t(view.buffer) >= model_.buffers.size())
-    return Fault{ErrorKind::BadScene,
-                 viewName + ": buffer " + std::to_string(view.buffer) + " does not exist"};
-  const std::vector<unsigned char>& buffer = model_.buffers[view.buffer].data;
-  if (view.byteOffset > buffer.size() || view.byteLength > buffer.size() - view.byteOffset)
-    return Fault{ErrorKind::BadScene, viewName + ": range exceeds " +
-                                          element("buffers", view.buffer) + " (" +
-                                          std::to_string(buffer.size()) + " bytes)"};
-  stride = view.byteStride != 0 ? view.byteStride : elementSize;
-  if (stride < elementSize)
-    return Fault{ErrorKind::BadScene, viewName + ": byteStride is smaller than one element"};
-  if (count == 0) {
-    data = buffer.data() + view.byteOffset;
-    return std::nullopt;
-  }
-  // The last element must end inside the view; written to avoid overflow on huge counts.
-  const std::size_t length = view.byteLength;
-  if (byteOffset > length || elementSize > length - byteOffset ||
-      (count - 1) > (length - byteOffset - elementSize) / stride)
-    return Fault{ErrorKind::BadScene,
-                 where + ": " + std::to_string(count) + " elements exceed " + viewName};
-  data = buffer.data() + view.byteOffset + byteOffset;
-  return std::nullopt;
-}
-
-std::optional<Fault> Reader::readAccessor(int index, int components, std::vector<float>& out) {
-  const std::string where = element("accessors", index);
-  if (index < 0 || std::size_t(index) >= model_.accessors.size())
-    return Fault{ErrorKind::BadScene, where + ": does not exist"};
-  const tinygltf::Accessor& accessor = model_.accessors[index];
-  if (tinygltf::GetNumComponentsInType(accessor.type) != components)
-    return Fault{ErrorKind::BadScene,
-                 where + ": expected " + std::to_string(components) + " components per element"};
-  const std::size_t size = componentSize(accessor.componentType);
-  if (size == 0) return Fault{ErrorKind::BadScene, where + ": unknown componentType"};
-  if (accessor.count > kMaxSceneVertices)
-    return Fault{ErrorKind::BadScene, where + ": " + std::to_string(accessor.count) +
-                                          " elements exceed illum's limit of " +
-                                          std::to_string(kMaxSceneVertices)};
-  const std::size_t elementSize = size * components;
-  out.assign(accessor.count * components, 0.0f);
-  if (accessor.bufferView >= 0) {
-    const unsigned char* data = nullptr;
-    std::size_t stride = 0;
-    if (auto fault = checkedView(index, accessor.count, elementSize, accessor.bufferView,
-                                 accessor.byteOffset, data, stride))
-      return fault;
-    for (std::size_t i = 0; i < accessor.count; ++i)
-      for (int c = 0; c < components; ++c)
-        out[i * components + c] = componentAsFloat(data + i * stride + c * size,
-                                                   accessor.componentType, accessor.normalized);
-  }
-  if (accessor.sparse.isSparse) {
-    const auto& sparse = accessor.sparse;
-    const std::size_t count = std::size_t(std::max(sparse.count, 0));
-    if (count > accessor.count)
-      return Fault{ErrorKind::BadScene, where + ": sparse.count exceeds count"};
-    const std::size_t indexSize = componentSize(sparse.indices.componentType);
-    const unsigned char* indexData = nullptr;
-    const unsigned char* valueData = nullptr;
-    std::size_t indexStride = 0, valueStride = 0;
-    if (indexSize == 0 || sparse.indices.componentType == TINYGLTF_COMPONENT_TYPE_FLOAT)
-      return Fault{ErrorKind::BadScene, where + ": sparse.indices has a bad componentType"};
-    if (auto fault = checkedView(index, count, indexSize, sparse.indices.bufferView,
-                                 sparse.indices.byteOffset, indexData, indexStride))
-      return fault;
-    if (auto fault = checkedView(index, count, elementSize, sparse.values.bufferView,
-                                 sparse.values.byteOffset, valueData, valueStride))
-      return fault;
-    for (std::size_t i = 0; i < count; ++i) {
-      const auto target = indexAt(indexData + i * indexSize, sparse.indices.componentType);
-      if (!target || *target >= accessor.count)
-        return Fault{ErrorKind::BadScene, where + ": sparse index out of range"};
-      for (int c = 0; c < components; ++c)
-        out[*target * components + c] = componentAsFloat(
-            valueData + i * elementSize + c * size, accessor.componentType, accessor.normalized);
-    }
-  }
-  return std::nullopt;
-}
-
-std::optional<Fault> Reader::readIndices(int index, std::size_t vertexCount,
-                                         std::vector<std::uint32_t>& out) {
-  const std::string where = element("accessors", index);
-  if (index < 0 || std::size_t(index) >= model_.accessors.size())
-    return Fault{ErrorKind::BadScene, where + ": does not exist"};
-  const tinygltf::Accessor& accessor = model_.accessors[index];
-  const std::size_t size = componentSize(accessor.componentType);
-  if (accessor.type != TINYGLTF_TYPE_SCALAR || size == 0 ||
-      accessor.componentType == TINYGLTF_COMPONENT_TYPE_FLOAT ||
-      accessor.componentType == TINYGLTF_COMPONENT_TYPE_BYTE ||
-      accessor.componentType == TINYGLTF_COMPONENT_TYPE_SHORT)
-    return Fault{ErrorKind::BadScene, where + ": indices must be unsigned integer scalars"};
-  if (accessor.count > kMaxSceneIndices)
-    return Fault{ErrorKind::BadScene, where + ": " + std::to_string(accessor.count) +
-                                          " indices exceed illum's limit of " +
-                                          std::to_string(kMaxSceneIndices)};
-  // Indices go through the float reader only for sparse data; dense ones are read exactly.
-  if (accessor.sparse.isSparse) {
-    std::vector<float> values;
-    if (auto fault = readAccessor(index, 1, values)) return fault;
-    out.assign(values.begin(), values.end());
-  } else {
-    if (accessor.bufferView < 0)
-      return Fault{ErrorKind::BadScene, where + ": indices need a bufferView"};
-    const unsigned char* data = nullptr;
-    std::size_t stride = 0;
-    if (auto fault = checkedView(index, accessor.count, size, accessor.bufferView,
-                                 accessor.byteOffset, data, stride))
-      return fault;
-    out.resize(accessor.count);
-    for (std::size_t i = 0; i < accessor.count; ++i)
-      out[i] = *indexAt(data + i * stride, accessor.componentType);
-  }
-  for (std::size_t i = 0; i < out.size(); ++i)
-    if (out[i] >= vertexCount)
-      return Fault{ErrorKind::BadScene, where + ": index " + std::to_string(out[i]) + " at " +
-                                            std::to_string(i) + " exceeds the vertex count " +
-                                            std::to_string(vertexCount)};
-  return std::nullopt;
-}
 
 // Reads `key` of an extras.illum object as a number.
 std::optional<Fault> numberField(const Value& object, const char* key, const std::string& where,
@@ -301,8 +123,8 @@ std::optional<Fault> Reader::readMaterials() {
         c.normalized = illum.Get("normalize").Get<bool>();
       }
       if (c.kDiffuse + c.kSpecular > 1.0 || c.kAmbient > 1.0)
-        note(where +
-             ": k_diffuse + k_specular > 1 or k_ambient > 1: reflects more light than "
+        note("energy", where +
+                           ": k_diffuse + k_specular > 1 or k_ambient > 1: reflects more light than "
              "arrives; rendered as the formula says");
     }
     scene_.materials.push_back(material);
@@ -339,18 +161,47 @@ bool allFinite(const glm::dmat4& m) {
   return true;
 }
 
-std::optional<Fault> Reader::readNode(int index, const glm::dmat4& parentWorld,
-                                      std::set<int>& onPath) {
-  const std::string where = element("nodes", index);
-  if (index < 0 || std::size_t(index) >= model_.nodes.size())
-    return Fault{ErrorKind::BadScene, where + ": does not exist"};
-  if (onPath.count(index)) return Fault{ErrorKind::BadScene, where + ": is its own ancestor"};
-  if (!visitedNodes_.insert(index).second)
-    return Fault{ErrorKind::BadScene, where + ": has more than one parent"};
-  const tinygltf::Node& node = model_.nodes[index];
-  const glm::dmat4 world = parentWorld * localTransform(node);
-  if (!allFinite(world)) return Fault{ErrorKind::BadScene, where + ": transform is not finite"};
+// Depth-first, in the order a recursive walk would take, with an explicit stack: a hierarchy
+// ten thousand nodes deep is a valid file, not a stack overflow.
+std::optional<Fault> Reader::readNodes(const std::vector<int>& roots) {
+  constexpr int kNone = -1;
+  std::vector<int> parent(model_.nodes.size(), kNone);
+  std::vector<bool> visited(model_.nodes.size(), false);
+  struct Pending {
+    int index;
+    int parent;
+    glm::dmat4 parentWorld;
+  };
+  std::vector<Pending> stack;
+  for (auto root = roots.rbegin(); root != roots.rend(); ++root)
+    stack.push_back({*root, kNone, glm::dmat4(1.0)});
+  while (!stack.empty()) {
+    const Pending next = stack.back();
+    stack.pop_back();
+    const std::string where = element("nodes", next.index);
+    if (next.index < 0 || std::size_t(next.index) >= model_.nodes.size())
+      return Fault{ErrorKind::BadScene, where + ": does not exist"};
+    if (visited[next.index]) {
+      for (int ancestor = next.parent; ancestor != kNone; ancestor = parent[ancestor])
+        if (ancestor == next.index)
+          return Fault{ErrorKind::BadScene, where + ": is its own ancestor"};
+      return Fault{ErrorKind::BadScene, where + ": has more than one parent"};
+    }
+    visited[next.index] = true;
+    parent[next.index] = next.parent;
+    const glm::dmat4 world = next.parentWorld * localTransform(model_.nodes[next.index]);
+    if (!allFinite(world)) return Fault{ErrorKind::BadScene, where + ": transform is not finite"};
+    if (auto fault = readNode(next.index, world)) return fault;
+    const std::vector<int>& children = model_.nodes[next.index].children;
+    for (auto child = children.rbegin(); child != children.rend(); ++child)
+      stack.push_back({*child, next.index, world});
+  }
+  return std::nullopt;
+}
 
+std::optional<Fault> Reader::readNode(int index, const glm::dmat4& world) {
+  const std::string where = element("nodes", index);
+  const tinygltf::Node& node = model_.nodes[index];
   if (node.mesh >= 0) {
     if (std::size_t(node.mesh) >= model_.meshes.size())
       return Fault{ErrorKind::BadScene,
@@ -362,17 +213,22 @@ std::optional<Fault> Reader::readNode(int index, const glm::dmat4& parentWorld,
     if (auto fault = readCamera(node.camera, world)) return fault;
   if (node.extensions.count("KHR_lights_punctual"))
     if (auto fault = readLight(index, world)) return fault;
-
-  onPath.insert(index);
-  for (int child : node.children)
-    if (auto fault = readNode(child, world, onPath)) return fault;
-  onPath.erase(index);
   return std::nullopt;
 }
 
-std::vector<std::uint32_t> trianglesFrom(int mode, const std::vector<std::uint32_t>& indices) {
+// How many triangle-list indices n indices of a mode become.
+std::size_t triangleIndexCount(int mode, std::size_t n) {
+  if (mode == TINYGLTF_MODE_TRIANGLES) return n / 3 * 3;
+  return n < 3 ? 0 : 3 * (n - 2);
+}
+
+std::vector<std::uint32_t> trianglesFrom(int mode, std::vector<std::uint32_t> indices) {
+  if (mode == TINYGLTF_MODE_TRIANGLES) {
+    indices.resize(triangleIndexCount(mode, indices.size()));
+    return indices;
+  }
   std::vector<std::uint32_t> triangles;
-  if (mode == TINYGLTF_MODE_TRIANGLES) return indices;
+  triangles.reserve(triangleIndexCount(mode, indices.size()));
   for (std::size_t i = 2; i < indices.size(); ++i) {
     if (mode == TINYGLTF_MODE_TRIANGLE_STRIP) {
       // Every other triangle of a strip is flipped back to counter-clockwise.
@@ -387,6 +243,44 @@ std::vector<std::uint32_t> trianglesFrom(int mode, const std::vector<std::uint32
   return triangles;
 }
 
+// A normal as the shaders can use it, or nullopt when it has no direction. Normals of
+// ordinary length are kept as stored (the shaders normalize, and a round trip stays exact);
+// one whose squared length would overflow or underflow in float, like (3e38, 3e38, 3e38), is
+// scaled by its largest component before it is normalized.
+std::optional<glm::vec3> usableNormal(const glm::vec3& stored) {
+  const double largest = std::max({std::abs(double(stored.x)), std::abs(double(stored.y)),
+                                   std::abs(double(stored.z))});
+  if (!std::isfinite(largest) || largest == 0.0) return std::nullopt;
+  if (largest >= 1e-3 && largest <= 1e3) return stored;
+  return glm::vec3(glm::normalize(glm::dvec3(stored) / largest));
+}
+
+std::optional<Fault> Reader::readNormals(const tinygltf::Primitive& primitive,
+                                         const std::string& where, Mesh& mesh) {
+  const auto normal = primitive.attributes.find("NORMAL");
+  if (normal == primitive.attributes.end()) {
+    note("no-normals", where + ": has no normals; computed from the faces");
+    computeNormals(mesh);
+    return std::nullopt;
+  }
+  std::vector<float> values;
+  if (auto fault = accessors_.readFloats(normal->second, 3, values)) return fault;
+  if (values.size() != 3 * mesh.positions.size())
+    return Fault{ErrorKind::BadScene, where + ": NORMAL and POSITION counts differ"};
+  bool repair = false;
+  mesh.normals.reserve(mesh.positions.size());
+  for (std::size_t v = 0; v < mesh.positions.size(); ++v) {
+    const auto usable = usableNormal({values[3 * v], values[3 * v + 1], values[3 * v + 2]});
+    repair = repair || !usable;
+    mesh.normals.push_back(usable.value_or(glm::vec3(0.0f)));
+  }
+  if (repair) {
+    note("zero-normals", where + ": zero or non-finite normals; recomputed from the faces");
+    computeNormals(mesh);
+  }
+  return std::nullopt;
+}
+
 std::optional<Fault> Reader::readPrimitive(int meshIndex, int primitiveIndex,
                                            const glm::dmat4& world) {
   const tinygltf::Primitive& primitive = model_.meshes[meshIndex].primitives[primitiveIndex];
@@ -394,56 +288,50 @@ std::optional<Fault> Reader::readPrimitive(int meshIndex, int primitiveIndex,
       element("meshes", meshIndex) + "." + element("primitives", primitiveIndex);
   if (primitive.mode != TINYGLTF_MODE_TRIANGLES && primitive.mode != TINYGLTF_MODE_TRIANGLE_STRIP &&
       primitive.mode != TINYGLTF_MODE_TRIANGLE_FAN) {
-    note(where + ": points and lines are not lit surfaces; skipped");
+    note("not-triangles", where + ": points and lines are not lit surfaces; skipped");
     return std::nullopt;
   }
   const auto position = primitive.attributes.find("POSITION");
   if (position == primitive.attributes.end())
     return Fault{ErrorKind::BadScene, where + ": has no POSITION attribute"};
 
+  // Both budgets are checked on the counts, before anything is allocated for them.
+  std::size_t vertexCount = 0, indexCount = 0;
+  if (auto fault = accessors_.count(position->second, vertexCount)) return fault;
+  if (primitive.indices >= 0) {
+    if (auto fault = accessors_.count(primitive.indices, indexCount)) return fault;
+  } else {
+    indexCount = vertexCount;
+  }
+  if (vertexCount > kMaxSceneVertices - vertexTotal_)
+    return Fault{ErrorKind::BadScene, where + ": the scene exceeds illum's limit of " +
+                                          std::to_string(kMaxSceneVertices) + " vertices"};
+  if (triangleIndexCount(primitive.mode, indexCount) > kMaxSceneIndices - indexTotal_)
+    return Fault{ErrorKind::BadScene, where + ": the scene exceeds illum's limit of " +
+                                          std::to_string(kMaxSceneIndices) + " indices"};
+  vertexTotal_ += vertexCount;
+  indexTotal_ += triangleIndexCount(primitive.mode, indexCount);
+
   Mesh mesh;
   std::vector<float> values;
-  if (auto fault = readAccessor(position->second, 3, values)) return fault;
+  if (auto fault = accessors_.readFloats(position->second, 3, values)) return fault;
   for (float v : values)
     if (!std::isfinite(v))
       return Fault{ErrorKind::BadScene,
                    element("accessors", position->second) + ": position is not finite"};
-  const std::size_t vertexCount = values.size() / 3;
-  vertexTotal_ += vertexCount;
-  if (vertexTotal_ > kMaxSceneVertices)
-    return Fault{ErrorKind::BadScene, where + ": the scene exceeds illum's limit of " +
-                                          std::to_string(kMaxSceneVertices) + " vertices"};
+  mesh.positions.reserve(vertexCount);
   for (std::size_t v = 0; v < vertexCount; ++v)
     mesh.positions.emplace_back(values[3 * v], values[3 * v + 1], values[3 * v + 2]);
 
   std::vector<std::uint32_t> indices;
   if (primitive.indices >= 0) {
-    if (auto fault = readIndices(primitive.indices, vertexCount, indices)) return fault;
+    if (auto fault = accessors_.readIndices(primitive.indices, vertexCount, indices)) return fault;
   } else {
     indices.resize(vertexCount);
     for (std::size_t v = 0; v < vertexCount; ++v) indices[v] = std::uint32_t(v);
   }
-  mesh.indices = trianglesFrom(primitive.mode, indices);
-  mesh.indices.resize(mesh.indices.size() / 3 * 3);
-
-  const auto normal = primitive.attributes.find("NORMAL");
-  bool repair = normal == primitive.attributes.end();
-  if (repair) {
-    note(where + ": has no normals; computed from the faces");
-  } else {
-    if (auto fault = readAccessor(normal->second, 3, values)) return fault;
-    if (values.size() != 3 * vertexCount)
-      return Fault{ErrorKind::BadScene, where + ": NORMAL and POSITION counts differ"};
-    for (std::size_t v = 0; v < vertexCount; ++v) {
-      const glm::dvec3 n(values[3 * v], values[3 * v + 1], values[3 * v + 2]);
-      const double length2 = glm::dot(n, n);
-      repair = repair || !std::isfinite(length2) || length2 < lighting::kMinDirectionLength2;
-      // Kept as stored: the shaders normalize, and a round trip stays exact.
-      mesh.normals.emplace_back(values[3 * v], values[3 * v + 1], values[3 * v + 2]);
-    }
-    if (repair) note(where + ": zero or non-finite normals; recomputed from the faces");
-  }
-  if (repair) computeNormals(mesh);
+  mesh.indices = trianglesFrom(primitive.mode, std::move(indices));
+  if (auto fault = readNormals(primitive, where, mesh)) return fault;
 
   std::size_t material = 0;
   if (primitive.material < 0) {
@@ -470,11 +358,13 @@ std::optional<Fault> Reader::readLight(int nodeIndex, const glm::dmat4& world) {
                  where + ": light " + std::to_string(index) + " does not exist"};
   const tinygltf::Light& source = model_.lights[index];
   if (source.type != "point") {
-    note(element("lights", index) + ": " + source.type + " lights are not in the model; skipped");
+    note("light-" + source.type,
+         element("lights", index) + ": " + source.type + " lights are not in the model; skipped");
     return std::nullopt;
   }
   if (scene_.lights.size() == kMaxLights) {
-    note(element("lights", index) + ": more than 16 point lights; skipped");
+    note("too-many-lights", element("lights", index) + ": more than " +
+                                std::to_string(kMaxLights) + " point lights; skipped");
     return std::nullopt;
   }
   Light light;
@@ -560,24 +450,22 @@ std::optional<Fault> Reader::read() {
     for (std::size_t i = 0; i < isChild.size(); ++i)
       if (!isChild[i]) roots.push_back(int(i));
   }
-  for (int root : roots) {
-    std::set<int> onPath;
-    if (auto fault = readNode(root, glm::dmat4(1.0), onPath)) return fault;
-  }
-  if (!model_.textures.empty()) note("textures are ignored: the model uses baseColorFactor only");
+  if (auto fault = readNodes(roots)) return fault;
+  if (!model_.textures.empty()) note("textures", "textures are ignored: the model uses baseColorFactor only");
   for (const tinygltf::Material& material : model_.materials) {
     const auto& pbr = material.pbrMetallicRoughness;
     const bool defaultPbr = pbr.metallicFactor == 1.0 && pbr.roughnessFactor == 1.0 &&
                             material.emissiveFactor == std::vector<double>{0.0, 0.0, 0.0};
     // illum's own files set metallicFactor 0 for other viewers; that is no news either.
     if (!defaultPbr && !material.extras.Has("illum")) {
-      note("PBR parameters other than baseColorFactor are ignored");
+      note("pbr", "PBR parameters other than baseColorFactor are ignored");
       break;
     }
   }
-  if (!model_.animations.empty()) note("animations are ignored: frames are still poses");
-  if (!model_.skins.empty()) note("skins are ignored: meshes are drawn in their bind pose");
-  if (scene_.draws.empty()) note("the scene has no triangles to draw");
+  if (!model_.animations.empty()) note("animations", "animations are ignored: frames are still poses");
+  if (!model_.skins.empty()) note("skins", "skins are ignored: meshes are drawn in their bind pose");
+  if (scene_.draws.empty()) note("empty", "the scene has no triangles to draw");
+  notes_.appendTo(scene_.warnings);
   return std::nullopt;
 }
 
@@ -609,23 +497,17 @@ bool readExternalFile(std::vector<unsigned char>* out, std::string* error, const
     *error = "'" + path + "' is outside the model's folder (absolute, '..' or a symbolic link)";
     return false;
   }
-  if (!std::filesystem::is_regular_file(resolved, ec)) {
-    *error = "'" + path + "' is not a regular file";
+  auto bytes = readRegularFile(resolved, files.bytesLeft, ErrorKind::BadScene);
+  if (!bytes) {
+    *error = "'" + path + "' " +
+             (bytes.error().kind == ErrorKind::BadScene
+                  ? "would exceed illum's limit of " + describeByteCount(kMaxSceneFileBytes) +
+                        " per scene"
+                  : bytes.error().message);
     return false;
   }
-  const auto size = std::filesystem::file_size(resolved, ec);
-  if (ec || size > files.bytesLeft) {
-    *error = "'" + path + "' would exceed illum's limit of " +
-             std::to_string(kMaxSceneFileBytes >> 20) + " MiB per scene";
-    return false;
-  }
-  files.bytesLeft -= size;
-  std::ifstream file(resolved, std::ios::binary);
-  out->resize(size);
-  if (!file.read(reinterpret_cast<char*>(out->data()), std::streamsize(size))) {
-    *error = "'" + path + "' cannot be read";
-    return false;
-  }
+  files.bytesLeft -= bytes->size();
+  out->assign(bytes->begin(), bytes->end());
   return true;
 }
 
@@ -649,24 +531,9 @@ std::string firstLine(const std::string& text) {
 }  // namespace
 
 Expected<Scene> loadGltfScene(const std::filesystem::path& path) {
-  const std::string name = path.string();
-  std::error_code ec;
-  const auto status = std::filesystem::status(path, ec);
-  if (!std::filesystem::exists(status)) return Error{ErrorKind::FileNotFound, name, "no such file"};
-  if (!std::filesystem::is_regular_file(status))
-    return Error{ErrorKind::FileUnreadable, name, "not a regular file"};
-  const auto size = std::filesystem::file_size(path, ec);
-  if (ec) return Error{ErrorKind::FileUnreadable, name, ec.message()};
-  if (size > kMaxSceneFileBytes)
-    return Error{
-        ErrorKind::BadScene, name,
-        "larger than illum's limit of " + std::to_string(kMaxSceneFileBytes >> 20) + " MiB"};
-  std::ifstream file(path, std::ios::binary);
-  if (!file) return Error{ErrorKind::FileUnreadable, name, "cannot be opened for reading"};
-  std::string bytes(size, '\0');
-  if (!file.read(bytes.data(), std::streamsize(size)))
-    return Error{ErrorKind::FileUnreadable, name, "read failed"};
-  return parseGltfScene(bytes, std::filesystem::absolute(path).parent_path(), name);
+  auto bytes = readRegularFile(path, kMaxSceneFileBytes, ErrorKind::BadScene);
+  if (!bytes) return bytes.error();
+  return parseGltfScene(*bytes, std::filesystem::absolute(path).parent_path(), path.string());
 }
 
 Expected<Scene> parseGltfScene(const std::string& bytes, const std::filesystem::path& folder,
@@ -676,6 +543,7 @@ Expected<Scene> parseGltfScene(const std::string& bytes, const std::filesystem::
     return Error{
         ErrorKind::BadScene, name,
         "larger than illum's limit of " + std::to_string(kMaxSceneFileBytes >> 20) + " MiB"};
+  if (Status checked = checkGltfBytes(bytes, name); !checked) return checked.error();
   const auto size = bytes.size();
   std::error_code ec;
   ExternalFiles externalFiles{std::filesystem::weakly_canonical(folder, ec)};

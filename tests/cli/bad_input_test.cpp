@@ -88,7 +88,7 @@ std::vector<BadInput> badInputs() {
        {"render", "@folder"},
        "",
        2,
-       "illum: error: @folder: not a regular file"},
+       "illum: error: @folder: is a folder, not a regular file"},
       {"missing_scene_for_view", {"view", "@scene"}, "", 2, "illum: error: @scene: no such file"},
   };
 }

@@ -227,7 +227,8 @@ TEST_F(GltfSchema, OrthographicCamera) {
 TEST_F(GltfSchema, HugeCountsAreRefusedBeforeAnyAllocation) {
   std::string text = gltf({});
   text.replace(text.find(R"("count": 3, "type": "VEC3",)"), 10, R"("count": 999999999)");
-  expectError(text, ErrorKind::BadScene, "accessors[0]: 999999999 elements exceed illum's limit of 16777216");
+  expectError(text, ErrorKind::BadScene,
+              "meshes[0].primitives[0]: the scene exceeds illum's limit of 16777216 vertices");
 }
 
 TEST_F(GltfSchema, FilesAboveTheSizeLimitAreRefusedUnread) {

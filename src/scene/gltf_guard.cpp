@@ -1,0 +1,339 @@
+// SPDX-License-Identifier: MIT
+#include "scene/gltf_guard.h"
+
+#include <nlohmann/json.hpp>
+
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <optional>
+#include <vector>
+
+namespace illum {
+namespace {
+
+using Json = nlohmann::json;
+
+constexpr std::uint32_t kGlbMagic = 0x46546C67;  // "glTF"
+constexpr std::uint32_t kChunkJson = 0x4E4F534A;
+constexpr std::uint32_t kChunkBin = 0x004E4942;
+
+// GLB is little-endian whatever the host.
+std::uint32_t readU32(std::string_view bytes, std::size_t offset) {
+  const auto* p = reinterpret_cast<const unsigned char*>(bytes.data() + offset);
+  return std::uint32_t(p[0]) | std::uint32_t(p[1]) << 8 | std::uint32_t(p[2]) << 16 |
+         std::uint32_t(p[3]) << 24;
+}
+
+Error badGlb(std::string message) {
+  return Error{ErrorKind::BadScene, "", "GLB: " + std::move(message)};
+}
+
+// What one core property must be. Paths use "[]" for every element of an array and "*" for
+// every member of an object; extras and unknown extensions are never walked.
+enum class Kind { Index, Integer, Number, Bool, String, NumberArray, Object, Array };
+struct Rule {
+  const char* path;
+  Kind kind;
+  double min = -HUGE_VAL;  // for numbers, and for every element of a NumberArray
+  double max = HUGE_VAL;
+  std::size_t length = 0;  // NumberArray: required length
+};
+
+const std::array kRules = {
+    Rule{"asset", Kind::Object},
+    Rule{"asset.version", Kind::String},
+    Rule{"extensionsUsed[]", Kind::String},
+    Rule{"extensionsRequired[]", Kind::String},
+    Rule{"scene", Kind::Index},
+    Rule{"scenes[].nodes[]", Kind::Index},
+    Rule{"nodes[].children[]", Kind::Index},
+    Rule{"nodes[].mesh", Kind::Index},
+    Rule{"nodes[].camera", Kind::Index},
+    Rule{"nodes[].matrix", Kind::NumberArray, -HUGE_VAL, HUGE_VAL, 16},
+    Rule{"nodes[].translation", Kind::NumberArray, -HUGE_VAL, HUGE_VAL, 3},
+    Rule{"nodes[].rotation", Kind::NumberArray, -1.0, 1.0, 4},
+    Rule{"nodes[].scale", Kind::NumberArray, -HUGE_VAL, HUGE_VAL, 3},
+    Rule{"nodes[].extensions.KHR_lights_punctual.light", Kind::Index},
+    Rule{"meshes[].primitives", Kind::Array},
+    Rule{"meshes[].primitives[].attributes", Kind::Object},
+    Rule{"meshes[].primitives[].attributes.*", Kind::Index},
+    Rule{"meshes[].primitives[].indices", Kind::Index},
+    Rule{"meshes[].primitives[].material", Kind::Index},
+    Rule{"meshes[].primitives[].mode", Kind::Integer, 0, 6},
+    Rule{"accessors[].bufferView", Kind::Index},
+    Rule{"accessors[].byteOffset", Kind::Integer, 0},
+    Rule{"accessors[].componentType", Kind::Integer},
+    Rule{"accessors[].normalized", Kind::Bool},
+    Rule{"accessors[].count", Kind::Integer, 1},
+    Rule{"accessors[].type", Kind::String},
+    Rule{"accessors[].sparse.count", Kind::Integer, 1},
+    Rule{"accessors[].sparse.indices.bufferView", Kind::Index},
+    Rule{"accessors[].sparse.indices.byteOffset", Kind::Integer, 0},
+    Rule{"accessors[].sparse.indices.componentType", Kind::Integer},
+    Rule{"accessors[].sparse.values.bufferView", Kind::Index},
+    Rule{"accessors[].sparse.values.byteOffset", Kind::Integer, 0},
+    Rule{"bufferViews[].buffer", Kind::Index},
+    Rule{"bufferViews[].byteOffset", Kind::Integer, 0},
+    Rule{"bufferViews[].byteLength", Kind::Integer, 1},
+    Rule{"bufferViews[].byteStride", Kind::Integer, 4, 252},
+    Rule{"buffers[].byteLength", Kind::Integer, 1},
+    Rule{"buffers[].uri", Kind::String},
+    Rule{"materials[].doubleSided", Kind::Bool},
+    Rule{"materials[].pbrMetallicRoughness.baseColorFactor", Kind::NumberArray, 0, 1, 4},
+    Rule{"cameras[].type", Kind::String},
+    Rule{"cameras[].perspective.yfov", Kind::Number},
+    Rule{"cameras[].perspective.znear", Kind::Number},
+    Rule{"cameras[].perspective.zfar", Kind::Number},
+    Rule{"cameras[].orthographic.ymag", Kind::Number},
+    Rule{"cameras[].orthographic.znear", Kind::Number},
+    Rule{"cameras[].orthographic.zfar", Kind::Number},
+    Rule{"extensions.KHR_lights_punctual.lights[].type", Kind::String},
+    Rule{"extensions.KHR_lights_punctual.lights[].color", Kind::NumberArray, 0, HUGE_VAL, 3},
+    Rule{"extensions.KHR_lights_punctual.lights[].intensity", Kind::Number, 0},
+    Rule{"extensions.KHR_lights_punctual.lights[].range", Kind::Number, 0},
+};
+
+// Extensions whose absence from illum would change what a file means. KHR_lights_punctual is
+// read; KHR_mesh_quantization only allows the integer attribute types the reader handles.
+constexpr std::array<const char*, 2> kImplementedExtensions = {"KHR_lights_punctual",
+                                                               "KHR_mesh_quantization"};
+
+const char* kindName(Kind kind) {
+  switch (kind) {
+    case Kind::Index:
+      return "an index (an integer >= 0)";
+    case Kind::Integer:
+      return "an integer";
+    case Kind::Number:
+      return "a number";
+    case Kind::Bool:
+      return "true or false";
+    case Kind::String:
+      return "a string";
+    case Kind::NumberArray:
+      return "an array of numbers";
+    case Kind::Object:
+      return "an object";
+    case Kind::Array:
+      return "an array";
+  }
+  return "";
+}
+
+std::string describe(const Json& value) {
+  if (value.is_null()) return "null";
+  if (value.is_string()) return "a string";
+  if (value.is_boolean()) return "a boolean";
+  if (value.is_array()) return "an array of " + std::to_string(value.size());
+  if (value.is_object()) return "an object";
+  return value.dump();  // a number: short
+}
+
+std::string rangeText(const Rule& rule) {
+  std::string text;
+  if (rule.min != -HUGE_VAL) text += " >= " + Json(rule.min).dump();
+  if (rule.max != HUGE_VAL) text += (text.empty() ? " <= " : " and <= ") + Json(rule.max).dump();
+  return text;
+}
+
+// glTF's integers may be written 3.0; a fraction or a sign is what makes one wrong.
+bool isIntegral(const Json& value) {
+  if (value.is_number_integer()) return true;
+  if (!value.is_number_float()) return false;
+  const double x = value.get<double>();
+  return std::isfinite(x) && std::floor(x) == x;
+}
+
+std::optional<std::string> checkValue(const Json& value, const Rule& rule,
+                                      const std::string& where) {
+  const auto inRange = [&](double x) { return x >= rule.min && x <= rule.max; };
+  const auto wrong = [&](const std::string& expected) {
+    return where + ": expected " + expected + ", got " + describe(value);
+  };
+  switch (rule.kind) {
+    case Kind::Index:
+      if (!isIntegral(value) || value.get<double>() < 0.0) return wrong(kindName(rule.kind));
+      return std::nullopt;
+    case Kind::Integer:
+      if (!isIntegral(value) || !inRange(value.get<double>()))
+        return wrong(std::string(kindName(rule.kind)) + rangeText(rule));
+      return std::nullopt;
+    case Kind::Number:
+      if (!value.is_number() || !inRange(value.get<double>()))
+        return wrong(std::string(kindName(rule.kind)) + rangeText(rule));
+      return std::nullopt;
+    case Kind::Bool:
+      if (!value.is_boolean()) return wrong(kindName(rule.kind));
+      return std::nullopt;
+    case Kind::String:
+      if (!value.is_string()) return wrong(kindName(rule.kind));
+      return std::nullopt;
+    case Kind::Object:
+      if (!value.is_object()) return wrong(kindName(rule.kind));
+      return std::nullopt;
+    case Kind::Array:
+      if (!value.is_array()) return wrong(kindName(rule.kind));
+      return std::nullopt;
+    case Kind::NumberArray: {
+      const std::string expected = "an array of " + std::to_string(rule.length) + " numbers" +
+                                   (rangeText(rule).empty() ? "" : ", each" + rangeText(rule));
+      if (!value.is_array() || value.size() != rule.length) return wrong(expected);
+      for (std::size_t i = 0; i < value.size(); ++i)
+        if (!value[i].is_number() || !inRange(value[i].get<double>()))
+          return where + "[" + std::to_string(i) + "]: expected a number" + rangeText(rule) +
+                 ", got " + describe(value[i]);
+      return std::nullopt;
+    }
+  }
+  return std::nullopt;
+}
+
+std::vector<std::string> split(const char* path) {
+  std::vector<std::string> segments;
+  std::string current;
+  for (const char* p = path; *p; ++p) {
+    if (*p == '.') {
+      segments.push_back(current);
+      current.clear();
+    } else if (*p == '[') {
+      segments.push_back(current);
+      current = "[]";
+      ++p;  // the ']'
+    } else {
+      current += *p;
+    }
+  }
+  segments.push_back(current);
+  std::vector<std::string> nonEmpty;
+  for (std::string& segment : segments)
+    if (!segment.empty()) nonEmpty.push_back(std::move(segment));
+  return nonEmpty;
+}
+
+// Recursion here is bounded by the rule's path (at most 7 segments), not by the file.
+std::optional<std::string> checkPath(const Json& node, const std::vector<std::string>& segments,
+                                     std::size_t next, const Rule& rule,
+                                     const std::string& where) {
+  if (next == segments.size()) return checkValue(node, rule, where);
+  const std::string& segment = segments[next];
+  if (segment == "[]") {
+    if (!node.is_array()) return where + ": expected an array, got " + describe(node);
+    for (std::size_t i = 0; i < node.size(); ++i)
+      if (auto fault = checkPath(node[i], segments, next + 1, rule,
+                                 where + "[" + std::to_string(i) + "]"))
+        return fault;
+    return std::nullopt;
+  }
+  if (!node.is_object()) return where + ": expected an object, got " + describe(node);
+  const auto join = [&](const std::string& key) { return where.empty() ? key : where + "." + key; };
+  if (segment == "*") {
+    for (const auto& [key, value] : node.items())
+      if (auto fault = checkPath(value, segments, next + 1, rule, join(key))) return fault;
+    return std::nullopt;
+  }
+  const auto member = node.find(segment);
+  if (member == node.end()) return std::nullopt;  // optional unless glTF says otherwise
+  return checkPath(*member, segments, next + 1, rule, join(segment));
+}
+
+}  // namespace
+
+Expected<std::string_view> glbJsonChunk(std::string_view bytes) {
+  const auto fileSize = std::to_string(bytes.size());
+  if (bytes.size() < 20)
+    return badGlb("the file has " + fileSize + " bytes, fewer than a header and one chunk");
+  if (readU32(bytes, 0) != kGlbMagic) return badGlb("the magic is not 'glTF'");
+  if (const std::uint32_t version = readU32(bytes, 4); version != 2)
+    return badGlb("version is " + std::to_string(version) + ", illum reads version 2");
+  if (const std::uint32_t length = readU32(bytes, 8); length != bytes.size())
+    return badGlb("the header's length is " + std::to_string(length) + " bytes, the file has " +
+                  fileSize);
+  std::string_view json;
+  int index = 0;
+  for (std::size_t offset = 12; offset < bytes.size(); ++index) {
+    const std::string chunk = "chunk " + std::to_string(index);
+    if (bytes.size() - offset < 8)
+      return badGlb(chunk + " at byte " + std::to_string(offset) + ": its 8-byte header ends " +
+                    "past the end of the file (" + fileSize + " bytes)");
+    const std::uint64_t length = readU32(bytes, offset);
+    const std::uint32_t type = readU32(bytes, offset + 4);
+    if (length % 4 != 0)
+      return badGlb(chunk + ": length " + std::to_string(length) + " is not a multiple of 4");
+    if (length > bytes.size() - offset - 8)
+      return badGlb(chunk + ": length " + std::to_string(length) + " runs " +
+                    std::to_string(length - (bytes.size() - offset - 8)) +
+                    " bytes past the end of the file (" + fileSize + " bytes)");
+    if (index == 0 && type != kChunkJson) return badGlb("chunk 0 is not the JSON chunk");
+    if (index == 0) json = bytes.substr(offset + 8, std::size_t(length));
+    if (index > 0 && type == kChunkJson) return badGlb(chunk + " is a second JSON chunk");
+    if (index > 1 && type == kChunkBin) return badGlb(chunk + ": the BIN chunk must be chunk 1");
+    offset += 8 + std::size_t(length);
+  }
+  if (json.empty()) return badGlb("the JSON chunk is empty");
+  return json;
+}
+
+std::string jsonNestingFault(std::string_view json, int maxDepth) {
+  int depth = 0;
+  bool inString = false;
+  for (std::size_t i = 0; i < json.size(); ++i) {
+    const char c = json[i];
+    if (inString) {
+      if (c == '\\')
+        ++i;  // whatever is escaped cannot close the string
+      else if (c == '"')
+        inString = false;
+    } else if (c == '"') {
+      inString = true;
+    } else if (c == '[' || c == '{') {
+      if (++depth > maxDepth)
+        return "JSON nested deeper than illum's limit of " + std::to_string(maxDepth) +
+               " levels (at byte " + std::to_string(i) + ")";
+    } else if (c == ']' || c == '}') {
+      --depth;
+    }
+  }
+  return {};
+}
+
+Status checkGltfBytes(std::string_view bytes, const std::string& name) {
+  std::string_view json = bytes;
+  if (bytes.size() >= 4 && bytes.compare(0, 4, "glTF") == 0) {
+    auto chunk = glbJsonChunk(bytes);
+    if (!chunk) return Error{chunk.error().kind, name, chunk.error().message};
+    json = *chunk;
+  }
+  // Some exporters pad the JSON chunk with NULs instead of spaces.
+  while (!json.empty() && (json.back() == '\0' || json.back() == ' ')) json.remove_suffix(1);
+  if (std::string fault = jsonNestingFault(json); !fault.empty())
+    return Error{ErrorKind::BadJson, name, fault};
+  Json document;
+  try {
+    document = Json::parse(json);
+  } catch (const Json::parse_error& error) {
+    // "[json.exception.parse_error.101] parse error at line 1, ...": the part after the tag.
+    const char* text = std::strchr(error.what(), ']');
+    return Error{ErrorKind::BadJson, name,
+                 std::string("not valid JSON: ") + (text ? text + 2 : error.what())};
+  }
+  if (!document.is_object())
+    return Error{ErrorKind::BadJson, name, "the JSON is " + describe(document) + ", not an object"};
+  for (const Rule& rule : kRules)
+    if (auto fault = checkPath(document, split(rule.path), 0, rule, ""))
+      return Error{ErrorKind::BadScene, name, *fault};
+  if (const auto required = document.find("extensionsRequired"); required != document.end())
+    for (std::size_t i = 0; i < required->size(); ++i) {
+      const std::string extension = (*required)[i].get<std::string>();
+      bool implemented = false;
+      for (const char* known : kImplementedExtensions) implemented |= extension == known;
+      if (!implemented)
+        return Error{ErrorKind::BadScene, name,
+                     "extensionsRequired[" + std::to_string(i) + "]: " + extension +
+                         " is required by the file and not implemented by illum"};
+    }
+  return success();
+}
+
+}  // namespace illum

@@ -1,0 +1,33 @@
+// SPDX-License-Identifier: MIT
+//
+// Checks made on a glTF file's raw bytes before tinygltf parses them. tinygltf 2.7 trusts
+// what it should not: it reads a GLB's BIN chunk up to 8 bytes past the end of the input,
+// recurses once per JSON nesting level (a 40 KB file overflows the stack), silently replaces
+// core properties of the wrong JSON type by defaults, and ignores extensionsRequired.
+#pragma once
+
+#include "core/error.h"
+
+#include <string>
+#include <string_view>
+
+namespace illum {
+
+// Deeper JSON is refused before any parser sees it; glTF itself needs 7 levels.
+inline constexpr int kMaxJsonDepth = 64;
+
+// The JSON chunk of a .glb, after checking the header (magic, version 2, a total length equal
+// to the file's size) and that every chunk's length is a multiple of 4 and ends inside the
+// file. The Error names the length that is wrong.
+Expected<std::string_view> glbJsonChunk(std::string_view bytes);
+
+// The first place where JSON text nests deeper than maxDepth, as an error message; empty when
+// it does not. Linear, with strings and escapes understood, and no recursion.
+std::string jsonNestingFault(std::string_view json, int maxDepth = kMaxJsonDepth);
+
+// The whole pre-check: container (for GLB), nesting, the JSON syntax, the JSON types and
+// ranges of the core properties illum reads (an element named in every message), and that
+// extensionsRequired names only extensions illum implements. name is the Error's subject.
+Status checkGltfBytes(std::string_view bytes, const std::string& name);
+
+}  // namespace illum
