@@ -67,8 +67,7 @@ int render(const RenderJob& job) {
   struct sigaction stop {};
   stop.sa_handler = [](int signal) { gStopSignal = signal; };
   sigemptyset(&stop.sa_mask);
-  sigaction(SIGINT, &stop, nullptr);
-  sigaction(SIGTERM, &stop, nullptr);
+  for (int signal : {SIGINT, SIGTERM, SIGHUP}) sigaction(signal, &stop, nullptr);
   if (Status status = runRenderJob(chosen, *scene, say, [] { return gStopSignal != 0; }); !status)
     return fail(status.error());
   return 0;
@@ -77,6 +76,9 @@ int render(const RenderJob& job) {
 int makeAssets(const std::filesystem::path& folder) {
   std::error_code ec;
   std::filesystem::create_directories(folder, ec);
+  if (ec)
+    return fail(Error{ErrorKind::OutputFailed, folder.string(),
+                      "cannot create the folder (" + ec.message() + ")"});
   for (const LectureAsset& asset : lectureAssets()) {
     if (Status status = writeGltfScene(folder / asset.fileName, asset.scene, kGenerator); !status)
       return fail(status.error());
@@ -139,5 +141,11 @@ int run(const std::vector<std::string>& arguments) {
 }  // namespace illum
 
 int main(int argc, char** argv) {
-  return illum::run(std::vector<std::string>(argv + 1, argv + argc));
+  try {
+    return illum::run(std::vector<std::string>(argv + 1, argv + argc));
+  } catch (const std::bad_alloc&) {
+    // Sizes from files and options are checked before allocating; this is what is left: the
+    // machine itself running short.
+    return illum::fail({illum::ErrorKind::OutOfMemory, "memory", "ran out of memory"});
+  }
 }

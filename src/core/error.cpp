@@ -16,6 +16,7 @@ int exitCodeFor(ErrorKind kind) {
     case ErrorKind::OutputFailed:
     case ErrorKind::NoBackend:
     case ErrorKind::GlFailure:
+    case ErrorKind::OutOfMemory:
       return 1;
     case ErrorKind::Interrupted:
       return 130;

@@ -20,6 +20,7 @@ enum class ErrorKind {
   OutputFailed,  // could not write an output file
   NoBackend,     // no GL context could be created
   GlFailure,     // the driver refused something it should not
+  OutOfMemory,   // an allocation failed or would not fit in the memory left
   Interrupted,   // SIGINT or SIGTERM: stopped at a frame boundary
 };
 

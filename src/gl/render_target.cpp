@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "gl/render_target.h"
 
+#include <cstdio>
+
 #include <cassert>
 #include <cstring>
 #include <string>
@@ -67,10 +69,15 @@ Expected<RenderTarget> RenderTarget::create(int width, int height, ColorFormat f
                             target.depth_.id());
   const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
-  if (status != GL_FRAMEBUFFER_COMPLETE || glGetError() != GL_NO_ERROR)
+  const GLenum error = glGetError();
+  if (status != GL_FRAMEBUFFER_COMPLETE || error != GL_NO_ERROR) {
+    char codes[64];
+    std::snprintf(codes, sizeof codes, "status 0x%04X, GL error 0x%04X", unsigned(status),
+                  unsigned(error));
     return Error{ErrorKind::GlFailure, "framebuffer",
                  "cannot create a " + std::to_string(width) + "x" + std::to_string(height) +
-                     " render target (status 0x" + std::to_string(status) + ")"};
+                     " render target (" + codes + ")"};
+  }
   return target;
 }
 

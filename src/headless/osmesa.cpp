@@ -9,6 +9,14 @@
 #include <GL/osmesa.h>
 
 #include "gl/loader.h"
+
+#include <cerrno>
+#include <functional>
+#include <csignal>
+#include <cstring>
+
+#include <sys/wait.h>
+#include <unistd.h>
 #endif
 
 namespace illum {
@@ -35,9 +43,33 @@ class OsMesaContext final : public HeadlessContext {
   OSMesaContext context_;
 };
 
-}  // namespace
+// Mesa 22's OSMesa dereferences a null screen when its Gallium driver cannot be loaded (say
+// GALLIUM_DRIVER=nosuch), so the first context is made in a child process: if Mesa crashes or
+// hangs there, this process says so instead of dying with it. The empty string: it survived.
+std::string crashInChild(const std::function<bool()>& attempt) {
+  const pid_t child = ::fork();
+  if (child < 0) return {};  // cannot probe: try in-process, as before
+  if (child == 0) _exit(attempt() ? 0 : 1);
+  constexpr int kMaxWaitMs = 20000;
+  int status = 0;
+  for (int waited = 0;; waited += 10) {
+    const pid_t done = ::waitpid(child, &status, WNOHANG);
+    if (done == child) break;
+    if (done < 0 && errno != EINTR) return {};
+    if (waited >= kMaxWaitMs) {
+      ::kill(child, SIGKILL);
+      ::waitpid(child, &status, 0);
+      return "creating a context hung for " + std::to_string(kMaxWaitMs / 1000) + " s";
+    }
+    ::usleep(10000);
+  }
+  if (WIFSIGNALED(status))
+    return std::string("Mesa crashed creating a context (") + strsignal(WTERMSIG(status)) +
+           "); check GALLIUM_DRIVER and the other Mesa settings in the environment";
+  return {};
+}
 
-std::unique_ptr<HeadlessContext> createOsMesaContext(std::string& whyNot, GlProfile profile) {
+OSMesaContext createContext(GlProfile profile) {
   const int attributes[] = {
       OSMESA_FORMAT,
       OSMESA_RGBA,
@@ -50,7 +82,22 @@ std::unique_ptr<HeadlessContext> createOsMesaContext(std::string& whyNot, GlProf
       OSMESA_CONTEXT_MINOR_VERSION,
       3,
       0};
-  OSMesaContext context = OSMesaCreateContextAttribs(attributes, nullptr);
+  return OSMesaCreateContextAttribs(attributes, nullptr);
+}
+
+}  // namespace
+
+std::unique_ptr<HeadlessContext> createOsMesaContext(std::string& whyNot, GlProfile profile) {
+  static const std::string crash = crashInChild([profile] {
+    OSMesaContext context = createContext(profile);
+    if (context != nullptr) OSMesaDestroyContext(context);
+    return context != nullptr;
+  });
+  if (!crash.empty()) {
+    whyNot = crash;
+    return nullptr;
+  }
+  OSMesaContext context = createContext(profile);
   if (context == nullptr) {
     whyNot = "no OpenGL 3.3 core context";
     return nullptr;

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "render/render_job.h"
 
+#include "core/process_stats.h"
 #include "gl/render_target.h"
 #include "image/png.h"
 #include "render/renderer.h"
@@ -26,6 +27,15 @@ Status runRenderJob(const RenderJob& job, const Scene& scene,
     if (!loaded) return loaded.error();
     shaders = std::move(loaded.value());
   }
+  // Refused before the driver is asked: llvmpipe aborts rather than report a failed
+  // allocation. Per pixel: colour, depth, the readback, its flipped copy and the PNG's rows.
+  constexpr std::uint64_t kBytesPerPixel = 24;
+  const std::uint64_t needed = std::uint64_t(job.width) * std::uint64_t(job.height) * kBytesPerPixel;
+  if (const auto allocatable = allocatableBytes(); allocatable && needed > *allocatable)
+    return Error{ErrorKind::OutOfMemory, "--size",
+                 std::to_string(job.width) + "x" + std::to_string(job.height) + " needs about " +
+                     std::to_string(needed >> 20) + " MiB for its frame, more than the " +
+                     std::to_string(*allocatable >> 20) + " MiB this process can still allocate"};
   auto target = gl::RenderTarget::create(
       job.width, job.height, job.srgb ? gl::ColorFormat::Srgb8 : gl::ColorFormat::Rgba8);
   if (!target) return target.error();

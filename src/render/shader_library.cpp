@@ -1,11 +1,10 @@
 // SPDX-License-Identifier: MIT
 #include "render/shader_library.h"
 
+#include "core/file_read.h"
 #include "scene/scene.h"
 
 #include <algorithm>
-#include <fstream>
-#include <regex>
 #include <sstream>
 #include <tuple>
 
@@ -52,11 +51,11 @@ Expected<std::vector<ShaderFile>> loadShaderFiles(const std::filesystem::path& f
   std::vector<ShaderFile> files;
   for (const ShaderFile& embedded : embeddedShaderFiles()) {
     const std::filesystem::path path = folder / embedded.name;
-    std::ifstream in(path, std::ios::binary);
-    if (!in) return Error{ErrorKind::FileNotFound, path.string(), "cannot be read"};
-    std::ostringstream text;
-    text << in.rdbuf();
-    files.push_back({embedded.name, text.str()});
+    auto text = readRegularFile(path, kMaxShaderFileBytes);
+    if (!text) return text.error();
+    if (text->find_first_not_of(" \t\r\n") == std::string::npos)
+      return Error{ErrorKind::FileUnreadable, path.string(), "is empty"};
+    files.push_back({embedded.name, std::move(text.value())});
   }
   return files;
 }
@@ -96,20 +95,55 @@ Expected<ProgramSource> assembleUtilityProgram(const std::vector<ShaderFile>& fi
   return ProgramSource{prefix + vertex->text, prefix + fragment->text};
 }
 
-std::string describeCompileLog(const std::string& log, const std::string& stageFile) {
-  // Mesa writes "1:42(7): error: ...", other drivers "ERROR: 1:42: ...".
-  static const std::regex location(R"((^|[^0-9])([0-9]+):([0-9]+))");
-  std::string result;
-  std::istringstream lines(log);
-  for (std::string line; std::getline(lines, line);) {
-    std::smatch match;
-    if (std::regex_search(line, match, location)) {
-      const std::string part = match[2];
-      const std::string file = part == "1" ? kLibraryFile : part == "2" ? stageFile : "<prefix>";
-      line = std::string(match.prefix()) + std::string(match[1]) + file + ":" +
-             std::string(match[3]) + std::string(match.suffix());
+namespace {
+
+// Where a driver's log line names a location, "2:42" of "2:42(7): error" or "ERROR: 2:42:": the
+// first run of digits, not preceded by a digit, followed by ':' and a digit. Linear in the
+// line's length, whatever the line holds.
+struct Location {
+  std::size_t begin, colon, end;  // part number at [begin, colon), line number to end
+};
+std::optional<Location> findLocation(std::string_view line) {
+  const auto isDigit = [](char c) { return c >= '0' && c <= '9'; };
+  for (std::size_t i = 0; i < line.size(); ++i) {
+    if (!isDigit(line[i]) || (i > 0 && isDigit(line[i - 1]))) continue;
+    std::size_t colon = i;
+    while (colon < line.size() && isDigit(line[colon])) ++colon;
+    if (colon + 1 < line.size() && line[colon] == ':' && isDigit(line[colon + 1])) {
+      std::size_t end = colon + 1;
+      while (end < line.size() && isDigit(line[end])) ++end;
+      return Location{i, colon, end};
     }
-    result += (result.empty() ? "" : "\n") + line;
+    i = colon;
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
+std::string describeCompileLog(const std::string& log, const std::string& stageFile) {
+  std::string result;
+  std::size_t lines = 0;
+  for (std::size_t start = 0; start < log.size() && lines < kMaxCompileLogLines; ++lines) {
+    std::size_t stop = log.find('\n', start);
+    if (stop == std::string::npos) stop = log.size();
+    std::string_view line(log.data() + start, stop - start);
+    start = stop + 1;
+    if (line.size() > kMaxCompileLogLineLength) line = line.substr(0, kMaxCompileLogLineLength);
+    std::string described;
+    if (const auto at = findLocation(line)) {
+      const std::string_view part = line.substr(at->begin, at->colon - at->begin);
+      const std::string file = part == "1" ? kLibraryFile : part == "2" ? stageFile : "<prefix>";
+      described = std::string(line.substr(0, at->begin)) + file + std::string(line.substr(at->colon));
+    } else {
+      // A message without a location ("error: fragment shader lacks `main'") is about the
+      // stage's own file.
+      if (line.rfind("error: ", 0) == 0) line.remove_prefix(7);
+      described = stageFile + ": " + std::string(line);
+    }
+    if (described.size() > kMaxCompileLogLineLength)
+      described = described.substr(0, kMaxCompileLogLineLength) + "...";
+    result += (result.empty() ? "" : "\n") + described;
   }
   return result;
 }

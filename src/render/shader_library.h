@@ -55,7 +55,15 @@ Expected<ProgramSource> assembleProgram(const std::vector<ShaderFile>& files,
 Expected<ProgramSource> assembleUtilityProgram(const std::vector<ShaderFile>& files,
                                                const std::string& name);
 
-// Rewrites the "<part>:<line>" prefixes of a driver's compile log to "<file>:<line>".
+// A shader file of --shader-dir larger than this is refused unread.
+inline constexpr std::uintmax_t kMaxShaderFileBytes = 1u << 20;
+// A driver's log is untrusted text (it quotes the source): at most this many lines of it,
+// each cut at this length, are reported.
+inline constexpr std::size_t kMaxCompileLogLines = 20;
+inline constexpr std::size_t kMaxCompileLogLineLength = 400;
+
+// Rewrites the "<part>:<line>" prefixes of a driver's compile log to "<file>:<line>", and
+// names stageFile on lines that name no location. Bounded and linear, whatever the log holds.
 std::string describeCompileLog(const std::string& log, const std::string& stageFile);
 
 }  // namespace illum
