@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 //
-// The command line of DESIGN.md, "The executable", parsed into plain structs.
+// The command line of docs/model.md, section 8, parsed into plain structs.
 #pragma once
 
 #include "bench/bench.h"

@@ -6,6 +6,7 @@
 //   #define LIGHT_ARRAY_SIZE m   (max(n, 1): GLSL has no empty arrays)
 // All vectors are in one space with the eye at the origin (view space in illum).
 // src/lighting/lighting.cpp is the same model in double precision, function for function.
+// Equation numbers are those of docs/model.md, section 2.
 
 const float PI = 3.14159265358979323846;
 
@@ -28,40 +29,40 @@ struct PointLight {
   vec3 intensity;  // I_in = color * intensity
 };
 
-// (1) Ambient: I_a k_a C
+// (2) Ambient: I_a k_a C
 vec3 ambientTerm(vec3 ambientIntensity, float kAmbient, vec3 baseColor) {
   return ambientIntensity * kAmbient * baseColor;
 }
 
-// (2) Lambert diffuse: k_d C max(N.L, 0)
+// (3) Lambert diffuse: k_d C max(N.L, 0)
 vec3 diffuseTerm(float NoL, float kDiffuse, vec3 baseColor) {
   return kDiffuse * baseColor * max(NoL, 0.0);
 }
 
-// (3) Phong normalization: f_P(n) = (n + 2) / (2 pi)
+// (9) Phong normalization: f_P(n) = (n + 2) / (2 pi)
 float phongNormalization(float n) {
   return (n + 2.0) / (2.0 * PI);
 }
 
-// (4) Blinn normalization: f_B(n) = (n + 8) / (8 pi), so that f_B(4n) = f_P(n)
+// (10) Blinn normalization: f_B(n) = (n + 8) / (8 pi), so that f_B(4n) = f_P(n)
 float blinnNormalization(float n) {
   return (n + 8.0) / (8.0 * PI);
 }
 
-// (5) max(x, 0)^n with x^0 = 1.
+// (11) max(x, 0)^n with x^0 = 1.
 // GLSL leaves pow(x < 0, n) and pow(0, 0) undefined, and drivers disagree on both.
 float powGuarded(float x, float n) {
   if (n == 0.0) return 1.0;
   return pow(max(x, 0.0), n);
 }
 
-// (6) Phong lobe: max(R.V, 0)^n with R = 2 (N.L) N - L, the mirror direction of L
+// (5) Phong lobe: max(R.V, 0)^n with (6) R = 2 (N.L) N - L, the mirror direction of L
 float phongLobe(vec3 N, vec3 L, vec3 V, float n) {
   vec3 R = 2.0 * dot(N, L) * N - L;
   return powGuarded(dot(R, V), n);
 }
 
-// (7) Blinn lobe: max(N.H, 0)^n with H = normalize(L + V), the halfway vector
+// (7) Blinn lobe: max(N.H, 0)^n with (8) H = normalize(L + V), the halfway vector
 float blinnLobe(vec3 N, vec3 L, vec3 V, float n) {
   vec3 halfway = L + V;
   float length2 = dot(halfway, halfway);
@@ -70,7 +71,7 @@ float blinnLobe(vec3 N, vec3 L, vec3 V, float n) {
   return powGuarded(NoH, n);
 }
 
-// (8) Specular: S = f(n) lobe, with f = f_P or f_B when normalized and 1 otherwise;
+// (4) Specular: S = f(n) lobe, with f = f_P or f_B when normalized and 1 otherwise;
 // S = 0 where N.L <= 0, so no highlight comes from a light behind the surface.
 float specularTerm(vec3 N, vec3 L, vec3 V, float n, bool normalized, bool useBlinnLobe) {
   if (dot(N, L) <= 0.0) return 0.0;
@@ -98,7 +99,7 @@ vec3 shadingNormal(vec3 normal, vec3 V) {
   return safeNormalize(normal, V);
 }
 
-// (9) The sum over lights, with the eye at the origin, N and V = viewDirection(positionView)
+// (1) The sum over lights, with the eye at the origin, N and V = viewDirection(positionView)
 // of unit length:
 //   I_out = I_a k_a C + sum_j I_in_j (k_d C max(N.L_j, 0) + k_s S_j)
 // The result is not clamped: clamping happens once, when the frame stores it.

@@ -19,7 +19,7 @@ vec3 heat(float t) {
 
 void main() {
   vec3 color = texture(frame, uv).rgb;
-  // An 8-bit framebuffer would store NaN as 0 and Inf as 1 (STABILITY F15); look first.
+  // An 8-bit framebuffer would store NaN as 0 and Inf as 1 (docs/stability.md F15); look first.
   if (markNonFinite && (any(isnan(color)) || any(isinf(color)))) {
     fragColor = vec4(1.0, 0.0, 1.0, 1.0);
     return;

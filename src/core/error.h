@@ -23,7 +23,7 @@ enum class ErrorKind {
   Interrupted,   // SIGINT or SIGTERM: stopped at a frame boundary
 };
 
-// Bad input exits with 2, runtime failures with 1 (DESIGN.md, "The executable"), an
+// Bad input exits with 2, runtime failures with 1 (docs/model.md, section 8), an
 // interrupted run with 130 (128 + SIGINT; main uses the signal that actually came).
 int exitCodeFor(ErrorKind kind);
 

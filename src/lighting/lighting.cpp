@@ -25,7 +25,8 @@ double blinnNormalization(double n) {
 }
 
 double powGuarded(double x, double n) {
-  // pow(0, 0) and pow(x < 0, n) are undefined in GLSL; the model says x^0 = 1 (STABILITY F1, F2).
+  // pow(0, 0) and pow(x < 0, n) are undefined in GLSL; the model says x^0 = 1 (docs/model.md G1,
+  // G2; docs/stability.md F1, F2).
   if (n == 0.0) return 1.0;
   return std::pow(std::max(x, 0.0), n);
 }
@@ -38,7 +39,7 @@ double phongLobe(dvec3 N, dvec3 L, dvec3 V, double n) {
 double blinnLobe(dvec3 N, dvec3 L, dvec3 V, double n) {
   const dvec3 halfway = L + V;
   const double length2 = glm::dot(halfway, halfway);
-  if (length2 < kMinHalfwayLength2) return 0.0;  // V = -L: H does not exist (STABILITY F3)
+  if (length2 < kMinHalfwayLength2) return 0.0;  // V = -L: H does not exist (G4, F3)
   const double NoH = glm::dot(N, halfway) / std::sqrt(length2);
   return powGuarded(NoH, n);
 }

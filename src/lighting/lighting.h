@@ -2,8 +2,8 @@
 //
 // The CPU reference of illum's lighting model, in double precision.
 // Every function mirrors the one of the same name in shaders/lighting.glsl, with the same
-// arguments in the same order, so the two can be read side by side. Equation numbers refer to
-// DESIGN.md, "The lighting model", and to the headers in lighting.glsl.
+// arguments in the same order, so the two can be read side by side. Equation numbers are
+// those of docs/model.md, section 2, as in the headers in lighting.glsl.
 #pragma once
 
 #include <glm/vec3.hpp>
@@ -36,21 +36,21 @@ struct PointLight {
   dvec3 intensity{1.0};  // I_in = color * intensity
 };
 
-// (1) I_a k_a C
+// (2) I_a k_a C
 dvec3 ambientTerm(dvec3 ambientIntensity, double kAmbient, dvec3 baseColor);
-// (2) k_d C max(N.L, 0)
+// (3) k_d C max(N.L, 0)
 dvec3 diffuseTerm(double NoL, double kDiffuse, dvec3 baseColor);
-// (3) f_P(n) = (n + 2) / (2 pi)
+// (9) f_P(n) = (n + 2) / (2 pi)
 double phongNormalization(double n);
-// (4) f_B(n) = (n + 8) / (8 pi)
+// (10) f_B(n) = (n + 8) / (8 pi)
 double blinnNormalization(double n);
-// (5) max(x, 0)^n with x^0 = 1
+// (11) max(x, 0)^n with x^0 = 1
 double powGuarded(double x, double n);
-// (6) max(R.V, 0)^n, R = 2 (N.L) N - L
+// (5) max(R.V, 0)^n, (6) R = 2 (N.L) N - L
 double phongLobe(dvec3 N, dvec3 L, dvec3 V, double n);
-// (7) max(N.H, 0)^n, H = normalize(L + V); 0 where L + V vanishes
+// (7) max(N.H, 0)^n, (8) H = normalize(L + V); 0 where L + V vanishes
 double blinnLobe(dvec3 N, dvec3 L, dvec3 V, double n);
-// (8) S = f(n) lobe, 0 where N.L <= 0
+// (4) S = f(n) lobe, 0 where N.L <= 0
 double specularTerm(dvec3 N, dvec3 L, dvec3 V, double n, bool normalized, bool useBlinnLobe);
 // normalize(v), or fallback where v has no direction
 dvec3 safeNormalize(dvec3 v, dvec3 fallback);
@@ -58,7 +58,7 @@ dvec3 safeNormalize(dvec3 v, dvec3 fallback);
 dvec3 viewDirection(dvec3 positionView);
 // The unit normal to shade with; a normal with no direction faces the eye (N = V).
 dvec3 shadingNormal(dvec3 normal, dvec3 V);
-// (9) I_out = I_a k_a C + sum_j I_in_j (k_d C max(N.L_j, 0) + k_s S_j), at positionView with
+// (1) I_out = I_a k_a C + sum_j I_in_j (k_d C max(N.L_j, 0) + k_s S_j), at positionView with
 // the eye at the origin. N and V = viewDirection(positionView) must be unit length.
 dvec3 illuminate(const MaterialConstants& material, dvec3 ambientIntensity,
                  const std::vector<PointLight>& lights, dvec3 N, dvec3 V, dvec3 positionView,

@@ -30,7 +30,7 @@ Frame render(const Scene& scene, const Camera& camera, ShadingModel model, int w
 // model, so comparisons leave them out; the frame border counts as an edge.
 std::vector<bool> interiorPixels(const Frame& frame);
 
-// round(255 * clamp(x, 0, 1)): what an 8-bit framebuffer stores (DESIGN.md).
+// round(255 * clamp(x, 0, 1)): what an 8-bit framebuffer stores (docs/model.md (12)).
 std::uint8_t toByte(double value);
 
 }  // namespace illum::reference

@@ -42,8 +42,8 @@ Status runRenderJob(const RenderJob& job, const Scene& scene,
   if (job.srgb) glEnable(GL_FRAMEBUFFER_SRGB);
   int written = 0;
   // Frame 0 uses the scene's camera; frame i orbits it about the bounding-box centre, around
-  // +Y, by 360 degrees * i / N (DESIGN.md). Both are found once, not per frame: the bounds
-  // walk every vertex.
+  // +Y, by 360 degrees * i / N (docs/model.md, section 8). Both are found once, not per
+  // frame: the bounds walk every vertex.
   const Camera first = sceneCamera(scene);
   const Bounds bounds = worldBounds(scene);
   const glm::dvec3 center = bounds.empty() ? glm::dvec3(0.0) : bounds.center();

@@ -22,7 +22,7 @@ const ShaderFile* find(const std::vector<ShaderFile>& files, const std::string& 
 
 std::string header(GlslTarget target) {
   if (target == GlslTarget::Glsl330) return "#version 330 core\n";
-  // mediump breaks the specular lobe (STABILITY F12: 12-39% error at n = 128..512), so
+  // mediump breaks the specular lobe (docs/stability.md F12: 12-39% error at n = 128..512), so
   // everything the lobe is built from is highp.
   return "#version 300 es\nprecision highp float;\nprecision highp int;\n";
 }

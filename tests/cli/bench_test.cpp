@@ -150,7 +150,7 @@ TEST_F(Bench, TheFloorIsTheCheapest) {
 }
 
 TEST_F(Bench, TheModelStudiesMatchStability) {
-  // shared/STABILITY.md: with m = 4 the Blinn lobe is off by 11% at 60 degrees and 27% at 90;
+  // docs/stability.md: with m = 4 the Blinn lobe is off by 11% at 60 degrees and 27% at 90;
   // the specular albedo at 80 degrees for n = 32 is 1.08.
   for (const Row& row : readCsv(scratch_->path() / "blinn_rule.csv")) {
     if (number(row, "psi_degrees") == 60.0) {

@@ -3,7 +3,7 @@
 // of the same algorithm, pixel by pixel.
 //
 // Tolerances: interior pixels within 2/255 per channel, mean within 0.5/255. llvmpipe's fp32
-// agrees with float64 to about 1 level (STABILITY.md), so 2 leaves room for rounding at the
+// agrees with float64 to about 1 level (docs/stability.md), so 2 leaves room for rounding at the
 // .5 boundary and nothing more. Silhouette and occlusion-edge pixels are excluded by
 // reference::interiorPixels: a pixel counts only where it and its 8 neighbours see the same
 // draw, since coverage at an edge depends on rasterization rules, not on the lighting.

@@ -17,7 +17,7 @@ namespace {
 std::unique_ptr<HeadlessContext> gContext;
 
 // Values stay below 1 at every vertex: the legacy pipeline clamps per vertex, illum once at
-// output (STABILITY F17), and the two agree only where neither clamps.
+// output (docs/stability.md F17), and the two agree only where neither clamps.
 Scene peerScene(int lights, double shininess) {
   Scene scene;
   scene.meshes.push_back(uvSphere(1.0, 40, 20));

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// The cases of shared/STABILITY.md, one named scene each, rendered by every program into an
+// The cases of docs/stability.md, one named scene each, rendered by every program into an
 // RGBA32F target: no NaN or Inf anywhere (an 8-bit target would hide them), and agreement
 // with the CPU reference on interior pixels wherever the model is defined and well
 // conditioned. Inputs are uniforms, never constants, so nothing is folded away (F16).
@@ -17,7 +17,7 @@ namespace illum {
 namespace {
 
 struct StabilityCase {
-  std::string id;  // the STABILITY.md number
+  std::string id;  // the case number in docs/stability.md
   std::string description;
   std::function<void(Scene&, Camera&)> build;
   bool compareWithReference = true;  // false where the case is ill-conditioned by design

@@ -26,7 +26,7 @@ TestScene flatGrid();
 TestScene coarseSphere();
 // A grid rotated and stretched: right only with the inverse-transpose normal matrix.
 TestScene stretchedGrid();
-// A double-sided quad seen from behind, lit from behind (STABILITY F7).
+// A double-sided quad seen from behind, lit from behind (docs/stability.md F7).
 TestScene backFacingQuad();
 // The flat grid through an orthographic camera.
 TestScene orthographicGrid();

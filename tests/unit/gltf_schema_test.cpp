@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
-// The glTF schema as DESIGN.md fixes it: extras.illum constants, ambient, lights, cameras,
-// node transforms, and the errors that name file and element.
+// The glTF schema as docs/model.md (section 7) fixes it: extras.illum constants, ambient,
+// lights, cameras, node transforms, and the errors that name file and element.
 #include "scene/gltf_loader.h"
 #include "test_support.h"
 

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
-// The reference equations against values worked out by hand from DESIGN.md.
+// The reference equations against values worked out by hand from docs/model.md. Gn are its
+// guarded cases (section 4), Fn the failure cases of docs/stability.md.
 #include "lighting/lighting.h"
 
 #include <gtest/gtest.h>
@@ -35,7 +36,7 @@ TEST(Lighting, NormalizationFactors) {
 }
 
 TEST(Lighting, PowGuardedDefinesTheUndefinedCases) {
-  EXPECT_EQ(powGuarded(0.0, 0.0), 1.0);  // STABILITY F2: x^0 = 1
+  EXPECT_EQ(powGuarded(0.0, 0.0), 1.0);  // G1, F2: x^0 = 1
   EXPECT_EQ(powGuarded(-0.5, 0.0), 1.0);
   EXPECT_EQ(powGuarded(-0.5, 2.0), 0.0);  // F1: the base is clamped first
   EXPECT_EQ(powGuarded(0.0, 3.0), 0.0);

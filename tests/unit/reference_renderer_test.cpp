@@ -12,7 +12,7 @@ namespace illum {
 namespace {
 
 // A grid rotated and stretched so that its normal is only right through the inverse
-// transpose (STABILITY F4): mat3(model) * normal would tilt it.
+// transpose (docs/stability.md F4): mat3(model) * normal would tilt it.
 Scene stretchedPlane() {
   Scene scene;
   scene.meshes.push_back(grid(2.0, 3));
@@ -78,7 +78,7 @@ TEST(ReferenceRenderer, PerPixelOnAPlaneIsTheModelAtTheTrueHitPoint) {
 }
 
 TEST(ReferenceRenderer, GouraudIsTheInterpolatedVertexLighting) {
-  // One quad, light and eye above its centre, n = 50 (STABILITY F13): no vertex sees the
+  // One quad, light and eye above its centre, n = 50 (docs/stability.md F13): no vertex sees the
   // highlight, so Gouraud shows none, and the centre is far darker than per-pixel.
   Scene scene;
   scene.meshes.push_back(grid(2.0, 1));
