@@ -18,6 +18,8 @@ find_package(glm REQUIRED)
 if(NOT ILLUM_FUZZ)
   find_package(TinyGLTF REQUIRED)
 endif()
+# The JSON pre-check of scenes (scene/gltf_guard.cpp); header-only.
+find_package(nlohmann_json 3.10 REQUIRED)
 pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)
 pkg_check_modules(LIBDEFLATE REQUIRED IMPORTED_TARGET libdeflate)
 pkg_check_modules(GLFW REQUIRED IMPORTED_TARGET glfw3)

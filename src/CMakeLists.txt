@@ -28,9 +28,11 @@ if(ILLUM_FUZZ)
   # The parser itself, instrumented, instead of Debian's prebuilt library.
   target_sources(illum_scene PRIVATE ${PROJECT_SOURCE_DIR}/tests/fuzz/tinygltf_implementation.cpp)
   target_compile_definitions(illum_scene PRIVATE TINYGLTF_NO_STB_IMAGE TINYGLTF_NO_STB_IMAGE_WRITE)
-  target_link_libraries(illum_scene PUBLIC illum_lighting PRIVATE illum_warnings)
+  target_link_libraries(illum_scene PUBLIC illum_lighting PRIVATE nlohmann_json::nlohmann_json
+                        illum_warnings)
 else()
-  target_link_libraries(illum_scene PUBLIC illum_lighting PRIVATE TinyGLTF::TinyGLTF illum_warnings)
+  target_link_libraries(illum_scene PUBLIC illum_lighting PRIVATE TinyGLTF::TinyGLTF
+                        nlohmann_json::nlohmann_json illum_warnings)
 endif()
 
 add_library(illum_reference STATIC
