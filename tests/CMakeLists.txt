@@ -26,6 +26,7 @@ add_executable(unit_tests
   unit/options_test.cpp
   unit/gltf_schema_test.cpp
   unit/gltf_import_test.cpp
+  unit/hostile_input_test.cpp
   unit/png_test.cpp
   unit/shader_library_test.cpp
   unit/reference_renderer_test.cpp

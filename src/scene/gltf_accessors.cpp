@@ -140,13 +140,15 @@ std::optional<Fault> AccessorReader::read(int index, int components, std::size_t
   const std::string where = element("accessors", index);
   const tinygltf::Accessor& accessor = model_.accessors[index];
   const std::size_t elementSize = componentBytes * components;
-  out.assign(accessor.count * components, T{});
-  if (accessor.bufferView >= 0) {
-    const unsigned char* data = nullptr;
-    std::size_t stride = 0;
+  // The view is checked before anything is allocated for it.
+  const unsigned char* data = nullptr;
+  std::size_t stride = 0;
+  if (accessor.bufferView >= 0)
     if (auto fault = checkedView(index, accessor.count, elementSize, accessor.bufferView,
                                  accessor.byteOffset, data, stride))
       return fault;
+  out.assign(accessor.count * components, T{});
+  if (data != nullptr) {
     for (std::size_t i = 0; i < accessor.count; ++i)
       for (int c = 0; c < components; ++c)
         out[i * components + c] = convert(data + i * stride + c * componentBytes);

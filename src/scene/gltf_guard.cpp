@@ -131,10 +131,15 @@ std::string describe(const Json& value) {
   return value.dump();  // a number: short
 }
 
+std::string numberText(double x) {
+  if (std::floor(x) == x && std::abs(x) < 1e15) return std::to_string(static_cast<long long>(x));
+  return Json(x).dump();
+}
+
 std::string rangeText(const Rule& rule) {
   std::string text;
-  if (rule.min != -HUGE_VAL) text += " >= " + Json(rule.min).dump();
-  if (rule.max != HUGE_VAL) text += (text.empty() ? " <= " : " and <= ") + Json(rule.max).dump();
+  if (rule.min != -HUGE_VAL) text += " >= " + numberText(rule.min);
+  if (rule.max != HUGE_VAL) text += (text.empty() ? " <= " : " and <= ") + numberText(rule.max);
   return text;
 }
 

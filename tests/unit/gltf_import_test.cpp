@@ -377,21 +377,6 @@ TEST(GltfWriter, RoundTripsEveryValueExactly) {
                   1e-15);
 }
 
-TEST(FuzzRegressions, EveryInputThatEverCrashedIsHandled) {
-  // Each file once crashed or hung a loader; now each must give a Scene or an Error.
-  std::size_t files = 0;
-  for (const auto& entry :
-       std::filesystem::directory_iterator(test::sourceDir() / "tests/fuzz/regressions")) {
-    if (entry.path().extension() == ".md") continue;
-    auto scene = parseGltfScene(fileText(entry.path()), entry.path().parent_path(), "input");
-    if (!scene) {
-      EXPECT_EQ(exitCodeFor(scene.error().kind), 2) << entry.path();
-    }
-    ++files;
-  }
-  EXPECT_GE(files, 1u);
-}
-
 TEST(LectureAssets, RegeneratingReproducesTheCommittedFiles) {
   const auto assets = lectureAssets();
   EXPECT_EQ(assets.size(), 6u);
