@@ -20,6 +20,8 @@ if(NOT ILLUM_FUZZ)
 endif()
 pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)
 pkg_check_modules(LIBDEFLATE REQUIRED IMPORTED_TARGET libdeflate)
+find_package(PNG REQUIRED)  # reading frames for `illum compare`
+find_package(Threads REQUIRED)
 pkg_check_modules(GLFW REQUIRED IMPORTED_TARGET glfw3)
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 # Debian's libimgui-dev ships the GLFW and OpenGL 3 backends as sources among its examples.

@@ -1,6 +1,7 @@
 # SPDX-License-Identifier: MIT
-# Dependencies point down: base <- lighting <- scene <- reference, and illum_core on top, the
-# only target that knows GL. The build enforces it: base, lighting and scene do not link GL.
+# Dependencies point down: base <- image, base <- lighting <- scene <- reference, and
+# illum_core on top, the only target that knows GL. The build enforces it: base, image,
+# lighting and scene do not link GL.
 
 add_library(illum_base STATIC
   core/error.cpp
@@ -8,6 +9,19 @@ add_library(illum_base STATIC
   core/process_stats.cpp)
 target_include_directories(illum_base PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(illum_base PRIVATE illum_warnings)
+
+# Images without GL: PNG encoding (libdeflate) and decoding (libpng), FLIP and `illum compare`,
+# so that a comparison never needs a context.
+add_library(illum_image STATIC
+  image/png.cpp
+  image/png_reader.cpp
+  image/colormap.cpp
+  image/flip.cpp
+  image/flip_filters.cpp)
+target_link_libraries(illum_image PUBLIC illum_base
+                      PRIVATE PNG::PNG PkgConfig::LIBDEFLATE Threads::Threads illum_warnings)
+# The filters' inner loops are written to vectorize; -O2 in GCC 12 leaves most of them scalar.
+target_compile_options(illum_image PRIVATE $<$<CONFIG:Release>:-O3>)
 
 add_library(illum_lighting STATIC
   lighting/lighting.cpp
@@ -53,7 +67,6 @@ target_include_directories(illum_imgui_backends SYSTEM PUBLIC /usr/include/imgui
 target_link_libraries(illum_imgui_backends PUBLIC PkgConfig::IMGUI PkgConfig::GLFW ${CMAKE_DL_LIBS})
 
 add_library(illum_core STATIC
-  image/png.cpp
   gl/gl.cpp
   gl/program.cpp
   gl/render_target.cpp
@@ -79,7 +92,7 @@ add_library(illum_core STATIC
   bench/fixed_function.cpp
   ${ILLUM_EMBEDDED_SHADERS})
 target_link_libraries(illum_core
-  PUBLIC illum_scene
+  PUBLIC illum_scene illum_image
   PRIVATE PkgConfig::EGL PkgConfig::LIBDEFLATE PkgConfig::GLFW illum_imgui_backends
           illum_warnings)
 target_compile_definitions(illum_core PUBLIC ILLUM_VERSION="${PROJECT_VERSION}")

@@ -2,7 +2,6 @@
 # Three tiers: unit (no GL), gl (a real headless context), cli (the illum binary as users
 # run it). Test data is found through paths configured here, never through "../".
 find_package(GTest REQUIRED)
-find_package(PNG REQUIRED)
 find_program(ILLUM_GLSLANG_VALIDATOR glslangValidator REQUIRED)
 find_program(ILLUM_NODE node REQUIRED)
 include(GoogleTest)

@@ -24,4 +24,15 @@ std::vector<std::uint8_t> encodePng(const Image& image, bool srgb);
 
 Status writePng(const std::filesystem::path& path, const Image& image, bool srgb);
 
+// The largest side readPng accepts, checked before anything is allocated: a corrupt or hostile
+// header cannot ask for gigabytes.
+constexpr int kMaxPngSide = 16384;
+
+// Decodes any PNG into 8-bit RGBA with the stored values as they are: no gamma or colour
+// conversion (gAMA, sRGB and iCCP chunks are ignored), so a linear frame reads back as the
+// numbers illum wrote. Palette, grey and alpha-less files are expanded; 16-bit samples are
+// rounded to 8 bits, which is all `illum compare` needs. Never crashes on a corrupt file: the
+// Error (FileNotFound or FileUnreadable) names the file and what libpng found wrong.
+Expected<Image> readPng(const std::filesystem::path& path);
+
 }  // namespace illum

@@ -1,0 +1,122 @@
+// SPDX-License-Identifier: MIT
+#include "image/png.h"
+
+#include <png.h>
+
+#include <cerrno>
+#include <csetjmp>
+#include <cstdio>
+#include <cstring>
+#include <memory>
+#include <new>
+
+namespace illum {
+namespace {
+
+struct ReadState {
+  char message[256] = "";
+  char lastWarning[256] = "";  // libpng says why IHDR is invalid in a warning first
+};
+
+void onError(png_structp png, png_const_charp message) {
+  auto* state = static_cast<ReadState*>(png_get_error_ptr(png));
+  std::snprintf(state->message, sizeof state->message, "%s", message);
+  png_longjmp(png, 1);
+}
+
+// Warnings (a bad CRC on an ancillary chunk, an unknown chunk) do not stop the decode; the
+// last one is kept, since it often names the cause of the error that follows.
+void onWarning(png_structp png, png_const_charp message) {
+  auto* state = static_cast<ReadState*>(png_get_error_ptr(png));
+  std::snprintf(state->lastWarning, sizeof state->lastWarning, "%s", message);
+}
+
+// libpng reports errors by longjmp back to the setjmp below. Nothing with a destructor lives
+// in this frame (the image and the row pointers belong to the caller), so the jump skips
+// none; a C++ exception never crosses libpng.
+bool decode(std::FILE* file, ReadState& state, Image& image, std::vector<png_bytep>& rows) {
+  png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, &state, onError, onWarning);
+  if (png == nullptr) {
+    std::snprintf(state.message, sizeof state.message, "out of memory");
+    return false;
+  }
+  png_infop info = png_create_info_struct(png);
+  if (info == nullptr) {
+    png_destroy_read_struct(&png, nullptr, nullptr);
+    std::snprintf(state.message, sizeof state.message, "out of memory");
+    return false;
+  }
+  if (setjmp(png_jmpbuf(png))) {
+    png_destroy_read_struct(&png, &info, nullptr);
+    return false;
+  }
+  png_init_io(png, file);
+  png_set_sig_bytes(png, 8);  // the caller has checked the signature
+  png_set_user_limits(png, kMaxPngSide, kMaxPngSide);
+  png_read_info(png, info);
+
+  // Stored values as they are: no png_set_gamma, so gAMA and sRGB chunks change nothing.
+  png_set_expand(png);  // palette to RGB, grey below 8 bits to 8, tRNS to alpha
+  if (png_get_bit_depth(png, info) == 16) png_set_scale_16(png);
+  png_set_gray_to_rgb(png);
+  png_set_filler(png, 0xff, PNG_FILLER_AFTER);  // no-op when there is alpha already
+  png_set_interlace_handling(png);
+  png_read_update_info(png, info);
+
+  const png_uint_32 width = png_get_image_width(png, info);
+  const png_uint_32 height = png_get_image_height(png, info);
+  if (png_get_rowbytes(png, info) != std::size_t(width) * 4) {
+    std::snprintf(state.message, sizeof state.message, "unsupported pixel layout");
+    png_destroy_read_struct(&png, &info, nullptr);
+    return false;
+  }
+  image.width = int(width);
+  image.height = int(height);
+  try {
+    image.rgba.resize(std::size_t(width) * height * 4);
+    rows.resize(height);
+  } catch (const std::bad_alloc&) {
+    std::snprintf(state.message, sizeof state.message, "out of memory for %ux%u pixels", width,
+                  height);
+    png_destroy_read_struct(&png, &info, nullptr);
+    return false;
+  }
+  for (png_uint_32 y = 0; y < height; ++y) rows[y] = image.rgba.data() + std::size_t(y) * width * 4;
+  png_read_image(png, rows.data());
+  png_read_end(png, nullptr);
+  png_destroy_read_struct(&png, &info, nullptr);
+  return true;
+}
+
+}  // namespace
+
+Expected<Image> readPng(const std::filesystem::path& path) {
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec))
+    return Error{ErrorKind::FileNotFound, path.string(), "does not exist"};
+  if (std::filesystem::is_directory(path, ec))
+    return Error{ErrorKind::FileUnreadable, path.string(), "is a folder, not a PNG file"};
+  std::unique_ptr<std::FILE, decltype(&std::fclose)> file(std::fopen(path.c_str(), "rb"),
+                                                          std::fclose);
+  if (!file) return Error{ErrorKind::FileUnreadable, path.string(), std::strerror(errno)};
+  png_byte signature[8] = {};
+  if (std::fread(signature, 1, sizeof signature, file.get()) != sizeof signature ||
+      png_sig_cmp(signature, 0, sizeof signature) != 0)
+    return Error{ErrorKind::FileUnreadable, path.string(), "not a PNG file"};
+
+  ReadState state;
+  Image image;
+  std::vector<png_bytep> rows;
+  if (!decode(file.get(), state, image, rows)) {
+    std::string cause = state.message;
+    const std::string warning = state.lastWarning;
+    if (warning.find("exceeds user limit") != std::string::npos)
+      cause = "larger than " + std::to_string(kMaxPngSide) + " pixels on a side";
+    else if (!warning.empty() && cause == "Invalid IHDR data")
+      cause += " (" + warning + ")";
+    return Error{ErrorKind::FileUnreadable, path.string(), "corrupt PNG: " + cause};
+  }
+  return image;
+}
+
+}  // namespace illum
