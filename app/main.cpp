@@ -88,12 +88,37 @@ int makeAssets(const std::filesystem::path& folder) {
   return 0;
 }
 
+// Exit 0 when every frame is within every threshold, 1 when one is not, 2 for bad input.
+int compare(const CompareJob& job) {
+  auto outcome =
+      comparePaths(job.reference, job.test, job.options, [](const FrameComparison& frame) {
+        std::printf("%s\n", frameSummary(frame).c_str());
+        std::fflush(stdout);
+      });
+  if (!outcome) return fail(outcome.error());
+  for (const MissingFrame& missing : outcome->missing)
+    say("warning: " + missing.name + ": only in the " +
+        (missing.inReference ? "reference" : "test") + " folder, skipped");
+  if (job.report)
+    if (Status status = writeFileAtomically(*job.report, compareReportJson(*outcome, job.options));
+        !status)
+      return fail(status.error());
+  if (job.junit)
+    if (Status status = writeFileAtomically(*job.junit, compareReportJunit(*outcome)); !status)
+      return fail(status.error());
+  std::size_t failed = 0;
+  for (const FrameComparison& frame : outcome->frames) failed += frame.passed() ? 0 : 1;
+  say("compared " + std::to_string(outcome->frames.size()) + " frame(s): " +
+      (failed ? std::to_string(failed) + " outside the thresholds" : "all within the thresholds"));
+  return failed ? 1 : 0;
+}
+
 int run(const std::vector<std::string>& arguments) {
   auto commandLine = parseCommandLine(arguments);
   if (!commandLine) return fail(commandLine.error());
   switch (commandLine->command) {
     case CommandLine::Command::Help:
-      std::fputs(usageText(), stdout);
+      std::fputs(commandLine->compareHelp ? compareUsageText() : usageText(), stdout);
       return 0;
     case CommandLine::Command::Version:
       std::printf("illum %s\n", ILLUM_VERSION);
@@ -106,6 +131,8 @@ int run(const std::vector<std::string>& arguments) {
       say("wrote the vertex and fragment shaders of each program to " +
           commandLine->exportShaders.out.string());
       return 0;
+    case CommandLine::Command::Compare:
+      return compare(commandLine->compare);
     case CommandLine::Command::MakeAssets:
       return makeAssets(commandLine->assetsOut);
     case CommandLine::Command::Bench: {

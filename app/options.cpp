@@ -190,6 +190,55 @@ Status parseExportOption(const std::string& option, ArgumentCursor& cursor, Expo
   return success();
 }
 
+// A finite number in [min, max].
+Expected<double> parseNumber(const std::string& option, const std::string& text, double min,
+                             double max, const std::string& expected) {
+  char* end = nullptr;
+  const double value = std::strtod(text.c_str(), &end);
+  if (text.empty() || *end != '\0' || !std::isfinite(value) || value < min || value > max)
+    return badOption(option, "expected " + expected + ", got '" + text + "'");
+  return value;
+}
+
+Status parseCompareOption(const std::string& option, ArgumentCursor& cursor, CompareJob& job) {
+  if (option == "--allow-missing") {
+    if (cursor.hasInlineValue()) return badOption(option, "takes no value");
+    job.options.allowMissing = true;
+    return success();
+  }
+  if (option != "--max" && option != "--mean" && option != "--p99" && option != "--bad-share" &&
+      option != "--flip" && option != "--ppd" && option != "--diff" && option != "--report" &&
+      option != "--junit")
+    return badOption(option, "unknown option for 'illum compare'");
+  auto value = cursor.value(option);
+  if (!value) return value.error();
+  const std::string& text = *value;
+  if (option == "--diff" || option == "--report" || option == "--junit") {
+    if (text.empty()) return badOption(option, "expected a path, got ''");
+    (option == "--diff"     ? job.options.diffDir
+     : option == "--report" ? job.report
+                            : job.junit) = text;
+    return success();
+  }
+  const bool levels = option == "--max" || option == "--mean" || option == "--p99";
+  auto number = option == "--ppd"
+                    ? parseNumber(option, text, 1e-3, 1e4, "pixels per degree, above 0")
+                : levels ? parseNumber(option, text, 0.0, 255.0, "levels from 0 to 255")
+                         : parseNumber(option, text, 0.0, 1.0, "a fraction from 0 to 1");
+  if (!number) return number.error();
+  CompareThresholds& thresholds = job.options.thresholds;
+  if (option == "--ppd") {
+    job.options.pixelsPerDegree = *number;
+  } else {
+    (option == "--max"         ? thresholds.max
+     : option == "--mean"      ? thresholds.mean
+     : option == "--p99"       ? thresholds.p99
+     : option == "--bad-share" ? thresholds.badShare
+                               : thresholds.flipMean) = *number;
+  }
+  return success();
+}
+
 }  // namespace
 
 Expected<std::pair<int, int>> parseSize(const std::string& text) {
@@ -234,21 +283,34 @@ Expected<CommandLine> parseCommandLine(const std::vector<std::string>& arguments
     } else if (first == "bench") {
       result.command = CommandLine::Command::Bench;
       scene = nullptr;
+    } else if (first == "compare") {
+      result.command = CommandLine::Command::Compare;
+      scene = nullptr;
     } else if (first == "view") {
       result.command = CommandLine::Command::View;
     } else if (std::filesystem::path(first).has_extension()) {
       result.view.scene = first;  // "illum scene.gltf"
     } else {
-      return badOption(
-          first, "unknown command (expected view, render, export-shaders, bench or make-assets)");
+      return badOption(first,
+                       "unknown command (expected view, render, compare, export-shaders, bench or "
+                       "make-assets)");
     }
   }
 
   while (!cursor.done()) {
     const std::string argument = cursor.next();
     if (argument == "--help" || argument == "-h") {
+      result.compareHelp = result.command == CommandLine::Command::Compare;
       result.command = CommandLine::Command::Help;
       return result;
+    }
+    if (result.command == CommandLine::Command::Compare && argument.rfind("-", 0) != 0) {
+      std::filesystem::path& side =
+          result.compare.reference.empty() ? result.compare.reference : result.compare.test;
+      if (!result.compare.test.empty())
+        return badOption(argument, "unexpected argument (compare takes REFERENCE and TEST)");
+      side = argument;
+      continue;
     }
     if (argument.rfind("-", 0) != 0) {
       if (scene == nullptr) return badOption(argument, "unexpected argument");
@@ -273,6 +335,9 @@ Expected<CommandLine> parseCommandLine(const std::vector<std::string>& arguments
           status = badOption(argument, "unknown option for 'illum bench'");
         }
         break;
+      case CommandLine::Command::Compare:
+        status = parseCompareOption(argument, cursor, result.compare);
+        break;
       case CommandLine::Command::MakeAssets:
         status = argument == "--out"
                      ? parseFolder(argument, cursor, result.assetsOut)
@@ -283,6 +348,8 @@ Expected<CommandLine> parseCommandLine(const std::vector<std::string>& arguments
     }
     if (!status) return status.error();
   }
+  if (result.command == CommandLine::Command::Compare && result.compare.test.empty())
+    return badOption("compare", "needs REFERENCE and TEST: two PNG files or two folders of them");
   if (result.view.viewer.screenshot && result.view.viewer.exitAfterFrames == 0)
     result.view.viewer.exitAfterFrames = 3;  // a few frames, so the panel has laid itself out
   return result;
@@ -294,6 +361,8 @@ const char* usageText() {
 usage:
   illum [view] [SCENE]             open the viewer (the built-in scene without SCENE)
   illum render [SCENE] [options]   render frames headless to PNG
+  illum compare REFERENCE TEST     compare frames (two PNGs or two folders); see
+                                   illum compare --help
   illum export-shaders [options]   write each program's GLSL, ready to paste elsewhere
   illum make-assets [--out DIR]    regenerate the lecture scenes (assets/)
   illum bench [--quick] [--out DIR] cost and error of every program (out/bench)
@@ -327,6 +396,39 @@ export-shaders options:
 SCENE is a glTF 2.0 file (.gltf or .glb). Exit codes: 0 success, 1 runtime failure,
 2 bad input (one line: "illum: error: <file or option>: <what>"), 128 + the signal when
 SIGINT or SIGTERM stopped a render at a frame boundary.
+)";
+}
+
+const char* compareUsageText() {
+  return R"(usage: illum compare REFERENCE TEST [options]
+
+Compares two PNGs, or two folders whose PNGs are matched by file name. A pixel's difference
+is the largest absolute difference over R, G and B, in 8-bit levels (alpha is ignored).
+Per frame it prints the largest difference (max), the mean, the RMSE, the 99th percentile
+(p99, nearest rank), the share of pixels more than 2 levels off (bad), and the mean and
+weighted median of LDR-FLIP (Andersson et al. 2020; 0 = identical, 1 = as different as it
+gets; the values are read as sRGB).
+
+thresholds (a frame passes a figure when it is <= the threshold; only those given count):
+  --max M          largest difference, in levels 0..255
+  --mean M         mean difference, in levels
+  --p99 M          99th-percentile difference, in levels
+  --bad-share S    share of pixels more than 2 levels off, a fraction 0..1
+  --flip F         mean LDR-FLIP error, 0..1
+
+options:
+  --ppd P          FLIP's viewing condition in pixels per degree   (67: a 0.7 m wide
+                   4K display seen from 0.7 m; 30 is about a lecture hall's back row)
+  --diff DIR       write DIR/<frame>.diff.png, the difference on the viewer's heat scale
+                   (black, red, yellow, white at 64 levels), and DIR/<frame>.flip.png,
+                   FLIP's error map in magma
+  --report FILE    write the figures, thresholds and failures as JSON
+  --junit FILE     write JUnit XML, one testcase per frame, for CI systems
+  --allow-missing  skip a PNG found in one folder only instead of failing
+
+Exit codes: 0 every frame within every threshold, 1 a frame is not (the output and the
+report name the frame and the figure), 2 bad input: an unreadable PNG, frames of different
+sizes, a PNG on one side only, a file against a folder, a bad option.
 )";
 }
 

@@ -6,6 +6,7 @@
 #include "bench/bench.h"
 #include "core/error.h"
 #include "headless/headless.h"
+#include "image/compare.h"
 #include "lighting/shading_model.h"
 #include "render/export_shaders.h"
 #include "render/render_job.h"
@@ -23,14 +24,24 @@ struct ViewOptions {
   ViewerOptions viewer;
 };
 
+// illum compare REFERENCE TEST [options]
+struct CompareJob {
+  std::filesystem::path reference, test;
+  CompareOptions options;
+  std::optional<std::filesystem::path> report;  // --report FILE.json
+  std::optional<std::filesystem::path> junit;   // --junit FILE.xml
+};
+
 struct CommandLine {
-  enum class Command { View, Render, ExportShaders, MakeAssets, Bench, Help, Version };
+  enum class Command { View, Render, ExportShaders, MakeAssets, Bench, Compare, Help, Version };
   Command command = Command::View;
   RenderJob render;
   ExportJob exportShaders;
   ViewOptions view;
   std::filesystem::path assetsOut = "assets";  // make-assets --out
   BenchJob bench;
+  CompareJob compare;
+  bool compareHelp = false;  // `illum compare --help`: compareUsageText() instead of usageText()
 };
 
 // Never prints or exits; a bad argument comes back as a BadOption Error naming it.
@@ -40,5 +51,6 @@ Expected<CommandLine> parseCommandLine(const std::vector<std::string>& arguments
 Expected<std::pair<int, int>> parseSize(const std::string& text);
 
 const char* usageText();
+const char* compareUsageText();
 
 }  // namespace illum

@@ -17,7 +17,9 @@ add_library(illum_image STATIC
   image/png_reader.cpp
   image/colormap.cpp
   image/flip.cpp
-  image/flip_filters.cpp)
+  image/flip_filters.cpp
+  image/compare.cpp
+  image/compare_report.cpp)
 target_link_libraries(illum_image PUBLIC illum_base
                       PRIVATE PNG::PNG PkgConfig::LIBDEFLATE Threads::Threads illum_warnings)
 # The filters' inner loops are written to vectorize; -O2 in GCC 12 leaves most of them scalar.

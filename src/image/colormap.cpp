@@ -83,11 +83,11 @@ Image paint(const std::vector<float>& values, int width, int height, ColorOf col
 
 }  // namespace
 
-Rgb8 heatColor(float t) {
+Rgb8 heatRgb8(float t) {
   return {unitToByte(3.0f * t), unitToByte(3.0f * t - 1.0f), unitToByte(3.0f * t - 2.0f)};
 }
 
-Rgb8 magmaColor(float error) {
+Rgb8 magmaRgb8(float error) {
   // NaN would index nowhere; it shows as the top of the scale, as a large error.
   const float clamped = std::isnan(error) ? 1.0f : std::clamp(error, 0.0f, 1.0f);
   const auto* entry = kMagma[int(clamped * 255.0f + 0.5f)];
@@ -95,11 +95,11 @@ Rgb8 magmaColor(float error) {
 }
 
 Image heatImage(const std::vector<float>& values, int width, int height, float scale) {
-  return paint(values, width, height, [scale](float value) { return heatColor(value / scale); });
+  return paint(values, width, height, [scale](float value) { return heatRgb8(value / scale); });
 }
 
 Image magmaImage(const std::vector<float>& errors, int width, int height) {
-  return paint(errors, width, height, magmaColor);
+  return paint(errors, width, height, magmaRgb8);
 }
 
 }  // namespace illum

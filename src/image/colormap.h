@@ -13,12 +13,12 @@ namespace illum {
 
 using Rgb8 = std::array<std::uint8_t, 3>;
 
-// The viewer's difference scale (shaders/present.frag): black, red, yellow, white as t goes
-// from 0 to 1, clamped outside.
-Rgb8 heatColor(float t);
+// The viewer's difference scale (shaders/present.frag; ui/panel.cpp's heatColor, in float): black,
+// red, yellow, white as t goes from 0 to 1, clamped outside.
+Rgb8 heatRgb8(float t);
 
 // Matplotlib's magma, the map FLIP's tool paints its error maps with: entry round(255 e).
-Rgb8 magmaColor(float error);
+Rgb8 magmaRgb8(float error);
 
 // An opaque image of width x height from one value per pixel, row 0 at the top.
 Image heatImage(const std::vector<float>& values, int width, int height, float scale);

@@ -1,0 +1,227 @@
+// SPDX-License-Identifier: MIT
+#include "image/compare.h"
+
+#include "image/colormap.h"
+#include "image/flip.h"
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <map>
+
+namespace illum {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string number(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.4g", value);
+  return text;
+}
+
+bool isPng(const fs::directory_entry& entry) {
+  std::string extension = entry.path().extension().string();
+  std::transform(extension.begin(), extension.end(), extension.begin(),
+                 [](unsigned char c) { return char(std::tolower(c)); });
+  std::error_code ec;
+  return extension == ".png" && entry.is_regular_file(ec);
+}
+
+Expected<std::vector<std::string>> pngNames(const fs::path& folder) {
+  std::vector<std::string> names;
+  std::error_code ec;
+  for (fs::directory_iterator it(folder, ec), end; !ec && it != end; it.increment(ec))
+    if (isPng(*it)) names.push_back(it->path().filename().string());
+  if (ec) return Error{ErrorKind::FileUnreadable, folder.string(), ec.message()};
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+Status writeDiffImages(const fs::path& folder, const std::string& name,
+                       const ImageComparison& comparison) {
+  std::error_code ec;
+  fs::create_directories(folder, ec);
+  if (ec) return Error{ErrorKind::OutputFailed, folder.string(), ec.message()};
+  const std::string stem = fs::path(name).stem().string();
+  const FrameFigures& figures = comparison.figures;
+  const Image heat =
+      heatImage(comparison.difference, figures.width, figures.height, kDiffHeatScale * 255.0f);
+  if (Status status = writePng(folder / (stem + ".diff.png"), heat, true); !status) return status;
+  return writePng(folder / (stem + ".flip.png"),
+                  magmaImage(comparison.flipError, figures.width, figures.height), true);
+}
+
+}  // namespace
+
+std::string ThresholdFailure::describe() const {
+  return figure + " " + number(value) + " > " + number(threshold);
+}
+
+ImageComparison compareImages(const Image& reference, const Image& test, double pixelsPerDegree) {
+  ImageComparison result;
+  FrameFigures& figures = result.figures;
+  figures.width = reference.width;
+  figures.height = reference.height;
+  const std::size_t pixels = std::size_t(reference.width) * reference.height;
+  result.difference.resize(pixels);
+  std::array<std::size_t, 256> histogram{};
+  double sum = 0.0, squares = 0.0;
+  for (std::size_t i = 0; i < pixels; ++i) {
+    int largest = 0;
+    for (int channel = 0; channel < 3; ++channel)
+      largest = std::max(largest, std::abs(int(reference.rgba[4 * i + channel]) -
+                                           int(test.rgba[4 * i + channel])));
+    result.difference[i] = float(largest);
+    ++histogram[largest];
+    sum += largest;
+    squares += double(largest) * largest;
+  }
+  if (pixels > 0) {
+    figures.mean = sum / double(pixels);
+    figures.rmse = std::sqrt(squares / double(pixels));
+    // Nearest rank: the level at rank ceil(0.99 n) in ascending order.
+    const std::size_t rank = std::size_t(std::ceil(0.99 * double(pixels)));
+    std::size_t seen = 0, bad = 0;
+    for (int level = 0; level < 256; ++level) {
+      if (histogram[level] > 0) figures.max = level;
+      if (seen < rank && seen + histogram[level] >= rank) figures.p99 = level;
+      seen += histogram[level];
+      if (level > kBadPixelLevels) bad += histogram[level];
+    }
+    figures.badShare = double(bad) / double(pixels);
+  }
+  FlipResult flip = computeFlip(reference, test, pixelsPerDegree);
+  figures.flipMean = flip.mean;
+  figures.flipWeightedMedian = flip.weightedMedian;
+  figures.flipWeightedFirstQuartile = flip.weightedFirstQuartile;
+  figures.flipWeightedThirdQuartile = flip.weightedThirdQuartile;
+  result.flipError = std::move(flip.errorMap);
+  return result;
+}
+
+std::vector<ThresholdFailure> checkThresholds(const FrameFigures& figures,
+                                              const CompareThresholds& thresholds) {
+  std::vector<ThresholdFailure> failures;
+  const auto check = [&](const char* figure, double value, const std::optional<double>& limit) {
+    if (limit && value > *limit) failures.push_back({figure, value, *limit});
+  };
+  check("max", figures.max, thresholds.max);
+  check("mean", figures.mean, thresholds.mean);
+  check("p99", figures.p99, thresholds.p99);
+  check("bad-share", figures.badShare, thresholds.badShare);
+  check("flip", figures.flipMean, thresholds.flipMean);
+  return failures;
+}
+
+bool CompareOutcome::passed() const {
+  return std::all_of(frames.begin(), frames.end(),
+                     [](const FrameComparison& frame) { return frame.passed(); });
+}
+
+Expected<FrameComparison> compareFiles(const fs::path& reference, const fs::path& test,
+                                       const std::string& name, const CompareOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
+  auto referenceImage = readPng(reference);
+  if (!referenceImage) return referenceImage.error();
+  auto testImage = readPng(test);
+  if (!testImage) return testImage.error();
+  if (referenceImage->width != testImage->width || referenceImage->height != testImage->height) {
+    const auto size = [](const Image& image) {
+      return std::to_string(image.width) + "x" + std::to_string(image.height);
+    };
+    return Error{ErrorKind::BadValue, test.string(),
+                 "is " + size(*testImage) + " but the reference " + reference.string() + " is " +
+                     size(*referenceImage)};
+  }
+  const ImageComparison comparison =
+      compareImages(*referenceImage, *testImage, options.pixelsPerDegree);
+  if (options.diffDir)
+    if (Status status = writeDiffImages(*options.diffDir, name, comparison); !status)
+      return status.error();
+  FrameComparison frame{name,
+                        reference,
+                        test,
+                        comparison.figures,
+                        checkThresholds(comparison.figures, options.thresholds),
+                        0.0};
+  frame.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return frame;
+}
+
+Expected<CompareOutcome> comparePaths(const fs::path& reference, const fs::path& test,
+                                      const CompareOptions& options,
+                                      const std::function<void(const FrameComparison&)>& onFrame) {
+  std::error_code ec;
+  for (const fs::path& path : {reference, test})
+    if (!fs::exists(path, ec))
+      return Error{ErrorKind::FileNotFound, path.string(), "does not exist"};
+  CompareOutcome outcome;
+  outcome.folders = fs::is_directory(reference, ec);
+  if (outcome.folders != fs::is_directory(test, ec)) {
+    const fs::path& folder = outcome.folders ? reference : test;
+    const fs::path& file = outcome.folders ? test : reference;
+    return Error{
+        ErrorKind::BadOption, file.string(),
+        "is a file but " + folder.string() + " is a folder (give two PNG files or two folders)"};
+  }
+  const auto compareOne = [&](const fs::path& r, const fs::path& t,
+                              const std::string& name) -> Status {
+    auto frame = compareFiles(r, t, name, options);
+    if (!frame) return frame.error();
+    if (onFrame) onFrame(*frame);
+    outcome.frames.push_back(std::move(frame.value()));
+    return success();
+  };
+  if (!outcome.folders) {
+    if (Status status = compareOne(reference, test, test.filename().string()); !status)
+      return status.error();
+    return outcome;
+  }
+
+  auto referenceNames = pngNames(reference);
+  if (!referenceNames) return referenceNames.error();
+  auto testNames = pngNames(test);
+  if (!testNames) return testNames.error();
+  std::map<std::string, int> sides;  // bit 1: in the reference, bit 2: in the test
+  for (const std::string& name : *referenceNames) sides[name] |= 1;
+  for (const std::string& name : *testNames) sides[name] |= 2;
+  if (sides.empty())
+    return Error{ErrorKind::BadValue, reference.string(), "neither folder holds a PNG file"};
+  // Every frame on one side only is found before any is compared: bad input fails fast.
+  for (const auto& [name, side] : sides) {
+    if (side == 3) continue;
+    const bool inReference = side == 1;
+    if (!options.allowMissing)
+      return Error{ErrorKind::FileNotFound, ((inReference ? test : reference) / name).string(),
+                   std::string("missing: the ") + (inReference ? "reference" : "test") +
+                       " folder has it (--allow-missing skips such frames)"};
+    outcome.missing.push_back({name, inReference});
+  }
+  for (const auto& [name, side] : sides)
+    if (side == 3)
+      if (Status status = compareOne(reference / name, test / name, name); !status)
+        return status.error();
+  return outcome;
+}
+
+std::string frameSummary(const FrameComparison& frame) {
+  const FrameFigures& f = frame.figures;
+  char text[320];
+  std::snprintf(text, sizeof text,
+                "%s: max %d  mean %.3f  rmse %.3f  p99 %d  bad %.3f%%  flip %.4f (weighted median "
+                "%.4f)",
+                frame.name.c_str(), f.max, f.mean, f.rmse, f.p99, 100.0 * f.badShare, f.flipMean,
+                f.flipWeightedMedian);
+  std::string line = text;
+  if (frame.passed()) return line + "  ok";
+  line += "  FAILED:";
+  for (const ThresholdFailure& failure : frame.failures) line += " " + failure.describe() + ";";
+  line.pop_back();
+  return line;
+}
+
+}  // namespace illum

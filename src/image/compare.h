@@ -1,0 +1,120 @@
+// SPDX-License-Identifier: MIT
+//
+// `illum compare`: how far a test frame is from its reference, in plain 8-bit levels and in
+// LDR-FLIP, checked against thresholds. Files and folders; the per-frame result is what
+// `illum render --check` reuses.
+#pragma once
+
+#include "core/error.h"
+#include "image/png.h"
+
+#include <filesystem>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace illum {
+
+// A pixel is "bad" when its difference is more than this many levels.
+constexpr int kBadPixelLevels = 2;
+
+// Each is checked only when given; a frame is within it when its figure is <= the threshold.
+struct CompareThresholds {
+  std::optional<double> max;       // levels
+  std::optional<double> mean;      // levels
+  std::optional<double> p99;       // levels
+  std::optional<double> badShare;  // fraction of pixels, 0..1
+  std::optional<double> flipMean;  // 0..1
+};
+
+// The per-pixel difference is the largest absolute difference over R, G and B in 8-bit levels
+// (alpha is ignored); every figure but FLIP's is over that one number per pixel.
+struct FrameFigures {
+  int width = 0;
+  int height = 0;
+  int max = 0;            // the largest difference
+  double mean = 0.0;      // mean difference
+  double rmse = 0.0;      // square root of the mean squared difference
+  int p99 = 0;            // the smallest level that 99% of the pixels are within (nearest rank)
+  double badShare = 0.0;  // share of pixels more than kBadPixelLevels off
+  double flipMean = 0.0;
+  double flipWeightedMedian = 0.0;
+  double flipWeightedFirstQuartile = 0.0;
+  double flipWeightedThirdQuartile = 0.0;
+};
+
+struct ThresholdFailure {
+  std::string figure;  // "max", "mean", "p99", "bad-share" or "flip", as the option is named
+  double value = 0.0;
+  double threshold = 0.0;
+  std::string describe() const;  // "max 12 > 4"
+};
+
+struct ImageComparison {
+  FrameFigures figures;
+  std::vector<float> difference;  // per pixel, in levels
+  std::vector<float> flipError;   // per pixel, in [0, 1]
+};
+
+// The images must have the same size.
+ImageComparison compareImages(const Image& reference, const Image& test, double pixelsPerDegree);
+
+std::vector<ThresholdFailure> checkThresholds(const FrameFigures& figures,
+                                              const CompareThresholds& thresholds);
+
+struct CompareOptions {
+  CompareThresholds thresholds;
+  double pixelsPerDegree = 67.0;
+  // Writes <name>.diff.png (the viewer's heat scale, the top at kDiffHeatScale) and
+  // <name>.flip.png (FLIP's error in magma) per frame.
+  std::optional<std::filesystem::path> diffDir;
+  bool allowMissing = false;  // a PNG on one side only is skipped instead of an error
+};
+
+// The difference at the top of the --diff heat scale, as a fraction of 255: the viewer's
+// default (so 64 levels and more show white).
+constexpr float kDiffHeatScale = 0.25f;
+
+struct FrameComparison {
+  std::string name;  // the file name the frames were matched by
+  std::filesystem::path reference, test;
+  FrameFigures figures;
+  std::vector<ThresholdFailure> failures;
+  double seconds = 0.0;  // reading, comparing and writing the diff images
+  bool passed() const { return failures.empty(); }
+};
+
+struct MissingFrame {
+  std::string name;
+  bool inReference = false;  // true: only the reference has it; false: only the test
+};
+
+struct CompareOutcome {
+  bool folders = false;
+  std::vector<FrameComparison> frames;
+  std::vector<MissingFrame> missing;  // only with allowMissing
+  bool passed() const;
+};
+
+// Reads both PNGs, compares them and writes the diff images if asked.
+Expected<FrameComparison> compareFiles(const std::filesystem::path& reference,
+                                       const std::filesystem::path& test, const std::string& name,
+                                       const CompareOptions& options);
+
+// Two files, or two folders whose PNGs (not recursive) are matched by file name, in name
+// order; onFrame sees each result as it comes. The Error is bad input (exit code 2) or a diff
+// image that could not be written (1).
+Expected<CompareOutcome> comparePaths(
+    const std::filesystem::path& reference, const std::filesystem::path& test,
+    const CompareOptions& options,
+    const std::function<void(const FrameComparison&)>& onFrame = nullptr);
+
+// One line of figures per frame, as `illum compare` prints it.
+std::string frameSummary(const FrameComparison& frame);
+
+// The machine-readable results: a JSON report and JUnit XML (one testcase per frame).
+std::string compareReportJson(const CompareOutcome& outcome, const CompareOptions& options);
+std::string compareReportJunit(const CompareOutcome& outcome);
+
+}  // namespace illum

@@ -1,0 +1,163 @@
+// SPDX-License-Identifier: MIT
+// The JSON report and JUnit XML of `illum compare`.
+#include "image/compare.h"
+
+#include <cstdio>
+
+namespace illum {
+namespace {
+
+std::string jsonString(const std::string& text) {
+  std::string out = "\"";
+  for (const char c : text) {
+    switch (c) {
+      case '"':
+        out += "\\\"";
+        break;
+      case '\\':
+        out += "\\\\";
+        break;
+      case '\n':
+        out += "\\n";
+        break;
+      case '\t':
+        out += "\\t";
+        break;
+      default:
+        if (static_cast<unsigned char>(c) < 0x20) {
+          char escaped[8];
+          std::snprintf(escaped, sizeof escaped, "\\u%04x", c);
+          out += escaped;
+        } else {
+          out += c;
+        }
+    }
+  }
+  return out + "\"";
+}
+
+// Enough digits to round-trip what a threshold was compared with.
+std::string jsonNumber(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.9g", value);
+  return text;
+}
+
+std::string xmlEscaped(const std::string& text) {
+  std::string out;
+  for (const char c : text) {
+    switch (c) {
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      case '\'':
+        out += "&apos;";
+        break;
+      default:
+        // XML 1.0 allows no other control characters, not even escaped.
+        out += static_cast<unsigned char>(c) < 0x20 && c != '\t' && c != '\n' ? '?' : c;
+    }
+  }
+  return out;
+}
+
+std::string thresholdsJson(const CompareThresholds& thresholds) {
+  std::string out = "{";
+  const auto add = [&](const char* name, const std::optional<double>& value) {
+    if (!value) return;
+    if (out.size() > 1) out += ", ";
+    out += std::string("\"") + name + "\": " + jsonNumber(*value);
+  };
+  add("max", thresholds.max);
+  add("mean", thresholds.mean);
+  add("p99", thresholds.p99);
+  add("bad-share", thresholds.badShare);
+  add("flip", thresholds.flipMean);
+  return out + "}";
+}
+
+}  // namespace
+
+std::string compareReportJson(const CompareOutcome& outcome, const CompareOptions& options) {
+  std::string out = "{\n  \"passed\": " + std::string(outcome.passed() ? "true" : "false") +
+                    ",\n  \"ppd\": " + jsonNumber(options.pixelsPerDegree) +
+                    ",\n  \"thresholds\": " + thresholdsJson(options.thresholds) +
+                    ",\n  \"frames\": [";
+  for (std::size_t i = 0; i < outcome.frames.size(); ++i) {
+    const FrameComparison& frame = outcome.frames[i];
+    const FrameFigures& f = frame.figures;
+    out += std::string(i ? "," : "") + "\n    {\"name\": " + jsonString(frame.name) +
+           ", \"reference\": " + jsonString(frame.reference.string()) +
+           ", \"test\": " + jsonString(frame.test.string()) +
+           ",\n     \"passed\": " + (frame.passed() ? "true" : "false") +
+           ", \"width\": " + std::to_string(f.width) + ", \"height\": " + std::to_string(f.height) +
+           ",\n     \"max\": " + std::to_string(f.max) + ", \"mean\": " + jsonNumber(f.mean) +
+           ", \"rmse\": " + jsonNumber(f.rmse) + ", \"p99\": " + std::to_string(f.p99) +
+           ", \"bad_share\": " + jsonNumber(f.badShare) +
+           ",\n     \"flip_mean\": " + jsonNumber(f.flipMean) +
+           ", \"flip_weighted_median\": " + jsonNumber(f.flipWeightedMedian) +
+           ", \"flip_weighted_q1\": " + jsonNumber(f.flipWeightedFirstQuartile) +
+           ", \"flip_weighted_q3\": " + jsonNumber(f.flipWeightedThirdQuartile) +
+           ",\n     \"failures\": [";
+    for (std::size_t j = 0; j < frame.failures.size(); ++j) {
+      const ThresholdFailure& failure = frame.failures[j];
+      out += std::string(j ? ", " : "") + "{\"figure\": " + jsonString(failure.figure) +
+             ", \"value\": " + jsonNumber(failure.value) +
+             ", \"threshold\": " + jsonNumber(failure.threshold) + "}";
+    }
+    out += "]}";
+  }
+  out += std::string(outcome.frames.empty() ? "" : "\n  ") + "],\n  \"missing\": [";
+  for (std::size_t i = 0; i < outcome.missing.size(); ++i) {
+    const MissingFrame& missing = outcome.missing[i];
+    out += std::string(i ? ", " : "") + "{\"name\": " + jsonString(missing.name) +
+           ", \"only_in\": \"" + (missing.inReference ? "reference" : "test") + "\"}";
+  }
+  return out + "]\n}\n";
+}
+
+std::string compareReportJunit(const CompareOutcome& outcome) {
+  std::size_t failures = 0;
+  double seconds = 0.0;
+  for (const FrameComparison& frame : outcome.frames) {
+    failures += frame.passed() ? 0 : 1;
+    seconds += frame.seconds;
+  }
+  const std::string counts =
+      "tests=\"" + std::to_string(outcome.frames.size() + outcome.missing.size()) +
+      "\" failures=\"" + std::to_string(failures) + "\" errors=\"0\" skipped=\"" +
+      std::to_string(outcome.missing.size()) + "\" time=\"" + jsonNumber(seconds) + "\"";
+  std::string out =
+      "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<testsuites name=\"illum compare\" " + counts +
+      ">\n  <testsuite name=\"illum compare\" " + counts + ">\n";
+  for (const FrameComparison& frame : outcome.frames) {
+    out += "    <testcase classname=\"illum.compare\" name=\"" + xmlEscaped(frame.name) +
+           "\" time=\"" + jsonNumber(frame.seconds) + "\"";
+    if (frame.passed()) {
+      out += "/>\n";
+      continue;
+    }
+    // One failure element (most readers keep only the first), naming every figure over.
+    std::string message;
+    for (const ThresholdFailure& failure : frame.failures)
+      message += (message.empty() ? "" : "; ") + failure.describe();
+    out += ">\n      <failure type=\"threshold\" message=\"" + xmlEscaped(message) + "\">" +
+           xmlEscaped(frameSummary(frame)) + "</failure>\n    </testcase>\n";
+  }
+  for (const MissingFrame& missing : outcome.missing)
+    out += "    <testcase classname=\"illum.compare\" name=\"" + xmlEscaped(missing.name) +
+           "\" time=\"0\">\n      <skipped message=\"only in the " +
+           (missing.inReference ? "reference" : "test") + " folder\"/>\n    </testcase>\n";
+  return out + "  </testsuite>\n</testsuites>\n";
+}
+
+}  // namespace illum
