@@ -26,6 +26,8 @@ add_executable(unit_tests
   unit/gltf_schema_test.cpp
   unit/gltf_import_test.cpp
   unit/png_test.cpp
+  unit/flip_test.cpp
+  unit/compare_test.cpp
   unit/shader_library_test.cpp
   unit/reference_renderer_test.cpp
   unit/model_choice_test.cpp
@@ -52,7 +54,8 @@ add_executable(cli_tests
   cli/export_shaders_test.cpp
   cli/scenes_test.cpp
   cli/viewer_test.cpp
-  cli/faults_test.cpp)
+  cli/faults_test.cpp
+  cli/compare_test.cpp)
 target_link_libraries(cli_tests PRIVATE illum_test_support GTest::gtest_main illum_warnings)
 add_dependencies(cli_tests illum)
 gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 600)

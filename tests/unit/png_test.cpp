@@ -5,6 +5,9 @@
 
 #include <gtest/gtest.h>
 
+#include <png.h>
+#include <zlib.h>
+
 #include <fstream>
 #include <iterator>
 
@@ -69,6 +72,81 @@ TEST(Png, ReplacesAnExistingFileWhole) {
   ASSERT_TRUE(writePng(scratch / "a.png", gradient(3, 3), false));
   EXPECT_EQ(test::readPng(scratch / "a.png")->width, 3);
   EXPECT_EQ(test::entryCount(scratch.path()), 1u);  // no temporary left behind
+}
+
+// readPng, illum's decoder, against the encoder and against libpng's writer.
+
+void writeBytes(const std::filesystem::path& path, const std::vector<std::uint8_t>& bytes) {
+  std::ofstream(path, std::ios::binary)
+      .write(reinterpret_cast<const char*>(bytes.data()), std::streamsize(bytes.size()));
+}
+
+TEST(PngReader, ReadsWhatTheEncoderWrote) {
+  test::ScratchDir scratch;
+  const Image image = gradient(37, 21);
+  ASSERT_TRUE(writePng(scratch / "a.png", image, true));
+  const auto decoded = readPng(scratch / "a.png");
+  ASSERT_TRUE(decoded);
+  EXPECT_EQ(decoded->width, 37);
+  EXPECT_EQ(decoded->height, 21);
+  EXPECT_EQ(decoded->rgba, image.rgba);
+}
+
+TEST(PngReader, ExpandsGreyToOpaqueRgba) {
+  // A file from libpng's own writer, 8-bit grey: each value copied into R, G and B.
+  test::ScratchDir scratch;
+  png_image png{};
+  png.version = PNG_IMAGE_VERSION;
+  png.width = 3;
+  png.height = 1;
+  png.format = PNG_FORMAT_GRAY;
+  png.flags = 0;
+  const std::uint8_t grey[3] = {0, 100, 255};
+  const std::string path = (scratch / "grey.png").string();
+  ASSERT_TRUE(png_image_write_to_file(&png, path.c_str(), 0, grey, 0, nullptr));
+  const auto decoded = readPng(path);
+  ASSERT_TRUE(decoded);
+  EXPECT_EQ(decoded->rgba,
+            (std::vector<std::uint8_t>{0, 0, 0, 255, 100, 100, 100, 255, 255, 255, 255, 255}));
+}
+
+TEST(PngReader, CorruptFilesAreErrorsNamingTheFile) {
+  test::ScratchDir scratch;
+  const std::vector<std::uint8_t> good = encodePng(gradient(64, 64), false);
+  struct Case {
+    std::string name;
+    std::vector<std::uint8_t> bytes;
+    std::string message;  // the line starts with it
+  };
+  std::vector<std::uint8_t> truncated(good.begin(), good.begin() + std::ptrdiff_t(good.size() / 2));
+  std::vector<std::uint8_t> badCrc = good;
+  badCrc[29] ^= 0xff;  // inside IHDR's CRC
+  std::vector<std::uint8_t> huge = good;
+  // Width 20000 with a correct CRC: refused before any pixel memory is allocated.
+  huge[16] = 0, huge[17] = 0, huge[18] = 0x4e, huge[19] = 0x20;
+  const auto crc = std::uint32_t(crc32(0, huge.data() + 12, 17));
+  for (int i = 0; i < 4; ++i) huge[29 + i] = std::uint8_t(crc >> (24 - 8 * i));
+  const std::vector<Case> cases = {
+      {"empty.png", {}, "not a PNG file"},
+      {"text.png", {'h', 'e', 'l', 'l', 'o', ' ', 'w', 'o', 'r', 'l', 'd'}, "not a PNG file"},
+      {"truncated.png", truncated, "corrupt PNG: "},
+      {"crc.png", badCrc, "corrupt PNG: IHDR: CRC error"},
+      {"huge.png", huge, "corrupt PNG: larger than 16384 pixels on a side"},
+  };
+  for (const Case& c : cases) {
+    writeBytes(scratch / c.name, c.bytes);
+    const auto decoded = readPng(scratch / c.name);
+    ASSERT_FALSE(decoded) << c.name;
+    EXPECT_EQ(decoded.error().kind, ErrorKind::FileUnreadable);
+    const std::string expected = "illum: error: " + (scratch / c.name).string() + ": " + c.message;
+    EXPECT_EQ(decoded.error().line().rfind(expected, 0), 0u) << decoded.error().line();
+  }
+}
+
+TEST(PngReader, AMissingFileIsFileNotFound) {
+  const auto decoded = readPng("/nonexistent/a.png");
+  ASSERT_FALSE(decoded);
+  EXPECT_EQ(decoded.error().line(), "illum: error: /nonexistent/a.png: no such file");
 }
 
 }  // namespace

@@ -1,0 +1,189 @@
+// SPDX-License-Identifier: MIT
+// `illum compare` as users run it: every exit code, the one-line errors, the reports and the
+// diff images, folder matching and --allow-missing.
+#include "test_support.h"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+
+namespace illum {
+namespace {
+
+namespace fs = std::filesystem;
+
+const fs::path kFrames = test::sourceDir() / "tests" / "data" / "flip";
+
+std::string readText(const fs::path& path) {
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+std::size_t count(const std::string& text, const std::string& part) {
+  std::size_t found = 0;
+  for (auto at = text.find(part); at != std::string::npos; at = text.find(part, at + 1)) ++found;
+  return found;
+}
+
+// Two folders: phong.png equal on both sides, gouraud.png different (Phong against Gouraud).
+struct Folders {
+  test::ScratchDir scratch;
+  fs::path reference = scratch / "reference", test = scratch / "test";
+  Folders() {
+    fs::create_directories(reference);
+    fs::create_directories(test);
+    fs::copy_file(kFrames / "default-phong.png", reference / "phong.png");
+    fs::copy_file(kFrames / "default-phong.png", test / "phong.png");
+    fs::copy_file(kFrames / "default-phong.png", reference / "gouraud.png");
+    fs::copy_file(kFrames / "default-gouraud.png", test / "gouraud.png");
+  }
+};
+
+TEST(CompareCli, EqualFramesPassWithZeroFigures) {
+  const auto result =
+      test::runIllum({"compare", (kFrames / "default-phong.png").string(),
+                      (kFrames / "default-phong.png").string(), "--max", "0", "--flip", "0"});
+  EXPECT_EQ(result.exitCode, 0) << result.output;
+  EXPECT_NE(result.output.find("default-phong.png: max 0  mean 0.000  rmse 0.000  p99 0  bad "
+                               "0.000%  flip 0.0000 (weighted median 0.0000)  ok"),
+            std::string::npos)
+      << result.output;
+}
+
+TEST(CompareCli, AFrameOverAThresholdExitsWith1AndSaysWhich) {
+  const auto result = test::runIllum({"compare", (kFrames / "default-phong.png").string(),
+                                      (kFrames / "default-gouraud.png").string(), "--flip", "0.01",
+                                      "--mean", "100"});
+  EXPECT_EQ(result.exitCode, 1) << result.output;
+  EXPECT_NE(result.output.find("default-gouraud.png: "), std::string::npos);
+  EXPECT_NE(result.output.find("FAILED: flip 0.04113 > 0.01"), std::string::npos) << result.output;
+  EXPECT_NE(result.output.find("1 outside the thresholds"), std::string::npos);
+}
+
+TEST(CompareCli, WithoutThresholdsEveryFramePasses) {
+  const auto result = test::runIllum({"compare", (kFrames / "default-phong.png").string(),
+                                      (kFrames / "default-gouraud.png").string()});
+  EXPECT_EQ(result.exitCode, 0) << result.output;
+}
+
+TEST(CompareCli, FoldersAreMatchedByNameAndReported) {
+  Folders folders;
+  const fs::path report = folders.scratch / "out" / "report.json";
+  const fs::path junit = folders.scratch / "out" / "junit.xml";
+  const fs::path diff = folders.scratch / "diff";
+  fs::create_directories(report.parent_path());
+  const auto result = test::runIllum({"compare", folders.reference.string(), folders.test.string(),
+                                      "--max", "10", "--report", report.string(), "--junit",
+                                      junit.string(), "--diff", diff.string()});
+  EXPECT_EQ(result.exitCode, 1) << result.output;
+  // Name order: gouraud before phong.
+  EXPECT_LT(result.output.find("gouraud.png: max"), result.output.find("phong.png: max"));
+
+  const std::string json = readText(report);
+  EXPECT_NE(json.find("\"passed\": false"), std::string::npos) << json;
+  EXPECT_NE(json.find("\"ppd\": 67"), std::string::npos);
+  EXPECT_NE(json.find("\"name\": \"gouraud.png\""), std::string::npos);
+  EXPECT_NE(json.find("{\"figure\": \"max\", \"value\": 149, \"threshold\": 10}"),
+            std::string::npos)
+      << json;
+  EXPECT_EQ(count(json, "\"failures\": []"), 1u);  // phong.png's
+  EXPECT_EQ(count(json, "{"), count(json, "}"));
+
+  const std::string xml = readText(junit);
+  EXPECT_EQ(xml.rfind("<?xml version=\"1.0\" encoding=\"UTF-8\"?>", 0), 0u);
+  EXPECT_EQ(count(xml, "<testsuites "), 1u);
+  EXPECT_EQ(count(xml, "</testsuites>"), 1u);
+  EXPECT_EQ(count(xml, "<testcase "), 2u);
+  EXPECT_EQ(count(xml, "<failure type=\"threshold\" message=\"max 149 &gt; 10\">"), 1u) << xml;
+  EXPECT_NE(xml.find("tests=\"2\" failures=\"1\""), std::string::npos);
+
+  for (const char* name :
+       {"gouraud.diff.png", "gouraud.flip.png", "phong.diff.png", "phong.flip.png"}) {
+    const auto image = test::readPng(diff / name);
+    ASSERT_TRUE(image) << name;
+    EXPECT_EQ(image->width, 320);
+    EXPECT_EQ(image->height, 240);
+  }
+  // Equal frames paint the bottom of both scales everywhere: black, and magma's darkest.
+  const auto equalHeat = test::readPng(diff / "phong.diff.png");
+  EXPECT_EQ(std::vector<std::uint8_t>(equalHeat->rgba.begin(), equalHeat->rgba.begin() + 4),
+            (std::vector<std::uint8_t>{0, 0, 0, 255}));
+  const auto equalFlip = test::readPng(diff / "phong.flip.png");
+  EXPECT_EQ(std::vector<std::uint8_t>(equalFlip->rgba.begin(), equalFlip->rgba.begin() + 4),
+            (std::vector<std::uint8_t>{0, 0, 4, 255}));
+}
+
+TEST(CompareCli, AFrameOnOneSideIsBadInputUnlessAllowed) {
+  Folders folders;
+  fs::copy_file(kFrames / "default-blinn.png", folders.test / "blinn.png");
+  const auto refused =
+      test::runIllum({"compare", folders.reference.string(), folders.test.string()});
+  EXPECT_EQ(refused.exitCode, 2);
+  EXPECT_EQ(refused.output, "illum: error: " + (folders.reference / "blinn.png").string() +
+                                ": missing: the test folder has it (--allow-missing skips such "
+                                "frames)\n");
+
+  const fs::path junit = folders.scratch / "junit.xml";
+  const auto allowed = test::runIllum({"compare", folders.reference.string(), folders.test.string(),
+                                       "--allow-missing", "--junit", junit.string()});
+  EXPECT_EQ(allowed.exitCode, 0) << allowed.output;
+  EXPECT_NE(allowed.output.find("warning: blinn.png: only in the test folder, skipped"),
+            std::string::npos);
+  EXPECT_NE(readText(junit).find("<skipped message=\"only in the test folder\"/>"),
+            std::string::npos);
+}
+
+TEST(CompareCli, BadInputExitsWith2AndOneLine) {
+  test::ScratchDir scratch;
+  const std::string phong = (kFrames / "default-phong.png").string();
+  std::ofstream(scratch / "broken.png") << "not a png";
+  test::ScratchDir small;
+  ASSERT_TRUE(writePng(small / "small.png", Image{2, 2, std::vector<std::uint8_t>(16, 0)}, true));
+  const std::string broken = (scratch / "broken.png").string();
+  const std::string smallPng = (small / "small.png").string();
+  const std::string folder = scratch.path().string();
+  struct Case {
+    std::vector<std::string> arguments;
+    std::string line;
+  };
+  const std::vector<Case> cases = {
+      {{"compare", phong},
+       "compare: needs REFERENCE and TEST: two PNG files or two folders of them"},
+      {{"compare", phong, phong, phong},
+       phong + ": unexpected argument (compare takes REFERENCE and TEST)"},
+      {{"compare", phong, "/nonexistent.png"}, "/nonexistent.png: no such file"},
+      {{"compare", phong, broken}, broken + ": not a PNG file"},
+      {{"compare", phong, smallPng},
+       smallPng + ": is 2x2 but the reference " + phong + " is 320x240"},
+      {{"compare", folder, phong},
+       phong + ": is a file but " + folder + " is a folder (give two PNG files or two folders)"},
+      {{"compare", phong, phong, "--max", "-1"}, "--max: expected levels from 0 to 255, got '-1'"},
+      {{"compare", phong, phong, "--bad-share", "2"},
+       "--bad-share: expected a fraction from 0 to 1, got '2'"},
+      {{"compare", phong, phong, "--flip", "x"},
+       "--flip: expected a fraction from 0 to 1, got 'x'"},
+      {{"compare", phong, phong, "--ppd", "0"},
+       "--ppd: expected pixels per degree, above 0, got '0'"},
+      {{"compare", phong, phong, "--report"}, "--report: needs a value"},
+      {{"compare", phong, phong, "--frames", "2"}, "--frames: unknown option for 'illum compare'"},
+  };
+  for (const Case& c : cases) {
+    const auto result = test::runIllum(c.arguments);
+    EXPECT_EQ(result.exitCode, 2) << c.line;
+    EXPECT_EQ(result.output, "illum: error: " + c.line + "\n");
+  }
+}
+
+TEST(CompareCli, HelpListsTheCompareOptions) {
+  const auto result = test::runIllum({"compare", "--help"});
+  EXPECT_EQ(result.exitCode, 0);
+  for (const char* option : {"--max", "--mean", "--p99", "--bad-share", "--flip", "--ppd", "--diff",
+                             "--report", "--junit", "--allow-missing"})
+    EXPECT_NE(result.output.find(option), std::string::npos) << option;
+}
+
+}  // namespace
+}  // namespace illum
