@@ -66,8 +66,8 @@ std::vector<BadInput> badInputs() {
        {"paint"},
        "",
        2,
-       "illum: error: paint: unknown command (expected view, render, export-shaders, bench or "
-       "make-assets)"},
+       "illum: error: paint: unknown command (expected view, render, compare, export-shaders, "
+       "bench or make-assets)"},
       {"bad_size",
        {"render", "--size", "1280by720"},
        "",
