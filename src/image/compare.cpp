@@ -158,7 +158,7 @@ Expected<CompareOutcome> comparePaths(const fs::path& reference, const fs::path&
   std::error_code ec;
   for (const fs::path& path : {reference, test})
     if (!fs::exists(path, ec))
-      return Error{ErrorKind::FileNotFound, path.string(), "does not exist"};
+      return Error{ErrorKind::FileNotFound, path.string(), "no such file"};
   CompareOutcome outcome;
   outcome.folders = fs::is_directory(reference, ec);
   if (outcome.folders != fs::is_directory(test, ec)) {

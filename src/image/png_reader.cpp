@@ -93,7 +93,7 @@ bool decode(std::FILE* file, ReadState& state, Image& image, std::vector<png_byt
 Expected<Image> readPng(const std::filesystem::path& path) {
   std::error_code ec;
   if (!std::filesystem::exists(path, ec))
-    return Error{ErrorKind::FileNotFound, path.string(), "does not exist"};
+    return Error{ErrorKind::FileNotFound, path.string(), "no such file"};
   if (std::filesystem::is_directory(path, ec))
     return Error{ErrorKind::FileUnreadable, path.string(), "is a folder, not a PNG file"};
   std::unique_ptr<std::FILE, decltype(&std::fclose)> file(std::fopen(path.c_str(), "rb"),
