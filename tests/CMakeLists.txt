@@ -2,7 +2,6 @@
 # Three tiers: unit (no GL), gl (a real headless context), cli (the illum binary as users
 # run it). Test data is found through paths configured here, never through "../".
 find_package(GTest REQUIRED)
-find_package(PNG REQUIRED)
 find_program(ILLUM_GLSLANG_VALIDATOR glslangValidator REQUIRED)
 find_program(ILLUM_NODE node REQUIRED)
 include(GoogleTest)
@@ -28,6 +27,8 @@ add_executable(unit_tests
   unit/gltf_import_test.cpp
   unit/hostile_input_test.cpp
   unit/png_test.cpp
+  unit/flip_test.cpp
+  unit/compare_test.cpp
   unit/shader_library_test.cpp
   unit/reference_renderer_test.cpp
   unit/model_choice_test.cpp
@@ -54,7 +55,8 @@ add_executable(cli_tests
   cli/export_shaders_test.cpp
   cli/scenes_test.cpp
   cli/viewer_test.cpp
-  cli/faults_test.cpp)
+  cli/faults_test.cpp
+  cli/compare_test.cpp)
 target_link_libraries(cli_tests PRIVATE illum_test_support GTest::gtest_main illum_warnings)
 add_dependencies(cli_tests illum)
 gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 600)
