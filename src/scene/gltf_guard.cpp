@@ -317,7 +317,7 @@ Status checkGltfBytes(std::string_view bytes, const std::string& name) {
   Json document;
   try {
     document = Json::parse(json);
-  } catch (const Json::parse_error& error) {
+  } catch (const Json::exception& error) {  // parse_error, and out_of_range for 1e400
     // "[json.exception.parse_error.101] parse error at line 1, ...": the part after the tag.
     const char* text = std::strchr(error.what(), ']');
     return Error{ErrorKind::BadJson, name,

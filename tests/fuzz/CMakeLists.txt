@@ -1,5 +1,11 @@
 # SPDX-License-Identifier: MIT
-# Built only by the fuzz preset (clang, ILLUM_FUZZ=ON).
-add_executable(scene_loader_fuzzer scene_loader_fuzzer.cpp)
+# Built only by the fuzz preset (clang, ILLUM_FUZZ=ON); run by scripts/fuzz.
+# The scene loader, glTF text and GLB containers, with a structure-aware mutator.
+add_executable(scene_loader_fuzzer scene_loader_fuzzer.cpp gltf_mutator.cpp)
 target_link_libraries(scene_loader_fuzzer PRIVATE illum_scene)
 target_link_options(scene_loader_fuzzer PRIVATE -fsanitize=fuzzer)
+
+# The driver compile-log parser.
+add_executable(compile_log_fuzzer compile_log_fuzzer.cpp)
+target_link_libraries(compile_log_fuzzer PRIVATE illum_core)
+target_link_options(compile_log_fuzzer PRIVATE -fsanitize=fuzzer)
