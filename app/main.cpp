@@ -173,6 +173,8 @@ int main(int argc, char** argv) {
   } catch (const std::bad_alloc&) {
     // Sizes from files and options are checked before allocating; this is what is left: the
     // machine itself running short.
-    return illum::fail({illum::ErrorKind::OutOfMemory, "memory", "ran out of memory"});
+    return illum::fail({illum::ErrorKind::OutOfMemory, "memory",
+                        "ran out of memory (the machine, or a limit such as ulimit -v, leaves too "
+                        "little for this scene or frame)"});
   }
 }

@@ -56,7 +56,8 @@ add_executable(cli_tests
   cli/scenes_test.cpp
   cli/viewer_test.cpp
   cli/faults_test.cpp
-  cli/compare_test.cpp)
+  cli/compare_test.cpp
+  cli/hostile_environment_test.cpp)
 target_link_libraries(cli_tests PRIVATE illum_test_support GTest::gtest_main illum_warnings)
 add_dependencies(cli_tests illum)
 gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 600)

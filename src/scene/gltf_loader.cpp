@@ -563,6 +563,8 @@ Expected<Scene> parseGltfScene(const std::string& bytes, const std::filesystem::
                                                     baseDir)
                       : loader.LoadASCIIFromString(&model, &error, &warning, bytes.data(),
                                                    unsigned(size), baseDir);
+  } catch (const std::bad_alloc&) {
+    return Error{ErrorKind::OutOfMemory, name, "ran out of memory while parsing"};
   } catch (const std::exception& exception) {
     // tinygltf 2.7 throws on some malformed files (bad_alloc on a malformed percent-encoded
     // image URI, for one): a bad file, not a crash.

@@ -108,9 +108,11 @@ TEST_P(Interrupt, StopsAtAFrameBoundaryWithOnlyWholeFrames) {
   EXPECT_LT(frames, 20000u);
 }
 
-INSTANTIATE_TEST_SUITE_P(Signals, Interrupt, ::testing::Values(SIGINT, SIGTERM),
+INSTANTIATE_TEST_SUITE_P(Signals, Interrupt, ::testing::Values(SIGINT, SIGTERM, SIGHUP),
                          [](const auto& testInfo) {
-                           return std::string(testInfo.param == SIGINT ? "SIGINT" : "SIGTERM");
+                           return std::string(testInfo.param == SIGINT    ? "SIGINT"
+                                              : testInfo.param == SIGTERM ? "SIGTERM"
+                                                                          : "SIGHUP");
                          });
 
 TEST(Faults, ShaderThatDoesNotCompileExitsWithTwoAndItsLine) {
