@@ -15,6 +15,7 @@
 #include <csignal>
 #include <cstring>
 
+#include <fcntl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 #endif
@@ -49,7 +50,12 @@ class OsMesaContext final : public HeadlessContext {
 std::string crashInChild(const std::function<bool()>& attempt) {
   const pid_t child = ::fork();
   if (child < 0) return {};  // cannot probe: try in-process, as before
-  if (child == 0) _exit(attempt() ? 0 : 1);
+  constexpr int kNoContext = 3;  // not 1: a sanitizer's report of the crash exits with 1
+  if (child == 0) {
+    // The child's Mesa warnings would only repeat the parent's attempt.
+    if (const int null = ::open("/dev/null", O_WRONLY); null >= 0) ::dup2(null, 2);
+    _exit(attempt() ? 0 : kNoContext);
+  }
   constexpr int kMaxWaitMs = 20000;
   int status = 0;
   for (int waited = 0;; waited += 10) {
@@ -63,9 +69,13 @@ std::string crashInChild(const std::function<bool()>& attempt) {
     }
     ::usleep(10000);
   }
+  const std::string advice = "; check GALLIUM_DRIVER and the other Mesa settings in the environment";
   if (WIFSIGNALED(status))
-    return std::string("Mesa crashed creating a context (") + strsignal(WTERMSIG(status)) +
-           "); check GALLIUM_DRIVER and the other Mesa settings in the environment";
+    return std::string("Mesa crashed creating a context (") + strsignal(WTERMSIG(status)) + ")" +
+           advice;
+  if (WIFEXITED(status) && WEXITSTATUS(status) != 0 && WEXITSTATUS(status) != kNoContext)
+    return "Mesa crashed creating a context (exit " + std::to_string(WEXITSTATUS(status)) + ")" +
+           advice;
   return {};
 }
 

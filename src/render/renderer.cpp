@@ -7,7 +7,9 @@
 #include <glm/gtc/type_ptr.hpp>
 #include <glm/matrix.hpp>
 
+#include <algorithm>
 #include <cassert>
+#include <cmath>
 #include <set>
 #include <string>
 
@@ -156,6 +158,20 @@ glm::dmat4 clipFromWorld(const Camera& camera, const Viewport& viewport) {
 
 }  // namespace
 
+namespace {
+
+// The inverse transpose, scaled so its largest entry is 1: the shaders normalize N anyway, and
+// a node scaled by 1e30 would otherwise give normals whose squared length underflows in float.
+glm::dmat3 normalViewFromLocal(const glm::dmat4& viewFromLocal) {
+  const glm::dmat3 inverseTranspose = glm::transpose(glm::inverse(glm::dmat3(viewFromLocal)));
+  double largest = 0.0;
+  for (int c = 0; c < 3; ++c)
+    for (int r = 0; r < 3; ++r) largest = std::max(largest, std::abs(inverseTranspose[c][r]));
+  return largest > 0.0 && std::isfinite(largest) ? inverseTranspose / largest : inverseTranspose;
+}
+
+}  // namespace
+
 Status Renderer::draw(const Scene& scene, const Camera& camera, ShadingModel model,
                       const Viewport& viewport) {
   assert(scene.lights.size() <= kMaxLights);
@@ -185,7 +201,7 @@ Status Renderer::draw(const Scene& scene, const Camera& camera, ShadingModel mod
     const glm::dmat4 viewFromLocal = view * draw.worldFromLocal;
     const glm::mat4 clipFromLocal(projection * viewFromLocal);
     const glm::mat4 viewFromLocalF(viewFromLocal);
-    const glm::mat3 normalMatrix(glm::transpose(glm::inverse(glm::dmat3(viewFromLocal))));
+    const glm::mat3 normalMatrix(normalViewFromLocal(viewFromLocal));
     glUniformMatrix4fv(p.clipFromLocal, 1, GL_FALSE, glm::value_ptr(clipFromLocal));
     glUniformMatrix4fv(p.viewFromLocal, 1, GL_FALSE, glm::value_ptr(viewFromLocalF));
     glUniformMatrix3fv(p.normalViewFromLocal, 1, GL_FALSE, glm::value_ptr(normalMatrix));

@@ -168,8 +168,11 @@ TEST(HostileEnvironment, ABrokenGalliumDriverIsExitOneNamingEachAttempt) {
             std::string::npos)
       << result.output;
   EXPECT_NE(result.output.find("EGL surfaceless: "), std::string::npos) << result.output;
-  EXPECT_NE(result.output.find("OSMesa: Mesa crashed creating a context (Segmentation fault)"),
-            std::string::npos)
+  // Killed by SIGSEGV; under ASan, its report's exit status.
+  EXPECT_TRUE(
+      result.output.find("OSMesa: Mesa crashed creating a context (Segmentation fault)") !=
+          std::string::npos ||
+      result.output.find("OSMesa: Mesa crashed creating a context (exit 1)") != std::string::npos)
       << result.output;
   EXPECT_FALSE(std::filesystem::exists(out / "o"));
 }

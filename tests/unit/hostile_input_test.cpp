@@ -118,7 +118,8 @@ std::string glb(std::string_view json, std::uint32_t declaredLength) {
 
 TEST(GltfGuard, AGlbIsCheckedAgainstItsRealSize) {
   const std::string json = R"({"asset":{"version":"2.0"}}     )";  // 32 bytes, padded
-  auto chunk = glbJsonChunk(glb(json, 52));
+  const std::string file = glb(json, 52);
+  auto chunk = glbJsonChunk(file);  // a view into file
   ASSERT_TRUE(chunk) << chunk.error().line();
   EXPECT_EQ(*chunk, json);
   EXPECT_EQ(glbJsonChunk(glb(json, 60)).error().message,
