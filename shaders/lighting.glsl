@@ -14,6 +14,11 @@ const float PI = 3.14159265358979323846;
 const float MIN_DIRECTION_LENGTH2 = 1e-12;
 const float MIN_HALFWAY_LENGTH2 = 1e-6;
 
+// The specular lobes, as specularLobe() names them; src/lighting/lighting.h has the same
+// values as enum class Lobe.
+const int ILLUM_LOBE_PHONG = 0;
+const int ILLUM_LOBE_BLINN = 1;
+
 struct Material {
   vec3 baseColor;   // C, glTF baseColorFactor; tints ambient and diffuse, not specular
   float kAmbient;   // k_a
@@ -70,14 +75,25 @@ float blinnLobe(vec3 N, vec3 L, vec3 V, float n) {
   return powGuarded(NoH, n);
 }
 
+// The lobe named by `lobe` (an ILLUM_LOBE_* identifier): (6) or (7), with its normalization
+// factor f(n), (3) or (4). The one place that chooses a lobe; a new one is a case here.
+float specularLobe(int lobe, vec3 N, vec3 L, vec3 V, float n, out float factor) {
+  if (lobe == ILLUM_LOBE_BLINN) {
+    factor = blinnNormalization(n);
+    return blinnLobe(N, L, V, n);
+  }
+  factor = phongNormalization(n);
+  return phongLobe(N, L, V, n);
+}
+
 // (8) Specular: S = f(n) lobe, with f = f_P or f_B when normalized and 1 otherwise;
 // S = 0 where N.L <= 0, so no highlight comes from a light behind the surface.
-float specularTerm(vec3 N, vec3 L, vec3 V, float n, bool normalized, bool useBlinnLobe) {
+float specularTerm(vec3 N, vec3 L, vec3 V, float n, bool normalized, int lobe) {
   if (dot(N, L) <= 0.0) return 0.0;
-  float lobe = useBlinnLobe ? blinnLobe(N, L, V, n) : phongLobe(N, L, V, n);
-  if (lobe <= 0.0) return 0.0;  // a huge f(n) times a zero lobe stays exactly zero
-  float factor = normalized ? (useBlinnLobe ? blinnNormalization(n) : phongNormalization(n)) : 1.0;
-  return factor * lobe;
+  float factor;
+  float value = specularLobe(lobe, N, L, V, n, factor);
+  if (value <= 0.0) return 0.0;  // a huge f(n) times a zero lobe stays exactly zero
+  return (normalized ? factor : 1.0) * value;
 }
 
 // normalize(v), or fallback where v has no direction.
@@ -103,13 +119,13 @@ vec3 shadingNormal(vec3 normal, vec3 V) {
 //   I_out = I_a k_a C + sum_j I_in_j (k_d C max(N.L_j, 0) + k_s S_j)
 // The result is not clamped: clamping happens once, when the frame stores it.
 vec3 illuminate(Material material, vec3 ambientIntensity, PointLight lights[LIGHT_ARRAY_SIZE],
-                vec3 N, vec3 V, vec3 positionView, bool useBlinnLobe) {
+                vec3 N, vec3 V, vec3 positionView, int lobe) {
   vec3 result = ambientTerm(ambientIntensity, material.kAmbient, material.baseColor);
   for (int j = 0; j < LIGHT_COUNT; ++j) {
     // A light exactly on the point has no direction; treat it as straight above.
     vec3 L = safeNormalize(lights[j].position - positionView, N);
     float NoL = dot(N, L);
-    float S = specularTerm(N, L, V, material.shininess, material.normalized, useBlinnLobe);
+    float S = specularTerm(N, L, V, material.shininess, material.normalized, lobe);
     result += lights[j].intensity *
               (diffuseTerm(NoL, material.kDiffuse, material.baseColor) + material.kSpecular * S);
   }

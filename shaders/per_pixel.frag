@@ -15,6 +15,6 @@ void main() {
   vec3 V = viewDirection(positionView);
   vec3 N = shadingNormal(normalView, V);
   if (DOUBLE_SIDED && !gl_FrontFacing) N = -N;
-  vec3 color = illuminate(material, ambientIntensity, lights, N, V, positionView, USE_BLINN_LOBE);
+  vec3 color = illuminate(material, ambientIntensity, lights, N, V, positionView, LOBE);
   fragColor = vec4(color, 1.0);  // unclamped: the framebuffer clamps, once
 }

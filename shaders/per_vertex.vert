@@ -21,9 +21,9 @@ void main() {
   vec3 positionView = (viewFromLocal * vec4(position, 1.0)).xyz;
   vec3 V = viewDirection(positionView);
   vec3 N = shadingNormal(normalViewFromLocal * normal, V);
-  colorFront = illuminate(material, ambientIntensity, lights, N, V, positionView, USE_BLINN_LOBE);
+  colorFront = illuminate(material, ambientIntensity, lights, N, V, positionView, LOBE);
   colorBack = DOUBLE_SIDED
-      ? illuminate(material, ambientIntensity, lights, -N, V, positionView, USE_BLINN_LOBE)
+      ? illuminate(material, ambientIntensity, lights, -N, V, positionView, LOBE)
       : colorFront;
   gl_Position = clipFromLocal * vec4(position, 1.0);
 }

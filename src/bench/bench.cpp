@@ -78,22 +78,22 @@ class Bench {
   };
 
   Status measure(int segments, int lights, int width, int height, int pairs, bool withError);
-  const bench::ExactFrame& exact(const Scene& scene, int width, int height, bool blinn,
+  const bench::ExactFrame& exact(const Scene& scene, int width, int height, lighting::Lobe lobe,
                                  bool specularOnly);
   Status targets(const BenchJob& job, std::ostringstream& csv);
 
   const std::function<void(const std::string&)>& log_;
   std::vector<Cell> cells_;
-  std::map<std::tuple<int, int, int, bool, bool, double>, bench::ExactFrame> exact_;
+  std::map<std::tuple<int, int, int, lighting::Lobe, bool, double>, bench::ExactFrame> exact_;
   std::size_t cellsTotal_ = 0;
 };
 
-const bench::ExactFrame& Bench::exact(const Scene& scene, int width, int height, bool blinn,
-                                      bool specularOnly) {
+const bench::ExactFrame& Bench::exact(const Scene& scene, int width, int height,
+                                      lighting::Lobe lobe, bool specularOnly) {
   const auto key = std::tuple{int(scene.lights.size()),
                               width,
                               height,
-                              blinn,
+                              lobe,
                               specularOnly,
                               scene.materials[0].constants.shininess};
   auto found = exact_.find(key);
@@ -102,7 +102,7 @@ const bench::ExactFrame& Bench::exact(const Scene& scene, int width, int height,
     if (specularOnly) material.kAmbient = material.kDiffuse = 0.0;
     found = exact_
                 .emplace(key, bench::exactSphere(kRadius, material, scene, *scene.camera, width,
-                                                 height, blinn))
+                                                 height, lobe))
                 .first;
   }
   return found->second;
@@ -138,7 +138,7 @@ Status Bench::measure(int segments, int lights, int width, int height, int pairs
     cell.timing = alternate(frame, flat, pairs);
     if (!status) return status;
     if (withError) {
-      const bool blinn = program.model && usesBlinnLobe(*program.model);
+      const lighting::Lobe lobe = program.model ? lobeOf(*program.model) : lighting::Lobe::Phong;
       floatTarget->bind();
       if (program.model) {
         if (Status s = renderer.draw(scene, camera, *program.model, viewport); !s) return s;
@@ -152,8 +152,8 @@ Status Bench::measure(int segments, int lights, int width, int height, int pairs
         if (Status s = renderer.draw(specular, camera, *program.model, viewport); !s) return s;
         specularPixels = floatTarget->readRgba32F();
       }
-      cell.accuracy = compare(pixels, exact(scene, width, height, blinn, false), specularPixels,
-                              exact(scene, width, height, blinn, true));
+      cell.accuracy = compare(pixels, exact(scene, width, height, lobe, false), specularPixels,
+                              exact(scene, width, height, lobe, true));
     }
     cells_.push_back(cell);
     char line[200];
@@ -371,8 +371,9 @@ Status Bench::run(const BenchJob& job) {
         target->bind();
         if (Status s = r.draw(specular, *scene.camera, model, {0, 0, 640, 360}); !s) return s;
         const auto specularPixels = target->readRgba32F();
-        const Accuracy a = compare(pixels, exact(scene, 640, 360, false, false), specularPixels,
-                                   exact(scene, 640, 360, false, true));
+        const Accuracy a =
+            compare(pixels, exact(scene, 640, 360, lighting::Lobe::Phong, false), specularPixels,
+                    exact(scene, 640, 360, lighting::Lobe::Phong, true));
         highlight << nameOf(model) << ',' << segment << ',' << scene.meshes[0].triangleCount()
                   << ',' << n << ',' << a.highlightKept << ',' << a.rmse << '\n';
       }

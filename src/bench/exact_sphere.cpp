@@ -10,7 +10,7 @@ namespace illum::bench {
 
 ExactFrame exactSphere(double radius, const lighting::MaterialConstants& material,
                        const Scene& lightsAndAmbient, const Camera& camera, int width, int height,
-                       bool useBlinnLobe) {
+                       lighting::Lobe lobe) {
   using glm::dvec3;
   const glm::dmat4 view = viewFromWorld(camera);
   const glm::dmat4 unproject = glm::inverse(clipFromView(camera, double(width) / height));
@@ -46,9 +46,8 @@ ExactFrame exactSphere(double radius, const lighting::MaterialConstants& materia
       const dvec3 N = glm::normalize(point - center);
       const std::size_t i = std::size_t(y) * width + x;
       frame.covered[i] = true;
-      frame.color[i] =
-          lighting::illuminate(material, lightsAndAmbient.ambient, lights, N,
-                                           lighting::viewDirection(point), point, useBlinnLobe);
+      frame.color[i] = lighting::illuminate(material, lightsAndAmbient.ambient, lights, N,
+                                            lighting::viewDirection(point), point, lobe);
       frame.interior[i] = radius - std::sqrt(miss2) > 1.5 * pixel;
     }
   }

@@ -22,6 +22,6 @@ struct ExactFrame {
 // The sphere of `radius` about the origin with `material`, seen by camera.
 ExactFrame exactSphere(double radius, const lighting::MaterialConstants& material,
                        const Scene& lightsAndAmbient, const Camera& camera, int width, int height,
-                       bool useBlinnLobe);
+                       lighting::Lobe lobe);
 
 }  // namespace illum::bench

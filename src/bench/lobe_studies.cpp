@@ -12,6 +12,7 @@ namespace {
 
 using glm::dvec3;
 using lighting::kPi;
+using lighting::Lobe;
 
 // The hemisphere around +Z as a grid of directions with their solid angles.
 struct Hemisphere {
@@ -37,8 +38,8 @@ double ruleError(const Hemisphere& hemisphere, dvec3 L, double n, double m) {
   double difference = 0.0, reference = 0.0;
   for (std::size_t i = 0; i < hemisphere.directions.size(); ++i) {
     const dvec3& V = hemisphere.directions[i];
-    const double phong = lighting::specularTerm(kNormal, L, V, n, true, false);
-    const double blinn = lighting::specularTerm(kNormal, L, V, m * n, true, true);
+    const double phong = lighting::specularTerm(kNormal, L, V, n, true, Lobe::Phong);
+    const double blinn = lighting::specularTerm(kNormal, L, V, m * n, true, Lobe::Blinn);
     difference += (blinn - phong) * (blinn - phong) * hemisphere.weights[i];
     reference += phong * phong * hemisphere.weights[i];
   }
@@ -82,8 +83,8 @@ std::vector<AlbedoPoint> directionalAlbedo(const std::vector<double>& shininess)
       double reflected = 0.0;
       for (std::size_t i = 0; i < hemisphere.directions.size(); ++i) {
         const dvec3& V = hemisphere.directions[i];
-        reflected +=
-            lighting::specularTerm(kNormal, L, V, n, true, false) * V.z * hemisphere.weights[i];
+        reflected += lighting::specularTerm(kNormal, L, V, n, true, Lobe::Phong) * V.z *
+                     hemisphere.weights[i];
       }
       point.specular.push_back(reflected / std::cos(theta));
     }

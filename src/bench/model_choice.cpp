@@ -105,12 +105,12 @@ Expected<std::vector<Candidate>> calibrate(int lights, double shininess, int wid
       (void)renderer.draw(specular, camera, model, {0, 0, errorWidth, errorHeight});
       const auto specularPixels = errorTarget->readRgba32F();
       lighting::MaterialConstants material = scene.materials[0].constants;
-      const bool blinn = usesBlinnLobe(model);
+      const lighting::Lobe lobe = lobeOf(model);
       const ExactFrame exact =
-          exactSphere(kRadius, material, scene, camera, errorWidth, errorHeight, blinn);
+          exactSphere(kRadius, material, scene, camera, errorWidth, errorHeight, lobe);
       material.kAmbient = material.kDiffuse = 0.0;
       const ExactFrame exactSpecular =
-          exactSphere(kRadius, material, scene, camera, errorWidth, errorHeight, blinn);
+          exactSphere(kRadius, material, scene, camera, errorWidth, errorHeight, lobe);
       const Accuracy accuracy = compare(pixels, exact, specularPixels, exactSpecular);
       candidates.push_back({model, segments, timing.ratio, accuracy.rmse, accuracy.highlightKept});
       rows << key << ',' << nameOf(model) << ',' << segments << ',' << timing.ratio << ','

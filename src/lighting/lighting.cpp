@@ -43,13 +43,24 @@ double blinnLobe(dvec3 N, dvec3 L, dvec3 V, double n) {
   return powGuarded(NoH, n);
 }
 
-double specularTerm(dvec3 N, dvec3 L, dvec3 V, double n, bool normalized, bool useBlinnLobe) {
+double specularLobe(Lobe lobe, dvec3 N, dvec3 L, dvec3 V, double n, double& factor) {
+  switch (lobe) {
+    case Lobe::Blinn:
+      factor = blinnNormalization(n);
+      return blinnLobe(N, L, V, n);
+    case Lobe::Phong:
+      break;
+  }
+  factor = phongNormalization(n);
+  return phongLobe(N, L, V, n);
+}
+
+double specularTerm(dvec3 N, dvec3 L, dvec3 V, double n, bool normalized, Lobe lobe) {
   if (glm::dot(N, L) <= 0.0) return 0.0;  // no highlight from behind the surface (F6)
-  const double lobe = useBlinnLobe ? blinnLobe(N, L, V, n) : phongLobe(N, L, V, n);
-  if (lobe <= 0.0) return 0.0;  // keeps a huge factor away from a zero lobe (F8)
-  const double factor =
-      normalized ? (useBlinnLobe ? blinnNormalization(n) : phongNormalization(n)) : 1.0;
-  return factor * lobe;
+  double factor = 1.0;
+  const double value = specularLobe(lobe, N, L, V, n, factor);
+  if (value <= 0.0) return 0.0;  // keeps a huge factor away from a zero lobe (F8)
+  return (normalized ? factor : 1.0) * value;
 }
 
 dvec3 safeNormalize(dvec3 v, dvec3 fallback) {
@@ -61,20 +72,21 @@ dvec3 viewDirection(dvec3 positionView) {
   return safeNormalize(-positionView, dvec3(0.0, 0.0, 1.0));
 }
 
-dvec3 shadingNormal(dvec3 normal, dvec3 V) { return safeNormalize(normal, V); }
+dvec3 shadingNormal(dvec3 normal, dvec3 V) {
+  return safeNormalize(normal, V);
+}
 
 dvec3 illuminate(const MaterialConstants& material, dvec3 ambientIntensity,
                  const std::vector<PointLight>& lights, dvec3 N, dvec3 V, dvec3 positionView,
-                 bool useBlinnLobe) {
+                 Lobe lobe) {
   dvec3 result = ambientTerm(ambientIntensity, material.kAmbient, material.baseColor);
   for (const PointLight& light : lights) {
     // A light exactly on the point has no direction; treat it as straight above (F10).
     const dvec3 L = safeNormalize(light.position - positionView, N);
     const double NoL = glm::dot(N, L);
-    result +=
-        light.intensity * (diffuseTerm(NoL, material.kDiffuse, material.baseColor) +
-                           material.kSpecular * specularTerm(N, L, V, material.shininess,
-                                                             material.normalized, useBlinnLobe));
+    result += light.intensity * (diffuseTerm(NoL, material.kDiffuse, material.baseColor) +
+                                 material.kSpecular * specularTerm(N, L, V, material.shininess,
+                                                                   material.normalized, lobe));
   }
   return result;
 }

@@ -21,6 +21,11 @@ inline constexpr double kPi = 3.14159265358979323846;
 inline constexpr double kMinDirectionLength2 = 1e-12;
 inline constexpr double kMinHalfwayLength2 = 1e-6;
 
+// The specular lobes. shaders/lighting.glsl names the same values ILLUM_LOBE_PHONG and
+// ILLUM_LOBE_BLINN; a test holds the two sides equal. A new lobe is an enumerator here, an
+// identifier there, and one case in specularLobe on each side.
+enum class Lobe { Phong = 0, Blinn = 1 };
+
 struct MaterialConstants {
   dvec3 baseColor{1.0};
   double kAmbient = 0.1;
@@ -50,8 +55,11 @@ double powGuarded(double x, double n);
 double phongLobe(dvec3 N, dvec3 L, dvec3 V, double n);
 // (7) max(N.H, 0)^n, H = normalize(L + V); 0 where L + V vanishes
 double blinnLobe(dvec3 N, dvec3 L, dvec3 V, double n);
+// The lobe named by `lobe`, (6) or (7), with its normalization factor f(n), (3) or (4): the
+// one place that chooses a lobe.
+double specularLobe(Lobe lobe, dvec3 N, dvec3 L, dvec3 V, double n, double& factor);
 // (8) S = f(n) lobe, 0 where N.L <= 0
-double specularTerm(dvec3 N, dvec3 L, dvec3 V, double n, bool normalized, bool useBlinnLobe);
+double specularTerm(dvec3 N, dvec3 L, dvec3 V, double n, bool normalized, Lobe lobe);
 // normalize(v), or fallback where v has no direction
 dvec3 safeNormalize(dvec3 v, dvec3 fallback);
 // The unit vector to the eye at the origin; at the eye itself, +Z.
@@ -62,6 +70,6 @@ dvec3 shadingNormal(dvec3 normal, dvec3 V);
 // the eye at the origin. N and V = viewDirection(positionView) must be unit length.
 dvec3 illuminate(const MaterialConstants& material, dvec3 ambientIntensity,
                  const std::vector<PointLight>& lights, dvec3 N, dvec3 V, dvec3 positionView,
-                 bool useBlinnLobe);
+                 Lobe lobe);
 
 }  // namespace illum::lighting

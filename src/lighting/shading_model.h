@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
+#include "lighting/lighting.h"
+
 #include <array>
 #include <optional>
 #include <string_view>
@@ -17,8 +19,10 @@ constexpr bool isPerVertex(ShadingModel model) {
   return model == ShadingModel::Gouraud || model == ShadingModel::GouraudBlinn;
 }
 
-constexpr bool usesBlinnLobe(ShadingModel model) {
-  return model == ShadingModel::Blinn || model == ShadingModel::GouraudBlinn;
+constexpr lighting::Lobe lobeOf(ShadingModel model) {
+  return model == ShadingModel::Blinn || model == ShadingModel::GouraudBlinn
+             ? lighting::Lobe::Blinn
+             : lighting::Lobe::Phong;
 }
 
 // The command-line and file names: gouraud, gouraud-blinn, phong, blinn.

@@ -54,7 +54,7 @@ std::uint8_t toByte(double value) {
 }
 
 Frame render(const Scene& scene, const Camera& camera, ShadingModel model, int width, int height) {
-  const bool blinn = usesBlinnLobe(model);
+  const lighting::Lobe lobe = lobeOf(model);
   const glm::dmat4 view = viewFromWorld(camera);
   const glm::dmat4 projection = clipFromView(camera, double(width) / height);
   const glm::dmat4 unproject = glm::inverse(projection);
@@ -78,9 +78,9 @@ Frame render(const Scene& scene, const Camera& camera, ShadingModel model, int w
       out.normals.push_back(N);
       if (isPerVertex(model)) {
         out.colorsFront.push_back(
-            lighting::illuminate(material.constants, scene.ambient, lights, N, V, position, blinn));
+            lighting::illuminate(material.constants, scene.ambient, lights, N, V, position, lobe));
         out.colorsBack.push_back(
-            lighting::illuminate(material.constants, scene.ambient, lights, -N, V, position, blinn));
+            lighting::illuminate(material.constants, scene.ambient, lights, -N, V, position, lobe));
       }
     }
     draws.push_back(std::move(out));
@@ -169,7 +169,7 @@ Frame render(const Scene& scene, const Camera& camera, ShadingModel model, int w
       if (!hit.front) N = -N;
       const Material& material = scene.materials[scene.draws[hit.draw].material];
       frame.color[i] =
-          lighting::illuminate(material.constants, scene.ambient, lights, N, V, position, blinn);
+          lighting::illuminate(material.constants, scene.ambient, lights, N, V, position, lobe);
     }
   }
   return frame;

@@ -35,8 +35,9 @@ std::string variantConstants(const ProgramVariant& variant) {
   else
     out << "#define LIGHT_COUNT " << variant.lightCount << "\n"
         << "#define LIGHT_ARRAY_SIZE " << std::max(variant.lightCount, 1) << "\n";
-  out
-      << "#define USE_BLINN_LOBE " << (usesBlinnLobe(variant.model) ? "true" : "false") << "\n"
+  out << "#define LOBE "
+      << (lobeOf(variant.model) == lighting::Lobe::Blinn ? "ILLUM_LOBE_BLINN" : "ILLUM_LOBE_PHONG")
+      << "\n"
       << "#define DOUBLE_SIDED " << (variant.doubleSided ? "true" : "false") << "\n";
   return out.str();
 }

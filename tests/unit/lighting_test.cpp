@@ -60,22 +60,22 @@ TEST(Lighting, SpecularIsZeroBehindTheSurface) {
   // The mirror direction would point straight at the eye, but the light is behind (F6).
   const dvec3 N(0, 0, 1), L(0, 0, -1), V(0, 0, -1);
   EXPECT_NEAR(phongLobe(N, L, V, 8.0), 1.0, kTolerance);
-  EXPECT_EQ(specularTerm(N, L, V, 8.0, true, false), 0.0);
-  EXPECT_EQ(specularTerm(N, L, V, 8.0, true, true), 0.0);
+  EXPECT_EQ(specularTerm(N, L, V, 8.0, true, Lobe::Phong), 0.0);
+  EXPECT_EQ(specularTerm(N, L, V, 8.0, true, Lobe::Blinn), 0.0);
 }
 
 TEST(Lighting, SpecularNormalizationSwitch) {
   const dvec3 N(0, 0, 1);
-  EXPECT_NEAR(specularTerm(N, N, N, 8.0, true, false), 5.0 / kPi, kTolerance);
-  EXPECT_NEAR(specularTerm(N, N, N, 8.0, false, false), 1.0, kTolerance);
-  EXPECT_NEAR(specularTerm(N, N, N, 32.0, true, true), 40.0 / (8.0 * kPi), kTolerance);
+  EXPECT_NEAR(specularTerm(N, N, N, 8.0, true, Lobe::Phong), 5.0 / kPi, kTolerance);
+  EXPECT_NEAR(specularTerm(N, N, N, 8.0, false, Lobe::Phong), 1.0, kTolerance);
+  EXPECT_NEAR(specularTerm(N, N, N, 32.0, true, Lobe::Blinn), 40.0 / (8.0 * kPi), kTolerance);
 }
 
 TEST(Lighting, HugeShininessStaysFinite) {
   const dvec3 N(0, 0, 1), L(s, 0, s);
   // F8: a lobe that underflows to 0 keeps the huge factor out.
-  EXPECT_EQ(specularTerm(N, L, {0, 0, 1}, 1e6, true, false), 0.0);
-  const double peak = specularTerm(N, N, N, 1e300, true, false);
+  EXPECT_EQ(specularTerm(N, L, {0, 0, 1}, 1e6, true, Lobe::Phong), 0.0);
+  const double peak = specularTerm(N, N, N, 1e300, true, Lobe::Phong);
   EXPECT_TRUE(std::isfinite(peak));
   EXPECT_NEAR(peak / phongNormalization(1e300), 1.0, kTolerance);
 }
@@ -104,7 +104,8 @@ TEST(Lighting, IlluminateSumsAmbientDiffuseAndSpecular) {
   // Eye, light and normal all aligned: N.L = R.V = 1, so
   // I_out = 0.1 C + 2 (0.6 C + 0.3 * 5/pi) = 1.3 C + 3/pi.
   const std::vector<PointLight> lights = {{{0, 0, 0}, dvec3(2.0)}};
-  const dvec3 result = illuminate(handMaterial(), dvec3(1.0), lights, {0, 0, 1}, {0, 0, 1}, {0, 0, -2}, false);
+  const dvec3 result =
+      illuminate(handMaterial(), dvec3(1.0), lights, {0, 0, 1}, {0, 0, 1}, {0, 0, -2}, Lobe::Phong);
   EXPECT_NEAR(result.r, 1.3 * 1.0 + 3.0 / kPi, kTolerance);
   EXPECT_NEAR(result.g, 1.3 * 0.5 + 3.0 / kPi, kTolerance);
   EXPECT_NEAR(result.b, 1.3 * 0.25 + 3.0 / kPi, kTolerance);
@@ -113,23 +114,24 @@ TEST(Lighting, IlluminateSumsAmbientDiffuseAndSpecular) {
 TEST(Lighting, LightOnThePointShinesAlongTheNormal) {
   // F10: L = 0 would be NaN; it is treated as L = N, the same as the aligned case above.
   const std::vector<PointLight> lights = {{{0, 0, -2}, dvec3(2.0)}};
-  const dvec3 result = illuminate(handMaterial(), dvec3(1.0), lights, {0, 0, 1}, {0, 0, 1}, {0, 0, -2}, true);
+  const dvec3 result =
+      illuminate(handMaterial(), dvec3(1.0), lights, {0, 0, 1}, {0, 0, 1}, {0, 0, -2}, Lobe::Blinn);
   EXPECT_NEAR(result.r, 1.3 + 2.0 * 0.3 * blinnNormalization(8.0), kTolerance);
 }
 
 TEST(Lighting, LightBehindLeavesOnlyAmbient) {
   const std::vector<PointLight> lights = {{{0, 0, -5}, dvec3(1.0)}};
-  for (bool blinn : {false, true}) {
+  for (Lobe lobe : {Lobe::Phong, Lobe::Blinn}) {
     const dvec3 result =
-        illuminate(handMaterial(), dvec3(1.0), lights, {0, 0, 1}, {0, 0, 1}, {0, 0, -2}, blinn);
+        illuminate(handMaterial(), dvec3(1.0), lights, {0, 0, 1}, {0, 0, 1}, {0, 0, -2}, lobe);
     EXPECT_NEAR(result.r, 0.1, kTolerance);
     EXPECT_NEAR(result.b, 0.025, kTolerance);
   }
 }
 
 TEST(Lighting, NoLightsIsAmbientOnly) {
-  const dvec3 result =
-      illuminate(handMaterial(), {0.5, 0.5, 0.5}, {}, {0, 0, 1}, {0, 0, 1}, {0, 0, -2}, false);
+  const dvec3 result = illuminate(handMaterial(), {0.5, 0.5, 0.5}, {}, {0, 0, 1}, {0, 0, 1},
+                                  {0, 0, -2}, Lobe::Phong);
   EXPECT_NEAR(result.g, 0.025, kTolerance);
 }
 

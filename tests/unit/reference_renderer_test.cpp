@@ -66,10 +66,9 @@ TEST(ReferenceRenderer, PerPixelOnAPlaneIsTheModelAtTheTrueHitPoint) {
       if (!onGrid) continue;
       ASSERT_EQ(frame.draw[i], 0) << x << "," << y;
       const glm::dvec3 positionView(view * glm::dvec4(eyeWorld + t * direction, 1.0));
-      const glm::dvec3 expected = lighting::illuminate(scene.materials[0].constants, scene.ambient,
-                                                       lights, normalView,
-                                                       lighting::viewDirection(positionView),
-                                                       positionView, false);
+      const glm::dvec3 expected = lighting::illuminate(
+          scene.materials[0].constants, scene.ambient, lights, normalView,
+          lighting::viewDirection(positionView), positionView, lighting::Lobe::Phong);
       for (int c = 0; c < 3; ++c) EXPECT_NEAR(frame.color[i][c], expected[c], 1e-9);
       ++checked;
     }
