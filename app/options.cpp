@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "options.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cstdlib>
 
@@ -58,8 +59,8 @@ Expected<std::vector<ShadingModel>> parseModels(const std::string& text) {
   if (text == "all")
     return std::vector<ShadingModel>(kAllShadingModels.begin(), kAllShadingModels.end());
   if (auto model = shadingModelNamed(text)) return std::vector<ShadingModel>{*model};
-  return badOption("--model", "unknown model '" + text +
-                                  "' (expected gouraud, phong, blinn, gouraud-blinn or all)");
+  return badOption("--model",
+                   "unknown model '" + text + "' (expected " + programNameList(", ") + " or all)");
 }
 
 Status parseFolder(const std::string& option, ArgumentCursor& cursor,
@@ -288,8 +289,10 @@ Expected<CommandLine> parseCommandLine(const std::vector<std::string>& arguments
   return result;
 }
 
-const char* usageText() {
-  return R"(illum: the Phong illumination model, its Blinn-Phong variant and Gouraud shading
+namespace {
+
+const char* const kUsageBeforePrograms =
+    R"(illum: the Phong illumination model, its Blinn-Phong variant and Gouraud shading
 
 usage:
   illum [view] [SCENE]             open the viewer (the built-in scene without SCENE)
@@ -299,7 +302,7 @@ usage:
   illum bench [--quick] [--out DIR] cost and error of every program (out/bench)
 
 render options:
-  --model M        gouraud, phong, blinn, gouraud-blinn or all   (all)
+  --model M        one of the programs below, or all             (all)
   --size WxH       frame size in pixels, each side up to 16384   (1280x720)
   --frames N       orbit the camera about the scene in N frames  (1)
   --out DIR        write DIR/<model>-<frame>.png                 (out)
@@ -324,10 +327,29 @@ export-shaders options:
   --out DIR        write DIR/<program>.vert and .frag            (out/shaders)
   --lights N       number of point lights compiled in, 1..16     (4)
 
+programs (--model, export-shaders, bench, the viewer's number keys in this order):
+)";
+const char* const kUsageAfterPrograms = R"(
 SCENE is a glTF 2.0 file (.gltf or .glb). Exit codes: 0 success, 1 runtime failure,
 2 bad input (one line: "illum: error: <file or option>: <what>"), 128 + the signal when
 SIGINT or SIGTERM stopped a render at a frame boundary.
 )";
+
+}  // namespace
+
+const char* usageText() {
+  static const std::string text = [] {
+    std::string programs;
+    for (const ProgramInfo& program : kPrograms) {
+      std::string name(program.name);
+      name.resize(std::max<std::size_t>(name.size() + 2, 20), ' ');
+      programs +=
+          "  " + name + std::string(program.label) +
+          (program.evaluation == Evaluation::PerVertex ? ", per vertex\n" : ", per pixel\n");
+    }
+    return kUsageBeforePrograms + programs + kUsageAfterPrograms;
+  }();
+  return text.c_str();
 }
 
 }  // namespace illum

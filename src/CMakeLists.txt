@@ -68,6 +68,7 @@ add_library(illum_core STATIC
   headless/osmesa.cpp
   viewer/viewer.cpp
   viewer/orbit_camera.cpp
+  viewer/panes.cpp
   ui/settings.cpp
   ui/panel.cpp
   render/presenter.cpp

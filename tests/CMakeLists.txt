@@ -30,7 +30,8 @@ add_executable(unit_tests
   unit/shader_library_test.cpp
   unit/reference_renderer_test.cpp
   unit/model_choice_test.cpp
-  unit/settings_test.cpp)
+  unit/settings_test.cpp
+  unit/panes_test.cpp)
 target_link_libraries(unit_tests PRIVATE illum_cli illum_reference illum_test_support
                       GTest::gtest_main illum_warnings)
 gtest_discover_tests(unit_tests DISCOVERY_TIMEOUT 30)

@@ -42,11 +42,12 @@ struct Program {
 };
 
 const std::vector<Program>& programs() {
-  static const std::vector<Program> all = {{"flat", std::nullopt},
-                                           {"gouraud", ShadingModel::Gouraud},
-                                           {"gouraud-blinn", ShadingModel::GouraudBlinn},
-                                           {"phong", ShadingModel::Phong},
-                                           {"blinn", ShadingModel::Blinn}};
+  static const std::vector<Program> all = [] {
+    std::vector<Program> list = {{"flat", std::nullopt}};
+    for (const ProgramInfo& program : kPrograms)
+      list.push_back({std::string(program.name), program.model});
+    return list;
+  }();
   return all;
 }
 
@@ -138,7 +139,8 @@ Status Bench::measure(int segments, int lights, int width, int height, int pairs
     cell.timing = alternate(frame, flat, pairs);
     if (!status) return status;
     if (withError) {
-      const lighting::Lobe lobe = program.model ? lobeOf(*program.model) : lighting::Lobe::Phong;
+      const lighting::Lobe lobe =
+          program.model ? programInfo(*program.model).lobe : lighting::Lobe::Phong;
       floatTarget->bind();
       if (program.model) {
         if (Status s = renderer.draw(scene, camera, *program.model, viewport); !s) return s;

@@ -19,6 +19,14 @@ namespace {
 
 const int kSegments[] = {12, 24, 48, 96, 192};
 
+// The programs a choice may pick: not one that exists to show a mistake.
+std::vector<ShadingModel> choosablePrograms() {
+  std::vector<ShadingModel> models;
+  for (const ProgramInfo& program : kPrograms)
+    if (program.choosable) models.push_back(program.model);
+  return models;
+}
+
 // The cache is a CSV whose first column is the key; commas in the renderer become ';'.
 std::string cacheKey(int lights, double shininess, int width, int height) {
   std::string key = gl::text(GL_RENDERER) + " " + gl::text(GL_VERSION) +
@@ -40,7 +48,7 @@ std::vector<Candidate> cached(const std::filesystem::path& file, const std::stri
     Candidate c;
     char comma = 0;
     const auto named = shadingModelNamed(model);
-    if (rowKey != key || !named) continue;
+    if (rowKey != key || !named || !programInfo(*named).choosable) continue;
     c.model = *named;
     if (fields >> c.segments >> comma >> c.cost >> comma >> c.rmseLevels >> comma >>
         c.highlightKept)
@@ -65,7 +73,7 @@ Expected<std::vector<Candidate>> calibrate(int lights, double shininess, int wid
   const std::string key = cacheKey(lights, shininess, width, height);
   if (cacheFile) {
     auto candidates = cached(*cacheFile, key);
-    if (candidates.size() == std::size(kSegments) * kAllShadingModels.size()) {
+    if (candidates.size() == std::size(kSegments) * choosablePrograms().size()) {
       log("calibration for this machine read from " + cacheFile->string());
       return candidates;
     }
@@ -85,7 +93,7 @@ Expected<std::vector<Candidate>> calibrate(int lights, double shininess, int wid
     specular.materials[0].constants.kAmbient = specular.materials[0].constants.kDiffuse = 0.0;
     Renderer renderer;
     renderer.upload(scene);
-    for (ShadingModel model : kAllShadingModels) {
+    for (ShadingModel model : choosablePrograms()) {
       if (Status status = renderer.prepare(scene, model); !status) return status.error();
       const Camera& camera = *scene.camera;
       const Timing timing = alternate(
@@ -105,7 +113,7 @@ Expected<std::vector<Candidate>> calibrate(int lights, double shininess, int wid
       (void)renderer.draw(specular, camera, model, {0, 0, errorWidth, errorHeight});
       const auto specularPixels = errorTarget->readRgba32F();
       lighting::MaterialConstants material = scene.materials[0].constants;
-      const lighting::Lobe lobe = lobeOf(model);
+      const lighting::Lobe lobe = programInfo(model).lobe;
       const ExactFrame exact =
           exactSphere(kRadius, material, scene, camera, errorWidth, errorHeight, lobe);
       material.kAmbient = material.kDiffuse = 0.0;

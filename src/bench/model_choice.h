@@ -25,9 +25,10 @@ struct Candidate {
   double highlightKept = 0.0;  // share of the true specular peak
 };
 
-// Measures every program at 12 to 192 segments for this light count, shininess and frame
-// size, or reads the same measurements from cacheFile when it has them (the key includes the
-// GL renderer, so another machine or driver measures afresh). Needs a current context.
+// Measures every choosable program (ProgramInfo::choosable) at 12 to 192 segments for this light
+// count, shininess and frame size, or reads the same measurements from cacheFile when it has them
+// (the key includes the GL renderer, so another machine or driver measures afresh). Needs a current
+// context.
 Expected<std::vector<Candidate>> calibrate(int lights, double shininess, int width, int height,
                                            const std::optional<std::filesystem::path>& cacheFile,
                                            const std::function<void(const std::string&)>& log);

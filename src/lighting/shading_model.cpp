@@ -4,23 +4,22 @@
 namespace illum {
 
 std::string_view nameOf(ShadingModel model) {
-  switch (model) {
-    case ShadingModel::Gouraud:
-      return "gouraud";
-    case ShadingModel::GouraudBlinn:
-      return "gouraud-blinn";
-    case ShadingModel::Phong:
-      return "phong";
-    case ShadingModel::Blinn:
-      return "blinn";
-  }
-  return "?";
+  return programInfo(model).name;
 }
 
 std::optional<ShadingModel> shadingModelNamed(std::string_view name) {
-  for (ShadingModel model : kAllShadingModels)
-    if (nameOf(model) == name) return model;
+  for (const ProgramInfo& program : kPrograms)
+    if (program.name == name) return program.model;
   return std::nullopt;
+}
+
+std::string programNameList(std::string_view lastSeparator) {
+  std::string list;
+  for (std::size_t i = 0; i < kPrograms.size(); ++i) {
+    if (i > 0) list += i + 1 == kPrograms.size() ? lastSeparator : ", ";
+    list += kPrograms[i].name;
+  }
+  return list;
 }
 
 }  // namespace illum

@@ -1,32 +1,75 @@
 // SPDX-License-Identifier: MIT
+//
+// The table of programs. Everything that lists, names, keys or builds the programs (the CLI,
+// the viewer's panel, keys and grid, the bench, export-shaders, the tests, scripts/render-docs
+// through `illum render`) reads kPrograms, so adding a program is an enumerator and a row.
 #pragma once
 
 #include "lighting/lighting.h"
 
 #include <array>
+#include <cstddef>
 #include <optional>
+#include <string>
 #include <string_view>
 
 namespace illum {
 
-// The four programs: where the model is evaluated, and with which specular lobe.
-enum class ShadingModel { Gouraud, GouraudBlinn, Phong, Blinn };
+// In the order of kPrograms, which is also the order of the viewer's number keys.
+enum class ShadingModel { Gouraud, Phong, Blinn, GouraudBlinn };
 
-inline constexpr std::array<ShadingModel, 4> kAllShadingModels = {
-    ShadingModel::Gouraud, ShadingModel::Phong, ShadingModel::Blinn, ShadingModel::GouraudBlinn};
+// Where a program evaluates the model: at each vertex, the colour then interpolated, or at
+// each pixel, with the interpolated normal.
+enum class Evaluation { PerVertex, PerPixel };
+
+struct ProgramInfo {
+  ShadingModel model;
+  std::string_view name;   // on the command line and in file names
+  std::string_view label;  // in the viewer's panel
+  Evaluation evaluation;
+  lighting::Lobe lobe;
+  std::string_view entryStem;  // shaders/<entryStem>.vert and .frag: chosen here and only here
+  // A candidate of --max-error and the viewer's "auto": false for a program that exists to
+  // show a mistake, which must never be picked however cheap it measures.
+  bool choosable;
+};
+
+inline constexpr std::array<ProgramInfo, 4> kPrograms = {{
+    {ShadingModel::Gouraud, "gouraud", "Gouraud", Evaluation::PerVertex, lighting::Lobe::Phong,
+     "per_vertex", true},
+    {ShadingModel::Phong, "phong", "Phong", Evaluation::PerPixel, lighting::Lobe::Phong,
+     "per_pixel", true},
+    {ShadingModel::Blinn, "blinn", "Blinn", Evaluation::PerPixel, lighting::Lobe::Blinn,
+     "per_pixel", true},
+    {ShadingModel::GouraudBlinn, "gouraud-blinn", "Gouraud-Blinn", Evaluation::PerVertex,
+     lighting::Lobe::Blinn, "per_vertex", true},
+}};
+
+constexpr bool inEnumerationOrder() {
+  for (std::size_t i = 0; i < kPrograms.size(); ++i)
+    if (std::size_t(kPrograms[i].model) != i) return false;
+  return true;
+}
+static_assert(inEnumerationOrder(), "kPrograms must list the programs in ShadingModel's order");
+
+inline constexpr std::array<ShadingModel, kPrograms.size()> kAllShadingModels = [] {
+  std::array<ShadingModel, kPrograms.size()> models{};
+  for (std::size_t i = 0; i < kPrograms.size(); ++i) models[i] = kPrograms[i].model;
+  return models;
+}();
+
+constexpr const ProgramInfo& programInfo(ShadingModel model) {
+  return kPrograms[std::size_t(model)];
+}
 
 constexpr bool isPerVertex(ShadingModel model) {
-  return model == ShadingModel::Gouraud || model == ShadingModel::GouraudBlinn;
+  return programInfo(model).evaluation == Evaluation::PerVertex;
 }
 
-constexpr lighting::Lobe lobeOf(ShadingModel model) {
-  return model == ShadingModel::Blinn || model == ShadingModel::GouraudBlinn
-             ? lighting::Lobe::Blinn
-             : lighting::Lobe::Phong;
-}
-
-// The command-line and file names: gouraud, gouraud-blinn, phong, blinn.
+// The command-line and file name, e.g. "gouraud-blinn".
 std::string_view nameOf(ShadingModel model);
 std::optional<ShadingModel> shadingModelNamed(std::string_view name);
+// "gouraud, phong, blinn or gouraud-blinn", for messages and usage text.
+std::string programNameList(std::string_view lastSeparator);
 
 }  // namespace illum

@@ -54,7 +54,7 @@ std::uint8_t toByte(double value) {
 }
 
 Frame render(const Scene& scene, const Camera& camera, ShadingModel model, int width, int height) {
-  const lighting::Lobe lobe = lobeOf(model);
+  const lighting::Lobe lobe = programInfo(model).lobe;
   const glm::dmat4 view = viewFromWorld(camera);
   const glm::dmat4 projection = clipFromView(camera, double(width) / height);
   const glm::dmat4 unproject = glm::inverse(projection);

@@ -14,7 +14,7 @@ struct ExportJob {
   int lightCount = 4;
 };
 
-// Writes DIR/<program>.vert and DIR/<program>.frag for each of the four programs: complete,
+// Writes DIR/<program>.vert and DIR/<program>.frag for each program of kPrograms: complete,
 // self-contained sources with no illum-specific #line directives. Needs no GL context.
 Status exportShaders(const ExportJob& job, const std::vector<ShaderFile>& files);
 

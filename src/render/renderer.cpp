@@ -85,7 +85,7 @@ Expected<const Renderer::CompiledProgram*> Renderer::program(const ProgramVarian
     // The driver's log, its locations rewritten to "lighting.glsl:52(10)": the message says
     // which file, so no subject is needed.
     Error error = linked.error();
-    const std::string stage = isPerVertex(variant.model) ? "per_vertex" : "per_pixel";
+    const std::string stage(programInfo(variant.model).entryStem);
     const bool vertexStage = error.subject.size() > 5 &&
                              error.subject.compare(error.subject.size() - 5, 5, ".vert") == 0;
     error.message = describeCompileLog(error.message, stage + (vertexStage ? ".vert" : ".frag"));

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 //
-// Draws a Scene with one of the four programs into the bound framebuffer. The window and the
+// Draws a Scene with one of the programs (kPrograms) into the bound framebuffer. The window and the
 // headless path both use this class, so a golden frame tests what users see.
 #pragma once
 

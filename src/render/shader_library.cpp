@@ -35,9 +35,7 @@ std::string variantConstants(const ProgramVariant& variant) {
   else
     out << "#define LIGHT_COUNT " << variant.lightCount << "\n"
         << "#define LIGHT_ARRAY_SIZE " << std::max(variant.lightCount, 1) << "\n";
-  out << "#define LOBE "
-      << (lobeOf(variant.model) == lighting::Lobe::Blinn ? "ILLUM_LOBE_BLINN" : "ILLUM_LOBE_PHONG")
-      << "\n"
+  out << "#define LOBE " << int(programInfo(variant.model).lobe) << "  // an ILLUM_LOBE_* value\n"
       << "#define DOUBLE_SIDED " << (variant.doubleSided ? "true" : "false") << "\n";
   return out.str();
 }
@@ -65,7 +63,7 @@ Expected<std::vector<ShaderFile>> loadShaderFiles(const std::filesystem::path& f
 Expected<ProgramSource> assembleProgram(const std::vector<ShaderFile>& files,
                                         const ProgramVariant& variant, GlslTarget target,
                                         bool lineDirectives) {
-  const std::string stem = isPerVertex(variant.model) ? "per_vertex" : "per_pixel";
+  const std::string stem(programInfo(variant.model).entryStem);
   const ShaderFile* library = find(files, kLibraryFile);
   const ShaderFile* vertex = find(files, stem + ".vert");
   const ShaderFile* fragment = find(files, stem + ".frag");

@@ -5,13 +5,13 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <string>
 
 namespace illum {
 namespace {
 
-const char* const kModelLabels[] = {"1 Gouraud", "2 Phong", "3 Blinn", "4 Gouraud-Blinn"};
 const char* const kLayoutLabels[] = {"single program", "two: this program | Phong",
-                                     "side by side: Gouraud | Phong | Blinn", "all four",
+                                     "side by side: Gouraud | Phong | Blinn", "all programs",
                                      "difference from per-pixel Phong"};
 const char* const kTermLabels[] = {"all terms", "ambient only", "diffuse only", "specular only"};
 
@@ -153,14 +153,19 @@ PanelRequests drawPanel(ViewerSettings& settings, Scene& scene, const PanelInfo&
   ImGui::Begin("illum   (H hides this panel)");
   ImGui::PushItemWidth(ImGui::GetFontSize() * -9.0f);  // room for the labels
 
-  int model = 0;
-  for (int i = 0; i < 4; ++i)
-    if (kGridModels[std::size_t(i)] == settings.model) model = i;
-  for (int i = 0; i < 4; ++i) {
-    if (i) ImGui::SameLine();
-    ImGui::RadioButton(kModelLabels[i], &model, i);
+  // One button per program, "<key> <label>", wrapped onto a new line when the next would not fit.
+  int model = int(settings.model);
+  for (std::size_t i = 0; i < kPrograms.size(); ++i) {
+    const std::string label = std::to_string(i + 1) + " " + std::string(kPrograms[i].label);
+    const ImGuiStyle& style = ImGui::GetStyle();
+    const float width =
+        ImGui::GetFrameHeight() + style.ItemInnerSpacing.x + ImGui::CalcTextSize(label.c_str()).x;
+    const float right = ImGui::GetWindowPos().x + ImGui::GetWindowContentRegionMax().x;
+    if (i > 0 && ImGui::GetItemRectMax().x + style.ItemSpacing.x + width <= right)
+      ImGui::SameLine();
+    ImGui::RadioButton(label.c_str(), &model, int(i));
   }
-  settings.model = kGridModels[std::size_t(model)];
+  settings.model = kPrograms[std::size_t(model)].model;
   int layout = int(settings.layout), term = int(settings.term);
   ImGui::Combo("view", &layout, kLayoutLabels, 5);
   ImGui::Combo("terms", &term, kTermLabels, 4);

@@ -17,7 +17,7 @@ Scene sceneToDraw(const Scene& scene, const ViewerSettings& settings, ShadingMod
       drawn.lights.push_back(scene.lights[j]);
   for (Material& material : drawn.materials) {
     lighting::MaterialConstants& c = material.constants;
-    if (settings.matchPhong && lobeOf(model) == lighting::Lobe::Blinn) c.shininess *= 4.0;
+    if (settings.matchPhong && programInfo(model).lobe == lighting::Lobe::Blinn) c.shininess *= 4.0;
     switch (settings.term) {
       case Term::All:
         break;

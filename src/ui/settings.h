@@ -13,6 +13,7 @@
 namespace illum {
 
 // Pair: the current program beside per-pixel Phong (Gouraud beside it when Phong is current).
+// Grid: every program.
 enum class Layout { Single, Pair, SideBySide, Grid, Difference };
 enum class Term { All, Ambient, Diffuse, Specular };
 
@@ -40,9 +41,10 @@ struct ViewerSettings {
   std::string savePath = "illum-scene.gltf";
 };
 
-// The programs the split views show, left to right, top to bottom.
-inline constexpr std::array<ShadingModel, 4> kGridModels = {
-    ShadingModel::Gouraud, ShadingModel::Phong, ShadingModel::Blinn, ShadingModel::GouraudBlinn};
+// The side-by-side view is the seed's Figure 1, left to right. The grid shows every program,
+// in kPrograms' order.
+inline constexpr std::array<ShadingModel, 3> kSideBySideModels = {
+    ShadingModel::Gouraud, ShadingModel::Phong, ShadingModel::Blinn};
 
 // The scene as the programs should draw it under these settings: disabled lights removed,
 // one term isolated, the Blinn exponent matched to Phong's. The copy has no meshes; the

@@ -15,6 +15,7 @@
 #include "scene/gltf_writer.h"
 #include "ui/panel.h"
 #include "viewer/orbit_camera.h"
+#include "viewer/panes.h"
 
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
@@ -24,6 +25,7 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -158,8 +160,8 @@ Status Viewer::start() {
 }
 
 void Viewer::onKey(int key, int mods) {
-  if (key >= GLFW_KEY_1 && key <= GLFW_KEY_4)
-    settings_.model = kGridModels[std::size_t(key - GLFW_KEY_1)];
+  if (key >= GLFW_KEY_1 && key < GLFW_KEY_1 + int(std::min<std::size_t>(kPrograms.size(), 9)))
+    settings_.model = kPrograms[std::size_t(key - GLFW_KEY_1)].model;
   if (key == GLFW_KEY_R && (mods & GLFW_MOD_CONTROL)) {
     reloadShaders();
     return;
@@ -361,11 +363,15 @@ Status Viewer::runActions(bool& captureNow, std::filesystem::path& capturePath) 
     words >> verb;
     std::getline(words >> std::ws, argument);
     if (verb == "key") {
-      static const std::map<std::string, int> keys = {
-          {"1", GLFW_KEY_1}, {"2", GLFW_KEY_2}, {"3", GLFW_KEY_3},    {"4", GLFW_KEY_4},
-          {"F", GLFW_KEY_F}, {"R", GLFW_KEY_R}, {"H", GLFW_KEY_H},    {"W", GLFW_KEY_W},
-          {"N", GLFW_KEY_N}, {"M", GLFW_KEY_M}, {"D", GLFW_KEY_D},    {"S", GLFW_KEY_S},
-          {"T", GLFW_KEY_T}, {"L", GLFW_KEY_L}, {"F12", GLFW_KEY_F12}};
+      static const std::map<std::string, int> keys = [] {
+        std::map<std::string, int> named = {
+            {"F", GLFW_KEY_F}, {"R", GLFW_KEY_R}, {"H", GLFW_KEY_H},    {"W", GLFW_KEY_W},
+            {"N", GLFW_KEY_N}, {"M", GLFW_KEY_M}, {"D", GLFW_KEY_D},    {"S", GLFW_KEY_S},
+            {"T", GLFW_KEY_T}, {"L", GLFW_KEY_L}, {"F12", GLFW_KEY_F12}};
+        for (int i = 0; i < int(kPrograms.size()) && i < 9; ++i)  // a number key per program
+          named[std::to_string(i + 1)] = GLFW_KEY_1 + i;
+        return named;
+      }();
       const auto key = keys.find(argument);
       if (key == keys.end())
         return Error{ErrorKind::BadOption, "--actions", "unknown key '" + argument + "'"};
@@ -436,33 +442,7 @@ Status Viewer::drawScene(int width, int height) {
       target->emplace(std::move(created.value()));
     }
   }
-  struct Pane {
-    ShadingModel model;
-    Viewport viewport;
-  };
-  std::vector<Pane> panes;
-  switch (settings_.layout) {
-    case Layout::Single:
-    case Layout::Difference:
-      panes.push_back({settings_.model, {0, 0, width, height}});
-      break;
-    case Layout::Pair: {
-      const ShadingModel left =
-          settings_.model == ShadingModel::Phong ? ShadingModel::Gouraud : settings_.model;
-      panes.push_back({left, {0, 0, width / 2, height}});
-      panes.push_back({ShadingModel::Phong, {width / 2, 0, width / 2, height}});
-      break;
-    }
-    case Layout::SideBySide:
-      for (int i = 0; i < 3; ++i)
-        panes.push_back({kGridModels[std::size_t(i)], {i * width / 3, 0, width / 3, height}});
-      break;
-    case Layout::Grid:
-      for (int i = 0; i < 4; ++i)
-        panes.push_back({kGridModels[std::size_t(i)],
-                         {(i % 2) * width / 2, (1 - i / 2) * height / 2, width / 2, height / 2}});
-      break;
-  }
+  const std::vector<Pane> panes = panesFor(settings_.layout, settings_.model, width, height);
   const Camera view = camera();
   std::vector<glm::dvec3> markerPositions;
   std::vector<glm::vec3> markerColors;

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
 // Bad input through the real binary: the exit code, the one-line message, and no file left.
+#include "lighting/shading_model.h"
 #include "test_support.h"
 
 #include <gtest/gtest.h>
@@ -50,8 +51,8 @@ std::vector<BadInput> badInputs() {
        {"render", "--model", "toon"},
        "",
        2,
-       "illum: error: --model: unknown model 'toon' (expected gouraud, phong, blinn, gouraud-blinn "
-       "or all)"},
+       "illum: error: --model: unknown model 'toon' (expected " + programNameList(", ") +
+           " or all)"},
       {"unknown_backend",
        {"render", "--backend", "metal"},
        "",

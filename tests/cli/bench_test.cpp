@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // `illum bench --quick` as CI runs it: the CSV is complete and its figures make sense. No
 // timing is asserted except one ordering that holds by a wide margin.
+#include "lighting/shading_model.h"
 #include "test_support.h"
 
 #include <gtest/gtest.h>
@@ -74,12 +75,15 @@ class Bench : public ::testing::Test {
   static test::ProcessResult* result_;
 };
 
+constexpr std::size_t kCells = (kPrograms.size() + 1) * 4 * 4 * 1;
+
 test::ScratchDir* Bench::scratch_ = nullptr;
 test::ProcessResult* Bench::result_ = nullptr;
 
 TEST_F(Bench, CsvHasEveryCellAndColumn) {
   const auto rows = readCsv(scratch_->path() / "bench.csv");
-  EXPECT_EQ(rows.size(), 5u * 4u * 4u * 1u);  // programs x tessellations x light counts x sizes
+  // (the programs and the flat floor) x tessellations x light counts x sizes
+  EXPECT_EQ(rows.size(), kCells);
   for (const Row& row : rows) {
     for (const char* column : {"program", "triangles", "lights", "width", "height", "ms_median",
                                "ratio_to_flat", "rmse", "max_error", "p99_error", "bad_pixel_share",
@@ -88,7 +92,9 @@ TEST_F(Bench, CsvHasEveryCellAndColumn) {
     for (const char* column : {"ms_median", "ratio_to_flat", "rmse", "max_error", "p99_error"})
       EXPECT_TRUE(std::isfinite(number(row, column)) && number(row, column) >= 0.0) << column;
   }
-  EXPECT_NE(result_->output.find("bench: [80/80]"), std::string::npos) << "no progress shown";
+  const std::string last = std::to_string(kCells) + "/" + std::to_string(kCells);
+  EXPECT_NE(result_->output.find("bench: [" + last + "]"), std::string::npos)
+      << "no progress shown";
 }
 
 TEST_F(Bench, GouraudErrorFallsAsTessellationRises) {
@@ -141,7 +147,7 @@ TEST_F(Bench, TheFloorIsTheCheapest) {
                              << row.at("lights") << " lights";
     }
   }
-  ASSERT_EQ(total.size(), 5u);
+  ASSERT_EQ(total.size(), kPrograms.size() + 1);  // and the flat floor
   for (const auto& [program, ms] : total) {
     if (program != "flat") {
       EXPECT_GT(ms, total.at("flat")) << program;

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // Every exported source is valid GLSL for its target, as glslangValidator (Khronos' reference
 // front end) sees it.
+#include "lighting/shading_model.h"
 #include "test_support.h"
 
 #include <gtest/gtest.h>
@@ -28,7 +29,7 @@ TEST_P(ExportShaders, EveryFileValidatesWithGlslang) {
                                    << check.output;
       ++files;
     }
-    EXPECT_EQ(files, 8u);
+    EXPECT_EQ(files, 2 * kPrograms.size());
   }
   std::ifstream phong(scratch / "phong.frag");
   const std::string text{std::istreambuf_iterator<char>(phong), {}};

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
 // `illum render` end to end: file names, orbits, determinism, and the two backends agreeing.
+#include "lighting/shading_model.h"
 #include "test_support.h"
 
 #include <gtest/gtest.h>
@@ -20,14 +21,16 @@ TEST(Render, WritesOneFramePerModelAndFrame) {
   const auto result = test::runIllum(
       {"render", "--size", "64x48", "--frames", "3", "--out", scratch.path().string()});
   ASSERT_EQ(result.exitCode, 0) << result.output;
-  for (const char* model : {"gouraud", "phong", "blinn", "gouraud-blinn"})
+  for (const ProgramInfo& program : kPrograms)
     for (const char* frame : {"0000", "0001", "0002"}) {
-      const auto image = test::readPng(scratch / (std::string(model) + "-" + frame + ".png"));
+      const std::string model(program.name);
+      const auto image = test::readPng(scratch / (model + "-" + frame + ".png"));
       ASSERT_TRUE(image) << model << " " << frame;
       EXPECT_EQ(image->width, 64);
       EXPECT_EQ(image->height, 48);
     }
-  EXPECT_EQ(test::entryCount(scratch.path()), 12u);  // and nothing else (no temporaries)
+  // and nothing else (no temporaries)
+  EXPECT_EQ(test::entryCount(scratch.path()), 3 * kPrograms.size());
   // The orbit moves the camera: frames differ.
   EXPECT_NE(bytesOf(scratch / "phong-0000.png"), bytesOf(scratch / "phong-0001.png"));
   EXPECT_NE(result.output.find("illum: EGL"), std::string::npos) << "renderer not logged";
@@ -51,7 +54,7 @@ TEST(Render, IsDeterministicAcrossRunsAndThreadCounts) {
     EXPECT_EQ(bytesOf(entry.path()), bytesOf(c / name)) << name << " differs with one thread";
     ++compared;
   }
-  EXPECT_EQ(compared, 8u);
+  EXPECT_EQ(compared, 2 * kPrograms.size());  // two frames of every program
 }
 
 TEST(Render, EglAndOsMesaProduceTheSameFrame) {
@@ -64,8 +67,8 @@ TEST(Render, EglAndOsMesaProduceTheSameFrame) {
         {"render", "--size", "160x90", "--backend", backend, "--out", dir->path().string()});
     ASSERT_EQ(result.exitCode, 0) << result.output;
   }
-  for (const char* model : {"gouraud", "phong", "blinn", "gouraud-blinn"}) {
-    const std::string name = std::string(model) + "-0000.png";
+  for (const ProgramInfo& program : kPrograms) {
+    const std::string name = std::string(program.name) + "-0000.png";
     const auto a = test::readPng(egl / name), b = test::readPng(osmesa / name);
     ASSERT_TRUE(a && b) << name;
     int maxLevels = 0;

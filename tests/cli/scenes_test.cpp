@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // Real files: the glTF corpus written by others (tests/data/corpus, see its SOURCES.md), the
 // lecture assets, and what illum writes, checked by the Khronos glTF-Validator.
+#include "lighting/shading_model.h"
 #include "test_support.h"
 
 #include <gtest/gtest.h>
@@ -35,7 +36,7 @@ TEST_P(ValidCorpus, LoadsAndRendersWithEveryProgram) {
   const auto result = test::runIllum({"render", (kCorpus / "valid" / GetParam()).string(), "--size",
                                       "64x48", "--out", out.path().string()});
   EXPECT_EQ(result.exitCode, 0) << result.output;
-  EXPECT_EQ(test::entryCount(out.path()), 4u) << result.output;
+  EXPECT_EQ(test::entryCount(out.path()), kPrograms.size()) << result.output;
 }
 
 INSTANTIATE_TEST_SUITE_P(Corpus, ValidCorpus,
@@ -75,7 +76,7 @@ TEST_P(LectureAsset, RendersWithEveryProgramAndNoWarning) {
                       "96x64", "--out", out.path().string()});
   EXPECT_EQ(result.exitCode, 0) << result.output;
   EXPECT_EQ(result.output.find("warning"), std::string::npos) << result.output;
-  EXPECT_EQ(test::entryCount(out.path()), 4u);
+  EXPECT_EQ(test::entryCount(out.path()), kPrograms.size());
 }
 
 INSTANTIATE_TEST_SUITE_P(Assets, LectureAsset,

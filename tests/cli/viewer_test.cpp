@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // The real viewer window under Xvfb, driven by scripted input that goes through the same
 // key handler as the keyboard (--actions). scripts/test provides the display.
+#include "lighting/shading_model.h"
 #include "scene/gltf_loader.h"
 #include "test_support.h"
 
@@ -82,18 +83,21 @@ TEST_F(Viewer, OpensAndShowsTheSceneAndThePanel) {
 }
 
 TEST_F(Viewer, KeysSwitchProgramsAndTheSceneMatchesTheHeadlessFrame) {
-  const auto result = view("panel off; key L; key 1; screenshot " + at("1.png") +
-                           "; key 2; screenshot " + at("2.png") + "; key 3; screenshot " +
-                           at("3.png") + "; key 4; screenshot " + at("4.png") + "; quit");
+  // Key N is the N-th program of the table.
+  std::string actions = "panel off; key L";
+  for (std::size_t i = 1; i <= kPrograms.size(); ++i)
+    actions += "; key " + std::to_string(i) + "; screenshot " + at(std::to_string(i) + ".png");
+  const auto result = view(actions + "; quit");
   ASSERT_EQ(result.exitCode, 0) << result.output;
-  const char* models[] = {"gouraud", "phong", "blinn", "gouraud-blinn"};
-  Image frames[4];
-  for (int i = 0; i < 4; ++i) frames[i] = shot(std::to_string(i + 1) + ".png");
-  for (int i = 0; i < 4; ++i) {
-    for (int j = i + 1; j < 4; ++j)
-      EXPECT_GT(maxDifference(frames[i], frames[j]), 20) << models[i] << " vs " << models[j];
+  std::vector<Image> frames;
+  for (std::size_t i = 1; i <= kPrograms.size(); ++i)
+    frames.push_back(shot(std::to_string(i) + ".png"));
+  for (std::size_t i = 0; i < kPrograms.size(); ++i) {
+    const std::string model(kPrograms[i].name);
+    for (std::size_t j = i + 1; j < kPrograms.size(); ++j)
+      EXPECT_GT(maxDifference(frames[i], frames[j]), 20) << model << " vs " << kPrograms[j].name;
     // One renderer, two front ends: within 1/255 of `illum render`.
-    EXPECT_LE(maxDifference(frames[i], headless(models[i])), 1) << models[i];
+    EXPECT_LE(maxDifference(frames[i], headless(model)), 1) << model;
   }
 }
 

@@ -31,8 +31,9 @@ TEST(LongRun, TwoThousandFramesKeepMemoryAndObjectsFlat) {
     for (Light& light : scene.lights)
       light.positionWorld = glm::dvec3(turn * glm::dvec4(light.positionWorld, 1.0));
     target->bind();
-    ASSERT_TRUE(
-        renderer.draw(scene, camera, kAllShadingModels[std::size_t(frame % 4)], {0, 0, 64, 36}));
+    ASSERT_TRUE(renderer.draw(scene, camera,
+                              kAllShadingModels[std::size_t(frame) % kAllShadingModels.size()],
+                              {0, 0, 64, 36}));
     pixels = target->readRgba8();
     if (frame == 100) {
       rssAt100 = residentKiB();

@@ -31,7 +31,7 @@ TEST(Options, RenderDefaultsFollowTheDesign) {
   auto result = parse({"render"});
   ASSERT_TRUE(result);
   const RenderJob& job = result->render;
-  EXPECT_EQ(job.models.size(), 4u);
+  EXPECT_EQ(job.models.size(), kPrograms.size());
   EXPECT_EQ(job.width, 1280);
   EXPECT_EQ(job.height, 720);
   EXPECT_EQ(job.frames, 1);

@@ -26,10 +26,10 @@ TEST(ShaderLibrary, ProgramsDifferInWhereAndWhichLobe) {
   ASSERT_TRUE(gouraud && blinn);
   EXPECT_EQ(gouraud->vertex.rfind("#version 330 core\n", 0), 0u);
   EXPECT_TRUE(contains(gouraud->vertex, "#define LIGHT_COUNT 3\n"));
-  EXPECT_TRUE(contains(gouraud->vertex, "#define LOBE ILLUM_LOBE_PHONG\n"));
+  EXPECT_TRUE(contains(gouraud->vertex, "#define LOBE 0  // an ILLUM_LOBE_* value\n"));
   EXPECT_TRUE(contains(gouraud->vertex, "colorFront = illuminate("));
   EXPECT_TRUE(contains(blinn->fragment, "#define LIGHT_COUNT 0\n#define LIGHT_ARRAY_SIZE 1\n"));
-  EXPECT_TRUE(contains(blinn->fragment, "#define LOBE ILLUM_LOBE_BLINN\n"));
+  EXPECT_TRUE(contains(blinn->fragment, "#define LOBE 1  // an ILLUM_LOBE_* value\n"));
   EXPECT_TRUE(contains(blinn->fragment, "#define DOUBLE_SIDED true\n"));
   EXPECT_TRUE(contains(blinn->fragment, "vec3 N = shadingNormal(normalView, V);"));
   EXPECT_FALSE(contains(blinn->fragment, "#line"));
