@@ -16,7 +16,7 @@
 namespace illum {
 
 // In the order of kPrograms, which is also the order of the viewer's number keys.
-enum class ShadingModel { Gouraud, Phong, Blinn, GouraudBlinn };
+enum class ShadingModel { Gouraud, Phong, Blinn, GouraudBlinn, PhongUnnormalized };
 
 // Where a program evaluates the model: at each vertex, the colour then interpolated, or at
 // each pixel, with the interpolated normal.
@@ -29,20 +29,26 @@ struct ProgramInfo {
   Evaluation evaluation;
   lighting::Lobe lobe;
   std::string_view entryStem;  // shaders/<entryStem>.vert and .frag: chosen here and only here
+  // Whether the normal the model sees is unit length: the vertex normal (per vertex) or the
+  // interpolated one renormalized (per pixel). False uses the interpolated normal as it is,
+  // shortened between the vertices: the F5 mistake, in the lecture as a program of its own.
+  bool unitNormal;
   // A candidate of --max-error and the viewer's "auto": false for a program that exists to
   // show a mistake, which must never be picked however cheap it measures.
   bool choosable;
 };
 
-inline constexpr std::array<ProgramInfo, 4> kPrograms = {{
+inline constexpr std::array<ProgramInfo, 5> kPrograms = {{
     {ShadingModel::Gouraud, "gouraud", "Gouraud", Evaluation::PerVertex, lighting::Lobe::Phong,
-     "per_vertex", true},
+     "per_vertex", true, true},
     {ShadingModel::Phong, "phong", "Phong", Evaluation::PerPixel, lighting::Lobe::Phong,
-     "per_pixel", true},
+     "per_pixel", true, true},
     {ShadingModel::Blinn, "blinn", "Blinn", Evaluation::PerPixel, lighting::Lobe::Blinn,
-     "per_pixel", true},
+     "per_pixel", true, true},
     {ShadingModel::GouraudBlinn, "gouraud-blinn", "Gouraud-Blinn", Evaluation::PerVertex,
-     lighting::Lobe::Blinn, "per_vertex", true},
+     lighting::Lobe::Blinn, "per_vertex", true, true},
+    {ShadingModel::PhongUnnormalized, "phong-unnormalized", "Phong, normal not renormalized",
+     Evaluation::PerPixel, lighting::Lobe::Phong, "per_pixel", false, false},
 }};
 
 constexpr bool inEnumerationOrder() {

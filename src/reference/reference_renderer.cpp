@@ -54,7 +54,8 @@ std::uint8_t toByte(double value) {
 }
 
 Frame render(const Scene& scene, const Camera& camera, ShadingModel model, int width, int height) {
-  const lighting::Lobe lobe = programInfo(model).lobe;
+  const ProgramInfo& program = programInfo(model);
+  const lighting::Lobe lobe = program.lobe;
   const glm::dmat4 view = viewFromWorld(camera);
   const glm::dmat4 projection = clipFromView(camera, double(width) / height);
   const glm::dmat4 unproject = glm::inverse(projection);
@@ -165,7 +166,9 @@ Frame render(const Scene& scene, const Camera& camera, ShadingModel model, int w
     } else {
       const dvec3 position = interpolate(draw.positions);
       const dvec3 V = lighting::viewDirection(position);
-      dvec3 N = lighting::shadingNormal(interpolate(draw.normals), V);
+      // As the GLSL: renormalized, or as interpolated for the program that shows that mistake.
+      const dvec3 interpolated = interpolate(draw.normals);
+      dvec3 N = program.unitNormal ? lighting::shadingNormal(interpolated, V) : interpolated;
       if (!hit.front) N = -N;
       const Material& material = scene.materials[scene.draws[hit.draw].material];
       frame.color[i] =

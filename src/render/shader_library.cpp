@@ -36,6 +36,8 @@ std::string variantConstants(const ProgramVariant& variant) {
     out << "#define LIGHT_COUNT " << variant.lightCount << "\n"
         << "#define LIGHT_ARRAY_SIZE " << std::max(variant.lightCount, 1) << "\n";
   out << "#define LOBE " << int(programInfo(variant.model).lobe) << "  // an ILLUM_LOBE_* value\n"
+      << "#define UNIT_NORMAL " << (programInfo(variant.model).unitNormal ? "true" : "false")
+      << "\n"
       << "#define DOUBLE_SIDED " << (variant.doubleSided ? "true" : "false") << "\n";
   return out.str();
 }

@@ -10,18 +10,50 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 
 namespace illum {
 namespace {
 
+constexpr int kWidth = 65, kHeight = 49;  // odd, so a ray runs through the frame's exact centre
+
 struct StabilityCase {
   std::string id;  // the STABILITY.md number
   std::string description;
   std::function<void(Scene&, Camera&)> build;
   bool compareWithReference = true;  // false where the case is ill-conditioned by design
+  // What this case shows of one program beyond the agreement with the reference, if anything:
+  // called with the program's unclamped frame.
+  std::function<void(ShadingModel, const Scene&, const Camera&, const std::vector<float>&)> expect;
 };
+
+float peakRed(const std::vector<float>& pixels) {
+  float peak = 0.0f;
+  for (std::size_t i = 0; i < pixels.size(); i += 4) peak = std::max(peak, pixels[i]);
+  return peak;
+}
+
+// F5: the highlight's peak, against renormalized per-pixel Phong's in the CPU reference. A
+// per-pixel Phong-lobe program that renormalizes keeps it; one that uses the interpolated
+// normal as it is loses most of it, since that normal is short between the vertices of a
+// coarse mesh and n = 128 magnifies the loss. (Per-vertex programs lose it for another reason,
+// Blinn's lobe is another lobe: neither is F5's point.)
+void expectThePeakOnlyWithARenormalizedNormal(ShadingModel model, const Scene& scene,
+                                              const Camera& camera,
+                                              const std::vector<float>& pixels) {
+  const ProgramInfo& program = programInfo(model);
+  if (program.evaluation != Evaluation::PerPixel || program.lobe != lighting::Lobe::Phong) return;
+  const auto phong = reference::render(scene, camera, ShadingModel::Phong, kWidth, kHeight);
+  double expected = 0.0;
+  for (const glm::dvec3& color : phong.color) expected = std::max(expected, color.r);
+  const double peak = peakRed(pixels);
+  if (program.unitNormal)
+    EXPECT_GT(peak, 0.98 * expected) << nameOf(model) << " lost the peak with a unit normal";
+  else
+    EXPECT_LT(peak, 0.5 * expected) << nameOf(model) << " kept the peak without renormalizing";
+}
 
 Camera lookingAt(glm::dvec3 eye, glm::dvec3 center, glm::dvec3 up = {0, 1, 0}) {
   Camera camera;
@@ -87,11 +119,12 @@ std::vector<StabilityCase> cases() {
          sphereScene(s, c, 32.0, {2, 2, 3});
          s.draws[0].worldFromLocal = glm::scale(glm::dmat4(1.0), glm::dvec3(1.6, 0.5, 1.0));
        }},
-      {"F5", "coarse mesh, n = 128: the renormalized per-pixel normal",
+      {"F5", "coarse mesh, n = 128: the per-pixel normal must be renormalized",
        [](Scene& s, Camera& c) {
          sphereScene(s, c, 128.0, {2, 2, 3});
          s.meshes[0] = uvSphere(1.0, 8, 4);
-       }},
+       },
+       true, expectThePeakOnlyWithARenormalizedNormal},
       {"F6", "light behind the object",
        [](Scene& s, Camera& c) {
          sphereScene(s, c, 32.0, {0.3, 0.2, -4});
@@ -146,12 +179,13 @@ TEST_P(Stability, NoNonFiniteValueAndAgreementWithTheReference) {
   Scene scene;
   Camera camera;
   stabilityCase.build(scene, camera);
-  const int width = 65, height = 49;  // odd, so a ray runs through the frame's exact centre
+  const int width = kWidth, height = kHeight;
 
   const std::vector<float> pixels = test::renderRgba32F(scene, camera, model, width, height);
   std::size_t nonFinite = 0;
   for (float value : pixels) nonFinite += std::isfinite(value) ? 0 : 1;
   EXPECT_EQ(nonFinite, 0u) << stabilityCase.id << " (" << stabilityCase.description << ")";
+  if (stabilityCase.expect) stabilityCase.expect(model, scene, camera, pixels);
 
   if (!stabilityCase.compareWithReference) return;
   const auto expected = reference::render(scene, camera, model, width, height);

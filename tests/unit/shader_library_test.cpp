@@ -31,7 +31,8 @@ TEST(ShaderLibrary, ProgramsDifferInWhereAndWhichLobe) {
   EXPECT_TRUE(contains(blinn->fragment, "#define LIGHT_COUNT 0\n#define LIGHT_ARRAY_SIZE 1\n"));
   EXPECT_TRUE(contains(blinn->fragment, "#define LOBE 1  // an ILLUM_LOBE_* value\n"));
   EXPECT_TRUE(contains(blinn->fragment, "#define DOUBLE_SIDED true\n"));
-  EXPECT_TRUE(contains(blinn->fragment, "vec3 N = shadingNormal(normalView, V);"));
+  EXPECT_TRUE(contains(blinn->fragment, "#define UNIT_NORMAL true\n"));
+  EXPECT_TRUE(contains(blinn->fragment, "vec3 N = UNIT_NORMAL ? shadingNormal(normalView, V)"));
   EXPECT_FALSE(contains(blinn->fragment, "#line"));
 }
 
