@@ -31,7 +31,9 @@ add_executable(unit_tests
   unit/reference_renderer_test.cpp
   unit/model_choice_test.cpp
   unit/settings_test.cpp
-  unit/panes_test.cpp)
+  unit/panes_test.cpp
+  unit/glsl_twins_test.cpp
+  support/glsl_signatures.cpp)
 target_link_libraries(unit_tests PRIVATE illum_cli illum_reference illum_test_support
                       GTest::gtest_main illum_warnings)
 gtest_discover_tests(unit_tests DISCOVERY_TIMEOUT 30)
@@ -41,8 +43,10 @@ add_executable(gl_tests
   gl/exact_frames_test.cpp
   gl/golden_test.cpp
   gl/long_run_test.cpp
+  gl/glsl_twins_test.cpp
   stability/stability_test.cpp
   support/gl_support.cpp
+  support/glsl_signatures.cpp
   support/test_scenes.cpp)
 target_link_libraries(gl_tests PRIVATE illum_reference illum_test_support illum_warnings)
 # One process for the whole tier: a context is made once, not once per test.

@@ -1,0 +1,237 @@
+// SPDX-License-Identifier: MIT
+// Each function of lighting.glsl, evaluated by the GL on a table of inputs, one pixel of an
+// RGBA32F strip per input, against its C++ twin in double precision. A failure names the
+// function and the input. The last test evaluates a deliberately altered library and checks
+// that the comparison reports the altered function and nothing else.
+#include "gl_support.h"
+#include "glsl_signatures.h"
+#include "lighting/lighting.h"
+
+#include <gtest/gtest.h>
+
+#include <glm/geometric.hpp>
+#include <glm/gtc/type_ptr.hpp>
+
+#include <functional>
+#include <set>
+#include <sstream>
+
+namespace illum {
+namespace {
+
+using glm::dvec3;
+using glm::dvec4;
+namespace L = lighting;
+
+// One input: four vec3 slots a, b, c, d (w unused; the loader has glUniform3fv); each
+// function reads what it needs.
+struct Input {
+  dvec4 a, b, c, d;
+};
+
+struct Twin {
+  std::string name;
+  std::string glsl;  // statements that set `result` from a, b, c, d
+  std::function<dvec4(const Input&)> cpp;
+};
+
+dvec3 unit(dvec3 v) {
+  return glm::normalize(v);
+}
+
+// N, L, V in a, b, c (xyz); n in d.x, the lobe in d.y. Ordinary points, then the guarded ones.
+std::vector<Input> inputs() {
+  std::vector<Input> list;
+  const dvec3 N(0, 0, 1);
+  for (double n : {0.0, 1.0, 8.0, 32.0, 128.0})
+    for (dvec3 l : {dvec3(0.3, 0.2, 1), dvec3(-0.6, 0.1, 0.5), dvec3(0.1, 0.1, -1)})
+      for (double lobe : {0.0, 1.0})
+        list.push_back(
+            {dvec4(N, 0), dvec4(unit(l), 0), dvec4(unit({-0.2, 0.3, 1}), 0), dvec4(n, lobe, 0, 0)});
+  list.push_back({dvec4(N, 0), dvec4(N, 0), dvec4(-N, 0), dvec4(16, 1, 0, 0)});    // V = -L
+  list.push_back({dvec4(0.0), dvec4(N, 0), dvec4(N, 0), dvec4(16, 0, 0, 0)});      // zero N
+  list.push_back({dvec4(N, 0), dvec4(N, 0), dvec4(N, 0), dvec4(0.001, 0, 0, 0)});  // n -> 0
+  return list;
+}
+
+L::MaterialConstants materialFor(const Input& in) {
+  L::MaterialConstants m;
+  m.baseColor = {0.8, 0.25, 0.2};
+  m.shininess = in.d.x;
+  return m;
+}
+
+std::vector<Twin> twins() {
+  const auto v3 = [](dvec3 v) { return dvec4(v, 0.0); };
+  const auto f1 = [](double x) { return dvec4(x, 0, 0, 0); };
+  const auto lobe = [](const Input& in) { return L::Lobe(int(in.d.y)); };
+  // The GLSL side of illuminate: the same material and two lights as materialFor/lightsFor.
+  const std::string scene =
+      "Material m = Material(vec3(0.8, 0.25, 0.2), 0.1, 0.6, 0.3, d.x, true);\n"
+      "PointLight lights[LIGHT_ARRAY_SIZE] = PointLight[LIGHT_ARRAY_SIZE](\n"
+      "    PointLight(b.xyz * 3.0, vec3(1.0)), PointLight(vec3(-2, 1, 2), vec3(0.5, 0.4, 0.3)));\n";
+  const auto lights = [](const Input& in) {
+    return std::vector<L::PointLight>{{dvec3(in.b) * 3.0, dvec3(1.0)},
+                                      {dvec3(-2, 1, 2), dvec3(0.5, 0.4, 0.3)}};
+  };
+  return {
+      {"ambientTerm", "result.xyz = ambientTerm(a.xyz, d.x * 0.01, c.xyz);",
+       [=](const Input& in) { return v3(L::ambientTerm(in.a, in.d.x * 0.01, in.c)); }},
+      {"diffuseTerm", "result.xyz = diffuseTerm(dot(a.xyz, b.xyz), 0.6, c.xyz);",
+       [=](const Input& in) {
+         return v3(L::diffuseTerm(glm::dot(dvec3(in.a), dvec3(in.b)), 0.6, in.c));
+       }},
+      {"phongNormalization", "result.x = phongNormalization(d.x);",
+       [=](const Input& in) { return f1(L::phongNormalization(in.d.x)); }},
+      {"blinnNormalization", "result.x = blinnNormalization(d.x);",
+       [=](const Input& in) { return f1(L::blinnNormalization(in.d.x)); }},
+      {"powGuarded", "result.x = powGuarded(dot(b.xyz, c.xyz), d.x);",
+       [=](const Input& in) {
+         return f1(L::powGuarded(glm::dot(dvec3(in.b), dvec3(in.c)), in.d.x));
+       }},
+      {"phongLobe", "result.x = phongLobe(a.xyz, b.xyz, c.xyz, d.x);",
+       [=](const Input& in) { return f1(L::phongLobe(in.a, in.b, in.c, in.d.x)); }},
+      {"blinnLobe", "result.x = blinnLobe(a.xyz, b.xyz, c.xyz, d.x);",
+       [=](const Input& in) { return f1(L::blinnLobe(in.a, in.b, in.c, in.d.x)); }},
+      {"specularLobe",
+       "float factor; result.x = specularLobe(int(d.y), a.xyz, b.xyz, c.xyz, d.x, factor);"
+       " result.y = factor;",
+       [=](const Input& in) {
+         double factor = 0.0;
+         const double value = L::specularLobe(lobe(in), in.a, in.b, in.c, in.d.x, factor);
+         return dvec4(value, factor, 0, 0);
+       }},
+      {"specularTerm",
+       "result.x = specularTerm(a.xyz, b.xyz, c.xyz, d.x, true, int(d.y));"
+       " result.y = specularTerm(a.xyz, b.xyz, c.xyz, d.x, false, int(d.y));",
+       [=](const Input& in) {
+         return dvec4(L::specularTerm(in.a, in.b, in.c, in.d.x, true, lobe(in)),
+                      L::specularTerm(in.a, in.b, in.c, in.d.x, false, lobe(in)), 0, 0);
+       }},
+      {"safeNormalize", "result.xyz = safeNormalize(a.xyz * d.x, c.xyz);",
+       [=](const Input& in) { return v3(L::safeNormalize(dvec3(in.a) * in.d.x, in.c)); }},
+      {"viewDirection", "result.xyz = viewDirection(b.xyz * d.x);",
+       [=](const Input& in) { return v3(L::viewDirection(dvec3(in.b) * in.d.x)); }},
+      {"shadingNormal", "result.xyz = shadingNormal(a.xyz, c.xyz);",
+       [=](const Input& in) { return v3(L::shadingNormal(in.a, in.c)); }},
+      {"illuminate",
+       scene +
+           "vec3 p = vec3(0.2, -0.1, -2.0);\n"
+           "result.xyz = illuminate(m, vec3(1.0), lights, shadingNormal(a.xyz, viewDirection(p)),"
+           " viewDirection(p), p, int(d.y));",
+       [=](const Input& in) {
+         const dvec3 p(0.2, -0.1, -2.0);
+         const dvec3 V = L::viewDirection(p);
+         return v3(L::illuminate(materialFor(in), dvec3(1.0), lights(in), L::shadingNormal(in.a, V),
+                                 V, p, lobe(in)));
+       }},
+  };
+}
+
+std::string describe(const Input& in) {
+  std::ostringstream out;
+  out << "N " << in.a.x << "," << in.a.y << "," << in.a.z << "  L " << in.b.x << "," << in.b.y
+      << "," << in.b.z << "  V " << in.c.x << "," << in.c.y << "," << in.c.z << "  n " << in.d.x
+      << "  lobe " << in.d.y;
+  return out.str();
+}
+
+// Evaluates every twin on every input through the GL and returns one line per disagreement.
+std::vector<std::string> disagreements(const std::string& library) {
+  const std::vector<Input> table = inputs();
+  const int count = int(table.size());
+  std::vector<float> packed;
+  for (const Input& in : table)
+    for (const dvec4& slot : {in.a, in.b, in.c, in.d})
+      for (int k = 0; k < 3; ++k) packed.push_back(float(slot[k]));
+
+  auto target = gl::RenderTarget::create(count, 1, gl::ColorFormat::Rgba32F);
+  if (!target) return {"render target: " + target.error().line()};
+  const gl::VertexArray vertexArray = gl::VertexArray::create();
+  const std::string vertex =
+      "#version 330 core\nvoid main() {\n"
+      "  vec2 corner = vec2(gl_VertexID == 1 ? 3.0 : -1.0, gl_VertexID == 2 ? 3.0 : -1.0);\n"
+      "  gl_Position = vec4(corner, 0.0, 1.0);\n}\n";
+  std::vector<std::string> lines;
+  for (const Twin& twin : twins()) {
+    const std::string fragment =
+        "#version 330 core\n#define LIGHT_COUNT 2\n#define LIGHT_ARRAY_SIZE 2\n" + library +
+        "\nuniform vec3 inputs[" + std::to_string(4 * count) +
+        "];\nlayout(location = 0) out vec4 result;\nvoid main() {\n"
+        "  int i = int(gl_FragCoord.x);\n"
+        "  vec3 a = inputs[4 * i], b = inputs[4 * i + 1], c = inputs[4 * i + 2], d = inputs[4 * i "
+        "+ 3];\n"
+        "  result = vec4(0.0);\n" +
+        twin.glsl + "\n}\n";
+    auto program = gl::Program::link(twin.name, vertex, fragment);
+    if (!program) {
+      lines.push_back(twin.name + ": " + program.error().line());
+      continue;
+    }
+    target->bind();
+    glUseProgram(program->id());
+    glUniform3fv(program->uniform("inputs"), 4 * count, packed.data());
+    glBindVertexArray(vertexArray.id());
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    glBindVertexArray(0);
+    glUseProgram(0);
+    const std::vector<float> pixels = target->readRgba32F();
+    for (int i = 0; i < count; ++i) {
+      // The inputs the GL saw are floats: the C++ side takes the same floats.
+      Input seen = table[std::size_t(i)];
+      for (dvec4* slot : {&seen.a, &seen.b, &seen.c, &seen.d})
+        for (int k = 0; k < 4; ++k) (*slot)[k] = double(float((*slot)[k]));
+      const dvec4 expected = twin.cpp(seen);
+      for (int k = 0; k < 4; ++k) {
+        const double actual = pixels[std::size_t(4 * i + k)];
+        // fp32 against float64: relative 1e-4 (pow(x, 128) multiplies x's rounding by 128).
+        if (!(std::abs(actual - expected[k]) <= 1e-4 * std::max(1.0, std::abs(expected[k])))) {
+          std::ostringstream line;
+          line << twin.name << " at input " << i << " (" << describe(seen) << "), component " << k
+               << ": GLSL " << actual << ", C++ " << expected[k];
+          lines.push_back(line.str());
+          break;
+        }
+      }
+    }
+  }
+  return lines;
+}
+
+std::string library() {
+  for (const ShaderFile& file : embeddedShaderFiles())
+    if (file.name == "lighting.glsl") return file.text;
+  return {};
+}
+
+TEST(GlslTwinsOnTheGl, EveryFunctionOfTheLibraryIsEvaluated) {
+  std::set<std::string> evaluated;
+  for (const Twin& twin : twins()) evaluated.insert(twin.name);
+  for (const test::Signature& signature : test::readSignatures(library(), 0))
+    EXPECT_EQ(evaluated.count(signature.name), 1u) << signature.name << " has no row in twins()";
+}
+
+TEST(GlslTwinsOnTheGl, EveryFunctionAgreesWithItsCppTwinOnEveryInput) {
+  const std::vector<std::string> lines = disagreements(library());
+  for (const std::string& line : lines) ADD_FAILURE() << line << " on " << test::glDescription();
+}
+
+TEST(GlslTwinsOnTheGl, AnAlteredFunctionIsReportedByNameAndInput) {
+  std::string altered = library();
+  const std::string from = "return (n + 2.0) / (2.0 * PI);", to = "return (n + 1.0) / (2.0 * PI);";
+  ASSERT_NE(altered.find(from), std::string::npos);
+  altered.replace(altered.find(from), from.size(), to);
+  const std::vector<std::string> lines = disagreements(altered);
+  ASSERT_FALSE(lines.empty());
+  // f_P feeds the Phong lobe's factor: phongNormalization itself, and what uses it.
+  for (const std::string& line : lines) {
+    const std::string name = line.substr(0, line.find(' '));
+    EXPECT_TRUE(name == "phongNormalization" || name == "specularLobe" || name == "specularTerm" ||
+                name == "illuminate")
+        << line;
+  }
+  EXPECT_EQ(lines.front().rfind("phongNormalization at input 0 (", 0), 0u) << lines.front();
+}
+
+}  // namespace
+}  // namespace illum

@@ -1,0 +1,105 @@
+// SPDX-License-Identifier: MIT
+// The GLSL library and its C++ twin, held to each other without GL: every constant of the
+// embedded lighting.glsl equals its C++ value, and every function exists on both sides with
+// the same parameters in the same order. The negative tests feed the checker altered copies
+// of the GLSL and assert it reports exactly the alteration.
+#include "glsl_signatures.h"
+#include "lighting/lighting.h"
+#include "render/shader_library.h"
+#include "test_support.h"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <iterator>
+
+namespace illum {
+namespace {
+
+std::string embeddedLibrary() {
+  for (const ShaderFile& file : embeddedShaderFiles())
+    if (file.name == "lighting.glsl") return file.text;
+  return {};
+}
+
+std::string cppHeader() {
+  std::ifstream in(test::sourceDir() / "src/lighting/lighting.h");
+  return {std::istreambuf_iterator<char>(in), {}};
+}
+
+// Each GLSL constant's C++ twin, by the GLSL's name.
+const std::map<std::string, double> kCppConstants = {
+    {"PI", lighting::kPi},
+    {"MIN_DIRECTION_LENGTH2", lighting::kMinDirectionLength2},
+    {"MIN_HALFWAY_LENGTH2", lighting::kMinHalfwayLength2},
+    {"ILLUM_LOBE_PHONG", double(lighting::Lobe::Phong)},
+    {"ILLUM_LOBE_BLINN", double(lighting::Lobe::Blinn)}};
+
+std::string replacedOnce(std::string text, const std::string& from, const std::string& to) {
+  const auto at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  if (at != std::string::npos) text.replace(at, from.size(), to);
+  return text;
+}
+
+TEST(GlslTwins, EveryConstantAndFunctionHasItsCppTwin) {
+  const std::string glsl = embeddedLibrary();
+  ASSERT_FALSE(glsl.empty());
+  const std::string header = cppHeader();
+  ASSERT_FALSE(header.empty());
+  // The reader sees the whole library: a parser that found nothing would agree with anything.
+  EXPECT_EQ(test::readSignatures(glsl, 0).size(), 13u);
+  EXPECT_EQ(test::readSignatures(header, 1).size(), 13u);
+  EXPECT_EQ(test::readGlslConstants(glsl).size(), kCppConstants.size());
+  EXPECT_EQ(test::twinDifferences(glsl, header, kCppConstants), std::vector<std::string>{});
+}
+
+TEST(GlslTwins, ReadsParametersWithTheirQualifiersAndArrays) {
+  const auto signatures = test::readSignatures(embeddedLibrary(), 0);
+  const auto find = [&](const std::string& name) {
+    for (const auto& s : signatures)
+      if (s.name == name) return s;
+    return test::Signature{};
+  };
+  const test::Signature lobe = find("specularLobe");
+  ASSERT_EQ(lobe.parameters.size(), 6u);
+  EXPECT_EQ(lobe.parameters[0].type + " " + lobe.parameters[0].name, "int lobe");
+  EXPECT_EQ(lobe.parameters[5].type + " " + lobe.parameters[5].name, "out float factor");
+  const test::Signature sum = find("illuminate");
+  ASSERT_EQ(sum.parameters.size(), 7u);
+  EXPECT_EQ(sum.parameters[2].type + " " + sum.parameters[2].name, "PointLight[] lights");
+}
+
+TEST(GlslTwins, AChangedConstantIsReportedByName) {
+  const std::string glsl =
+      replacedOnce(embeddedLibrary(), "const float MIN_HALFWAY_LENGTH2 = 1e-6;",
+                   "const float MIN_HALFWAY_LENGTH2 = 1e-5;");
+  EXPECT_EQ(test::twinDifferences(glsl, cppHeader(), kCppConstants),
+            std::vector<std::string>{
+                "constant MIN_HALFWAY_LENGTH2: 1e-5 in GLSL, 9.9999999999999995e-07 in C++"});
+}
+
+TEST(GlslTwins, SwappedParametersAreReportedWithTheirPosition) {
+  const std::string glsl =
+      replacedOnce(embeddedLibrary(), "float phongLobe(vec3 N, vec3 L, vec3 V, float n)",
+                   "float phongLobe(vec3 N, vec3 V, vec3 L, float n)");
+  EXPECT_EQ(test::twinDifferences(glsl, cppHeader(), kCppConstants),
+            (std::vector<std::string>{"phongLobe: parameter 2 is V in GLSL, L in C++",
+                                      "phongLobe: parameter 3 is L in GLSL, V in C++"}));
+}
+
+TEST(GlslTwins, AChangedTypeAMissingTwinAndANewLobeAreReported) {
+  std::string glsl = replacedOnce(embeddedLibrary(), "float powGuarded(float x, float n)",
+                                  "float powGuarded(float x, int n)");
+  glsl = replacedOnce(glsl, "vec3 safeNormalize(", "vec3 safeNormalise(");
+  glsl = replacedOnce(glsl, "const int ILLUM_LOBE_BLINN = 1;",
+                      "const int ILLUM_LOBE_BLINN = 1;\nconst int ILLUM_LOBE_WARD = 2;");
+  EXPECT_EQ(test::twinDifferences(glsl, cppHeader(), kCppConstants),
+            (std::vector<std::string>{"constant ILLUM_LOBE_WARD: no C++ twin",
+                                      "powGuarded: parameter 2 is int n in GLSL, double n in C++",
+                                      "safeNormalise: no C++ twin",
+                                      "safeNormalize: in C++, not in the GLSL"}));
+}
+
+}  // namespace
+}  // namespace illum
