@@ -169,6 +169,12 @@ std::vector<std::string> disagreements(const std::string& library) {
       continue;
     }
     target->bind();
+    // The state this pass needs, whatever earlier tests left: every pixel of the strip written
+    // as the shader computed it (a leftover scissor or depth test would keep the old pixel).
+    for (GLenum capability : {GL_DEPTH_TEST, GL_SCISSOR_TEST, GL_BLEND, GL_CULL_FACE})
+      glDisable(capability);
+    glClearColor(-12345.0f, -12345.0f, -12345.0f, -12345.0f);  // an unwritten pixel fails
+    glClear(GL_COLOR_BUFFER_BIT);
     glUseProgram(program->id());
     glUniform3fv(program->uniform("inputs"), 4 * count, packed.data());
     glBindVertexArray(vertexArray.id());
