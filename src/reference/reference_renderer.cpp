@@ -54,7 +54,8 @@ std::uint8_t toByte(double value) {
 }
 
 Frame render(const Scene& scene, const Camera& camera, ShadingModel model, int width, int height) {
-  const bool blinn = usesBlinnLobe(model);
+  const ProgramInfo& program = programInfo(model);
+  const lighting::Lobe lobe = program.lobe;
   const glm::dmat4 view = viewFromWorld(camera);
   const glm::dmat4 projection = clipFromView(camera, double(width) / height);
   const glm::dmat4 unproject = glm::inverse(projection);
@@ -78,9 +79,9 @@ Frame render(const Scene& scene, const Camera& camera, ShadingModel model, int w
       out.normals.push_back(N);
       if (isPerVertex(model)) {
         out.colorsFront.push_back(
-            lighting::illuminate(material.constants, scene.ambient, lights, N, V, position, blinn));
+            lighting::illuminate(material.constants, scene.ambient, lights, N, V, position, lobe));
         out.colorsBack.push_back(
-            lighting::illuminate(material.constants, scene.ambient, lights, -N, V, position, blinn));
+            lighting::illuminate(material.constants, scene.ambient, lights, -N, V, position, lobe));
       }
     }
     draws.push_back(std::move(out));
@@ -165,11 +166,13 @@ Frame render(const Scene& scene, const Camera& camera, ShadingModel model, int w
     } else {
       const dvec3 position = interpolate(draw.positions);
       const dvec3 V = lighting::viewDirection(position);
-      dvec3 N = lighting::shadingNormal(interpolate(draw.normals), V);
+      // As the GLSL: renormalized, or as interpolated for the program that shows that mistake.
+      const dvec3 interpolated = interpolate(draw.normals);
+      dvec3 N = program.unitNormal ? lighting::shadingNormal(interpolated, V) : interpolated;
       if (!hit.front) N = -N;
       const Material& material = scene.materials[scene.draws[hit.draw].material];
       frame.color[i] =
-          lighting::illuminate(material.constants, scene.ambient, lights, N, V, position, blinn);
+          lighting::illuminate(material.constants, scene.ambient, lights, N, V, position, lobe);
     }
   }
   return frame;

@@ -34,8 +34,9 @@ std::string variantConstants(const ProgramVariant& variant) {
   else
     out << "#define LIGHT_COUNT " << variant.lightCount << "\n"
         << "#define LIGHT_ARRAY_SIZE " << std::max(variant.lightCount, 1) << "\n";
-  out
-      << "#define USE_BLINN_LOBE " << (usesBlinnLobe(variant.model) ? "true" : "false") << "\n"
+  out << "#define LOBE " << int(programInfo(variant.model).lobe) << "  // an ILLUM_LOBE_* value\n"
+      << "#define UNIT_NORMAL " << (programInfo(variant.model).unitNormal ? "true" : "false")
+      << "\n"
       << "#define DOUBLE_SIDED " << (variant.doubleSided ? "true" : "false") << "\n";
   return out.str();
 }
@@ -63,7 +64,7 @@ Expected<std::vector<ShaderFile>> loadShaderFiles(const std::filesystem::path& f
 Expected<ProgramSource> assembleProgram(const std::vector<ShaderFile>& files,
                                         const ProgramVariant& variant, GlslTarget target,
                                         bool lineDirectives) {
-  const std::string stem = isPerVertex(variant.model) ? "per_vertex" : "per_pixel";
+  const std::string stem(programInfo(variant.model).entryStem);
   const ShaderFile* library = find(files, kLibraryFile);
   const ShaderFile* vertex = find(files, stem + ".vert");
   const ShaderFile* fragment = find(files, stem + ".frag");
