@@ -37,6 +37,7 @@ add_library(illum_scene STATIC
   scene/default_scene.cpp
   scene/gltf_loader.cpp
   scene/gltf_accessors.cpp
+  scene/gltf_reader.cpp
   scene/gltf_guard.cpp
   scene/gltf_writer.cpp
   scene/lecture_assets.cpp)

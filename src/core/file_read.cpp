@@ -41,14 +41,12 @@ Expected<std::string> readRegularFile(const std::filesystem::path& path, std::ui
     ~Closer() { ::close(fd); }
   } closer{fd};
   struct stat info {};
-  if (::fstat(fd, &info) != 0)
-    return Error{ErrorKind::FileUnreadable, name, std::strerror(errno)};
+  if (::fstat(fd, &info) != 0) return Error{ErrorKind::FileUnreadable, name, std::strerror(errno)};
   if (!S_ISREG(info.st_mode))
     return Error{ErrorKind::FileUnreadable, name,
                  "is " + describeFileType(info.st_mode) + ", not a regular file"};
   const auto tooLarge = [&] {
-    return Error{tooLargeKind, name,
-                 "larger than illum's limit of " + describeByteCount(maxBytes)};
+    return Error{tooLargeKind, name, "larger than illum's limit of " + describeByteCount(maxBytes)};
   };
   if (std::uintmax_t(info.st_size) > maxBytes) return tooLarge();
   // The file may grow or shrink between fstat and read: read until end of file, never past

@@ -11,9 +11,9 @@
 #include "gl/loader.h"
 
 #include <cerrno>
-#include <functional>
 #include <csignal>
 #include <cstring>
+#include <functional>
 
 #include <fcntl.h>
 #include <sys/wait.h>
@@ -49,7 +49,7 @@ class OsMesaContext final : public HeadlessContext {
 // hangs there, this process says so instead of dying with it. The empty string: it survived.
 std::string crashInChild(const std::function<bool()>& attempt) {
   const pid_t child = ::fork();
-  if (child < 0) return {};  // cannot probe: try in-process, as before
+  if (child < 0) return {};      // cannot probe: try in-process, as before
   constexpr int kNoContext = 3;  // not 1: a sanitizer's report of the crash exits with 1
   if (child == 0) {
     // The child's Mesa warnings would only repeat the parent's attempt.
@@ -69,7 +69,8 @@ std::string crashInChild(const std::function<bool()>& attempt) {
     }
     ::usleep(10000);
   }
-  const std::string advice = "; check GALLIUM_DRIVER and the other Mesa settings in the environment";
+  const std::string advice =
+      "; check GALLIUM_DRIVER and the other Mesa settings in the environment";
   if (WIFSIGNALED(status))
     return std::string("Mesa crashed creating a context (") + strsignal(WTERMSIG(status)) + ")" +
            advice;

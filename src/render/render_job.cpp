@@ -30,7 +30,8 @@ Status runRenderJob(const RenderJob& job, const Scene& scene,
   // Refused before the driver is asked: llvmpipe aborts rather than report a failed
   // allocation. Per pixel: colour, depth, the readback, its flipped copy and the PNG's rows.
   constexpr std::uint64_t kBytesPerPixel = 24;
-  const std::uint64_t needed = std::uint64_t(job.width) * std::uint64_t(job.height) * kBytesPerPixel;
+  const std::uint64_t needed =
+      std::uint64_t(job.width) * std::uint64_t(job.height) * kBytesPerPixel;
   if (const auto allocatable = allocatableBytes(); allocatable && needed > *allocatable)
     return Error{ErrorKind::OutOfMemory, "--size",
                  std::to_string(job.width) + "x" + std::to_string(job.height) + " needs about " +

@@ -135,7 +135,8 @@ std::string describeCompileLog(const std::string& log, const std::string& stageF
     if (const auto at = findLocation(line)) {
       const std::string_view part = line.substr(at->begin, at->colon - at->begin);
       const std::string file = part == "1" ? kLibraryFile : part == "2" ? stageFile : "<prefix>";
-      described = std::string(line.substr(0, at->begin)) + file + std::string(line.substr(at->colon));
+      described =
+          std::string(line.substr(0, at->begin)) + file + std::string(line.substr(at->colon));
     } else {
       // A message without a location ("error: fragment shader lacks `main'") is about the
       // stage's own file.

@@ -90,53 +90,51 @@ std::string element(const char* array, int index) {
   return std::string(array) + "[" + std::to_string(index) + "]";
 }
 
-std::optional<Fault> AccessorReader::count(int index, std::size_t& out) const {
+Status AccessorReader::count(int index, std::size_t& out) const {
   if (index < 0 || std::size_t(index) >= model_.accessors.size())
-    return Fault{ErrorKind::BadScene, element("accessors", index) + ": does not exist"};
+    return Error{ErrorKind::BadScene, "", element("accessors", index) + ": does not exist"};
   out = model_.accessors[index].count;
-  return std::nullopt;
+  return success();
 }
 
-std::optional<Fault> AccessorReader::checkedView(int accessorIndex, std::size_t count,
-                                                 std::size_t elementSize, int viewIndex,
-                                                 std::size_t byteOffset,
-                                                 const unsigned char*& data,
-                                                 std::size_t& stride) const {
+Status AccessorReader::checkedView(int accessorIndex, std::size_t count, std::size_t elementSize,
+                                   int viewIndex, std::size_t byteOffset,
+                                   const unsigned char*& data, std::size_t& stride) const {
   const std::string where = element("accessors", accessorIndex);
   if (viewIndex < 0 || std::size_t(viewIndex) >= model_.bufferViews.size())
-    return Fault{ErrorKind::BadScene,
+    return Error{ErrorKind::BadScene, "",
                  where + ": bufferView " + std::to_string(viewIndex) + " does not exist"};
   const tinygltf::BufferView& view = model_.bufferViews[viewIndex];
   const std::string viewName = element("bufferViews", viewIndex);
   if (view.buffer < 0 || std::size_t(view.buffer) >= model_.buffers.size())
-    return Fault{ErrorKind::BadScene,
+    return Error{ErrorKind::BadScene, "",
                  viewName + ": buffer " + std::to_string(view.buffer) + " does not exist"};
   const std::vector<unsigned char>& buffer = model_.buffers[view.buffer].data;
   if (view.byteOffset > buffer.size() || view.byteLength > buffer.size() - view.byteOffset)
-    return Fault{ErrorKind::BadScene, viewName + ": range exceeds " +
-                                          element("buffers", view.buffer) + " (" +
-                                          std::to_string(buffer.size()) + " bytes)"};
+    return Error{ErrorKind::BadScene, "",
+                 viewName + ": range exceeds " + element("buffers", view.buffer) + " (" +
+                     std::to_string(buffer.size()) + " bytes)"};
   stride = view.byteStride != 0 ? view.byteStride : elementSize;
   if (stride < elementSize)
-    return Fault{ErrorKind::BadScene, viewName + ": byteStride is smaller than one element"};
+    return Error{ErrorKind::BadScene, "", viewName + ": byteStride is smaller than one element"};
   if (count == 0) {
     data = buffer.data() + view.byteOffset;
-    return std::nullopt;
+    return success();
   }
   // The last element must end inside the view; written to avoid overflow on huge counts.
   const std::size_t length = view.byteLength;
   if (byteOffset > length || elementSize > length - byteOffset ||
       (count - 1) > (length - byteOffset - elementSize) / stride)
-    return Fault{ErrorKind::BadScene,
+    return Error{ErrorKind::BadScene, "",
                  where + ": " + std::to_string(count) + " elements exceed " + viewName};
   data = buffer.data() + view.byteOffset + byteOffset;
-  return std::nullopt;
+  return success();
 }
 
 // The one walk over dense and sparse data: convert(pointer to a component) gives a T.
 template <typename T, typename Convert>
-std::optional<Fault> AccessorReader::read(int index, int components, std::size_t componentBytes,
-                                          std::vector<T>& out, Convert convert) const {
+Status AccessorReader::read(int index, int components, std::size_t componentBytes,
+                            std::vector<T>& out, Convert convert) const {
   const std::string where = element("accessors", index);
   const tinygltf::Accessor& accessor = model_.accessors[index];
   const std::size_t elementSize = componentBytes * components;
@@ -144,66 +142,70 @@ std::optional<Fault> AccessorReader::read(int index, int components, std::size_t
   const unsigned char* data = nullptr;
   std::size_t stride = 0;
   if (accessor.bufferView >= 0)
-    if (auto fault = checkedView(index, accessor.count, elementSize, accessor.bufferView,
-                                 accessor.byteOffset, data, stride))
-      return fault;
+    if (Status status = checkedView(index, accessor.count, elementSize, accessor.bufferView,
+                                    accessor.byteOffset, data, stride);
+        !status)
+      return status;
   out.assign(accessor.count * components, T{});
   if (data != nullptr) {
     for (std::size_t i = 0; i < accessor.count; ++i)
       for (int c = 0; c < components; ++c)
         out[i * components + c] = convert(data + i * stride + c * componentBytes);
   }
-  if (!accessor.sparse.isSparse) return std::nullopt;
+  if (!accessor.sparse.isSparse) return success();
   const auto& sparse = accessor.sparse;
   if (sparse.count < 1 || std::size_t(sparse.count) > accessor.count)
-    return Fault{ErrorKind::BadScene, where + ": sparse.count " + std::to_string(sparse.count) +
-                                          " must be from 1 to count (" +
-                                          std::to_string(accessor.count) + ")"};
+    return Error{ErrorKind::BadScene, "",
+                 where + ": sparse.count " + std::to_string(sparse.count) +
+                     " must be from 1 to count (" + std::to_string(accessor.count) + ")"};
   const auto count = std::size_t(sparse.count);
   const int indexType = sparse.indices.componentType;
   if (!isUnsignedInteger(indexType))
-    return Fault{ErrorKind::BadScene, where + ": sparse.indices.componentType must be an "
-                                              "unsigned integer type"};
+    return Error{ErrorKind::BadScene, "",
+                 where +
+                     ": sparse.indices.componentType must be an "
+                     "unsigned integer type"};
   const std::size_t indexSize = componentSize(indexType);
   const unsigned char* indexData = nullptr;
   const unsigned char* valueData = nullptr;
   std::size_t indexStride = 0, valueStride = 0;
-  if (auto fault = checkedView(index, count, indexSize, sparse.indices.bufferView,
-                               sparse.indices.byteOffset, indexData, indexStride))
-    return fault;
-  if (auto fault = checkedView(index, count, elementSize, sparse.values.bufferView,
-                               sparse.values.byteOffset, valueData, valueStride))
-    return fault;
+  if (Status status = checkedView(index, count, indexSize, sparse.indices.bufferView,
+                                  sparse.indices.byteOffset, indexData, indexStride);
+      !status)
+    return status;
+  if (Status status = checkedView(index, count, elementSize, sparse.values.bufferView,
+                                  sparse.values.byteOffset, valueData, valueStride);
+      !status)
+    return status;
   // Sparse index and value arrays are tightly packed whatever their views' byteStride.
   for (std::size_t i = 0; i < count; ++i) {
     const std::uint32_t target = componentAsIndex(indexData + i * indexSize, indexType);
     if (target >= accessor.count)
-      return Fault{ErrorKind::BadScene, where + ": sparse.indices[" + std::to_string(i) +
-                                            "] is " + std::to_string(target) +
-                                            ", past the last element (" +
-                                            std::to_string(accessor.count - 1) + ")"};
+      return Error{ErrorKind::BadScene, "",
+                   where + ": sparse.indices[" + std::to_string(i) + "] is " +
+                       std::to_string(target) + ", past the last element (" +
+                       std::to_string(accessor.count - 1) + ")"};
     for (int c = 0; c < components; ++c)
       out[std::size_t(target) * components + c] =
           convert(valueData + i * elementSize + c * componentBytes);
   }
-  return std::nullopt;
+  return success();
 }
 
-std::optional<Fault> AccessorReader::readFloats(int index, int components,
-                                                std::vector<float>& out) const {
+Status AccessorReader::readFloats(int index, int components, std::vector<float>& out) const {
   const std::string where = element("accessors", index);
   if (index < 0 || std::size_t(index) >= model_.accessors.size())
-    return Fault{ErrorKind::BadScene, where + ": does not exist"};
+    return Error{ErrorKind::BadScene, "", where + ": does not exist"};
   const tinygltf::Accessor& accessor = model_.accessors[index];
   if (tinygltf::GetNumComponentsInType(accessor.type) != components)
-    return Fault{ErrorKind::BadScene,
+    return Error{ErrorKind::BadScene, "",
                  where + ": expected " + std::to_string(components) + " components per element"};
   const std::size_t size = componentSize(accessor.componentType);
-  if (size == 0) return Fault{ErrorKind::BadScene, where + ": unknown componentType"};
+  if (size == 0) return Error{ErrorKind::BadScene, "", where + ": unknown componentType"};
   if (accessor.count > kMaxSceneVertices)
-    return Fault{ErrorKind::BadScene, where + ": " + std::to_string(accessor.count) +
-                                          " elements exceed illum's limit of " +
-                                          std::to_string(kMaxSceneVertices)};
+    return Error{ErrorKind::BadScene, "",
+                 where + ": " + std::to_string(accessor.count) +
+                     " elements exceed illum's limit of " + std::to_string(kMaxSceneVertices)};
   const int type = accessor.componentType;
   const bool normalized = accessor.normalized;
   return read(index, components, size, out, [type, normalized](const unsigned char* p) {
@@ -211,30 +213,31 @@ std::optional<Fault> AccessorReader::readFloats(int index, int components,
   });
 }
 
-std::optional<Fault> AccessorReader::readIndices(int index, std::size_t vertexCount,
-                                                 std::vector<std::uint32_t>& out) const {
+Status AccessorReader::readIndices(int index, std::size_t vertexCount,
+                                   std::vector<std::uint32_t>& out) const {
   const std::string where = element("accessors", index);
   if (index < 0 || std::size_t(index) >= model_.accessors.size())
-    return Fault{ErrorKind::BadScene, where + ": does not exist"};
+    return Error{ErrorKind::BadScene, "", where + ": does not exist"};
   const tinygltf::Accessor& accessor = model_.accessors[index];
   if (accessor.type != TINYGLTF_TYPE_SCALAR || !isUnsignedInteger(accessor.componentType))
-    return Fault{ErrorKind::BadScene, where + ": indices must be unsigned integer scalars"};
+    return Error{ErrorKind::BadScene, "", where + ": indices must be unsigned integer scalars"};
   if (accessor.count > kMaxSceneIndices)
-    return Fault{ErrorKind::BadScene, where + ": " + std::to_string(accessor.count) +
-                                          " indices exceed illum's limit of " +
-                                          std::to_string(kMaxSceneIndices)};
+    return Error{ErrorKind::BadScene, "",
+                 where + ": " + std::to_string(accessor.count) +
+                     " indices exceed illum's limit of " + std::to_string(kMaxSceneIndices)};
   if (accessor.bufferView < 0 && !accessor.sparse.isSparse)
-    return Fault{ErrorKind::BadScene, where + ": indices need a bufferView"};
+    return Error{ErrorKind::BadScene, "", where + ": indices need a bufferView"};
   const int type = accessor.componentType;
-  if (auto fault = read(index, 1, componentSize(type), out,
-                        [type](const unsigned char* p) { return componentAsIndex(p, type); }))
-    return fault;
+  if (Status status = read(index, 1, componentSize(type), out,
+                           [type](const unsigned char* p) { return componentAsIndex(p, type); });
+      !status)
+    return status;
   for (std::size_t i = 0; i < out.size(); ++i)
     if (out[i] >= vertexCount)
-      return Fault{ErrorKind::BadScene, where + ": index " + std::to_string(out[i]) + " at " +
-                                            std::to_string(i) + " exceeds the vertex count " +
-                                            std::to_string(vertexCount)};
-  return std::nullopt;
+      return Error{ErrorKind::BadScene, "",
+                   where + ": index " + std::to_string(out[i]) + " at " + std::to_string(i) +
+                       " exceeds the vertex count " + std::to_string(vertexCount)};
+  return success();
 }
 
 }  // namespace illum

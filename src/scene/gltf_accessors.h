@@ -17,36 +17,30 @@ class Model;
 
 namespace illum {
 
-// An error in the file's contents: "accessors[3]: count exceeds bufferViews[1]".
-struct Fault {
-  ErrorKind kind;
-  std::string message;
-};
-
+// Errors here name the element ("accessors[3]: count exceeds bufferViews[1]") and leave the
+// subject empty: the caller knows the file.
 std::string element(const char* array, int index);
 
 class AccessorReader {
  public:
   explicit AccessorReader(const tinygltf::Model& model) : model_(model) {}
 
-  // The elements' count of accessor index, or a Fault when it does not exist.
-  std::optional<Fault> count(int index, std::size_t& out) const;
+  // The elements' count of accessor index, or an Error when it does not exist.
+  Status count(int index, std::size_t& out) const;
 
   // components floats per element, with glTF's rules for normalized integers; sparse
   // substitutions applied.
-  std::optional<Fault> readFloats(int index, int components, std::vector<float>& out) const;
+  Status readFloats(int index, int components, std::vector<float>& out) const;
 
   // Unsigned integer indices, exactly (sparse ones too), each below vertexCount.
-  std::optional<Fault> readIndices(int index, std::size_t vertexCount,
-                                   std::vector<std::uint32_t>& out) const;
+  Status readIndices(int index, std::size_t vertexCount, std::vector<std::uint32_t>& out) const;
 
  private:
   template <typename T, typename Convert>
-  std::optional<Fault> read(int index, int components, std::size_t componentBytes,
-                            std::vector<T>& out, Convert convert) const;
-  std::optional<Fault> checkedView(int accessorIndex, std::size_t count, std::size_t elementSize,
-                                   int viewIndex, std::size_t byteOffset,
-                                   const unsigned char*& data, std::size_t& stride) const;
+  Status read(int index, int components, std::size_t componentBytes, std::vector<T>& out,
+              Convert convert) const;
+  Status checkedView(int accessorIndex, std::size_t count, std::size_t elementSize, int viewIndex,
+                     std::size_t byteOffset, const unsigned char*& data, std::size_t& stride) const;
 
   const tinygltf::Model& model_;
 };

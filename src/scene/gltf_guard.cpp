@@ -219,15 +219,14 @@ std::vector<std::string> split(const char* path) {
 
 // Recursion here is bounded by the rule's path (at most 7 segments), not by the file.
 std::optional<std::string> checkPath(const Json& node, const std::vector<std::string>& segments,
-                                     std::size_t next, const Rule& rule,
-                                     const std::string& where) {
+                                     std::size_t next, const Rule& rule, const std::string& where) {
   if (next == segments.size()) return checkValue(node, rule, where);
   const std::string& segment = segments[next];
   if (segment == "[]") {
     if (!node.is_array()) return where + ": expected an array, got " + describe(node);
     for (std::size_t i = 0; i < node.size(); ++i)
-      if (auto fault = checkPath(node[i], segments, next + 1, rule,
-                                 where + "[" + std::to_string(i) + "]"))
+      if (auto fault =
+              checkPath(node[i], segments, next + 1, rule, where + "[" + std::to_string(i) + "]"))
         return fault;
     return std::nullopt;
   }

@@ -24,8 +24,8 @@ namespace {
 // Every run here is bounded: a hang is a failure with exit 124, not a stuck suite.
 test::ProcessResult runBounded(const std::vector<std::string>& arguments,
                                const std::string& environment = "") {
-  return test::runIllum(arguments, environment + (environment.empty() ? "" : " ") +
-                                       "timeout -s KILL 60");
+  return test::runIllum(arguments,
+                        environment + (environment.empty() ? "" : " ") + "timeout -s KILL 60");
 }
 
 std::filesystem::path copyOfShaders(const test::ScratchDir& scratch) {
@@ -38,8 +38,8 @@ std::filesystem::path copyOfShaders(const test::ScratchDir& scratch) {
 
 std::string renderWithShaders(const std::filesystem::path& folder, const test::ScratchDir& out,
                               int expectedExit) {
-  const auto result = runBounded({"render", "--model", "phong", "--size", "32x32",
-                                  "--shader-dir", folder.string(), "--out", (out / "o").string()});
+  const auto result = runBounded({"render", "--model", "phong", "--size", "32x32", "--shader-dir",
+                                  folder.string(), "--out", (out / "o").string()});
   EXPECT_EQ(result.exitCode, expectedExit) << result.output;
   EXPECT_FALSE(std::filesystem::exists(out / "o")) << "frames written with a bad shader folder";
   return result.output;
@@ -48,8 +48,8 @@ std::string renderWithShaders(const std::filesystem::path& folder, const test::S
 TEST(HostileFiles, AFifoAtAnOutputPathIsAnErrorNotAHang) {
   test::ScratchDir out;
   ASSERT_EQ(::mkfifo((out / "phong-0000.png").c_str(), 0600), 0);
-  const auto result = runBounded(
-      {"render", "--model", "phong", "--size", "32x32", "--out", out.path().string()});
+  const auto result =
+      runBounded({"render", "--model", "phong", "--size", "32x32", "--out", out.path().string()});
   EXPECT_EQ(result.exitCode, 1) << result.output;
   EXPECT_NE(result.output.find("illum: error: " + (out / "phong-0000.png").string() +
                                ": is a FIFO that nothing reads"),
@@ -83,9 +83,10 @@ TEST(HostileFiles, ShaderFilesThatAreNotRegularFilesAreNamed) {
                 .find("illum: error: " + fragment.string() + ": is empty"),
             std::string::npos);
   std::ofstream(fragment) << std::string((1 << 20) + 1, ' ');
-  EXPECT_NE(renderWithShaders(folder, scratch, 2)
-                .find("illum: error: " + fragment.string() + ": larger than illum's limit of 1 MiB"),
-            std::string::npos);
+  EXPECT_NE(
+      renderWithShaders(folder, scratch, 2)
+          .find("illum: error: " + fragment.string() + ": larger than illum's limit of 1 MiB"),
+      std::string::npos);
 }
 
 TEST(HostileFiles, ALinkErrorQuotingAHugeIdentifierIsOneBoundedLine) {
@@ -115,8 +116,7 @@ TEST(HostileFiles, ATooLongNameSaysSo) {
   const std::string name = "/tmp/" + std::string(300, 'x') + ".gltf";
   const auto result = runBounded({"render", name});
   EXPECT_EQ(result.exitCode, 2) << result.output;
-  EXPECT_NE(result.output.find("illum: error: " + name + ": file name too long"),
-            std::string::npos)
+  EXPECT_NE(result.output.find("illum: error: " + name + ": file name too long"), std::string::npos)
       << result.output;
 }
 
@@ -160,19 +160,18 @@ TEST(HostileEnvironment, ABrokenGalliumDriverIsExitOneNamingEachAttempt) {
   GTEST_SKIP() << "built without OSMesa";
 #endif
   test::ScratchDir out;
-  const auto result =
-      runBounded({"render", "--size", "16x16", "--out", (out / "o").string()},
-                 "GALLIUM_DRIVER=nosuch");
+  const auto result = runBounded({"render", "--size", "16x16", "--out", (out / "o").string()},
+                                 "GALLIUM_DRIVER=nosuch");
   EXPECT_EQ(result.exitCode, 1) << result.output;
   EXPECT_NE(result.output.find("illum: error: --backend: no OpenGL 3.3 context could be created ("),
             std::string::npos)
       << result.output;
   EXPECT_NE(result.output.find("EGL surfaceless: "), std::string::npos) << result.output;
   // Killed by SIGSEGV; under ASan, its report's exit status.
-  EXPECT_TRUE(
-      result.output.find("OSMesa: Mesa crashed creating a context (Segmentation fault)") !=
-          std::string::npos ||
-      result.output.find("OSMesa: Mesa crashed creating a context (exit 1)") != std::string::npos)
+  EXPECT_TRUE(result.output.find("OSMesa: Mesa crashed creating a context (Segmentation fault)") !=
+                  std::string::npos ||
+              result.output.find("OSMesa: Mesa crashed creating a context (exit 1)") !=
+                  std::string::npos)
       << result.output;
   EXPECT_FALSE(std::filesystem::exists(out / "o"));
 }
@@ -226,9 +225,9 @@ TEST(HostileEnvironment, RunningOutOfMemoryIsExitOneWithAMessage) {
   u32(0x004E4942);
   glb.append(binLength, '\0');
   std::ofstream(scratch / "big.glb", std::ios::binary) << glb;
-  const auto result =
-      test::runCommand("ulimit -v 400000; '" + test::executable().string() + "' render '" +
-                       (scratch / "big.glb").string() + "' --out '" + (scratch / "o").string() + "'");
+  const auto result = test::runCommand("ulimit -v 400000; '" + test::executable().string() +
+                                       "' render '" + (scratch / "big.glb").string() + "' --out '" +
+                                       (scratch / "o").string() + "'");
   EXPECT_EQ(result.exitCode, 1) << result.output;
   EXPECT_NE(result.output.find("ran out of memory"), std::string::npos) << result.output;
   EXPECT_EQ(std::count(result.output.begin(), result.output.end(), '\n'), 1) << result.output;
@@ -257,7 +256,7 @@ TEST(HostileNumbers, NormalsNearFloatMaxShadeLikeUnitNormals) {
                       {"buffer": 2, "byteLength": 24}],
       "buffers": [{"byteLength": 48, "uri": "data:application/octet-stream;base64,AACAvwAAgL8AAAAAAACAPwAAgL8AAAAAAACAPwAAgD8AAAAAAACAvwAAgD8AAAAA"},
                   {"byteLength": 48, "uri": "data:application/octet-stream;base64,)" +
-                                        normals + R"("},
+                                         normals + R"("},
                   {"byteLength": 24, "uri": "data:application/octet-stream;base64,AAAAAAEAAAACAAAAAAAAAAIAAAADAAAA"}]})";
   };
   scene("AAAAAAAAAAAAAIA/", "unit.gltf");  // (0, 0, 1)

@@ -10,8 +10,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::string log(reinterpret_cast<const char*>(data), size);
   const std::string described = illum::describeCompileLog(log, "per_pixel.frag");
   // Every line is cut, and there are at most kMaxCompileLogLines of them.
-  if (described.size() >
-      illum::kMaxCompileLogLines * (illum::kMaxCompileLogLineLength + 4) + illum::kMaxCompileLogLines)
+  if (described.size() > illum::kMaxCompileLogLines * (illum::kMaxCompileLogLineLength + 4) +
+                             illum::kMaxCompileLogLines)
     __builtin_trap();
   return 0;
 }

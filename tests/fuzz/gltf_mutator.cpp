@@ -41,8 +41,10 @@ std::pair<std::size_t, std::size_t> valueAfter(const std::string& text, std::siz
     for (end = i; end < text.size(); ++end) {
       const char c = text[end];
       if (inString) {
-        if (c == '\\') ++end;
-        else if (c == '"') inString = false;
+        if (c == '\\')
+          ++end;
+        else if (c == '"')
+          inString = false;
       } else if (c == '"') {
         inString = true;
       } else if (c == '[' || c == '{') {
@@ -71,8 +73,8 @@ std::string asGlb(std::string json, std::mt19937& random) {
   while (json.size() % 4) json += ' ';
   std::string bin(4 * (random() % 64), '\0');
   for (char& c : bin) c = char(random());
-  std::string glb = "glTF" + std::string(8, '\0') + std::string(8, '\0') + json +
-                    std::string(8, '\0') + bin;
+  std::string glb =
+      "glTF" + std::string(8, '\0') + std::string(8, '\0') + json + std::string(8, '\0') + bin;
   putU32(glb, 4, 2);
   putU32(glb, 8, std::uint32_t(glb.size()));
   putU32(glb, 12, std::uint32_t(json.size()));
@@ -100,10 +102,10 @@ std::string mutated(std::string text, std::mt19937& random) {
     }
     case 1: {  // a number at an edge
       if (target.first == std::string::npos) break;
-      static const char* kEdges[] = {"0",          "-1",         "1",        "4294967295",
-                                     "4294967296", "16777217",   "50331649", "2147483648",
-                                     "1e308",      "-1e308",     "3e38",     "1e-45",
-                                     "0.5",        "-0",         "65535",    "18446744073709551615"};
+      static const char* kEdges[] = {"0",          "-1",       "1",        "4294967295",
+                                     "4294967296", "16777217", "50331649", "2147483648",
+                                     "1e308",      "-1e308",   "3e38",     "1e-45",
+                                     "0.5",        "-0",       "65535",    "18446744073709551615"};
       text.replace(target.first, target.second - target.first, kEdges[random() % 16]);
       break;
     }

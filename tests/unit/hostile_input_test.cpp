@@ -128,8 +128,7 @@ TEST(GltfGuard, AGlbIsCheckedAgainstItsRealSize) {
             "GLB: the file has 16 bytes, fewer than a header and one chunk");
   std::string wrongVersion = glb(json, 52);
   wrongVersion[4] = 1;
-  EXPECT_EQ(glbJsonChunk(wrongVersion).error().message,
-            "GLB: version is 1, illum reads version 2");
+  EXPECT_EQ(glbJsonChunk(wrongVersion).error().message, "GLB: version is 1, illum reads version 2");
 }
 
 TEST(GltfGuard, CoreTypesAreCheckedWithTheElementNamed) {
@@ -144,8 +143,9 @@ TEST(GltfGuard, CoreTypesAreCheckedWithTheElementNamed) {
             "illum: error: s.gltf: accessors[0].count: expected an integer >= 1, got 2.5");
   EXPECT_EQ(check(R"({"asset": {"version": "2.0"}, "nodes": {"mesh": 0}})"),
             "illum: error: s.gltf: nodes: expected an array, got an object");
-  EXPECT_EQ(check(R"({"asset": {"version": "2.0"}, "extensionsRequired": ["KHR_lights_punctual"]})"),
-            "ok");
+  EXPECT_EQ(
+      check(R"({"asset": {"version": "2.0"}, "extensionsRequired": ["KHR_lights_punctual"]})"),
+      "ok");
   EXPECT_EQ(check("[1, 2]"), "illum: error: s.gltf: the JSON is an array of 2, not an object");
   EXPECT_EQ(check("{\"asset\": "),
             "illum: error: s.gltf: not valid JSON: parse error at line 1, column 10: syntax error "
@@ -158,7 +158,8 @@ TEST(SpecialFiles, AFifoIsRefusedWithoutBlocking) {
   ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
   auto read = readRegularFile(fifo, 1024);
   ASSERT_FALSE(read);
-  EXPECT_EQ(read.error().line(), "illum: error: " + fifo.string() + ": is a FIFO, not a regular file");
+  EXPECT_EQ(read.error().line(),
+            "illum: error: " + fifo.string() + ": is a FIFO, not a regular file");
   Status written = writeFileAtomically(fifo, std::string_view("x"));
   ASSERT_FALSE(written);
   EXPECT_EQ(written.error().message, "is a FIFO that nothing reads");
@@ -202,7 +203,8 @@ TEST(CompileLog, UntrustedLogsAreParsedInBoundedLinearTime) {
   const std::string identifier(1 << 20, 'a');
   const std::string described =
       describeCompileLog("error: unresolved function " + identifier + "\n", "per_pixel.frag");
-  EXPECT_EQ(described.rfind("per_pixel.frag: unresolved function aaaa", 0), 0u) << described.substr(0, 80);
+  EXPECT_EQ(described.rfind("per_pixel.frag: unresolved function aaaa", 0), 0u)
+      << described.substr(0, 80);
   EXPECT_LE(described.size(), kMaxCompileLogLineLength + 3);
   std::string manyLines;
   for (int i = 0; i < 10000; ++i) manyLines += "2:" + std::to_string(i) + "(1): error: x\n";
