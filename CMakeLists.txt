@@ -7,6 +7,8 @@ option(ILLUM_BUILD_TESTS "Build the test suite" ON)
 option(ILLUM_FUZZ "Build the libFuzzer target (clang only; see scripts/fuzz)" OFF)
 set(ILLUM_WITH_OSMESA AUTO CACHE STRING "Build the OSMesa fallback: AUTO, ON or OFF")
 set_property(CACHE ILLUM_WITH_OSMESA PROPERTY STRINGS AUTO ON OFF)
+set(ILLUM_WITH_OPENEXR AUTO CACHE STRING "Build `--format exr` with OpenEXR: AUTO, ON or OFF")
+set_property(CACHE ILLUM_WITH_OPENEXR PROPERTY STRINGS AUTO ON OFF)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -33,6 +35,14 @@ if(NOT ILLUM_WITH_OSMESA STREQUAL "OFF")
   pkg_check_modules(OSMESA IMPORTED_TARGET osmesa)
   if(NOT OSMESA_FOUND AND ILLUM_WITH_OSMESA STREQUAL "ON")
     message(FATAL_ERROR "ILLUM_WITH_OSMESA=ON but libOSMesa was not found")
+  endif()
+endif()
+# Float frames (`illum render --format exr`); Debian's libopenexr-dev, in scripts/setup's run
+# set. Optional, so a machine without it still builds: the format then says it is missing.
+if(NOT ILLUM_WITH_OPENEXR STREQUAL "OFF")
+  find_package(OpenEXR 3 CONFIG QUIET)
+  if(NOT OpenEXR_FOUND AND ILLUM_WITH_OPENEXR STREQUAL "ON")
+    message(FATAL_ERROR "ILLUM_WITH_OPENEXR=ON but OpenEXR was not found")
   endif()
 endif()
 

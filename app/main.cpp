@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: MIT
 #include "options.h"
 
-#include "bench/model_choice.h"
 #include "core/atomic_file.h"
-#include "render/render_job.h"
+#include "render/phase_timings.h"
+#include "render/render_batch.h"
 #include "scene/default_scene.h"
 #include "scene/gltf_loader.h"
 #include "scene/gltf_writer.h"
@@ -44,33 +44,19 @@ Expected<Scene> sceneFor(const std::optional<std::filesystem::path>& path) {
   return scene;
 }
 
-int render(const RenderJob& job) {
-  auto scene = sceneFor(job.scene);
-  if (!scene) return fail(scene.error());
-  std::string notes;
-  auto context = createHeadlessContext(job.backend, &notes);
-  if (!notes.empty()) std::fputs(notes.c_str(), stderr);
-  if (!context) return fail(context.error());
-  say((*context)->description());
-  RenderJob chosen = job;
-  if (job.maxError) {
-    auto picked = bench::pickForScene(*scene, !job.scene, *job.maxError, job.width, job.height,
-                                      bench::defaultCalibrationCache(), say);
-    if (!picked) return fail(picked.error());
-    {
-      chosen.models = {picked->model};
-      if (!job.scene) *scene = defaultScene(picked->segments / 10.0);  // its coarsest sphere has 10
-    }
-  }
+int render(const RenderJob& job, double startupSeconds) {
   // A long --frames run stops at the next frame boundary on Ctrl+C or a kill, leaving only
   // whole frames behind.
   struct sigaction stop {};
   stop.sa_handler = [](int signal) { gStopSignal = signal; };
   sigemptyset(&stop.sa_mask);
   for (int signal : {SIGINT, SIGTERM, SIGHUP}) sigaction(signal, &stop, nullptr);
-  if (Status status = runRenderJob(chosen, *scene, say, [] { return gStopSignal != 0; }); !status)
-    return fail(status.error());
-  return 0;
+  BatchHooks hooks;
+  hooks.log = say;
+  hooks.report = fail;
+  hooks.stopRequested = [] { return gStopSignal != 0; };
+  hooks.startupSeconds = startupSeconds;
+  return runRenderBatch(job, hooks);
 }
 
 int makeAssets(const std::filesystem::path& folder) {
@@ -115,7 +101,7 @@ int compare(const CompareJob& job) {
   return failed ? 1 : 0;
 }
 
-int run(const std::vector<std::string>& arguments) {
+int run(const std::vector<std::string>& arguments, double startupSeconds) {
   auto commandLine = parseCommandLine(arguments);
   if (!commandLine) return fail(commandLine.error());
   switch (commandLine->command) {
@@ -126,7 +112,7 @@ int run(const std::vector<std::string>& arguments) {
       std::printf("illum %s\n", ILLUM_VERSION);
       return 0;
     case CommandLine::Command::Render:
-      return render(commandLine->render);
+      return render(commandLine->render, startupSeconds);
     case CommandLine::Command::ExportShaders:
       if (Status status = exportShaders(commandLine->exportShaders, embeddedShaderFiles()); !status)
         return fail(status.error());
@@ -168,8 +154,9 @@ int run(const std::vector<std::string>& arguments) {
 }  // namespace illum
 
 int main(int argc, char** argv) {
+  const double startupSeconds = illum::secondsSinceExec();  // first, for --timings
   try {
-    return illum::run(std::vector<std::string>(argv + 1, argv + argc));
+    return illum::run(std::vector<std::string>(argv + 1, argv + argc), startupSeconds);
   } catch (const std::bad_alloc&) {
     // Sizes from files and options are checked before allocating; this is what is left: the
     // machine itself running short.

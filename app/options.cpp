@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "options.h"
 
+#include "render_options.h"
+
 #include <charconv>
 #include <cstdlib>
 
@@ -106,6 +108,10 @@ Status parseViewOption(const std::string& option, ArgumentCursor& cursor, Viewer
 }
 
 Status parseRenderOption(const std::string& option, ArgumentCursor& cursor, RenderJob& render) {
+  auto ciOption = parseCiRenderOption(
+      option, [&] { return cursor.value(option); }, cursor.hasInlineValue(), render);
+  if (!ciOption) return ciOption.error();
+  if (*ciOption) return success();
   if (option == "--srgb") {
     if (cursor.hasInlineValue()) return badOption(option, "takes no value");
     render.srgb = true;
@@ -273,7 +279,7 @@ Expected<CommandLine> parseCommandLine(const std::vector<std::string>& arguments
     cursor.next();
     if (first == "render") {
       result.command = CommandLine::Command::Render;
-      scene = &result.render.scene;
+      scene = nullptr;  // scenes are collected in result.render.scenes
     } else if (first == "export-shaders") {
       result.command = CommandLine::Command::ExportShaders;
       scene = nullptr;
@@ -310,6 +316,10 @@ Expected<CommandLine> parseCommandLine(const std::vector<std::string>& arguments
       if (!result.compare.test.empty())
         return badOption(argument, "unexpected argument (compare takes REFERENCE and TEST)");
       side = argument;
+      continue;
+    }
+    if (result.command == CommandLine::Command::Render && argument.rfind("-", 0) != 0) {
+      result.render.scenes.push_back(argument);  // files and folders: a batch
       continue;
     }
     if (argument.rfind("-", 0) != 0) {
@@ -350,6 +360,8 @@ Expected<CommandLine> parseCommandLine(const std::vector<std::string>& arguments
   }
   if (result.command == CommandLine::Command::Compare && result.compare.test.empty())
     return badOption("compare", "needs REFERENCE and TEST: two PNG files or two folders of them");
+  if (result.command == CommandLine::Command::Render)
+    if (Status status = checkCiRenderOptions(result.render); !status) return status.error();
   if (result.view.viewer.screenshot && result.view.viewer.exitAfterFrames == 0)
     result.view.viewer.exitAfterFrames = 3;  // a few frames, so the panel has laid itself out
   return result;
@@ -360,7 +372,7 @@ const char* usageText() {
 
 usage:
   illum [view] [SCENE]             open the viewer (the built-in scene without SCENE)
-  illum render [SCENE] [options]   render frames headless to PNG
+  illum render [SCENE...] [options]  render frames headless to PNG (or EXR)
   illum compare REFERENCE TEST     compare frames (two PNGs or two folders); see
                                    illum compare --help
   illum export-shaders [options]   write each program's GLSL, ready to paste elsewhere
@@ -378,6 +390,18 @@ render options:
   --max-error E    render only with the cheapest program (and tessellation of the
                    built-in scene) whose RMSE stays within 255 E levels and whose
                    highlight loss stays within E, as measured on this machine
+  --format F       png, png16 (16-bit) or exr (32-bit float, linear)  (png)
+  --timings        print the wall time of each phase on stderr
+
+batches and CI (illum render a.gltf b.glb DIR ...: one process, one GL context;
+several scenes or a folder write DIR/<scene>/<model>-<frame>.png):
+  --shard I/N      render only part I of N of the sorted scenes (I from 1)
+  --check GOLDEN   compare each frame with GOLDEN/[<scene>/]<model>.png (with
+                   --frames N: <model>-<frame>.png); exit 1 when one is over
+  --update         with --check: rewrite the goldens from the frames instead
+  --max M, --mean M, --p99 M, --bad-share S, --flip F
+                   --check's thresholds, as illum compare's  (--max 2 --mean 0.01)
+  --junit FILE     with --check: write JUnit XML, one testcase per frame
 
 view options:
   --size WxH       window size                                   (1280x720)

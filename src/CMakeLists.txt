@@ -20,9 +20,15 @@ add_library(illum_image STATIC
   image/flip.cpp
   image/flip_filters.cpp
   image/compare.cpp
-  image/compare_report.cpp)
+  image/compare_report.cpp
+  image/exr.cpp)
 target_link_libraries(illum_image PUBLIC illum_base
                       PRIVATE PNG::PNG PkgConfig::LIBDEFLATE Threads::Threads illum_warnings)
+if(OpenEXR_FOUND)
+  # Public: the tests read EXR back with OpenEXR's reader and skip without it.
+  target_compile_definitions(illum_image PUBLIC ILLUM_HAVE_OPENEXR)
+  target_link_libraries(illum_image PRIVATE OpenEXR::OpenEXR)
+endif()
 # The filters' inner loops are written to vectorize; -O2 in GCC 12 leaves most of them scalar.
 target_compile_options(illum_image PRIVATE $<$<CONFIG:Release>:-O3>)
 
@@ -80,6 +86,9 @@ add_library(illum_core STATIC
   render/shader_library.cpp
   render/renderer.cpp
   render/render_job.cpp
+  render/render_batch.cpp
+  render/golden_check.cpp
+  render/phase_timings.cpp
   render/export_shaders.cpp
   headless/headless.cpp
   headless/egl_context.cpp

@@ -41,6 +41,8 @@ Expected<std::vector<std::string>> pngNames(const fs::path& folder) {
   return names;
 }
 
+}  // namespace
+
 Status writeDiffImages(const fs::path& folder, const std::string& name,
                        const ImageComparison& comparison) {
   std::error_code ec;
@@ -54,8 +56,6 @@ Status writeDiffImages(const fs::path& folder, const std::string& name,
   return writePng(folder / (stem + ".flip.png"),
                   magmaImage(comparison.flipError, figures.width, figures.height), true);
 }
-
-}  // namespace
 
 std::string ThresholdFailure::describe() const {
   return figure + " " + number(value) + " > " + number(threshold);
@@ -157,8 +157,7 @@ Expected<CompareOutcome> comparePaths(const fs::path& reference, const fs::path&
                                       const std::function<void(const FrameComparison&)>& onFrame) {
   std::error_code ec;
   for (const fs::path& path : {reference, test})
-    if (!fs::exists(path, ec))
-      return Error{ErrorKind::FileNotFound, path.string(), "no such file"};
+    if (!fs::exists(path, ec)) return Error{ErrorKind::FileNotFound, path.string(), "no such file"};
   CompareOutcome outcome;
   outcome.folders = fs::is_directory(reference, ec);
   if (outcome.folders != fs::is_directory(test, ec)) {

@@ -97,6 +97,10 @@ struct CompareOutcome {
   bool passed() const;
 };
 
+// Writes folder/<name's stem>.diff.png and .flip.png (the --diff images), creating folder.
+Status writeDiffImages(const std::filesystem::path& folder, const std::string& name,
+                       const ImageComparison& comparison);
+
 // Reads both PNGs, compares them and writes the diff images if asked.
 Expected<FrameComparison> compareFiles(const std::filesystem::path& reference,
                                        const std::filesystem::path& test, const std::string& name,

@@ -16,11 +16,23 @@ struct Image {
   std::vector<std::uint8_t> rgba;
 };
 
+// A 16-bit RGBA image, row 0 at the top (`--format png16`).
+struct Image16 {
+  int width = 0;
+  int height = 0;
+  std::vector<std::uint16_t> rgba;
+};
+
 // Encodes as an 8-bit RGB PNG (alpha is always opaque in illum's frames and is dropped).
 // Tuned for speed: no row filters and the fastest deflate level, which at 1080p is about ten
 // times faster than a default encoder for files about twice the size. With srgb the file
-// carries an sRGB chunk; without it, no colour chunk, since the values are linear.
+// carries an sRGB chunk (and gAMA 45455, which the PNG spec asks of sRGB writers for decoders
+// that predate sRGB); without it a gAMA chunk of 1.0 (100000), since the values are linear:
+// viewers that honour gAMA (Chromium, ImageMagick) then show them as intended
+// instead of too dark.
 std::vector<std::uint8_t> encodePng(const Image& image, bool srgb);
+// The same for 16 bits per sample, big-endian as PNG stores them.
+std::vector<std::uint8_t> encodePng16(const Image16& image, bool srgb);
 
 Status writePng(const std::filesystem::path& path, const Image& image, bool srgb);
 

@@ -1,55 +1,119 @@
 // SPDX-License-Identifier: MIT
 #include "render/render_job.h"
 
+#include "core/atomic_file.h"
 #include "core/process_stats.h"
-#include "gl/render_target.h"
+#include "image/exr.h"
 #include "image/png.h"
-#include "render/renderer.h"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <utility>
 
 namespace illum {
+namespace {
 
-std::filesystem::path framePath(const std::filesystem::path& folder, ShadingModel model,
-                                int frame) {
-  char number[16];
-  std::snprintf(number, sizeof number, "%04d", frame);
-  return folder / (std::string(nameOf(model)) + "-" + number + ".png");
+// docs/model.md (13), on the clamped value.
+double srgbEncoded(double linear) {
+  return linear <= 0.0031308 ? 12.92 * linear : 1.055 * std::pow(linear, 1.0 / 2.4) - 0.055;
 }
 
-Status runRenderJob(const RenderJob& job, const Scene& scene,
-                    const std::function<void(const std::string&)>& log,
-                    const std::function<bool()>& stopRequested) {
+// --format png16: clamped once and rounded to 16 bits, never through 8.
+Image16 toImage16(const std::vector<float>& rgba, int width, int height, bool srgb) {
+  Image16 image{width, height, std::vector<std::uint16_t>(rgba.size())};
+  for (std::size_t i = 0; i < rgba.size(); ++i) {
+    // A NaN (which std::clamp would pass through) is stored as 0.
+    double value = std::isnan(rgba[i]) ? 0.0 : std::clamp(double(rgba[i]), 0.0, 1.0);
+    if (srgb && i % 4 != 3) value = srgbEncoded(value);
+    image.rgba[i] = std::uint16_t(std::lround(65535.0 * value));
+  }
+  return image;
+}
+
+}  // namespace
+
+std::filesystem::path framePath(const std::filesystem::path& folder, ShadingModel model, int frame,
+                                FrameFormat format) {
+  char number[16];
+  std::snprintf(number, sizeof number, "%04d", frame);
+  return folder / (std::string(nameOf(model)) + "-" + number +
+                   (format == FrameFormat::Exr ? ".exr" : ".png"));
+}
+
+SceneRenderer::SceneRenderer(const RenderJob& job, PhaseTimings& timings, gl::RenderTarget target,
+                             std::vector<ShaderFile> shaders)
+    : job_(&job), timings_(&timings), target_(std::move(target)), renderer_(std::move(shaders)) {}
+
+Expected<SceneRenderer> SceneRenderer::create(const RenderJob& job, PhaseTimings& timings) {
   std::vector<ShaderFile> shaders = embeddedShaderFiles();
   if (job.shaderDir) {
     auto loaded = loadShaderFiles(*job.shaderDir);
     if (!loaded) return loaded.error();
     shaders = std::move(loaded.value());
   }
+  const bool floats = job.format != FrameFormat::Png;
   // Refused before the driver is asked: llvmpipe aborts rather than report a failed
-  // allocation. Per pixel: colour, depth, the readback, its flipped copy and the PNG's rows.
-  constexpr std::uint64_t kBytesPerPixel = 24;
-  const std::uint64_t needed = std::uint64_t(job.width) * std::uint64_t(job.height) * kBytesPerPixel;
+  // allocation. Per pixel: colour, depth, the readback, its flipped copy and the encoder's
+  // rows (4 bytes a sample for the float formats).
+  const std::uint64_t bytesPerPixel = floats ? 72 : 24;
+  const std::uint64_t needed = std::uint64_t(job.width) * std::uint64_t(job.height) * bytesPerPixel;
   if (const auto allocatable = allocatableBytes(); allocatable && needed > *allocatable)
     return Error{ErrorKind::OutOfMemory, "--size",
                  std::to_string(job.width) + "x" + std::to_string(job.height) + " needs about " +
                      std::to_string(needed >> 20) + " MiB for its frame, more than the " +
                      std::to_string(*allocatable >> 20) + " MiB this process can still allocate"};
-  auto target = gl::RenderTarget::create(
-      job.width, job.height, job.srgb ? gl::ColorFormat::Srgb8 : gl::ColorFormat::Rgba8);
+  auto target = gl::RenderTarget::create(job.width, job.height,
+                                         floats     ? gl::ColorFormat::Rgba32F
+                                         : job.srgb ? gl::ColorFormat::Srgb8
+                                                    : gl::ColorFormat::Rgba8);
   if (!target) return target.error();
-  Renderer renderer(std::move(shaders));
-  renderer.upload(scene);
+  return SceneRenderer(job, timings, std::move(target.value()), std::move(shaders));
+}
+
+Expected<std::vector<std::uint8_t>> SceneRenderer::readAndEncode(Image& image) {
+  const int width = job_->width, height = job_->height;
+  if (job_->format == FrameFormat::Png) {
+    image = {width, height, timings_->time(Phase::Readback, [&] { return target_.readRgba8(); })};
+    return timings_->time(Phase::Encode, [&] { return encodePng(image, job_->srgb); });
+  }
+  std::vector<float> rgba = timings_->time(Phase::Readback, [&] { return target_.readRgba32F(); });
+  if (job_->format == FrameFormat::Png16)
+    return timings_->time(Phase::Encode, [&] {
+      return encodePng16(toImage16(rgba, width, height, job_->srgb), job_->srgb);
+    });
+  return timings_->time(Phase::Encode, [&] {
+    return encodeExr(FloatImage{width, height, std::move(rgba)});
+  });
+}
+
+Status SceneRenderer::render(const Scene& scene, const std::vector<ShadingModel>& models,
+                             const std::filesystem::path& folder,
+                             const std::function<void(const std::string&)>& log,
+                             const std::function<bool()>& stopRequested,
+                             const std::function<Status(const RenderedFrame&)>& onFrame) {
+  const RenderJob& job = *job_;
+  renderer_.upload(scene);
   // Every program is compiled before the output folder is touched: a bad shader writes nothing.
-  for (ShadingModel model : job.models)
-    if (Status status = renderer.prepare(scene, model); !status) return status;
+  for (ShadingModel model : models)
+    if (Status status =
+            timings_->time(Phase::Compile, [&] { return renderer_.prepare(scene, model); });
+        !status)
+      return status;
   std::error_code ec;
-  std::filesystem::create_directories(job.out, ec);
-  if (ec || !std::filesystem::is_directory(job.out))
-    return Error{ErrorKind::OutputFailed, job.out.string(),
+  std::filesystem::create_directories(folder, ec);
+  if (ec || !std::filesystem::is_directory(folder))
+    return Error{ErrorKind::OutputFailed, folder.string(),
                  "cannot create the output folder" + (ec ? " (" + ec.message() + ")" : "")};
-  if (job.srgb) glEnable(GL_FRAMEBUFFER_SRGB);
+  // Only an SRGB8 target encodes, so the float formats are unaffected (png16 encodes itself).
+  const bool glSrgb = job.srgb && job.format == FrameFormat::Png;
+  if (glSrgb) glEnable(GL_FRAMEBUFFER_SRGB);
+  struct RestoreSrgb {
+    bool enabled;
+    ~RestoreSrgb() {
+      if (enabled) glDisable(GL_FRAMEBUFFER_SRGB);
+    }
+  } restoreSrgb{glSrgb};
   int written = 0;
   // Frame 0 uses the scene's camera; frame i orbits it about the bounding-box centre, around
   // +Y, by 360 degrees * i / N (docs/model.md, section 8). Both are found once, not per
@@ -58,31 +122,53 @@ Status runRenderJob(const RenderJob& job, const Scene& scene,
   const Bounds bounds = worldBounds(scene);
   const glm::dvec3 center = bounds.empty() ? glm::dvec3(0.0) : bounds.center();
 
-  for (ShadingModel model : job.models) {
+  for (ShadingModel model : models) {
     for (int frame = 0; frame < job.frames; ++frame) {
       if (stopRequested())
         return Error{
-            ErrorKind::Interrupted, job.out.string(),
+            ErrorKind::Interrupted, folder.string(),
             "interrupted after " + std::to_string(written) + " frames; each of them is complete"};
-      target->bind();
-      if (Status status = renderer.draw(
-              scene,
-              frame == 0 ? first : orbited(first, center, 2.0 * lighting::kPi * frame / job.frames),
-              model, {0, 0, job.width, job.height});
+      target_.bind();
+      if (Status status = timings_->time(
+              Phase::Draw,
+              [&] {
+                Status drawn = renderer_.draw(
+                    scene,
+                    frame == 0 ? first
+                               : orbited(first, center, 2.0 * lighting::kPi * frame / job.frames),
+                    model, {0, 0, job.width, job.height});
+                // So that draw, not readback, holds the drawing.
+                glFinish();
+                return drawn;
+              });
           !status)
         return status;
-      const Image image{job.width, job.height, target->readRgba8()};
-      const std::filesystem::path path = framePath(job.out, model, frame);
-      if (Status status = writePng(path, image, job.srgb); !status) return status;
+      RenderedFrame rendered{model, frame, framePath(folder, model, frame, job.format), {}};
+      auto bytes = readAndEncode(rendered.image);
+      if (!bytes) return bytes.error();
+      if (Status status = timings_->time(
+              Phase::Write, [&] { return writeFileAtomically(rendered.path, *bytes); });
+          !status)
+        return status;
       ++written;
       if (job.frames == 1 || frame + 1 == job.frames)
-        log("wrote " + (job.frames == 1 ? path.string()
-                                        : framePath(job.out, model, 0).string() + " .. " +
-                                              path.filename().string()));
+        log("wrote " + (job.frames == 1 ? rendered.path.string()
+                                        : framePath(folder, model, 0, job.format).string() +
+                                              " .. " + rendered.path.filename().string()));
+      if (onFrame)
+        if (Status status = onFrame(rendered); !status) return status;
     }
   }
-  if (job.srgb) glDisable(GL_FRAMEBUFFER_SRGB);
   return success();
+}
+
+Status runRenderJob(const RenderJob& job, const Scene& scene,
+                    const std::function<void(const std::string&)>& log,
+                    const std::function<bool()>& stopRequested) {
+  PhaseTimings timings;
+  auto renderer = SceneRenderer::create(job, timings);
+  if (!renderer) return renderer.error();
+  return renderer->render(scene, job.models, job.out, log, stopRequested);
 }
 
 }  // namespace illum

@@ -1,11 +1,16 @@
 // SPDX-License-Identifier: MIT
 //
-// `illum render`: frames of a scene, each program, an orbit of the camera, written as PNG.
+// `illum render`: frames of a scene, each program, an orbit of the camera, written as PNG or
+// EXR. One SceneRenderer serves every scene of a batch (render_batch.h).
 #pragma once
 
 #include "core/error.h"
+#include "gl/render_target.h"
 #include "headless/headless.h"
+#include "image/compare.h"
 #include "lighting/shading_model.h"
+#include "render/phase_timings.h"
+#include "render/renderer.h"
 #include "scene/scene.h"
 
 #include <filesystem>
@@ -20,8 +25,30 @@ namespace illum {
 inline constexpr int kMaxFrameSide = 16384;
 inline constexpr int kMaxFrames = 100000;
 
+enum class FrameFormat {
+  Png,    // 8-bit, linear (gAMA 1.0) or, with --srgb, sRGB
+  Png16,  // 16-bit from the RGBA32F target: clamped once, no 8-bit rounding
+  Exr,    // 32-bit float from the RGBA32F target, linear and unclamped
+};
+
+// --shard I/N: scene k (0-based) of the sorted list belongs to shard k mod N + 1.
+struct Shard {
+  int index = 1;  // 1..count, as a CI matrix lists it
+  int count = 1;
+};
+
+// --check GOLDEN_DIR [--update]: see golden_check.h.
+struct GoldenCheck {
+  std::filesystem::path goldenDir;
+  bool update = false;
+  CompareThresholds thresholds;  // none given: kDefaultCheckThresholds
+  std::optional<std::filesystem::path> junit;
+};
+
 struct RenderJob {
-  std::optional<std::filesystem::path> scene;  // none: the embedded default scene
+  // Scene files and folders (each folder: its .gltf and .glb files, not recursive); none:
+  // the embedded default scene.
+  std::vector<std::filesystem::path> scenes;
   std::vector<ShadingModel> models{kAllShadingModels.begin(), kAllShadingModels.end()};
   int width = 1280;
   int height = 720;
@@ -33,15 +60,56 @@ struct RenderJob {
   // --max-error: pick the cheapest program (and tessellation, for the built-in scene) whose
   // RMSE stays within 255 maxError levels and highlight loss within maxError.
   std::optional<double> maxError;
+  FrameFormat format = FrameFormat::Png;
+  std::optional<Shard> shard;
+  std::optional<GoldenCheck> check;
+  bool timings = false;  // --timings: a line per phase on stderr
 };
 
-// DIR/<model>-<frame, 4 digits>.png
-std::filesystem::path framePath(const std::filesystem::path& folder, ShadingModel model, int frame);
+// DIR/<model>-<frame, 4 digits>.png (or .exr)
+std::filesystem::path framePath(const std::filesystem::path& folder, ShadingModel model, int frame,
+                                FrameFormat format = FrameFormat::Png);
 
-// Renders every frame of the job with the current context into folder job.out (created if
-// missing). Each file is written whole or not at all. `log` receives progress lines.
-// stopRequested is polled between frames: when it says so, the job ends with an
-// Interrupted error, every frame written so far complete.
+// One frame as it was written; `image` is the 8-bit frame for --check (Png format only).
+struct RenderedFrame {
+  ShadingModel model;
+  int frame = 0;
+  std::filesystem::path path;
+  Image image;
+};
+
+// What one process keeps across the scenes of a batch: the shaders, the render target and a
+// Renderer whose programs, compiled per light count, are valid for any scene. Each scene is
+// uploaded afresh and every draw sets all the state and uniforms it uses, so nothing of one
+// scene reaches the next.
+class SceneRenderer {
+ public:
+  // Needs a current context. Checks the frame fits in memory before the driver is asked.
+  static Expected<SceneRenderer> create(const RenderJob& job, PhaseTimings& timings);
+
+  // Renders every model and frame of the job into folder (created only once the scene's
+  // programs have compiled). onFrame sees each frame once written; an Error from it stops
+  // the scene. stopRequested is polled between frames: when it says so, the scene ends with
+  // an Interrupted error, every frame written so far complete.
+  Status render(const Scene& scene, const std::vector<ShadingModel>& models,
+                const std::filesystem::path& folder,
+                const std::function<void(const std::string&)>& log,
+                const std::function<bool()>& stopRequested,
+                const std::function<Status(const RenderedFrame&)>& onFrame = nullptr);
+
+ private:
+  SceneRenderer(const RenderJob& job, PhaseTimings& timings, gl::RenderTarget target,
+                std::vector<ShaderFile> shaders);
+  Expected<std::vector<std::uint8_t>> readAndEncode(Image& image);
+
+  const RenderJob* job_;
+  PhaseTimings* timings_;
+  gl::RenderTarget target_;
+  Renderer renderer_;
+};
+
+// One scene into job.out, as `illum render SCENE` did before batches: every file written
+// whole or not at all. `log` receives progress lines.
 Status runRenderJob(
     const RenderJob& job, const Scene& scene, const std::function<void(const std::string&)>& log,
     const std::function<bool()>& stopRequested = [] { return false; });

@@ -38,7 +38,7 @@ TEST(Options, RenderDefaultsFollowTheDesign) {
   EXPECT_EQ(job.out, "out");
   EXPECT_EQ(job.backend, Backend::Auto);
   EXPECT_FALSE(job.srgb);
-  EXPECT_FALSE(job.scene);
+  EXPECT_TRUE(job.scenes.empty());
 }
 
 TEST(Options, RenderTakesEveryOptionInBothSpellings) {
@@ -46,7 +46,7 @@ TEST(Options, RenderTakesEveryOptionInBothSpellings) {
                        "--frames", "12", "--out=frames", "--backend", "osmesa", "--srgb"});
   ASSERT_TRUE(result) << result.error().line();
   const RenderJob& job = result->render;
-  EXPECT_EQ(*job.scene, "scene.gltf");
+  EXPECT_EQ(job.scenes, std::vector<std::filesystem::path>{"scene.gltf"});
   ASSERT_EQ(job.models.size(), 1u);
   EXPECT_EQ(job.models[0], ShadingModel::GouraudBlinn);
   EXPECT_EQ(job.width, 640);
@@ -70,7 +70,7 @@ TEST(Options, BadRenderOptionsNameTheOption) {
   expectBadOption({"render", "--frames"}, "--frames", "needs a value");
   expectBadOption({"render", "--srgb=yes"}, "--srgb", "takes no value");
   expectBadOption({"render", "--fast"}, "--fast", "unknown option");
-  expectBadOption({"render", "a.gltf", "b.gltf"}, "b.gltf", "only one scene");
+  expectBadOption({"view", "a.gltf", "b.gltf"}, "b.gltf", "only one scene");
 }
 
 TEST(Options, BadCommandsAndFlags) {

@@ -1,0 +1,126 @@
+// SPDX-License-Identifier: MIT
+#include "render/golden_check.h"
+
+#include "core/atomic_file.h"
+
+#include <chrono>
+#include <cstdio>
+
+namespace illum {
+namespace {
+
+namespace fs = std::filesystem;
+
+bool anyGiven(const CompareThresholds& thresholds) {
+  return thresholds.max || thresholds.mean || thresholds.p99 || thresholds.badShare ||
+         thresholds.flipMean;
+}
+
+}  // namespace
+
+CompareThresholds defaultCheckThresholds() {
+  CompareThresholds thresholds;
+  thresholds.max = 2.0;
+  thresholds.mean = 0.01;
+  return thresholds;
+}
+
+fs::path goldenName(const fs::path& sceneFolder, ShadingModel model, int frame, int frameCount) {
+  if (frameCount > 1) return framePath(sceneFolder, model, frame).lexically_normal();
+  return (sceneFolder / (std::string(nameOf(model)) + ".png")).lexically_normal();
+}
+
+GoldenChecker::GoldenChecker(const RenderJob& job, PhaseTimings& timings,
+                             const std::function<void(const std::string&)>& log)
+    : job_(job), timings_(timings), log_(log) {
+  options_.thresholds =
+      anyGiven(job.check->thresholds) ? job.check->thresholds : defaultCheckThresholds();
+}
+
+std::size_t GoldenChecker::failedFrames() const {
+  std::size_t failed = 0;
+  for (const FrameComparison& frame : outcome_.frames) failed += frame.passed() ? 0 : 1;
+  return failed;
+}
+
+Status GoldenChecker::check(const RenderedFrame& frame, const fs::path& sceneFolder) {
+  return timings_.time(Phase::Check, [&]() -> Status {
+    const auto start = std::chrono::steady_clock::now();
+    const fs::path golden =
+        job_.check->goldenDir / goldenName(sceneFolder, frame.model, frame.frame, job_.frames);
+    const std::string name = (sceneFolder / frame.path.filename()).lexically_normal().string();
+    if (job_.check->update) {
+      std::error_code ec;
+      fs::create_directories(golden.parent_path(), ec);
+      if (ec)
+        return Error{ErrorKind::OutputFailed, golden.parent_path().string(),
+                     "cannot create the golden folder (" + ec.message() + ")"};
+      if (Status status = writePng(golden, frame.image, job_.srgb); !status) return status;
+      ++updated_;
+      return success();
+    }
+    std::error_code ec;
+    if (!fs::exists(golden, ec))
+      return Error{ErrorKind::FileNotFound, golden.string(),
+                   "no golden for " + frame.path.string() + " (--update writes it)"};
+    auto reference = readPng(golden);
+    if (!reference) return reference.error();
+    if (reference->width != frame.image.width || reference->height != frame.image.height)
+      return Error{ErrorKind::BadValue, golden.string(),
+                   "is " + std::to_string(reference->width) + "x" +
+                       std::to_string(reference->height) + " but " + frame.path.string() + " is " +
+                       std::to_string(frame.image.width) + "x" +
+                       std::to_string(frame.image.height)};
+    const ImageComparison comparison =
+        compareImages(*reference, frame.image, options_.pixelsPerDegree);
+    FrameComparison result{name,
+                           golden,
+                           frame.path,
+                           comparison.figures,
+                           checkThresholds(comparison.figures, options_.thresholds),
+                           0.0};
+    // Only a failing frame leaves diff images, beside it.
+    if (!result.passed())
+      if (Status status =
+              writeDiffImages(frame.path.parent_path(), frame.path.filename().string(), comparison);
+          !status)
+        return status;
+    result.seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    std::printf("%s\n", frameSummary(result).c_str());
+    std::fflush(stdout);
+    outcome_.frames.push_back(std::move(result));
+    return success();
+  });
+}
+
+Status GoldenChecker::finish() {
+  return timings_.time(Phase::Check, [&]() -> Status {
+    if (job_.check->update) {
+      log_("updated " + std::to_string(updated_) + " golden(s) in " +
+           job_.check->goldenDir.string());
+      return success();
+    }
+    outcome_.folders = true;
+    const std::size_t failed = failedFrames();
+    if (failed > 0) {
+      const fs::path report = job_.out / kCheckReportName;
+      if (Status status = writeFileAtomically(report, compareReportJson(outcome_, options_));
+          !status)
+        return status;
+      log_("wrote " + report.string());
+    }
+    if (job_.check->junit) {
+      if (Status status = writeFileAtomically(*job_.check->junit, compareReportJunit(outcome_));
+          !status)
+        return status;
+    }
+    log_("checked " + std::to_string(outcome_.frames.size()) + " frame(s) against " +
+         job_.check->goldenDir.string() + ": " +
+         (failed ? std::to_string(failed) + " outside the thresholds, diff images beside them"
+                 : "all within the thresholds"));
+    return success();
+  });
+}
+
+}  // namespace illum

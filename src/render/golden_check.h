@@ -1,0 +1,56 @@
+// SPDX-License-Identifier: MIT
+//
+// `illum render --check GOLDEN_DIR [--update]`: each frame against the golden of the same
+// name, with `illum compare`'s figures and thresholds (image/compare.h).
+#pragma once
+
+#include "image/compare.h"
+#include "render/render_job.h"
+
+#include <filesystem>
+#include <functional>
+#include <string>
+
+namespace illum {
+
+// When no threshold is given: those of the project's own goldens (tests/golden/thresholds.txt),
+// which absorb a rounding change in a Mesa update and nothing more.
+CompareThresholds defaultCheckThresholds();
+
+// The golden of a frame, relative to GOLDEN_DIR: <model>.png for a one-frame render (so a set
+// of stills reads phong.png, blinn.png, ...), <model>-<frame>.png with --frames N > 1; under
+// <scene stem>/ when the frames are (a batch).
+std::filesystem::path goldenName(const std::filesystem::path& sceneFolder, ShadingModel model,
+                                 int frame, int frameCount);
+
+// The name of the JSON report written into the output folder when a frame fails.
+inline constexpr const char* kCheckReportName = "check-report.json";
+
+class GoldenChecker {
+ public:
+  GoldenChecker(const RenderJob& job, PhaseTimings& timings,
+                const std::function<void(const std::string&)>& log);
+
+  // Compares (or, with --update, rewrites) the golden of one frame. sceneFolder is the
+  // frame's folder relative to the output folder ("" or the scene's stem). An Error is bad
+  // input: the golden is missing, unreadable or of another size. A frame over a threshold is
+  // no Error: it is counted, and its diff images are written beside it.
+  Status check(const RenderedFrame& frame, const std::filesystem::path& sceneFolder);
+
+  std::size_t failedFrames() const;
+  std::size_t updatedFrames() const { return updated_; }
+
+  // Writes the JSON report into the output folder when a frame failed, and the JUnit file
+  // whenever one was asked for (a CI system wants it from passing runs too).
+  Status finish();
+
+ private:
+  const RenderJob& job_;
+  PhaseTimings& timings_;
+  std::function<void(const std::string&)> log_;
+  CompareOptions options_;
+  CompareOutcome outcome_;
+  std::size_t updated_ = 0;
+};
+
+}  // namespace illum
