@@ -32,7 +32,8 @@ add_executable(unit_tests
   unit/shader_library_test.cpp
   unit/reference_renderer_test.cpp
   unit/model_choice_test.cpp
-  unit/settings_test.cpp)
+  unit/settings_test.cpp
+  unit/ci_render_test.cpp)
 target_link_libraries(unit_tests PRIVATE illum_cli illum_reference illum_test_support
                       GTest::gtest_main illum_warnings)
 gtest_discover_tests(unit_tests DISCOVERY_TIMEOUT 30)
@@ -56,7 +57,8 @@ add_executable(cli_tests
   cli/scenes_test.cpp
   cli/viewer_test.cpp
   cli/faults_test.cpp
-  cli/compare_test.cpp)
+  cli/compare_test.cpp
+  cli/batch_test.cpp)
 target_link_libraries(cli_tests PRIVATE illum_test_support GTest::gtest_main illum_warnings)
 add_dependencies(cli_tests illum)
 gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 600)

@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: MIT
 // Golden frames of the default scene, one per program. Thresholds are data, in
-// tests/golden/thresholds.txt. scripts/update-goldens rewrites the frames on purpose.
+// tests/golden/thresholds.txt. scripts/update-goldens rewrites the frames on purpose, through
+// `illum render --check tests/golden --update`.
 #include "gl_support.h"
+#include "image/compare.h"
 #include "test_scenes.h"
 #include "test_support.h"
 
@@ -56,25 +58,22 @@ TEST_P(Golden, DefaultSceneMatchesItsGolden) {
   ASSERT_EQ(golden->width, frame.width);
   ASSERT_EQ(golden->height, frame.height);
 
-  int maxLevels = 0;
-  double sum = 0.0;
-  for (std::size_t i = 0; i < frame.rgba.size(); ++i) {
-    if (i % 4 == 3) continue;
-    const int difference = std::abs(int(frame.rgba[i]) - int(golden->rgba[i]));
-    maxLevels = std::max(maxLevels, difference);
-    sum += difference;
-  }
-  const double meanLevels = sum / (3.0 * frame.width * frame.height);
-  if (maxLevels > thresholds.maxLevels || meanLevels > thresholds.meanLevels) {
+  // The figures of `illum compare` and `illum render --check` (tests/cli/batch_test.cpp runs
+  // the same goldens through the command line).
+  CompareThresholds limits;
+  limits.max = thresholds.maxLevels;
+  limits.mean = thresholds.meanLevels;
+  const ImageComparison comparison = compareImages(*golden, frame, 67.0);
+  const std::vector<ThresholdFailure> failures = checkThresholds(comparison.figures, limits);
+  if (!failures.empty()) {
     const std::string stem = "golden-" + std::string(nameOf(model));
     const auto folder = test::outputDir();
     (void)writePng(folder / (stem + "-actual.png"), frame, false);
-    (void)writePng(folder / (stem + "-difference.png"), test::differenceImage(frame, *golden, 32),
-                   false);
+    (void)writeDiffImages(folder, stem + ".png", comparison);
+    std::string over;
+    for (const ThresholdFailure& failure : failures) over += " " + failure.describe() + ";";
     ADD_FAILURE() << nameOf(model) << " differs from " << path << " on " << test::glDescription()
-                  << ": max " << maxLevels << " levels (limit " << thresholds.maxLevels
-                  << "), mean " << meanLevels << " (limit " << thresholds.meanLevels
-                  << "); actual and difference frames in " << folder;
+                  << ":" << over << " actual frame and diff images in " << folder;
   }
 }
 

@@ -1,8 +1,6 @@
 // SPDX-License-Identifier: MIT
 #include "test_support.h"
 
-#include <png.h>
-
 #include <array>
 #include <cstdio>
 #include <cstdlib>
@@ -60,19 +58,12 @@ ProcessResult runIllum(const std::vector<std::string>& arguments, const std::str
 }
 
 std::optional<Image> readPng(const std::filesystem::path& path) {
-  png_image png{};
-  png.version = PNG_IMAGE_VERSION;
-  if (!png_image_begin_read_from_file(&png, path.c_str())) return std::nullopt;
-  png.format = PNG_FORMAT_RGBA;
-  Image image;
-  image.width = int(png.width);
-  image.height = int(png.height);
-  image.rgba.resize(PNG_IMAGE_SIZE(png));
-  if (!png_image_finish_read(&png, nullptr, image.rgba.data(), 0, nullptr)) {
-    png_image_free(&png);
-    return std::nullopt;
-  }
-  return image;
+  // libpng's low-level reader through illum::readPng, not its simplified API: that one
+  // honours gAMA, as a viewer should, and would turn a linear frame (gAMA 1.0) into sRGB
+  // values instead of the stored numbers the tests compare.
+  auto image = illum::readPng(path);
+  if (!image) return std::nullopt;
+  return std::move(image.value());
 }
 
 std::size_t entryCount(const std::filesystem::path& folder) {
