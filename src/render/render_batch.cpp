@@ -157,8 +157,9 @@ int runRenderBatch(const RenderJob& job, const BatchHooks& hooks) {
       }
       return success();
     };
-    if (Status status = renderer->render(*scene, models, job.out / sceneFolder, hooks.log,
-                                         hooks.stopRequested, checkFrame);
+    if (Status status =
+            renderer->render(*scene, models, sceneFolder.empty() ? job.out : job.out / sceneFolder,
+                             hooks.log, hooks.stopRequested, checkFrame);
         !status) {
       if (stopsTheBatch(status.error().kind)) return finish(hooks.report(status.error()));
       code = worse(code, hooks.report(status.error()));

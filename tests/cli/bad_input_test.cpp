@@ -84,11 +84,17 @@ std::vector<BadInput> badInputs() {
        2,
        "illum: error: --frames: expected a whole number from 1 to 100000, got '-3'"},
       {"missing_value", {"render", "--frames"}, "", 2, "illum: error: --frames: needs a value"},
+      // `illum render DIR` renders the scenes in DIR (a batch); the viewer takes one file.
       {"scene_is_a_folder",
-       {"render", "@folder"},
+       {"view", "@folder"},
        "",
        2,
        "illum: error: @folder: is a folder, not a regular file"},
+      {"render_folder_without_scenes",
+       {"render", "@folder"},
+       "",
+       2,
+       "illum: error: @folder: holds no .gltf or .glb file"},
       {"missing_scene_for_view", {"view", "@scene"}, "", 2, "illum: error: @scene: no such file"},
   };
 }
