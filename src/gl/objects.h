@@ -56,65 +56,28 @@ class Object {
   GLuint id_ = 0;
 };
 
-struct BufferTraits {
+// The traits of an object made and deleted by a glGen*/glDelete* pair; both are pointers
+// loaded at run time, named here by reference.
+template <auto& generate, auto& remove>
+struct GenDelete {
   static GLuint create() {
     GLuint id = 0;
-    glGenBuffers(1, &id);
+    generate(1, &id);
     return id;
   }
-  static void destroy(GLuint id) { glDeleteBuffers(1, &id); }
-};
-struct VertexArrayTraits {
-  static GLuint create() {
-    GLuint id = 0;
-    glGenVertexArrays(1, &id);
-    return id;
-  }
-  static void destroy(GLuint id) { glDeleteVertexArrays(1, &id); }
-};
-struct RenderbufferTraits {
-  static GLuint create() {
-    GLuint id = 0;
-    glGenRenderbuffers(1, &id);
-    return id;
-  }
-  static void destroy(GLuint id) { glDeleteRenderbuffers(1, &id); }
-};
-struct FramebufferTraits {
-  static GLuint create() {
-    GLuint id = 0;
-    glGenFramebuffers(1, &id);
-    return id;
-  }
-  static void destroy(GLuint id) { glDeleteFramebuffers(1, &id); }
-};
-struct TextureTraits {
-  static GLuint create() {
-    GLuint id = 0;
-    glGenTextures(1, &id);
-    return id;
-  }
-  static void destroy(GLuint id) { glDeleteTextures(1, &id); }
-};
-struct QueryTraits {
-  static GLuint create() {
-    GLuint id = 0;
-    glGenQueries(1, &id);
-    return id;
-  }
-  static void destroy(GLuint id) { glDeleteQueries(1, &id); }
+  static void destroy(GLuint id) { remove(1, &id); }
 };
 struct ProgramTraits {
   static GLuint create() { return glCreateProgram(); }
   static void destroy(GLuint id) { glDeleteProgram(id); }
 };
 
-using Buffer = Object<BufferTraits>;
-using VertexArray = Object<VertexArrayTraits>;
-using Renderbuffer = Object<RenderbufferTraits>;
-using Framebuffer = Object<FramebufferTraits>;
-using Texture = Object<TextureTraits>;
-using Query = Object<QueryTraits>;
+using Buffer = Object<GenDelete<glGenBuffers, glDeleteBuffers>>;
+using VertexArray = Object<GenDelete<glGenVertexArrays, glDeleteVertexArrays>>;
+using Renderbuffer = Object<GenDelete<glGenRenderbuffers, glDeleteRenderbuffers>>;
+using Framebuffer = Object<GenDelete<glGenFramebuffers, glDeleteFramebuffers>>;
+using Texture = Object<GenDelete<glGenTextures, glDeleteTextures>>;
+using Query = Object<GenDelete<glGenQueries, glDeleteQueries>>;
 
 // A linked program. Uniform locations are looked up once by the code that owns it.
 class Program {

@@ -51,12 +51,10 @@ bool hasExtension(const char* extensions, const char* name) {
   return false;
 }
 
-std::unique_ptr<HeadlessContext> makeEglContext(EGLDisplay display, std::string platform,
-                                                std::string& whyNot, GlProfile profile) {
-  const auto fail = [&](const std::string& why) {
-    whyNot = why;
+HeadlessContextResult makeEglContext(EGLDisplay display, std::string platform, GlProfile profile) {
+  const auto fail = [&](std::string why) {
     eglTerminate(display);
-    return nullptr;
+    return noContext(std::move(why));
   };
   if (!hasExtension(eglQueryString(display, EGL_EXTENSIONS), "EGL_KHR_surfaceless_context"))
     return fail("no EGL_KHR_surfaceless_context");
@@ -90,10 +88,10 @@ std::unique_ptr<HeadlessContext> makeEglContext(EGLDisplay display, std::string 
   }
   auto result = std::make_unique<EglContext>(display, context, std::move(platform));
   if (const char* missing = gl::loadFunctions(eglProcAddress)) {
-    whyNot = std::string("the context lacks ") + missing;
-    return nullptr;  // the destructor releases context and display
+    return noContext(std::string("the context lacks ") +
+                     missing);  // the destructor releases context and display
   }
-  return result;
+  return HeadlessContextResult(std::move(result));
 }
 
 }  // namespace illum

@@ -8,9 +8,8 @@
 
 namespace illum {
 
-// Takes an initialised display; on failure it is terminated and nullptr returned.
-std::unique_ptr<HeadlessContext> makeEglContext(EGLDisplay display, std::string platform,
-                                                std::string& whyNot, GlProfile profile);
+// Takes an initialised display; on failure it is terminated.
+HeadlessContextResult makeEglContext(EGLDisplay display, std::string platform, GlProfile profile);
 
 // Looks up an EGL extension function by name; nullptr when the library lacks it.
 template <typename Function>

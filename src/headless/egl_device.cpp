@@ -9,27 +9,24 @@
 
 namespace illum {
 
-std::unique_ptr<HeadlessContext> createEglDeviceContext(std::string& whyNot, GlProfile profile) {
+HeadlessContextResult createEglDeviceContext(GlProfile profile) {
   const char* clientExtensions = eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
   if (!hasExtension(clientExtensions, "EGL_EXT_platform_device")) {
-    whyNot = "no EGL_EXT_platform_device";
-    return nullptr;
+    return noContext("no EGL_EXT_platform_device");
   }
   auto queryDevices = eglFunction<PFNEGLQUERYDEVICESEXTPROC>("eglQueryDevicesEXT");
   auto queryDeviceString = eglFunction<PFNEGLQUERYDEVICESTRINGEXTPROC>("eglQueryDeviceStringEXT");
   auto platformDisplay = eglFunction<PFNEGLGETPLATFORMDISPLAYEXTPROC>("eglGetPlatformDisplayEXT");
   if (!queryDevices || !queryDeviceString || !platformDisplay) {
-    whyNot = "EGL device functions missing";
-    return nullptr;
+    return noContext("EGL device functions missing");
   }
   EGLint count = 0;
   if (!queryDevices(0, nullptr, &count) || count < 1) {
-    whyNot = "no EGL devices";
-    return nullptr;
+    return noContext("no EGL devices");
   }
   std::vector<EGLDeviceEXT> devices(static_cast<std::size_t>(count));
   queryDevices(count, devices.data(), &count);
-  whyNot = "no hardware EGL device";
+  Error lastFailure = noContext("no hardware EGL device");
   for (EGLDeviceEXT device : devices) {
     // Mesa lists its software rasterizer as a device too; surfaceless is the plainer way to
     // reach it, and a hardware device is what this platform is for.
@@ -38,9 +35,11 @@ std::unique_ptr<HeadlessContext> createEglDeviceContext(std::string& whyNot, GlP
     EGLDisplay display = platformDisplay(EGL_PLATFORM_DEVICE_EXT, device, nullptr);
     EGLint major = 0, minor = 0;
     if (display == EGL_NO_DISPLAY || !eglInitialize(display, &major, &minor)) continue;
-    if (auto context = makeEglContext(display, "EGL device", whyNot, profile)) return context;
+    auto context = makeEglContext(display, "EGL device", profile);
+    if (context) return context;
+    lastFailure = context.error();
   }
-  return nullptr;
+  return lastFailure;
 }
 
 }  // namespace illum

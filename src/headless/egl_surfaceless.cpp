@@ -6,12 +6,10 @@
 
 namespace illum {
 
-std::unique_ptr<HeadlessContext> createEglSurfacelessContext(std::string& whyNot,
-                                                             GlProfile profile) {
+HeadlessContextResult createEglSurfacelessContext(GlProfile profile) {
   if (!hasExtension(eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS),
                     "EGL_MESA_platform_surfaceless")) {
-    whyNot = "no EGL_MESA_platform_surfaceless";
-    return nullptr;
+    return noContext("no EGL_MESA_platform_surfaceless");
   }
   auto platformDisplay = eglFunction<PFNEGLGETPLATFORMDISPLAYEXTPROC>("eglGetPlatformDisplayEXT");
   EGLDisplay display =
@@ -19,10 +17,9 @@ std::unique_ptr<HeadlessContext> createEglSurfacelessContext(std::string& whyNot
                       : EGL_NO_DISPLAY;
   EGLint major = 0, minor = 0;
   if (display == EGL_NO_DISPLAY || !eglInitialize(display, &major, &minor)) {
-    whyNot = "cannot initialise the surfaceless display";
-    return nullptr;
+    return noContext("cannot initialise the surfaceless display");
   }
-  return makeEglContext(display, "EGL surfaceless", whyNot, profile);
+  return makeEglContext(display, "EGL surfaceless", profile);
 }
 
 }  // namespace illum

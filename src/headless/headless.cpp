@@ -14,6 +14,10 @@ std::optional<Backend> backendNamed(std::string_view name) {
   return std::nullopt;
 }
 
+Error noContext(std::string why) {
+  return Error{ErrorKind::NoBackend, "", std::move(why)};
+}
+
 std::string HeadlessContext::description() const {
   return platform() + ": " + gl::rendererDescription();
 }
@@ -21,7 +25,7 @@ std::string HeadlessContext::description() const {
 Expected<std::unique_ptr<HeadlessContext>> createHeadlessContext(Backend backend,
                                                                  std::string* notes,
                                                                  GlProfile profile) {
-  using Constructor = std::unique_ptr<HeadlessContext> (*)(std::string&, GlProfile);
+  using Constructor = HeadlessContextResult (*)(GlProfile);
   struct Attempt {
     const char* name;
     Constructor create;
@@ -35,8 +39,9 @@ Expected<std::unique_ptr<HeadlessContext>> createHeadlessContext(Backend backend
 
   std::string tried;
   for (const Attempt& attempt : attempts) {
-    std::string whyNot;
-    if (auto context = attempt.create(whyNot, profile)) return context;
+    auto context = attempt.create(profile);
+    if (context) return context;
+    const std::string& whyNot = context.error().message;
     tried += (tried.empty() ? "" : "; ") + std::string(attempt.name) + ": " + whyNot;
     // The device platform is only a preference; falling back from it is not news.
     const bool last = &attempt == &attempts.back();

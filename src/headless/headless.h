@@ -38,10 +38,15 @@ class HeadlessContext {
 Expected<std::unique_ptr<HeadlessContext>> createHeadlessContext(
     Backend backend, std::string* notes = nullptr, GlProfile profile = GlProfile::Core);
 
-// Each platform's own constructor, in its own file; nullptr with the reason in whyNot.
-std::unique_ptr<HeadlessContext> createEglDeviceContext(std::string& whyNot, GlProfile profile);
-std::unique_ptr<HeadlessContext> createEglSurfacelessContext(std::string& whyNot,
-                                                             GlProfile profile);
-std::unique_ptr<HeadlessContext> createOsMesaContext(std::string& whyNot, GlProfile profile);
+using HeadlessContextResult = Expected<std::unique_ptr<HeadlessContext>>;
+
+// Each platform's own constructor, in its own file; a NoBackend Error whose message is why
+// (its subject empty: createHeadlessContext names the attempt).
+HeadlessContextResult createEglDeviceContext(GlProfile profile);
+HeadlessContextResult createEglSurfacelessContext(GlProfile profile);
+HeadlessContextResult createOsMesaContext(GlProfile profile);
+
+// The Error each of them returns.
+Error noContext(std::string why);
 
 }  // namespace illum

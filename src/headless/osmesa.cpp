@@ -98,38 +98,31 @@ OSMesaContext createContext(GlProfile profile) {
 
 }  // namespace
 
-std::unique_ptr<HeadlessContext> createOsMesaContext(std::string& whyNot, GlProfile profile) {
+HeadlessContextResult createOsMesaContext(GlProfile profile) {
   static const std::string crash = crashInChild([profile] {
     OSMesaContext context = createContext(profile);
     if (context != nullptr) OSMesaDestroyContext(context);
     return context != nullptr;
   });
-  if (!crash.empty()) {
-    whyNot = crash;
-    return nullptr;
-  }
+  if (!crash.empty()) return noContext(crash);
   OSMesaContext context = createContext(profile);
   if (context == nullptr) {
-    whyNot = "no OpenGL 3.3 core context";
-    return nullptr;
+    return noContext("no OpenGL 3.3 core context");
   }
   auto result = std::make_unique<OsMesaContext>(context);
   if (!OSMesaMakeCurrent(context, result->pixel, GL_UNSIGNED_BYTE, 1, 1)) {
-    whyNot = "cannot make the context current";
-    return nullptr;
+    return noContext("cannot make the context current");
   }
   if (const char* missing = gl::loadFunctions(osMesaProcAddress)) {
-    whyNot = std::string("the context lacks ") + missing;
-    return nullptr;
+    return noContext(std::string("the context lacks ") + missing);
   }
-  return result;
+  return HeadlessContextResult(std::move(result));
 }
 
 #else
 
-std::unique_ptr<HeadlessContext> createOsMesaContext(std::string& whyNot, GlProfile profile) {
-  whyNot = "not compiled in (libOSMesa was not found at build time)";
-  return nullptr;
+HeadlessContextResult createOsMesaContext(GlProfile profile) {
+  return noContext("not compiled in (libOSMesa was not found at build time)");
 }
 
 #endif

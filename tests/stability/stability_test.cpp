@@ -26,7 +26,8 @@ struct StabilityCase {
   bool compareWithReference = true;  // false where the case is ill-conditioned by design
   // What this case shows of one program beyond the agreement with the reference, if anything:
   // called with the program's unclamped frame.
-  std::function<void(ShadingModel, const Scene&, const Camera&, const std::vector<float>&)> expect;
+  std::function<void(ShadingModel, const Scene&, const Camera&, const std::vector<float>&)> expect =
+      nullptr;
 };
 
 float peakRed(const std::vector<float>& pixels) {
