@@ -3,7 +3,7 @@
 
 #include "core/atomic_file.h"
 #include "render/phase_timings.h"
-#include "render/render_batch.h"
+#include "batch/render_batch.h"
 #include "scene/default_scene.h"
 #include "scene/gltf_loader.h"
 #include "scene/gltf_writer.h"

@@ -1,7 +1,7 @@
 # SPDX-License-Identifier: MIT
-# Dependencies point down: base <- image, base <- lighting <- scene <- reference, and
-# illum_core on top, the only target that knows GL. The build enforces it: base, image,
-# lighting and scene do not link GL.
+# One target per layer of docs/architecture.md; each links only the layers below it, so a
+# lower layer that calls into a higher one does not link (and tests/unit/layers_test.cpp
+# checks the include graph against the same table). Only gl and the layers above know GL.
 
 add_library(illum_base STATIC
   core/error.cpp
@@ -80,41 +80,65 @@ add_library(illum_imgui_backends STATIC
 target_include_directories(illum_imgui_backends SYSTEM PUBLIC /usr/include/imgui/backends)
 target_link_libraries(illum_imgui_backends PUBLIC PkgConfig::IMGUI PkgConfig::GLFW ${CMAKE_DL_LIBS})
 
-add_library(illum_core STATIC
+# gl/ and headless/: the GL entry points and their owners, and the contexts that load them.
+add_library(illum_gl STATIC
   gl/gl.cpp
   gl/program.cpp
   gl/render_target.cpp
-  render/shader_library.cpp
-  render/renderer.cpp
-  render/render_job.cpp
-  render/render_batch.cpp
-  render/golden_check.cpp
-  render/phase_timings.cpp
-  render/export_shaders.cpp
   headless/headless.cpp
   headless/egl_context.cpp
   headless/egl_device.cpp
   headless/egl_surfaceless.cpp
-  headless/osmesa.cpp
+  headless/osmesa.cpp)
+target_link_libraries(illum_gl PUBLIC illum_base PRIVATE PkgConfig::EGL illum_warnings)
+if(OSMESA_FOUND)
+  target_compile_definitions(illum_gl PRIVATE ILLUM_HAVE_OSMESA)
+  target_link_libraries(illum_gl PRIVATE PkgConfig::OSMESA)
+endif()
+
+# render/: shader assembly, the Renderer, frames of one scene, export, the viewer's present pass.
+add_library(illum_render STATIC
+  render/shader_library.cpp
+  render/renderer.cpp
+  render/render_job.cpp
+  render/golden_check.cpp
+  render/phase_timings.cpp
+  render/export_shaders.cpp
+  render/presenter.cpp
+  ${ILLUM_EMBEDDED_SHADERS})
+target_link_libraries(illum_render PUBLIC illum_gl illum_scene illum_image PRIVATE illum_warnings)
+
+# choice/: --max-error, the cheapest program within an error bound, and the measurements
+# (timing in alternating frames, the exact analytic sphere) it is calibrated by.
+add_library(illum_choice STATIC
+  choice/model_choice.cpp
+  choice/measure.cpp
+  choice/exact_sphere.cpp)
+target_link_libraries(illum_choice PUBLIC illum_render PRIVATE illum_warnings)
+
+# bench/: `illum bench`, the lobe studies and the fixed-function peer.
+add_library(illum_bench STATIC
+  bench/bench.cpp
+  bench/lobe_studies.cpp
+  bench/fixed_function.cpp)
+target_link_libraries(illum_bench PUBLIC illum_choice PRIVATE illum_warnings)
+
+# batch/: `illum render`'s run: the context, many scenes, shards, --check, --max-error.
+add_library(illum_batch STATIC
+  batch/render_batch.cpp)
+target_link_libraries(illum_batch PUBLIC illum_choice PRIVATE illum_warnings)
+
+# viewer/ and ui/: the window, its input and passes, and the ImGui panel.
+add_library(illum_viewer STATIC
   viewer/viewer.cpp
   viewer/orbit_camera.cpp
   viewer/panes.cpp
   ui/settings.cpp
-  ui/panel.cpp
-  render/presenter.cpp
-  bench/bench.cpp
-  bench/exact_sphere.cpp
-  bench/lobe_studies.cpp
-  bench/measure.cpp
-  bench/model_choice.cpp
-  bench/fixed_function.cpp
-  ${ILLUM_EMBEDDED_SHADERS})
-target_link_libraries(illum_core
-  PUBLIC illum_scene illum_image
-  PRIVATE PkgConfig::EGL PkgConfig::LIBDEFLATE PkgConfig::GLFW illum_imgui_backends
-          illum_warnings)
-target_compile_definitions(illum_core PUBLIC ILLUM_VERSION="${PROJECT_VERSION}")
-if(OSMESA_FOUND)
-  target_compile_definitions(illum_core PRIVATE ILLUM_HAVE_OSMESA)
-  target_link_libraries(illum_core PRIVATE PkgConfig::OSMESA)
-endif()
+  ui/panel.cpp)
+target_link_libraries(illum_viewer PUBLIC illum_choice
+                      PRIVATE PkgConfig::GLFW illum_imgui_backends illum_warnings)
+
+# Everything, for the executable and the tests.
+add_library(illum_core INTERFACE)
+target_link_libraries(illum_core INTERFACE illum_batch illum_bench illum_viewer)
+target_compile_definitions(illum_base PUBLIC ILLUM_VERSION="${PROJECT_VERSION}")

@@ -26,6 +26,7 @@ add_executable(unit_tests
   unit/gltf_schema_test.cpp
   unit/gltf_import_test.cpp
   unit/hostile_input_test.cpp
+  unit/layers_test.cpp
   unit/png_test.cpp
   unit/flip_test.cpp
   unit/compare_test.cpp

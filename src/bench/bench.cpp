@@ -1,10 +1,10 @@
 // SPDX-License-Identifier: MIT
 #include "bench/bench.h"
 
-#include "bench/exact_sphere.h"
+#include "choice/exact_sphere.h"
 #include "bench/fixed_function.h"
 #include "bench/lobe_studies.h"
-#include "bench/measure.h"
+#include "choice/measure.h"
 #include "core/atomic_file.h"
 #include "gl/render_target.h"
 #include "image/png.h"
@@ -26,13 +26,13 @@
 namespace illum {
 namespace {
 
-using bench::Accuracy;
-using bench::alternate;
-using bench::benchScene;
-using bench::compare;
-using bench::kRadius;
-using bench::percentile;
-using bench::Timing;
+using choice::Accuracy;
+using choice::alternate;
+using choice::benchScene;
+using choice::compare;
+using choice::kRadius;
+using choice::percentile;
+using choice::Timing;
 using Clock = std::chrono::steady_clock;
 
 // The programs measured; "flat" is the unlit cost floor.
@@ -79,17 +79,17 @@ class Bench {
   };
 
   Status measure(int segments, int lights, int width, int height, int pairs, bool withError);
-  const bench::ExactFrame& exact(const Scene& scene, int width, int height, lighting::Lobe lobe,
+  const choice::ExactFrame& exact(const Scene& scene, int width, int height, lighting::Lobe lobe,
                                  bool specularOnly);
   Status targets(const BenchJob& job, std::ostringstream& csv);
 
   const std::function<void(const std::string&)>& log_;
   std::vector<Cell> cells_;
-  std::map<std::tuple<int, int, int, lighting::Lobe, bool, double>, bench::ExactFrame> exact_;
+  std::map<std::tuple<int, int, int, lighting::Lobe, bool, double>, choice::ExactFrame> exact_;
   std::size_t cellsTotal_ = 0;
 };
 
-const bench::ExactFrame& Bench::exact(const Scene& scene, int width, int height,
+const choice::ExactFrame& Bench::exact(const Scene& scene, int width, int height,
                                       lighting::Lobe lobe, bool specularOnly) {
   const auto key = std::tuple{int(scene.lights.size()),
                               width,
@@ -102,7 +102,7 @@ const bench::ExactFrame& Bench::exact(const Scene& scene, int width, int height,
     lighting::MaterialConstants material = scene.materials[0].constants;
     if (specularOnly) material.kAmbient = material.kDiffuse = 0.0;
     found = exact_
-                .emplace(key, bench::exactSphere(kRadius, material, scene, *scene.camera, width,
+                .emplace(key, choice::exactSphere(kRadius, material, scene, *scene.camera, width,
                                                  height, lobe))
                 .first;
   }

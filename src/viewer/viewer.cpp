@@ -4,7 +4,7 @@
 // and presented to a GLFW window, with the ImGui panel on top.
 #include "viewer/viewer.h"
 
-#include "bench/model_choice.h"
+#include "choice/model_choice.h"
 #include "core/process_stats.h"
 #include "gl/gl.h"
 #include "gl/render_target.h"
@@ -334,8 +334,8 @@ void Viewer::retessellate() {
 
 void Viewer::autoPick(int width, int height) {
   std::string said;
-  auto picked = bench::pickForScene(scene_, options_.builtInScene, settings_.autoError, width,
-                                    height, bench::defaultCalibrationCache(),
+  auto picked = choice::pickForScene(scene_, options_.builtInScene, settings_.autoError, width,
+                                    height, choice::defaultCalibrationCache(),
                                     [&said](const std::string& line) { said = line; });
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   if (!picked) {

@@ -4,7 +4,7 @@
 #include "image/png.h"
 #include "options.h"
 #include "render/golden_check.h"
-#include "render/render_batch.h"
+#include "batch/render_batch.h"
 #include "render_options.h"
 
 #include <gtest/gtest.h>

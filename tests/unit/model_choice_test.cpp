@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: MIT
-#include "bench/model_choice.h"
+#include "choice/model_choice.h"
 
 #include <gtest/gtest.h>
 
-namespace illum::bench {
+namespace illum::choice {
 namespace {
 
 // cost, RMSE (levels), highlight kept
@@ -45,4 +45,4 @@ TEST(ModelChoice, NothingWithinTheBoundIsSaid) {
 }
 
 }  // namespace
-}  // namespace illum::bench
+}  // namespace illum::choice

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-#include "bench/measure.h"
+#include "choice/measure.h"
 
 #include "gl/gl.h"
 #include "scene/shapes.h"
@@ -10,7 +10,7 @@
 #include <chrono>
 #include <cmath>
 
-namespace illum::bench {
+namespace illum::choice {
 namespace {
 
 using Clock = std::chrono::steady_clock;
@@ -127,4 +127,4 @@ Accuracy compare(const std::vector<float>& frame, const ExactFrame& exact,
   return accuracy;
 }
 
-}  // namespace illum::bench
+}  // namespace illum::choice

@@ -4,13 +4,13 @@
 // alternation, and error against the exact sphere.
 #pragma once
 
-#include "bench/exact_sphere.h"
+#include "choice/exact_sphere.h"
 #include "scene/scene.h"
 
 #include <functional>
 #include <vector>
 
-namespace illum::bench {
+namespace illum::choice {
 
 inline constexpr double kRadius = 1.0;
 
@@ -41,4 +41,4 @@ struct Accuracy {
 Accuracy compare(const std::vector<float>& frame, const ExactFrame& exact,
                  const std::vector<float>& specularFrame, const ExactFrame& exactSpecular);
 
-}  // namespace illum::bench
+}  // namespace illum::choice

@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-namespace illum::bench {
+namespace illum::choice {
 
 // One program at one tessellation, measured on the benchmark sphere.
 struct Candidate {
@@ -54,4 +54,4 @@ Expected<Candidate> pickForScene(const Scene& scene, bool builtInScene, double m
 // $XDG_CACHE_HOME/illum/calibration.csv, or ~/.cache/illum/calibration.csv; none without a home.
 std::optional<std::filesystem::path> defaultCalibrationCache();
 
-}  // namespace illum::bench
+}  // namespace illum::choice

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
-#include "render/render_batch.h"
+#include "batch/render_batch.h"
 
-#include "bench/model_choice.h"
+#include "choice/model_choice.h"
 #include "render/golden_check.h"
 #include "scene/default_scene.h"
 #include "scene/gltf_loader.h"
@@ -141,8 +141,8 @@ int runRenderBatch(const RenderJob& job, const BatchHooks& hooks) {
     }
     std::vector<ShadingModel> models = job.models;
     if (job.maxError) {
-      auto picked = bench::pickForScene(*scene, builtIn, *job.maxError, job.width, job.height,
-                                        bench::defaultCalibrationCache(), hooks.log);
+      auto picked = choice::pickForScene(*scene, builtIn, *job.maxError, job.width, job.height,
+                                        choice::defaultCalibrationCache(), hooks.log);
       if (!picked) return finish(hooks.report(picked.error()));
       models = {picked->model};
       if (builtIn) *scene = defaultScene(picked->segments / 10.0);  // its coarsest sphere has 10

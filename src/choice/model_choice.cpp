@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
-#include "bench/model_choice.h"
+#include "choice/model_choice.h"
 
-#include "bench/measure.h"
+#include "choice/measure.h"
 #include "core/atomic_file.h"
 #include "gl/render_target.h"
 #include "render/renderer.h"
@@ -14,7 +14,7 @@
 #include <iterator>
 #include <sstream>
 
-namespace illum::bench {
+namespace illum::choice {
 namespace {
 
 const int kSegments[] = {12, 24, 48, 96, 192};
@@ -213,4 +213,4 @@ Expected<Candidate> pickForScene(const Scene& scene, bool builtInScene, double m
   return *best;
 }
 
-}  // namespace illum::bench
+}  // namespace illum::choice

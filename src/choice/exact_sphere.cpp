@@ -1,12 +1,12 @@
 // SPDX-License-Identifier: MIT
-#include "bench/exact_sphere.h"
+#include "choice/exact_sphere.h"
 
 #include <glm/geometric.hpp>
 #include <glm/matrix.hpp>
 
 #include <cmath>
 
-namespace illum::bench {
+namespace illum::choice {
 
 ExactFrame exactSphere(double radius, const lighting::MaterialConstants& material,
                        const Scene& lightsAndAmbient, const Camera& camera, int width, int height,
@@ -54,4 +54,4 @@ ExactFrame exactSphere(double radius, const lighting::MaterialConstants& materia
   return frame;
 }
 
-}  // namespace illum::bench
+}  // namespace illum::choice

@@ -9,7 +9,7 @@
 
 #include <vector>
 
-namespace illum::bench {
+namespace illum::choice {
 
 struct ExactFrame {
   int width = 0;
@@ -24,4 +24,4 @@ ExactFrame exactSphere(double radius, const lighting::MaterialConstants& materia
                        const Scene& lightsAndAmbient, const Camera& camera, int width, int height,
                        lighting::Lobe lobe);
 
-}  // namespace illum::bench
+}  // namespace illum::choice
