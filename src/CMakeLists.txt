@@ -85,6 +85,7 @@ add_library(illum_gl STATIC
   gl/gl.cpp
   gl/program.cpp
   gl/render_target.cpp
+  gl/pass_state.cpp
   headless/headless.cpp
   headless/egl_context.cpp
   headless/egl_device.cpp

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "bench/fixed_function.h"
 
+#include "gl/pass_state.h"
+
 #include <glm/gtc/type_ptr.hpp>
 #include <glm/matrix.hpp>
 
@@ -68,12 +70,18 @@ void FixedFunctionPeer::draw(const Scene& scene, const Camera& camera,
   const lighting::MaterialConstants& c = scene.materials.at(draw.material).constants;
   const glm::dmat4 view = viewFromWorld(camera);
 
-  glViewport(viewport.x, viewport.y, viewport.width, viewport.height);
+  gl::PassState state;
+  state.x = viewport.x;
+  state.y = viewport.y;
+  state.width = viewport.width;
+  state.height = viewport.height;
+  state.depthTest = true;
+  state.cullBackFaces = true;
+  state.srgbEncode = true;
+  state.apply();
   glClearColor(float(scene.background.r), float(scene.background.g), float(scene.background.b),
                1.0f);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  glEnable(GL_DEPTH_TEST);
-  glEnable(GL_CULL_FACE);
   glUseProgram(0);
 
   // The model's terms in the legacy vocabulary: scene ambient I_a times material ambient

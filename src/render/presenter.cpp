@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "render/presenter.h"
 
+#include "gl/pass_state.h"
+
 namespace illum {
 
 Expected<Presenter> Presenter::create(const std::vector<ShaderFile>& shaders) {
@@ -22,9 +24,12 @@ Presenter::Presenter(gl::Program program, gl::VertexArray vertexArray)
 
 void Presenter::present(GLuint frame, GLuint reference, const Viewport& viewport,
                         const PresentOptions& options) const {
-  glViewport(viewport.x, viewport.y, viewport.width, viewport.height);
-  glDisable(GL_DEPTH_TEST);
-  glDisable(GL_CULL_FACE);
+  gl::PassState state;  // into the window: no depth, no culling, no encoding
+  state.x = viewport.x;
+  state.y = viewport.y;
+  state.width = viewport.width;
+  state.height = viewport.height;
+  state.apply();
   glUseProgram(program_.id());
   glActiveTexture(GL_TEXTURE0);
   glBindTexture(GL_TEXTURE_2D, frame);

@@ -105,15 +105,6 @@ Status SceneRenderer::render(const Scene& scene, const std::vector<ShadingModel>
   if (ec || !std::filesystem::is_directory(folder))
     return Error{ErrorKind::OutputFailed, folder.string(),
                  "cannot create the output folder" + (ec ? " (" + ec.message() + ")" : "")};
-  // Only an SRGB8 target encodes, so the float formats are unaffected (png16 encodes itself).
-  const bool glSrgb = job.srgb && job.format == FrameFormat::Png;
-  if (glSrgb) glEnable(GL_FRAMEBUFFER_SRGB);
-  struct RestoreSrgb {
-    bool enabled;
-    ~RestoreSrgb() {
-      if (enabled) glDisable(GL_FRAMEBUFFER_SRGB);
-    }
-  } restoreSrgb{glSrgb};
   int written = 0;
   // Frame 0 uses the scene's camera; frame i orbits it about the bounding-box centre, around
   // +Y, by 360 degrees * i / N (docs/model.md, section 8). Both are found once, not per

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "render/renderer.h"
 
+#include "gl/pass_state.h"
 #include "scene/shapes.h"
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -137,18 +138,30 @@ Status Renderer::reloadShaders(std::vector<ShaderFile> shaders, const Scene& sce
 
 namespace {
 
-// Sets the viewport, clears it to the background, and sets the depth test up. The scissor
+// The state of a pass into one of illum's targets over viewport.
+gl::PassState passOver(const Viewport& viewport) {
+  gl::PassState state;
+  state.x = viewport.x;
+  state.y = viewport.y;
+  state.width = viewport.width;
+  state.height = viewport.height;
+  state.depthTest = true;
+  state.srgbEncode = true;
+  return state;
+}
+
+// Applies the scene pass's state and clears the viewport to the background. The scissor
 // keeps the clear inside the viewport, so split views can share one target.
-void clearViewport(const Scene& scene, const Viewport& viewport) {
-  glViewport(viewport.x, viewport.y, viewport.width, viewport.height);
+void beginScenePass(const Scene& scene, const Viewport& viewport, bool cullBackFaces) {
+  gl::PassState state = passOver(viewport);
+  state.cullBackFaces = cullBackFaces;
+  state.apply();
   glScissor(viewport.x, viewport.y, viewport.width, viewport.height);
   glEnable(GL_SCISSOR_TEST);
   glClearColor(float(scene.background.r), float(scene.background.g), float(scene.background.b),
                1.0f);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   glDisable(GL_SCISSOR_TEST);
-  glEnable(GL_DEPTH_TEST);
-  glDepthFunc(GL_LESS);
 }
 
 glm::dmat4 clipFromWorld(const Camera& camera, const Viewport& viewport) {
@@ -179,9 +192,7 @@ Status Renderer::draw(const Scene& scene, const Camera& camera, ShadingModel mod
   const glm::dmat4 projection =
       clipFromView(camera, double(viewport.width) / double(viewport.height));
 
-  clearViewport(scene, viewport);
-  glFrontFace(GL_CCW);
-  glCullFace(GL_BACK);
+  beginScenePass(scene, viewport, true);
 
   std::vector<glm::vec3> lightPositions, lightIntensities;
   for (const Light& light : scene.lights) {
@@ -259,8 +270,7 @@ void Renderer::drawFlat(const FlatProgram& flat, const GpuMesh& mesh,
 Status Renderer::drawUnlit(const Scene& scene, const Camera& camera, const Viewport& viewport) {
   auto flat = flatProgram();
   if (!flat) return flat.error();
-  clearViewport(scene, viewport);
-  glEnable(GL_CULL_FACE);
+  beginScenePass(scene, viewport, true);
   glUseProgram((*flat)->program.id());
   const glm::dmat4 clip = clipFromWorld(camera, viewport);
   for (const Draw& draw : scene.draws)
@@ -275,21 +285,14 @@ Status Renderer::drawWireframe(const Scene& scene, const Camera& camera, const V
                                glm::vec3 color) {
   auto flat = flatProgram();
   if (!flat) return flat.error();
-  glViewport(viewport.x, viewport.y, viewport.width, viewport.height);
+  gl::PassState state = passOver(viewport);
+  state.depthFunc = GL_LEQUAL;
+  state.wireframe = true;
+  state.apply();
   glUseProgram((*flat)->program.id());
-  glEnable(GL_DEPTH_TEST);
-  glDepthFunc(GL_LEQUAL);
-  glDisable(GL_CULL_FACE);
-  // Pulled towards the eye so the edges win the depth test against their own faces.
-  glEnable(GL_POLYGON_OFFSET_LINE);
-  glPolygonOffset(-1.0f, -1.0f);
-  glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
   const glm::dmat4 clip = clipFromWorld(camera, viewport);
   for (const Draw& draw : scene.draws)
     drawFlat(**flat, meshes_[draw.mesh], clip * draw.worldFromLocal, color);
-  glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
-  glDisable(GL_POLYGON_OFFSET_LINE);
-  glDepthFunc(GL_LESS);
   glBindVertexArray(0);
   glUseProgram(0);
   return success();
@@ -301,10 +304,10 @@ Status Renderer::drawMarkers(const std::vector<glm::dvec3>& positions,
   auto flat = flatProgram();
   if (!flat) return flat.error();
   if (!marker_) marker_ = uploadMesh(uvSphere(1.0, 12, 6));
-  glViewport(viewport.x, viewport.y, viewport.width, viewport.height);
+  gl::PassState state = passOver(viewport);
+  state.cullBackFaces = true;
+  state.apply();
   glUseProgram((*flat)->program.id());
-  glEnable(GL_DEPTH_TEST);
-  glEnable(GL_CULL_FACE);
   const glm::dmat4 clip = clipFromWorld(camera, viewport);
   for (std::size_t i = 0; i < positions.size(); ++i) {
     const glm::dmat4 model =
