@@ -142,7 +142,7 @@ int runRenderBatch(const RenderJob& job, const BatchHooks& hooks) {
     std::vector<ShadingModel> models = job.models;
     if (job.maxError) {
       auto picked = choice::pickForScene(*scene, builtIn, *job.maxError, job.width, job.height,
-                                        choice::defaultCalibrationCache(), hooks.log);
+                                         choice::defaultCalibrationCache(), hooks.log);
       if (!picked) return finish(hooks.report(picked.error()));
       models = {picked->model};
       if (builtIn) *scene = defaultScene(picked->segments / 10.0);  // its coarsest sphere has 10

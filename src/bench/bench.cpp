@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: MIT
 #include "bench/bench.h"
 
-#include "choice/exact_sphere.h"
 #include "bench/fixed_function.h"
 #include "bench/lobe_studies.h"
+#include "choice/exact_sphere.h"
 #include "choice/measure.h"
 #include "core/atomic_file.h"
 #include "gl/render_target.h"
@@ -80,7 +80,7 @@ class Bench {
 
   Status measure(int segments, int lights, int width, int height, int pairs, bool withError);
   const choice::ExactFrame& exact(const Scene& scene, int width, int height, lighting::Lobe lobe,
-                                 bool specularOnly);
+                                  bool specularOnly);
   Status targets(const BenchJob& job, std::ostringstream& csv);
 
   const std::function<void(const std::string&)>& log_;
@@ -90,7 +90,7 @@ class Bench {
 };
 
 const choice::ExactFrame& Bench::exact(const Scene& scene, int width, int height,
-                                      lighting::Lobe lobe, bool specularOnly) {
+                                       lighting::Lobe lobe, bool specularOnly) {
   const auto key = std::tuple{int(scene.lights.size()),
                               width,
                               height,
@@ -103,7 +103,7 @@ const choice::ExactFrame& Bench::exact(const Scene& scene, int width, int height
     if (specularOnly) material.kAmbient = material.kDiffuse = 0.0;
     found = exact_
                 .emplace(key, choice::exactSphere(kRadius, material, scene, *scene.camera, width,
-                                                 height, lobe))
+                                                  height, lobe))
                 .first;
   }
   return found->second;

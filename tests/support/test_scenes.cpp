@@ -90,7 +90,7 @@ TestScene defaultFrame() {
 }
 
 std::vector<TestScene> exactScenes() {
-  return {flatGrid(),       coarseSphere(),      stretchedGrid(),
+  return {flatGrid(),       coarseSphere(),     stretchedGrid(),
           backFacingQuad(), orthographicGrid(), defaultFrame()};
 }
 

@@ -1,10 +1,10 @@
 // SPDX-License-Identifier: MIT
 // The pieces of `illum render` for CI without a GL: the options, the shard split, the golden
 // names, and the PNG colour chunks and 16-bit samples, read back by libpng and zlib.
+#include "batch/render_batch.h"
 #include "image/png.h"
 #include "options.h"
 #include "render/golden_check.h"
-#include "batch/render_batch.h"
 #include "render_options.h"
 
 #include <gtest/gtest.h>

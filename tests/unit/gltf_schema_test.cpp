@@ -237,7 +237,8 @@ TEST_F(GltfSchema, FilesAboveTheSizeLimitAreRefusedUnread) {
   std::filesystem::resize_file(path, kMaxSceneFileBytes + 1);  // sparse: costs no disk
   auto scene = loadGltfScene(path);
   ASSERT_FALSE(scene);
-  EXPECT_EQ(scene.error().line(), "illum: error: " + path.string() + ": larger than illum's limit of 512 MiB");
+  EXPECT_EQ(scene.error().line(),
+            "illum: error: " + path.string() + ": larger than illum's limit of 512 MiB");
 }
 
 TEST_F(GltfSchema, MissingNormalsAreComputedWithAWarning) {
