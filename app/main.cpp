@@ -130,8 +130,13 @@ int run(const std::vector<std::string>& arguments) {
     case CommandLine::Command::ExportShaders:
       if (Status status = exportShaders(commandLine->exportShaders, embeddedShaderFiles()); !status)
         return fail(status.error());
-      say("wrote the vertex and fragment shaders of each program to " +
-          commandLine->exportShaders.out.string());
+      if (commandLine->exportShaders.part == ExportPart::Library)
+        say("wrote the lighting library to " +
+            (commandLine->exportShaders.out / kExportedLibraryFile).string());
+      else
+        say(std::string("wrote the vertex and fragment shaders") +
+            (commandLine->exportShaders.target == GlslTarget::Vulkan ? " (GLSL and SPIR-V)" : "") +
+            " of each program to " + commandLine->exportShaders.out.string());
       return 0;
     case CommandLine::Command::Compare:
       return compare(commandLine->compare);

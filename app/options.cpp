@@ -166,18 +166,29 @@ Status parseRenderOption(const std::string& option, ArgumentCursor& cursor, Rend
 }
 
 Status parseExportOption(const std::string& option, ArgumentCursor& cursor, ExportJob& options) {
-  if (option != "--target" && option != "--out" && option != "--lights")
+  if (option != "--target" && option != "--part" && option != "--out" && option != "--lights")
     return badOption(option, "unknown option for 'illum export-shaders'");
   auto value = cursor.value(option);
   if (!value) return value.error();
   const std::string& text = *value;
   if (option == "--target") {
-    if (text == "glsl330") {
-      options.target = GlslTarget::Glsl330;
-    } else if (text == "es300") {
-      options.target = GlslTarget::Es300;
+    bool known = false;
+    for (GlslTarget target :
+         {GlslTarget::Glsl330, GlslTarget::Es300, GlslTarget::Three, GlslTarget::Vulkan})
+      if (text == targetName(target)) {
+        options.target = target;
+        known = true;
+      }
+    if (!known)
+      return badOption(option,
+                       "unknown target '" + text + "' (expected glsl330, es300, three or vulkan)");
+  } else if (option == "--part") {
+    if (text == "programs") {
+      options.part = ExportPart::Programs;
+    } else if (text == "library") {
+      options.part = ExportPart::Library;
     } else {
-      return badOption(option, "unknown target '" + text + "' (expected glsl330 or es300)");
+      return badOption(option, "unknown part '" + text + "' (expected programs or library)");
     }
   } else if (option == "--out") {
     if (text.empty()) return badOption(option, "expected a folder, got ''");
@@ -392,8 +403,10 @@ view options:
   --no-panel       start with the panel hidden (H toggles it)
 
 export-shaders options:
-  --target T       glsl330 or es300                              (glsl330)
-  --out DIR        write DIR/<program>.vert and .frag            (out/shaders)
+  --target T       glsl330, es300, three (three.js) or vulkan    (glsl330)
+  --part P         programs: DIR/<program>.vert and .frag (vulkan: and .spv);
+                   library: DIR/illum_lighting.glsl, the functions alone  (programs)
+  --out DIR        the output folder                             (out/shaders)
   --lights N       number of point lights compiled in, 1..16     (4)
 
 programs (--model, export-shaders, bench, the viewer's number keys in this order):

@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: MIT
 
-uniform vec3 color;
+uniform vec3 illumColor;  // linear RGB
 
-layout(location = 0) out vec4 fragColor;
+layout(location = 0) out vec4 illumFragColor;
 
 void main() {
-  fragColor = vec4(color, 1.0);
+  illumFragColor = vec4(illumColor, 1.0);
 }

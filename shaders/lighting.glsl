@@ -1,134 +1,159 @@
 // SPDX-License-Identifier: MIT
 //
-// illum's lighting model as pure GLSL functions: no #version, no uniforms, no in/out.
-// Valid in GLSL 330 core and GLSL ES 300. Paste it into your own shader after defining
-//   #define LIGHT_COUNT n        (the number of point lights, 0..16)
-//   #define LIGHT_ARRAY_SIZE m   (max(n, 1): GLSL has no empty arrays)
-// All vectors are in one space with the eye at the origin (view space in illum).
-// src/lighting/lighting.cpp is the same model in double precision, function for function.
-// Equation numbers are those of docs/model.md, section 2.
+// illum's lighting library: the Phong and Blinn-Phong illumination model as pure functions.
+// It declares no uniforms, attributes or outputs and has no #version line, so it can be
+// pasted into any GLSL 330 core, GLSL ES 300 or GLSL 450 shader (three.js chunks included).
+// Every global name starts with illum, Illum or ILLUM_, so it does not clash with host code.
+//
+// Before it, define the number of point lights (0..16), compiled in:
+//   #define ILLUM_LIGHT_COUNT 4
+// The light array's size, ILLUM_LIGHT_ARRAY_SIZE, follows from it (GLSL has no empty arrays).
+//
+// Space: every position and direction handed to these functions is in one space whose origin
+// is the eye, view space in illum (the camera at the origin, looking down -Z). Units: colours
+// and intensities are linear RGB; no distance falloff anywhere (the model has none).
+// Results are linear and unclamped: clamp once when storing them, and encode with
+// illumLinearToSrgb() if the target expects sRGB.
+// Each function's comment states the equation it implements; the numbers (1)..(13) are
+// those of illum's specification (docs/model.md in illum's repository).
 
-const float PI = 3.14159265358979323846;
+#ifndef ILLUM_LIGHT_COUNT
+#error "illum: #define ILLUM_LIGHT_COUNT (the number of point lights, 0..16) before this library"
+#endif
+#ifndef ILLUM_LIGHT_ARRAY_SIZE
+#if ILLUM_LIGHT_COUNT > 0
+#define ILLUM_LIGHT_ARRAY_SIZE ILLUM_LIGHT_COUNT
+#else
+#define ILLUM_LIGHT_ARRAY_SIZE 1
+#endif
+#endif
+
+const float ILLUM_PI = 3.14159265358979323846;
 
 // Below these squared lengths a direction does not exist: a zero normal, a light on the
 // shaded point, L + V = 0. Never hand such a vector to normalize(): normalize(0) is NaN.
-const float MIN_DIRECTION_LENGTH2 = 1e-12;
-const float MIN_HALFWAY_LENGTH2 = 1e-6;
+const float ILLUM_MIN_DIRECTION_LENGTH2 = 1e-12;
+const float ILLUM_MIN_HALFWAY_LENGTH2 = 1e-6;
 
-// The specular lobes, as specularLobe() names them; src/lighting/lighting.h has the same
-// values as enum class Lobe.
+// The specular lobes, the values of the `lobe` argument of illumSpecularLobe() and
+// illumIlluminate().
 const int ILLUM_LOBE_PHONG = 0;
 const int ILLUM_LOBE_BLINN = 1;
 
-struct Material {
-  vec3 baseColor;   // C, glTF baseColorFactor; tints ambient and diffuse, not specular
-  float kAmbient;   // k_a
-  float kDiffuse;   // k_d
-  float kSpecular;  // k_s
-  float shininess;  // n >= 0, finite
-  bool normalized;  // multiply the lobe by f(n); false gives the unnormalized equations
+// A material's constants; all unitless.
+struct IllumMaterial {
+  vec3 baseColor;   // C, linear RGB (glTF baseColorFactor); tints ambient and diffuse, not specular
+  float kAmbient;   // k_a >= 0
+  float kDiffuse;   // k_d >= 0
+  float kSpecular;  // k_s >= 0
+  float shininess;  // n >= 0, finite; the lobe's exponent
+  bool normalized;  // true: the lobe times f(n), (9) or (10); false: the unnormalized model
 };
 
-struct PointLight {
-  vec3 position;   // same space as the shaded point
-  vec3 intensity;  // I_in = color * intensity
+// A point light.
+struct IllumPointLight {
+  vec3 position;   // in the same space as the shaded point (view space: the eye at the origin)
+  vec3 intensity;  // I_in = colour * intensity, linear RGB; no falloff with distance
 };
 
 // (2) Ambient: I_a k_a C
-vec3 ambientTerm(vec3 ambientIntensity, float kAmbient, vec3 baseColor) {
+vec3 illumAmbientTerm(vec3 ambientIntensity, float kAmbient, vec3 baseColor) {
   return ambientIntensity * kAmbient * baseColor;
 }
 
 // (3) Lambert diffuse: k_d C max(N.L, 0)
-vec3 diffuseTerm(float NoL, float kDiffuse, vec3 baseColor) {
+vec3 illumDiffuseTerm(float NoL, float kDiffuse, vec3 baseColor) {
   return kDiffuse * baseColor * max(NoL, 0.0);
 }
 
 // (9) Phong normalization: f_P(n) = (n + 2) / (2 pi)
-float phongNormalization(float n) {
-  return (n + 2.0) / (2.0 * PI);
+float illumPhongNormalization(float n) {
+  return (n + 2.0) / (2.0 * ILLUM_PI);
 }
 
 // (10) Blinn normalization: f_B(n) = (n + 8) / (8 pi), so that f_B(4n) = f_P(n)
-float blinnNormalization(float n) {
-  return (n + 8.0) / (8.0 * PI);
+float illumBlinnNormalization(float n) {
+  return (n + 8.0) / (8.0 * ILLUM_PI);
 }
 
 // (11) max(x, 0)^n with x^0 = 1.
 // GLSL leaves pow(x < 0, n) and pow(0, 0) undefined, and drivers disagree on both.
-float powGuarded(float x, float n) {
+float illumPowGuarded(float x, float n) {
   if (n == 0.0) return 1.0;
   return pow(max(x, 0.0), n);
 }
 
-// (5) Phong lobe: max(R.V, 0)^n with (6) R = 2 (N.L) N - L, the mirror direction of L
-float phongLobe(vec3 N, vec3 L, vec3 V, float n) {
+// (5) Phong lobe: max(R.V, 0)^n with (6) R = 2 (N.L) N - L, the mirror direction of L.
+// N, L, V: unit vectors (normal, towards the light, towards the eye).
+float illumPhongLobe(vec3 N, vec3 L, vec3 V, float n) {
   vec3 R = 2.0 * dot(N, L) * N - L;
-  return powGuarded(dot(R, V), n);
+  return illumPowGuarded(dot(R, V), n);
 }
 
 // (7) Blinn lobe: max(N.H, 0)^n with (8) H = normalize(L + V), the halfway vector
-float blinnLobe(vec3 N, vec3 L, vec3 V, float n) {
+float illumBlinnLobe(vec3 N, vec3 L, vec3 V, float n) {
   vec3 halfway = L + V;
   float length2 = dot(halfway, halfway);
-  if (length2 < MIN_HALFWAY_LENGTH2) return 0.0;  // V = -L: H does not exist
-  float NoH = dot(N, halfway) * inversesqrt(length2);  // H itself is never needed
-  return powGuarded(NoH, n);
+  if (length2 < ILLUM_MIN_HALFWAY_LENGTH2) return 0.0;  // V = -L: H does not exist
+  float NoH = dot(N, halfway) * inversesqrt(length2);   // H itself is never needed
+  return illumPowGuarded(NoH, n);
 }
 
-// The lobe named by `lobe` (an ILLUM_LOBE_* identifier): (5) or (7), with its normalization
+// The lobe named by `lobe` (an ILLUM_LOBE_* value): (5) or (7), with its normalization
 // factor f(n), (9) or (10). The one place that chooses a lobe; a new one is a case here.
-float specularLobe(int lobe, vec3 N, vec3 L, vec3 V, float n, out float factor) {
+float illumSpecularLobe(int lobe, vec3 N, vec3 L, vec3 V, float n, out float factor) {
   if (lobe == ILLUM_LOBE_BLINN) {
-    factor = blinnNormalization(n);
-    return blinnLobe(N, L, V, n);
+    factor = illumBlinnNormalization(n);
+    return illumBlinnLobe(N, L, V, n);
   }
-  factor = phongNormalization(n);
-  return phongLobe(N, L, V, n);
+  factor = illumPhongNormalization(n);
+  return illumPhongLobe(N, L, V, n);
 }
 
 // (4) Specular: S = f(n) lobe, with f = f_P or f_B when normalized and 1 otherwise;
 // S = 0 where N.L <= 0, so no highlight comes from a light behind the surface.
-float specularTerm(vec3 N, vec3 L, vec3 V, float n, bool normalized, int lobe) {
+float illumSpecularTerm(vec3 N, vec3 L, vec3 V, float n, bool normalized, int lobe) {
   if (dot(N, L) <= 0.0) return 0.0;
   float factor;
-  float value = specularLobe(lobe, N, L, V, n, factor);
+  float value = illumSpecularLobe(lobe, N, L, V, n, factor);
   if (value <= 0.0) return 0.0;  // a huge f(n) times a zero lobe stays exactly zero
   return (normalized ? factor : 1.0) * value;
 }
 
 // normalize(v), or fallback where v has no direction.
-vec3 safeNormalize(vec3 v, vec3 fallback) {
+vec3 illumSafeNormalize(vec3 v, vec3 fallback) {
   float length2 = dot(v, v);
-  return length2 > MIN_DIRECTION_LENGTH2 ? v * inversesqrt(length2) : fallback;
+  return length2 > ILLUM_MIN_DIRECTION_LENGTH2 ? v * inversesqrt(length2) : fallback;
 }
 
-// The unit vector from the shaded point to the eye at the origin. The eye's own position
-// has none; it is taken to look down -Z, as a view-space camera does.
-vec3 viewDirection(vec3 positionView) {
-  return safeNormalize(-positionView, vec3(0.0, 0.0, 1.0));
+// The unit vector from the shaded point (view space) to the eye at the origin. The eye's own
+// position has none; it is taken to look down -Z, as a view-space camera does.
+vec3 illumViewDirection(vec3 positionView) {
+  return illumSafeNormalize(-positionView, vec3(0.0, 0.0, 1.0));
 }
 
 // The unit normal to shade with. Interpolation can cancel a normal out and a file can hold a
 // zero one; such a point is shaded as if it faced the eye (N = V) rather than turning NaN.
-vec3 shadingNormal(vec3 normal, vec3 V) {
-  return safeNormalize(normal, V);
+vec3 illumShadingNormal(vec3 normal, vec3 V) {
+  return illumSafeNormalize(normal, V);
 }
 
-// (1) The sum over lights, with the eye at the origin, N and V = viewDirection(positionView)
-// of unit length:
+// (1) The sum over the first ILLUM_LIGHT_COUNT lights, with the eye at the origin, N and
+// V = illumViewDirection(positionView) of unit length, positionView in view space:
 //   I_out = I_a k_a C + sum_j I_in_j (k_d C max(N.L_j, 0) + k_s S_j)
-// The result is not clamped: clamping happens once, when the frame stores it.
-vec3 illuminate(Material material, vec3 ambientIntensity, PointLight lights[LIGHT_ARRAY_SIZE],
-                vec3 N, vec3 V, vec3 positionView, int lobe) {
-  vec3 result = ambientTerm(ambientIntensity, material.kAmbient, material.baseColor);
-  for (int j = 0; j < LIGHT_COUNT; ++j) {
+// ambientIntensity is I_a, linear RGB. The result is linear and not clamped: clamping
+// happens once, when the frame stores it.
+vec3 illumIlluminate(IllumMaterial material, vec3 ambientIntensity,
+                     IllumPointLight lights[ILLUM_LIGHT_ARRAY_SIZE], vec3 N, vec3 V,
+                     vec3 positionView, int lobe) {
+  vec3 result = illumAmbientTerm(ambientIntensity, material.kAmbient, material.baseColor);
+  for (int j = 0; j < ILLUM_LIGHT_COUNT; ++j) {
     // A light exactly on the point has no direction; treat it as straight above.
-    vec3 L = safeNormalize(lights[j].position - positionView, N);
+    vec3 L = illumSafeNormalize(lights[j].position - positionView, N);
     float NoL = dot(N, L);
-    float S = specularTerm(N, L, V, material.shininess, material.normalized, lobe);
+    float S = illumSpecularTerm(N, L, V, material.shininess, material.normalized, lobe);
     result += lights[j].intensity *
-              (diffuseTerm(NoL, material.kDiffuse, material.baseColor) + material.kSpecular * S);
+              (illumDiffuseTerm(NoL, material.kDiffuse, material.baseColor) + material.kSpecular * S);
   }
   return result;
 }

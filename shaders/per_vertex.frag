@@ -1,12 +1,12 @@
 // SPDX-License-Identifier: MIT
 // Gouraud shading, fragment stage: only picks the interpolated colour of the visible side.
 
-in vec3 colorFront;
-in vec3 colorBack;
+in vec3 illumColorFront;  // linear, unclamped
+in vec3 illumColorBack;
 
-layout(location = 0) out vec4 fragColor;
+layout(location = 0) out vec4 illumFragColor;  // linear, or sRGB under ILLUM_OUTPUT_SRGB
 
 void main() {
-  vec3 color = (DOUBLE_SIDED && !gl_FrontFacing) ? colorBack : colorFront;
-  fragColor = vec4(color, 1.0);
+  vec3 color = (ILLUM_DOUBLE_SIDED && !gl_FrontFacing) ? illumColorBack : illumColorFront;
+  illumFragColor = illumEncodeOutput(color);
 }

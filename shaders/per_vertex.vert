@@ -3,27 +3,29 @@
 // (perspective-correct) across the triangle. Highlights that fall between vertices are lost;
 // that is the method, not a bug.
 
-layout(location = 0) in vec3 position;
-layout(location = 1) in vec3 normal;
+layout(location = 0) in vec3 illumPosition;  // vertex position, local (object) space
+layout(location = 1) in vec3 illumNormal;    // vertex normal, local space, any length
 
-uniform mat4 clipFromLocal;
-uniform mat4 viewFromLocal;
-uniform mat3 normalViewFromLocal;  // inverse transpose of viewFromLocal: right under any scale
-uniform Material material;
-uniform vec3 ambientIntensity;
-uniform PointLight lights[LIGHT_ARRAY_SIZE];
+uniform mat4 illumClipFromLocal;        // P * V * M: local space to clip space
+uniform mat4 illumViewFromLocal;        // V * M: local space to view space (eye at the origin)
+uniform mat3 illumNormalViewFromLocal;  // inverse transpose of V * M's 3x3: right under any scale
+uniform IllumMaterial illumMaterial;                     // see IllumMaterial
+uniform vec3 illumAmbientIntensity;                      // I_a, linear RGB
+uniform IllumPointLight illumLights[ILLUM_LIGHT_ARRAY_SIZE];  // positions in view space
 
-// Unclamped, so that clamping happens once, at output.
-out vec3 colorFront;
-out vec3 colorBack;  // lit with -N for the back faces of double-sided materials
+// Linear and unclamped, so that clamping happens once, at output.
+out vec3 illumColorFront;
+out vec3 illumColorBack;  // lit with -N for the back faces of double-sided materials
 
 void main() {
-  vec3 positionView = (viewFromLocal * vec4(position, 1.0)).xyz;
-  vec3 V = viewDirection(positionView);
-  vec3 N = shadingNormal(normalViewFromLocal * normal, V);
-  colorFront = illuminate(material, ambientIntensity, lights, N, V, positionView, LOBE);
-  colorBack = DOUBLE_SIDED
-      ? illuminate(material, ambientIntensity, lights, -N, V, positionView, LOBE)
-      : colorFront;
-  gl_Position = clipFromLocal * vec4(position, 1.0);
+  vec3 positionView = (illumViewFromLocal * vec4(illumPosition, 1.0)).xyz;
+  vec3 V = illumViewDirection(positionView);
+  vec3 N = illumShadingNormal(illumNormalViewFromLocal * illumNormal, V);
+  illumColorFront = illumIlluminate(illumMaterial, illumAmbientIntensity, illumLights, N, V,
+                                    positionView, ILLUM_LOBE);
+  illumColorBack = ILLUM_DOUBLE_SIDED
+      ? illumIlluminate(illumMaterial, illumAmbientIntensity, illumLights, -N, V, positionView,
+                        ILLUM_LOBE)
+      : illumColorFront;
+  gl_Position = illumClipFromLocal * vec4(illumPosition, 1.0);
 }

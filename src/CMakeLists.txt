@@ -81,6 +81,7 @@ add_library(illum_core STATIC
   render/renderer.cpp
   render/render_job.cpp
   render/export_shaders.cpp
+  render/export_spirv.cpp
   headless/headless.cpp
   headless/egl_context.cpp
   headless/egl_device.cpp
@@ -104,6 +105,14 @@ target_link_libraries(illum_core
   PRIVATE PkgConfig::EGL PkgConfig::LIBDEFLATE PkgConfig::GLFW illum_imgui_backends
           illum_warnings)
 target_compile_definitions(illum_core PUBLIC ILLUM_VERSION="${PROJECT_VERSION}")
+# `export-shaders --target vulkan` compiles SPIR-V with Khronos' glslang library (Debian's
+# glslang-dev, static); without it that target reports that it is missing.
+find_package(glslang CONFIG QUIET)
+if(TARGET glslang::glslang AND TARGET glslang::SPIRV)
+  target_compile_definitions(illum_core PRIVATE ILLUM_HAVE_GLSLANG)
+  target_link_libraries(illum_core PRIVATE glslang::glslang glslang::SPIRV
+                        glslang::glslang-default-resource-limits)
+endif()
 if(OSMESA_FOUND)
   target_compile_definitions(illum_core PRIVATE ILLUM_HAVE_OSMESA)
   target_link_libraries(illum_core PRIVATE PkgConfig::OSMESA)

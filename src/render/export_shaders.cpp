@@ -2,19 +2,159 @@
 #include "render/export_shaders.h"
 
 #include "core/atomic_file.h"
+#include "render/export_spirv.h"
+
+#include <sstream>
 
 namespace illum {
+namespace {
+
+const ShaderFile* find(const std::vector<ShaderFile>& files, const std::string& name) {
+  for (const ShaderFile& file : files)
+    if (file.name == name) return &file;
+  return nullptr;
+}
+
+std::string_view hostName(GlslTarget target) {
+  switch (target) {
+    case GlslTarget::Glsl330:
+      return "desktop OpenGL 3.3 core (GLSL 330)";
+    case GlslTarget::Es300:
+      return "WebGL2 / OpenGL ES 3.0 (GLSL ES 300)";
+    case GlslTarget::Three:
+      return "three.js: ShaderMaterial or RawShaderMaterial with glslVersion: THREE.GLSL3";
+    case GlslTarget::Vulkan:
+      return "Vulkan (GLSL 450; the .spv beside it is this file compiled)";
+  }
+  return "";
+}
+
+std::string_view readmeSection(GlslTarget target) {
+  switch (target) {
+    case GlslTarget::Glsl330:
+      return "#desktop-opengl-33";
+    case GlslTarget::Es300:
+      return "#webgl2";
+    case GlslTarget::Three:
+      return "#threejs";
+    case GlslTarget::Vulkan:
+      return "#vulkan";
+  }
+  return "";
+}
+
+// What a host must set for one stage of a program, in the target's names.
+std::string inputsToSet(GlslTarget target, Evaluation evaluation, bool fragment, int lights) {
+  const std::string lighting = "illumMaterial, illumAmbientIntensity, illumLights[0.." +
+                               std::to_string(lights - 1) + "] (positions in view space)";
+  const bool lights_here = (evaluation == Evaluation::PerVertex) != fragment;
+  if (target == GlslTarget::Vulkan)
+    return "the uniform block IllumUniforms (set 0, binding 0; byte offsets below)" +
+           std::string(fragment ? ""
+                                : "; vertex attributes at location 0 illumPosition, "
+                                  "location 1 illumNormal (vec3, local space)");
+  if (fragment) return lights_here ? lighting : "nothing (it reads the vertex stage's outputs)";
+  const std::string matrices =
+      target == GlslTarget::Three
+          ? "three.js sets position, normal, modelViewMatrix, projectionMatrix, normalMatrix"
+          : "illumClipFromLocal, illumViewFromLocal, illumNormalViewFromLocal; attributes at "
+            "location 0 illumPosition and 1 illumNormal (vec3, local space)";
+  return matrices + (lights_here ? "; " + lighting : std::string());
+}
+
+std::string banner(const ExportJob& job, const std::string& what, const std::string& set) {
+  std::ostringstream out;
+  out << "// " << what << "\n"
+      << "// For " << hostName(job.target) << ". Made by illum " << ILLUM_VERSION
+      << " (illum export-shaders --target " << targetName(job.target)
+      << (job.part == ExportPart::Library ? " --part library" : "") << " --lights "
+      << job.lightCount << ").\n"
+      << "// Set: " << set << ".\n"
+      << "// "
+      << (job.part == ExportPart::Library
+              ? "Results: linear RGB, unclamped; illumLinearToSrgb() encodes for an sRGB target."
+          : job.target == GlslTarget::Three
+              ? "Output: sRGB-encoded RGB (ILLUM_OUTPUT_SRGB 1), as three.js expects."
+              : "Output: linear RGB (ILLUM_OUTPUT_SRGB 0), clamped by the framebuffer.")
+      << "\n// Read illum's README.md, \"Use the shaders in your app\" ("
+      << readmeSection(job.target) << ").\n";
+  return out.str();
+}
+
+// The version line (and precision) must stay first where there is one.
+std::string withBanner(const std::string& source, const std::string& text) {
+  if (source.rfind("#version", 0) != 0) return text + source;
+  const std::size_t line = source.find('\n') + 1;
+  return source.substr(0, line) + text + source.substr(line);
+}
+
+}  // namespace
+
+std::string_view targetName(GlslTarget target) {
+  switch (target) {
+    case GlslTarget::Glsl330:
+      return "glsl330";
+    case GlslTarget::Es300:
+      return "es300";
+    case GlslTarget::Three:
+      return "three";
+    case GlslTarget::Vulkan:
+      return "vulkan";
+  }
+  return "";
+}
+
+Expected<std::string> exportedSource(const std::vector<ShaderFile>& files, const ExportJob& job,
+                                     ShadingModel model, bool fragment) {
+  if (job.part == ExportPart::Library) {
+    const ShaderFile* library = find(files, "lighting.glsl");
+    const ShaderFile* encoding = find(files, "encoding.glsl");
+    if (!library) return Error{ErrorKind::FileNotFound, "lighting.glsl", "shader file missing"};
+    if (!encoding) return Error{ErrorKind::FileNotFound, "encoding.glsl", "shader file missing"};
+    const std::string count = std::to_string(job.lightCount);
+    return banner(job,
+                  "illum's lighting library: the Phong and Blinn-Phong model as functions, for "
+                  "your own main().",
+                  "nothing: it declares no uniforms, inputs or outputs; call "
+                  "illumIlluminate() with your values") +
+           "#ifndef ILLUM_LIGHT_COUNT\n#define ILLUM_LIGHT_COUNT " + count +
+           "  // define your own before this file to change it\n#endif\n\n" + library->text + "\n" +
+           encoding->text;
+  }
+  auto source = assembleProgram(files, {model, job.lightCount, false}, job.target, false);
+  if (!source) return source.error();
+  const ProgramInfo& info = programInfo(model);
+  const std::string what = "illum's " + std::string(info.name) + " program (" +
+                           std::string(info.label) + "), " + (fragment ? "fragment" : "vertex") +
+                           " stage.";
+  const std::string set = inputsToSet(job.target, info.evaluation, fragment, job.lightCount);
+  return withBanner(fragment ? source->fragment : source->vertex, banner(job, what, set));
+}
+
 Status exportShaders(const ExportJob& job, const std::vector<ShaderFile>& files) {
   std::error_code ec;
   std::filesystem::create_directories(job.out, ec);
   if (ec || !std::filesystem::is_directory(job.out))
     return Error{ErrorKind::OutputFailed, job.out.string(), "cannot create the output folder"};
+  if (job.part == ExportPart::Library) {
+    auto text = exportedSource(files, job, ShadingModel::Phong, false);
+    if (!text) return text.error();
+    return writeFileAtomically(job.out / kExportedLibraryFile, *text);
+  }
   for (ShadingModel model : kAllShadingModels) {
-    auto source = assembleProgram(files, {model, job.lightCount, false}, job.target, false);
-    if (!source) return source.error();
-    const std::string name(nameOf(model));
-    if (Status s = writeFileAtomically(job.out / (name + ".vert"), source->vertex); !s) return s;
-    if (Status s = writeFileAtomically(job.out / (name + ".frag"), source->fragment); !s) return s;
+    for (bool fragment : {false, true}) {
+      auto text = exportedSource(files, job, model, fragment);
+      if (!text) return text.error();
+      const std::string name = std::string(nameOf(model)) + (fragment ? ".frag" : ".vert");
+      if (Status s = writeFileAtomically(job.out / name, *text); !s) return s;
+      if (job.target != GlslTarget::Vulkan) continue;
+      auto spirv =
+          compileToSpirv(*text, fragment ? ShaderStage::Fragment : ShaderStage::Vertex, name);
+      if (!spirv) return spirv.error();
+      const std::string bytes(reinterpret_cast<const char*>(spirv->data()),
+                              spirv->size() * sizeof(std::uint32_t));
+      if (Status s = writeFileAtomically(job.out / (name + ".spv"), bytes); !s) return s;
+    }
   }
   return success();
 }

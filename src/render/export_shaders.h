@@ -8,14 +8,32 @@
 
 namespace illum {
 
+// What `illum export-shaders` writes: every program's complete stages, or the lighting
+// library alone (one file, no #version, for a host that writes its own main()).
+enum class ExportPart { Programs, Library };
+
 struct ExportJob {
   GlslTarget target = GlslTarget::Glsl330;
+  ExportPart part = ExportPart::Programs;
   std::filesystem::path out = "out/shaders";
   int lightCount = 4;
 };
 
-// Writes DIR/<program>.vert and DIR/<program>.frag for each program of kPrograms: complete,
-// self-contained sources with no illum-specific #line directives. Needs no GL context.
+// The target's name on the command line: glsl330, es300, three, vulkan.
+std::string_view targetName(GlslTarget target);
+
+// The file name of the library part.
+inline constexpr const char* kExportedLibraryFile = "illum_lighting.glsl";
+
+// One exported file's text: the header comment (what it is, which illum made it, what to set,
+// where to read more) and the source. For the library part `model` and `stage` are ignored.
+Expected<std::string> exportedSource(const std::vector<ShaderFile>& files, const ExportJob& job,
+                                     ShadingModel model, bool fragment);
+
+// Programs: DIR/<program>.vert and DIR/<program>.frag for each program of kPrograms, complete
+// and self-contained, with no illum-specific #line directives; for vulkan also
+// DIR/<program>.vert.spv and .frag.spv, compiled with glslang. Library: DIR/illum_lighting.glsl.
+// Needs no GL context.
 Status exportShaders(const ExportJob& job, const std::vector<ShaderFile>& files);
 
 }  // namespace illum

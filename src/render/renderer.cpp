@@ -23,19 +23,19 @@ struct Renderer::CompiledProgram {
   std::vector<GLint> lightPosition, lightIntensity;
 
   explicit CompiledProgram(gl::Program linked, int lightSlots) : program(std::move(linked)) {
-    clipFromLocal = program.uniform("clipFromLocal");
-    viewFromLocal = program.uniform("viewFromLocal");
-    normalViewFromLocal = program.uniform("normalViewFromLocal");
-    ambientIntensity = program.uniform("ambientIntensity");
-    baseColor = program.uniform("material.baseColor");
-    kAmbient = program.uniform("material.kAmbient");
-    kDiffuse = program.uniform("material.kDiffuse");
-    kSpecular = program.uniform("material.kSpecular");
-    shininess = program.uniform("material.shininess");
-    normalized = program.uniform("material.normalized");
-    lightCount = program.uniform("lightCount");  // only in a uniform-loop variant
+    clipFromLocal = program.uniform("illumClipFromLocal");
+    viewFromLocal = program.uniform("illumViewFromLocal");
+    normalViewFromLocal = program.uniform("illumNormalViewFromLocal");
+    ambientIntensity = program.uniform("illumAmbientIntensity");
+    baseColor = program.uniform("illumMaterial.baseColor");
+    kAmbient = program.uniform("illumMaterial.kAmbient");
+    kDiffuse = program.uniform("illumMaterial.kDiffuse");
+    kSpecular = program.uniform("illumMaterial.kSpecular");
+    shininess = program.uniform("illumMaterial.shininess");
+    normalized = program.uniform("illumMaterial.normalized");
+    lightCount = program.uniform("illumLightCount");  // only in a uniform-loop variant
     for (int j = 0; j < lightSlots; ++j) {
-      const std::string light = "lights[" + std::to_string(j) + "].";
+      const std::string light = "illumLights[" + std::to_string(j) + "].";
       lightPosition.push_back(program.uniform((light + "position").c_str()));
       lightIntensity.push_back(program.uniform((light + "intensity").c_str()));
     }
@@ -241,7 +241,7 @@ Expected<const Renderer::FlatProgram*> Renderer::flatProgram() {
     if (!source) return source.error();
     auto linked = gl::Program::link("flat", source->vertex, source->fragment);
     if (!linked) return linked.error();
-    const GLint clip = linked->uniform("clipFromLocal"), color = linked->uniform("color");
+    const GLint clip = linked->uniform("illumClipFromLocal"), color = linked->uniform("illumColor");
     flat_ = std::make_unique<FlatProgram>(FlatProgram{std::move(linked.value()), clip, color});
   }
   return flat_.get();

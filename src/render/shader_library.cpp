@@ -5,6 +5,7 @@
 #include "scene/scene.h"
 
 #include <algorithm>
+#include <cctype>
 #include <sstream>
 #include <tuple>
 
@@ -12,6 +13,7 @@ namespace illum {
 namespace {
 
 constexpr const char* kLibraryFile = "lighting.glsl";
+constexpr const char* kEncodingFile = "encoding.glsl";
 
 const ShaderFile* find(const std::vector<ShaderFile>& files, const std::string& name) {
   for (const ShaderFile& file : files)
@@ -20,7 +22,18 @@ const ShaderFile* find(const std::vector<ShaderFile>& files, const std::string& 
 }
 
 std::string header(GlslTarget target) {
-  if (target == GlslTarget::Glsl330) return "#version 330 core\n";
+  switch (target) {
+    case GlslTarget::Glsl330:
+      return "#version 330 core\n";
+    case GlslTarget::Vulkan:
+      return "#version 450\n";
+    case GlslTarget::Three:
+      // three.js puts its own #version 300 es first (glslVersion: THREE.GLSL3); a
+      // RawShaderMaterial gets no precision from it.
+      return "precision highp float;\nprecision highp int;\n";
+    case GlslTarget::Es300:
+      break;
+  }
   // mediump breaks the specular lobe (docs/stability.md F12: 12-39% error at n = 128..512), so
   // everything the lobe is built from is highp.
   return "#version 300 es\nprecision highp float;\nprecision highp int;\n";
@@ -29,16 +42,118 @@ std::string header(GlslTarget target) {
 std::string variantConstants(const ProgramVariant& variant) {
   std::ostringstream out;
   if (variant.uniformLightLoop)
-    out << "uniform int lightCount;\n#define LIGHT_COUNT lightCount\n#define LIGHT_ARRAY_SIZE "
-        << kMaxLights << "\n";
+    out << "uniform int illumLightCount;\n#define ILLUM_LIGHT_COUNT illumLightCount\n"
+        << "#define ILLUM_LIGHT_ARRAY_SIZE " << kMaxLights << "\n";
   else
-    out << "#define LIGHT_COUNT " << variant.lightCount << "\n"
-        << "#define LIGHT_ARRAY_SIZE " << std::max(variant.lightCount, 1) << "\n";
-  out << "#define LOBE " << int(programInfo(variant.model).lobe) << "  // an ILLUM_LOBE_* value\n"
-      << "#define UNIT_NORMAL " << (programInfo(variant.model).unitNormal ? "true" : "false")
-      << "\n"
-      << "#define DOUBLE_SIDED " << (variant.doubleSided ? "true" : "false") << "\n";
+    out << "#define ILLUM_LIGHT_COUNT " << variant.lightCount
+        << "  // point lights, compiled in: the size of illumLights\n";
+  out << "#define ILLUM_LOBE " << int(programInfo(variant.model).lobe)
+      << "  // the specular lobe, an ILLUM_LOBE_* value\n"
+      << "#define ILLUM_UNIT_NORMAL " << (programInfo(variant.model).unitNormal ? "true" : "false")
+      << "  // renormalize the interpolated normal\n"
+      << "#define ILLUM_DOUBLE_SIDED " << (variant.doubleSided ? "true" : "false")
+      << "  // back faces lit with -N\n";
   return out.str();
+}
+
+// The output encoding: linear everywhere but three.js, whose renderer expects the sRGB values
+// its own materials write (outputColorSpace = SRGBColorSpace) and does not encode a
+// ShaderMaterial's or RawShaderMaterial's output itself. A three.js host can override it
+// through the material's `defines`, which three puts before the source.
+std::string outputEncoding(GlslTarget target) {
+  if (target == GlslTarget::Three)
+    return "#ifndef ILLUM_OUTPUT_SRGB\n#define ILLUM_OUTPUT_SRGB 1  // three.js expects sRGB "
+           "output\n"
+           "#endif\n";
+  return "#define ILLUM_OUTPUT_SRGB 0  // 0: write linear values; 1: sRGB-encoded (13)\n";
+}
+
+bool startsWith(std::string_view text, std::string_view prefix) {
+  return text.substr(0, prefix.size()) == prefix;
+}
+
+// The declarations that three.js makes for every mesh, and the illum names they stand for.
+// ShaderMaterial declares them itself (and defines `attribute` as `in`); RawShaderMaterial
+// declares nothing, so the block is compiled only where `attribute` is not a macro.
+constexpr const char* kThreeVertexInterface =
+    R"(// three.js supplies these for every mesh it draws (ShaderMaterial declares them; a
+// RawShaderMaterial, which declares nothing, gets them from here).
+#ifndef attribute
+in vec3 position;             // local (object) space
+in vec3 normal;               // local space, any length
+uniform mat4 modelViewMatrix;   // V * M: local space to view space (eye at the origin)
+uniform mat4 projectionMatrix;  // P: view space to clip space
+uniform mat3 normalMatrix;      // inverse transpose of modelViewMatrix's 3x3
+#endif
+#define illumPosition position
+#define illumNormal normal
+#define illumViewFromLocal modelViewMatrix
+#define illumNormalViewFromLocal normalMatrix
+#define illumClipFromLocal (projectionMatrix * modelViewMatrix)
+)";
+
+// Vulkan has no loose uniforms: every program's uniforms are one std140 block at set 0,
+// binding 0, the same in both stages, whose members keep their GLSL names.
+constexpr const char* kVulkanUniformBlock =
+    R"(// One uniform buffer, std140, at set 0, binding 0, read by both stages. Byte offsets:
+// 0 illumClipFromLocal, 64 illumViewFromLocal, 128 illumNormalViewFromLocal (3 columns of
+// 16 bytes), 176 illumAmbientIntensity, 192 illumMaterial (baseColor 192, kAmbient 204,
+// kDiffuse 208, kSpecular 212, shininess 216, normalized 220 as a 4-byte bool),
+// 224 + 32 j illumLights[j] (position, then intensity at +16).
+layout(std140, set = 0, binding = 0) uniform IllumUniforms {
+  mat4 illumClipFromLocal;        // P * V * M, P in Vulkan's clip space (depth 0..1)
+  mat4 illumViewFromLocal;        // V * M: local space to view space (eye at the origin)
+  mat3 illumNormalViewFromLocal;  // inverse transpose of V * M's 3x3
+  vec3 illumAmbientIntensity;     // I_a, linear RGB
+  IllumMaterial illumMaterial;    // see IllumMaterial
+  IllumPointLight illumLights[ILLUM_LIGHT_ARRAY_SIZE];  // positions in view space
+};
+)";
+
+std::string declaredName(std::string_view line) {
+  const std::size_t end = line.find_first_of("[;");
+  if (end == std::string_view::npos) return {};
+  std::size_t start = end;
+  while (start > 0 &&
+         (std::isalnum(static_cast<unsigned char>(line[start - 1])) || line[start - 1] == '_'))
+    --start;
+  return std::string(line.substr(start, end - start));
+}
+
+// An entry file declares its interface one declaration a line, as GLSL 330 wants it. Other
+// hosts want it otherwise: three.js's own names for the attributes and matrices; Vulkan a
+// uniform block and a location on every stage input and output.
+std::string adaptEntry(const std::string& text, GlslTarget target) {
+  if (target == GlslTarget::Glsl330 || target == GlslTarget::Es300) return text;
+  std::istringstream lines(text);
+  std::string out;
+  bool interfaceWritten = false;
+  int inputs = 0, outputs = 0;
+  for (std::string line; std::getline(lines, line);) {
+    const std::string name = declaredName(line);
+    if (target == GlslTarget::Three) {
+      const bool threeOwns = name == "illumPosition" || name == "illumNormal" ||
+                             name == "illumClipFromLocal" || name == "illumViewFromLocal" ||
+                             name == "illumNormalViewFromLocal";
+      if (threeOwns && (startsWith(line, "layout(location") || startsWith(line, "uniform "))) {
+        if (!interfaceWritten) out += kThreeVertexInterface;
+        interfaceWritten = true;
+        continue;
+      }
+    } else {  // Vulkan
+      if (startsWith(line, "uniform ")) {
+        if (!interfaceWritten) out += kVulkanUniformBlock;
+        interfaceWritten = true;
+        continue;
+      }
+      if (startsWith(line, "in "))
+        line = "layout(location = " + std::to_string(inputs++) + ") " + line;
+      if (startsWith(line, "out "))
+        line = "layout(location = " + std::to_string(outputs++) + ") " + line;
+    }
+    out += line + "\n";
+  }
+  return out;
 }
 
 }  // namespace
@@ -66,22 +181,24 @@ Expected<ProgramSource> assembleProgram(const std::vector<ShaderFile>& files,
                                         bool lineDirectives) {
   const std::string stem(programInfo(variant.model).entryStem);
   const ShaderFile* library = find(files, kLibraryFile);
+  const ShaderFile* encoding = find(files, kEncodingFile);
   const ShaderFile* vertex = find(files, stem + ".vert");
   const ShaderFile* fragment = find(files, stem + ".frag");
   for (auto [file, name] : {std::pair{library, std::string(kLibraryFile)},
+                            {encoding, std::string(kEncodingFile)},
                             {vertex, stem + ".vert"},
                             {fragment, stem + ".frag"}})
     if (file == nullptr) return Error{ErrorKind::FileNotFound, name, "shader file missing"};
 
-  const std::string prefix = header(target) + "// illum " + std::string(nameOf(variant.model)) +
-                             " program. Set LIGHT_COUNT to the number of point lights.\n" +
-                             variantConstants(variant);
-  // Part 1 is lighting.glsl and part 2 the entry file; describeCompileLog maps them back.
+  const std::string prefix = header(target) + variantConstants(variant) + outputEncoding(target);
+  // Part 1 is lighting.glsl, part 3 encoding.glsl and part 2 the entry file;
+  // describeCompileLog maps them back.
   const auto part = [lineDirectives](int index, const std::string& text) {
     return (lineDirectives ? "#line 1 " + std::to_string(index) + "\n" : std::string("\n")) + text;
   };
-  const std::string common = prefix + part(1, library->text);
-  return ProgramSource{common + part(2, vertex->text), common + part(2, fragment->text)};
+  const std::string common = prefix + part(1, library->text) + part(3, encoding->text);
+  return ProgramSource{common + part(2, adaptEntry(vertex->text, target)),
+                       common + part(2, adaptEntry(fragment->text, target))};
 }
 
 Expected<ProgramSource> assembleUtilityProgram(const std::vector<ShaderFile>& files,
@@ -134,8 +251,12 @@ std::string describeCompileLog(const std::string& log, const std::string& stageF
     std::string described;
     if (const auto at = findLocation(line)) {
       const std::string_view part = line.substr(at->begin, at->colon - at->begin);
-      const std::string file = part == "1" ? kLibraryFile : part == "2" ? stageFile : "<prefix>";
-      described = std::string(line.substr(0, at->begin)) + file + std::string(line.substr(at->colon));
+      const std::string file = part == "1"   ? kLibraryFile
+                               : part == "2" ? stageFile
+                               : part == "3" ? kEncodingFile
+                                             : "<prefix>";
+      described =
+          std::string(line.substr(0, at->begin)) + file + std::string(line.substr(at->colon));
     } else {
       // A message without a location ("error: fragment shader lacks `main'") is about the
       // stage's own file.

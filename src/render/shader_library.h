@@ -23,7 +23,10 @@ const std::vector<ShaderFile>& embeddedShaderFiles();
 // The same files read from a folder (hot reload, --shader-dir).
 Expected<std::vector<ShaderFile>> loadShaderFiles(const std::filesystem::path& folder);
 
-enum class GlslTarget { Glsl330, Es300 };
+// Who compiles the sources: desktop GL 3.3 core (illum itself), WebGL2 / GLES 3.0, three.js
+// (ES 3.00 without the #version line, three's attribute and matrix names), or Vulkan (GLSL 450
+// with explicit set, binding and location, for SPIR-V).
+enum class GlslTarget { Glsl330, Es300, Three, Vulkan };
 
 // What a compiled program is specialised on. The light count is compiled in: on llvmpipe a
 // loop bounded by a uniform costs as much as its maximum, whatever the scene holds.
@@ -32,7 +35,7 @@ struct ProgramVariant {
   int lightCount = 1;  // 0..kMaxLights
   bool doubleSided = false;
   // The alternative the light count replaces: arrays of kMaxLights and a loop bounded by the
-  // uniform lightCount. Kept only so the benchmark can show what compiling the count saves.
+  // uniform illumLightCount. Kept only so the benchmark can show what compiling the count saves.
   bool uniformLightLoop = false;
 
   bool operator<(const ProgramVariant& other) const;
@@ -43,9 +46,10 @@ struct ProgramSource {
   std::string fragment;
 };
 
-// Complete sources: version line, precision, the variant's constants, lighting.glsl, then the
-// entry file. With lineDirectives, each part starts with "#line 1 <part>" so a driver's
-// message can be traced back to a file (see describeCompileLog).
+// Complete sources: version line, precision, the variant's constants, lighting.glsl,
+// encoding.glsl, then the entry file, its interface adapted to the target. With lineDirectives,
+// each part starts with "#line 1 <part>" so a driver's message can be traced back to a file (see
+// describeCompileLog).
 Expected<ProgramSource> assembleProgram(const std::vector<ShaderFile>& files,
                                         const ProgramVariant& variant, GlslTarget target,
                                         bool lineDirectives);

@@ -123,7 +123,7 @@ TEST(Faults, ShaderThatDoesNotCompileExitsWithTwoAndItsLine) {
   std::ifstream in(scratch / "shaders" / "per_pixel.frag");
   std::string text{std::istreambuf_iterator<char>(in), {}};
   in.close();
-  const auto at = text.find("vec3 N = UNIT_NORMAL ? shadingNormal(normalView, V)");
+  const auto at = text.find("vec3 N = ILLUM_UNIT_NORMAL ? illumShadingNormal(illumNormalView, V)");
   ASSERT_NE(at, std::string::npos);
   const int line = int(std::count(text.begin(), text.begin() + long(at), '\n')) + 1;
   text.replace(at, 3, "vec4");  // a vec4 from a vec3 function: a type error

@@ -150,12 +150,13 @@ TEST_F(Viewer, HotReloadKeepsTheLastGoodProgramAndRecovers) {
     for (const auto& entry : std::filesystem::directory_iterator(shaders))
       std::filesystem::copy_file(entry.path(), scratch_ / folder / entry.path().filename());
   }
-  // Break lighting.glsl: phongNormalization now returns an undeclared name.
+  // Break lighting.glsl: illumPhongNormalization now returns an undeclared name.
   std::string library = readText(scratch_ / "broken" / "lighting.glsl");
-  const auto at = library.find("return (n + 2.0) / (2.0 * PI);");
+  const std::string body = "return (n + 2.0) / (2.0 * ILLUM_PI);";
+  const auto at = library.find(body);
   ASSERT_NE(at, std::string::npos);
   const int line = int(std::count(library.begin(), library.begin() + long(at), '\n')) + 1;
-  library.replace(at, 30, "return undeclaredName;");
+  library.replace(at, body.size(), "return undeclaredName;");
   writeText(scratch_ / "broken" / "lighting.glsl", library);
 
   const auto result =

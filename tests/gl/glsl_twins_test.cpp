@@ -67,58 +67,59 @@ std::vector<Twin> twins() {
   const auto lobe = [](const Input& in) { return L::Lobe(int(in.d.y)); };
   // The GLSL side of illuminate: the same material and two lights as materialFor/lightsFor.
   const std::string scene =
-      "Material m = Material(vec3(0.8, 0.25, 0.2), 0.1, 0.6, 0.3, d.x, true);\n"
-      "PointLight lights[LIGHT_ARRAY_SIZE] = PointLight[LIGHT_ARRAY_SIZE](\n"
-      "    PointLight(b.xyz * 3.0, vec3(1.0)), PointLight(vec3(-2, 1, 2), vec3(0.5, 0.4, 0.3)));\n";
+      "IllumMaterial m = IllumMaterial(vec3(0.8, 0.25, 0.2), 0.1, 0.6, 0.3, d.x, true);\n"
+      "IllumPointLight lights[ILLUM_LIGHT_ARRAY_SIZE] = IllumPointLight[ILLUM_LIGHT_ARRAY_SIZE](\n"
+      "    IllumPointLight(b.xyz * 3.0, vec3(1.0)), IllumPointLight(vec3(-2, 1, 2), vec3(0.5, 0.4, "
+      "0.3)));\n";
   const auto lights = [](const Input& in) {
     return std::vector<L::PointLight>{{dvec3(in.b) * 3.0, dvec3(1.0)},
                                       {dvec3(-2, 1, 2), dvec3(0.5, 0.4, 0.3)}};
   };
   return {
-      {"ambientTerm", "result.xyz = ambientTerm(a.xyz, d.x * 0.01, c.xyz);",
+      {"illumAmbientTerm", "result.xyz = illumAmbientTerm(a.xyz, d.x * 0.01, c.xyz);",
        [=](const Input& in) { return v3(L::ambientTerm(in.a, in.d.x * 0.01, in.c)); }},
-      {"diffuseTerm", "result.xyz = diffuseTerm(dot(a.xyz, b.xyz), 0.6, c.xyz);",
+      {"illumDiffuseTerm", "result.xyz = illumDiffuseTerm(dot(a.xyz, b.xyz), 0.6, c.xyz);",
        [=](const Input& in) {
          return v3(L::diffuseTerm(glm::dot(dvec3(in.a), dvec3(in.b)), 0.6, in.c));
        }},
-      {"phongNormalization", "result.x = phongNormalization(d.x);",
+      {"illumPhongNormalization", "result.x = illumPhongNormalization(d.x);",
        [=](const Input& in) { return f1(L::phongNormalization(in.d.x)); }},
-      {"blinnNormalization", "result.x = blinnNormalization(d.x);",
+      {"illumBlinnNormalization", "result.x = illumBlinnNormalization(d.x);",
        [=](const Input& in) { return f1(L::blinnNormalization(in.d.x)); }},
-      {"powGuarded", "result.x = powGuarded(dot(b.xyz, c.xyz), d.x);",
+      {"illumPowGuarded", "result.x = illumPowGuarded(dot(b.xyz, c.xyz), d.x);",
        [=](const Input& in) {
          return f1(L::powGuarded(glm::dot(dvec3(in.b), dvec3(in.c)), in.d.x));
        }},
-      {"phongLobe", "result.x = phongLobe(a.xyz, b.xyz, c.xyz, d.x);",
+      {"illumPhongLobe", "result.x = illumPhongLobe(a.xyz, b.xyz, c.xyz, d.x);",
        [=](const Input& in) { return f1(L::phongLobe(in.a, in.b, in.c, in.d.x)); }},
-      {"blinnLobe", "result.x = blinnLobe(a.xyz, b.xyz, c.xyz, d.x);",
+      {"illumBlinnLobe", "result.x = illumBlinnLobe(a.xyz, b.xyz, c.xyz, d.x);",
        [=](const Input& in) { return f1(L::blinnLobe(in.a, in.b, in.c, in.d.x)); }},
-      {"specularLobe",
-       "float factor; result.x = specularLobe(int(d.y), a.xyz, b.xyz, c.xyz, d.x, factor);"
+      {"illumSpecularLobe",
+       "float factor; result.x = illumSpecularLobe(int(d.y), a.xyz, b.xyz, c.xyz, d.x, factor);"
        " result.y = factor;",
        [=](const Input& in) {
          double factor = 0.0;
          const double value = L::specularLobe(lobe(in), in.a, in.b, in.c, in.d.x, factor);
          return dvec4(value, factor, 0, 0);
        }},
-      {"specularTerm",
-       "result.x = specularTerm(a.xyz, b.xyz, c.xyz, d.x, true, int(d.y));"
-       " result.y = specularTerm(a.xyz, b.xyz, c.xyz, d.x, false, int(d.y));",
+      {"illumSpecularTerm",
+       "result.x = illumSpecularTerm(a.xyz, b.xyz, c.xyz, d.x, true, int(d.y));"
+       " result.y = illumSpecularTerm(a.xyz, b.xyz, c.xyz, d.x, false, int(d.y));",
        [=](const Input& in) {
          return dvec4(L::specularTerm(in.a, in.b, in.c, in.d.x, true, lobe(in)),
                       L::specularTerm(in.a, in.b, in.c, in.d.x, false, lobe(in)), 0, 0);
        }},
-      {"safeNormalize", "result.xyz = safeNormalize(a.xyz * d.x, c.xyz);",
+      {"illumSafeNormalize", "result.xyz = illumSafeNormalize(a.xyz * d.x, c.xyz);",
        [=](const Input& in) { return v3(L::safeNormalize(dvec3(in.a) * in.d.x, in.c)); }},
-      {"viewDirection", "result.xyz = viewDirection(b.xyz * d.x);",
+      {"illumViewDirection", "result.xyz = illumViewDirection(b.xyz * d.x);",
        [=](const Input& in) { return v3(L::viewDirection(dvec3(in.b) * in.d.x)); }},
-      {"shadingNormal", "result.xyz = shadingNormal(a.xyz, c.xyz);",
+      {"illumShadingNormal", "result.xyz = illumShadingNormal(a.xyz, c.xyz);",
        [=](const Input& in) { return v3(L::shadingNormal(in.a, in.c)); }},
-      {"illuminate",
-       scene +
-           "vec3 p = vec3(0.2, -0.1, -2.0);\n"
-           "result.xyz = illuminate(m, vec3(1.0), lights, shadingNormal(a.xyz, viewDirection(p)),"
-           " viewDirection(p), p, int(d.y));",
+      {"illumIlluminate",
+       scene + "vec3 p = vec3(0.2, -0.1, -2.0);\n"
+               "result.xyz = illumIlluminate(m, vec3(1.0), lights, illumShadingNormal(a.xyz, "
+               "illumViewDirection(p)),"
+               " illumViewDirection(p), p, int(d.y));",
        [=](const Input& in) {
          const dvec3 p(0.2, -0.1, -2.0);
          const dvec3 V = L::viewDirection(p);
@@ -155,8 +156,8 @@ std::vector<std::string> disagreements(const std::string& library) {
   std::vector<std::string> lines;
   for (const Twin& twin : twins()) {
     const std::string fragment =
-        "#version 330 core\n#define LIGHT_COUNT 2\n#define LIGHT_ARRAY_SIZE 2\n" + library +
-        "\nuniform vec3 inputs[" + std::to_string(4 * count) +
+        "#version 330 core\n#define ILLUM_LIGHT_COUNT 2\n" + library + "\nuniform vec3 inputs[" +
+        std::to_string(4 * count) +
         "];\nlayout(location = 0) out vec4 result;\nvoid main() {\n"
         "  int i = int(gl_FragCoord.x);\n"
         "  vec3 a = inputs[4 * i], b = inputs[4 * i + 1], c = inputs[4 * i + 2], d = inputs[4 * i "
@@ -224,7 +225,8 @@ TEST(GlslTwinsOnTheGl, EveryFunctionAgreesWithItsCppTwinOnEveryInput) {
 
 TEST(GlslTwinsOnTheGl, AnAlteredFunctionIsReportedByNameAndInput) {
   std::string altered = library();
-  const std::string from = "return (n + 2.0) / (2.0 * PI);", to = "return (n + 1.0) / (2.0 * PI);";
+  const std::string from = "return (n + 2.0) / (2.0 * ILLUM_PI);",
+                    to = "return (n + 1.0) / (2.0 * ILLUM_PI);";
   ASSERT_NE(altered.find(from), std::string::npos);
   altered.replace(altered.find(from), from.size(), to);
   const std::vector<std::string> lines = disagreements(altered);
@@ -232,11 +234,11 @@ TEST(GlslTwinsOnTheGl, AnAlteredFunctionIsReportedByNameAndInput) {
   // f_P feeds the Phong lobe's factor: phongNormalization itself, and what uses it.
   for (const std::string& line : lines) {
     const std::string name = line.substr(0, line.find(' '));
-    EXPECT_TRUE(name == "phongNormalization" || name == "specularLobe" || name == "specularTerm" ||
-                name == "illuminate")
+    EXPECT_TRUE(name == "illumPhongNormalization" || name == "illumSpecularLobe" ||
+                name == "illumSpecularTerm" || name == "illumIlluminate")
         << line;
   }
-  EXPECT_EQ(lines.front().rfind("phongNormalization at input 0 (", 0), 0u) << lines.front();
+  EXPECT_EQ(lines.front().rfind("illumPhongNormalization at input 0 (", 0), 0u) << lines.front();
 }
 
 }  // namespace

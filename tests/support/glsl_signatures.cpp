@@ -94,6 +94,16 @@ bool signatureOf(const std::string& chunk, Signature& signature) {
 
 }  // namespace
 
+std::string cppNameOf(const std::string& glslName) {
+  const std::string prefix = "illum";
+  if (glslName.size() <= prefix.size() || glslName.compare(0, prefix.size(), prefix) != 0 ||
+      !std::isupper(static_cast<unsigned char>(glslName[prefix.size()])))
+    return glslName;  // not a library name: reported as having no twin
+  std::string name = glslName.substr(prefix.size());
+  name[0] = char(std::tolower(static_cast<unsigned char>(name[0])));
+  return name;
+}
+
 std::vector<Signature> readSignatures(const std::string& source, int depth) {
   const std::string text = withoutComments(source);
   std::vector<Signature> signatures;
@@ -139,8 +149,8 @@ std::vector<std::string> twinDifferences(const std::string& glsl, const std::str
       {"bool", "bool"},
       {"int", "Lobe"},  // a lobe is an ILLUM_LOBE_* int in GLSL, enum class Lobe in C++
       {"out float", "double&"},
-      {"Material", "const MaterialConstants&"},
-      {"PointLight[]", "const std::vector<PointLight>&"}};
+      {"IllumMaterial", "const MaterialConstants&"},
+      {"IllumPointLight[]", "const std::vector<PointLight>&"}};
   const auto cppType = [](const std::string& glslType) {
     const auto found = kCppTypeOf.find(glslType);
     return found == kCppTypeOf.end() ? "<no C++ type for " + glslType + ">" : found->second;
@@ -169,8 +179,8 @@ std::vector<std::string> twinDifferences(const std::string& glsl, const std::str
   for (const Signature& s : readSignatures(cppHeader, 1)) cpp[s.name] = s;
   std::map<std::string, bool> seen;
   for (const Signature& g : readSignatures(glsl, 0)) {
-    seen[g.name] = true;
-    const auto twin = cpp.find(g.name);
+    seen[cppNameOf(g.name)] = true;
+    const auto twin = cpp.find(cppNameOf(g.name));
     if (twin == cpp.end()) {
       differences.push_back(g.name + ": no C++ twin");
       continue;
@@ -196,7 +206,10 @@ std::vector<std::string> twinDifferences(const std::string& glsl, const std::str
     }
   }
   for (const auto& [name, signature] : cpp)
-    if (!seen.count(name)) differences.push_back(name + ": in C++, not in the GLSL");
+    if (!seen.count(name))
+      differences.push_back(name + ": in C++, not in the GLSL (as illum" +
+                            char(std::toupper(static_cast<unsigned char>(name[0]))) +
+                            name.substr(1) + ")");
   return differences;
 }
 

@@ -12,7 +12,8 @@
 namespace illum::test {
 
 struct Parameter {
-  std::string type;  // "out float", "vec3", "PointLight[]" / "const MaterialConstants&", "dvec3"
+  std::string
+      type;  // "out float", "vec3", "IllumPointLight[]" / "const MaterialConstants&", "dvec3"
   std::string name;
 };
 
@@ -28,6 +29,10 @@ std::vector<Signature> readSignatures(const std::string& source, int depth);
 
 // The GLSL's top-level `const <type> NAME = <literal>;` declarations: name -> literal.
 std::map<std::string, std::string> readGlslConstants(const std::string& source);
+
+// The C++ twin's name of a GLSL library function: the GLSL's global prefix dropped,
+// "illumPhongLobe" -> "phongLobe". The C++ side is in namespace illum::lighting instead.
+std::string cppNameOf(const std::string& glslName);
 
 // What differs between the GLSL library and its C++ twin: one line per difference, empty when
 // they agree. cppConstants holds the C++ value of each GLSL constant, by GLSL name.

@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: MIT
 // The GLSL library and its C++ twin, held to each other without GL: every constant of the
 // embedded lighting.glsl equals its C++ value, and every function exists on both sides with
-// the same parameters in the same order. The negative tests feed the checker altered copies
+// the same parameters in the same order (the GLSL's illum prefix dropped: illumPhongLobe is
+// lighting::phongLobe). The negative tests feed the checker altered copies
 // of the GLSL and assert it reports exactly the alteration.
 #include "glsl_signatures.h"
 #include "lighting/lighting.h"
@@ -29,9 +30,9 @@ std::string cppHeader() {
 
 // Each GLSL constant's C++ twin, by the GLSL's name.
 const std::map<std::string, double> kCppConstants = {
-    {"PI", lighting::kPi},
-    {"MIN_DIRECTION_LENGTH2", lighting::kMinDirectionLength2},
-    {"MIN_HALFWAY_LENGTH2", lighting::kMinHalfwayLength2},
+    {"ILLUM_PI", lighting::kPi},
+    {"ILLUM_MIN_DIRECTION_LENGTH2", lighting::kMinDirectionLength2},
+    {"ILLUM_MIN_HALFWAY_LENGTH2", lighting::kMinHalfwayLength2},
     {"ILLUM_LOBE_PHONG", double(lighting::Lobe::Phong)},
     {"ILLUM_LOBE_BLINN", double(lighting::Lobe::Blinn)}};
 
@@ -61,44 +62,58 @@ TEST(GlslTwins, ReadsParametersWithTheirQualifiersAndArrays) {
       if (s.name == name) return s;
     return test::Signature{};
   };
-  const test::Signature lobe = find("specularLobe");
+  const test::Signature lobe = find("illumSpecularLobe");
   ASSERT_EQ(lobe.parameters.size(), 6u);
   EXPECT_EQ(lobe.parameters[0].type + " " + lobe.parameters[0].name, "int lobe");
   EXPECT_EQ(lobe.parameters[5].type + " " + lobe.parameters[5].name, "out float factor");
-  const test::Signature sum = find("illuminate");
+  const test::Signature sum = find("illumIlluminate");
   ASSERT_EQ(sum.parameters.size(), 7u);
-  EXPECT_EQ(sum.parameters[2].type + " " + sum.parameters[2].name, "PointLight[] lights");
+  EXPECT_EQ(sum.parameters[2].type + " " + sum.parameters[2].name, "IllumPointLight[] lights");
 }
 
 TEST(GlslTwins, AChangedConstantIsReportedByName) {
   const std::string glsl =
-      replacedOnce(embeddedLibrary(), "const float MIN_HALFWAY_LENGTH2 = 1e-6;",
-                   "const float MIN_HALFWAY_LENGTH2 = 1e-5;");
+      replacedOnce(embeddedLibrary(), "const float ILLUM_MIN_HALFWAY_LENGTH2 = 1e-6;",
+                   "const float ILLUM_MIN_HALFWAY_LENGTH2 = 1e-5;");
   EXPECT_EQ(test::twinDifferences(glsl, cppHeader(), kCppConstants),
             std::vector<std::string>{
-                "constant MIN_HALFWAY_LENGTH2: 1e-5 in GLSL, 9.9999999999999995e-07 in C++"});
+                "constant ILLUM_MIN_HALFWAY_LENGTH2: 1e-5 in GLSL, 9.9999999999999995e-07 in C++"});
 }
 
 TEST(GlslTwins, SwappedParametersAreReportedWithTheirPosition) {
   const std::string glsl =
-      replacedOnce(embeddedLibrary(), "float phongLobe(vec3 N, vec3 L, vec3 V, float n)",
-                   "float phongLobe(vec3 N, vec3 V, vec3 L, float n)");
+      replacedOnce(embeddedLibrary(), "float illumPhongLobe(vec3 N, vec3 L, vec3 V, float n)",
+                   "float illumPhongLobe(vec3 N, vec3 V, vec3 L, float n)");
   EXPECT_EQ(test::twinDifferences(glsl, cppHeader(), kCppConstants),
-            (std::vector<std::string>{"phongLobe: parameter 2 is V in GLSL, L in C++",
-                                      "phongLobe: parameter 3 is L in GLSL, V in C++"}));
+            (std::vector<std::string>{"illumPhongLobe: parameter 2 is V in GLSL, L in C++",
+                                      "illumPhongLobe: parameter 3 is L in GLSL, V in C++"}));
 }
 
 TEST(GlslTwins, AChangedTypeAMissingTwinAndANewLobeAreReported) {
-  std::string glsl = replacedOnce(embeddedLibrary(), "float powGuarded(float x, float n)",
-                                  "float powGuarded(float x, int n)");
-  glsl = replacedOnce(glsl, "vec3 safeNormalize(", "vec3 safeNormalise(");
+  std::string glsl = replacedOnce(embeddedLibrary(), "float illumPowGuarded(float x, float n)",
+                                  "float illumPowGuarded(float x, int n)");
+  glsl = replacedOnce(glsl, "vec3 illumSafeNormalize(", "vec3 illumSafeNormalise(");
   glsl = replacedOnce(glsl, "const int ILLUM_LOBE_BLINN = 1;",
                       "const int ILLUM_LOBE_BLINN = 1;\nconst int ILLUM_LOBE_WARD = 2;");
-  EXPECT_EQ(test::twinDifferences(glsl, cppHeader(), kCppConstants),
-            (std::vector<std::string>{"constant ILLUM_LOBE_WARD: no C++ twin",
-                                      "powGuarded: parameter 2 is int n in GLSL, double n in C++",
-                                      "safeNormalise: no C++ twin",
-                                      "safeNormalize: in C++, not in the GLSL"}));
+  EXPECT_EQ(
+      test::twinDifferences(glsl, cppHeader(), kCppConstants),
+      (std::vector<std::string>{"constant ILLUM_LOBE_WARD: no C++ twin",
+                                "illumPowGuarded: parameter 2 is int n in GLSL, double n in C++",
+                                "illumSafeNormalise: no C++ twin",
+                                "safeNormalize: in C++, not in the GLSL (as illumSafeNormalize)"}));
+}
+
+// Every global the library declares carries the prefix, so that it pastes beside host code.
+TEST(GlslTwins, EveryGlobalOfTheLibraryIsPrefixed) {
+  const std::string glsl = embeddedLibrary();
+  for (const auto& signature : test::readSignatures(glsl, 0))
+    EXPECT_EQ(signature.name.rfind("illum", 0), 0u) << signature.name;
+  for (const auto& [name, literal] : test::readGlslConstants(glsl))
+    EXPECT_EQ(name.rfind("ILLUM_", 0), 0u) << name;
+  for (const char* structName : {"struct IllumMaterial {", "struct IllumPointLight {"})
+    EXPECT_NE(glsl.find(structName), std::string::npos) << structName;
+  EXPECT_EQ(test::cppNameOf("illumPhongLobe"), "phongLobe");
+  EXPECT_EQ(test::cppNameOf("illuminate"), "illuminate");  // no prefix: no twin found
 }
 
 }  // namespace

@@ -88,6 +88,15 @@ TEST(Options, ExportShaders) {
   EXPECT_EQ(result->exportShaders.out, "glsl");
   EXPECT_EQ(result->exportShaders.lightCount, 2);
   expectBadOption({"export-shaders", "--target", "hlsl"}, "--target", "unknown target 'hlsl'");
+  auto library = parse({"export-shaders", "--target", "three", "--part", "library"});
+  ASSERT_TRUE(library) << library.error().line();
+  EXPECT_EQ(library->exportShaders.target, GlslTarget::Three);
+  EXPECT_EQ(library->exportShaders.part, ExportPart::Library);
+  auto vulkan = parse({"export-shaders", "--target=vulkan", "--part=programs"});
+  ASSERT_TRUE(vulkan) << vulkan.error().line();
+  EXPECT_EQ(vulkan->exportShaders.target, GlslTarget::Vulkan);
+  EXPECT_EQ(vulkan->exportShaders.part, ExportPart::Programs);
+  expectBadOption({"export-shaders", "--part", "lobes"}, "--part", "unknown part 'lobes'");
   expectBadOption({"export-shaders", "--lights", "17"}, "--lights", "got '17'");
   expectBadOption({"export-shaders", "scene.gltf"}, "scene.gltf", "unexpected argument");
 }

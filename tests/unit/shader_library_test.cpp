@@ -13,9 +13,10 @@ bool contains(const std::string& text, const std::string& part) {
 TEST(ShaderLibrary, EmbedsEveryShaderFile) {
   std::vector<std::string> names;
   for (const ShaderFile& file : embeddedShaderFiles()) names.push_back(file.name);
-  EXPECT_EQ(names, (std::vector<std::string>{"flat.frag", "flat.vert", "lighting.glsl",
-                                             "per_pixel.frag", "per_pixel.vert", "per_vertex.frag",
-                                             "per_vertex.vert", "present.frag", "present.vert"}));
+  EXPECT_EQ(names,
+            (std::vector<std::string>{"encoding.glsl", "flat.frag", "flat.vert", "lighting.glsl",
+                                      "per_pixel.frag", "per_pixel.vert", "per_vertex.frag",
+                                      "per_vertex.vert", "present.frag", "present.vert"}));
 }
 
 TEST(ShaderLibrary, ProgramsDifferInWhereAndWhichLobe) {
@@ -25,14 +26,19 @@ TEST(ShaderLibrary, ProgramsDifferInWhereAndWhichLobe) {
   auto blinn = assembleProgram(files, {ShadingModel::Blinn, 0, true}, GlslTarget::Glsl330, false);
   ASSERT_TRUE(gouraud && blinn);
   EXPECT_EQ(gouraud->vertex.rfind("#version 330 core\n", 0), 0u);
-  EXPECT_TRUE(contains(gouraud->vertex, "#define LIGHT_COUNT 3\n"));
-  EXPECT_TRUE(contains(gouraud->vertex, "#define LOBE 0  // an ILLUM_LOBE_* value\n"));
-  EXPECT_TRUE(contains(gouraud->vertex, "colorFront = illuminate("));
-  EXPECT_TRUE(contains(blinn->fragment, "#define LIGHT_COUNT 0\n#define LIGHT_ARRAY_SIZE 1\n"));
-  EXPECT_TRUE(contains(blinn->fragment, "#define LOBE 1  // an ILLUM_LOBE_* value\n"));
-  EXPECT_TRUE(contains(blinn->fragment, "#define DOUBLE_SIDED true\n"));
-  EXPECT_TRUE(contains(blinn->fragment, "#define UNIT_NORMAL true\n"));
-  EXPECT_TRUE(contains(blinn->fragment, "vec3 N = UNIT_NORMAL ? shadingNormal(normalView, V)"));
+  EXPECT_TRUE(contains(gouraud->vertex, "#define ILLUM_LIGHT_COUNT 3  //"));
+  EXPECT_TRUE(contains(gouraud->vertex, "#define ILLUM_LOBE 0  //"));
+  EXPECT_TRUE(contains(gouraud->vertex, "illumColorFront = illumIlluminate("));
+  EXPECT_TRUE(contains(blinn->fragment, "#define ILLUM_LIGHT_COUNT 0  //"));
+  const std::string prefix = blinn->fragment.substr(0, blinn->fragment.find("// SPDX"));
+  EXPECT_FALSE(contains(prefix, "ILLUM_LIGHT_ARRAY_SIZE"))
+      << "the library derives the array size; one define is the whole contract";
+  EXPECT_TRUE(contains(blinn->fragment, "#define ILLUM_LOBE 1  //"));
+  EXPECT_TRUE(contains(blinn->fragment, "#define ILLUM_DOUBLE_SIDED true  //"));
+  EXPECT_TRUE(contains(blinn->fragment, "#define ILLUM_UNIT_NORMAL true  //"));
+  EXPECT_TRUE(contains(blinn->fragment, "#define ILLUM_OUTPUT_SRGB 0  //"));
+  EXPECT_TRUE(contains(blinn->fragment,
+                       "vec3 N = ILLUM_UNIT_NORMAL ? illumShadingNormal(illumNormalView, V)"));
   EXPECT_FALSE(contains(blinn->fragment, "#line"));
 }
 
@@ -57,10 +63,43 @@ TEST(ShaderLibrary, LineDirectivesMapBackToFiles) {
 
 TEST(ShaderLibrary, MissingFileIsReported) {
   std::vector<ShaderFile> files = embeddedShaderFiles();
-  files.erase(files.begin() + 2);  // lighting.glsl
+  files.erase(files.begin() + 3);  // lighting.glsl
   auto source = assembleProgram(files, {ShadingModel::Phong, 1, false}, GlslTarget::Glsl330, true);
   ASSERT_FALSE(source);
   EXPECT_EQ(source.error().subject, "lighting.glsl");
+}
+
+// The three.js sources use three's names for what three supplies, declared only for a
+// RawShaderMaterial (ShaderMaterial defines `attribute` and declares them itself), and no
+// #version line, which three writes.
+TEST(ShaderLibrary, ThreeSourcesUseThreesNames) {
+  auto three = assembleProgram(embeddedShaderFiles(), {ShadingModel::Gouraud, 2, false},
+                               GlslTarget::Three, false);
+  ASSERT_TRUE(three);
+  EXPECT_EQ(three->vertex.find("\n#version"), std::string::npos);
+  EXPECT_NE(three->vertex.rfind("#version", 0), 0u);
+  EXPECT_TRUE(contains(three->vertex, "#ifndef attribute\nin vec3 position;"));
+  EXPECT_TRUE(
+      contains(three->vertex, "#define illumClipFromLocal (projectionMatrix * modelViewMatrix)"));
+  EXPECT_FALSE(contains(three->vertex, "uniform mat4 illumClipFromLocal;"));
+  EXPECT_FALSE(contains(three->vertex, "in vec3 illumPosition;"));
+  EXPECT_TRUE(contains(three->vertex, "uniform IllumMaterial illumMaterial;"));
+  EXPECT_TRUE(contains(three->fragment, "#ifndef ILLUM_OUTPUT_SRGB\n#define ILLUM_OUTPUT_SRGB 1"));
+}
+
+// Vulkan: one uniform block, and a location on every stage input and output.
+TEST(ShaderLibrary, VulkanSourcesHaveExplicitLayout) {
+  auto vulkan = assembleProgram(embeddedShaderFiles(), {ShadingModel::Phong, 4, false},
+                                GlslTarget::Vulkan, false);
+  ASSERT_TRUE(vulkan);
+  for (const std::string* source : {&vulkan->vertex, &vulkan->fragment}) {
+    EXPECT_EQ(source->rfind("#version 450\n", 0), 0u);
+    EXPECT_TRUE(contains(*source, "layout(std140, set = 0, binding = 0) uniform IllumUniforms {"));
+    EXPECT_FALSE(contains(*source, "\nuniform "));
+  }
+  EXPECT_TRUE(contains(vulkan->vertex, "layout(location = 1) out vec3 illumNormalView;"));
+  EXPECT_TRUE(contains(vulkan->fragment, "layout(location = 1) in vec3 illumNormalView;"));
+  EXPECT_TRUE(contains(vulkan->fragment, "layout(location = 0) out vec4 illumFragColor;"));
 }
 
 }  // namespace
