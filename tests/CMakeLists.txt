@@ -4,6 +4,7 @@
 find_package(GTest REQUIRED)
 find_program(ILLUM_GLSLANG_VALIDATOR glslangValidator REQUIRED)
 find_program(ILLUM_NODE node REQUIRED)
+find_program(ILLUM_SPIRV_VAL spirv-val REQUIRED)  # SPIRV-Tools: the exported SPIR-V is valid
 include(GoogleTest)
 
 add_library(illum_test_support STATIC support/test_support.cpp)
@@ -15,6 +16,7 @@ target_compile_definitions(illum_test_support PUBLIC
   ILLUM_EXECUTABLE="$<TARGET_FILE:illum>"
   ILLUM_TEST_OUTPUT_DIR="${PROJECT_BINARY_DIR}/test-output"
   ILLUM_GLSLANG_VALIDATOR="${ILLUM_GLSLANG_VALIDATOR}"
+  ILLUM_SPIRV_VAL="${ILLUM_SPIRV_VAL}"
   ILLUM_NODE="${ILLUM_NODE}")
 if(OSMESA_FOUND)
   target_compile_definitions(illum_test_support PUBLIC ILLUM_HAVE_OSMESA)
@@ -78,3 +80,43 @@ target_link_libraries(bench_tests PRIVATE illum_test_support GTest::gtest_main i
 add_dependencies(bench_tests illum)
 add_test(NAME bench_tests COMMAND bench_tests)
 set_tests_properties(bench_tests PROPERTIES RUN_SERIAL TRUE TIMEOUT 600)
+
+# The example hosts (examples/): each draws the same scene with illum's exported shaders and
+# is compared with `illum render` of it, within the exact-frame budget on interior pixels.
+# Phong, Blinn and Gouraud, 1 and 4 lights, in four hosts (three.js with both materials).
+add_subdirectory(${PROJECT_SOURCE_DIR}/examples ${CMAKE_CURRENT_BINARY_DIR}/examples)
+add_executable(example_compare examples/example_compare.cpp)
+target_link_libraries(example_compare PRIVATE illum_image illum_warnings)
+set(ILLUM_EXAMPLE_ENVIRONMENT
+  ILLUM_SOURCE_DIR=${PROJECT_SOURCE_DIR}
+  ILLUM_EXECUTABLE=$<TARGET_FILE:illum>
+  ILLUM_WRITE_SCENE=$<TARGET_FILE:write_scene>
+  ILLUM_GL33_HOST=$<TARGET_FILE:gl33_host>
+  ILLUM_VULKAN_HOST=$<TARGET_FILE:vulkan_host>
+  ILLUM_EXAMPLE_COMPARE=$<TARGET_FILE:example_compare>
+  ILLUM_SPIRV_VAL=${ILLUM_SPIRV_VAL}
+  ILLUM_NODE=${ILLUM_NODE}
+  ILLUM_EXAMPLE_OUTPUT=${PROJECT_BINARY_DIR}/test-output/examples)
+foreach(host gl33 vulkan webgl2 three three-shader)
+  foreach(program phong blinn gouraud)
+    foreach(lights 1 4)
+      set(name example_${host}_${program}_${lights})
+      add_test(NAME ${name}
+               COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/examples/run_example.sh ${host} ${program}
+                       ${lights})
+      set_tests_properties(${name} PROPERTIES ENVIRONMENT "${ILLUM_EXAMPLE_ENVIRONMENT}"
+                           TIMEOUT 240 LABELS examples)
+    endforeach()
+  endforeach()
+endforeach()
+# The comparison can fail: a Blinn frame against illum's Phong frame of the same scene is over
+# the budget (the highlights differ), so this test passes only when example_compare says so.
+add_test(NAME example_compare_rejects_another_program
+         COMMAND bash -c "set -e; w=$ILLUM_EXAMPLE_OUTPUT/reject; rm -rf $w; mkdir -p $w; \
+$ILLUM_WRITE_SCENE $w/scene.gltf 1; \
+$ILLUM_EXECUTABLE render $w/scene.gltf --model phong --size 320x240 --out $w/illum 2>/dev/null; \
+$ILLUM_EXECUTABLE export-shaders --lights 1 --out $w/shaders >/dev/null; \
+$ILLUM_GL33_HOST $w/shaders blinn 1 $w/blinn.png; \
+! $ILLUM_EXAMPLE_COMPARE $w/illum/phong-0000.png $w/blinn.png 'blinn against phong'")
+set_tests_properties(example_compare_rejects_another_program PROPERTIES
+                     ENVIRONMENT "${ILLUM_EXAMPLE_ENVIRONMENT}" LABELS examples)

@@ -130,9 +130,9 @@ static inline void normalMatrix(const float m[16], float out[9]) {
               i = m[10];  // rows: (a b c), (d e f), (g h i)
   const float det = a * (e * i - f * h) - b * (d * i - f * g) + c * (d * h - e * g);
   // The transpose of the inverse is the cofactor matrix over det (cof: its rows).
-  const float cof[9] = {(e * i - f * h), -(d * i - f * g), (d * h - e * g),
-                        -(b * i - c * h), (a * i - c * g), -(a * h - b * g),
-                        (b * f - c * e), -(a * f - c * d), (a * e - b * d)};
+  const float cof[9] = {(e * i - f * h),  -(d * i - f * g), (d * h - e * g),
+                        -(b * i - c * h), (a * i - c * g),  -(a * h - b * g),
+                        (b * f - c * e),  -(a * f - c * d), (a * e - b * d)};
   for (int row = 0; row < 3; ++row)
     for (int col = 0; col < 3; ++col) out[col * 3 + row] = cof[row * 3 + col] / det;
 }

@@ -74,12 +74,15 @@ int main(int argc, char** argv) {
   EGLint configs = 0;
   eglChooseConfig(display, configAttributes, &config, 1, &configs);
   eglBindAPI(EGL_OPENGL_API);
-  const EGLint contextAttributes[] = {EGL_CONTEXT_MAJOR_VERSION, 3, EGL_CONTEXT_MINOR_VERSION, 3,
+  const EGLint contextAttributes[] = {EGL_CONTEXT_MAJOR_VERSION,
+                                      3,
+                                      EGL_CONTEXT_MINOR_VERSION,
+                                      3,
                                       EGL_CONTEXT_OPENGL_PROFILE_MASK,
-                                      EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT, EGL_NONE};
-  EGLContext context =
-      eglCreateContext(display, configs ? config : EGL_NO_CONFIG_KHR, EGL_NO_CONTEXT,
-                       contextAttributes);
+                                      EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
+                                      EGL_NONE};
+  EGLContext context = eglCreateContext(display, configs ? config : EGL_NO_CONFIG_KHR,
+                                        EGL_NO_CONTEXT, contextAttributes);
   if (context == EGL_NO_CONTEXT ||
       !eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, context)) {
     fprintf(stderr, "gl33_host: no OpenGL 3.3 core context\n");

@@ -1,0 +1,61 @@
+#!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
+# One example host against illum, as CTest runs it:
+#   run_example.sh HOST PROGRAM LIGHTS
+# HOST is gl33, vulkan, webgl2, three (RawShaderMaterial) or three-shader (ShaderMaterial).
+# It writes the scene (examples/common/write_scene), renders it with `illum render`, exports
+# the host's shaders with `illum export-shaders`, runs the host, and compares the two frames
+# with example_compare. The tools come from the environment CTest sets (tests/CMakeLists.txt).
+set -euo pipefail
+host=$1 program=$2 lights=$3
+work=$ILLUM_EXAMPLE_OUTPUT/$host-$program-$lights
+rm -rf "$work"
+mkdir -p "$work"
+"$ILLUM_WRITE_SCENE" "$work/scene.gltf" "$lights"
+
+srgb=()
+case $host in
+  gl33) target=glsl330 ;;
+  vulkan) target=vulkan ;;
+  webgl2) target=es300 ;;
+  three | three-shader) target=three srgb=(--srgb) ;;  # three expects sRGB: see the README
+  *) echo "run_example.sh: unknown host $host" >&2; exit 2 ;;
+esac
+"$ILLUM_EXECUTABLE" render "$work/scene.gltf" --model "$program" --size 320x240 "${srgb[@]}" \
+  --out "$work/illum" 2>"$work/illum.log" || { cat "$work/illum.log" >&2; exit 1; }
+"$ILLUM_EXECUTABLE" export-shaders --target "$target" --lights "$lights" --out "$work/shaders" \
+  >/dev/null
+
+frame=$work/$host.png
+case $host in
+  gl33) timeout 60 "$ILLUM_GL33_HOST" "$work/shaders" "$program" "$lights" "$frame" ;;
+  vulkan)
+    for stage in vert frag; do  # the SPIR-V is valid for Vulkan 1.0 before any driver sees it
+      "$ILLUM_SPIRV_VAL" --target-env vulkan1.0 "$work/shaders/$program.$stage.spv"
+    done
+    timeout 60 "$ILLUM_VULKAN_HOST" "$work/shaders" "$program" "$lights" "$frame" ;;
+  *)
+    # The browser pages are served from a folder holding the examples, the scene and the
+    # shaders, as a user would lay them out.
+    www=$work/www
+    mkdir -p "$www/examples"
+    cp -r "$ILLUM_SOURCE_DIR/examples/common" "$www/examples/"
+    page=webgl2 material=raw
+    [[ $host == webgl2 ]] || page=three
+    [[ $host != three-shader ]] || material=shader
+    mkdir -p "$www/examples/$page"
+    cp "$ILLUM_SOURCE_DIR/examples/$page/index.html" "$www/examples/$page/"
+    if [[ $page == three ]]; then  # three.js as npm ci installed it, not copied
+      [[ -d $ILLUM_SOURCE_DIR/examples/three/node_modules/three ]] || {
+        echo "run_example.sh: examples/three/node_modules is missing: run scripts/setup --tests" >&2
+        exit 1
+      }
+      ln -s "$ILLUM_SOURCE_DIR/examples/three/node_modules" "$www/examples/three/node_modules"
+    fi
+    mv "$work/shaders" "$www/shaders"
+    cp "$work/scene.gltf" "$www/scene.gltf"
+    query="scene=/scene.gltf&shaders=/shaders/&program=$program&size=320x240&ui=0&material=$material"
+    timeout 150 "$ILLUM_NODE" "$ILLUM_SOURCE_DIR/tests/browser/render_page.mjs" --root "$www" \
+      --page "examples/$page/index.html?$query" --out "$frame" --timeout 90 ;;
+esac
+"$ILLUM_EXAMPLE_COMPARE" "$work/illum/$program-0000.png" "$frame" "$host $program, $lights light(s)"
