@@ -65,10 +65,13 @@ std::string inputsToSet(GlslTarget target, Evaluation evaluation, bool fragment,
 std::string banner(const ExportJob& job, const std::string& what, const std::string& set) {
   std::ostringstream out;
   out << "// " << what << "\n"
-      << "// For " << hostName(job.target) << ". Made by illum " << ILLUM_VERSION
-      << " (illum export-shaders --target " << targetName(job.target)
-      << (job.part == ExportPart::Library ? " --part library" : "") << " --lights "
-      << job.lightCount << ").\n"
+      << "// For "
+      << (job.part == ExportPart::Library
+              ? "any GLSL 330, ES 300 or 450 shader, three.js chunks included"
+              : hostName(job.target))
+      << ". Made by illum " << ILLUM_VERSION << " (illum export-shaders --target "
+      << targetName(job.target) << (job.part == ExportPart::Library ? " --part library" : "")
+      << " --lights " << job.lightCount << ").\n"
       << "// Set: " << set << ".\n"
       << "// "
       << (job.part == ExportPart::Library
@@ -77,7 +80,9 @@ std::string banner(const ExportJob& job, const std::string& what, const std::str
               ? "Output: sRGB-encoded RGB (ILLUM_OUTPUT_SRGB 1), as three.js expects."
               : "Output: linear RGB (ILLUM_OUTPUT_SRGB 0), clamped by the framebuffer.")
       << "\n// Read illum's README.md, \"Use the shaders in your app\" ("
-      << readmeSection(job.target) << ").\n";
+      << (job.part == ExportPart::Library ? "#use-the-shaders-in-your-app"
+                                          : readmeSection(job.target))
+      << ").\n";
   return out.str();
 }
 
