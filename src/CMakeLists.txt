@@ -105,6 +105,7 @@ add_library(illum_render STATIC
   render/golden_check.cpp
   render/phase_timings.cpp
   render/export_shaders.cpp
+  render/export_spirv.cpp
   render/presenter.cpp
   ${ILLUM_EMBEDDED_SHADERS})
 target_link_libraries(illum_render PUBLIC illum_gl illum_scene illum_image PRIVATE illum_warnings)
@@ -143,3 +144,11 @@ target_link_libraries(illum_viewer PUBLIC illum_choice
 add_library(illum_core INTERFACE)
 target_link_libraries(illum_core INTERFACE illum_batch illum_bench illum_viewer)
 target_compile_definitions(illum_base PUBLIC ILLUM_VERSION="${PROJECT_VERSION}")
+# `export-shaders --target vulkan` compiles SPIR-V with Khronos' glslang library (Debian's
+# glslang-dev, static); without it that target reports that it is missing.
+find_package(glslang CONFIG QUIET)
+if(TARGET glslang::glslang AND TARGET glslang::SPIRV)
+  target_compile_definitions(illum_render PRIVATE ILLUM_HAVE_GLSLANG)
+  target_link_libraries(illum_render PRIVATE glslang::glslang glslang::SPIRV
+                        glslang::glslang-default-resource-limits)
+endif()
