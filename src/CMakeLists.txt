@@ -151,4 +151,10 @@ if(TARGET glslang::glslang AND TARGET glslang::SPIRV)
   target_compile_definitions(illum_render PRIVATE ILLUM_HAVE_GLSLANG)
   target_link_libraries(illum_render PRIVATE glslang::glslang glslang::SPIRV
                         glslang::glslang-default-resource-limits)
+  # Debian builds glslang without RTTI, so UBSan's vptr check (which needs the typeinfo of
+  # glslang's classes) cannot be linked in the file that uses them.
+  if(ILLUM_SANITIZE OR ILLUM_FUZZ)
+    set_source_files_properties(render/export_spirv.cpp PROPERTIES COMPILE_OPTIONS
+                                -fno-sanitize=vptr)
+  endif()
 endif()
