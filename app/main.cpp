@@ -120,7 +120,7 @@ int run(const std::vector<std::string>& arguments) {
   if (!commandLine) return fail(commandLine.error());
   switch (commandLine->command) {
     case CommandLine::Command::Help:
-      std::fputs(commandLine->compareHelp ? compareUsageText() : usageText(), stdout);
+      std::fputs(usageFor(commandLine->helpTopic).c_str(), stdout);
       return 0;
     case CommandLine::Command::Version:
       std::printf("illum %s\n", ILLUM_VERSION);

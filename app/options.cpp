@@ -78,7 +78,7 @@ Status parseViewOption(const std::string& option, ArgumentCursor& cursor, Viewer
     return success();
   }
   if (option != "--size" && option != "--shader-dir" && option != "--screenshot" &&
-      option != "--exit-after-frames" && option != "--actions")
+      option != "--exit-after-frames" && option != "--actions" && option != "--ui-scale")
     return badOption(option, "unknown option for 'illum view'");
   auto value = cursor.value(option);
   if (!value) return value.error();
@@ -100,8 +100,16 @@ Status parseViewOption(const std::string& option, ArgumentCursor& cursor, Viewer
       return badOption(option, "expected a whole number from 1 to " + std::to_string(kMaxFrames) +
                                    ", got '" + text + "'");
     viewer.exitAfterFrames = *frames;
-  } else {  // --actions
-    viewer.actions = text;
+  } else if (option == "--ui-scale") {
+    char* end = nullptr;
+    const double scale = std::strtod(text.c_str(), &end);
+    if (text.empty() || *end != '\0' || !(scale >= 0.5 && scale <= 3.0))
+      return badOption(option, "expected a scale from 0.5 to 3, got '" + text + "'");
+    viewer.uiScale = float(scale);
+  } else {  // --actions: parsed whole now, so a typo fails before the window opens
+    auto actions = parseActions(text);
+    if (!actions) return actions.error();
+    viewer.actions = std::move(actions.value());
   }
   return success();
 }
@@ -131,6 +139,14 @@ Status parseRenderOption(const std::string& option, ArgumentCursor& cursor, Rend
     if (!std::filesystem::is_directory(*value))
       return badOption(option, "'" + *value + "' is not a folder");
     render.shaderDir = *value;
+    return success();
+  }
+  if (option == "--video") {
+    auto value = cursor.value(option);
+    if (!value) return value.error();
+    if (std::filesystem::path(*value).extension() != ".mp4")
+      return badOption(option, "expected a file name ending in .mp4, got '" + *value + "'");
+    render.video = *value;
     return success();
   }
   if (option != "--model" && option != "--size" && option != "--frames" && option != "--out" &&
@@ -302,6 +318,7 @@ Expected<CommandLine> parseCommandLine(const std::vector<std::string>& arguments
     const std::string argument = cursor.next();
     if (argument == "--help" || argument == "-h") {
       result.compareHelp = result.command == CommandLine::Command::Compare;
+      result.helpTopic = result.command;  // each command's own options
       result.command = CommandLine::Command::Help;
       return result;
     }
@@ -381,15 +398,17 @@ render options:
   --max-error E    render only with the cheapest program (and tessellation of the
                    built-in scene) whose RMSE stays within 255 E levels and whose
                    highlight loss stays within E, as measured on this machine
+  --video F.mp4    write the frames as one H.264 MP4 instead of PNGs (needs ffmpeg)
 
 view options:
   --size WxH       window size                                   (1280x720)
   --shader-dir DIR rebuild the programs when DIR's shaders change (and on Ctrl+R)
   --screenshot F   write the window to F after --exit-after-frames frames, then exit
   --exit-after-frames N                                          (3 with --screenshot)
-  --actions "..."  scripted input: key 2; wait 3; set k_specular 0.8; add-light;
-                   panel off; reload [DIR]; save FILE; screenshot FILE; quit
-  --no-panel       start with the panel hidden (H toggles it)
+  --actions "..."  scripted input, e.g. "key 2; wait 3; screenshot a.png; quit"
+                   (every action and key: illum view --help)
+  --ui-scale S     the panel's presentation scale, 0.5 to 3         (1)
+  --no-panel       start with the panel hidden (H cycles it)
 
 export-shaders options:
   --target T       glsl330 or es300                              (glsl330)
@@ -399,6 +418,7 @@ export-shaders options:
 programs (--model, export-shaders, bench, the viewer's number keys in this order):
 )";
 const char* const kUsageAfterPrograms = R"(
+Each command's own options: illum view --help, illum render --help, and so on.
 SCENE is a glTF 2.0 file (.gltf or .glb). Exit codes: 0 success, 1 runtime failure,
 2 bad input (one line: "illum: error: <file or option>: <what>"), 128 + the signal when
 SIGINT or SIGTERM stopped a render at a frame boundary.

@@ -42,6 +42,9 @@ struct CommandLine {
   BenchJob bench;
   CompareJob compare;
   bool compareHelp = false;  // `illum compare --help`: compareUsageText() instead of usageText()
+  // With Help: the command whose --help was asked (View also for a bare `illum --help`,
+  // which prints the general usage; see usageFor).
+  Command helpTopic = Command::Help;
 };
 
 // Never prints or exits; a bad argument comes back as a BadOption Error naming it.
@@ -52,5 +55,7 @@ Expected<std::pair<int, int>> parseSize(const std::string& text);
 
 const char* usageText();
 const char* compareUsageText();
+// `illum <command> --help`: that command's options (the general usage for Help).
+std::string usageFor(CommandLine::Command command);
 
 }  // namespace illum

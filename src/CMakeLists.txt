@@ -52,7 +52,8 @@ else()
 endif()
 
 add_library(illum_reference STATIC
-  reference/reference_renderer.cpp)
+  reference/reference_renderer.cpp
+  reference/probe.cpp)
 target_link_libraries(illum_reference PUBLIC illum_scene PRIVATE illum_warnings)
 
 # The shaders, embedded in the binary; editing one re-embeds it.
@@ -81,16 +82,28 @@ add_library(illum_core STATIC
   render/renderer.cpp
   render/render_job.cpp
   render/export_shaders.cpp
+  render/video_writer.cpp
   headless/headless.cpp
   headless/egl_context.cpp
   headless/egl_device.cpp
   headless/egl_surfaceless.cpp
   headless/osmesa.cpp
-  viewer/viewer.cpp
+  viewer/actions.cpp
+  viewer/keys.cpp
+  viewer/viewer_app.cpp
+  viewer/input.cpp
+  viewer/scripted.cpp
+  viewer/passes.cpp
+  viewer/overlay.cpp
+  viewer/window.cpp
   viewer/orbit_camera.cpp
   viewer/panes.cpp
   ui/settings.cpp
   ui/panel.cpp
+  ui/panel_tabs.cpp
+  ui/lobe_plot.cpp
+  ui/label_fit.cpp
+  ui/ui_scale.cpp
   render/presenter.cpp
   bench/bench.cpp
   bench/exact_sphere.cpp
@@ -100,7 +113,7 @@ add_library(illum_core STATIC
   bench/fixed_function.cpp
   ${ILLUM_EMBEDDED_SHADERS})
 target_link_libraries(illum_core
-  PUBLIC illum_scene illum_image
+  PUBLIC illum_scene illum_image illum_reference
   PRIVATE PkgConfig::EGL PkgConfig::LIBDEFLATE PkgConfig::GLFW illum_imgui_backends
           illum_warnings)
 target_compile_definitions(illum_core PUBLIC ILLUM_VERSION="${PROJECT_VERSION}")

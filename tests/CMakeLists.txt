@@ -34,10 +34,13 @@ add_executable(unit_tests
   unit/model_choice_test.cpp
   unit/settings_test.cpp
   unit/panes_test.cpp
+  unit/actions_test.cpp
+  unit/panel_fit_test.cpp
+  unit/probe_test.cpp
   unit/glsl_twins_test.cpp
   support/glsl_signatures.cpp)
 target_link_libraries(unit_tests PRIVATE illum_cli illum_reference illum_test_support
-                      GTest::gtest_main illum_warnings)
+                      GTest::gtest_main PkgConfig::IMGUI illum_warnings)
 gtest_discover_tests(unit_tests DISCOVERY_TIMEOUT 30)
 
 add_executable(gl_tests
@@ -60,6 +63,7 @@ add_executable(cli_tests
   cli/export_shaders_test.cpp
   cli/scenes_test.cpp
   cli/viewer_test.cpp
+  cli/viewer_lesson_test.cpp
   cli/faults_test.cpp
   cli/compare_test.cpp
   cli/hostile_environment_test.cpp)

@@ -13,22 +13,6 @@ namespace {
 
 using glm::dvec3;
 
-// One draw's vertices in view space, with what each program needs per vertex.
-struct ViewSpaceDraw {
-  std::vector<dvec3> positions;
-  std::vector<dvec3> normals;      // unit, as the vertex stage leaves them
-  std::vector<dvec3> colorsFront;  // per-vertex lighting (Gouraud)
-  std::vector<dvec3> colorsBack;   // the same lit with -N (double-sided)
-};
-
-struct Hit {
-  double t = std::numeric_limits<double>::infinity();
-  int draw = -1;
-  std::size_t triangle = 0;
-  double u = 0.0, v = 0.0;  // barycentric weights of the triangle's second and third vertex
-  bool front = true;
-};
-
 // Moller-Trumbore; returns t along origin + t direction, or nothing.
 bool intersect(dvec3 origin, dvec3 direction, dvec3 a, dvec3 b, dvec3 c, double& t, double& u,
                double& v) {
@@ -53,77 +37,85 @@ std::uint8_t toByte(double value) {
   return std::uint8_t(std::lround(255.0 * std::clamp(value, 0.0, 1.0)));
 }
 
-Frame render(const Scene& scene, const Camera& camera, ShadingModel model, int width, int height) {
-  const ProgramInfo& program = programInfo(model);
-  const lighting::Lobe lobe = program.lobe;
+ViewSpace toViewSpace(const Scene& scene, const Camera& camera, ShadingModel model, int width,
+                      int height) {
+  const lighting::Lobe lobe = programInfo(model).lobe;
+  ViewSpace out;
   const glm::dmat4 view = viewFromWorld(camera);
-  const glm::dmat4 projection = clipFromView(camera, double(width) / height);
-  const glm::dmat4 unproject = glm::inverse(projection);
-
-  std::vector<lighting::PointLight> lights;
+  out.projection = clipFromView(camera, double(width) / height);
+  out.unproject = glm::inverse(out.projection);
+  out.perspective = camera.projection == Camera::Projection::Perspective;
+  out.width = width;
+  out.height = height;
   for (const Light& light : scene.lights)
-    lights.push_back({dvec3(view * glm::dvec4(light.positionWorld, 1.0)), light.radiance()});
+    out.lights.push_back({dvec3(view * glm::dvec4(light.positionWorld, 1.0)), light.radiance()});
 
-  std::vector<ViewSpaceDraw> draws;
   for (const Draw& draw : scene.draws) {
     const Mesh& mesh = scene.meshes[draw.mesh];
     const Material& material = scene.materials[draw.material];
     const glm::dmat4 viewFromLocal = view * draw.worldFromLocal;
     const glm::dmat3 normalMatrix = glm::transpose(glm::inverse(glm::dmat3(viewFromLocal)));
-    ViewSpaceDraw out;
+    ViewSpaceDraw drawn;
     for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
       const dvec3 position(viewFromLocal * glm::dvec4(dvec3(mesh.positions[i]), 1.0));
       const dvec3 V = lighting::viewDirection(position);
       const dvec3 N = lighting::shadingNormal(normalMatrix * dvec3(mesh.normals[i]), V);
-      out.positions.push_back(position);
-      out.normals.push_back(N);
+      drawn.positions.push_back(position);
+      drawn.normals.push_back(N);
       if (isPerVertex(model)) {
-        out.colorsFront.push_back(
-            lighting::illuminate(material.constants, scene.ambient, lights, N, V, position, lobe));
-        out.colorsBack.push_back(
-            lighting::illuminate(material.constants, scene.ambient, lights, -N, V, position, lobe));
+        drawn.colorsFront.push_back(lighting::illuminate(material.constants, scene.ambient,
+                                                         out.lights, N, V, position, lobe));
+        drawn.colorsBack.push_back(lighting::illuminate(material.constants, scene.ambient,
+                                                        out.lights, -N, V, position, lobe));
       }
     }
-    draws.push_back(std::move(out));
+    out.draws.push_back(std::move(drawn));
   }
+  return out;
+}
 
+std::vector<Hit> castRays(const Scene& scene, const ViewSpace& space, int left, int top, int right,
+                          int bottom) {
+  const int width = space.width, height = space.height;
+  const int regionWidth = right - left + 1;
   // Rays through pixel centres: from the near plane (NDC z = -1) towards NDC z = 0, which
   // serves perspective, infinite perspective and orthographic cameras alike.
-  std::vector<dvec3> origins(std::size_t(width) * height), directions(origins.size());
-  for (int y = 0; y < height; ++y) {
-    for (int x = 0; x < width; ++x) {
+  std::vector<dvec3> origins(std::size_t(regionWidth) * (bottom - top + 1)),
+      directions(origins.size());
+  for (int y = top; y <= bottom; ++y) {
+    for (int x = left; x <= right; ++x) {
       const double ndcX = (x + 0.5) / width * 2.0 - 1.0;
       const double ndcY = 1.0 - (y + 0.5) / height * 2.0;  // row 0 is the top
-      const glm::dvec4 nearPoint = unproject * glm::dvec4(ndcX, ndcY, -1.0, 1.0);
-      const glm::dvec4 midPoint = unproject * glm::dvec4(ndcX, ndcY, 0.0, 1.0);
+      const glm::dvec4 nearPoint = space.unproject * glm::dvec4(ndcX, ndcY, -1.0, 1.0);
+      const glm::dvec4 midPoint = space.unproject * glm::dvec4(ndcX, ndcY, 0.0, 1.0);
       const dvec3 origin = dvec3(nearPoint) / nearPoint.w;
-      origins[std::size_t(y) * width + x] = origin;
-      directions[std::size_t(y) * width + x] = dvec3(midPoint) / midPoint.w - origin;
+      const std::size_t i = std::size_t(y - top) * regionWidth + (x - left);
+      origins[i] = origin;
+      directions[i] = dvec3(midPoint) / midPoint.w - origin;
     }
   }
 
   // Each triangle visits only the pixels its screen rectangle covers, and keeps the nearest
   // hit: the same result as testing every pixel against every triangle, much faster.
   std::vector<Hit> hits(origins.size());
-  const bool perspective = camera.projection == Camera::Projection::Perspective;
-  for (std::size_t d = 0; d < draws.size(); ++d) {
+  for (std::size_t d = 0; d < space.draws.size(); ++d) {
     const Mesh& mesh = scene.meshes[scene.draws[d].mesh];
     const bool doubleSided = scene.materials[scene.draws[d].material].doubleSided;
-    const std::vector<dvec3>& p = draws[d].positions;
+    const std::vector<dvec3>& p = space.draws[d].positions;
     for (std::size_t tri = 0; tri * 3 + 2 < mesh.indices.size(); ++tri) {
       const dvec3 a = p[mesh.indices[3 * tri]], b = p[mesh.indices[3 * tri + 1]],
                   c = p[mesh.indices[3 * tri + 2]];
       // OpenGL decides facing by winding in window space; for a triangle in front of the
       // eye that is the side of its plane the eye is on.
       const dvec3 faceNormal = glm::cross(b - a, c - a);
-      const bool front = perspective ? glm::dot(faceNormal, -a) > 0.0 : faceNormal.z > 0.0;
+      const bool front = space.perspective ? glm::dot(faceNormal, -a) > 0.0 : faceNormal.z > 0.0;
       if (!front && !doubleSided) continue;
 
-      int x0 = 0, x1 = width - 1, y0 = 0, y1 = height - 1;
+      int x0 = left, x1 = right, y0 = top, y1 = bottom;
       bool inFront = true;
       double minX = 1e300, maxX = -1e300, minY = 1e300, maxY = -1e300;
       for (const dvec3& vertex : {a, b, c}) {
-        const glm::dvec4 clip = projection * glm::dvec4(vertex, 1.0);
+        const glm::dvec4 clip = space.projection * glm::dvec4(vertex, 1.0);
         if (clip.w <= 0.0) inFront = false;
         const double sx = (clip.x / clip.w * 0.5 + 0.5) * width;
         const double sy = (0.5 - clip.y / clip.w * 0.5) * height;
@@ -136,7 +128,7 @@ Frame render(const Scene& scene, const Camera& camera, ShadingModel model, int w
       }
       for (int y = y0; y <= y1; ++y) {
         for (int x = x0; x <= x1; ++x) {
-          const std::size_t i = std::size_t(y) * width + x;
+          const std::size_t i = std::size_t(y - top) * regionWidth + (x - left);
           double t, u, v;
           if (intersect(origins[i], directions[i], a, b, c, t, u, v) && t < hits[i].t)
             hits[i] = {t, int(d), tri, u, v, front};
@@ -144,6 +136,14 @@ Frame render(const Scene& scene, const Camera& camera, ShadingModel model, int w
       }
     }
   }
+  return hits;
+}
+
+Frame render(const Scene& scene, const Camera& camera, ShadingModel model, int width, int height) {
+  const ProgramInfo& program = programInfo(model);
+  const lighting::Lobe lobe = program.lobe;
+  const ViewSpace space = toViewSpace(scene, camera, model, width, height);
+  const std::vector<Hit> hits = castRays(scene, space, 0, 0, width - 1, height - 1);
 
   Frame frame;
   frame.width = width;
@@ -153,7 +153,7 @@ Frame render(const Scene& scene, const Camera& camera, ShadingModel model, int w
   for (std::size_t i = 0; i < hits.size(); ++i) {
     const Hit& hit = hits[i];
     if (hit.draw < 0) continue;
-    const ViewSpaceDraw& draw = draws[hit.draw];
+    const ViewSpaceDraw& draw = space.draws[hit.draw];
     const Mesh& mesh = scene.meshes[scene.draws[hit.draw].mesh];
     const std::uint32_t* corner = &mesh.indices[3 * hit.triangle];
     const double w0 = 1.0 - hit.u - hit.v;
@@ -171,8 +171,8 @@ Frame render(const Scene& scene, const Camera& camera, ShadingModel model, int w
       dvec3 N = program.unitNormal ? lighting::shadingNormal(interpolated, V) : interpolated;
       if (!hit.front) N = -N;
       const Material& material = scene.materials[scene.draws[hit.draw].material];
-      frame.color[i] =
-          lighting::illuminate(material.constants, scene.ambient, lights, N, V, position, lobe);
+      frame.color[i] = lighting::illuminate(material.constants, scene.ambient, space.lights, N, V,
+                                            position, lobe);
     }
   }
   return frame;

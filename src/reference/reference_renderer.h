@@ -6,10 +6,14 @@
 // It is the exact answer for what each program should draw, pixel by pixel.
 #pragma once
 
+#include "lighting/lighting.h"
 #include "lighting/shading_model.h"
 #include "scene/scene.h"
 
+#include <glm/mat4x4.hpp>
+
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 namespace illum::reference {
@@ -22,6 +26,41 @@ struct Frame {
 
   std::size_t index(int x, int y) const { return std::size_t(y) * width + x; }
 };
+
+// The pieces render() is made of, shared with the viewer's pixel probe (probe.h), so the
+// probe's numbers are the reference's own.
+
+// One draw's vertices in view space, with what each program needs per vertex.
+struct ViewSpaceDraw {
+  std::vector<glm::dvec3> positions;
+  std::vector<glm::dvec3> normals;      // unit, as the vertex stage leaves them
+  std::vector<glm::dvec3> colorsFront;  // per-vertex lighting (Gouraud)
+  std::vector<glm::dvec3> colorsBack;   // the same lit with -N (double-sided)
+};
+
+struct ViewSpace {
+  std::vector<ViewSpaceDraw> draws;
+  std::vector<lighting::PointLight> lights;
+  glm::dmat4 projection{1.0}, unproject{1.0};
+  bool perspective = true;
+  int width = 0, height = 0;
+};
+
+// What a pixel's ray hits first.
+struct Hit {
+  double t = std::numeric_limits<double>::infinity();
+  int draw = -1;
+  std::size_t triangle = 0;
+  double u = 0.0, v = 0.0;  // barycentric weights of the triangle's second and third vertex
+  bool front = true;
+};
+
+ViewSpace toViewSpace(const Scene& scene, const Camera& camera, ShadingModel model, int width,
+                      int height);
+
+// The hits of the pixels from (left, top) to (right, bottom) inclusive, row by row.
+std::vector<Hit> castRays(const Scene& scene, const ViewSpace& space, int left, int top, int right,
+                          int bottom);
 
 Frame render(const Scene& scene, const Camera& camera, ShadingModel model, int width, int height);
 

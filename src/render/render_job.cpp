@@ -5,6 +5,7 @@
 #include "gl/render_target.h"
 #include "image/png.h"
 #include "render/renderer.h"
+#include "render/video_writer.h"
 
 #include <cstdio>
 #include <utility>
@@ -30,7 +31,8 @@ Status runRenderJob(const RenderJob& job, const Scene& scene,
   // Refused before the driver is asked: llvmpipe aborts rather than report a failed
   // allocation. Per pixel: colour, depth, the readback, its flipped copy and the PNG's rows.
   constexpr std::uint64_t kBytesPerPixel = 24;
-  const std::uint64_t needed = std::uint64_t(job.width) * std::uint64_t(job.height) * kBytesPerPixel;
+  const std::uint64_t needed =
+      std::uint64_t(job.width) * std::uint64_t(job.height) * kBytesPerPixel;
   if (const auto allocatable = allocatableBytes(); allocatable && needed > *allocatable)
     return Error{ErrorKind::OutOfMemory, "--size",
                  std::to_string(job.width) + "x" + std::to_string(job.height) + " needs about " +
@@ -49,6 +51,12 @@ Status runRenderJob(const RenderJob& job, const Scene& scene,
   if (ec || !std::filesystem::is_directory(job.out))
     return Error{ErrorKind::OutputFailed, job.out.string(),
                  "cannot create the output folder" + (ec ? " (" + ec.message() + ")" : "")};
+  std::optional<VideoWriter> video;  // --video: the frames feed it instead of PNG files
+  if (job.video) {
+    auto opened = VideoWriter::open(*job.video, job.width, job.height);
+    if (!opened) return opened.error();
+    video.emplace(std::move(opened.value()));
+  }
   if (job.srgb) glEnable(GL_FRAMEBUFFER_SRGB);
   int written = 0;
   // Frame 0 uses the scene's camera; frame i orbits it about the bounding-box centre, around
@@ -71,6 +79,11 @@ Status runRenderJob(const RenderJob& job, const Scene& scene,
               model, {0, 0, job.width, job.height});
           !status)
         return status;
+      if (video) {
+        if (Status status = video->write(target->readRgba8()); !status) return status;
+        ++written;
+        continue;
+      }
       const Image image{job.width, job.height, target->readRgba8()};
       const std::filesystem::path path = framePath(job.out, model, frame);
       if (Status status = writePng(path, image, job.srgb); !status) return status;
@@ -82,6 +95,10 @@ Status runRenderJob(const RenderJob& job, const Scene& scene,
     }
   }
   if (job.srgb) glDisable(GL_FRAMEBUFFER_SRGB);
+  if (video) {
+    if (Status status = video->finish(); !status) return status;
+    log("wrote " + std::to_string(written) + " frames to " + job.video->string());
+  }
   return success();
 }
 

@@ -33,6 +33,8 @@ struct RenderJob {
   // --max-error: pick the cheapest program (and tessellation, for the built-in scene) whose
   // RMSE stays within 255 maxError levels and highlight loss within maxError.
   std::optional<double> maxError;
+  // --video FILE.mp4: the frames go into one H.264 MP4 (through ffmpeg) instead of PNGs.
+  std::optional<std::filesystem::path> video;
 };
 
 // DIR/<model>-<frame, 4 digits>.png

@@ -1,125 +1,35 @@
 // SPDX-License-Identifier: MIT
+//
+// The panel's window, its bar, its first tab (programs, views, the material) and the
+// widgets every tab shares.
 #include "ui/panel.h"
+
+#include "ui/label_fit.h"
+#include "viewer/actions.h"
 
 #include <imgui.h>
 
 #include <algorithm>
+#include <cstdarg>
 #include <cstdio>
 #include <string>
 
 namespace illum {
 namespace {
 
-const char* const kLayoutLabels[] = {"single program", "two: this program | Phong",
-                                     "side by side: Gouraud | Phong | Blinn", "all programs",
-                                     "difference from per-pixel Phong"};
+const char* const kLayoutLabels[] = {"one program", "this | Phong", "Gouraud | Phong | Blinn",
+                                     "all programs", "difference from Phong"};
 const char* const kTermLabels[] = {"all terms", "ambient only", "diffuse only", "specular only"};
+const char* const kTabLabels[] = {"scene", "lights", "lobe", "probe", "frame"};
 
-// Edits a double through ImGui's float slider; true when it changed.
-bool sliderDouble(const char* label, double& value, float min, float max,
-                  ImGuiSliderFlags flags = 0) {
-  float proxy = float(value);
-  if (!ImGui::SliderFloat(label, &proxy, min, max, "%.3f", flags)) return false;
-  value = proxy;
-  return true;
-}
-
-bool colorEdit(const char* label, glm::dvec3& color) {
-  float proxy[3] = {float(color.r), float(color.g), float(color.b)};
-  if (!ImGui::ColorEdit3(label, proxy, ImGuiColorEditFlags_Float | ImGuiColorEditFlags_HDR))
-    return false;
-  color = {proxy[0], proxy[1], proxy[2]};
-  return true;
-}
-
-void materialSection(ViewerSettings& settings, Scene& scene) {
-  if (scene.materials.empty()) return;
-  settings.material = std::clamp(settings.material, 0, int(scene.materials.size()) - 1);
-  if (scene.materials.size() > 1) {
-    const std::string& current = scene.materials[std::size_t(settings.material)].name;
-    if (ImGui::BeginCombo("material", current.empty() ? "(unnamed)" : current.c_str())) {
-      for (int i = 0; i < int(scene.materials.size()); ++i) {
-        const std::string& name = scene.materials[std::size_t(i)].name;
-        if (ImGui::Selectable((std::to_string(i) + ": " + name).c_str(), i == settings.material))
-          settings.material = i;
-      }
-      ImGui::EndCombo();
-    }
-  }
-  lighting::MaterialConstants& c = scene.materials[std::size_t(settings.material)].constants;
-  sliderDouble("k_ambient", c.kAmbient, 0.0f, 1.0f);
-  const bool diffuseEdited = sliderDouble("k_diffuse", c.kDiffuse, 0.0f, 1.0f);
-  const bool specularEdited = sliderDouble("k_specular", c.kSpecular, 0.0f, 1.0f);
-  if (settings.keepConstraint && (diffuseEdited || specularEdited))
-    keepWithinConstraint(c, diffuseEdited);
-  sliderDouble("shininess n", c.shininess, 0.0f, 10000.0f, ImGuiSliderFlags_Logarithmic);
-  ImGui::SameLine();
-  if (ImGui::SmallButton("n = 0")) c.shininess = 0.0;
-  ImGui::Checkbox("normalize: (n+2)/(2 pi), (n+8)/(8 pi)", &c.normalized);
-  colorEdit("base colour C", c.baseColor);
-
-  const double sum = c.kDiffuse + c.kSpecular;
-  char line[160];
-  std::snprintf(line, sizeof line, "k_d + k_s = %.2f %s 1, k_a = %.2f %s 1", sum,
-                sum <= 1.0 ? "<=" : ">", c.kAmbient, c.kAmbient <= 1.0 ? "<=" : ">");
-  if (sum <= 1.0 && c.kAmbient <= 1.0)
-    ImGui::TextUnformatted(line);
-  else
-    ImGui::TextColored({1.0f, 0.45f, 0.3f, 1.0f}, "%s: reflects more than arrives", line);
-  ImGui::Checkbox("keep within the constraint", &settings.keepConstraint);
-  ImGui::Checkbox("match Phong: Blinn programs use 4n", &settings.matchPhong);
-  if (settings.matchPhong)
-    ImGui::TextWrapped(
-        "f_B(4n) = f_P(n). Exact in the plane of incidence only: the lobe error "
-        "grows with the angle between L and V, 11%% at 60, 27%% at 90, 48%% at "
-        "120 degrees.");
-}
-
-bool lightsSection(ViewerSettings& settings, Scene& scene) {
-  settings.lights.resize(scene.lights.size());
-  ImGui::Text("%zu of %zu point lights", scene.lights.size(), kMaxLights);
-  if (scene.lights.size() < kMaxLights) {
-    ImGui::SameLine();
-    if (ImGui::SmallButton("add light")) {
-      const Bounds bounds = worldBounds(scene);
-      const glm::dvec3 center = bounds.empty() ? glm::dvec3(0.0) : bounds.center();
-      const double size = bounds.empty() ? 1.0 : glm::length(bounds.max - bounds.min);
-      scene.lights.push_back({"light " + std::to_string(scene.lights.size()),
-                              center + glm::dvec3(0.0, size, 0.6 * size),
-                              {1, 1, 1},
-                              1.0});
-      settings.lights.emplace_back();
-    }
-  }
-  int removed = -1;
-  for (std::size_t j = 0; j < scene.lights.size(); ++j) {
-    ImGui::PushID(int(j));
-    Light& light = scene.lights[j];
-    LightState& state = settings.lights[j];
-    ImGui::Checkbox("##on", &state.enabled);
-    ImGui::SameLine();
-    if (ImGui::TreeNode("light", "%zu: %s", j, light.name.c_str())) {
-      float position[3] = {float(light.positionWorld.x), float(light.positionWorld.y),
-                           float(light.positionWorld.z)};
-      if (ImGui::DragFloat3("position", position, 0.02f))
-        light.positionWorld = {position[0], position[1], position[2]};
-      colorEdit("colour", light.color);
-      sliderDouble("intensity", light.intensity, 0.0f, 5.0f);
-      ImGui::Checkbox("orbit", &state.orbiting);
-      if (state.orbiting) {
-        ImGui::SameLine();
-        sliderDouble("rad/s", state.orbitSpeed, -3.0f, 3.0f);
-      }
-      if (ImGui::SmallButton("remove")) removed = int(j);
-      ImGui::TreePop();
-    }
-    ImGui::PopID();
-  }
-  if (removed >= 0) {
-    scene.lights.erase(scene.lights.begin() + removed);
-    settings.lights.erase(settings.lights.begin() + removed);
-  }
-  return removed >= 0;
+bool combo(const char* label, int& value, const char* const* items, int count) {
+  const bool changed = ImGui::Combo(label, &value, items, count);
+  const ImGuiStyle& style = ImGui::GetStyle();
+  // The preview sits between the frame's padding and the arrow button.
+  const float room = ImGui::CalcItemWidth() - ImGui::GetFrameHeight() - 2.0f * style.FramePadding.x;
+  noteText(items[value], ImGui::CalcTextSize(items[value]).x, room);
+  noteItem(label);
+  return changed;
 }
 
 void heatLegend(float scale) {
@@ -137,83 +47,202 @@ void heatLegend(float scale) {
                                   color(b), color(a));
   }
   ImGui::Dummy({width, height});
-  ImGui::Text("0 levels .. %.0f levels (of 255) and above", scale * 255.0f);
+  (void)scale;  // the slider above prints it
+}
+
+void programButtons(ViewerSettings& settings) {
+  int model = int(settings.model);
+  const ImGuiStyle& style = ImGui::GetStyle();
+  for (std::size_t i = 0; i < kPrograms.size(); ++i) {
+    const std::string label = std::to_string(i + 1) + " " + std::string(kPrograms[i].label);
+    if (i > 0)
+      sameLineIfFits(ImGui::GetFrameHeight() + style.ItemInnerSpacing.x +
+                     ImGui::CalcTextSize(label.c_str()).x);
+    ImGui::RadioButton(label.c_str(), &model, int(i));
+    noteItem(label.c_str(), ImGui::GetFrameHeight() + style.ItemInnerSpacing.x);
+  }
+  settings.model = kPrograms[std::size_t(model)].model;
+}
+
+void materialControls(ViewerSettings& settings, Scene& scene) {
+  if (scene.materials.empty()) return;
+  settings.material = std::clamp(settings.material, 0, int(scene.materials.size()) - 1);
+  if (scene.materials.size() > 1) {
+    const std::string& current = scene.materials[std::size_t(settings.material)].name;
+    if (ImGui::BeginCombo("material", current.empty() ? "(unnamed)" : current.c_str())) {
+      for (int i = 0; i < int(scene.materials.size()); ++i) {
+        const std::string& name = scene.materials[std::size_t(i)].name;
+        if (ImGui::Selectable((std::to_string(i) + ": " + name).c_str(), i == settings.material))
+          settings.material = i;
+      }
+      ImGui::EndCombo();
+    }
+    noteItem("material");
+  }
+  lighting::MaterialConstants& c = scene.materials[std::size_t(settings.material)].constants;
+  sliderDouble("k_ambient", c.kAmbient, 0.0f, 1.0f);
+  const bool diffuseEdited = sliderDouble("k_diffuse", c.kDiffuse, 0.0f, 1.0f);
+  const bool specularEdited = sliderDouble("k_specular", c.kSpecular, 0.0f, 1.0f);
+  if (settings.keepConstraint && (diffuseEdited || specularEdited))
+    keepWithinConstraint(c, diffuseEdited);
+  const ImGuiStyle& style = ImGui::GetStyle();
+  const float zeroButton = ImGui::CalcTextSize("n = 0").x + 2.0f * style.FramePadding.x;
+  ImGui::PushItemWidth(ImGui::CalcItemWidth() - zeroButton - style.ItemSpacing.x);
+  sliderDouble("n", c.shininess, 0.0f, 10000.0f, ImGuiSliderFlags_Logarithmic);
+  ImGui::PopItemWidth();
+  ImGui::SameLine();
+  if (button("n = 0")) c.shininess = 0.0;
+  checkbox("normalize (n+2)/2pi, (n+8)/8pi", c.normalized);
+  colorEdit("colour C", c.baseColor);
+
+  const double sum = c.kDiffuse + c.kSpecular;
+  const bool within = sum <= 1.0 && c.kAmbient <= 1.0;
+  if (within)
+    text("k_d + k_s = %.2f <= 1, k_a <= 1", sum);
+  else
+    ImGui::TextColored({1.0f, 0.45f, 0.3f, 1.0f}, "k_d + k_s = %.2f: more out than in", sum),
+        noteItem("k_d + k_s = 0.00: more out than in");
+  checkbox("keep within k_d + k_s <= 1", settings.keepConstraint);
+  checkbox("match Phong: Blinn uses 4n (M)", settings.matchPhong);
+}
+
+void sceneTab(ViewerSettings& settings, Scene& scene, const PanelInfo& info,
+              PanelRequests& requests) {
+  programButtons(settings);
+  const float labelRoom =
+      ImGui::CalcTextSize("k_specular").x + ImGui::GetStyle().ItemInnerSpacing.x;
+  ImGui::PushItemWidth(ImGui::GetContentRegionAvail().x - labelRoom);
+  int layout = int(settings.layout), term = int(settings.term);
+  combo("view", layout, kLayoutLabels, 5);
+  combo("terms", term, kTermLabels, 4);
+  settings.layout = Layout(layout);
+  settings.term = Term(term);
+  if (settings.layout == Layout::Difference) {
+    // The value shown is the top of the scale in levels of 255.
+    float levels = settings.differenceScale * 255.0f;
+    if (ImGui::SliderFloat("heat", &levels, 2.55f, 255.0f, "white at %.0f levels",
+                           ImGuiSliderFlags_Logarithmic))
+      settings.differenceScale = levels / 255.0f;
+    noteItem("heat");
+    heatLegend(settings.differenceScale);
+  }
+  checkbox("wireframe (W)", settings.wireframe);
+  sameLineIfFits(ImGui::GetFrameHeight() + ImGui::CalcTextSize("lights (L)").x + 8.0f);
+  checkbox("lights (L)", settings.showMarkers);
+  if (info.canTessellate) {
+    requests.tessellationChanged = ImGui::SliderFloat("mesh", &settings.tessellation, 0.3f, 4.0f,
+                                                      "x %.2f", ImGuiSliderFlags_Logarithmic);
+    noteItem("mesh");
+  }
+  ImGui::Separator();
+  materialControls(settings, scene);
+  ImGui::PopItemWidth();
+}
+
+void bar(ViewerSettings& settings, const PanelInfo& info) {
+  const std::string line = "illum  " + std::string(programInfo(settings.model).label) + "   " +
+                           info.frameRate + "   H: panel";
+  ImGui::TextUnformatted(line.c_str());
+  noteItem(line.c_str());
 }
 
 }  // namespace
+
+bool sliderDouble(const char* label, double& value, float min, float max, int flags) {
+  float proxy = float(value);
+  const bool changed = ImGui::SliderFloat(label, &proxy, min, max, "%.3f", flags);
+  noteItem(label);
+  if (changed) value = proxy;
+  return changed;
+}
+
+bool colorEdit(const char* label, glm::dvec3& color) {
+  float proxy[3] = {float(color.r), float(color.g), float(color.b)};
+  const bool changed =
+      ImGui::ColorEdit3(label, proxy, ImGuiColorEditFlags_Float | ImGuiColorEditFlags_HDR);
+  noteItem(label);
+  if (changed) color = {proxy[0], proxy[1], proxy[2]};
+  return changed;
+}
+
+bool checkbox(const char* label, bool& value) {
+  const bool changed = ImGui::Checkbox(label, &value);
+  noteItem(label, ImGui::GetFrameHeight() + ImGui::GetStyle().ItemInnerSpacing.x);
+  return changed;
+}
+
+bool button(const char* label) {
+  const bool pressed = ImGui::Button(label);
+  noteItem(label, 2.0f * ImGui::GetStyle().FramePadding.x);
+  return pressed;
+}
+
+void text(const char* format, ...) {
+  char line[512];
+  va_list arguments;
+  va_start(arguments, format);
+  std::vsnprintf(line, sizeof line, format, arguments);
+  va_end(arguments);
+  ImGui::TextUnformatted(line);
+  noteItem(line);
+}
+
+void sameLineIfFits(float width) {
+  const ImGuiStyle& style = ImGui::GetStyle();
+  const float right = ImGui::GetWindowPos().x + ImGui::GetWindowContentRegionMax().x;
+  if (ImGui::GetItemRectMax().x + style.ItemSpacing.x + width <= right) ImGui::SameLine();
+}
 
 glm::vec3 heatColor(float t) {
   return glm::clamp(glm::vec3(3.0f * t, 3.0f * t - 1.0f, 3.0f * t - 2.0f), 0.0f, 1.0f);
 }
 
-PanelRequests drawPanel(ViewerSettings& settings, Scene& scene, const PanelInfo& info) {
+PanelRequests drawPanel(ViewerSettings& settings, Scene& scene, const PanelInfo& info, float x,
+                        float y, float width, float height) {
   PanelRequests requests;
-  ImGui::SetNextWindowPos({10, 10}, ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowSize({ImGui::GetFontSize() * 30.0f, 0.0f}, ImGuiCond_FirstUseEver);
-  ImGui::Begin("illum   (H hides this panel)");
-  ImGui::PushItemWidth(ImGui::GetFontSize() * -9.0f);  // room for the labels
-
-  // One button per program, "<key> <label>", wrapped onto a new line when the next would not fit.
-  int model = int(settings.model);
-  for (std::size_t i = 0; i < kPrograms.size(); ++i) {
-    const std::string label = std::to_string(i + 1) + " " + std::string(kPrograms[i].label);
-    const ImGuiStyle& style = ImGui::GetStyle();
-    const float width =
-        ImGui::GetFrameHeight() + style.ItemInnerSpacing.x + ImGui::CalcTextSize(label.c_str()).x;
-    const float right = ImGui::GetWindowPos().x + ImGui::GetWindowContentRegionMax().x;
-    if (i > 0 && ImGui::GetItemRectMax().x + style.ItemSpacing.x + width <= right)
-      ImGui::SameLine();
-    ImGui::RadioButton(label.c_str(), &model, int(i));
+  if (settings.panel == PanelMode::Hidden) return requests;
+  ImGui::SetNextWindowPos({x, y}, ImGuiCond_Always);
+  ImGui::SetNextWindowSize({width, height}, ImGuiCond_Always);
+  const ImGuiWindowFlags fixed = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize |
+                                 ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoSavedSettings;
+  if (settings.panel == PanelMode::Bar) {
+    labelFitTab("");
+    ImGui::Begin("illum bar", nullptr, fixed | ImGuiWindowFlags_NoTitleBar);
+    bar(settings, info);
+    ImGui::End();
+    return requests;
   }
-  settings.model = kPrograms[std::size_t(model)].model;
-  int layout = int(settings.layout), term = int(settings.term);
-  ImGui::Combo("view", &layout, kLayoutLabels, 5);
-  ImGui::Combo("terms", &term, kTermLabels, 4);
-  settings.layout = Layout(layout);
-  settings.term = Term(term);
-  if (settings.layout == Layout::Difference) {
-    ImGui::SliderFloat("heat scale", &settings.differenceScale, 0.01f, 1.0f, "%.2f",
-                       ImGuiSliderFlags_Logarithmic);
-    heatLegend(settings.differenceScale);
+  const std::string title = "illum   " + info.frameRate + "###illum";
+  ImGui::Begin(title.c_str(), nullptr, fixed);
+  if (ImGui::BeginTabBar("tabs")) {
+    for (int tab = 0; tab < 5; ++tab) {
+      const bool select = settings.selectTab && int(*settings.selectTab) == tab;
+      if (!ImGui::BeginTabItem(kTabLabels[tab], nullptr,
+                               select ? ImGuiTabItemFlags_SetSelected : 0))
+        continue;
+      labelFitTab(kTabLabels[tab]);
+      switch (PanelTab(tab)) {
+        case PanelTab::Scene:
+          sceneTab(settings, scene, info, requests);
+          break;
+        case PanelTab::Lights:
+          lightsTab(settings, scene);
+          break;
+        case PanelTab::Lobe:
+          lobeTab(settings, scene, info);
+          break;
+        case PanelTab::Probe:
+          probeTab(settings, info);
+          break;
+        case PanelTab::Frame:
+          frameTab(settings, info, requests);
+          break;
+      }
+      ImGui::EndTabItem();
+    }
+    ImGui::EndTabBar();
   }
-  ImGui::Checkbox("wireframe", &settings.wireframe);
-  ImGui::SameLine();
-  ImGui::Checkbox("NaN/Inf in magenta", &settings.markNonFinite);
-  ImGui::SameLine();
-  ImGui::Checkbox("light markers (L)", &settings.showMarkers);
-  requests.autoPick = ImGui::Button("auto: the cheapest within");
-  ImGui::SameLine();
-  ImGui::SetNextItemWidth(ImGui::GetFontSize() * 6.0f);
-  ImGui::SliderFloat("error", &settings.autoError, 0.002f, 0.2f, "%.3f",
-                     ImGuiSliderFlags_Logarithmic);
-  if (info.canTessellate)
-    requests.tessellationChanged = ImGui::SliderFloat("tessellation", &settings.tessellation, 0.3f,
-                                                      4.0f, "x %.2f", ImGuiSliderFlags_Logarithmic);
-
-  if (ImGui::CollapsingHeader("material", ImGuiTreeNodeFlags_DefaultOpen))
-    materialSection(settings, scene);
-  if (ImGui::CollapsingHeader("lights", ImGuiTreeNodeFlags_DefaultOpen)) {
-    colorEdit("ambient I_a", scene.ambient);
-    lightsSection(settings, scene);
-  }
-  if (ImGui::CollapsingHeader("frame", ImGuiTreeNodeFlags_DefaultOpen)) {
-    ImGui::TextUnformatted(info.frameTime.c_str());
-    ImGui::TextWrapped("%s", info.renderer.c_str());
-    requests.capture = ImGui::Button("capture (F12)");
-    ImGui::SameLine();
-    requests.reloadShaders = ImGui::Button("reload shaders (Ctrl+R)");
-    ImGui::SameLine();
-    requests.resetCamera = ImGui::Button("reset camera (R)");
-    char path[512];
-    std::snprintf(path, sizeof path, "%s", settings.savePath.c_str());
-    if (ImGui::InputText("##save", path, sizeof path)) settings.savePath = path;
-    ImGui::SameLine();
-    requests.save = ImGui::Button("save scene");
-    if (!info.shaderError.empty())
-      ImGui::TextColored({1.0f, 0.4f, 0.3f, 1.0f}, "%s", info.shaderError.c_str());
-    if (!info.status.empty()) ImGui::TextWrapped("%s", info.status.c_str());
-  }
-  ImGui::PopItemWidth();
+  settings.selectTab.reset();
   ImGui::End();
   return requests;
 }

@@ -1,19 +1,25 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
+#include "reference/probe.h"
 #include "ui/settings.h"
 
+#include <optional>
 #include <string>
+#include <vector>
 
 namespace illum {
 
 // What the viewer tells the panel about the frame it drew.
 struct PanelInfo {
-  std::string frameTime;    // e.g. "scene pass 11.8 ms (CPU wall clock; ...)"
+  std::string frameRate;    // e.g. "60 fps, 16.7 ms a frame"
+  std::string frameTime;    // the scene pass: GL timer or CPU wall clock, and which
   std::string renderer;     // GL_RENDERER and version
   std::string shaderError;  // the last reload's error, empty when fine
-  std::string status;       // the last save or capture
+  std::string status;       // the last save, capture or recording
   bool canTessellate = false;
+  bool recording = false;
+  std::optional<reference::Probe> probe;  // the last probed pixel
 };
 
 // What the panel asks of the viewer this frame.
@@ -21,14 +27,34 @@ struct PanelRequests {
   bool reloadShaders = false;
   bool save = false;
   bool capture = false;
+  bool record = false;  // start or stop a recording
   bool resetCamera = false;
   bool frameScene = false;
   bool tessellationChanged = false;
   bool autoPick = false;  // the cheapest program (and tessellation) within settings.autoError
+  bool uiScaleChanged = false;
 };
 
-// Draws the ImGui panel that edits settings and the scene's materials and lights in place.
-PanelRequests drawPanel(ViewerSettings& settings, Scene& scene, const PanelInfo& info);
+// Draws the panel in the rectangle the layout gives it (ImGui units from the top left):
+// docked, it edits settings and the scene's materials and lights in place, in tabs; as a
+// bar, it shows one line.
+PanelRequests drawPanel(ViewerSettings& settings, Scene& scene, const PanelInfo& info, float x,
+                        float y, float width, float height);
+
+// The tabs other than the first (panel_tabs.cpp).
+bool lightsTab(ViewerSettings& settings, Scene& scene);
+void lobeTab(ViewerSettings& settings, const Scene& scene, const PanelInfo& info);
+void probeTab(ViewerSettings& settings, const PanelInfo& info);
+void frameTab(ViewerSettings& settings, const PanelInfo& info, PanelRequests& requests);
+
+// Widgets the tabs share: each notes its label for the no-clipped-label test.
+bool sliderDouble(const char* label, double& value, float min, float max, int flags = 0);
+bool colorEdit(const char* label, glm::dvec3& color);
+bool checkbox(const char* label, bool& value);
+bool button(const char* label);
+void text(const char* format, ...);
+// Puts the next item of `width` on this line if it fits, else on the next.
+void sameLineIfFits(float width);
 
 // The heat map's colour for t in 0..1, the same ramp as shaders/present.frag.
 glm::vec3 heatColor(float t);

@@ -7,6 +7,7 @@
 #include "scene/scene.h"
 
 #include <array>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -16,6 +17,11 @@ namespace illum {
 // Grid: every program.
 enum class Layout { Single, Pair, SideBySide, Grid, Difference };
 enum class Term { All, Ambient, Diffuse, Specular };
+// Docked at the left, beside the scene; a one-line bar across the top; or hidden. The scene
+// is drawn in what the panel leaves, never under it.
+enum class PanelMode { Docked, Bar, Hidden };
+// The panel's tabs; the first holds the main controls and fits 1280x720 without scrolling.
+enum class PanelTab { Scene, Lights, Lobe, Probe, Frame };
 
 struct LightState {
   bool enabled = true;
@@ -29,7 +35,15 @@ struct ViewerSettings {
   Term term = Term::All;
   bool wireframe = false;
   bool markNonFinite = false;
-  bool showPanel = true;
+  PanelMode panel = PanelMode::Docked;
+  std::optional<PanelTab> selectTab;  // set to switch tabs; the panel clears it
+  float uiScale = 1.0f;               // the presentation scale, times the automatic one
+  bool paneTimes = false;             // each pane's caption shows its frame time
+  bool probeArmed = false;            // the next left click probes (P)
+  // The lobe plot: the angle of incidence in degrees, taken from the probe when it has one.
+  float incidenceDegrees = 45.0f;
+  bool lobeFromProbe = true;
+  bool lobeLogScale = false;
   bool showMarkers = true;
   bool keepConstraint = false;  // hold k_d + k_s <= 1 while editing
   bool matchPhong = false;      // Blinn programs use 4n (f_B(4n) = f_P(n))

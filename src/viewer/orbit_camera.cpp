@@ -57,12 +57,30 @@ void OrbitCamera::zoom(double steps) {
     distance_ = std::max(1e-3, distance_ * std::pow(0.9, steps));
 }
 
-void OrbitCamera::frame(const Bounds& bounds) {
+void OrbitCamera::frame(const Bounds& bounds, double aspect) {
   if (bounds.empty()) return;
   target_ = bounds.center();
-  const double radius = std::max(0.5 * glm::length(bounds.max - bounds.min), 1e-3);
-  distance_ = 1.1 * radius / std::sin(0.5 * lens_.yfov);
-  if (lens_.projection == Camera::Projection::Orthographic) lens_.ymag = 1.1 * radius;
+  const Camera current = camera();
+  const glm::dvec3 right(current.worldFromCamera[0]), up(current.worldFromCamera[1]),
+      back(current.worldFromCamera[2]);
+  // Every corner of the box inside the frustum, with a 4% margin: the objects fill the view
+  // (a bounding sphere would leave a quarter of the frame for a flat floor under spheres).
+  const double tanY = std::tan(0.5 * lens_.yfov) * 0.96, tanX = tanY * aspect;
+  double distance = 1e-3, halfX = 0.0, halfY = 0.0;
+  for (int corner = 0; corner < 8; ++corner) {
+    const glm::dvec3 p(corner & 1 ? bounds.max.x : bounds.min.x,
+                       corner & 2 ? bounds.max.y : bounds.min.y,
+                       corner & 4 ? bounds.max.z : bounds.min.z);
+    const glm::dvec3 d = p - target_;
+    const double x = std::abs(glm::dot(d, right)), y = std::abs(glm::dot(d, up)),
+                 z = glm::dot(d, back);  // towards the eye
+    distance = std::max({distance, z + x / tanX, z + y / tanY});
+    halfX = std::max(halfX, x), halfY = std::max(halfY, y);
+  }
+  distance_ = distance;
+  if (lens_.projection == Camera::Projection::Orthographic)
+    lens_.ymag = std::max(halfY, halfX / aspect) / 0.96;
+  const double radius = 0.5 * glm::length(bounds.max - bounds.min);
   if (lens_.zfar) lens_.zfar = std::max(*lens_.zfar, distance_ + 2.0 * radius);
 }
 

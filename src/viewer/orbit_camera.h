@@ -18,8 +18,9 @@ class OrbitCamera {
   void pan(double dx, double dy);
   // Positive steps move closer; each step is 10%.
   void zoom(double steps);
-  // Keeps the direction, and looks at the whole bounding box.
-  void frame(const Bounds& bounds);
+  // Keeps the direction and fits the bounding box's corners tightly into a view of `aspect`
+  // (width over height).
+  void frame(const Bounds& bounds, double aspect);
 
  private:
   Camera lens_;

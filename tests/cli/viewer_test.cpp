@@ -200,12 +200,34 @@ TEST_F(Viewer, SaveThenLoadRoundTripsLightsAndMaterials) {
   EXPECT_EQ(render.exitCode, 0) << render.output;
 }
 
-TEST_F(Viewer, BadActionIsABadOption) {
-  const auto result = view("dance");
+TEST(View, ABadActionFailsBeforeAnyWindowNamingItsPosition) {
+  // No display needed: the script is parsed before the window would open.
+  const auto result = test::runIllum({"view", "--actions", "key 2; wait 3; dance; quit"},
+                                     "env -u DISPLAY -u WAYLAND_DISPLAY");
   EXPECT_EQ(result.exitCode, 2) << result.output;
-  EXPECT_NE(result.output.find("illum: error: --actions: unknown action 'dance'"),
-            std::string::npos)
+  EXPECT_EQ(result.output.find("illum: error: --actions: action 3 ('dance'): unknown action"), 0u)
       << result.output;
+  const auto key = test::runIllum({"view", "--actions", "key ctrl+q"}, "env -u DISPLAY");
+  EXPECT_EQ(key.exitCode, 2) << key.output;
+  EXPECT_NE(key.output.find("action 1 ('key ctrl+q'): unknown key 'ctrl+q'"), std::string::npos)
+      << key.output;
+}
+
+TEST(View, EachCommandsHelpIsItsOwnAndTheViewersListsTheKeys) {
+  const auto view = test::runIllum({"view", "--help"});
+  EXPECT_EQ(view.exitCode, 0);
+  for (const char* word :
+       {"--ui-scale", "orbit-lights", "report", "auto [E]", "Ctrl+R", "F12", "probe X Y", "record"})
+    EXPECT_NE(view.output.find(word), std::string::npos) << word << " in\n" << view.output;
+  for (const auto& [command, word] : {std::pair{"render", "--video"},
+                                      {"export-shaders", "--target"},
+                                      {"bench", "--quick"},
+                                      {"compare", "--flip"}}) {
+    const auto help = test::runIllum({command, "--help"});
+    EXPECT_EQ(help.exitCode, 0) << command;
+    EXPECT_EQ(help.output.find("usage: illum " + std::string(command)), 0u) << help.output;
+    EXPECT_NE(help.output.find(word), std::string::npos) << command;
+  }
 }
 
 TEST(ViewerLongRun, TwoThousandFramesWithLightsOrbitingKeepMemoryAndObjectsFlat) {

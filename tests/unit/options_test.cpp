@@ -98,7 +98,8 @@ TEST(Options, ViewTakesItsOptionsWithOrWithoutTheWord) {
   EXPECT_EQ(result->command, CommandLine::Command::View);
   EXPECT_EQ(result->view.viewer.width, 800);
   EXPECT_FALSE(result->view.viewer.showPanel);
-  EXPECT_EQ(result->view.viewer.actions, "key 2; quit");
+  ASSERT_EQ(result->view.viewer.actions.size(), 2u);  // parsed before any window opens
+  EXPECT_EQ(result->view.viewer.actions[1].verb, Action::Verb::Quit);
   result = parse({"scene.gltf", "--screenshot", "a.png"});
   ASSERT_TRUE(result) << result.error().line();
   EXPECT_EQ(*result->view.scene, "scene.gltf");
@@ -106,9 +107,40 @@ TEST(Options, ViewTakesItsOptionsWithOrWithoutTheWord) {
   EXPECT_EQ(result->view.viewer.exitAfterFrames, 3);
 }
 
+TEST(Options, ABadActionOrUiScaleIsABadOptionBeforeTheWindow) {
+  expectBadOption({"view", "--actions", "key 1; key Q"}, "--actions",
+                  "action 2 ('key Q'): unknown key 'Q'");
+  expectBadOption({"--ui-scale", "9"}, "--ui-scale", "expected a scale from 0.5 to 3, got '9'");
+  auto result = parse({"--ui-scale", "1.25"});
+  ASSERT_TRUE(result) << result.error().line();
+  EXPECT_EQ(result->view.viewer.uiScale, 1.25f);
+}
+
+TEST(Options, RenderTakesAVideoFile) {
+  auto result = parse({"render", "--frames", "8", "--video", "orbit.mp4"});
+  ASSERT_TRUE(result) << result.error().line();
+  EXPECT_EQ(*result->render.video, "orbit.mp4");
+  expectBadOption({"render", "--video", "orbit.avi"}, "--video", "ending in .mp4");
+}
+
 TEST(Options, HelpAndVersion) {
   EXPECT_EQ(parse({"--help"})->command, CommandLine::Command::Help);
+  EXPECT_EQ(parse({"--help"})->helpTopic, CommandLine::Command::Help);
   EXPECT_EQ(parse({"render", "-h"})->command, CommandLine::Command::Help);
+  // Each command's --help is its own.
+  for (const auto& [word, command] : {std::pair{"view", CommandLine::Command::View},
+                                      {"render", CommandLine::Command::Render},
+                                      {"export-shaders", CommandLine::Command::ExportShaders},
+                                      {"bench", CommandLine::Command::Bench},
+                                      {"compare", CommandLine::Command::Compare}}) {
+    auto result = parse({word, "--help"});
+    ASSERT_TRUE(result) << word;
+    EXPECT_EQ(result->helpTopic, command) << word;
+    EXPECT_NE(usageFor(command), usageFor(CommandLine::Command::Help)) << word;
+  }
+  EXPECT_NE(usageFor(CommandLine::Command::View).find("Ctrl+R"), std::string::npos);
+  EXPECT_NE(usageFor(CommandLine::Command::View).find("orbit-lights"), std::string::npos);
+  EXPECT_NE(usageFor(CommandLine::Command::Render).find("--video"), std::string::npos);
   EXPECT_EQ(parse({"--version"})->command, CommandLine::Command::Version);
 }
 

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <set>
 
 namespace illum {
@@ -46,6 +47,61 @@ TEST(Panes, FourMakeTwoByTwoAndFiveThreeOverTwoCentred) {
   EXPECT_EQ(five[3].x, 50);  // the short last row, centred
   EXPECT_EQ(five[4].x, 150);
   EXPECT_EQ(five[4].y, 0);
+}
+
+TEST(Panes, EveryLayoutTilesTheSceneAreaPixelForPixel) {
+  const Viewport area{449, 0, 831, 720};  // beside the docked panel at 1280x720
+  for (int layout = 0; layout < 5; ++layout) {
+    const std::vector<Pane> panes = panesFor(Layout(layout), ShadingModel::Gouraud, area);
+    long covered = 0;
+    for (std::size_t i = 0; i < panes.size(); ++i) {
+      const Viewport& v = panes[i].viewport;
+      EXPECT_TRUE(v.x >= area.x && v.y >= area.y && v.x + v.width <= area.x + area.width &&
+                  v.y + v.height <= area.y + area.height)
+          << "layout " << layout << " pane " << i;
+      covered += long(v.width) * v.height;
+      for (std::size_t j = 0; j < i; ++j) EXPECT_FALSE(overlap(v, panes[j].viewport));
+    }
+    if (Layout(layout) != Layout::Grid) {  // the grid's short last row leaves two half cells
+      EXPECT_EQ(covered, long(area.width) * area.height) << "layout " << layout;
+    }
+  }
+  const std::vector<Pane> three = panesFor(Layout::SideBySide, ShadingModel::Phong, area);
+  ASSERT_EQ(three.size(), 3u);
+  EXPECT_EQ(three[2].viewport.x + three[2].viewport.width, 1280) << "a column left uncovered";
+}
+
+TEST(Panes, TheDockedPanelAndTheSceneShareTheWindowWithoutOverlap) {
+  const WindowLayout docked = windowLayout(PanelMode::Docked, 1280, 720, 1280, 720, 449.4f, 40);
+  EXPECT_EQ(docked.panelWidth, 449.0f);
+  EXPECT_EQ(docked.scene.x, 449);
+  EXPECT_EQ(docked.scene.width, 831);
+  const WindowLayout bar = windowLayout(PanelMode::Bar, 1280, 720, 1280, 720, 449.4f, 40);
+  EXPECT_EQ(bar.scene.height, 680);
+  EXPECT_EQ(bar.scene.y, 0);  // the bar is at the top; viewports count from the bottom
+  const WindowLayout hidden = windowLayout(PanelMode::Hidden, 1280, 720, 1280, 720, 449.4f, 40);
+  EXPECT_EQ(hidden.scene.width, 1280);
+  EXPECT_EQ(hidden.panelWidth, 0.0f);
+  // A high-density screen: the panel in window units, the scene in framebuffer pixels.
+  const WindowLayout dense = windowLayout(PanelMode::Docked, 1280, 720, 2560, 1440, 449.0f, 40);
+  EXPECT_EQ(dense.scene.x, 898);
+}
+
+TEST(Panes, ANarrowPaneWidensItsFieldToKeepTheWholeView) {
+  Camera camera;
+  camera.yfov = 0.7;
+  EXPECT_EQ(paneCamera(camera, 16.0 / 9.0).yfov, 0.7);
+  EXPECT_EQ(paneCamera(camera, 2.5).yfov, 0.7);
+  const Camera narrow = paneCamera(camera, 16.0 / 27.0);  // a third of 16:9
+  EXPECT_NEAR(std::tan(0.5 * narrow.yfov) * 16.0 / 27.0, std::tan(0.35) * 16.0 / 9.0, 1e-12)
+      << "the horizontal field changed";
+}
+
+TEST(Panes, AClickFindsItsPane) {
+  const std::vector<Pane> panes = panesFor(Layout::Pair, ShadingModel::Blinn, {100, 0, 200, 50});
+  EXPECT_EQ(paneAt(panes, 50, 150, 10), 0);
+  EXPECT_EQ(paneAt(panes, 50, 250, 49), 1);
+  EXPECT_EQ(paneAt(panes, 50, 50, 10), -1);  // on the panel
 }
 
 }  // namespace

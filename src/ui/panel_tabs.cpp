@@ -1,0 +1,156 @@
+// SPDX-License-Identifier: MIT
+//
+// The panel's tabs after the first: lights, the lobe plot, the pixel probe, the frame.
+#include "ui/label_fit.h"
+#include "ui/lobe_plot.h"
+#include "ui/panel.h"
+
+#include <imgui.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+namespace illum {
+
+bool lightsTab(ViewerSettings& settings, Scene& scene) {
+  settings.lights.resize(scene.lights.size());
+  ImGui::PushItemWidth(ImGui::GetContentRegionAvail().x - ImGui::CalcTextSize("intensity").x -
+                       ImGui::GetStyle().ItemInnerSpacing.x);
+  colorEdit("I_a", scene.ambient);
+  text("%zu of %zu point lights", scene.lights.size(), kMaxLights);
+  if (scene.lights.size() < kMaxLights) {
+    sameLineIfFits(ImGui::CalcTextSize("add").x + 2.0f * ImGui::GetStyle().FramePadding.x);
+    if (button("add")) {
+      const Bounds bounds = worldBounds(scene);
+      const glm::dvec3 center = bounds.empty() ? glm::dvec3(0.0) : bounds.center();
+      const double size = bounds.empty() ? 1.0 : glm::length(bounds.max - bounds.min);
+      scene.lights.push_back({"light " + std::to_string(scene.lights.size()),
+                              center + glm::dvec3(0.0, size, 0.6 * size),
+                              {1, 1, 1},
+                              1.0});
+      settings.lights.emplace_back();
+    }
+  }
+  int removed = -1;
+  for (std::size_t j = 0; j < scene.lights.size(); ++j) {
+    ImGui::PushID(int(j));
+    Light& light = scene.lights[j];
+    LightState& state = settings.lights[j];
+    ImGui::Checkbox("##on", &state.enabled);
+    ImGui::SameLine();
+    if (ImGui::TreeNodeEx("light", ImGuiTreeNodeFlags_DefaultOpen, "%zu: %s", j,
+                          light.name.c_str())) {
+      // Inside the tree's indent: the widths again, from what is left.
+      ImGui::PushItemWidth(ImGui::GetContentRegionAvail().x - ImGui::CalcTextSize("intensity").x -
+                           ImGui::GetStyle().ItemInnerSpacing.x);
+      float position[3] = {float(light.positionWorld.x), float(light.positionWorld.y),
+                           float(light.positionWorld.z)};
+      if (ImGui::DragFloat3("xyz", position, 0.02f))
+        light.positionWorld = {position[0], position[1], position[2]};
+      noteItem("xyz");
+      colorEdit("colour", light.color);
+      sliderDouble("intensity", light.intensity, 0.0f, 5.0f);
+      checkbox("orbit", state.orbiting);
+      if (state.orbiting) {
+        ImGui::SameLine();
+        ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x - ImGui::CalcTextSize("rad/s").x -
+                                ImGui::GetStyle().ItemInnerSpacing.x);
+        sliderDouble("rad/s", state.orbitSpeed, -3.0f, 3.0f);
+      }
+      if (button("remove")) removed = int(j);
+      ImGui::PopItemWidth();
+      ImGui::TreePop();
+    }
+    ImGui::PopID();
+  }
+  ImGui::PopItemWidth();
+  if (removed >= 0) {
+    scene.lights.erase(scene.lights.begin() + removed);
+    settings.lights.erase(settings.lights.begin() + removed);
+  }
+  return removed >= 0;
+}
+
+void lobeTab(ViewerSettings& settings, const Scene& scene, const PanelInfo& info) {
+  LobePlotInput input;
+  if (!scene.materials.empty()) {
+    const auto& c = scene
+                        .materials[std::size_t(
+                            std::clamp(settings.material, 0, int(scene.materials.size()) - 1))]
+                        .constants;
+    input.shininess = c.shininess;
+    input.normalized = c.normalized;
+  }
+  input.matchPhong = settings.matchPhong;
+  input.logScale = settings.lobeLogScale;
+  const reference::Probe* probe =
+      info.probe && info.probe->hit && !info.probe->lights.empty() ? &*info.probe : nullptr;
+  if (probe && settings.lobeFromProbe) {
+    // The probed point's plane of incidence (N and its first light's L), V projected into it.
+    const auto& light = probe->lights.front();
+    const double incidence = std::acos(std::clamp(light.NoL, -1.0, 1.0));
+    settings.incidenceDegrees = float(incidence * 180.0 / lighting::kPi);
+    const glm::dvec3 N = glm::normalize(probe->N);
+    const glm::dvec3 across = light.L - light.NoL * N;  // L's part along the surface
+    if (glm::dot(across, across) > 1e-12) {
+      const glm::dvec3 toward = -glm::normalize(across);  // the mirror side
+      input.viewRadians = std::atan2(glm::dot(probe->V, toward), glm::dot(probe->V, N));
+    }
+  }
+  input.incidenceRadians = double(settings.incidenceDegrees) * lighting::kPi / 180.0;
+  drawLobePlot(input);
+  const float labelRoom = ImGui::CalcTextSize("incidence").x + ImGui::GetStyle().ItemInnerSpacing.x;
+  ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x - labelRoom);
+  ImGui::SliderFloat("incidence", &settings.incidenceDegrees, 0.0f, 89.0f, "%.1f deg");
+  noteItem("incidence");
+  checkbox("log scale", settings.lobeLogScale);
+  sameLineIfFits(ImGui::GetFrameHeight() + ImGui::CalcTextSize("from the probe").x + 8.0f);
+  checkbox("from the probe", settings.lobeFromProbe);
+}
+
+void probeTab(ViewerSettings& settings, const PanelInfo& info) {
+  checkbox("probe on click (P)", settings.probeArmed);
+  if (!info.probe) {
+    ImGui::TextWrapped(
+        "Press P, then click a pixel of the picture: its N, L, V, R, H, the terms "
+        "and the value, as the CPU reference computes them.");
+    return;
+  }
+  for (const std::string& line : reference::probeLines(*info.probe))
+    ImGui::TextWrapped("%s", line.c_str());
+}
+
+void frameTab(ViewerSettings& settings, const PanelInfo& info, PanelRequests& requests) {
+  ImGui::TextWrapped("%s", info.frameRate.c_str());
+  ImGui::TextWrapped("%s", info.frameTime.c_str());
+  ImGui::TextWrapped("%s", info.renderer.c_str());
+  checkbox("frame time in captions", settings.paneTimes);
+  const float labelRoom = ImGui::CalcTextSize("text size").x + ImGui::GetStyle().ItemInnerSpacing.x;
+  ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x - labelRoom);
+  requests.uiScaleChanged =
+      ImGui::SliderFloat("text size", &settings.uiScale, 0.5f, 3.0f, "x %.2f");
+  noteItem("text size");
+  requests.capture = button("capture (F12)");
+  sameLineIfFits(ImGui::CalcTextSize("record (V)").x + 2.0f * ImGui::GetStyle().FramePadding.x);
+  requests.record = button(info.recording ? "stop (V)" : "record (V)");
+  requests.reloadShaders = button("reload (Ctrl+R)");
+  sameLineIfFits(ImGui::CalcTextSize("camera (R)").x + 2.0f * ImGui::GetStyle().FramePadding.x);
+  requests.resetCamera = button("camera (R)");
+  requests.autoPick = button("auto: cheapest within");
+  ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x);
+  ImGui::SliderFloat("##error", &settings.autoError, 0.002f, 0.2f, "error %.3f",
+                     ImGuiSliderFlags_Logarithmic);
+  char path[512];
+  std::snprintf(path, sizeof path, "%s", settings.savePath.c_str());
+  ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x);
+  if (ImGui::InputText("##save", path, sizeof path)) settings.savePath = path;
+  requests.save = button("save scene");
+  if (!info.shaderError.empty())
+    ImGui::PushTextWrapPos(0.0f),
+        ImGui::TextColored({1.0f, 0.4f, 0.3f, 1.0f}, "%s", info.shaderError.c_str()),
+        ImGui::PopTextWrapPos();
+  if (!info.status.empty()) ImGui::TextWrapped("%s", info.status.c_str());
+}
+
+}  // namespace illum

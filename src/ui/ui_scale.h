@@ -1,0 +1,24 @@
+// SPDX-License-Identifier: MIT
+//
+// How big the panel is drawn: ImGui's font and sizes scaled for a room, following the
+// window, the monitor's content scale and the lecturer's presentation scale. No GL: the
+// viewer uploads the rebuilt font atlas itself.
+#pragma once
+
+namespace illum {
+
+// 1.5 at 1280x720 on a monitor of content scale 1 (ImGui's 13 px font at 19.5 px), growing
+// with the window's smaller proportion to 1280x720 (2.25 at 1920x1080), times both scales.
+float automaticUiScale(float windowWidth, float windowHeight, float contentScale,
+                       float presentationScale);
+
+// Rebuilds ImGui's font atlas at 13 * scale pixels and sets the style's sizes to the
+// defaults times scale. Needs an ImGui context; the caller re-uploads the atlas.
+void applyUiScale(float scale);
+
+// The docked panel's width in ImGui units for the current font.
+float dockedPanelWidth();
+// The bar's height: one row of widgets and the window padding.
+float panelBarHeight();
+
+}  // namespace illum

@@ -1,0 +1,225 @@
+// SPDX-License-Identifier: MIT
+#include "viewer/actions.h"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <cstdlib>
+#include <optional>
+#include <sstream>
+
+namespace illum {
+namespace {
+
+struct VerbRow {
+  const char* word;
+  Action::Verb verb;
+  const char* usage;  // as the help shows it
+};
+
+const VerbRow kVerbs[] = {
+    {"key", Action::Verb::Key,
+     "key NAME        a key of the table below, e.g. key 2, key s, key ctrl+r"},
+    {"wait", Action::Verb::Wait, "wait N          let N frames pass"},
+    {"set", Action::Verb::Set,
+     "set NAME VALUE  NAME: k_ambient k_diffuse k_specular shininess ambient"},
+    {"add-light", Action::Verb::AddLight, "add-light       add a point light"},
+    {"panel", Action::Verb::Panel,
+     "panel on|bar|off  dock the panel, collapse it to a bar, hide it"},
+    {"tab", Action::Verb::Tab, "tab NAME        show a panel tab: scene lights lobe probe frame"},
+    {"probe", Action::Verb::Probe,
+     "probe X Y       probe the window's pixel X, Y (from the top left)"},
+    {"reload", Action::Verb::Reload,
+     "reload [DIR]    rebuild the programs from DIR or the shader folder"},
+    {"save", Action::Verb::Save, "save [FILE]     write the scene as glTF with extras.illum"},
+    {"screenshot", Action::Verb::Screenshot, "screenshot [FILE]  write the window as PNG"},
+    {"record", Action::Verb::Record, "record [FILE]|stop  start an MP4 (ffmpeg), or stop it"},
+    {"auto", Action::Verb::Auto, "auto [E]        the cheapest program within error E"},
+    {"orbit-lights", Action::Verb::OrbitLights, "orbit-lights    every light orbits the scene"},
+    {"report", Action::Verb::Report, "report          RSS and GL object count to stderr"},
+    {"quit", Action::Verb::Quit, "quit            close the window"},
+};
+
+std::string lowered(std::string text) {
+  for (char& c : text) c = char(std::tolower(static_cast<unsigned char>(c)));
+  return text;
+}
+
+std::optional<double> finiteNumber(const std::string& word) {
+  char* end = nullptr;
+  const double value = std::strtod(word.c_str(), &end);
+  if (word.empty() || *end != '\0' || !std::isfinite(value)) return std::nullopt;
+  return value;
+}
+
+std::optional<int> wholeNumber(const std::string& word, int min, int max) {
+  int value = 0;
+  const char* last = word.data() + word.size();
+  const auto [at, error] = std::from_chars(word.data(), last, value);
+  if (word.empty() || error != std::errc() || at != last || value < min || value > max)
+    return std::nullopt;
+  return value;
+}
+
+template <typename List>
+std::string joined(const List& words) {
+  std::string out;
+  for (const auto& word : words) out += (out.empty() ? "" : ", ") + std::string(word);
+  return out;
+}
+
+// One action's words into `action`; the message without the position on failure.
+std::optional<std::string> parseOne(const std::vector<std::string>& words, Action& action) {
+  const std::string verb = lowered(words[0]);
+  const auto row = std::find_if(std::begin(kVerbs), std::end(kVerbs),
+                                [&verb](const VerbRow& r) { return verb == r.word; });
+  if (row == std::end(kVerbs))
+    return "unknown action (expected " + joined([] {
+             std::vector<std::string> names;
+             for (const VerbRow& r : kVerbs) names.emplace_back(r.word);
+             return names;
+           }()) +
+           ")";
+  action.verb = row->verb;
+  const std::size_t arguments = words.size() - 1;
+  const auto expect = [&](std::size_t least, std::size_t most) -> std::optional<std::string> {
+    if (arguments >= least && arguments <= most) return std::nullopt;
+    return std::string("expected ") + row->usage;
+  };
+  const std::string first = arguments > 0 ? words[1] : "";
+  switch (action.verb) {
+    case Action::Verb::Key:
+      if (auto bad = expect(1, 1)) return bad;
+      action.key = keyNamed(first);
+      if (!action.key) {
+        std::vector<std::string> names;
+        for (const KeyBinding& binding : keyBindings()) names.push_back(binding.name);
+        return "unknown key '" + first + "' (expected " + joined(names) + ")";
+      }
+      return std::nullopt;
+    case Action::Verb::Wait: {
+      if (auto bad = expect(1, 1)) return bad;
+      const auto frames = wholeNumber(first, 0, 1000000);
+      if (!frames)
+        return "expected a whole number of frames from 0 to 1000000, got '" + first + "'";
+      action.count = *frames;
+      return std::nullopt;
+    }
+    case Action::Verb::Set: {
+      if (auto bad = expect(2, 2)) return bad;
+      action.name = lowered(first);
+      const auto& names = settableNames();
+      if (std::find(names.begin(), names.end(), action.name) == names.end())
+        return "cannot set '" + first + "' (expected " + joined(names) + ")";
+      const auto value = finiteNumber(words[2]);
+      if (!value) return "expected a number, got '" + words[2] + "'";
+      action.value = *value;
+      action.hasValue = true;
+      return std::nullopt;
+    }
+    case Action::Verb::Panel:
+      if (auto bad = expect(1, 1)) return bad;
+      action.name = lowered(first);
+      if (action.name != "on" && action.name != "bar" && action.name != "off")
+        return "expected on, bar or off, got '" + first + "'";
+      return std::nullopt;
+    case Action::Verb::Tab: {
+      if (auto bad = expect(1, 1)) return bad;
+      action.name = lowered(first);
+      const auto& names = panelTabNames();
+      if (std::find(names.begin(), names.end(), action.name) == names.end())
+        return "unknown tab '" + first + "' (expected " + joined(names) + ")";
+      return std::nullopt;
+    }
+    case Action::Verb::Probe: {
+      if (auto bad = expect(2, 2)) return bad;
+      const auto x = wholeNumber(first, 0, 1 << 16), y = wholeNumber(words[2], 0, 1 << 16);
+      if (!x || !y)
+        return "expected two whole numbers of pixels, got '" + first + " " + words[2] + "'";
+      action.count = *x;
+      action.y = *y;
+      return std::nullopt;
+    }
+    case Action::Verb::Auto:
+      if (auto bad = expect(0, 1)) return bad;
+      if (arguments == 1) {
+        const auto value = finiteNumber(first);
+        if (!value || !(*value > 0.0 && *value <= 1.0))
+          return "expected a fraction in (0, 1], got '" + first + "'";
+        action.value = *value;
+        action.hasValue = true;
+      }
+      return std::nullopt;
+    case Action::Verb::Reload:
+    case Action::Verb::Save:
+    case Action::Verb::Screenshot:
+    case Action::Verb::Record:
+      if (auto bad = expect(0, 1)) return bad;
+      action.name = first;
+      action.hasValue = arguments == 1;
+      return std::nullopt;
+    case Action::Verb::AddLight:
+    case Action::Verb::OrbitLights:
+    case Action::Verb::Report:
+    case Action::Verb::Quit:
+      return expect(0, 0);
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
+const std::vector<std::string>& settableNames() {
+  static const std::vector<std::string> names = {
+      "k_ambient", "k_diffuse", "k_specular", "shininess", "ambient",
+      "incidence",  // the lobe plot's angle of incidence, degrees
+      "log-scale",  // the lobe plot's radial axis: 1 logarithmic, 0 linear
+      "ui-scale",   // the presentation scale, 0.5 to 3
+  };
+  return names;
+}
+
+const std::vector<std::string>& panelTabNames() {
+  static const std::vector<std::string> names = {"scene", "lights", "lobe", "probe", "frame"};
+  return names;
+}
+
+Expected<std::vector<Action>> parseActions(std::string_view script) {
+  std::vector<Action> actions;
+  std::size_t start = 0;
+  int position = 0;
+  while (start <= script.size()) {
+    std::size_t end = script.find(';', start);
+    if (end == std::string_view::npos) end = script.size();
+    const std::string text(script.substr(start, end - start));
+    start = end + 1;
+    std::istringstream stream(text);
+    std::vector<std::string> words;
+    for (std::string word; stream >> word;) words.push_back(word);
+    if (words.empty()) continue;  // "a; ; b" and a trailing ';' are fine
+    Action action;
+    action.position = ++position;
+    action.text = text.substr(text.find_first_not_of(" \t\n\r\f\v"));
+    action.text.erase(action.text.find_last_not_of(" \t\n\r\f\v") + 1);
+    if (auto message = parseOne(words, action)) {
+      std::string quoted =
+          action.text.size() > 60 ? action.text.substr(0, 57) + "..." : action.text;
+      for (char& c : quoted)  // untrusted text goes into one error line
+        if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) c = '?';
+      return Error{
+          ErrorKind::BadOption, "--actions",
+          "action " + std::to_string(action.position) + " ('" + quoted + "'): " + *message};
+    }
+    actions.push_back(std::move(action));
+  }
+  return actions;
+}
+
+std::string actionsHelpText() {
+  std::string text;
+  for (const VerbRow& row : kVerbs) text += std::string("    ") + row.usage + "\n";
+  text += "    set also takes incidence (degrees), log-scale (0 or 1) and ui-scale (0.5..3)\n";
+  return text;
+}
+
+}  // namespace illum

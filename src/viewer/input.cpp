@@ -1,0 +1,174 @@
+// SPDX-License-Identifier: MIT
+//
+// Keys (looked up in the key table, keys.h), the mouse, and the pixel probe.
+#include "reference/probe.h"
+#include "viewer/viewer_app.h"
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+namespace illum {
+
+void Viewer::onKey(KeyChord chord) {
+  const KeyBinding* binding = keyFor(chord);
+  if (!binding) return;
+  switch (binding->command) {
+    case KeyCommand::Program:
+      settings_.model = kPrograms[std::size_t(binding->program)].model;
+      break;
+    case KeyCommand::CycleLayout:
+      settings_.layout = settings_.layout == Layout::Single       ? Layout::Pair
+                         : settings_.layout == Layout::Pair       ? Layout::SideBySide
+                         : settings_.layout == Layout::SideBySide ? Layout::Grid
+                                                                  : Layout::Single;
+      break;
+    case KeyCommand::Difference:
+      settings_.layout =
+          settings_.layout == Layout::Difference ? Layout::Single : Layout::Difference;
+      break;
+    case KeyCommand::CycleTerm:
+      settings_.term = Term((int(settings_.term) + 1) % 4);
+      break;
+    case KeyCommand::Wireframe:
+      settings_.wireframe = !settings_.wireframe;
+      break;
+    case KeyCommand::MarkNonFinite:
+      settings_.markNonFinite = !settings_.markNonFinite;
+      break;
+    case KeyCommand::MatchPhong:
+      settings_.matchPhong = !settings_.matchPhong;
+      break;
+    case KeyCommand::Markers:
+      settings_.showMarkers = !settings_.showMarkers;
+      break;
+    case KeyCommand::Panel:
+      settings_.panel = settings_.panel == PanelMode::Docked ? PanelMode::Bar
+                        : settings_.panel == PanelMode::Bar  ? PanelMode::Hidden
+                                                             : PanelMode::Docked;
+      break;
+    case KeyCommand::Probe:
+      settings_.probeArmed = true;
+      break;
+    case KeyCommand::Frame: {
+      const Viewport area = panes().front().viewport;
+      // A narrow pane widens its field to keep the horizontal one (paneCamera): frame for that.
+      orbit().frame(bounds_,
+                    std::max(kDesignAspect, double(area.width) / std::max(area.height, 1)));
+      break;
+    }
+    case KeyCommand::ResetCamera:
+      orbit_.reset();
+      break;
+    case KeyCommand::Record:
+      if (Status status = toggleRecording(std::nullopt); !status)  // the panel says so too
+        std::fprintf(stderr, "%s\n", status.error().line().c_str());
+      break;
+    case KeyCommand::Capture: {
+      Action screenshot;
+      screenshot.verb = Action::Verb::Screenshot;
+      actions_.push_front(screenshot);
+      break;
+    }
+    case KeyCommand::ReloadShaders:
+      reloadShaders();
+      break;
+  }
+}
+
+void Viewer::probeAt(double windowX, double windowY) {
+  // Window units to framebuffer pixels, then to the pane's own pixels from its top left.
+  const double toPixels = windowWidth_ > 0 ? double(framebufferWidth_) / windowWidth_ : 1.0;
+  const int x = int(std::floor(windowX * toPixels)), y = int(std::floor(windowY * toPixels));
+  const std::vector<Pane> shown = panes();
+  const int index = paneAt(shown, framebufferHeight_, x, y);
+  if (index < 0) return;
+  const Pane& pane = shown[std::size_t(index)];
+  const int paneX = x - pane.viewport.x;
+  const int paneY = (framebufferHeight_ - 1 - y) - pane.viewport.y;  // from the bottom
+  const int fromTop = pane.viewport.height - 1 - paneY;
+  Scene drawn = sceneToDraw(scene_, settings_, pane.model);
+  drawn.meshes = scene_.meshes;
+  const Camera view = paneCamera(camera(), double(pane.viewport.width) / pane.viewport.height);
+  info_.probe = reference::probePixel(drawn, view, pane.model, pane.viewport.width,
+                                      pane.viewport.height, paneX, fromTop);
+  // On stdout, so scripts and tests read the same numbers the panel shows.
+  for (const std::string& line : reference::probeLines(*info_.probe))
+    std::printf("illum: probe: %s\n", line.c_str());
+  std::fflush(stdout);
+  settings_.probeArmed = false;
+}
+
+int Viewer::lightUnderCursor(double x, double y) const {
+  const std::vector<Pane> shown = panes();
+  if (shown.size() != 1 || windowWidth_ <= 0) return -1;
+  const Viewport& area = shown.front().viewport;
+  const double toWindow = double(windowWidth_) / framebufferWidth_;
+  const Camera view = paneCamera(camera(), double(area.width) / area.height);
+  const glm::dmat4 clip =
+      clipFromView(view, double(area.width) / area.height) * viewFromWorld(view);
+  for (std::size_t j = 0; j < scene_.lights.size(); ++j) {
+    const glm::dvec4 p = clip * glm::dvec4(scene_.lights[j].positionWorld, 1.0);
+    if (p.w <= 0.0) continue;
+    const double sx = (area.x + (p.x / p.w * 0.5 + 0.5) * area.width) * toWindow;
+    const double sy =
+        (framebufferHeight_ - area.y - (p.y / p.w * 0.5 + 0.5) * area.height) * toWindow;
+    if (std::hypot(sx - x, sy - y) < 14.0) return int(j);
+  }
+  return -1;
+}
+
+void Viewer::onMouseButton(int button, int action) {
+  if (action == GLFW_RELEASE) {
+    drag_ = Drag::None;
+    return;
+  }
+  glfwGetCursorPos(window_, &cursorX_, &cursorY_);
+  if (button == GLFW_MOUSE_BUTTON_LEFT && settings_.probeArmed) {
+    probeAt(cursorX_, cursorY_);
+  } else if (button == GLFW_MOUSE_BUTTON_LEFT) {
+    dragLight_ = settings_.showMarkers ? lightUnderCursor(cursorX_, cursorY_) : -1;
+    drag_ = dragLight_ >= 0 ? Drag::Light : Drag::Orbit;
+  } else {
+    drag_ = Drag::Pan;
+  }
+}
+
+void Viewer::onCursor(double x, double y) {
+  const double height = std::max(windowHeight_, 1);
+  const double dx = (x - cursorX_) / height, dy = (y - cursorY_) / height;
+  cursorX_ = x;
+  cursorY_ = y;
+  switch (drag_) {
+    case Drag::None:
+      break;
+    case Drag::Orbit:
+      orbit().orbit(-3.0 * dx, 3.0 * dy);
+      break;
+    case Drag::Pan:
+      orbit().pan(dx, -dy);
+      break;
+    case Drag::Light: {
+      // In the plane through the light parallel to the image, as far as the cursor moved.
+      const Camera view = camera();
+      Light& light = scene_.lights[std::size_t(dragLight_)];
+      const glm::dvec3 eye(view.worldFromCamera[3]);
+      const glm::dvec3 right(view.worldFromCamera[0]), up(view.worldFromCamera[1]),
+          back(view.worldFromCamera[2]);
+      const double depth = std::abs(glm::dot(light.positionWorld - eye, back));
+      const double visible = view.projection == Camera::Projection::Perspective
+                                 ? 2.0 * depth * std::tan(0.5 * view.yfov)
+                                 : 2.0 * view.ymag;
+      light.positionWorld += visible * (dx * right - dy * up);
+      break;
+    }
+  }
+}
+
+void Viewer::onScroll(double dy) {
+  orbit().zoom(dy);
+}
+
+}  // namespace illum

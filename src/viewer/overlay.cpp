@@ -1,0 +1,71 @@
+// SPDX-License-Identifier: MIT
+#include "viewer/overlay.h"
+
+#include <imgui.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace illum {
+
+void drawCaption(ImDrawList* draw, const PaneRect& pane, const std::string& caption) {
+  ImFont* font = ImGui::GetFont();
+  const float base = ImGui::GetFontSize();
+  const float measured = ImGui::CalcTextSize(caption.c_str()).x / base;  // per unit of size
+  const float padding = 0.4f * base;
+  // As large as 1.8 times the panel's font, smaller where the pane is narrow: a caption never
+  // runs into the next pane.
+  const float size =
+      std::min(1.8f * base, (pane.width - 4.0f * padding) / std::max(measured, 1e-3f));
+  const ImVec2 text(pane.x + 0.5f * (pane.width - measured * size), pane.y + padding);
+  draw->AddRectFilled({text.x - padding, pane.y},
+                      {text.x + measured * size + padding, text.y + size + padding},
+                      IM_COL32(0, 0, 0, 170));
+  draw->AddText(font, size, text, IM_COL32(255, 255, 255, 255), caption.c_str());
+}
+
+std::optional<glm::vec2> edgeMarkerPosition(const PaneRect& pane, const glm::dvec4& clip,
+                                            float inset) {
+  // In view: in front of the eye and inside the frustum's sides.
+  if (clip.w > 0.0 && std::abs(clip.x) <= clip.w && std::abs(clip.y) <= clip.w) return std::nullopt;
+  // The direction from the pane's centre, in NDC; behind the eye the projection flips it.
+  double dx = clip.x, dy = clip.y;
+  if (clip.w < 0.0) dx = -dx, dy = -dy;
+  if (std::abs(dx) < 1e-12 && std::abs(dy) < 1e-12) dy = -1.0;
+  const double halfWidth = 0.5 * pane.width - inset, halfHeight = 0.5 * pane.height - inset;
+  // Scale the direction (in pixels, y down) until it meets the inset rectangle.
+  const double px = dx * 0.5 * pane.width, py = -dy * 0.5 * pane.height;
+  const double scale = std::min(halfWidth / std::max(std::abs(px), 1e-12),
+                                halfHeight / std::max(std::abs(py), 1e-12));
+  return glm::vec2(float(pane.x + 0.5 * pane.width + px * scale),
+                   float(pane.y + 0.5 * pane.height + py * scale));
+}
+
+void drawOffscreenLightMarker(ImDrawList* draw, const PaneRect& pane,
+                              const glm::dmat4& clipFromWorld, const glm::dvec3& positionWorld,
+                              const glm::dvec3& color, int index) {
+  const float size = ImGui::GetFontSize();
+  const glm::dvec4 clip = clipFromWorld * glm::dvec4(positionWorld, 1.0);
+  const auto at = edgeMarkerPosition(pane, clip, 1.2f * size);
+  if (!at) return;
+  const glm::vec2 center(pane.x + 0.5f * pane.width, pane.y + 0.5f * pane.height);
+  glm::vec2 direction = *at - center;
+  const float length = std::max(std::hypot(direction.x, direction.y), 1e-3f);
+  direction /= length;
+  const glm::vec2 side(-direction.y, direction.x);
+  const glm::vec2 tip = *at + direction * (0.9f * size);
+  const glm::vec2 left = *at + side * (0.6f * size), right = *at - side * (0.6f * size);
+  const ImU32 fill = IM_COL32(int(255 * color.r), int(255 * color.g), int(255 * color.b), 255);
+  draw->AddTriangleFilled({tip.x, tip.y}, {left.x, left.y}, {right.x, right.y}, fill);
+  draw->AddTriangle({tip.x, tip.y}, {left.x, left.y}, {right.x, right.y}, IM_COL32(0, 0, 0, 255),
+                    2.0f);
+  const std::string label = "light " + std::to_string(index);
+  const ImVec2 textSize = ImGui::CalcTextSize(label.c_str());
+  const glm::vec2 text =
+      *at - direction * (1.2f * size) - glm::vec2(0.5f * textSize.x, 0.5f * textSize.y);
+  draw->AddRectFilled({text.x - 3, text.y - 1}, {text.x + textSize.x + 3, text.y + textSize.y + 1},
+                      IM_COL32(0, 0, 0, 170));
+  draw->AddText({text.x, text.y}, fill, label.c_str());
+}
+
+}  // namespace illum

@@ -1,0 +1,37 @@
+// SPDX-License-Identifier: MIT
+//
+// What ImGui draws over the picture: a pane's caption, and an arrow at the pane's edge for a
+// light out of view. Only draw-list calls: no GL, no state.
+#pragma once
+
+#include <glm/mat4x4.hpp>
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
+
+#include <optional>
+#include <string>
+
+struct ImDrawList;
+
+namespace illum {
+
+// A pane in ImGui's units, from the window's top left.
+struct PaneRect {
+  float x = 0.0f, y = 0.0f, width = 0.0f, height = 0.0f;
+};
+
+// The caption at the pane's top, as large as 1.8 times the panel's font when it fits the
+// pane's width, on a dark band so it reads over any picture.
+void drawCaption(ImDrawList* draw, const PaneRect& pane, const std::string& caption);
+
+// Where on the pane's edge (inset by `inset`) the arrow to a point at clip-space position
+// `clip` goes, or nothing when the point is in view. Pure, for the tests.
+std::optional<glm::vec2> edgeMarkerPosition(const PaneRect& pane, const glm::dvec4& clip,
+                                            float inset);
+
+// An arrow at the edge pointing at the light, labelled with its index, if it is out of view.
+void drawOffscreenLightMarker(ImDrawList* draw, const PaneRect& pane,
+                              const glm::dmat4& clipFromWorld, const glm::dvec3& positionWorld,
+                              const glm::dvec3& color, int index);
+
+}  // namespace illum

@@ -1,0 +1,142 @@
+// SPDX-License-Identifier: MIT
+//
+// The scene passes (each pane the whole scene with its own aspect, into an RGBA32F target),
+// the present pass, and the overlay ImGui draws over the picture: each pane's caption and
+// the light markers at the edge for lights out of view.
+#include "gl/gl.h"
+#include "viewer/overlay.h"
+#include "viewer/viewer_app.h"
+
+#include <imgui.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+
+namespace illum {
+
+Status Viewer::drawScene(const std::vector<Pane>& shown) {
+  for (auto* target : {&frame_, &reference_}) {
+    if (!*target || (*target)->width() != framebufferWidth_ ||
+        (*target)->height() != framebufferHeight_) {
+      auto created =
+          gl::RenderTarget::create(framebufferWidth_, framebufferHeight_, gl::ColorFormat::Rgba32F);
+      if (!created) return created.error();
+      target->emplace(std::move(created.value()));
+    }
+  }
+  std::vector<glm::dvec3> markerPositions;
+  std::vector<glm::vec3> markerColors;
+  for (std::size_t j = 0; j < scene_.lights.size(); ++j) {
+    markerPositions.push_back(scene_.lights[j].positionWorld);
+    markerColors.emplace_back(settings_.lights[j].enabled
+                                  ? glm::clamp(scene_.lights[j].color, 0.0, 1.0)
+                                  : glm::dvec3(0.25));
+  }
+  const double markerRadius =
+      bounds_.empty() ? 0.05 : 0.012 * glm::length(bounds_.max - bounds_.min);
+  const bool timePanes = settings_.paneTimes;
+  paneMilliseconds_.assign(shown.size(), 0.0);
+
+  const auto drawPanes = [&](const gl::RenderTarget& target, bool reference) -> Status {
+    target.bind();
+    // The whole target is cleared first: the panel's strip and the grid's spare cells stay
+    // the background, not a stale frame.
+    glViewport(0, 0, framebufferWidth_, framebufferHeight_);
+    glClearColor(float(scene_.background.r), float(scene_.background.g), float(scene_.background.b),
+                 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    for (std::size_t p = 0; p < shown.size(); ++p) {
+      const Pane& pane = shown[p];
+      const auto started = std::chrono::steady_clock::now();
+      const ShadingModel model = reference ? ShadingModel::Phong : pane.model;
+      const Camera view = paneCamera(camera(), double(pane.viewport.width) / pane.viewport.height);
+      if (Status s =
+              renderer_->draw(sceneToDraw(scene_, settings_, model), view, model, pane.viewport);
+          !s)
+        return s;
+      if (!reference && settings_.wireframe)
+        if (Status s = renderer_->drawWireframe(scene_, view, pane.viewport, {0.9f, 0.9f, 0.9f});
+            !s)
+          return s;
+      if (!reference && settings_.showMarkers && settings_.layout != Layout::Difference)
+        if (Status s = renderer_->drawMarkers(markerPositions, markerColors, markerRadius, view,
+                                              pane.viewport);
+            !s)
+          return s;
+      if (timePanes && !reference) {
+        glFinish();  // only when asked: it stalls the pipeline once per pane
+        paneMilliseconds_[p] =
+            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started)
+                .count();
+      }
+    }
+    return success();
+  };
+
+  const auto started = std::chrono::steady_clock::now();
+  glBeginQuery(GL_TIME_ELAPSED, timer_->id());
+  Status status = drawPanes(*frame_, false);
+  if (status && settings_.layout == Layout::Difference) status = drawPanes(*reference_, true);
+  glEndQuery(GL_TIME_ELAPSED);
+  glFinish();
+  sceneMilliseconds_ =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started).count();
+  GLuint64 nanoseconds = 0;
+  glGetQueryObjectui64v(timer_->id(), GL_QUERY_RESULT, &nanoseconds);
+  gpuMilliseconds_ = double(nanoseconds) * 1e-6;
+  char timing[200];
+  // Mesa 22.3's llvmpipe answers about 0 for any pass: a timer that reads under a tenth of
+  // the wall clock is not believed.
+  if (gpuMilliseconds_ > 0.1 * sceneMilliseconds_)
+    std::snprintf(timing, sizeof timing, "scene pass %.2f ms GPU (timer query), %.2f ms wall",
+                  gpuMilliseconds_, sceneMilliseconds_);
+  else
+    std::snprintf(timing, sizeof timing,
+                  "scene pass %.2f ms wall; the GL timer query reads %.3f ms, not believed",
+                  sceneMilliseconds_, gpuMilliseconds_);
+  info_.frameTime = timing;
+  if (!status) return status;
+
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  PresentOptions present;
+  present.showDifference = settings_.layout == Layout::Difference;
+  present.differenceScale = settings_.differenceScale;
+  present.markNonFinite = settings_.markNonFinite;
+  // Texel for pixel over the whole window: the panel's strip holds the background, and the
+  // panel is drawn over it, never over the scene.
+  presenter_->present(frame_->colorTexture(), reference_->colorTexture(),
+                      {0, 0, framebufferWidth_, framebufferHeight_}, present);
+  return success();
+}
+
+void Viewer::drawOverlay(const std::vector<Pane>& shown) {
+  ImDrawList* draw = ImGui::GetBackgroundDrawList();
+  const float toWindow =
+      framebufferWidth_ > 0 ? float(windowWidth_) / float(framebufferWidth_) : 1.0f;
+  for (std::size_t p = 0; p < shown.size(); ++p) {
+    const Viewport& v = shown[p].viewport;
+    const Camera view = paneCamera(camera(), double(v.width) / v.height);
+    const PaneRect rect{float(v.x) * toWindow,
+                        float(framebufferHeight_ - v.y - v.height) * toWindow,
+                        float(v.width) * toWindow, float(v.height) * toWindow};
+    std::string caption(programInfo(shown[p].model).label);
+    if (settings_.layout == Layout::Difference) caption += " - per-pixel Phong";
+    if (settings_.paneTimes && paneMilliseconds_[p] > 0.0) {
+      char ms[32];
+      std::snprintf(ms, sizeof ms, "  %.1f ms", paneMilliseconds_[p]);
+      caption += ms;
+    }
+    // One program needs no caption (the panel or the bar names it), and its frame stays
+    // comparable pixel for pixel with `illum render`'s.
+    if (settings_.layout != Layout::Single) drawCaption(draw, rect, caption);
+    if (settings_.showMarkers && settings_.layout != Layout::Difference) {
+      const glm::dmat4 clip = clipFromView(view, double(v.width) / v.height) * viewFromWorld(view);
+      for (std::size_t j = 0; j < scene_.lights.size(); ++j)
+        drawOffscreenLightMarker(draw, rect, clip, scene_.lights[j].positionWorld,
+                                 glm::clamp(scene_.lights[j].color, 0.0, 1.0), int(j));
+    }
+  }
+}
+
+}  // namespace illum

@@ -1,0 +1,285 @@
+// SPDX-License-Identifier: MIT
+//
+// The frame loop, the panel beside the picture, and what the panel's buttons ask for.
+#include "viewer/viewer_app.h"
+
+#include "bench/model_choice.h"
+#include "gl/gl.h"
+#include "image/png.h"
+#include "scene/default_scene.h"
+#include "scene/gltf_writer.h"
+#include "ui/ui_scale.h"
+
+#include <imgui.h>
+#include <imgui_impl_glfw.h>
+#include <imgui_impl_opengl3.h>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include <algorithm>
+#include <cstdio>
+
+namespace illum {
+namespace {
+
+std::filesystem::file_time_type newestChange(const std::filesystem::path& folder) {
+  std::filesystem::file_time_type newest{};
+  std::error_code ec;
+  for (const auto& entry : std::filesystem::directory_iterator(folder, ec))
+    newest = std::max(newest, entry.last_write_time(ec));
+  return newest;
+}
+
+}  // namespace
+
+Viewer::Viewer(GLFWwindow* window, Scene scene, const ViewerOptions& options)
+    : window_(window), scene_(std::move(scene)), options_(options) {
+  settings_.panel = options.showPanel ? PanelMode::Docked : PanelMode::Hidden;
+  settings_.uiScale = options.uiScale;
+  settings_.lights.resize(scene_.lights.size());
+  // The last material is the interesting one in the built-in scene (the floor comes first).
+  settings_.material = std::max(0, int(scene_.materials.size()) - 1);
+  shaderDir_ = options.shaderDir;
+  if (shaderDir_) shaderStamp_ = newestChange(*shaderDir_);
+  actions_.assign(options.actions.begin(), options.actions.end());
+}
+
+OrbitCamera& Viewer::orbit() {
+  if (!orbit_) orbit_.emplace(sceneView_, center());
+  return *orbit_;
+}
+
+Status Viewer::start() {
+  renderer_.emplace();
+  renderer_->upload(scene_);
+  // Every program for the scene is built before the first frame: switching never hitches.
+  for (ShadingModel model : kAllShadingModels)
+    if (Status status = renderer_->prepare(scene_, model); !status) return status;
+  auto presenter = Presenter::create(embeddedShaderFiles());
+  if (!presenter) return presenter.error();
+  presenter_.emplace(std::move(presenter.value()));
+  timer_ = gl::Query::create();
+  info_.renderer = gl::rendererDescription();
+  info_.canTessellate = options_.builtInScene;
+  say("window: " + info_.renderer);
+  return success();
+}
+
+void Viewer::say(const std::string& line) {
+  std::fprintf(stderr, "illum: %s\n", line.c_str());
+}
+
+void Viewer::updateUiScale() {
+  float contentX = 1.0f, contentY = 1.0f;
+  glfwGetWindowContentScale(window_, &contentX, &contentY);
+  const float scale =
+      automaticUiScale(float(windowWidth_), float(windowHeight_), contentY, settings_.uiScale);
+  if (std::abs(scale - appliedUiScale_) < 0.01f) return;
+  const bool uploaded = appliedUiScale_ > 0.0f;  // the first upload is the backend's own
+  appliedUiScale_ = scale;
+  applyUiScale(scale);
+  if (uploaded) {
+    ImGui_ImplOpenGL3_DestroyFontsTexture();
+    ImGui_ImplOpenGL3_CreateFontsTexture();
+  }
+}
+
+WindowLayout Viewer::layout() const {
+  return windowLayout(settings_.panel, float(windowWidth_), float(windowHeight_), framebufferWidth_,
+                      framebufferHeight_, dockedPanelWidth(), panelBarHeight());
+}
+
+std::vector<Pane> Viewer::panes() const {
+  return panesFor(settings_.layout, settings_.model, layout().scene);
+}
+
+void Viewer::drawPanel() {
+  const WindowLayout place = layout();
+  const PanelRequests requests = illum::drawPanel(
+      settings_, scene_, info_, place.panelX, place.panelY, place.panelWidth, place.panelHeight);
+  if (requests.reloadShaders) reloadShaders();
+  if (requests.save) save(settings_.savePath);
+  if (requests.capture) {
+    Action screenshot;
+    screenshot.verb = Action::Verb::Screenshot;
+    actions_.push_front(screenshot);
+  }
+  if (requests.record)
+    if (Status status = toggleRecording(std::nullopt); !status)
+      std::fprintf(stderr, "%s\n", status.error().line().c_str());
+  if (requests.resetCamera) orbit_.reset();
+  if (requests.tessellationChanged) retessellate();
+  if (requests.autoPick) autoPick();
+}
+
+Status Viewer::drawFrame() {
+  ImGui_ImplOpenGL3_NewFrame();
+  ImGui_ImplGlfw_NewFrame();
+  ImGui::NewFrame();
+  // The panel first: what it changes is drawn in this very frame.
+  drawPanel();
+  const std::vector<Pane> shown = panes();
+  if (Status status = drawScene(shown); !status) return status;
+  drawOverlay(shown);
+  ImGui::Render();
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  glViewport(0, 0, framebufferWidth_, framebufferHeight_);
+  ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+  return success();
+}
+
+Status Viewer::run() {
+  auto last = std::chrono::steady_clock::now();
+  lastFrame_ = last;
+  while (!glfwWindowShouldClose(window_) && !quit_) {
+    glfwPollEvents();
+    // Sizes and scale first: scripted probes and key presses lay out as this frame will.
+    glfwGetWindowSize(window_, &windowWidth_, &windowHeight_);
+    glfwGetFramebufferSize(window_, &framebufferWidth_, &framebufferHeight_);
+    if (framebufferWidth_ <= 0 || framebufferHeight_ <= 0) {  // minimised
+      glfwWaitEvents();
+      continue;
+    }
+    updateUiScale();
+    bool captureNow = false;
+    std::filesystem::path capturePath;
+    if (Status status = runActions(captureNow, capturePath); !status) return status;
+    const auto now = std::chrono::steady_clock::now();
+    animateLights(std::chrono::duration<double>(now - last).count());
+    last = now;
+    if (shaderDir_ && frameCount_ % 30 == 0 && newestChange(*shaderDir_) != shaderStamp_)
+      reloadShaders();
+    if (Status status = drawFrame(); !status) return status;
+    ++frameCount_;
+    if (captureNow) capture(capturePath);
+    if (video_) recordFrame();
+    if (options_.exitAfterFrames > 0 && frameCount_ >= options_.exitAfterFrames) {
+      if (options_.screenshot) capture(*options_.screenshot);
+      break;
+    }
+    glfwSwapBuffers(window_);
+    // The whole frame, swap included: what the room sees, as fps and ms.
+    const auto end = std::chrono::steady_clock::now();
+    const double ms = std::chrono::duration<double, std::milli>(end - lastFrame_).count();
+    lastFrame_ = end;
+    frameMilliseconds_ = frameCount_ == 1 ? ms : 0.9 * frameMilliseconds_ + 0.1 * ms;
+    char rate[64];
+    std::snprintf(rate, sizeof rate, "%.0f fps, %.1f ms",
+                  1000.0 / std::max(frameMilliseconds_, 1e-3), frameMilliseconds_);
+    info_.frameRate = rate;
+  }
+  if (video_) return toggleRecording(std::nullopt);  // a video that fails to finish is an error
+  return success();
+}
+
+void Viewer::reloadShaders() {
+  if (!shaderDir_) {
+    info_.shaderError = "no shader folder to reload from (start with --shader-dir DIR)";
+    return;
+  }
+  shaderStamp_ = newestChange(*shaderDir_);
+  auto files = loadShaderFiles(*shaderDir_);
+  const Status status =
+      files ? renderer_->reloadShaders(std::move(files.value()), scene_) : Status(files.error());
+  if (status) {
+    info_.shaderError.clear();
+    info_.status = "shaders reloaded from " + shaderDir_->string();
+  } else {
+    // The renderer kept the last good programs; say what is wrong and where.
+    info_.shaderError = status.error().line() + "\n(the last good programs stay in use)";
+  }
+  say(status ? info_.status : status.error().line());
+}
+
+void Viewer::save(const std::filesystem::path& path) {
+  Scene saved = scene_;
+  saved.camera = camera();
+  saved.lights.clear();
+  for (std::size_t j = 0; j < scene_.lights.size(); ++j)
+    if (settings_.lights[j].enabled) saved.lights.push_back(scene_.lights[j]);
+  const Status status = writeGltfScene(path, saved, "illum viewer");
+  info_.status = status ? "saved " + path.string() : status.error().line();
+  say(info_.status);
+}
+
+void Viewer::capture(const std::filesystem::path& path) {
+  const Image image{framebufferWidth_, framebufferHeight_,
+                    gl::readFramebufferRgba8(0, framebufferWidth_, framebufferHeight_)};
+  const Status status = writePng(path, image, false);
+  info_.status = status ? "captured " + path.string() : status.error().line();
+  say(info_.status);
+}
+
+Status Viewer::toggleRecording(std::optional<std::filesystem::path> path) {
+  Status result = success();
+  if (video_) {
+    const Status status = video_->finish();
+    info_.status = status ? "recorded " + std::to_string(video_->frames()) + " frames to " +
+                                video_->path().string()
+                          : status.error().line();
+    video_.reset();
+    if (!status) result = status.error();
+  } else {
+    const std::filesystem::path file =
+        path ? *path
+             : std::filesystem::path("illum-recording-" + std::to_string(recordings_++) + ".mp4");
+    auto opened = VideoWriter::open(file, framebufferWidth_, framebufferHeight_);
+    if (opened) video_.emplace(std::move(opened.value()));
+    if (!opened) result = opened.error();
+    info_.status = opened ? "recording " + file.string() + " (V stops)" : opened.error().line();
+  }
+  info_.recording = video_.has_value();
+  if (result) say(info_.status);  // an error is the caller's to report
+  return result;
+}
+
+void Viewer::recordFrame() {
+  const Status status =
+      video_->write(gl::readFramebufferRgba8(0, framebufferWidth_, framebufferHeight_));
+  if (!status) {
+    info_.status = status.error().line();
+    say(info_.status);
+    video_.reset();
+    info_.recording = false;
+  }
+}
+
+void Viewer::animateLights(double seconds) {
+  const glm::dvec3 pivot = center();
+  for (std::size_t j = 0; j < scene_.lights.size(); ++j) {
+    if (!settings_.lights[j].orbiting) continue;
+    const glm::dmat4 turn = glm::rotate(glm::dmat4(1.0), settings_.lights[j].orbitSpeed * seconds,
+                                        glm::dvec3(0.0, 1.0, 0.0));
+    glm::dvec3& p = scene_.lights[j].positionWorld;
+    p = pivot + glm::dvec3(turn * glm::dvec4(p - pivot, 0.0));
+  }
+}
+
+void Viewer::retessellate() {
+  const Scene rebuilt = defaultScene(settings_.tessellation);
+  scene_.meshes = rebuilt.meshes;
+  bounds_ = worldBounds(scene_);
+  renderer_->upload(scene_);
+}
+
+void Viewer::autoPick() {
+  std::string said;
+  const Viewport area = layout().scene;
+  auto picked = bench::pickForScene(scene_, options_.builtInScene, settings_.autoError, area.width,
+                                    area.height, bench::defaultCalibrationCache(),
+                                    [&said](const std::string& line) { said = line; });
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  if (!picked) {
+    info_.status = picked.error().line();
+    return;
+  }
+  settings_.model = picked->model;
+  if (options_.builtInScene) {
+    settings_.tessellation = float(picked->segments / 10.0);  // the coarsest sphere has 10
+    retessellate();
+  }
+  info_.status = said;
+  say(said);
+}
+
+}  // namespace illum

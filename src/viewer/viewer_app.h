@@ -1,0 +1,101 @@
+// SPDX-License-Identifier: MIT
+//
+// The viewer's state and its jobs, one file each: viewer_app.cpp (the frame loop, the panel,
+// the size of things), input.cpp (keys through the key table, the mouse, the probe),
+// scripted.cpp (running parsed --actions), passes.cpp (the scene passes, the present pass,
+// captions and light markers), window.cpp (GLFW and ImGui).
+#pragma once
+
+#include "gl/objects.h"
+#include "gl/render_target.h"
+#include "render/presenter.h"
+#include "render/renderer.h"
+#include "render/video_writer.h"
+#include "ui/panel.h"
+#include "viewer/orbit_camera.h"
+#include "viewer/panes.h"
+#include "viewer/viewer.h"
+
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+
+#include <chrono>
+#include <deque>
+#include <filesystem>
+#include <optional>
+
+namespace illum {
+
+class Viewer {
+ public:
+  Viewer(GLFWwindow* window, Scene scene, const ViewerOptions& options);
+
+  Status start();
+  Status run();
+
+  void onKey(KeyChord chord);
+  void onMouseButton(int button, int action);
+  void onCursor(double x, double y);
+  void onScroll(double dy);
+
+ private:
+  Camera camera() const { return orbit_ ? orbit_->camera() : sceneView_; }
+  glm::dvec3 center() const { return bounds_.empty() ? glm::dvec3(0.0) : bounds_.center(); }
+  OrbitCamera& orbit();
+  // The window's split between panel and scene for this frame's size and scale.
+  WindowLayout layout() const;
+  std::vector<Pane> panes() const;
+  void updateUiScale();
+  Status drawFrame();
+  Status drawScene(const std::vector<Pane>& panes);
+  void drawOverlay(const std::vector<Pane>& panes);
+  void drawPanel();
+  Status runActions(bool& captureNow, std::filesystem::path& capturePath);
+  void probeAt(double windowX, double windowY);
+  void reloadShaders();
+  void save(const std::filesystem::path& path);
+  void capture(const std::filesystem::path& path);
+  // Starts a recording (to path, or the next illum-recording-N.mp4) or ends the one running.
+  Status toggleRecording(std::optional<std::filesystem::path> path);
+  void recordFrame();
+  void say(const std::string& line);
+  void animateLights(double seconds);
+  void retessellate();
+  void autoPick();
+  int lightUnderCursor(double x, double y) const;
+
+  GLFWwindow* window_;
+  Scene scene_;
+  // Found once (and again when the meshes are rebuilt), not per frame: both walk every vertex.
+  Bounds bounds_ = worldBounds(scene_);
+  Camera sceneView_ = sceneCamera(scene_);
+  ViewerOptions options_;
+  ViewerSettings settings_;
+  PanelInfo info_;
+  std::optional<Renderer> renderer_;
+  std::optional<Presenter> presenter_;
+  std::optional<gl::RenderTarget> frame_, reference_;
+  std::optional<OrbitCamera> orbit_;
+  std::optional<std::filesystem::path> shaderDir_;
+  std::filesystem::file_time_type shaderStamp_{};
+  std::deque<Action> actions_;
+  int waitFrames_ = 0;
+  int frameCount_ = 0;
+  bool quit_ = false;
+  int captures_ = 0, recordings_ = 0;
+  std::optional<VideoWriter> video_;
+  // The sizes of this frame: the window in screen units, the framebuffer in pixels.
+  int windowWidth_ = 0, windowHeight_ = 0, framebufferWidth_ = 0, framebufferHeight_ = 0;
+  float appliedUiScale_ = 0.0f;
+  // Mouse: which button drags what.
+  enum class Drag { None, Orbit, Pan, Light } drag_ = Drag::None;
+  int dragLight_ = -1;
+  double cursorX_ = 0.0, cursorY_ = 0.0;
+  // Timing: the whole frame by wall clock; the scene pass by GL timer query where it works.
+  std::optional<gl::Query> timer_;
+  double sceneMilliseconds_ = 0.0, gpuMilliseconds_ = 0.0, frameMilliseconds_ = 0.0;
+  std::vector<double> paneMilliseconds_;
+  std::chrono::steady_clock::time_point lastFrame_{};
+};
+
+}  // namespace illum

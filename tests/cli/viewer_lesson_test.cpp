@@ -1,0 +1,233 @@
+// SPDX-License-Identifier: MIT
+// The viewer as a lecture uses it, under Xvfb, driven by --actions and checked from the
+// pixels and from the probe's printed numbers: the panel beside the picture, the split and
+// the grid as whole labelled views, the probe agreeing with the CPU reference and with
+// `illum render`, the lobe plot, the light markers, framing, the frame rate and recording.
+#include "reference/probe.h"
+#include "scene/default_scene.h"
+#include "test_support.h"
+#include "viewer/panes.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <cstring>
+#include <regex>
+
+namespace illum {
+namespace {
+
+class Lesson : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    if (!std::getenv("DISPLAY")) GTEST_SKIP() << "no display: scripts/test runs these under Xvfb";
+  }
+  test::ProcessResult view(const std::string& size, const std::string& actions,
+                           const std::string& environment = "timeout 120") {
+    return test::runIllum({"view", "--size", size, "--actions", actions}, environment);
+  }
+  Image shot(const std::string& name) {
+    auto image = test::readPng(scratch_ / name);
+    EXPECT_TRUE(image) << name << " was not written";
+    return image ? *image : Image{};
+  }
+  std::string at(const std::string& name) const { return (scratch_ / name).string(); }
+  test::ScratchDir scratch_;
+};
+
+const unsigned char* pixel(const Image& image, int x, int y) {
+  return &image.rgba[(std::size_t(y) * image.width + x) * 4];
+}
+
+// The scene's background (the built-in scene's), where nothing is drawn.
+bool isBackground(const unsigned char* p) {
+  static const glm::dvec3 background = defaultScene().background;
+  for (int c = 0; c < 3; ++c)
+    if (std::abs(int(p[c]) - int(reference::toByte(background[c]))) > 1) return false;
+  return true;
+}
+
+// The probe's lines from the viewer's output, without the "illum: probe: " prefix.
+std::vector<std::string> probeLines(const std::string& output) {
+  std::vector<std::string> lines;
+  const std::string prefix = "illum: probe: ";
+  for (std::size_t at = output.find(prefix); at != std::string::npos;
+       at = output.find(prefix, at + 1))
+    lines.push_back(output.substr(at + prefix.size(), output.find('\n', at) - at - prefix.size()));
+  return lines;
+}
+
+TEST_F(Lesson, TheDockedPanelLeavesThePictureUncoveredAndTheProbeReadsIt) {
+  // A pixel on the coarse sphere, right of the panel.
+  const auto result =
+      view("1280x720", "wait 2; key 1; probe 670 340; screenshot " + at("docked.png") + "; quit");
+  ASSERT_EQ(result.exitCode, 0) << result.output;
+  const std::vector<std::string> lines = probeLines(result.output);
+  ASSERT_FALSE(lines.empty()) << result.output;
+  std::smatch size;
+  ASSERT_TRUE(
+      std::regex_search(lines[0], size, std::regex(R"(pixel (\d+) (\d+) of (\d+)x(\d+), gouraud)")))
+      << lines[0];
+  const int x = std::stoi(size[1]), y = std::stoi(size[2]);
+  const int width = std::stoi(size[3]), height = std::stoi(size[4]);
+  EXPECT_EQ(height, 720);
+  EXPECT_GT(width, 1280 * 6 / 10) << "the panel takes more than 40% of the window";
+  EXPECT_EQ(x, 670 - (1280 - width));
+  // The same numbers as the CPU reference, to the last printed digit.
+  const Scene scene = defaultScene();
+  const reference::Probe expected =
+      reference::probePixel(scene, paneCamera(sceneCamera(scene), double(width) / height),
+                            ShadingModel::Gouraud, width, height, x, y);
+  ASSERT_TRUE(expected.hit);
+  EXPECT_EQ(lines, reference::probeLines(expected));
+  // And the picture is there, uncovered: the window shows the probed value (GL within 1/255).
+  const Image docked = shot("docked.png");
+  for (int c = 0; c < 3; ++c)
+    EXPECT_LE(std::abs(int(pixel(docked, 670, 340)[c]) - expected.bytes[std::size_t(c)]), 1) << c;
+  // Left of the scene is the panel: its tab bar is ImGui's blue.
+  std::size_t blue = 0;
+  for (int row = 30; row < 70; ++row)
+    for (int column = 0; column < 1280 - width; ++column)
+      blue += pixel(docked, column, row)[2] > pixel(docked, column, row)[0] + 60;
+  EXPECT_GT(blue, 2000u);
+}
+
+TEST_F(Lesson, TheProbeMatchesIllumRenderPixelForPixel) {
+  const auto result = view("320x180", "panel off; key 3; probe 160 95; quit");
+  ASSERT_EQ(result.exitCode, 0) << result.output;
+  const std::vector<std::string> lines = probeLines(result.output);
+  ASSERT_FALSE(lines.empty()) << result.output;
+  std::smatch bytes;
+  ASSERT_TRUE(std::regex_search(lines.back(), bytes,
+                                std::regex(R"(after the clamp \(0..255\) (\d+) (\d+) (\d+))")));
+  const auto render =
+      test::runIllum({"render", "--model", "blinn", "--size", "320x180", "--out", at("headless")});
+  ASSERT_EQ(render.exitCode, 0) << render.output;
+  const auto frame = test::readPng(scratch_ / "headless" / "blinn-0000.png");
+  ASSERT_TRUE(frame);
+  for (int c = 0; c < 3; ++c)
+    EXPECT_LE(std::abs(int(pixel(*frame, 160, 95)[c]) - std::stoi(bytes[std::size_t(c + 1)])), 1);
+}
+
+TEST_F(Lesson, TheThreeWaySplitShowsThreeWholeIdenticalViews) {
+  const auto result =
+      view("1280x720", "panel off; key L; key S; key S; wait 2; screenshot " + at("three.png") +
+                           "; key S; wait 2; screenshot " + at("grid.png") + "; quit");
+  ASSERT_EQ(result.exitCode, 0) << result.output;
+  const Image three = shot("three.png");
+  const std::vector<Pane> panes = panesFor(Layout::SideBySide, ShadingModel::Phong, 1280, 720);
+  // The same geometry under the same camera: the panes' silhouettes agree (below the
+  // captions), while their shading differs.
+  const auto mask = [&](const Pane& pane, int x, int y) {
+    return isBackground(pixel(three, pane.viewport.x + x, y));
+  };
+  std::size_t agree = 0, total = 0, objects = 0;
+  for (int y = 130; y < 720; y += 2)
+    for (int x = 0; x < panes[0].viewport.width; x += 2) {
+      const bool background = mask(panes[0], x, y);
+      agree += background == mask(panes[1], x, y) && background == mask(panes[2], x, y);
+      objects += !background;
+      ++total;
+    }
+  EXPECT_GT(double(agree) / double(total), 0.995);
+  EXPECT_GT(objects, total / 20) << "the scene is missing";
+  // Each pane is labelled: a caption's white text on its dark band at the pane's top.
+  for (const Pane& pane : panes) {
+    std::size_t white = 0;
+    for (int y = 0; y < 60; ++y)
+      for (int x = pane.viewport.x; x < pane.viewport.x + pane.viewport.width; ++x)
+        white += pixel(three, x, y)[0] > 240 && pixel(three, x, y)[1] > 240;
+    EXPECT_GT(white, 60u) << nameOf(pane.model) << " has no caption";
+  }
+  // The grid: every program's pane holds the scene.
+  const Image grid = shot("grid.png");
+  for (const Pane& pane : panesFor(Layout::Grid, ShadingModel::Phong, 1280, 720)) {
+    std::size_t drawn = 0;
+    const int top = 720 - pane.viewport.y - pane.viewport.height;
+    for (int y = top; y < top + pane.viewport.height; y += 2)
+      for (int x = pane.viewport.x; x < pane.viewport.x + pane.viewport.width; x += 2)
+        drawn += !isBackground(pixel(grid, x, y));
+    EXPECT_GT(drawn, std::size_t(pane.viewport.width * pane.viewport.height) / 4 / 10)
+        << nameOf(pane.model);
+  }
+}
+
+TEST_F(Lesson, TheLobePlotDrawsBothLobesInThePanel) {
+  const auto result = view(
+      "1280x720", "tab lobe; set incidence 30; wait 2; screenshot " + at("lobe.png") + "; quit");
+  ASSERT_EQ(result.exitCode, 0) << result.output;
+  const Image lobe = shot("lobe.png");
+  std::size_t orange = 0, cyan = 0;
+  for (int y = 0; y < 720; ++y)
+    for (int x = 0; x < 440; ++x) {
+      const unsigned char* p = pixel(lobe, x, y);
+      orange += p[0] > 230 && p[1] > 130 && p[1] < 170 && p[2] < 90;  // Phong's curve
+      cyan += p[0] < 110 && p[1] > 180 && p[2] > 230;                 // Blinn's curve
+    }
+  EXPECT_GT(orange, 100u);
+  EXPECT_GT(cyan, 100u);
+}
+
+TEST_F(Lesson, LightsOutOfViewGetEdgeMarkersAndFFramesTightly) {
+  const auto result =
+      view("320x180", "panel off; wait 2; screenshot " + at("markers.png") +
+                          "; key L; wait 1; screenshot " + at("none.png") +
+                          "; key F; wait 1; screenshot " + at("framed.png") + "; report; quit");
+  ASSERT_EQ(result.exitCode, 0) << result.output;
+  const Image markers = shot("markers.png"), none = shot("none.png"), framed = shot("framed.png");
+  // Both default lights are out of view: their arrows are near the frame's edge.
+  std::size_t nearEdge = 0, inside = 0;
+  for (int y = 0; y < 180; ++y)
+    for (int x = 0; x < 320; ++x) {
+      const bool differs = std::memcmp(pixel(markers, x, y), pixel(none, x, y), 3) != 0;
+      const bool edge = x < 45 || x >= 275 || y < 45 || y >= 135;
+      (edge ? nearEdge : inside) += differs;
+    }
+  EXPECT_GT(nearEdge, 40u);
+  EXPECT_LT(inside, nearEdge / 4);
+  // F: the bounding box fills the view: what is drawn spans nearly its width or its height.
+  int left = 320, right = -1, top = 180, bottom = -1;
+  for (int y = 0; y < 180; ++y)
+    for (int x = 0; x < 320; ++x)
+      if (!isBackground(pixel(framed, x, y)))
+        left = std::min(left, x), right = std::max(right, x), top = std::min(top, y),
+        bottom = std::max(bottom, y);
+  EXPECT_TRUE(right - left >= 272 || bottom - top >= 153)
+      << left << ".." << right << " x " << top << ".." << bottom;
+  // The frame rate: fps and ms a frame by wall clock, and the scene pass's timing.
+  EXPECT_NE(result.output.find(" fps, "), std::string::npos) << result.output;
+  EXPECT_NE(result.output.find("scene pass "), std::string::npos) << result.output;
+}
+
+TEST_F(Lesson, RecordingWritesAnMp4OrSaysFfmpegIsMissing) {
+  const auto missing = view("160x90", "record " + at("none.mp4") + "; wait 3; quit",
+                            "timeout 60 env PATH=/nonexistent");
+  EXPECT_EQ(missing.exitCode, 1) << missing.output;
+  EXPECT_NE(missing.output.find("needs the ffmpeg program, which is not on PATH"),
+            std::string::npos)
+      << missing.output;
+  EXPECT_FALSE(std::filesystem::exists(scratch_ / "none.mp4"));
+  if (test::runCommand("command -v ffmpeg").exitCode != 0)
+    GTEST_SKIP() << "ffmpeg is not installed (scripts/setup --tests installs it)";
+  const auto recorded =
+      view("160x90", "orbit-lights; record " + at("orbit.mp4") + "; wait 12; record stop; quit");
+  ASSERT_EQ(recorded.exitCode, 0) << recorded.output;
+  EXPECT_NE(recorded.output.find("recorded "), std::string::npos) << recorded.output;
+  const auto probe = test::runCommand(
+      "ffprobe -v error -select_streams v:0 -count_frames -show_entries "
+      "stream=codec_name,nb_read_frames -of csv=p=0 '" +
+      at("orbit.mp4") + "'");
+  EXPECT_EQ(probe.exitCode, 0) << probe.output;
+  EXPECT_EQ(probe.output.rfind("h264,", 0), 0u) << probe.output;
+  const auto render = test::runIllum({"render", "--model", "phong", "--size", "96x54", "--frames",
+                                      "6", "--video", at("render.mp4"), "--out", at("out")});
+  EXPECT_EQ(render.exitCode, 0) << render.output;
+  const auto frames = test::runCommand(
+      "ffprobe -v error -count_frames -show_entries stream=nb_read_frames -of csv=p=0 '" +
+      at("render.mp4") + "'");
+  EXPECT_EQ(frames.output, "6\n") << frames.output;
+}
+
+}  // namespace
+}  // namespace illum

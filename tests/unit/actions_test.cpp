@@ -1,0 +1,104 @@
+// SPDX-License-Identifier: MIT
+// --actions without a window: parsed whole, every mistake named with its position, and the
+// key table behind the key handler, the help and the README.
+#include "viewer/actions.h"
+#include "test_support.h"
+#include "viewer/keys.h"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <iterator>
+
+namespace illum {
+namespace {
+
+std::string errorOf(const std::string& script) {
+  auto parsed = parseActions(script);
+  return parsed ? "" : parsed.error().line();
+}
+
+TEST(Actions, AWholeScriptParsesIntoItsActions) {
+  auto parsed = parseActions(
+      "key 2; wait 3; set k_specular 0.8; add-light; panel bar; tab lobe; probe 10 20; "
+      "reload; save a.gltf; screenshot b.png; record c.mp4; record stop; auto 0.02; "
+      "orbit-lights; report; quit;");
+  ASSERT_TRUE(parsed) << parsed.error().line();
+  ASSERT_EQ(parsed->size(), 16u);
+  EXPECT_EQ((*parsed)[0].key->program, 1);
+  EXPECT_EQ((*parsed)[1].count, 3);
+  EXPECT_EQ((*parsed)[2].name, "k_specular");
+  EXPECT_EQ((*parsed)[2].value, 0.8);
+  EXPECT_EQ((*parsed)[6].count, 10);
+  EXPECT_EQ((*parsed)[6].y, 20);
+  EXPECT_FALSE((*parsed)[7].hasValue);
+  EXPECT_EQ((*parsed)[8].name, "a.gltf");
+  EXPECT_EQ((*parsed)[12].value, 0.02);
+  EXPECT_EQ((*parsed)[15].verb, Action::Verb::Quit);
+  EXPECT_EQ((*parsed)[15].position, 16);
+}
+
+TEST(Actions, KeyNamesAreCaseInsensitiveAndCtrlRExists) {
+  for (const char* name : {"s", "S", "f12", "F12", "ctrl+r", "Ctrl+R", "CTRL+r"}) {
+    auto parsed = parseActions(std::string("key ") + name);
+    ASSERT_TRUE(parsed) << name << ": " << parsed.error().line();
+    EXPECT_EQ((*parsed)[0].key, keyNamed(name)) << name;
+  }
+  EXPECT_EQ(keyNamed("ctrl+r")->command, KeyCommand::ReloadShaders);
+  EXPECT_EQ(keyNamed("r")->command, KeyCommand::ResetCamera);
+}
+
+TEST(Actions, EveryMistakeIsABadOptionNamingItsPosition) {
+  EXPECT_EQ(errorOf("key 1; dance"),
+            "illum: error: --actions: action 2 ('dance'): unknown action (expected key, wait, set, "
+            "add-light, panel, tab, probe, reload, save, screenshot, record, auto, orbit-lights, "
+            "report, quit)");
+  EXPECT_NE(errorOf("wait 1; key Q").find("action 2 ('key Q'): unknown key 'Q' (expected 1,"),
+            std::string::npos);
+  EXPECT_EQ(errorOf("wait x"),
+            "illum: error: --actions: action 1 ('wait x'): expected a whole number of frames from "
+            "0 to 1000000, got 'x'");
+  EXPECT_EQ(errorOf("; ;set k_specular lots"),
+            "illum: error: --actions: action 1 ('set k_specular lots'): expected a number, got "
+            "'lots'");
+  EXPECT_NE(errorOf("set k_specular nan").find("expected a number"), std::string::npos);
+  EXPECT_NE(errorOf("set colour 1").find("cannot set 'colour'"), std::string::npos);
+  EXPECT_NE(errorOf("probe 1").find("action 1 ('probe 1'): expected probe X Y"), std::string::npos);
+  EXPECT_NE(errorOf("probe -1 2").find("expected two whole numbers"), std::string::npos);
+  EXPECT_NE(errorOf("quit now").find("expected quit"), std::string::npos);
+  EXPECT_NE(errorOf("panel sideways").find("expected on, bar or off"), std::string::npos);
+  EXPECT_NE(errorOf("tab nowhere").find("unknown tab 'nowhere'"), std::string::npos);
+  EXPECT_NE(errorOf("auto 2").find("expected a fraction in (0, 1]"), std::string::npos);
+  // Control characters never reach the terminal.
+  EXPECT_EQ(errorOf("da\x1bnce").find('\x1b'), std::string::npos);
+}
+
+TEST(Actions, TheHelpListsEveryActionAndEveryKey) {
+  const std::string help = actionsHelpText() + keyHelpText();
+  for (const char* verb :
+       {"key NAME", "wait N", "set NAME", "add-light", "panel on", "tab NAME", "probe X Y",
+        "reload", "save", "screenshot", "record", "auto", "orbit-lights", "report", "quit"})
+    EXPECT_NE(help.find(verb), std::string::npos) << verb;
+  for (const KeyBinding& binding : keyBindings())
+    EXPECT_NE(help.find("  " + binding.name + " "), std::string::npos) << binding.name;
+  for (const std::string& name : settableNames())
+    EXPECT_NE(help.find(name), std::string::npos) << name;
+}
+
+TEST(Keys, TheReadmeShowsTheKeyTableAsTheViewerHasIt) {
+  std::ifstream file(test::sourceDir() / "README.md");
+  const std::string readme{std::istreambuf_iterator<char>(file), {}};
+  EXPECT_NE(readme.find(keyMarkdownTable()), std::string::npos)
+      << "README.md's key table differs from keys.cpp; it should read:\n"
+      << keyMarkdownTable();
+}
+
+TEST(Keys, EveryChordHasOneBinding) {
+  for (const KeyBinding& binding : keyBindings()) {
+    EXPECT_EQ(keyFor(binding.chord), &binding) << binding.name;
+    EXPECT_EQ(keyNamed(binding.name), &binding) << binding.name;
+  }
+}
+
+}  // namespace
+}  // namespace illum

@@ -1,0 +1,124 @@
+// SPDX-License-Identifier: MIT
+// No label of the panel is clipped at the lecture sizes, proven with ImGui's own
+// measurements in a headless frame (no window, no GL): every labelled item notes the width
+// its text needs, the width it got, and where it ends against the window's visible region.
+// In the first tab (the main controls) nothing may end below the window either: at 1280x720
+// every main control is reachable without scrolling.
+#include "reference/probe.h"
+#include "scene/default_scene.h"
+#include "ui/label_fit.h"
+#include "ui/panel.h"
+#include "ui/ui_scale.h"
+#include "viewer/panes.h"
+
+#include <gtest/gtest.h>
+#include <imgui.h>
+
+namespace illum {
+namespace {
+
+struct Size {
+  int width, height;
+};
+
+class PanelFit : public ::testing::TestWithParam<Size> {
+ protected:
+  void SetUp() override {
+    ImGui::CreateContext();
+    ImGui::GetIO().IniFilename = nullptr;
+    const Size size = GetParam();
+    ImGui::GetIO().DisplaySize = {float(size.width), float(size.height)};
+    applyUiScale(automaticUiScale(float(size.width), float(size.height), 1.0f, 1.0f));
+    settings_.lights.resize(scene_.lights.size());
+    settings_.material = int(scene_.materials.size()) - 1;
+    info_.canTessellate = true;
+    info_.frameRate = "1000 fps, 16.7 ms";
+    info_.frameTime = "scene pass 12.34 ms wall; the GL timer query reads 0.000 ms, not believed";
+    info_.renderer = "llvmpipe (LLVM 15.0.6, 256 bits), OpenGL 4.5 (Core Profile) Mesa 22.3.6";
+    info_.status = "captured illum-capture-0.png";
+  }
+  void TearDown() override { ImGui::DestroyContext(); }
+
+  // Draws the panel twice (the first frame lays tabs out) and returns the second's notes.
+  std::vector<LabelFit> draw() {
+    std::vector<LabelFit> notes;
+    const Size size = GetParam();
+    for (int frame = 0; frame < 3; ++frame) {
+      ImGui::GetIO().DeltaTime = 1.0f / 60.0f;
+      ImGui::NewFrame();
+      recordLabelFits(frame == 2 ? &notes : nullptr);
+      const WindowLayout layout =
+          windowLayout(settings_.panel, float(size.width), float(size.height), size.width,
+                       size.height, dockedPanelWidth(), panelBarHeight());
+      const std::optional<PanelTab> tab = settings_.selectTab;
+      drawPanel(settings_, scene_, info_, layout.panelX, layout.panelY, layout.panelWidth,
+                layout.panelHeight);
+      settings_.selectTab = tab;  // held until the notes are taken
+      recordLabelFits(nullptr);
+      ImGui::Render();
+    }
+    EXPECT_FALSE(notes.empty());
+    return notes;
+  }
+
+  void expectAllFit(const std::vector<LabelFit>& notes, bool withinHeight,
+                    const std::string& what) {
+    for (const LabelFit& fit : notes) {
+      LabelFit checked = fit;
+      if (!withinHeight) checked.clipMaxY = 1e9f;
+      EXPECT_TRUE(checked.fits()) << what << ": '" << fit.label << "' in tab '" << fit.tab
+                                  << "' needs " << fit.textWidth << " of " << fit.roomWidth
+                                  << ", ends at (" << fit.itemMaxX << ", " << fit.itemMaxY
+                                  << ") past (" << fit.clipMaxX << ", " << fit.clipMaxY << ")";
+    }
+  }
+
+  Scene scene_ = defaultScene();
+  ViewerSettings settings_;
+  PanelInfo info_;
+};
+
+TEST_P(PanelFit, TheMainTabFitsWithoutScrollingInEveryView) {
+  for (int layout = 0; layout < 5; ++layout) {
+    settings_.layout = Layout(layout);
+    settings_.selectTab = PanelTab::Scene;
+    expectAllFit(draw(), true, "view " + std::to_string(layout));
+  }
+  // The warning for constants beyond the seed's advice, too.
+  scene_.materials.back().constants.kDiffuse = 0.9;
+  settings_.matchPhong = true;
+  expectAllFit(draw(), true, "k_d + k_s > 1");
+}
+
+TEST_P(PanelFit, NoLabelIsClippedInAnyTabOrTheBar) {
+  info_.probe =
+      reference::probePixel(scene_, sceneCamera(scene_), ShadingModel::Gouraud, 640, 360, 320, 170);
+  ASSERT_TRUE(info_.probe->hit);
+  settings_.lights[1].orbiting = true;
+  for (PanelTab tab : {PanelTab::Lights, PanelTab::Lobe, PanelTab::Probe, PanelTab::Frame}) {
+    settings_.selectTab = tab;
+    expectAllFit(draw(), false, "tab " + std::to_string(int(tab)));
+  }
+  settings_.panel = PanelMode::Bar;
+  expectAllFit(draw(), true, "the bar");
+}
+
+TEST_P(PanelFit, ThePanelLeavesTheSceneMostOfTheWindow) {
+  const Size size = GetParam();
+  const WindowLayout layout =
+      windowLayout(PanelMode::Docked, float(size.width), float(size.height), size.width,
+                   size.height, dockedPanelWidth(), panelBarHeight());
+  EXPECT_EQ(layout.scene.x + layout.scene.width, size.width);
+  EXPECT_EQ(float(layout.scene.x), layout.panelWidth) << "the panel and the scene overlap";
+  EXPECT_LE(layout.panelWidth, 0.4f * float(size.width));
+}
+
+INSTANTIATE_TEST_SUITE_P(LectureSizes, PanelFit,
+                         ::testing::Values(Size{1280, 720}, Size{1920, 1080}),
+                         [](const ::testing::TestParamInfo<Size>& size) {
+                           return std::to_string(size.param.width) + "x" +
+                                  std::to_string(size.param.height);
+                         });
+
+}  // namespace
+}  // namespace illum
