@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "ui/lobe_plot.h"
 
+#include "ui/label_fit.h"
+
 #include <imgui.h>
 
 #include <algorithm>
@@ -98,12 +100,18 @@ void drawLobePlot(const LobePlotInput& input) {
   ImGui::Dummy({width, plotRadius + 2.0f * ImGui::GetFontSize()});
 
   const double degrees = 180.0 / kPi;
-  ImGui::TextColored(ImColor(phongColor), "Phong  n = %.0f   peak %.3g   width %.1f deg",
-                     input.shininess, phong.peak, phong.halfWidth * degrees);
-  ImGui::TextColored(ImColor(blinnColor), "Blinn  n = %.0f   peak %.3g   width %.1f deg", blinnN,
-                     blinn.peak, blinn.halfWidth * degrees);
+  char line[128];
+  std::snprintf(line, sizeof line, "Phong n=%.0f: peak %.3g, %.1f deg", input.shininess, phong.peak,
+                phong.halfWidth * degrees);
+  ImGui::TextColored(ImColor(phongColor), "%s", line);
+  noteItem(line);
+  std::snprintf(line, sizeof line, "Blinn n=%.0f: peak %.3g, %.1f deg", blinnN, blinn.peak,
+                blinn.halfWidth * degrees);
+  ImGui::TextColored(ImColor(blinnColor), "%s", line);
+  noteItem(line);
   ImGui::TextWrapped(
-      "%s scale; widths at half the peak. Blinn's lobe with n is wider than Phong's: N.H turns "
+      "S in the plane of incidence, %s scale; widths at half the peak. Blinn's lobe with n is "
+      "wider than Phong's: N.H turns "
       "half as fast as R.V near the mirror direction, so 4n matches it there.",
       input.logScale ? "log (4 decades)" : "linear");
 }

@@ -109,6 +109,29 @@ void lobeTab(ViewerSettings& settings, const Scene& scene, const PanelInfo& info
   checkbox("from the probe", settings.lobeFromProbe);
 }
 
+namespace {
+
+// "-.07 .25 .97": two decimals, no leading zero, so a vector fits a column of the table.
+std::string compact(double value) {
+  char text[16];
+  std::snprintf(text, sizeof text, "%.2f", value);
+  std::string out = text;
+  if (out.rfind("0.", 0) == 0) out.erase(0, 1);
+  if (out.rfind("-0.", 0) == 0) out.erase(1, 1);
+  return out == "-.00" ? ".00" : out;
+}
+
+std::string compact(const glm::dvec3& v) {
+  return compact(v.x) + " " + compact(v.y) + " " + compact(v.z);
+}
+
+void cell(const std::string& value) {
+  ImGui::TableNextColumn();
+  text("%s", value.c_str());
+}
+
+}  // namespace
+
 void probeTab(ViewerSettings& settings, const PanelInfo& info) {
   checkbox("probe on click (P)", settings.probeArmed);
   if (!info.probe) {
@@ -117,8 +140,46 @@ void probeTab(ViewerSettings& settings, const PanelInfo& info) {
         "and the value, as the CPU reference computes them.");
     return;
   }
-  for (const std::string& line : reference::probeLines(*info.probe))
-    ImGui::TextWrapped("%s", line.c_str());
+  const reference::Probe& probe = *info.probe;
+  text("pixel %d, %d of %s", probe.x, probe.y, std::string(programInfo(probe.model).label).c_str());
+  if (!probe.hit) {
+    text("the background");
+    return;
+  }
+  text("N %s", compact(probe.N).c_str());
+  text("V %s", compact(probe.V).c_str());
+  // One column per light (the first three); the full numbers are on stdout.
+  const int lights = int(std::min<std::size_t>(probe.lights.size(), 3));
+  if (lights > 0 && ImGui::BeginTable("terms", lights + 1, ImGuiTableFlags_SizingFixedFit)) {
+    ImGui::TableSetupColumn("");
+    for (int j = 0; j < lights; ++j)
+      ImGui::TableSetupColumn(("light " + std::to_string(j)).c_str());
+    ImGui::TableHeadersRow();
+    const auto row = [&](const char* name, auto value) {
+      ImGui::TableNextRow();
+      cell(name);
+      for (int j = 0; j < lights; ++j) cell(value(probe.lights[std::size_t(j)]));
+    };
+    using Terms = reference::ProbeLight;
+    row("L", [](const Terms& l) { return compact(l.L); });
+    row("R", [](const Terms& l) { return compact(l.R); });
+    row("H", [](const Terms& l) { return compact(l.H); });
+    row("N.L", [](const Terms& l) { return compact(l.NoL); });
+    row("R.V", [](const Terms& l) { return compact(l.RoV); });
+    row("N.H", [](const Terms& l) { return compact(l.NoH); });
+    row("diffuse", [](const Terms& l) { return compact(l.diffuse); });
+    row("specular", [](const Terms& l) { return compact(l.specular); });
+    ImGui::EndTable();
+  }
+  text("ambient     %s", compact(probe.ambient).c_str());
+  text("%s %s", probe.perVertex ? "per pixel  " : "sum        ", compact(probe.perPixel).c_str());
+  if (probe.perVertex) {
+    text("interpolated from the vertices:");
+    for (const reference::ProbeVertex& vertex : probe.vertices)
+      text("  %s x %s", compact(vertex.weight).c_str(), compact(vertex.color).c_str());
+  }
+  text("value       %s", compact(probe.value).c_str());
+  text("clamped     %d %d %d of 255", probe.bytes[0], probe.bytes[1], probe.bytes[2]);
 }
 
 void frameTab(ViewerSettings& settings, const PanelInfo& info, PanelRequests& requests) {

@@ -99,6 +99,7 @@ void Viewer::probeAt(double windowX, double windowY) {
     std::printf("illum: probe: %s\n", line.c_str());
   std::fflush(stdout);
   settings_.probeArmed = false;
+  probeMark_ = glm::vec2(float(windowX), float(windowY));
 }
 
 int Viewer::lightUnderCursor(double x, double y) const {

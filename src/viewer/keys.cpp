@@ -20,7 +20,8 @@ std::string lowered(std::string_view text) {
 
 // The mouse is no key, but the help and the README list it with them.
 const char* const kMouseRows[][2] = {
-    {"left click", "with P first, or in the probe tab: probe the pixel (its numbers in the panel)"},
+    {"left click",
+     "after P (or the probe tab's check box): probe that pixel, numbers in the panel"},
     {"left drag", "orbit; on a light marker, move the light in the view plane"},
     {"right or middle drag", "pan"},
     {"wheel", "zoom"},

@@ -68,4 +68,15 @@ void drawOffscreenLightMarker(ImDrawList* draw, const PaneRect& pane,
   draw->AddText({text.x, text.y}, fill, label.c_str());
 }
 
+void drawProbeMark(ImDrawList* draw, glm::vec2 at) {
+  const float radius = 0.7f * ImGui::GetFontSize();
+  const ImVec2 center(at.x + 0.5f, at.y + 0.5f);
+  draw->AddCircle(center, radius, IM_COL32(0, 0, 0, 255), 32, 5.0f);
+  draw->AddCircle(center, radius, IM_COL32(120, 255, 120, 255), 32, 2.5f);
+  for (const ImVec2 direction : {ImVec2(1, 0), ImVec2(-1, 0), ImVec2(0, 1), ImVec2(0, -1)})
+    draw->AddLine({center.x + direction.x * radius, center.y + direction.y * radius},
+                  {center.x + direction.x * 1.8f * radius, center.y + direction.y * 1.8f * radius},
+                  IM_COL32(120, 255, 120, 255), 2.5f);
+}
+
 }  // namespace illum

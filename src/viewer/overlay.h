@@ -34,4 +34,7 @@ void drawOffscreenLightMarker(ImDrawList* draw, const PaneRect& pane,
                               const glm::dmat4& clipFromWorld, const glm::dvec3& positionWorld,
                               const glm::dvec3& color, int index);
 
+// A ring around the probed pixel, so the room sees which point the numbers are for.
+void drawProbeMark(ImDrawList* draw, glm::vec2 at);
+
 }  // namespace illum

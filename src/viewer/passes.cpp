@@ -127,16 +127,17 @@ void Viewer::drawOverlay(const std::vector<Pane>& shown) {
       std::snprintf(ms, sizeof ms, "  %.1f ms", paneMilliseconds_[p]);
       caption += ms;
     }
-    // One program needs no caption (the panel or the bar names it), and its frame stays
-    // comparable pixel for pixel with `illum render`'s.
-    if (settings_.layout != Layout::Single) drawCaption(draw, rect, caption);
     if (settings_.showMarkers && settings_.layout != Layout::Difference) {
       const glm::dmat4 clip = clipFromView(view, double(v.width) / v.height) * viewFromWorld(view);
       for (std::size_t j = 0; j < scene_.lights.size(); ++j)
         drawOffscreenLightMarker(draw, rect, clip, scene_.lights[j].positionWorld,
                                  glm::clamp(scene_.lights[j].color, 0.0, 1.0), int(j));
     }
+    // Over the markers, so it stays legible. One program needs no caption (the panel or the
+    // bar names it), and its frame stays comparable pixel for pixel with `illum render`'s.
+    if (settings_.layout != Layout::Single) drawCaption(draw, rect, caption);
   }
+  if (probeMark_) drawProbeMark(draw, *probeMark_);
 }
 
 }  // namespace illum

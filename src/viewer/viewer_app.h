@@ -91,6 +91,7 @@ class Viewer {
   enum class Drag { None, Orbit, Pan, Light } drag_ = Drag::None;
   int dragLight_ = -1;
   double cursorX_ = 0.0, cursorY_ = 0.0;
+  std::optional<glm::vec2> probeMark_;  // the probed pixel, in window units, marked on screen
   // Timing: the whole frame by wall clock; the scene pass by GL timer query where it works.
   std::optional<gl::Query> timer_;
   double sceneMilliseconds_ = 0.0, gpuMilliseconds_ = 0.0, frameMilliseconds_ = 0.0;
