@@ -40,6 +40,15 @@ const VerbRow kVerbs[] = {
     {"quit", Action::Verb::Quit, "quit            close the window"},
 };
 
+// Untrusted text for one error line: control characters as '?', cut at `most` characters.
+// (The fuzzer found a key name of control bytes echoed whole into the message.)
+std::string shown(std::string text, std::size_t most) {
+  if (text.size() > most) text = text.substr(0, most - 3) + "...";
+  for (char& c : text)
+    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) c = '?';
+  return text;
+}
+
 std::string lowered(std::string text) {
   for (char& c : text) c = char(std::tolower(static_cast<unsigned char>(c)));
   return text;
@@ -201,15 +210,10 @@ Expected<std::vector<Action>> parseActions(std::string_view script) {
     action.position = ++position;
     action.text = text.substr(text.find_first_not_of(" \t\n\r\f\v"));
     action.text.erase(action.text.find_last_not_of(" \t\n\r\f\v") + 1);
-    if (auto message = parseOne(words, action)) {
-      std::string quoted =
-          action.text.size() > 60 ? action.text.substr(0, 57) + "..." : action.text;
-      for (char& c : quoted)  // untrusted text goes into one error line
-        if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) c = '?';
-      return Error{
-          ErrorKind::BadOption, "--actions",
-          "action " + std::to_string(action.position) + " ('" + quoted + "'): " + *message};
-    }
+    if (auto message = parseOne(words, action))
+      return Error{ErrorKind::BadOption, "--actions",
+                   "action " + std::to_string(action.position) + " ('" + shown(action.text, 60) +
+                       "'): " + shown(*message, 400)};
     actions.push_back(std::move(action));
   }
   return actions;

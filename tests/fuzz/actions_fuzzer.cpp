@@ -8,7 +8,7 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string_view script(reinterpret_cast<const char*>(data), size);
-  const auto parsed = illum::parseActions(script);
+  auto parsed = illum::parseActions(script);
   if (!parsed) {
     // One line, naming the option, with the quoted action cut short.
     const std::string line = parsed.error().line();

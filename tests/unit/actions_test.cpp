@@ -69,8 +69,12 @@ TEST(Actions, EveryMistakeIsABadOptionNamingItsPosition) {
   EXPECT_NE(errorOf("panel sideways").find("expected on, bar or off"), std::string::npos);
   EXPECT_NE(errorOf("tab nowhere").find("unknown tab 'nowhere'"), std::string::npos);
   EXPECT_NE(errorOf("auto 2").find("expected a fraction in (0, 1]"), std::string::npos);
-  // Control characters never reach the terminal.
+  // Control characters never reach the terminal, and an echoed word is cut short: the
+  // actions fuzzer found a key name of 500 control bytes quoted whole.
   EXPECT_EQ(errorOf("da\x1bnce").find('\x1b'), std::string::npos);
+  const std::string junk = errorOf("key " + std::string(5000, '\x19'));
+  EXPECT_LT(junk.size(), 600u);
+  EXPECT_EQ(junk.find('\x19'), std::string::npos);
 }
 
 TEST(Actions, TheHelpListsEveryActionAndEveryKey) {
