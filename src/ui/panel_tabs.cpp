@@ -187,6 +187,7 @@ void frameTab(ViewerSettings& settings, const PanelInfo& info, PanelRequests& re
   ImGui::TextWrapped("%s", info.frameTime.c_str());
   ImGui::TextWrapped("%s", info.renderer.c_str());
   checkbox("frame time in captions", settings.paneTimes);
+  checkbox("error vs Phong in captions", settings.paneErrors);
   const float labelRoom = ImGui::CalcTextSize("text size").x + ImGui::GetStyle().ItemInnerSpacing.x;
   ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x - labelRoom);
   requests.uiScaleChanged =

@@ -39,6 +39,7 @@ struct ViewerSettings {
   std::optional<PanelTab> selectTab;  // set to switch tabs; the panel clears it
   float uiScale = 1.0f;               // the presentation scale, times the automatic one
   bool paneTimes = false;             // each pane's caption shows its frame time
+  bool paneErrors = false;            // ... and its RMSE against per-pixel Phong
   bool probeArmed = false;            // the next left click probes (P)
   // The lobe plot: the angle of incidence in degrees, taken from the probe when it has one.
   float incidenceDegrees = 45.0f;

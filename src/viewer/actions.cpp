@@ -180,10 +180,12 @@ std::optional<std::string> parseOne(const std::vector<std::string>& words, Actio
 
 const std::vector<std::string>& settableNames() {
   static const std::vector<std::string> names = {
-      "k_ambient", "k_diffuse", "k_specular", "shininess", "ambient",
-      "incidence",  // the lobe plot's angle of incidence, degrees
-      "log-scale",  // the lobe plot's radial axis: 1 logarithmic, 0 linear
-      "ui-scale",   // the presentation scale, 0.5 to 3
+      "k_ambient",   "k_diffuse", "k_specular", "shininess", "ambient",
+      "incidence",    // the lobe plot's angle of incidence, degrees
+      "log-scale",    // the lobe plot's radial axis: 1 logarithmic, 0 linear
+      "ui-scale",     // the presentation scale, 0.5 to 3
+      "pane-times",   // 1: each pane's caption shows its frame time
+      "pane-errors",  // 1: ... and its RMSE against per-pixel Phong
   };
   return names;
 }
@@ -222,7 +224,9 @@ Expected<std::vector<Action>> parseActions(std::string_view script) {
 std::string actionsHelpText() {
   std::string text;
   for (const VerbRow& row : kVerbs) text += std::string("    ") + row.usage + "\n";
-  text += "    set also takes incidence (degrees), log-scale (0 or 1) and ui-scale (0.5..3)\n";
+  text +=
+      "    set also takes incidence (degrees), log-scale (0 or 1), ui-scale (0.5..3),\n"
+      "      pane-times and pane-errors (0 or 1: the captions' frame time, RMSE vs Phong)\n";
   return text;
 }
 

@@ -96,6 +96,24 @@ Camera paneCamera(const Camera& camera, double aspect) {
   return fitted;
 }
 
+double paneRmseLevels(const std::vector<float>& frame, const std::vector<float>& reference,
+                      int width, int height, const Viewport& pane) {
+  double sum = 0.0;
+  std::size_t count = 0;
+  const int top = height - pane.y - pane.height;
+  for (int y = std::max(top, 0); y < std::min(top + pane.height, height); ++y)
+    for (int x = std::max(pane.x, 0); x < std::min(pane.x + pane.width, width); ++x)
+      for (int c = 0; c < 3; ++c) {
+        const std::size_t i =
+            (std::size_t(y) * std::size_t(width) + std::size_t(x)) * 4 + std::size_t(c);
+        const double d = 255.0 * (std::clamp(double(frame[i]), 0.0, 1.0) -
+                                  std::clamp(double(reference[i]), 0.0, 1.0));
+        sum += d * d;
+        ++count;
+      }
+  return count ? std::sqrt(sum / double(count)) : 0.0;
+}
+
 int paneAt(const std::vector<Pane>& panes, int framebufferHeight, int x, int y) {
   const int fromBottom = framebufferHeight - 1 - y;
   for (std::size_t i = 0; i < panes.size(); ++i) {

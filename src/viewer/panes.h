@@ -51,6 +51,11 @@ inline constexpr double kDesignAspect = 16.0 / 9.0;
 // scene's camera frames, not a slice of it. At 16:9 or wider it is the camera itself.
 Camera paneCamera(const Camera& camera, double aspect);
 
+// The RMSE in levels of 255 between two RGBA float frames (row 0 at the top, framebuffer
+// size width x height) over the pane's pixels, each value clamped to 0..1 as shown.
+double paneRmseLevels(const std::vector<float>& frame, const std::vector<float>& reference,
+                      int width, int height, const Viewport& pane);
+
 // The pane under the framebuffer pixel (x, y from the top left), or -1.
 int paneAt(const std::vector<Pane>& panes, int framebufferHeight, int x, int y);
 

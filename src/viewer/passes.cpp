@@ -77,7 +77,10 @@ Status Viewer::drawScene(const std::vector<Pane>& shown) {
   const auto started = std::chrono::steady_clock::now();
   glBeginQuery(GL_TIME_ELAPSED, timer_->id());
   Status status = drawPanes(*frame_, false);
-  if (status && settings_.layout == Layout::Difference) status = drawPanes(*reference_, true);
+  // The reference, per-pixel Phong in every pane, for the heat map or the captions' error.
+  const bool measure = settings_.paneErrors && settings_.layout != Layout::Difference;
+  if (status && (settings_.layout == Layout::Difference || measure))
+    status = drawPanes(*reference_, true);
   glEndQuery(GL_TIME_ELAPSED);
   glFinish();
   sceneMilliseconds_ =
@@ -97,6 +100,13 @@ Status Viewer::drawScene(const std::vector<Pane>& shown) {
                   sceneMilliseconds_, gpuMilliseconds_);
   info_.frameTime = timing;
   if (!status) return status;
+  paneErrors_.clear();
+  if (measure) {  // a readback of both targets: only when asked
+    const std::vector<float> drawn = frame_->readRgba32F(), phong = reference_->readRgba32F();
+    for (const Pane& pane : shown)
+      paneErrors_.push_back(
+          paneRmseLevels(drawn, phong, framebufferWidth_, framebufferHeight_, pane.viewport));
+  }
 
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   PresentOptions present;
@@ -127,6 +137,11 @@ void Viewer::drawOverlay(const std::vector<Pane>& shown) {
       std::snprintf(ms, sizeof ms, "  %.1f ms", paneMilliseconds_[p]);
       caption += ms;
     }
+    if (p < paneErrors_.size()) {
+      char rmse[48];
+      std::snprintf(rmse, sizeof rmse, "  RMSE %.2f", paneErrors_[p]);
+      caption += rmse;
+    }
     if (settings_.showMarkers && settings_.layout != Layout::Difference) {
       const glm::dmat4 clip = clipFromView(view, double(v.width) / v.height) * viewFromWorld(view);
       for (std::size_t j = 0; j < scene_.lights.size(); ++j)
@@ -135,7 +150,8 @@ void Viewer::drawOverlay(const std::vector<Pane>& shown) {
     }
     // Over the markers, so it stays legible. One program needs no caption (the panel or the
     // bar names it), and its frame stays comparable pixel for pixel with `illum render`'s.
-    if (settings_.layout != Layout::Single) drawCaption(draw, rect, caption);
+    if (settings_.layout != Layout::Single || !paneErrors_.empty())
+      drawCaption(draw, rect, caption);
   }
   if (probeMark_) drawProbeMark(draw, *probeMark_);
 }

@@ -40,6 +40,8 @@ Status Viewer::runActions(bool& captureNow, std::filesystem::path& capturePath) 
         }
         if (action.name == "log-scale") settings_.lobeLogScale = value != 0.0;
         if (action.name == "ui-scale") settings_.uiScale = float(std::clamp(value, 0.5, 3.0));
+        if (action.name == "pane-times") settings_.paneTimes = value != 0.0;
+        if (action.name == "pane-errors") settings_.paneErrors = value != 0.0;
         break;
       }
       case Action::Verb::AddLight:
@@ -96,11 +98,15 @@ Status Viewer::runActions(bool& captureNow, std::filesystem::path& capturePath) 
       case Action::Verb::OrbitLights:
         for (LightState& light : settings_.lights) light.orbiting = true;
         break;
-      case Action::Verb::Report:
-        std::fprintf(stderr, "illum: frame %d: RSS %zu KiB, GL objects %ld, %s a frame; %s\n",
+      case Action::Verb::Report: {
+        std::string errors;
+        for (double rmse : paneErrors_) errors += " " + std::to_string(rmse);
+        std::fprintf(stderr, "illum: frame %d: RSS %zu KiB, GL objects %ld, %s a frame; %s%s%s\n",
                      frameCount_, residentKiB(), gl::liveObjectCount(), info_.frameRate.c_str(),
-                     info_.frameTime.c_str());
+                     info_.frameTime.c_str(), errors.empty() ? "" : "; pane RMSE vs Phong",
+                     errors.c_str());
         break;
+      }
       case Action::Verb::Quit:
         quit_ = true;
         return success();

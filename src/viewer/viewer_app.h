@@ -96,6 +96,7 @@ class Viewer {
   std::optional<gl::Query> timer_;
   double sceneMilliseconds_ = 0.0, gpuMilliseconds_ = 0.0, frameMilliseconds_ = 0.0;
   std::vector<double> paneMilliseconds_;
+  std::vector<double> paneErrors_;  // RMSE against per-pixel Phong, levels, when asked
   std::chrono::steady_clock::time_point lastFrame_{};
 };
 

@@ -153,6 +153,19 @@ TEST_F(Lesson, TheThreeWaySplitShowsThreeWholeIdenticalViews) {
   }
 }
 
+TEST_F(Lesson, CaptionsCanCarryEachPanesErrorAgainstPhong) {
+  const auto result =
+      view("640x360", "panel off; key L; key S; key S; set pane-errors 1; wait 2; report; quit");
+  ASSERT_EQ(result.exitCode, 0) << result.output;
+  std::smatch errors;
+  ASSERT_TRUE(std::regex_search(result.output, errors,
+                                std::regex(R"(pane RMSE vs Phong ([\d.]+) ([\d.]+) ([\d.]+))")))
+      << result.output;
+  EXPECT_GT(std::stod(errors[1]), 0.5) << "Gouraud";
+  EXPECT_EQ(std::stod(errors[2]), 0.0) << "Phong against itself";
+  EXPECT_GT(std::stod(errors[3]), 0.1) << "Blinn";
+}
+
 TEST_F(Lesson, TheLobePlotDrawsBothLobesInThePanel) {
   const auto result = view(
       "1280x720", "tab lobe; set incidence 30; wait 2; screenshot " + at("lobe.png") + "; quit");
