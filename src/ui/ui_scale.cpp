@@ -28,13 +28,24 @@ void applyUiScale(float scale) {
   ImGui::GetStyle() = style;
 }
 
+namespace {
+
+// The atlas's font size: the size of the next frame, also before it starts (the layout is
+// needed by scripted clicks and keys, which run between frames).
+float nextFontSize() {
+  const ImFontAtlas* atlas = ImGui::GetIO().Fonts;
+  return atlas->Fonts.empty() ? ImGui::GetFontSize() : atlas->Fonts[0]->FontSize;
+}
+
+}  // namespace
+
 float dockedPanelWidth() {
-  return 23.0f * ImGui::GetFontSize();
+  return 23.0f * nextFontSize();
 }
 
 float panelBarHeight() {
   const ImGuiStyle& style = ImGui::GetStyle();
-  return ImGui::GetFrameHeight() + 2.0f * style.WindowPadding.y;
+  return nextFontSize() + 2.0f * style.FramePadding.y + 2.0f * style.WindowPadding.y;
 }
 
 }  // namespace illum

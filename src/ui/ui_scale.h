@@ -7,8 +7,9 @@
 
 namespace illum {
 
-// 1.5 at 1280x720 on a monitor of content scale 1 (ImGui's 13 px font at 19.5 px), growing
-// with the window's smaller proportion to 1280x720 (2.25 at 1920x1080), times both scales.
+// 1.5 at 1280x720 (ImGui's 13 px font at 19.5 px), growing with the window's smaller
+// proportion to 1280x720 (2.25 at 1920x1080), at least the monitor's content scale in window
+// units (GLFW's content scale over the framebuffer's scale), times the presentation scale.
 float automaticUiScale(float windowWidth, float windowHeight, float contentScale,
                        float presentationScale);
 

@@ -72,8 +72,12 @@ void Viewer::say(const std::string& line) {
 void Viewer::updateUiScale() {
   float contentX = 1.0f, contentY = 1.0f;
   glfwGetWindowContentScale(window_, &contentX, &contentY);
+  // GLFW's content scale is in pixels per screen unit; where the framebuffer is already that
+  // much denser than the window (macOS, Wayland), ImGui's units need none of it.
+  const float framebufferScale = float(framebufferHeight_) / float(std::max(windowHeight_, 1));
   const float scale =
-      automaticUiScale(float(windowWidth_), float(windowHeight_), contentY, settings_.uiScale);
+      automaticUiScale(float(windowWidth_), float(windowHeight_),
+                       contentY / std::max(framebufferScale, 1e-3f), settings_.uiScale);
   if (std::abs(scale - appliedUiScale_) < 0.01f) return;
   const bool uploaded = appliedUiScale_ > 0.0f;  // the first upload is the backend's own
   appliedUiScale_ = scale;

@@ -61,7 +61,7 @@ std::vector<std::string> probeLines(const std::string& output) {
 TEST_F(Lesson, TheDockedPanelLeavesThePictureUncoveredAndTheProbeReadsIt) {
   // A pixel on the coarse sphere, right of the panel.
   const auto result =
-      view("1280x720", "wait 2; key 1; probe 670 340; screenshot " + at("docked.png") + "; quit");
+      view("1280x720", "key 1; probe 670 340; wait 2; screenshot " + at("docked.png") + "; quit");
   ASSERT_EQ(result.exitCode, 0) << result.output;
   const std::vector<std::string> lines = probeLines(result.output);
   ASSERT_FALSE(lines.empty()) << result.output;
@@ -73,6 +73,8 @@ TEST_F(Lesson, TheDockedPanelLeavesThePictureUncoveredAndTheProbeReadsIt) {
   const int width = std::stoi(size[3]), height = std::stoi(size[4]);
   EXPECT_EQ(height, 720);
   EXPECT_GT(width, 1280 * 6 / 10) << "the panel takes more than 40% of the window";
+  // Probed before the first frame: the layout is already the docked one.
+  EXPECT_LT(width, 1280) << "the probe did not see the panel";
   EXPECT_EQ(x, 670 - (1280 - width));
   // The same numbers as the CPU reference, to the last printed digit.
   const Scene scene = defaultScene();
