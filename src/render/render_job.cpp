@@ -46,17 +46,19 @@ Status runRenderJob(const RenderJob& job, const Scene& scene,
   // Every program is compiled before the output folder is touched: a bad shader writes nothing.
   for (ShadingModel model : job.models)
     if (Status status = renderer.prepare(scene, model); !status) return status;
-  std::error_code ec;
-  std::filesystem::create_directories(job.out, ec);
-  if (ec || !std::filesystem::is_directory(job.out))
-    return Error{ErrorKind::OutputFailed, job.out.string(),
-                 "cannot create the output folder" + (ec ? " (" + ec.message() + ")" : "")};
-  std::optional<VideoWriter> video;  // --video: the frames feed it instead of PNG files
+  // --video: the frames feed ffmpeg instead of PNG files. Started before the output folder
+  // is made, so a missing ffmpeg leaves nothing behind.
+  std::optional<VideoWriter> video;
   if (job.video) {
     auto opened = VideoWriter::open(*job.video, job.width, job.height);
     if (!opened) return opened.error();
     video.emplace(std::move(opened.value()));
   }
+  std::error_code ec;
+  std::filesystem::create_directories(job.out, ec);
+  if (ec || !std::filesystem::is_directory(job.out))
+    return Error{ErrorKind::OutputFailed, job.out.string(),
+                 "cannot create the output folder" + (ec ? " (" + ec.message() + ")" : "")};
   if (job.srgb) glEnable(GL_FRAMEBUFFER_SRGB);
   int written = 0;
   // Frame 0 uses the scene's camera; frame i orbits it about the bounding-box centre, around

@@ -223,6 +223,16 @@ TEST_F(Lesson, RecordingWritesAnMp4OrSaysFfmpegIsMissing) {
             std::string::npos)
       << missing.output;
   EXPECT_FALSE(std::filesystem::exists(scratch_ / "none.mp4"));
+  const auto headless = test::runIllum({"render", "--model", "phong", "--size", "64x36", "--video",
+                                        at("none2.mp4"), "--out", at("none-out")},
+                                       "env PATH=/nonexistent");
+  EXPECT_EQ(headless.exitCode, 1) << headless.output;
+  EXPECT_NE(headless.output.find("illum: error: " + at("none2.mp4") +
+                                 ": an MP4 needs the ffmpeg program, which is not on PATH"),
+            std::string::npos)
+      << headless.output;
+  EXPECT_FALSE(std::filesystem::exists(scratch_ / "none2.mp4"));
+  EXPECT_FALSE(std::filesystem::exists(scratch_ / "none-out"));
   if (test::runCommand("command -v ffmpeg").exitCode != 0)
     GTEST_SKIP() << "ffmpeg is not installed (scripts/setup --tests installs it)";
   const auto recorded =
