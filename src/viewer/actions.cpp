@@ -29,6 +29,8 @@ const VerbRow kVerbs[] = {
     {"tab", Action::Verb::Tab, "tab NAME        show a panel tab: scene lights lobe probe frame"},
     {"probe", Action::Verb::Probe,
      "probe X Y       probe the window's pixel X, Y (from the top left)"},
+    {"resize", Action::Verb::Resize,
+     "resize WxH      resize the window, which lays itself out again"},
     {"reload", Action::Verb::Reload,
      "reload [DIR]    rebuild the programs from DIR or the shader folder"},
     {"save", Action::Verb::Save, "save [FILE]     write the scene as glTF with extras.illum"},
@@ -36,7 +38,8 @@ const VerbRow kVerbs[] = {
     {"record", Action::Verb::Record, "record [FILE]|stop  start an MP4 (ffmpeg), or stop it"},
     {"auto", Action::Verb::Auto, "auto [E]        the cheapest program within error E"},
     {"orbit-lights", Action::Verb::OrbitLights, "orbit-lights    every light orbits the scene"},
-    {"report", Action::Verb::Report, "report          RSS and GL object count to stderr"},
+    {"report", Action::Verb::Report,
+     "report          RSS, GL objects, frame rate, pass times to stderr"},
     {"quit", Action::Verb::Quit, "quit            close the window"},
 };
 
@@ -147,6 +150,18 @@ std::optional<std::string> parseOne(const std::vector<std::string>& words, Actio
         return "expected two whole numbers of pixels, got '" + first + " " + words[2] + "'";
       action.count = *x;
       action.y = *y;
+      return std::nullopt;
+    }
+    case Action::Verb::Resize: {
+      if (auto bad = expect(1, 1)) return bad;
+      const std::size_t x = first.find('x');
+      const auto width = wholeNumber(first.substr(0, x), 64, 16384);
+      const auto height =
+          x == std::string::npos ? std::nullopt : wholeNumber(first.substr(x + 1), 64, 16384);
+      if (!width || !height)
+        return "expected WxH with each side from 64 to 16384, got '" + first + "'";
+      action.count = *width;
+      action.y = *height;
       return std::nullopt;
     }
     case Action::Verb::Auto:

@@ -23,6 +23,7 @@ struct Action {
     Panel,        // panel on|bar|off
     Tab,          // tab NAME: the panel tab shown
     Probe,        // probe X Y: a click on the window's pixel (X, Y), from its top-left corner
+    Resize,       // resize WxH: the window's size, as a user dragging its border
     Reload,       // reload [DIR]
     Save,         // save [FILE]
     Screenshot,   // screenshot [FILE]
@@ -34,8 +35,8 @@ struct Action {
   };
   Verb verb = Verb::Quit;
   const KeyBinding* key = nullptr;  // Key
-  int count = 0;                    // Wait: frames; Probe: x
-  int y = 0;                        // Probe
+  int count = 0;                    // Wait: frames; Probe: x; Resize: width
+  int y = 0;                        // Probe: y; Resize: height
   std::string name;                 // Set: the setting; Panel, Tab: the word; files and folders
   double value = 0.0;               // Set, Auto
   bool hasValue = false;            // Auto, and the optional words of the others

@@ -66,6 +66,10 @@ Status Viewer::runActions(bool& captureNow, std::filesystem::path& capturePath) 
       case Action::Verb::Probe:
         probeAt(action.count, action.y);
         break;
+      case Action::Verb::Resize:
+        glfwSetWindowSize(window_, action.count, action.y);
+        waitFrames_ = 2;  // the window system answers with the new size within a frame or two
+        return success();
       case Action::Verb::Reload:
         if (action.hasValue) shaderDir_ = action.name;
         reloadShaders();

@@ -95,6 +95,24 @@ TEST_F(Lesson, TheDockedPanelLeavesThePictureUncoveredAndTheProbeReadsIt) {
   EXPECT_GT(blue, 2000u);
 }
 
+TEST_F(Lesson, AResizedWindowLaysItselfOutAgain) {
+  const auto result = view("1280x720", "wait 2; resize 1920x1080; probe 1500 500; screenshot " +
+                                           at("big.png") + "; quit");
+  ASSERT_EQ(result.exitCode, 0) << result.output;
+  const Image big = shot("big.png");
+  EXPECT_EQ(big.width, 1920);
+  EXPECT_EQ(big.height, 1080);
+  const std::vector<std::string> lines = probeLines(result.output);
+  ASSERT_FALSE(lines.empty()) << result.output;
+  std::smatch size;
+  ASSERT_TRUE(std::regex_search(lines[0], size, std::regex(R"(of (\d+)x(\d+))"))) << lines[0];
+  EXPECT_EQ(std::stoi(size[2]), 1080);
+  // The panel grew with the window (a larger font), and still leaves the scene 60%.
+  const int width = std::stoi(size[1]);
+  EXPECT_LT(width, 1920 - 600);
+  EXPECT_GT(width, 1920 * 6 / 10);
+}
+
 TEST_F(Lesson, TheProbeMatchesIllumRenderPixelForPixel) {
   const auto result = view("320x180", "panel off; key 3; probe 160 95; quit");
   ASSERT_EQ(result.exitCode, 0) << result.output;

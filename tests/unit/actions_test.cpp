@@ -51,7 +51,8 @@ TEST(Actions, KeyNamesAreCaseInsensitiveAndCtrlRExists) {
 TEST(Actions, EveryMistakeIsABadOptionNamingItsPosition) {
   EXPECT_EQ(errorOf("key 1; dance"),
             "illum: error: --actions: action 2 ('dance'): unknown action (expected key, wait, set, "
-            "add-light, panel, tab, probe, reload, save, screenshot, record, auto, orbit-lights, "
+            "add-light, panel, tab, probe, resize, reload, save, screenshot, record, auto, "
+            "orbit-lights, "
             "report, quit)");
   EXPECT_NE(errorOf("wait 1; key Q").find("action 2 ('key Q'): unknown key 'Q' (expected 1,"),
             std::string::npos);
@@ -69,6 +70,7 @@ TEST(Actions, EveryMistakeIsABadOptionNamingItsPosition) {
   EXPECT_NE(errorOf("panel sideways").find("expected on, bar or off"), std::string::npos);
   EXPECT_NE(errorOf("tab nowhere").find("unknown tab 'nowhere'"), std::string::npos);
   EXPECT_NE(errorOf("auto 2").find("expected a fraction in (0, 1]"), std::string::npos);
+  EXPECT_NE(errorOf("resize 12x9").find("expected WxH with each side from 64"), std::string::npos);
   // Control characters never reach the terminal, and an echoed word is cut short: the
   // actions fuzzer found a key name of 500 control bytes quoted whole.
   EXPECT_EQ(errorOf("da\x1bnce").find('\x1b'), std::string::npos);
