@@ -110,10 +110,11 @@ void drawLobePlot(const LobePlotInput& input) {
   ImGui::TextColored(ImColor(blinnColor), "%s", line);
   noteItem(line);
   ImGui::TextWrapped(
-      "S in the plane of incidence, %s scale; widths at half the peak. Blinn's lobe with n is "
-      "wider than Phong's: N.H turns "
-      "half as fast as R.V near the mirror direction, so 4n matches it there.",
-      input.logScale ? "log (4 decades)" : "linear");
+      "S in the plane of incidence, %s scale; widths at half the peak.%s Blinn's lobe with n is "
+      "wider than Phong's: N.H turns half as fast as R.V near the mirror direction, so 4n "
+      "matches it there.",
+      input.logScale ? "log (4 decades)" : "linear",
+      input.viewRadians ? " V: the probed pixel's, projected into the plane." : "");
 }
 
 }  // namespace illum
