@@ -59,7 +59,8 @@ else()
 endif()
 
 add_library(illum_reference STATIC
-  reference/reference_renderer.cpp)
+  reference/reference_renderer.cpp
+  reference/probe.cpp)
 target_link_libraries(illum_reference PUBLIC illum_scene PRIVATE illum_warnings)
 
 # The shaders, embedded in the binary; editing one re-embeds it.
@@ -106,6 +107,7 @@ add_library(illum_render STATIC
   render/phase_timings.cpp
   render/export_shaders.cpp
   render/export_spirv.cpp
+  render/video_writer.cpp
   render/presenter.cpp
   ${ILLUM_EMBEDDED_SHADERS})
 target_link_libraries(illum_render PUBLIC illum_gl illum_scene illum_image PRIVATE illum_warnings)
@@ -132,12 +134,23 @@ target_link_libraries(illum_batch PUBLIC illum_choice PRIVATE illum_warnings)
 
 # viewer/ and ui/: the window, its input and passes, and the ImGui panel.
 add_library(illum_viewer STATIC
-  viewer/viewer.cpp
+  viewer/actions.cpp
+  viewer/keys.cpp
+  viewer/viewer_app.cpp
+  viewer/input.cpp
+  viewer/scripted.cpp
+  viewer/passes.cpp
+  viewer/overlay.cpp
+  viewer/window.cpp
   viewer/orbit_camera.cpp
   viewer/panes.cpp
   ui/settings.cpp
-  ui/panel.cpp)
-target_link_libraries(illum_viewer PUBLIC illum_choice
+  ui/panel.cpp
+  ui/panel_tabs.cpp
+  ui/lobe_plot.cpp
+  ui/label_fit.cpp
+  ui/ui_scale.cpp)
+target_link_libraries(illum_viewer PUBLIC illum_choice illum_reference
                       PRIVATE PkgConfig::GLFW illum_imgui_backends illum_warnings)
 
 # Everything, for the executable and the tests.

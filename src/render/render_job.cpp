@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "render/render_job.h"
 
+#include "render/video_writer.h"
+
 #include "core/atomic_file.h"
 #include "core/process_stats.h"
 #include "image/exr.h"
@@ -100,6 +102,14 @@ Status SceneRenderer::render(const Scene& scene, const std::vector<ShadingModel>
             timings_->time(Phase::Compile, [&] { return renderer_.prepare(scene, model); });
         !status)
       return status;
+  // --video: the frames feed ffmpeg instead of PNG files. Started before the output folder
+  // is made, so a missing ffmpeg leaves nothing behind.
+  std::optional<VideoWriter> video;
+  if (job.video) {
+    auto opened = VideoWriter::open(*job.video, job.width, job.height);
+    if (!opened) return opened.error();
+    video.emplace(std::move(opened.value()));
+  }
   std::error_code ec;
   std::filesystem::create_directories(folder, ec);
   if (ec || !std::filesystem::is_directory(folder))
@@ -134,6 +144,11 @@ Status SceneRenderer::render(const Scene& scene, const std::vector<ShadingModel>
               });
           !status)
         return status;
+      if (video) {
+        if (Status status = video->write(target_.readRgba8()); !status) return status;
+        ++written;
+        continue;
+      }
       RenderedFrame rendered{model, frame, framePath(folder, model, frame, job.format), {}};
       auto bytes = readAndEncode(rendered.image);
       if (!bytes) return bytes.error();
@@ -149,6 +164,10 @@ Status SceneRenderer::render(const Scene& scene, const std::vector<ShadingModel>
       if (onFrame)
         if (Status status = onFrame(rendered); !status) return status;
     }
+  }
+  if (video) {
+    if (Status status = video->finish(); !status) return status;
+    log("wrote " + std::to_string(written) + " frames to " + job.video->string());
   }
   return success();
 }

@@ -64,6 +64,8 @@ struct RenderJob {
   std::optional<Shard> shard;
   std::optional<GoldenCheck> check;
   bool timings = false;  // --timings: a line per phase on stderr
+  // --video FILE.mp4: the frames go into one H.264 MP4 (through ffmpeg) instead of PNGs.
+  std::optional<std::filesystem::path> video;
 };
 
 // DIR/<model>-<frame, 4 digits>.png (or .exr)

@@ -28,8 +28,8 @@ const Layers kMayUse = {
     {"choice", {"core", "lighting", "scene", "gl", "render"}},
     {"bench", {"core", "lighting", "scene", "image", "gl", "headless", "render", "choice"}},
     {"batch", {"scene", "render", "choice"}},
-    {"ui", {"lighting", "scene"}},
-    {"viewer", {"core", "lighting", "scene", "image", "gl", "render", "choice", "ui"}},
+    {"ui", {"lighting", "scene", "reference"}},
+    {"viewer", {"core", "lighting", "scene", "reference", "image", "gl", "render", "choice", "ui"}},
 };
 
 // Every include of a folder the table does not allow, as "file: includes folder/...".

@@ -1,0 +1,51 @@
+// SPDX-License-Identifier: MIT
+#include "ui/ui_scale.h"
+
+#include <imgui.h>
+
+#include <algorithm>
+
+namespace illum {
+
+float automaticUiScale(float windowWidth, float windowHeight, float contentScale,
+                       float presentationScale) {
+  const float window =
+      std::clamp(std::min(windowWidth / 1280.0f, windowHeight / 720.0f), 0.6f, 3.0f);
+  return std::clamp(1.5f * window * contentScale * presentationScale, 0.75f, 6.0f);
+}
+
+void applyUiScale(float scale) {
+  ImGuiIO& io = ImGui::GetIO();
+  io.Fonts->Clear();
+  ImFontConfig font;
+  font.SizePixels = 13.0f * scale;
+  io.Fonts->AddFontDefault(&font);
+  io.Fonts->Build();
+  ImGuiStyle style;  // the defaults, scaled afresh each time (ScaleAllSizes compounds)
+  ImGui::StyleColorsDark(&style);
+  style.WindowRounding = 0.0f;  // a docked panel has square corners
+  style.ScaleAllSizes(scale);
+  ImGui::GetStyle() = style;
+}
+
+namespace {
+
+// The atlas's font size: the size of the next frame, also before it starts (the layout is
+// needed by scripted clicks and keys, which run between frames).
+float nextFontSize() {
+  const ImFontAtlas* atlas = ImGui::GetIO().Fonts;
+  return atlas->Fonts.empty() ? ImGui::GetFontSize() : atlas->Fonts[0]->FontSize;
+}
+
+}  // namespace
+
+float dockedPanelWidth() {
+  return 23.0f * nextFontSize();
+}
+
+float panelBarHeight() {
+  const ImGuiStyle& style = ImGui::GetStyle();
+  return nextFontSize() + 2.0f * style.FramePadding.y + 2.0f * style.WindowPadding.y;
+}
+
+}  // namespace illum
