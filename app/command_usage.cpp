@@ -83,4 +83,119 @@ std::string usageFor(CommandLine::Command command) {
   }
 }
 
+namespace {
+
+const char* const kUsageBeforePrograms =
+    R"(illum: the Phong illumination model, its Blinn-Phong variant and Gouraud shading
+
+usage:
+  illum [view] [SCENE]             open the viewer (the built-in scene without SCENE)
+  illum render [SCENE...] [options]  render frames headless to PNG (or EXR)
+  illum compare REFERENCE TEST     compare frames (two PNGs or two folders); see
+                                   illum compare --help
+  illum export-shaders [options]   write each program's GLSL, ready to paste elsewhere
+  illum make-assets [--out DIR]    regenerate the lecture scenes (assets/)
+  illum bench [--quick] [--out DIR] cost and error of every program (out/bench)
+
+render options:
+  --model M        one of the programs below, or all             (all)
+  --size WxH       frame size in pixels, each side up to 16384   (1280x720)
+  --frames N       orbit the camera about the scene in N frames  (1)
+  --out DIR        write DIR/<model>-<frame>.png                 (out)
+  --backend B      auto, egl or osmesa                           (auto)
+  --srgb           encode the frames as sRGB instead of linear
+  --shader-dir DIR compile the programs from DIR instead of the built-in shaders
+  --max-error E    render only with the cheapest program (and tessellation of the
+                   built-in scene) whose RMSE stays within 255 E levels and whose
+                   highlight loss stays within E, as measured on this machine
+  --format F       png, png16 (16-bit) or exr (32-bit float, linear)  (png)
+  --timings        print the wall time of each phase on stderr
+
+batches and CI (illum render a.gltf b.glb DIR ...: one process, one GL context;
+several scenes or a folder write DIR/<scene>/<model>-<frame>.png):
+  --shard I/N      render only part I of N of the sorted scenes (I from 1)
+  --check GOLDEN   compare each frame with GOLDEN/[<scene>/]<model>.png (with
+                   --frames N: <model>-<frame>.png); exit 1 when one is over
+  --update         with --check: rewrite the goldens from the frames instead
+  --max M, --mean M, --p99 M, --bad-share S, --flip F
+                   --check's thresholds, as illum compare's  (--max 2 --mean 0.01)
+  --junit FILE     with --check: write JUnit XML, one testcase per frame
+  --video F.mp4    write the frames as one H.264 MP4 instead of PNGs (needs ffmpeg)
+
+view options:
+  --size WxH       window size                                   (1280x720)
+  --shader-dir DIR rebuild the programs when DIR's shaders change (and on Ctrl+R)
+  --screenshot F   write the window to F after --exit-after-frames frames, then exit
+  --exit-after-frames N                                          (3 with --screenshot)
+  --actions "..."  scripted input, e.g. "key 2; wait 3; screenshot a.png; quit"
+                   (every action and key: illum view --help)
+  --ui-scale S     the panel's presentation scale, 0.5 to 3         (1)
+  --no-panel       start with the panel hidden (H cycles it)
+
+export-shaders options:
+  --target T       glsl330, es300, three (three.js) or vulkan    (glsl330)
+  --part P         programs: DIR/<program>.vert and .frag (vulkan: and .spv);
+                   library: DIR/illum_lighting.glsl, the functions alone  (programs)
+  --out DIR        the output folder                             (out/shaders)
+  --lights N       number of point lights compiled in, 1..16     (4)
+
+programs (--model, export-shaders, bench, the viewer's number keys in this order):
+)";
+const char* const kUsageAfterPrograms = R"(
+Each command's own options: illum view --help, illum render --help, and so on.
+SCENE is a glTF 2.0 file (.gltf or .glb). Exit codes: 0 success, 1 runtime failure,
+2 bad input (one line: "illum: error: <file or option>: <what>"), 128 + the signal when
+SIGINT or SIGTERM stopped a render at a frame boundary.
+)";
+
+}  // namespace
+
+const char* usageText() {
+  static const std::string text = [] {
+    std::string programs;
+    for (const ProgramInfo& program : kPrograms) {
+      std::string name(program.name);
+      name.resize(std::max<std::size_t>(name.size() + 2, 20), ' ');
+      programs +=
+          "  " + name + std::string(program.label) +
+          (program.evaluation == Evaluation::PerVertex ? ", per vertex\n" : ", per pixel\n");
+    }
+    return kUsageBeforePrograms + programs + kUsageAfterPrograms;
+  }();
+  return text.c_str();
+}
+
+const char* compareUsageText() {
+  return R"(usage: illum compare REFERENCE TEST [options]
+
+Compares two PNGs, or two folders whose PNGs are matched by file name. A pixel's difference
+is the largest absolute difference over R, G and B, in 8-bit levels (alpha is ignored).
+Per frame it prints the largest difference (max), the mean, the RMSE, the 99th percentile
+(p99, nearest rank), the share of pixels more than 2 levels off (bad), and the mean and
+weighted median of LDR-FLIP (Andersson et al. 2020; 0 = identical, 1 = as different as it
+gets; the values are read as sRGB).
+
+thresholds (a frame passes a figure when it is <= the threshold; only those given count):
+  --max M          largest difference, in levels 0..255
+  --mean M         mean difference, in levels
+  --p99 M          99th-percentile difference, in levels
+  --bad-share S    share of pixels more than 2 levels off, a fraction 0..1
+  --flip F         mean LDR-FLIP error, 0..1
+
+options:
+  --ppd P          FLIP's viewing condition in pixels per degree   (67: a 0.7 m wide
+                   4K display seen from 0.7 m; 30 is about a lecture hall's back row)
+  --diff DIR       write DIR/<frame>.diff.png, the difference on the viewer's heat scale
+                   (black, red, yellow, white at 64 levels), and DIR/<frame>.flip.png,
+                   FLIP's error map in magma
+  --report FILE    write the figures, thresholds and failures as JSON
+  --junit FILE     write JUnit XML, one testcase per frame, for CI systems
+  --allow-missing  skip a PNG found in one folder only instead of failing
+
+Exit codes: 0 every frame within every threshold, 1 a frame is not (the output and the
+report name the frame and the figure), 2 bad input: an unreadable PNG, frames of different
+sizes, a PNG on one side only, a file against a folder, a bad option.
+)";
+}
+
 }  // namespace illum

@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: MIT
 #include "options.h"
 
+#include "batch/render_batch.h"
 #include "core/atomic_file.h"
 #include "render/phase_timings.h"
-#include "batch/render_batch.h"
 #include "scene/default_scene.h"
 #include "scene/gltf_loader.h"
 #include "scene/gltf_writer.h"

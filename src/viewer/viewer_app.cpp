@@ -270,8 +270,8 @@ void Viewer::autoPick() {
   std::string said;
   const Viewport area = layout().scene;
   auto picked = choice::pickForScene(scene_, options_.builtInScene, settings_.autoError, area.width,
-                                    area.height, choice::defaultCalibrationCache(),
-                                    [&said](const std::string& line) { said = line; });
+                                     area.height, choice::defaultCalibrationCache(),
+                                     [&said](const std::string& line) { said = line; });
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   if (!picked) {
     info_.status = picked.error().line();
