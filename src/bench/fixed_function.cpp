@@ -70,11 +70,8 @@ void FixedFunctionPeer::draw(const Scene& scene, const Camera& camera,
   const lighting::MaterialConstants& c = scene.materials.at(draw.material).constants;
   const glm::dmat4 view = viewFromWorld(camera);
 
-  gl::PassState state;
-  state.x = viewport.x;
-  state.y = viewport.y;
-  state.width = viewport.width;
-  state.height = viewport.height;
+  gl::PassState state =
+      gl::PassState::over(viewport.x, viewport.y, viewport.width, viewport.height);
   state.depthTest = true;
   state.cullBackFaces = true;
   state.srgbEncode = true;

@@ -19,6 +19,16 @@ struct PassState {
   bool srgbEncode = false;
   bool wireframe = false;  // lines, pulled towards the eye so they win against their faces
 
+  // Everything off over the rectangle: the start of every pass's declaration.
+  static PassState over(GLint x, GLint y, GLsizei width, GLsizei height) {
+    PassState state;
+    state.x = x;
+    state.y = y;
+    state.width = width;
+    state.height = height;
+    return state;
+  }
+
   void apply() const;
 };
 

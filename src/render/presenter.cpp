@@ -24,12 +24,8 @@ Presenter::Presenter(gl::Program program, gl::VertexArray vertexArray)
 
 void Presenter::present(GLuint frame, GLuint reference, const Viewport& viewport,
                         const PresentOptions& options) const {
-  gl::PassState state;  // into the window: no depth, no culling, no encoding
-  state.x = viewport.x;
-  state.y = viewport.y;
-  state.width = viewport.width;
-  state.height = viewport.height;
-  state.apply();
+  // Into the window: no depth, no culling, no encoding.
+  gl::PassState::over(viewport.x, viewport.y, viewport.width, viewport.height).apply();
   glUseProgram(program_.id());
   glActiveTexture(GL_TEXTURE0);
   glBindTexture(GL_TEXTURE_2D, frame);

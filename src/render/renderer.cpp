@@ -140,11 +140,8 @@ namespace {
 
 // The state of a pass into one of illum's targets over viewport.
 gl::PassState passOver(const Viewport& viewport) {
-  gl::PassState state;
-  state.x = viewport.x;
-  state.y = viewport.y;
-  state.width = viewport.width;
-  state.height = viewport.height;
+  gl::PassState state =
+      gl::PassState::over(viewport.x, viewport.y, viewport.width, viewport.height);
   state.depthTest = true;
   state.srgbEncode = true;
   return state;

@@ -5,15 +5,10 @@
 
 #include <gtest/gtest.h>
 
-#include <fcntl.h>
-#include <spawn.h>
 #include <sys/wait.h>
 #include <csignal>
 #include <fstream>
 #include <iterator>
-#include <thread>
-
-extern char** environ;
 
 namespace illum {
 namespace {
@@ -79,23 +74,10 @@ class Interrupt : public ::testing::TestWithParam<int> {};
 TEST_P(Interrupt, StopsAtAFrameBoundaryWithOnlyWholeFrames) {
   const int signal = GetParam();
   test::ScratchDir out;
-  const std::string executable = test::executable().string(), folder = out.path().string();
-  const char* argv[] = {executable.c_str(), "render", "--frames",     "5000", "--size",
-                        "320x180",          "--out",  folder.c_str(), nullptr};
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, 2, "/dev/null", O_WRONLY, 0);
-  pid_t child = 0;
-  ASSERT_EQ(
-      posix_spawn(&child, executable.c_str(), &actions, nullptr, const_cast<char**>(argv), environ),
-      0);
-  posix_spawn_file_actions_destroy(&actions);
   // Interrupt once a few frames are out, so the stop lands mid-run.
-  for (int i = 0; i < 600 && test::entryCount(out.path()) < 5; ++i)
-    std::this_thread::sleep_for(std::chrono::milliseconds(50));
-  kill(child, signal);
-  int status = 0;
-  ASSERT_EQ(waitpid(child, &status, 0), child);
+  const int status = test::interruptIllumOnceWritten(
+      {"render", "--frames", "5000", "--size", "320x180", "--out", out.path().string()}, out.path(),
+      5, signal);
   ASSERT_TRUE(WIFEXITED(status)) << "killed by the signal instead of stopping";
   EXPECT_EQ(WEXITSTATUS(status), 128 + signal);
   std::size_t frames = 0;

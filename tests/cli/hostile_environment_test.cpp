@@ -6,17 +6,12 @@
 
 #include <gtest/gtest.h>
 
-#include <fcntl.h>
-#include <spawn.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
 
 #include <csignal>
 #include <fstream>
 #include <iterator>
-#include <thread>
-
-extern char** environ;
 
 namespace illum {
 namespace {
@@ -130,22 +125,10 @@ TEST(HostileFiles, AFolderThatCannotBeCreatedIsNamedWithTheRealCause) {
 
 TEST(HostileEnvironment, SigkillMidRunLeavesOnlyWholeFrames) {
   test::ScratchDir out;
-  const std::string executable = test::executable().string(), folder = out.path().string();
-  const char* argv[] = {executable.c_str(), "render", "--frames",     "5000", "--size",
-                        "640x360",          "--out",  folder.c_str(), nullptr};
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, 2, "/dev/null", O_WRONLY, 0);
-  pid_t child = 0;
-  ASSERT_EQ(
-      posix_spawn(&child, executable.c_str(), &actions, nullptr, const_cast<char**>(argv), environ),
-      0);
-  posix_spawn_file_actions_destroy(&actions);
-  for (int i = 0; i < 600 && test::entryCount(out.path()) < 3; ++i)
-    std::this_thread::sleep_for(std::chrono::milliseconds(50));
-  kill(child, SIGKILL);
-  int status = 0;
-  ASSERT_EQ(waitpid(child, &status, 0), child);
+  const int status = test::interruptIllumOnceWritten(
+      {"render", "--frames", "5000", "--size", "640x360", "--out", out.path().string()}, out.path(),
+      3, SIGKILL);
+  ASSERT_TRUE(WIFSIGNALED(status)) << "expected it killed, status " << status;
   std::size_t frames = 0;
   for (const auto& entry : std::filesystem::directory_iterator(out.path())) {
     EXPECT_EQ(entry.path().extension(), ".png") << entry.path() << " left behind";

@@ -7,7 +7,15 @@
 #include <memory>
 #include <random>
 
+#include <fcntl.h>
+#include <spawn.h>
 #include <sys/wait.h>
+
+#include <chrono>
+#include <csignal>
+#include <thread>
+
+extern char** environ;
 
 namespace illum::test {
 
@@ -55,6 +63,28 @@ ProcessResult runIllum(const std::vector<std::string>& arguments, const std::str
     line += " '" + quoted + "'";
   }
   return runCommand(line);
+}
+
+int interruptIllumOnceWritten(const std::vector<std::string>& arguments,
+                              const std::filesystem::path& folder, std::size_t entries,
+                              int signal) {
+  const std::string program = executable().string();
+  std::vector<char*> argv{const_cast<char*>(program.c_str())};
+  for (const std::string& argument : arguments) argv.push_back(const_cast<char*>(argument.c_str()));
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, 2, "/dev/null", O_WRONLY, 0);
+  pid_t child = 0;
+  const int spawned = posix_spawn(&child, program.c_str(), &actions, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  if (spawned != 0) return -1;
+  for (int i = 0; i < 600 && entryCount(folder) < entries; ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  kill(child, signal);
+  int status = 0;
+  waitpid(child, &status, 0);
+  return status;
 }
 
 std::optional<Image> readPng(const std::filesystem::path& path) {

@@ -44,6 +44,11 @@ ProcessResult runCommand(const std::string& commandLine);
 ProcessResult runIllum(const std::vector<std::string>& arguments,
                        const std::string& environment = "");
 
+// Starts illum with the arguments in the background, its stderr to /dev/null, once `folder`
+// holds `entries` entries (or after 30 s) sends it `signal`, and returns its wait status.
+int interruptIllumOnceWritten(const std::vector<std::string>& arguments,
+                              const std::filesystem::path& folder, std::size_t entries, int signal);
+
 std::optional<Image> readPng(const std::filesystem::path& path);
 
 // Number of entries in a folder; 0 when it does not exist.
