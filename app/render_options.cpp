@@ -117,6 +117,18 @@ Status checkCiRenderOptions(RenderJob& job) {
                      "exr: this build has no OpenEXR (install libopenexr-dev and reconfigure)");
   if (job.format == FrameFormat::Exr && job.srgb)
     return badOption("--srgb", "EXR frames are linear floats; drop --srgb (or use --format png16)");
+  if (job.video) {
+    // One MP4 holds one scene's frames; a batch would write each scene over the last.
+    std::error_code ec;
+    if (job.scenes.size() > 1 ||
+        (job.scenes.size() == 1 && std::filesystem::is_directory(job.scenes[0], ec)))
+      return badOption(
+          "--video",
+          "writes one scene's frames; give one scene file (or none for the built-in scene)");
+    if (job.check) return badOption("--video", "cannot be checked against goldens; drop --check");
+    if (job.format != FrameFormat::Png)
+      return badOption("--video", "encodes 8-bit frames; drop --format png16 or exr");
+  }
   if (!job.check) return success();
   if (job.check->goldenDir.empty())
     return badOption("--check",

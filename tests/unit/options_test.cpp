@@ -130,6 +130,13 @@ TEST(Options, RenderTakesAVideoFile) {
   ASSERT_TRUE(result) << result.error().line();
   EXPECT_EQ(*result->render.video, "orbit.mp4");
   expectBadOption({"render", "--video", "orbit.avi"}, "--video", "ending in .mp4");
+  // One MP4 is one scene's frames, 8-bit and unchecked.
+  expectBadOption({"render", "a.gltf", "b.gltf", "--video", "orbit.mp4"}, "--video",
+                  "writes one scene's frames");
+  expectBadOption({"render", "--format", "png16", "--video", "orbit.mp4"}, "--video",
+                  "encodes 8-bit frames");
+  expectBadOption({"render", "--check", "goldens", "--video", "orbit.mp4"}, "--video",
+                  "cannot be checked against goldens");
 }
 
 TEST(Options, HelpAndVersion) {
