@@ -143,18 +143,20 @@ TEST(HostileEnvironment, ABrokenGalliumDriverIsExitOneNamingEachAttempt) {
   GTEST_SKIP() << "built without OSMesa";
 #endif
   test::ScratchDir out;
-  const auto result = runBounded({"render", "--size", "16x16", "--out", (out / "o").string()},
-                                 "GALLIUM_DRIVER=nosuch");
+  const auto result =
+      runBounded({"render", "--size", "16x16", "--out", (out / "o").string()},
+                 // Mesa unloads the driver that failed, so LeakSanitizer attributes its
+                 // never-freed bytes to whatever is mapped there later and cannot suppress
+                 // them; leaks are checked by every other test.
+                 "GALLIUM_DRIVER=nosuch ASAN_OPTIONS=\"$ASAN_OPTIONS:detect_leaks=0\"");
   EXPECT_EQ(result.exitCode, 1) << result.output;
   EXPECT_NE(result.output.find("illum: error: --backend: no OpenGL 3.3 context could be created ("),
             std::string::npos)
       << result.output;
   EXPECT_NE(result.output.find("EGL surfaceless: "), std::string::npos) << result.output;
-  // Killed by SIGSEGV; under ASan, its report's exit status.
-  EXPECT_TRUE(result.output.find("OSMesa: Mesa crashed creating a context (Segmentation fault)") !=
-                  std::string::npos ||
-              result.output.find("OSMesa: Mesa crashed creating a context (exit 1)") !=
-                  std::string::npos)
+  // Killed by SIGSEGV; under ASan, by its report (an exit status, or SIGABRT with
+  // abort_on_error).
+  EXPECT_NE(result.output.find("OSMesa: Mesa crashed creating a context ("), std::string::npos)
       << result.output;
   EXPECT_FALSE(std::filesystem::exists(out / "o"));
 }
