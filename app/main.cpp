@@ -27,10 +27,17 @@ void say(const std::string& line) {
 
 volatile std::sig_atomic_t gStopSignal = 0;
 
+// Messages quote untrusted text (a URI from a file, a driver's log): the user sees one line,
+// cut at a length a terminal can show, with control characters (ESC, BEL, ...) as '?'.
+constexpr std::size_t kMaxErrorLine = 1000;
+
 int fail(const Error& error) {
-  // One line: a driver's compile log goes on for as many lines as it finds errors.
-  const std::string line = error.line();
-  std::fprintf(stderr, "%s\n", line.substr(0, line.find('\n')).c_str());
+  std::string line = error.line();
+  line.resize(std::min(line.find('\n'), line.size()));
+  if (line.size() > kMaxErrorLine) line = line.substr(0, kMaxErrorLine) + "...";
+  for (char& c : line)
+    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) c = '?';
+  std::fprintf(stderr, "%s\n", line.c_str());
   if (error.kind == ErrorKind::Interrupted && gStopSignal != 0) return 128 + gStopSignal;
   return exitCodeFor(error.kind);
 }

@@ -1,6 +1,12 @@
 // SPDX-License-Identifier: MIT
 #include "image/png.h"
 
+#include "core/file_read.h"
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <png.h>
 
 #include <cerrno>
@@ -91,14 +97,24 @@ bool decode(std::FILE* file, ReadState& state, Image& image, std::vector<png_byt
 }  // namespace
 
 Expected<Image> readPng(const std::filesystem::path& path) {
-  std::error_code ec;
-  if (!std::filesystem::exists(path, ec))
-    return Error{ErrorKind::FileNotFound, path.string(), "no such file"};
-  if (std::filesystem::is_directory(path, ec))
-    return Error{ErrorKind::FileUnreadable, path.string(), "is a folder, not a PNG file"};
-  std::unique_ptr<std::FILE, decltype(&std::fclose)> file(std::fopen(path.c_str(), "rb"),
-                                                          std::fclose);
-  if (!file) return Error{ErrorKind::FileUnreadable, path.string(), std::strerror(errno)};
+  // Opened without blocking and checked on the descriptor, so a FIFO or a device is refused
+  // by name instead of blocking or reading without end.
+  const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC | O_NOCTTY);
+  if (fd < 0) {
+    if (errno == ENOENT) return Error{ErrorKind::FileNotFound, path.string(), "no such file"};
+    return Error{ErrorKind::FileUnreadable, path.string(), std::strerror(errno)};
+  }
+  struct stat info {};
+  if (::fstat(fd, &info) != 0 || !S_ISREG(info.st_mode)) {
+    const std::string kind = describeFileType(info.st_mode);
+    ::close(fd);
+    return Error{ErrorKind::FileUnreadable, path.string(), "is " + kind + ", not a PNG file"};
+  }
+  std::unique_ptr<std::FILE, decltype(&std::fclose)> file(::fdopen(fd, "rb"), std::fclose);
+  if (!file) {
+    ::close(fd);
+    return Error{ErrorKind::FileUnreadable, path.string(), std::strerror(errno)};
+  }
   png_byte signature[8] = {};
   if (std::fread(signature, 1, sizeof signature, file.get()) != sizeof signature ||
       png_sig_cmp(signature, 0, sizeof signature) != 0)

@@ -111,8 +111,8 @@ Status SceneRenderer::render(const Scene& scene, const std::vector<ShadingModel>
     video.emplace(std::move(opened.value()));
   }
   std::error_code ec;
-  std::filesystem::create_directories(folder, ec);
-  if (ec || !std::filesystem::is_directory(folder))
+  if (!video) std::filesystem::create_directories(folder, ec);  // an MP4 names its own path
+  if (!video && (ec || !std::filesystem::is_directory(folder)))
     return Error{ErrorKind::OutputFailed, folder.string(),
                  "cannot create the output folder" + (ec ? " (" + ec.message() + ")" : "")};
   int written = 0;

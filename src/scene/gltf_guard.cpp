@@ -103,7 +103,7 @@ constexpr std::array<const char*, 2> kImplementedExtensions = {"KHR_lights_punct
 const char* kindName(Kind kind) {
   switch (kind) {
     case Kind::Index:
-      return "an index (an integer >= 0)";
+      return "an index (an integer from 0 to 2147483647)";
     case Kind::Integer:
       return "an integer";
     case Kind::Number:
@@ -143,12 +143,13 @@ std::string rangeText(const Rule& rule) {
   return text;
 }
 
-// glTF's integers may be written 3.0; a fraction or a sign is what makes one wrong.
-bool isIntegral(const Json& value) {
-  if (value.is_number_integer()) return true;
-  if (!value.is_number_float()) return false;
-  const double x = value.get<double>();
-  return std::isfinite(x) && std::floor(x) == x;
+// tinygltf keeps indices and most integers in an int, and takes a number written 1.0 for an
+// absent one: an integer here is a JSON integer that fits in 32 bits.
+constexpr double kMaxGltfInteger = 2147483647.0;
+
+bool isGltfInteger(const Json& value) {
+  return value.is_number_integer() && value.get<double>() >= -kMaxGltfInteger &&
+         value.get<double>() <= kMaxGltfInteger;
 }
 
 std::optional<std::string> checkValue(const Json& value, const Rule& rule,
@@ -157,12 +158,15 @@ std::optional<std::string> checkValue(const Json& value, const Rule& rule,
   const auto wrong = [&](const std::string& expected) {
     return where + ": expected " + expected + ", got " + describe(value);
   };
+  if ((rule.kind == Kind::Index || rule.kind == Kind::Integer) && value.is_number_integer() &&
+      !isGltfInteger(value))
+    return where + ": " + value.dump() + " is beyond the 32-bit integers glTF readers use";
   switch (rule.kind) {
     case Kind::Index:
-      if (!isIntegral(value) || value.get<double>() < 0.0) return wrong(kindName(rule.kind));
+      if (!isGltfInteger(value) || value.get<double>() < 0.0) return wrong(kindName(rule.kind));
       return std::nullopt;
     case Kind::Integer:
-      if (!isIntegral(value) || !inRange(value.get<double>()))
+      if (!isGltfInteger(value) || !inRange(value.get<double>()))
         return wrong(std::string(kindName(rule.kind)) + rangeText(rule));
       return std::nullopt;
     case Kind::Number:
@@ -279,16 +283,21 @@ Expected<std::string_view> glbJsonChunk(std::string_view bytes) {
   return json;
 }
 
-std::string jsonNestingFault(std::string_view json, int maxDepth) {
+std::string jsonTextFault(std::string_view json, int maxDepth) {
   int depth = 0;
   bool inString = false;
   for (std::size_t i = 0; i < json.size(); ++i) {
     const char c = json[i];
     if (inString) {
-      if (c == '\\')
+      if (c == '\\') {
+        // tinygltf keeps strings as C strings: a NUL would cut a file name or a message.
+        if (json.compare(i + 1, 5, "u0000") == 0)
+          return "a JSON string holds a NUL character (\\u0000, at byte " + std::to_string(i) +
+                 "), which no name or URI may";
         ++i;  // whatever is escaped cannot close the string
-      else if (c == '"')
+      } else if (c == '"') {
         inString = false;
+      }
     } else if (c == '"') {
       inString = true;
     } else if (c == '[' || c == '{') {
@@ -311,7 +320,7 @@ Status checkGltfBytes(std::string_view bytes, const std::string& name) {
   }
   // Some exporters pad the JSON chunk with NULs instead of spaces.
   while (!json.empty() && (json.back() == '\0' || json.back() == ' ')) json.remove_suffix(1);
-  if (std::string fault = jsonNestingFault(json); !fault.empty())
+  if (std::string fault = jsonTextFault(json); !fault.empty())
     return Error{ErrorKind::BadJson, name, fault};
   Json document;
   try {

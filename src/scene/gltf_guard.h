@@ -21,9 +21,10 @@ inline constexpr int kMaxJsonDepth = 64;
 // file. The Error names the length that is wrong.
 Expected<std::string_view> glbJsonChunk(std::string_view bytes);
 
-// The first place where JSON text nests deeper than maxDepth, as an error message; empty when
-// it does not. Linear, with strings and escapes understood, and no recursion.
-std::string jsonNestingFault(std::string_view json, int maxDepth = kMaxJsonDepth);
+// The first place where JSON text nests deeper than maxDepth or a string holds a NUL (\u0000),
+// as an error message; empty when there is none. Linear, with strings and escapes understood,
+// and no recursion.
+std::string jsonTextFault(std::string_view json, int maxDepth = kMaxJsonDepth);
 
 // The whole pre-check: container (for GLB), nesting, the JSON syntax, the JSON types and
 // ranges of the core properties illum reads (an element named in every message), and that

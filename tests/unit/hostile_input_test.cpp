@@ -96,11 +96,15 @@ TEST(HostileScenes, TenThousandLightsGiveOneWarningForTheSkippedOnes) {
 }
 
 TEST(GltfGuard, NestingCountsOnlyBracketsOutsideStrings) {
-  EXPECT_EQ(jsonNestingFault(R"({"a": "[[[[\"[[{{", "b": [[1]]})", 3), "");
-  EXPECT_EQ(jsonNestingFault(R"({"a": "\\", "b": [[[1]]]})", 3),
+  EXPECT_EQ(jsonTextFault(R"({"a": "[[[[\"[[{{", "b": [[1]]})", 3), "");
+  EXPECT_EQ(jsonTextFault(R"({"a": "\\", "b": [[[1]]]})", 3),
             "JSON nested deeper than illum's limit of 3 levels (at byte 19)");
-  EXPECT_EQ(jsonNestingFault(std::string(100000, '['), kMaxJsonDepth),
+  EXPECT_EQ(jsonTextFault(std::string(100000, '['), kMaxJsonDepth),
             "JSON nested deeper than illum's limit of 64 levels (at byte 64)");
+  // A NUL would cut "y.bin\u0000.txt" to y.bin inside tinygltf; an escaped backslash is not one.
+  EXPECT_EQ(jsonTextFault(R"({"uri": "y.bin\u0000.txt"})", 3),
+            "a JSON string holds a NUL character (\\u0000, at byte 14), which no name or URI may");
+  EXPECT_EQ(jsonTextFault(R"({"uri": "y\\u0000"})", 3), "");
 }
 
 std::string glb(std::string_view json, std::uint32_t declaredLength) {
@@ -136,9 +140,17 @@ TEST(GltfGuard, CoreTypesAreCheckedWithTheElementNamed) {
     Status status = checkGltfBytes(json, "s.gltf");
     return status ? std::string("ok") : status.error().line();
   };
-  EXPECT_EQ(check(R"({"asset": {"version": "2.0"}, "nodes": [{"mesh": 1.0}]})"), "ok");
+  EXPECT_EQ(check(R"({"asset": {"version": "2.0"}, "nodes": [{"mesh": 0}]})"), "ok");
   EXPECT_EQ(check(R"({"asset": {"version": "2.0"}, "nodes": [{}, {"mesh": -1}]})"),
-            "illum: error: s.gltf: nodes[1].mesh: expected an index (an integer >= 0), got -1");
+            "illum: error: s.gltf: nodes[1].mesh: expected an index (an integer from 0 to "
+            "2147483647), got -1");
+  // tinygltf would take 1.0 for no mesh at all, and cut 2^32 + 1 down to 1.
+  EXPECT_EQ(check(R"({"asset": {"version": "2.0"}, "nodes": [{"mesh": 1.0}]})"),
+            "illum: error: s.gltf: nodes[0].mesh: expected an index (an integer from 0 to "
+            "2147483647), got 1.0");
+  EXPECT_EQ(check(R"({"asset": {"version": "2.0"}, "nodes": [{"mesh": 4294967297}]})"),
+            "illum: error: s.gltf: nodes[0].mesh: 4294967297 is beyond the 32-bit integers glTF "
+            "readers use");
   EXPECT_EQ(check(R"({"asset": {"version": "2.0"}, "accessors": [{"count": 2.5}]})"),
             "illum: error: s.gltf: accessors[0].count: expected an integer >= 1, got 2.5");
   EXPECT_EQ(check(R"({"asset": {"version": "2.0"}, "nodes": {"mesh": 0}})"),
