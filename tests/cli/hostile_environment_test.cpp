@@ -264,3 +264,38 @@ TEST(HostileNumbers, NormalsNearFloatMaxShadeLikeUnitNormals) {
 
 }  // namespace
 }  // namespace illum
+
+namespace illum {
+namespace {
+
+TEST(HostileFiles, AFifoGivenToCompareIsRefusedWithoutBlocking) {
+  test::ScratchDir scratch;
+  ASSERT_EQ(::mkfifo((scratch / "test.png").c_str(), 0600), 0);
+  const auto result =
+      runBounded({"compare", (test::sourceDir() / "tests/golden/phong.png").string(),
+                  (scratch / "test.png").string()});
+  EXPECT_EQ(result.exitCode, 2) << result.output;
+  EXPECT_NE(result.output.find("illum: error: " + (scratch / "test.png").string() +
+                               ": is a FIFO, not a PNG file"),
+            std::string::npos)
+      << result.output;
+}
+
+TEST(HostileFiles, AnErrorQuotingUntrustedTextIsOneBoundedPrintableLine) {
+  test::ScratchDir scratch;
+  // A buffer URI with ESC, BEL and 5,000 more characters: tinygltf quotes it whole.
+  std::ofstream(scratch / "s.gltf")
+      << R"({"asset": {"version": "2.0"}, "buffers": [{"byteLength": 4,
+      "uri": "a\u001b[31mred\u0007)" +
+             std::string(5000, 'x') + R"(.bin"}]})";
+  const auto result = runBounded({"render", (scratch / "s.gltf").string()});
+  EXPECT_EQ(result.exitCode, 2) << result.output;
+  ASSERT_EQ(std::count(result.output.begin(), result.output.end(), '\n'), 1) << result.output;
+  EXPECT_LE(result.output.size(), 1005u);
+  EXPECT_EQ(result.output.find('\x1b'), std::string::npos);
+  EXPECT_EQ(result.output.find('\a'), std::string::npos);
+  EXPECT_NE(result.output.find("a?[31mred?xxx"), std::string::npos) << result.output.substr(0, 200);
+}
+
+}  // namespace
+}  // namespace illum
