@@ -333,8 +333,14 @@ Status checkGltfBytes(std::string_view bytes, const std::string& name) {
   }
   if (!document.is_object())
     return Error{ErrorKind::BadJson, name, "the JSON is " + describe(document) + ", not an object"};
-  for (const Rule& rule : kRules)
-    if (auto fault = checkPath(document, split(rule.path), 0, rule, ""))
+  // Each rule's path split once per process, not once per file.
+  static const std::vector<std::vector<std::string>> kSegments = [] {
+    std::vector<std::vector<std::string>> segments;
+    for (const Rule& rule : kRules) segments.push_back(split(rule.path));
+    return segments;
+  }();
+  for (std::size_t r = 0; r < kRules.size(); ++r)
+    if (auto fault = checkPath(document, kSegments[r], 0, kRules[r], ""))
       return Error{ErrorKind::BadScene, name, *fault};
   if (const auto required = document.find("extensionsRequired"); required != document.end())
     for (std::size_t i = 0; i < required->size(); ++i) {
