@@ -3,6 +3,7 @@
 
 #include "batch/render_batch.h"
 #include "core/atomic_file.h"
+#include "core/output_plan.h"
 #include "render/phase_timings.h"
 #include "scene/default_scene.h"
 #include "scene/gltf_loader.h"
@@ -14,6 +15,8 @@
 #include <cmath>
 #include <csignal>
 #include <cstdio>
+#include <cstring>
+#include <set>
 
 namespace illum {
 namespace {
@@ -22,21 +25,25 @@ namespace {
 constexpr const char* kGenerator = "illum make-assets";
 
 void say(const std::string& line) {
-  std::fprintf(stderr, "illum: %s\n", line.c_str());
+  std::fprintf(stderr, "illum: %s\n", displayText(line).c_str());
 }
 
 volatile std::sig_atomic_t gStopSignal = 0;
 
-// Messages quote untrusted text (a URI from a file, a driver's log): the user sees one line,
-// cut at a length a terminal can show, with control characters (ESC, BEL, ...) as '?'.
+// Messages quote untrusted text (a URI from a file, a driver's log, a file name that is not
+// UTF-8): the user sees one line, cut at a length a terminal can show, with control characters
+// and bytes that are not UTF-8 as \xHH.
 constexpr std::size_t kMaxErrorLine = 1000;
 
 int fail(const Error& error) {
   std::string line = error.line();
   line.resize(std::min(line.find('\n'), line.size()));
-  if (line.size() > kMaxErrorLine) line = line.substr(0, kMaxErrorLine) + "...";
-  for (char& c : line)
-    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) c = '?';
+  line = displayText(line);
+  if (line.size() > kMaxErrorLine) {
+    std::size_t cut = kMaxErrorLine;
+    while (cut > 0 && (static_cast<unsigned char>(line[cut]) & 0xc0) == 0x80) --cut;  // UTF-8
+    line = line.substr(0, cut) + "...";
+  }
   std::fprintf(stderr, "%s\n", line.c_str());
   if (error.kind == ErrorKind::Interrupted && gStopSignal != 0) return 128 + gStopSignal;
   return exitCodeFor(error.kind);
@@ -67,24 +74,61 @@ int render(const RenderJob& job, double startupSeconds) {
 }
 
 int makeAssets(const std::filesystem::path& folder) {
-  std::error_code ec;
-  std::filesystem::create_directories(folder, ec);
-  if (ec)
-    return fail(Error{ErrorKind::OutputFailed, folder.string(),
-                      "cannot create the folder (" + ec.message() + ")"});
-  for (const LectureAsset& asset : lectureAssets()) {
-    if (Status status = writeGltfScene(folder / asset.fileName, asset.scene, kGenerator); !status)
-      return fail(status.error());
-  }
-  if (Status status = writeFileAtomically(folder / "README.md", lectureAssetsReadme()); !status)
-    return fail(status.error());
+  std::vector<NamedFile> files;
+  for (const LectureAsset& asset : lectureAssets())
+    files.push_back({asset.fileName, gltfText(asset.scene, kGenerator)});
+  files.push_back({"README.md", lectureAssetsReadme()});
+  if (Status status = writeFileSet(folder, files, "--out"); !status) return fail(status.error());
   say("wrote " + std::to_string(lectureAssets().size()) + " lecture scenes and README.md to " +
       folder.string());
   return 0;
 }
 
+// Both sides' frames are read; the reports and the diff images are written.
+Status checkCompareOutputs(const CompareJob& job) {
+  namespace fs = std::filesystem;
+  OutputPlan plan;
+  std::set<std::string> stems;  // the diff images are <stem>.diff.png and <stem>.flip.png
+  std::error_code ec;
+  if (fs::is_directory(job.reference, ec) && fs::is_directory(job.test, ec)) {
+    for (const auto& [folder, role] :
+         {std::pair{job.reference, "a reference frame"}, std::pair{job.test, "a test frame"}}) {
+      auto names = pngFileNames(folder);
+      if (!names) return names.error();
+      for (const std::string& name : *names) {
+        plan.read(folder / name, role);
+        stems.insert(fs::path(name).stem().string());
+      }
+      if (job.options.diffDir && fs::exists(*job.options.diffDir, ec) &&
+          fs::equivalent(*job.options.diffDir, folder, ec))
+        return Error{ErrorKind::BadOption, "--diff",
+                     "'" + job.options.diffDir->string() + "' is the folder " + folder.string() +
+                         " being compared; its diff images would become frames of the next "
+                         "comparison (give another folder)"};
+    }
+  } else {
+    plan.read(job.reference, "the reference");
+    plan.read(job.test, "the test frame");
+    stems.insert(job.test.stem().string());
+  }
+  if (job.report) plan.write(*job.report, "--report");
+  if (job.junit) plan.write(*job.junit, "--junit");
+  if (job.options.diffDir)
+    plan.writeInto(*job.options.diffDir, "--diff", [&stems](const fs::path& relative) {
+      const std::string name = relative.string();
+      for (const char* ending : {".diff.png", ".flip.png"})
+        if (name.size() > std::strlen(ending) &&
+            name.compare(name.size() - std::strlen(ending), std::string::npos, ending) == 0 &&
+            stems.count(name.substr(0, name.size() - std::strlen(ending))) > 0)
+          return true;
+      return false;
+    });
+  return plan.check();
+}
+
 // Exit 0 when every frame is within every threshold, 1 when one is not, 2 for bad input.
 int compare(const CompareJob& job) {
+  if (Status safe = checkCompareOutputs(job); !safe) return fail(safe.error());
   auto outcome =
       comparePaths(job.reference, job.test, job.options, [](const FrameComparison& frame) {
         std::printf("%s\n", frameSummary(frame).c_str());
@@ -154,6 +198,13 @@ int run(const std::vector<std::string>& arguments, double startupSeconds) {
       // Lecturers edit the repository's shaders live; an installed binary has none to watch.
       if (!viewer.shaderDir && std::filesystem::is_directory(ILLUM_SHADER_SOURCE_DIR))
         viewer.shaderDir = ILLUM_SHADER_SOURCE_DIR;
+      if (commandLine->view.scene) viewer.inputs.read(*commandLine->view.scene, "the scene");
+      if (viewer.shaderDir)
+        for (const ShaderFile& file : embeddedShaderFiles())
+          viewer.inputs.read(*viewer.shaderDir / file.name, "a shader of --shader-dir");
+      if (viewer.screenshot)
+        if (Status status = viewer.inputs.checkWrite(*viewer.screenshot, "--screenshot"); !status)
+          return fail(status.error());
       if (Status status = runViewer(std::move(scene.value()), viewer); !status)
         return fail(status.error());
       return 0;

@@ -7,6 +7,7 @@ add_library(illum_base STATIC
   core/error.cpp
   core/atomic_file.cpp
   core/file_read.cpp
+  core/output_plan.cpp
   core/process_stats.cpp)
 target_include_directories(illum_base PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(illum_base PRIVATE illum_warnings)

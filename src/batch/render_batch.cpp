@@ -2,6 +2,7 @@
 #include "batch/render_batch.h"
 
 #include "choice/model_choice.h"
+#include "core/output_plan.h"
 #include "render/golden_check.h"
 #include "scene/default_scene.h"
 #include "scene/gltf_loader.h"
@@ -10,6 +11,7 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <set>
 
 namespace illum {
 namespace {
@@ -38,7 +40,101 @@ bool stopsTheBatch(ErrorKind kind) {
          kind == ErrorKind::Interrupted || kind == ErrorKind::BadOption;
 }
 
+// "<model>-<digits>" followed by one of the endings; the names a frame (and its diff images)
+// or a golden of --frames N > 1 takes.
+bool isFrameName(const std::string& name, std::initializer_list<std::string_view> endings) {
+  for (ShadingModel model : kAllShadingModels) {
+    const std::string prefix = std::string(nameOf(model)) + "-";
+    if (name.rfind(prefix, 0) != 0) continue;
+    std::size_t digits = prefix.size();
+    while (digits < name.size() && std::isdigit(static_cast<unsigned char>(name[digits]))) ++digits;
+    if (digits - prefix.size() < 4) continue;
+    for (std::string_view ending : endings)
+      if (name.compare(digits, std::string::npos, ending) == 0) return true;
+  }
+  return false;
+}
+
+bool isStillGoldenName(const std::string& name) {
+  for (ShadingModel model : kAllShadingModels)
+    if (name == std::string(nameOf(model)) + ".png") return true;
+  return false;
+}
+
+// The names written under a folder of the batch: NAME at its top, or STEM/NAME with
+// per-scene folders.
+OutputPlan::NamePattern namesUnder(const BatchPlan& plan,
+                                   std::function<bool(const std::string&, bool top)> isName) {
+  std::set<std::string> stems;
+  for (const BatchScene& scene : plan.scenes) stems.insert(scene.stem);
+  return [stems = std::move(stems), perScene = plan.perSceneFolders,
+          isName = std::move(isName)](const fs::path& relative) {
+    std::vector<std::string> parts;
+    for (const fs::path& part : relative) parts.push_back(part.string());
+    if (parts.size() == 1 && isName(parts[0], true)) return true;
+    return perScene && parts.size() == 2 && stems.count(parts[0]) > 0 && isName(parts[1], false);
+  };
+}
+
+// PNG files in a folder and in its subfolders one level down (the layout of goldens).
+std::vector<fs::path> pngsUnder(const fs::path& folder) {
+  std::vector<fs::path> found;
+  std::error_code ec;
+  for (fs::recursive_directory_iterator it(folder, ec), end; !ec && it != end; it.increment(ec)) {
+    if (it.depth() >= 1) it.disable_recursion_pending();
+    if (it->path().extension() == ".png" && it->is_regular_file(ec)) found.push_back(it->path());
+  }
+  return found;
+}
+
+Error refusal(const std::string& option, const std::string& message) {
+  return Error{ErrorKind::BadOption, option, message};
+}
+
 }  // namespace
+
+Expected<OutputPlan> planRenderOutputs(const RenderJob& job, const BatchPlan& batch) {
+  OutputPlan plan;
+  for (const BatchScene& scene : batch.scenes)
+    if (!scene.path.empty()) plan.read(scene.path, "the scene");
+  if (job.shaderDir)
+    for (const ShaderFile& file : embeddedShaderFiles())
+      plan.read(*job.shaderDir / file.name, "a shader of --shader-dir");
+  if (job.check && job.check->junit) plan.write(*job.check->junit, "--junit");
+  if (job.video) {
+    plan.write(*job.video, "--video");
+  } else {
+    plan.writeInto(job.out, "--out", namesUnder(batch, [](const std::string& name, bool top) {
+                     return isFrameName(name, {".png", ".exr", ".diff.png", ".flip.png"}) ||
+                            (top && name == kCheckReportName);
+                   }));
+    // A per-scene folder that already exists must not lead out of OUT.
+    if (batch.perSceneFolders)
+      for (const BatchScene& scene : batch.scenes) {
+        std::error_code ec;
+        const fs::path folder = job.out / scene.stem;
+        if (fs::exists(fs::symlink_status(folder, ec)) && !isSameOrInside(folder, job.out))
+          return refusal("--out", "'" + folder.string() +
+                                      "' is a symbolic link that leads out of '" +
+                                      job.out.string() + "'; illum writes only inside it");
+      }
+  }
+  if (job.check) {
+    const fs::path& goldens = job.check->goldenDir;
+    if (!job.video && (isSameOrInside(job.out, goldens) || isSameOrInside(goldens, job.out)))
+      return refusal("--out", "'" + job.out.string() + "' and the goldens folder '" +
+                                  goldens.string() +
+                                  "' (--check) overlap; frames and goldens must live apart");
+    if (job.check->update)
+      plan.writeInto(goldens, "--update", namesUnder(batch, [](const std::string& name, bool) {
+                       return isStillGoldenName(name) || isFrameName(name, {".png"});
+                     }));
+    else
+      for (const fs::path& golden : pngsUnder(goldens)) plan.read(golden, "a golden (--check)");
+  }
+  if (Status status = plan.check(); !status) return status.error();
+  return plan;
+}
 
 std::vector<std::size_t> shardIndices(std::size_t count, const Shard& shard) {
   std::vector<std::size_t> indices;
@@ -70,6 +166,11 @@ Expected<BatchPlan> planBatch(const RenderJob& job) {
   std::map<std::string, fs::path> byStem;
   for (const fs::path& path : paths) {
     const std::string stem = path.stem().string();
+    // "...gltf" has the stem "..": its frames would go to OUT/../ and its goldens above theirs.
+    if (plan.perSceneFolders && (stem.empty() || stem == "." || stem == ".."))
+      return Error{ErrorKind::BadValue, path.string(),
+                   "its name gives no folder of its own inside " + job.out.string() +
+                       " (the part before the extension is '" + stem + "'); rename it"};
     if (const auto [it, added] = byStem.emplace(stem, path); !added)
       return Error{ErrorKind::BadValue, path.string(),
                    "has the same name as " + it->second.string() + ": both would write " +
@@ -96,6 +197,15 @@ int runRenderBatch(const RenderJob& job, const BatchHooks& hooks) {
   };
   auto plan = planBatch(job);
   if (!plan) return finish(hooks.report(plan.error()));
+  auto outputs = planRenderOutputs(job, *plan);
+  if (!outputs) return finish(hooks.report(outputs.error()));
+  // Read before the context, so a bad folder fails without a word from the driver.
+  std::vector<ShaderFile> shaders = embeddedShaderFiles();
+  if (job.shaderDir) {
+    auto loaded = loadShaderFiles(*job.shaderDir);
+    if (!loaded) return finish(hooks.report(loaded.error()));
+    shaders = std::move(loaded.value());
+  }
   const std::size_t count = plan->scenes.size();
   if (job.shard)
     hooks.log("shard " + std::to_string(job.shard->index) + "/" + std::to_string(job.shard->count) +
@@ -104,6 +214,15 @@ int runRenderBatch(const RenderJob& job, const BatchHooks& hooks) {
 
   std::optional<GoldenChecker> checker;
   if (job.check) checker.emplace(job, timings, hooks.log);
+  // A failure that ends the whole batch still leaves reports that say so.
+  const auto stopBatch = [&](const Error& error, const std::string& scene) {
+    const int stopped = hooks.report(error);
+    if (checker) {
+      checker->recordError(scene, error);
+      if (Status status = checker->finish(); !status) hooks.report(status.error());
+    }
+    return finish(stopped);
+  };
   std::unique_ptr<HeadlessContext> context;
   std::optional<SceneRenderer> renderer;
   int code = 0;
@@ -111,20 +230,31 @@ int runRenderBatch(const RenderJob& job, const BatchHooks& hooks) {
   for (std::size_t i = 0; i < count; ++i) {
     const BatchScene& entry = plan->scenes[i];
     const bool builtIn = entry.path.empty();
+    const std::string sceneName = builtIn ? "(the built-in scene)" : entry.path.string();
     if (plan->perSceneFolders)
-      hooks.log("[" + std::to_string(i + 1) + "/" + std::to_string(count) + "] " +
-                entry.path.string());
+      hooks.log("[" + std::to_string(i + 1) + "/" + std::to_string(count) + "] " + sceneName);
     auto scene = timings.time(Phase::SceneLoad, [&]() -> Expected<Scene> {
       if (builtIn) return defaultScene();
       return loadGltfScene(entry.path);
     });
     if (!scene) {
       code = worse(code, hooks.report(scene.error()));
+      if (checker) checker->recordError(sceneName, scene.error());
       ++failedScenes;
       continue;
     }
     for (const std::string& warning : scene->warnings)
       hooks.log("warning: " + entry.path.string() + ": " + warning);
+    // A scene's own buffers are inputs too; they are known once it is read.
+    Status buffersSafe = success();
+    for (const fs::path& buffer : scene->externalFiles)
+      if (buffersSafe) buffersSafe = outputs->checkRead(buffer, "a buffer of " + sceneName);
+    if (!buffersSafe) {
+      code = worse(code, hooks.report(buffersSafe.error()));
+      if (checker) checker->recordError(sceneName, buffersSafe.error());
+      ++failedScenes;
+      continue;
+    }
     // The context waits for the first good scene, so a run whose scenes are all bad input
     // fails without touching the GL.
     if (!context) {
@@ -132,18 +262,18 @@ int runRenderBatch(const RenderJob& job, const BatchHooks& hooks) {
       auto created =
           timings.time(Phase::Context, [&] { return createHeadlessContext(job.backend, &notes); });
       if (!notes.empty()) std::fputs(notes.c_str(), stderr);
-      if (!created) return finish(hooks.report(created.error()));
+      if (!created) return stopBatch(created.error(), sceneName);
       context = std::move(created.value());
       hooks.log(context->description());
-      auto made = SceneRenderer::create(job, timings);
-      if (!made) return finish(hooks.report(made.error()));
+      auto made = SceneRenderer::create(job, timings, shaders);
+      if (!made) return stopBatch(made.error(), sceneName);
       renderer.emplace(std::move(made.value()));
     }
     std::vector<ShadingModel> models = job.models;
     if (job.maxError) {
       auto picked = choice::pickForScene(*scene, builtIn, *job.maxError, job.width, job.height,
                                          choice::defaultCalibrationCache(), hooks.log);
-      if (!picked) return finish(hooks.report(picked.error()));
+      if (!picked) return stopBatch(picked.error(), sceneName);
       models = {picked->model};
       if (builtIn) *scene = defaultScene(picked->segments / 10.0);  // its coarsest sphere has 10
     }
@@ -161,8 +291,9 @@ int runRenderBatch(const RenderJob& job, const BatchHooks& hooks) {
             renderer->render(*scene, models, sceneFolder.empty() ? job.out : job.out / sceneFolder,
                              hooks.log, hooks.stopRequested, checkFrame);
         !status) {
-      if (stopsTheBatch(status.error().kind)) return finish(hooks.report(status.error()));
+      if (stopsTheBatch(status.error().kind)) return stopBatch(status.error(), sceneName);
       code = worse(code, hooks.report(status.error()));
+      if (checker) checker->recordError(sceneName, status.error());
       ++failedScenes;
     }
   }

@@ -4,6 +4,7 @@
 // deterministic share of them with --shard, each frame checked against its golden with --check.
 #pragma once
 
+#include "core/output_plan.h"
 #include "render/render_job.h"
 
 #include <filesystem>
@@ -34,6 +35,11 @@ std::vector<std::size_t> shardIndices(std::size_t count, const Shard& shard);
 // refuses two scenes with the same stem (they would write the same OUT/<stem>/) and keeps this
 // shard's part. Errors are bad input.
 Expected<BatchPlan> planBatch(const RenderJob& job);
+
+// Every path the job reads (scenes, goldens, --shader-dir) and writes (frames, diff images,
+// reports, goldens under --update, the video), checked by OutputPlan::check() before anything
+// is written. A refusal is bad input.
+Expected<OutputPlan> planRenderOutputs(const RenderJob& job, const BatchPlan& batch);
 
 struct BatchHooks {
   std::function<void(const std::string&)> log;  // "illum: " lines on stderr

@@ -146,6 +146,31 @@ Status writeFileAtomically(const std::filesystem::path& path, std::string_view b
   return writeNamedThenRename(name, bytes);
 }
 
+Status writeFileSet(const std::filesystem::path& folder, const std::vector<NamedFile>& files,
+                    const std::string& option) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  for (const NamedFile& file : files) {
+    const fs::path path = folder / file.name;
+    const fs::file_status status = fs::symlink_status(path, ec);
+    if (fs::exists(status) && !fs::is_regular_file(status))
+      return Error{ErrorKind::BadOption, option,
+                   "'" + path.string() + "' is " +
+                       (fs::is_directory(status) ? "a folder"
+                        : fs::is_symlink(status) ? "a symbolic link"
+                                                 : "not a regular file") +
+                       ", where illum would write a file; nothing was written"};
+  }
+  fs::create_directories(folder, ec);
+  if (ec || !fs::is_directory(folder, ec))
+    return Error{ErrorKind::OutputFailed, folder.string(),
+                 "cannot create the output folder (" +
+                     (ec ? ec.message() : std::string("a file of that name is there")) + ")"};
+  for (const NamedFile& file : files)
+    if (Status status = writeFileAtomically(folder / file.name, file.bytes); !status) return status;
+  return success();
+}
+
 Status writeFileAtomically(const std::filesystem::path& path,
                            const std::vector<std::uint8_t>& bytes) {
   return writeFileAtomically(

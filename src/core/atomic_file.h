@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -19,5 +20,16 @@ namespace illum {
 Status writeFileAtomically(const std::filesystem::path& path, std::string_view bytes);
 Status writeFileAtomically(const std::filesystem::path& path,
                            const std::vector<std::uint8_t>& bytes);
+
+struct NamedFile {
+  std::string name;  // inside the folder
+  std::string bytes;
+};
+
+// Writes every file into folder (made first, with its parents), each atomically, after checking
+// that every name is free or a regular file: a plan that cannot be carried out whole writes
+// nothing. An occupied name is a BadOption of `option`.
+Status writeFileSet(const std::filesystem::path& folder, const std::vector<NamedFile>& files,
+                    const std::string& option);
 
 }  // namespace illum

@@ -24,6 +24,51 @@ int exitCodeFor(ErrorKind kind) {
   return 1;
 }
 
+std::string displayText(std::string_view text) {
+  std::string out;
+  const auto escape = [&](unsigned char byte) {
+    static const char kHex[] = "0123456789abcdef";
+    out += "\\x";
+    out += kHex[byte >> 4];
+    out += kHex[byte & 15];
+  };
+  const auto* bytes = reinterpret_cast<const unsigned char*>(text.data());
+  for (std::size_t i = 0; i < text.size();) {
+    const unsigned char lead = bytes[i];
+    if (lead < 0x20 || lead == 0x7f) {
+      escape(lead);
+      ++i;
+      continue;
+    }
+    // The length of a well-formed sequence (RFC 3629: no overlong forms, no surrogates, at
+    // most U+10FFFF), or 0.
+    std::size_t length = lead < 0x80                    ? 1
+                         : lead >= 0xc2 && lead <= 0xdf ? 2
+                         : lead >= 0xe0 && lead <= 0xef ? 3
+                         : lead >= 0xf0 && lead <= 0xf4 ? 4
+                                                        : 0;
+    if (length > 1) {
+      if (i + length > text.size()) length = 0;
+      for (std::size_t k = 1; k < length; ++k)
+        if ((bytes[i + k] & 0xc0) != 0x80) length = 0;
+      if (length >= 3) {
+        const unsigned char second = bytes[i + 1];
+        if ((lead == 0xe0 && second < 0xa0) || (lead == 0xed && second > 0x9f) ||
+            (lead == 0xf0 && second < 0x90) || (lead == 0xf4 && second > 0x8f))
+          length = 0;
+      }
+    }
+    if (length == 0) {
+      escape(lead);
+      ++i;
+      continue;
+    }
+    out.append(text.substr(i, length));
+    i += length;
+  }
+  return out;
+}
+
 std::string Error::line() const {
   return "illum: error: " + (subject.empty() ? std::string() : subject + ": ") + message;
 }

@@ -3,6 +3,7 @@
 
 #include <cassert>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <variant>
 
@@ -36,6 +37,11 @@ struct Error {
   // "illum: error: <subject>: <message>", the one line the user sees.
   std::string line() const;
 };
+
+// Text from outside (a file name, a URI, a driver's log) made safe to print and to put in XML
+// or JSON: well-formed UTF-8 is kept, and every byte that is not part of it, like every control
+// character, is written as the four characters \xHH.
+std::string displayText(std::string_view text);
 
 // A value or the Error that prevented it; never a half-built value.
 template <typename T>

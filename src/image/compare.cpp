@@ -31,7 +31,9 @@ bool isPng(const fs::directory_entry& entry) {
   return extension == ".png" && entry.is_regular_file(ec);
 }
 
-Expected<std::vector<std::string>> pngNames(const fs::path& folder) {
+}  // namespace
+
+Expected<std::vector<std::string>> pngFileNames(const fs::path& folder) {
   std::vector<std::string> names;
   std::error_code ec;
   for (fs::directory_iterator it(folder, ec), end; !ec && it != end; it.increment(ec))
@@ -40,8 +42,6 @@ Expected<std::vector<std::string>> pngNames(const fs::path& folder) {
   std::sort(names.begin(), names.end());
   return names;
 }
-
-}  // namespace
 
 Status writeDiffImages(const fs::path& folder, const std::string& name,
                        const ImageComparison& comparison) {
@@ -117,6 +117,17 @@ std::vector<ThresholdFailure> checkThresholds(const FrameFigures& figures,
   return failures;
 }
 
+std::size_t CompareOutcome::count(bool (*which)(const FrameComparison&)) const {
+  return std::size_t(std::count_if(frames.begin(), frames.end(), which));
+}
+
+std::string outcomeCounts(const CompareOutcome& outcome) {
+  const std::size_t errors = outcome.count(isErrored);
+  return std::to_string(outcome.count(isPassed)) + " passed, " +
+         std::to_string(outcome.count(isFailed)) + " failed, " + std::to_string(errors) +
+         (errors == 1 ? " error" : " errors");
+}
+
 bool CompareOutcome::passed() const {
   return std::all_of(frames.begin(), frames.end(),
                      [](const FrameComparison& frame) { return frame.passed(); });
@@ -147,7 +158,8 @@ Expected<FrameComparison> compareFiles(const fs::path& reference, const fs::path
                         test,
                         comparison.figures,
                         checkThresholds(comparison.figures, options.thresholds),
-                        0.0};
+                        0.0,
+                        {}};
   frame.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return frame;
 }
@@ -181,9 +193,9 @@ Expected<CompareOutcome> comparePaths(const fs::path& reference, const fs::path&
     return outcome;
   }
 
-  auto referenceNames = pngNames(reference);
+  auto referenceNames = pngFileNames(reference);
   if (!referenceNames) return referenceNames.error();
-  auto testNames = pngNames(test);
+  auto testNames = pngFileNames(test);
   if (!testNames) return testNames.error();
   std::map<std::string, int> sides;  // bit 1: in the reference, bit 2: in the test
   for (const std::string& name : *referenceNames) sides[name] |= 1;
@@ -208,12 +220,14 @@ Expected<CompareOutcome> comparePaths(const fs::path& reference, const fs::path&
 }
 
 std::string frameSummary(const FrameComparison& frame) {
+  const std::string name = displayText(frame.name);
+  if (!frame.error.empty()) return name + ": ERROR: " + displayText(frame.error);
   const FrameFigures& f = frame.figures;
   char text[320];
   std::snprintf(text, sizeof text,
                 "%s: max %d  mean %.3f  rmse %.3f  p99 %d  bad %.3f%%  flip %.4f (weighted median "
                 "%.4f)",
-                frame.name.c_str(), f.max, f.mean, f.rmse, f.p99, 100.0 * f.badShare, f.flipMean,
+                name.c_str(), f.max, f.mean, f.rmse, f.p99, 100.0 * f.badShare, f.flipMean,
                 f.flipWeightedMedian);
   std::string line = text;
   if (frame.passed()) return line + "  ok";

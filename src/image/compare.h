@@ -82,7 +82,10 @@ struct FrameComparison {
   FrameFigures figures;
   std::vector<ThresholdFailure> failures;
   double seconds = 0.0;  // reading, comparing and writing the diff images
-  bool passed() const { return failures.empty(); }
+  // Why the frame could not be compared at all (a missing, corrupt or wrongly sized golden, a
+  // scene that did not load): an error in the reports, not a failure.
+  std::string error;
+  bool passed() const { return failures.empty() && error.empty(); }
 };
 
 struct MissingFrame {
@@ -95,7 +98,25 @@ struct CompareOutcome {
   std::vector<FrameComparison> frames;
   std::vector<MissingFrame> missing;  // only with allowMissing
   bool passed() const;
+  std::size_t count(bool (*which)(const FrameComparison&)) const;
 };
+
+inline bool isPassed(const FrameComparison& frame) {
+  return frame.passed();
+}
+inline bool isFailed(const FrameComparison& frame) {
+  return frame.error.empty() && !frame.failures.empty();
+}
+inline bool isErrored(const FrameComparison& frame) {
+  return !frame.error.empty();
+}
+
+// "3 passed, 1 failed, 0 errors": what a run checked, as every summary line says it.
+std::string outcomeCounts(const CompareOutcome& outcome);
+
+// The PNG files of a folder (not recursive), by name, sorted: the frames a folder comparison
+// matches.
+Expected<std::vector<std::string>> pngFileNames(const std::filesystem::path& folder);
 
 // Writes folder/<name's stem>.diff.png and .flip.png (the --diff images), creating folder.
 Status writeDiffImages(const std::filesystem::path& folder, const std::string& name,

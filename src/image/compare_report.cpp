@@ -7,7 +7,8 @@
 namespace illum {
 namespace {
 
-std::string jsonString(const std::string& text) {
+std::string jsonString(const std::string& raw) {
+  const std::string text = displayText(raw);  // JSON holds Unicode text only
   std::string out = "\"";
   for (const char c : text) {
     switch (c) {
@@ -43,7 +44,10 @@ std::string jsonNumber(double value) {
   return text;
 }
 
-std::string xmlEscaped(const std::string& text) {
+std::string xmlEscaped(const std::string& raw) {
+  // XML 1.0 holds well-formed UTF-8 and no control character but tab and newline; displayText
+  // leaves neither.
+  const std::string text = displayText(raw);
   std::string out;
   for (const char c : text) {
     switch (c) {
@@ -63,8 +67,7 @@ std::string xmlEscaped(const std::string& text) {
         out += "&apos;";
         break;
       default:
-        // XML 1.0 allows no other control characters, not even escaped.
-        out += static_cast<unsigned char>(c) < 0x20 && c != '\t' && c != '\n' ? '?' : c;
+        out += c;
     }
   }
   return out;
@@ -89,6 +92,9 @@ std::string thresholdsJson(const CompareThresholds& thresholds) {
 
 std::string compareReportJson(const CompareOutcome& outcome, const CompareOptions& options) {
   std::string out = "{\n  \"passed\": " + std::string(outcome.passed() ? "true" : "false") +
+                    ",\n  \"counts\": {\"passed\": " + std::to_string(outcome.count(isPassed)) +
+                    ", \"failed\": " + std::to_string(outcome.count(isFailed)) +
+                    ", \"errors\": " + std::to_string(outcome.count(isErrored)) + "}" +
                     ",\n  \"ppd\": " + jsonNumber(options.pixelsPerDegree) +
                     ",\n  \"thresholds\": " + thresholdsJson(options.thresholds) +
                     ",\n  \"frames\": [";
@@ -99,6 +105,7 @@ std::string compareReportJson(const CompareOutcome& outcome, const CompareOption
            ", \"reference\": " + jsonString(frame.reference.string()) +
            ", \"test\": " + jsonString(frame.test.string()) +
            ",\n     \"passed\": " + (frame.passed() ? "true" : "false") +
+           (frame.error.empty() ? "" : ", \"error\": " + jsonString(frame.error)) +
            ", \"width\": " + std::to_string(f.width) + ", \"height\": " + std::to_string(f.height) +
            ",\n     \"max\": " + std::to_string(f.max) + ", \"mean\": " + jsonNumber(f.mean) +
            ", \"rmse\": " + jsonNumber(f.rmse) + ", \"p99\": " + std::to_string(f.p99) +
@@ -126,15 +133,12 @@ std::string compareReportJson(const CompareOutcome& outcome, const CompareOption
 }
 
 std::string compareReportJunit(const CompareOutcome& outcome) {
-  std::size_t failures = 0;
   double seconds = 0.0;
-  for (const FrameComparison& frame : outcome.frames) {
-    failures += frame.passed() ? 0 : 1;
-    seconds += frame.seconds;
-  }
+  for (const FrameComparison& frame : outcome.frames) seconds += frame.seconds;
   const std::string counts =
       "tests=\"" + std::to_string(outcome.frames.size() + outcome.missing.size()) +
-      "\" failures=\"" + std::to_string(failures) + "\" errors=\"0\" skipped=\"" +
+      "\" failures=\"" + std::to_string(outcome.count(isFailed)) + "\" errors=\"" +
+      std::to_string(outcome.count(isErrored)) + "\" skipped=\"" +
       std::to_string(outcome.missing.size()) + "\" time=\"" + jsonNumber(seconds) + "\"";
   std::string out =
       "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<testsuites name=\"illum compare\" " + counts +
@@ -144,6 +148,11 @@ std::string compareReportJunit(const CompareOutcome& outcome) {
            "\" time=\"" + jsonNumber(frame.seconds) + "\"";
     if (frame.passed()) {
       out += "/>\n";
+      continue;
+    }
+    if (!frame.error.empty()) {
+      out += ">\n      <error type=\"input\" message=\"" + xmlEscaped(frame.error) +
+             "\"/>\n    </testcase>\n";
       continue;
     }
     // One failure element (most readers keep only the first), naming every figure over.

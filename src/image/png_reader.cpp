@@ -22,11 +22,15 @@ namespace {
 struct ReadState {
   char message[256] = "";
   char lastWarning[256] = "";  // libpng says why IHDR is invalid in a warning first
+  bool outOfMemory = false;    // a runtime failure (exit 1), not a corrupt file
 };
 
 void onError(png_structp png, png_const_charp message) {
   auto* state = static_cast<ReadState*>(png_get_error_ptr(png));
   std::snprintf(state->message, sizeof state->message, "%s", message);
+  // libpng's own allocation failures: "Out of memory", "Insufficient memory", ...
+  const std::string text = message;
+  state->outOfMemory |= text.find("memory") != std::string::npos;
   png_longjmp(png, 1);
 }
 
@@ -44,12 +48,14 @@ bool decode(std::FILE* file, ReadState& state, Image& image, std::vector<png_byt
   png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, &state, onError, onWarning);
   if (png == nullptr) {
     std::snprintf(state.message, sizeof state.message, "out of memory");
+    state.outOfMemory = true;
     return false;
   }
   png_infop info = png_create_info_struct(png);
   if (info == nullptr) {
     png_destroy_read_struct(&png, nullptr, nullptr);
     std::snprintf(state.message, sizeof state.message, "out of memory");
+    state.outOfMemory = true;
     return false;
   }
   if (setjmp(png_jmpbuf(png))) {
@@ -84,6 +90,7 @@ bool decode(std::FILE* file, ReadState& state, Image& image, std::vector<png_byt
   } catch (const std::bad_alloc&) {
     std::snprintf(state.message, sizeof state.message, "out of memory for %ux%u pixels", width,
                   height);
+    state.outOfMemory = true;
     png_destroy_read_struct(&png, &info, nullptr);
     return false;
   }
@@ -125,6 +132,9 @@ Expected<Image> readPng(const std::filesystem::path& path) {
   std::vector<png_bytep> rows;
   if (!decode(file.get(), state, image, rows)) {
     std::string cause = state.message;
+    if (state.outOfMemory)
+      return Error{ErrorKind::OutOfMemory, path.string(),
+                   "ran out of memory decoding (" + cause + ")"};
     const std::string warning = state.lastWarning;
     if (warning.find("exceeds user limit") != std::string::npos)
       cause = "larger than " + std::to_string(kMaxPngSide) + " pixels on a side";

@@ -137,31 +137,30 @@ Expected<std::string> exportedSource(const std::vector<ShaderFile>& files, const
 }
 
 Status exportShaders(const ExportJob& job, const std::vector<ShaderFile>& files) {
-  std::error_code ec;
-  std::filesystem::create_directories(job.out, ec);
-  if (ec || !std::filesystem::is_directory(job.out))
-    return Error{ErrorKind::OutputFailed, job.out.string(), "cannot create the output folder"};
+  // Every file is made before any is written, so a failed compile or an occupied name leaves
+  // the folder as it was.
+  std::vector<NamedFile> exported;
   if (job.part == ExportPart::Library) {
     auto text = exportedSource(files, job, ShadingModel::Phong, false);
     if (!text) return text.error();
-    return writeFileAtomically(job.out / kExportedLibraryFile, *text);
+    exported.push_back({kExportedLibraryFile, std::move(text.value())});
+    return writeFileSet(job.out, exported, "--out");
   }
   for (ShadingModel model : kAllShadingModels) {
     for (bool fragment : {false, true}) {
       auto text = exportedSource(files, job, model, fragment);
       if (!text) return text.error();
       const std::string name = std::string(nameOf(model)) + (fragment ? ".frag" : ".vert");
-      if (Status s = writeFileAtomically(job.out / name, *text); !s) return s;
+      exported.push_back({name, *text});
       if (job.target != GlslTarget::Vulkan) continue;
       auto spirv =
           compileToSpirv(*text, fragment ? ShaderStage::Fragment : ShaderStage::Vertex, name);
       if (!spirv) return spirv.error();
-      const std::string bytes(reinterpret_cast<const char*>(spirv->data()),
-                              spirv->size() * sizeof(std::uint32_t));
-      if (Status s = writeFileAtomically(job.out / (name + ".spv"), bytes); !s) return s;
+      exported.push_back({name + ".spv", std::string(reinterpret_cast<const char*>(spirv->data()),
+                                                     spirv->size() * sizeof(std::uint32_t))});
     }
   }
-  return success();
+  return writeFileSet(job.out, exported, "--out");
 }
 
 }  // namespace illum

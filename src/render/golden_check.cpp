@@ -38,17 +38,49 @@ GoldenChecker::GoldenChecker(const RenderJob& job, PhaseTimings& timings,
 }
 
 std::size_t GoldenChecker::failedFrames() const {
-  std::size_t failed = 0;
-  for (const FrameComparison& frame : outcome_.frames) failed += frame.passed() ? 0 : 1;
-  return failed;
+  return outcome_.count(isFailed);
+}
+
+namespace {
+
+Status writeReport(const fs::path& path, const std::string& text) {
+  std::error_code ec;
+  if (path.has_parent_path()) fs::create_directories(path.parent_path(), ec);
+  if (ec)
+    return Error{ErrorKind::OutputFailed, path.string(),
+                 "cannot create its folder (" + ec.message() + ")"};
+  return writeFileAtomically(path, text);
+}
+
+}  // namespace
+
+void GoldenChecker::recordError(const std::string& name, const Error& error) {
+  FrameComparison errored;
+  errored.name = name;
+  errored.error = displayText(error.line().substr(std::string("illum: error: ").size()));
+  std::printf("%s\n", frameSummary(errored).c_str());
+  std::fflush(stdout);
+  outcome_.frames.push_back(std::move(errored));
 }
 
 Status GoldenChecker::check(const RenderedFrame& frame, const fs::path& sceneFolder) {
+  const std::string name = (sceneFolder / frame.path.filename()).lexically_normal().string();
+  Status status = compareWithGolden(frame, sceneFolder, name);
+  if (!status && !job_.check->update) {
+    recordError(name, status.error());
+    outcome_.frames.back().reference =
+        job_.check->goldenDir / goldenName(sceneFolder, frame.model, frame.frame, job_.frames);
+    outcome_.frames.back().test = frame.path;
+  }
+  return status;
+}
+
+Status GoldenChecker::compareWithGolden(const RenderedFrame& frame, const fs::path& sceneFolder,
+                                        const std::string& name) {
   return timings_.time(Phase::Check, [&]() -> Status {
     const auto start = std::chrono::steady_clock::now();
     const fs::path golden =
         job_.check->goldenDir / goldenName(sceneFolder, frame.model, frame.frame, job_.frames);
-    const std::string name = (sceneFolder / frame.path.filename()).lexically_normal().string();
     if (job_.check->update) {
       std::error_code ec;
       fs::create_directories(golden.parent_path(), ec);
@@ -78,7 +110,8 @@ Status GoldenChecker::check(const RenderedFrame& frame, const fs::path& sceneFol
                            frame.path,
                            comparison.figures,
                            checkThresholds(comparison.figures, options_.thresholds),
-                           0.0};
+                           0.0,
+                           {}};
     // Only a failing frame leaves diff images, beside it.
     if (!result.passed())
       if (Status status =
@@ -102,23 +135,20 @@ Status GoldenChecker::finish() {
       return success();
     }
     outcome_.folders = true;
-    const std::size_t failed = failedFrames();
-    if (failed > 0) {
+    if (!outcome_.passed()) {
       const fs::path report = job_.out / kCheckReportName;
-      if (Status status = writeFileAtomically(report, compareReportJson(outcome_, options_));
-          !status)
+      if (Status status = writeReport(report, compareReportJson(outcome_, options_)); !status)
         return status;
       log_("wrote " + report.string());
     }
-    if (job_.check->junit) {
-      if (Status status = writeFileAtomically(*job_.check->junit, compareReportJunit(outcome_));
-          !status)
+    if (job_.check->junit)
+      if (Status status = writeReport(*job_.check->junit, compareReportJunit(outcome_)); !status)
         return status;
-    }
     log_("checked " + std::to_string(outcome_.frames.size()) + " frame(s) against " +
-         job_.check->goldenDir.string() + ": " +
-         (failed ? std::to_string(failed) + " outside the thresholds, diff images beside them"
-                 : "all within the thresholds"));
+         job_.check->goldenDir.string() + ": " + outcomeCounts(outcome_) +
+         (outcome_.passed()    ? " (all within the thresholds)"
+          : failedFrames() > 0 ? "; diff images beside the failed frames"
+                               : ""));
     return success();
   });
 }

@@ -35,16 +35,22 @@ class GoldenChecker {
   // frame's folder relative to the output folder ("" or the scene's stem). An Error is bad
   // input: the golden is missing, unreadable or of another size. A frame over a threshold is
   // no Error: it is counted, and its diff images are written beside it.
+  // Such an Error is also kept as an errored frame of the reports.
   Status check(const RenderedFrame& frame, const std::filesystem::path& sceneFolder);
+  // A scene that could not be rendered: an errored test case named `name` in the reports.
+  void recordError(const std::string& name, const Error& error);
 
   std::size_t failedFrames() const;
-  std::size_t updatedFrames() const { return updated_; }
 
-  // Writes the JSON report into the output folder when a frame failed, and the JUnit file
-  // whenever one was asked for (a CI system wants it from passing runs too).
+  // Writes the JSON report into the output folder when a frame failed or errored, and the
+  // JUnit file whenever one was asked for (a CI system wants it from passing runs too), each
+  // folder created as needed.
   Status finish();
 
  private:
+  Status compareWithGolden(const RenderedFrame& frame, const std::filesystem::path& sceneFolder,
+                           const std::string& name);
+
   const RenderJob& job_;
   PhaseTimings& timings_;
   std::function<void(const std::string&)> log_;

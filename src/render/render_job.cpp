@@ -47,13 +47,8 @@ SceneRenderer::SceneRenderer(const RenderJob& job, PhaseTimings& timings, gl::Re
                              std::vector<ShaderFile> shaders)
     : job_(&job), timings_(&timings), target_(std::move(target)), renderer_(std::move(shaders)) {}
 
-Expected<SceneRenderer> SceneRenderer::create(const RenderJob& job, PhaseTimings& timings) {
-  std::vector<ShaderFile> shaders = embeddedShaderFiles();
-  if (job.shaderDir) {
-    auto loaded = loadShaderFiles(*job.shaderDir);
-    if (!loaded) return loaded.error();
-    shaders = std::move(loaded.value());
-  }
+Expected<SceneRenderer> SceneRenderer::create(const RenderJob& job, PhaseTimings& timings,
+                                              std::vector<ShaderFile> shaders) {
   const bool floats = job.format != FrameFormat::Png;
   // Refused before the driver is asked: llvmpipe aborts rather than report a failed
   // allocation. Per pixel: colour, depth, the readback, its flipped copy and the encoder's
@@ -106,7 +101,7 @@ Status SceneRenderer::render(const Scene& scene, const std::vector<ShadingModel>
   // is made, so a missing ffmpeg leaves nothing behind.
   std::optional<VideoWriter> video;
   if (job.video) {
-    auto opened = VideoWriter::open(*job.video, job.width, job.height);
+    auto opened = VideoWriter::open(*job.video, job.width, job.height, stopRequested);
     if (!opened) return opened.error();
     video.emplace(std::move(opened.value()));
   }
@@ -170,15 +165,6 @@ Status SceneRenderer::render(const Scene& scene, const std::vector<ShadingModel>
     log("wrote " + std::to_string(written) + " frames to " + job.video->string());
   }
   return success();
-}
-
-Status runRenderJob(const RenderJob& job, const Scene& scene,
-                    const std::function<void(const std::string&)>& log,
-                    const std::function<bool()>& stopRequested) {
-  PhaseTimings timings;
-  auto renderer = SceneRenderer::create(job, timings);
-  if (!renderer) return renderer.error();
-  return renderer->render(scene, job.models, job.out, log, stopRequested);
 }
 
 }  // namespace illum

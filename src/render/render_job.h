@@ -87,7 +87,9 @@ struct RenderedFrame {
 class SceneRenderer {
  public:
   // Needs a current context. Checks the frame fits in memory before the driver is asked.
-  static Expected<SceneRenderer> create(const RenderJob& job, PhaseTimings& timings);
+  // `shaders`: embeddedShaderFiles() or those of --shader-dir, read before the context.
+  static Expected<SceneRenderer> create(const RenderJob& job, PhaseTimings& timings,
+                                        std::vector<ShaderFile> shaders);
 
   // Renders every model and frame of the job into folder (created only once the scene's
   // programs have compiled). onFrame sees each frame once written; an Error from it stops
@@ -109,11 +111,5 @@ class SceneRenderer {
   gl::RenderTarget target_;
   Renderer renderer_;
 };
-
-// One scene into job.out, as `illum render SCENE` did before batches: every file written
-// whole or not at all. `log` receives progress lines.
-Status runRenderJob(
-    const RenderJob& job, const Scene& scene, const std::function<void(const std::string&)>& log,
-    const std::function<bool()>& stopRequested = [] { return false; });
 
 }  // namespace illum

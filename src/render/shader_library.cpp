@@ -176,6 +176,19 @@ Expected<std::vector<ShaderFile>> loadShaderFiles(const std::filesystem::path& f
   return files;
 }
 
+namespace {
+
+// Mesa reports some errors (an undeclared name, a type mismatch) at source string 0 whatever
+// "#line" said, but keeps the line counting: so each part also starts at its own million, and
+// the line number alone names the part.
+constexpr long kPartLines = 1000000;
+
+std::string partLineDirective(int part) {
+  return "#line " + std::to_string(part * kPartLines + 1) + " " + std::to_string(part) + "\n";
+}
+
+}  // namespace
+
 Expected<ProgramSource> assembleProgram(const std::vector<ShaderFile>& files,
                                         const ProgramVariant& variant, GlslTarget target,
                                         bool lineDirectives) {
@@ -194,7 +207,7 @@ Expected<ProgramSource> assembleProgram(const std::vector<ShaderFile>& files,
   // Part 1 is lighting.glsl, part 3 encoding.glsl and part 2 the entry file;
   // describeCompileLog maps them back.
   const auto part = [lineDirectives](int index, const std::string& text) {
-    return (lineDirectives ? "#line 1 " + std::to_string(index) + "\n" : std::string("\n")) + text;
+    return (lineDirectives ? partLineDirective(index) : std::string("\n")) + text;
   };
   const std::string common = prefix + part(1, library->text) + part(3, encoding->text);
   return ProgramSource{common + part(2, adaptEntry(vertex->text, target)),
@@ -209,7 +222,7 @@ Expected<ProgramSource> assembleUtilityProgram(const std::vector<ShaderFile>& fi
     return Error{ErrorKind::FileNotFound, name + ".vert", "shader file missing"};
   if (fragment == nullptr)
     return Error{ErrorKind::FileNotFound, name + ".frag", "shader file missing"};
-  const std::string prefix = header(GlslTarget::Glsl330) + "#line 1 2\n";
+  const std::string prefix = header(GlslTarget::Glsl330) + partLineDirective(2);
   return ProgramSource{prefix + vertex->text, prefix + fragment->text};
 }
 
@@ -250,13 +263,20 @@ std::string describeCompileLog(const std::string& log, const std::string& stageF
     if (line.size() > kMaxCompileLogLineLength) line = line.substr(0, kMaxCompileLogLineLength);
     std::string described;
     if (const auto at = findLocation(line)) {
-      const std::string_view part = line.substr(at->begin, at->colon - at->begin);
+      std::string part(line.substr(at->begin, at->colon - at->begin));
+      std::string_view lineNumber = line.substr(at->colon + 1, at->end - at->colon - 1);
+      std::string withinPart(lineNumber);
+      if (lineNumber.size() >= 7 && lineNumber.size() <= 9) {  // a part's million
+        const long number = std::stol(std::string(lineNumber));
+        part = std::to_string(number / kPartLines);
+        withinPart = std::to_string(number % kPartLines);
+      }
       const std::string file = part == "1"   ? kLibraryFile
                                : part == "2" ? stageFile
                                : part == "3" ? kEncodingFile
                                              : "<prefix>";
-      described =
-          std::string(line.substr(0, at->begin)) + file + std::string(line.substr(at->colon));
+      described = std::string(line.substr(0, at->begin)) + file + ":" + withinPart +
+                  std::string(line.substr(at->end));
     } else {
       // A message without a location ("error: fragment shader lacks `main'") is about the
       // stage's own file.

@@ -1,8 +1,11 @@
 // SPDX-License-Identifier: MIT
 #include "scene/gltf_guard.h"
 
+#include "scene/scene.h"
+
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
@@ -32,7 +35,7 @@ Error badGlb(std::string message) {
 
 // What one core property must be. Paths use "[]" for every element of an array and "*" for
 // every member of an object; extras and unknown extensions are never walked.
-enum class Kind { Index, Integer, Number, Bool, String, NumberArray, Object, Array };
+enum class Kind { Index, Integer, Number, Bool, String, NumberArray, Object, Array, Colour };
 struct Rule {
   const char* path;
   Kind kind;
@@ -93,6 +96,16 @@ const std::array kRules = {
     Rule{"extensions.KHR_lights_punctual.lights[].color", Kind::NumberArray, 0, HUGE_VAL, 3},
     Rule{"extensions.KHR_lights_punctual.lights[].intensity", Kind::Number, 0},
     Rule{"extensions.KHR_lights_punctual.lights[].range", Kind::Number, 0},
+    // illum's own extras. A null is refused, not read as "absent": it is no default. The
+    // reader refuses negative values (a BadValue, not a schema fault).
+    Rule{"materials[].extras.illum", Kind::Object},
+    Rule{"materials[].extras.illum.k_ambient", Kind::Number, -HUGE_VAL, kMaxShadingValue},
+    Rule{"materials[].extras.illum.k_diffuse", Kind::Number, -HUGE_VAL, kMaxShadingValue},
+    Rule{"materials[].extras.illum.k_specular", Kind::Number, -HUGE_VAL, kMaxShadingValue},
+    Rule{"materials[].extras.illum.shininess", Kind::Number, -HUGE_VAL, kMaxShadingValue},
+    Rule{"materials[].extras.illum.normalize", Kind::Bool},
+    Rule{"scenes[].extras.illum", Kind::Object},
+    Rule{"scenes[].extras.illum.ambient", Kind::Colour, -HUGE_VAL, kMaxShadingValue},
 };
 
 // Extensions whose absence from illum would change what a file means. KHR_lights_punctual is
@@ -118,6 +131,8 @@ const char* kindName(Kind kind) {
       return "an object";
     case Kind::Array:
       return "an array";
+    case Kind::Colour:
+      return "a number or an array of 3 numbers";
   }
   return "";
 }
@@ -185,6 +200,15 @@ std::optional<std::string> checkValue(const Json& value, const Rule& rule,
     case Kind::Array:
       if (!value.is_array()) return wrong(kindName(rule.kind));
       return std::nullopt;
+    case Kind::Colour: {
+      const bool triple = value.is_array() && value.size() == 3 &&
+                          std::all_of(value.begin(), value.end(), [&](const Json& x) {
+                            return x.is_number() && inRange(x.get<double>());
+                          });
+      if (!triple && !(value.is_number() && inRange(value.get<double>())))
+        return wrong(std::string(kindName(rule.kind)) + ", each" + rangeText(rule));
+      return std::nullopt;
+    }
     case Kind::NumberArray: {
       const std::string expected = "an array of " + std::to_string(rule.length) + " numbers" +
                                    (rangeText(rule).empty() ? "" : ", each" + rangeText(rule));
@@ -234,7 +258,11 @@ std::optional<std::string> checkPath(const Json& node, const std::vector<std::st
         return fault;
     return std::nullopt;
   }
-  if (!node.is_object()) return where + ": expected an object, got " + describe(node);
+  if (!node.is_object()) {
+    // extras may be any JSON value (glTF 2.0, 3.12); only an object can hold illum's.
+    if (next > 0 && segments[next - 1] == "extras") return std::nullopt;
+    return where + ": expected an object, got " + describe(node);
+  }
   const auto join = [&](const std::string& key) { return where.empty() ? key : where + "." + key; };
   if (segment == "*") {
     for (const auto& [key, value] : node.items())
@@ -246,7 +274,91 @@ std::optional<std::string> checkPath(const Json& node, const std::vector<std::st
   return checkPath(*member, segments, next + 1, rule, join(segment));
 }
 
+// accessors[].min and .max hold one number per component of the accessor's type.
+std::optional<std::string> accessorBoundsFault(const Json& document) {
+  const auto accessors = document.find("accessors");
+  if (accessors == document.end() || !accessors->is_array()) return std::nullopt;
+  static const std::array<std::pair<const char*, std::size_t>, 7> kComponents = {{{"SCALAR", 1},
+                                                                                  {"VEC2", 2},
+                                                                                  {"VEC3", 3},
+                                                                                  {"VEC4", 4},
+                                                                                  {"MAT2", 4},
+                                                                                  {"MAT3", 9},
+                                                                                  {"MAT4", 16}}};
+  for (std::size_t i = 0; i < accessors->size(); ++i) {
+    const Json& accessor = (*accessors)[i];
+    const auto type = accessor.find("type");
+    if (type == accessor.end() || !type->is_string()) continue;
+    std::size_t components = 0;
+    for (const auto& [name, count] : kComponents)
+      if (*type == name) components = count;
+    if (components == 0)
+      return "accessors[" + std::to_string(i) + "].type: '" + type->get<std::string>() +
+             "' is not a glTF accessor type";
+    for (const char* bound : {"min", "max"}) {
+      const auto values = accessor.find(bound);
+      if (values == accessor.end()) continue;
+      const std::string where = "accessors[" + std::to_string(i) + "]." + bound;
+      if (!values->is_array() || values->size() != components)
+        return where + ": expected an array of " + std::to_string(components) + " numbers for a " +
+               type->get<std::string>() + ", got " + describe(*values);
+      for (std::size_t c = 0; c < components; ++c)
+        if (!(*values)[c].is_number())
+          return where + "[" + std::to_string(c) + "]: expected a number, got " +
+                 describe((*values)[c]);
+    }
+  }
+  return std::nullopt;
+}
+
+int hexDigit(char c) {
+  if (c >= '0' && c <= '9') return c - '0';
+  if (c >= 'a' && c <= 'f') return c - 'a' + 10;
+  if (c >= 'A' && c <= 'F') return c - 'A' + 10;
+  return -1;
+}
+
 }  // namespace
+
+std::optional<std::string> decodeFileUri(std::string_view uri, std::string& fault) {
+  std::string decoded;
+  for (std::size_t i = 0; i < uri.size(); ++i) {
+    if (uri[i] != '%') {
+      decoded += uri[i];
+      continue;
+    }
+    const int high = i + 2 < uri.size() ? hexDigit(uri[i + 1]) : -1;
+    const int low = i + 2 < uri.size() ? hexDigit(uri[i + 2]) : -1;
+    if (high < 0 || low < 0) {
+      fault = "'%' at character " + std::to_string(i) + " is not followed by two hex digits";
+      return std::nullopt;
+    }
+    if (high == 0 && low == 0) {
+      fault =
+          "'%00' at character " + std::to_string(i) + " decodes to a NUL, which no file name holds";
+      return std::nullopt;
+    }
+    decoded += char(high * 16 + low);
+    i += 2;
+  }
+  return decoded;
+}
+
+std::string tinygltfDecodedUri(std::string_view uri) {
+  std::string decoded;
+  for (std::size_t i = 0; i < uri.size(); ++i) {
+    if (uri[i] == '+') {
+      decoded += ' ';
+    } else if (uri[i] == '%' && uri.size() > i + 2) {
+      const int high = std::max(hexDigit(uri[i + 1]), 0), low = std::max(hexDigit(uri[i + 2]), 0);
+      decoded += char(high * 16 + low);
+      i += 2;
+    } else {
+      decoded += uri[i];
+    }
+  }
+  return decoded;
+}
 
 Expected<std::string_view> glbJsonChunk(std::string_view bytes) {
   const auto fileSize = std::to_string(bytes.size());
@@ -311,7 +423,8 @@ std::string jsonTextFault(std::string_view json, int maxDepth) {
   return {};
 }
 
-Status checkGltfBytes(std::string_view bytes, const std::string& name) {
+Status checkGltfBytes(std::string_view bytes, const std::string& name,
+                      std::vector<std::string>* fileUris) {
   std::string_view json = bytes;
   if (bytes.size() >= 4 && bytes.compare(0, 4, "glTF") == 0) {
     auto chunk = glbJsonChunk(bytes);
@@ -342,6 +455,19 @@ Status checkGltfBytes(std::string_view bytes, const std::string& name) {
   for (std::size_t r = 0; r < kRules.size(); ++r)
     if (auto fault = checkPath(document, kSegments[r], 0, kRules[r], ""))
       return Error{ErrorKind::BadScene, name, *fault};
+  if (auto fault = accessorBoundsFault(document)) return Error{ErrorKind::BadScene, name, *fault};
+  if (const auto buffers = document.find("buffers"); buffers != document.end())
+    for (std::size_t i = 0; i < buffers->size(); ++i) {
+      const auto uri = (*buffers)[i].find("uri");
+      if (uri == (*buffers)[i].end()) continue;
+      const std::string text = uri->get<std::string>();
+      if (text.rfind("data:", 0) == 0) continue;
+      std::string fault;
+      if (!decodeFileUri(text, fault))
+        return Error{ErrorKind::BadScene, name,
+                     "buffers[" + std::to_string(i) + "].uri: " + fault + " (RFC 3986)"};
+      if (fileUris) fileUris->push_back(text);
+    }
   if (const auto required = document.find("extensionsRequired"); required != document.end())
     for (std::size_t i = 0; i < required->size(); ++i) {
       const std::string extension = (*required)[i].get<std::string>();

@@ -8,8 +8,10 @@
 
 #include "core/error.h"
 
+#include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace illum {
 
@@ -26,9 +28,18 @@ Expected<std::string_view> glbJsonChunk(std::string_view bytes);
 // and no recursion.
 std::string jsonTextFault(std::string_view json, int maxDepth = kMaxJsonDepth);
 
+// A file URI decoded as RFC 3986 says: "%XX" is the byte XX and '+' is a plus. nullopt, with
+// the reason in `fault`, for a '%' without two hex digits or one that decodes to a NUL.
+std::optional<std::string> decodeFileUri(std::string_view uri, std::string& fault);
+
+// What tinygltf 2.7 makes of the same URI before it asks for the file: '+' becomes a space.
+std::string tinygltfDecodedUri(std::string_view uri);
+
 // The whole pre-check: container (for GLB), nesting, the JSON syntax, the JSON types and
-// ranges of the core properties illum reads (an element named in every message), and that
-// extensionsRequired names only extensions illum implements. name is the Error's subject.
-Status checkGltfBytes(std::string_view bytes, const std::string& name);
+// ranges of the core properties illum reads (an element named in every message), file URIs
+// well formed, and that extensionsRequired names only extensions illum implements. name is the
+// Error's subject. fileUris, when given, receives every buffer URI that names a file.
+Status checkGltfBytes(std::string_view bytes, const std::string& name,
+                      std::vector<std::string>* fileUris = nullptr);
 
 }  // namespace illum

@@ -10,6 +10,8 @@
 
 #include <tiny_gltf.h>
 
+#include <map>
+
 namespace illum {
 namespace {
 
@@ -17,14 +19,29 @@ namespace {
 // folder: tinygltf's defaults would expand "~" and environment variables and follow any path.
 struct ExternalFiles {
   std::filesystem::path folder;  // canonical
+  std::string baseDir;           // as given to tinygltf, which asks for baseDir + "/" + URI
+  // tinygltf's decoding of each file URI ('+' as a space) to RFC 3986's ('+' as a plus).
+  std::map<std::string, std::string> uriNames;
   std::uintmax_t bytesLeft = kMaxSceneFileBytes;
+  std::vector<std::filesystem::path> read;
 };
 
-bool externalFileExists(const std::string& path, void*) {
+// tinygltf asks for baseDir + "/" + its own decoding of the URI; this is the file RFC 3986
+// means by that URI.
+std::string fileMeant(const std::string& path, const ExternalFiles& files) {
+  if (path.rfind(files.baseDir, 0) != 0) return path;
+  std::string relative = path.substr(files.baseDir.size());
+  if (!relative.empty() && relative[0] == '/') relative.erase(0, 1);
+  const auto it = files.uriNames.find(relative);
+  return it == files.uriNames.end() ? path
+                                    : (std::filesystem::path(files.baseDir) / it->second).string();
+}
+
+bool externalFileExists(const std::string& path, void* userData) {
   // Say yes to anything that exists, so that readExternalFile gets to explain a refusal
   // instead of tinygltf reporting "file not found".
   std::error_code ec;
-  return std::filesystem::exists(path, ec);
+  return std::filesystem::exists(fileMeant(path, *static_cast<ExternalFiles*>(userData)), ec);
 }
 
 std::string keepPath(const std::string& path, void*) {
@@ -34,8 +51,9 @@ std::string keepPath(const std::string& path, void*) {
 bool readExternalFile(std::vector<unsigned char>* out, std::string* error, const std::string& path,
                       void* userData) {
   auto& files = *static_cast<ExternalFiles*>(userData);
+  const std::string name = fileMeant(path, files);
   std::error_code ec;
-  const std::filesystem::path resolved = std::filesystem::weakly_canonical(path, ec);
+  const std::filesystem::path resolved = std::filesystem::weakly_canonical(name, ec);
   const auto relative = resolved.lexically_relative(files.folder);
   if (ec || relative.empty() || *relative.begin() == "..") {
     *error = "'" + path + "' is outside the model's folder (absolute, '..' or a symbolic link)";
@@ -51,6 +69,7 @@ bool readExternalFile(std::vector<unsigned char>* out, std::string* error, const
     return false;
   }
   files.bytesLeft -= bytes->size();
+  files.read.push_back(resolved);
   out->assign(bytes->begin(), bytes->end());
   return true;
 }
@@ -87,10 +106,23 @@ Expected<Scene> parseGltfScene(const std::string& bytes, const std::filesystem::
     return Error{
         ErrorKind::BadScene, name,
         "larger than illum's limit of " + std::to_string(kMaxSceneFileBytes >> 20) + " MiB"};
-  if (Status checked = checkGltfBytes(bytes, name); !checked) return checked.error();
+  std::vector<std::string> fileUris;
+  if (Status checked = checkGltfBytes(bytes, name, &fileUris); !checked) return checked.error();
   const auto size = bytes.size();
   std::error_code ec;
-  ExternalFiles externalFiles{std::filesystem::weakly_canonical(folder, ec)};
+  ExternalFiles externalFiles;
+  externalFiles.folder = std::filesystem::weakly_canonical(folder, ec);
+  externalFiles.baseDir = folder.string();
+  for (const std::string& uri : fileUris) {
+    std::string fault;
+    const std::string decoded = decodeFileUri(uri, fault).value_or(uri);
+    const auto [it, added] = externalFiles.uriNames.emplace(tinygltfDecodedUri(uri), decoded);
+    if (!added && it->second != decoded)
+      return Error{ErrorKind::BadScene, name,
+                   "buffers: the URIs '" + uri +
+                       "' and one that differs only in '+' or '%20' "
+                       "name two files illum's glTF parser cannot tell apart"};
+  }
   externalFiles.bytesLeft -= size;
   tinygltf::TinyGLTF loader;
   loader.SetImageLoader(skipImage, nullptr);
@@ -128,6 +160,7 @@ Expected<Scene> parseGltfScene(const std::string& bytes, const std::filesystem::
   Scene scene;
   if (Status read = readGltfModel(model, scene); !read)
     return Error{read.error().kind, name, read.error().message};
+  scene.externalFiles = std::move(externalFiles.read);
   return scene;
 }
 

@@ -475,6 +475,7 @@ Status Reader::read() {
   if (!model_.skins.empty())
     note("skins", "skins are ignored: meshes are drawn in their bind pose");
   if (scene_.draws.empty()) note("empty", "the scene has no triangles to draw");
+  if (auto fault = shadingRangeFault(scene_)) return Error{ErrorKind::BadValue, "", *fault};
   notes_.appendTo(scene_.warnings);
   return success();
 }

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 namespace illum {
 
@@ -21,6 +22,52 @@ Bounds worldBounds(const Scene& scene) {
     for (const glm::vec3& position : scene.meshes[draw.mesh].positions)
       bounds.add(glm::dvec3(draw.worldFromLocal * glm::dvec4(glm::dvec3(position), 1.0)));
   return bounds;
+}
+
+std::optional<std::string> shadingRangeFault(const Scene& scene) {
+  const auto number = [](double x) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.3g", x);
+    return std::string(text);
+  };
+  const auto largest = [](glm::dvec3 v) { return std::max({v.x, v.y, v.z}); };
+  const auto farthest = [](glm::dvec3 v) {
+    return std::max({std::abs(v.x), std::abs(v.y), std::abs(v.z)});
+  };
+  const std::string coordinates = " beyond " + number(kMaxCoordinate) +
+                                  ", where the shaders' squared distances leave float's range";
+  double lightSum = 0.0;
+  for (std::size_t j = 0; j < scene.lights.size(); ++j) {
+    const Light& light = scene.lights[j];
+    const std::string where = "light " + std::to_string(j) + " ('" + light.name + "')";
+    if (!(farthest(light.positionWorld) <= kMaxCoordinate))
+      return where + ": its position has a coordinate" + coordinates;
+    const double radiance = largest(light.radiance());
+    if (!(radiance <= kMaxRadiance))
+      return where + ": colour times intensity is " + number(radiance) + ", beyond " +
+             number(kMaxRadiance);
+    lightSum += radiance;
+  }
+  if (const Bounds bounds = worldBounds(scene);
+      !bounds.empty() && !(std::max(farthest(bounds.min), farthest(bounds.max)) <= kMaxCoordinate))
+    return "the meshes, placed by their nodes, reach a coordinate" + coordinates;
+  if (scene.camera && !(farthest(glm::dvec3(scene.camera->worldFromCamera[3])) <= kMaxCoordinate))
+    return "the camera's position has a coordinate" + coordinates;
+  if (!(largest(scene.ambient) <= kMaxShadingValue))
+    return "the ambient intensity " + number(largest(scene.ambient)) + " is beyond " +
+           number(kMaxShadingValue);
+  for (std::size_t m = 0; m < scene.materials.size(); ++m) {
+    const lighting::MaterialConstants& c = scene.materials[m].constants;
+    const double factor = c.normalized ? (c.shininess + 2.0) / (2.0 * lighting::kPi) : 1.0;
+    const double brightest =
+        c.kAmbient * largest(scene.ambient) + lightSum * (c.kDiffuse + c.kSpecular * factor);
+    if (!(brightest <= kMaxRadiance))
+      return "materials[" + std::to_string(m) + "]: its brightest value, k_a I_a + " +
+             "sum of I_in (k_d + k_s f(n)), is " + number(brightest) +
+             " with these lights, beyond " + number(kMaxRadiance) +
+             " (float overflows in the shaders)";
+  }
+  return std::nullopt;
 }
 
 Camera sceneCamera(const Scene& scene) {

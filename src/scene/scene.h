@@ -9,6 +9,7 @@
 #include <glm/vec3.hpp>
 
 #include <cstdint>
+#include <filesystem>
 #include <optional>
 #include <string>
 #include <vector>
@@ -75,9 +76,24 @@ struct Scene {
   glm::dvec3 ambient{1.0};  // I_a; with the default k_a = 0.1 a dim grey
   glm::dvec3 background{0.08, 0.08, 0.1};
   std::vector<std::string> warnings;  // things read but not used, repaired or skipped
+  std::vector<std::filesystem::path> externalFiles;  // the buffers read beside the glTF file
 };
 
 inline constexpr std::size_t kMaxLights = 16;
+
+// The shaders compute in float (largest 3.4e38). The largest material constant, shininess,
+// ambient or light intensity a scene may hold; far beyond any real scene.
+inline constexpr double kMaxShadingValue = 1e30;
+// The largest coordinate (a vertex in the world, a light, the camera): the shaders square
+// distances, and 1e18 squared is still 1e36.
+inline constexpr double kMaxCoordinate = 1e18;
+// The brightest value any pixel may reach, k_a I_a + sum over lights of I_in (k_d + k_s f(n)),
+// with the larger normalization f(n) = (n + 2) / (2 pi): every partial sum stays finite.
+inline constexpr double kMaxRadiance = 1e37;
+
+// Why a number of the scene would overflow float on the GPU (an element named: "materials[1]:
+// ..."), or nullopt. The loader refuses such scenes, and the viewer never makes one.
+std::optional<std::string> shadingRangeFault(const Scene& scene);
 
 Bounds worldBounds(const Scene& scene);
 

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "viewer/actions.h"
 
+#include "scene/scene.h"
+
 #include <algorithm>
 #include <charconv>
 #include <cmath>
@@ -125,6 +127,12 @@ std::optional<std::string> parseOne(const std::vector<std::string>& words, Actio
         return "cannot set '" + first + "' (expected " + joined(names) + ")";
       const auto value = finiteNumber(words[2]);
       if (!value) return "expected a number, got '" + words[2] + "'";
+      // The scene's own numbers obey the loader's rule, so what the viewer saves loads again.
+      const bool sceneValue = action.name == "k_ambient" || action.name == "k_diffuse" ||
+                              action.name == "k_specular" || action.name == "shininess" ||
+                              action.name == "ambient";
+      if (sceneValue && !(*value >= 0.0 && *value <= kMaxShadingValue))
+        return action.name + " must be from 0 to 1e30, as in a scene file; got '" + words[2] + "'";
       action.value = *value;
       action.hasValue = true;
       return std::nullopt;

@@ -42,6 +42,7 @@ struct Action {
   bool hasValue = false;            // Auto, and the optional words of the others
   int position = 0;                 // 1-based, for messages
   std::string text;                 // as written, for messages
+  bool interactive = false;         // pushed by a key or the panel, not by --actions
 };
 
 // What `set` accepts, in the help's order.

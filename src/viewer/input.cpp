@@ -64,11 +64,12 @@ void Viewer::onKey(KeyChord chord) {
       break;
     case KeyCommand::Record:
       if (Status status = toggleRecording(std::nullopt); !status)  // the panel says so too
-        std::fprintf(stderr, "%s\n", status.error().line().c_str());
+        sayError(status.error());
       break;
     case KeyCommand::Capture: {
       Action screenshot;
       screenshot.verb = Action::Verb::Screenshot;
+      screenshot.interactive = true;
       actions_.push_front(screenshot);
       break;
     }

@@ -10,7 +10,7 @@
 
 namespace illum {
 
-Status Viewer::runActions(bool& captureNow, std::filesystem::path& capturePath) {
+Status Viewer::runActions(std::optional<CaptureRequest>& captureNow) {
   if (waitFrames_ > 0) {
     --waitFrames_;
     return success();
@@ -75,12 +75,13 @@ Status Viewer::runActions(bool& captureNow, std::filesystem::path& capturePath) 
         reloadShaders();
         break;
       case Action::Verb::Save:
-        save(action.hasValue ? action.name : settings_.savePath);
+        if (Status status = save(action.hasValue ? action.name : settings_.savePath); !status)
+          return status;
         break;
       case Action::Verb::Screenshot:
-        captureNow = true;
-        capturePath =
-            action.hasValue ? action.name : "illum-capture-" + std::to_string(captures_++) + ".png";
+        captureNow = CaptureRequest{
+            action.hasValue ? action.name : "illum-capture-" + std::to_string(captures_++) + ".png",
+            action.interactive};
         return success();
       case Action::Verb::Record:
         // A script that records and cannot fails with the reason: its video is the point.

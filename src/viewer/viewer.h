@@ -2,6 +2,7 @@
 #pragma once
 
 #include "core/error.h"
+#include "core/output_plan.h"
 #include "scene/scene.h"
 #include "viewer/actions.h"
 
@@ -26,6 +27,9 @@ struct ViewerOptions {
   // Scripted input (--actions), parsed before the window opens (actions.h), run from the
   // first frame. Keys go through the same handler as the keyboard.
   std::vector<Action> actions;
+  // What the viewer reads (the scene file, the shaders of --shader-dir): no screenshot, save or
+  // recording may be written over them.
+  OutputPlan inputs;
 };
 
 // Opens the viewer window on the scene and returns when it is closed. Without a display it

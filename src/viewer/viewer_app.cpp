@@ -4,9 +4,11 @@
 #include "viewer/viewer_app.h"
 
 #include "choice/model_choice.h"
+#include "core/atomic_file.h"
 #include "gl/gl.h"
 #include "image/png.h"
 #include "scene/default_scene.h"
+#include "scene/gltf_loader.h"
 #include "scene/gltf_writer.h"
 #include "ui/ui_scale.h"
 
@@ -65,8 +67,12 @@ Status Viewer::start() {
   return success();
 }
 
+void Viewer::sayError(const Error& error) {
+  std::fprintf(stderr, "%s\n", displayText(error.line()).c_str());
+}
+
 void Viewer::say(const std::string& line) {
-  std::fprintf(stderr, "illum: %s\n", line.c_str());
+  std::fprintf(stderr, "illum: %s\n", displayText(line).c_str());
 }
 
 void Viewer::updateUiScale() {
@@ -102,15 +108,16 @@ void Viewer::drawPanel() {
   const PanelRequests requests = illum::drawPanel(
       settings_, scene_, info_, place.panelX, place.panelY, place.panelWidth, place.panelHeight);
   if (requests.reloadShaders) reloadShaders();
-  if (requests.save) save(settings_.savePath);
+  if (requests.save)
+    if (Status status = save(settings_.savePath); !status) sayError(status.error());
   if (requests.capture) {
     Action screenshot;
     screenshot.verb = Action::Verb::Screenshot;
+    screenshot.interactive = true;
     actions_.push_front(screenshot);
   }
   if (requests.record)
-    if (Status status = toggleRecording(std::nullopt); !status)
-      std::fprintf(stderr, "%s\n", status.error().line().c_str());
+    if (Status status = toggleRecording(std::nullopt); !status) sayError(status.error());
   if (requests.resetCamera) orbit_.reset();
   if (requests.tessellationChanged) retessellate();
   if (requests.autoPick) autoPick();
@@ -145,9 +152,8 @@ Status Viewer::run() {
       continue;
     }
     updateUiScale();
-    bool captureNow = false;
-    std::filesystem::path capturePath;
-    if (Status status = runActions(captureNow, capturePath); !status) return status;
+    std::optional<CaptureRequest> captureNow;
+    if (Status status = runActions(captureNow); !status) return status;
     const auto now = std::chrono::steady_clock::now();
     animateLights(std::chrono::duration<double>(now - last).count());
     last = now;
@@ -155,10 +161,15 @@ Status Viewer::run() {
       reloadShaders();
     if (Status status = drawFrame(); !status) return status;
     ++frameCount_;
-    if (captureNow) capture(capturePath);
+    if (captureNow)
+      if (Status status = capture(captureNow->path); !status) {
+        if (!captureNow->interactive) return status;
+        sayError(status.error());
+      }
     if (video_) recordFrame();
     if (options_.exitAfterFrames > 0 && frameCount_ >= options_.exitAfterFrames) {
-      if (options_.screenshot) capture(*options_.screenshot);
+      if (options_.screenshot)
+        if (Status status = capture(*options_.screenshot); !status) return status;
       break;
     }
     glfwSwapBuffers(window_);
@@ -192,26 +203,44 @@ void Viewer::reloadShaders() {
     // The renderer kept the last good programs; say what is wrong and where.
     info_.shaderError = status.error().line() + "\n(the last good programs stay in use)";
   }
-  say(status ? info_.status : status.error().line());
+  if (status)
+    say(info_.status);
+  else
+    sayError(status.error());
 }
 
-void Viewer::save(const std::filesystem::path& path) {
+Status Viewer::save(const std::filesystem::path& path) {
   Scene saved = scene_;
   saved.camera = camera();
   saved.lights.clear();
   for (std::size_t j = 0; j < scene_.lights.size(); ++j)
     if (settings_.lights[j].enabled) saved.lights.push_back(scene_.lights[j]);
-  const Status status = writeGltfScene(path, saved, "illum viewer");
+  const std::string text = gltfText(saved, "illum viewer");
+  Status status = options_.inputs.checkWrite(path, "save");
+  if (status) {
+    // What `illum render` would refuse is never written.
+    if (auto loaded =
+            parseGltfScene(text, std::filesystem::absolute(path).parent_path(), path.string());
+        !loaded)
+      status = Error{ErrorKind::BadValue, path.string(),
+                     "not saved: the scene would not load again (" + loaded.error().message + ")"};
+  }
+  if (status) status = writeFileAtomically(path, text);
   info_.status = status ? "saved " + path.string() : status.error().line();
-  say(info_.status);
+  if (status) say(info_.status);  // a failure is the caller's to report
+  return status;
 }
 
-void Viewer::capture(const std::filesystem::path& path) {
-  const Image image{framebufferWidth_, framebufferHeight_,
-                    gl::readFramebufferRgba8(0, framebufferWidth_, framebufferHeight_)};
-  const Status status = writePng(path, image, false);
+Status Viewer::capture(const std::filesystem::path& path) {
+  Status status = options_.inputs.checkWrite(path, "screenshot");
+  if (status) {
+    const Image image{framebufferWidth_, framebufferHeight_,
+                      gl::readFramebufferRgba8(0, framebufferWidth_, framebufferHeight_)};
+    status = writePng(path, image, false);
+  }
   info_.status = status ? "captured " + path.string() : status.error().line();
-  say(info_.status);
+  if (status) say(info_.status);  // a failure is the caller's to report
+  return status;
 }
 
 Status Viewer::toggleRecording(std::optional<std::filesystem::path> path) {
@@ -227,7 +256,9 @@ Status Viewer::toggleRecording(std::optional<std::filesystem::path> path) {
     const std::filesystem::path file =
         path ? *path
              : std::filesystem::path("illum-recording-" + std::to_string(recordings_++) + ".mp4");
-    auto opened = VideoWriter::open(file, framebufferWidth_, framebufferHeight_);
+    Status allowed = options_.inputs.checkWrite(file, "record");
+    auto opened = allowed ? VideoWriter::open(file, framebufferWidth_, framebufferHeight_)
+                          : Expected<VideoWriter>(allowed.error());
     if (opened) video_.emplace(std::move(opened.value()));
     if (!opened) result = opened.error();
     info_.status = opened ? "recording " + file.string() + " (V stops)" : opened.error().line();
@@ -242,7 +273,7 @@ void Viewer::recordFrame() {
       video_->write(gl::readFramebufferRgba8(0, framebufferWidth_, framebufferHeight_));
   if (!status) {
     info_.status = status.error().line();
-    say(info_.status);
+    sayError(status.error());
     video_.reset();
     info_.recording = false;
   }

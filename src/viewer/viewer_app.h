@@ -50,15 +50,24 @@ class Viewer {
   Status drawScene(const std::vector<Pane>& panes);
   void drawOverlay(const std::vector<Pane>& panes);
   void drawPanel();
-  Status runActions(bool& captureNow, std::filesystem::path& capturePath);
+  // A screenshot asked for this frame: written after it is drawn. `interactive`: from a key
+  // or the panel, whose failure the status line shows; a script's failure ends the run.
+  struct CaptureRequest {
+    std::filesystem::path path;
+    bool interactive = false;
+  };
+  Status runActions(std::optional<CaptureRequest>& capture);
   void probeAt(double windowX, double windowY);
   void reloadShaders();
-  void save(const std::filesystem::path& path);
-  void capture(const std::filesystem::path& path);
+  // Each checked against what the viewer reads (options_.inputs) and shown on the status line;
+  // a failure is the caller's to print or return. A scene is saved only if it would load again.
+  Status save(const std::filesystem::path& path);
+  Status capture(const std::filesystem::path& path);
   // Starts a recording (to path, or the next illum-recording-N.mp4) or ends the one running.
   Status toggleRecording(std::optional<std::filesystem::path> path);
   void recordFrame();
   void say(const std::string& line);
+  void sayError(const Error& error);
   void animateLights(double seconds);
   void retessellate();
   void autoPick();

@@ -118,8 +118,9 @@ TEST(HostileFiles, ATooLongNameSaysSo) {
 TEST(HostileFiles, AFolderThatCannotBeCreatedIsNamedWithTheRealCause) {
   const auto result = runBounded({"make-assets", "--out", "/proc/illum-assets"});
   EXPECT_EQ(result.exitCode, 1) << result.output;
-  EXPECT_NE(result.output.find("illum: error: /proc/illum-assets: cannot create the folder ("),
-            std::string::npos)
+  EXPECT_NE(
+      result.output.find("illum: error: /proc/illum-assets: cannot create the output folder ("),
+      std::string::npos)
       << result.output;
 }
 
@@ -294,7 +295,8 @@ TEST(HostileFiles, AnErrorQuotingUntrustedTextIsOneBoundedPrintableLine) {
   EXPECT_LE(result.output.size(), 1005u);
   EXPECT_EQ(result.output.find('\x1b'), std::string::npos);
   EXPECT_EQ(result.output.find('\a'), std::string::npos);
-  EXPECT_NE(result.output.find("a?[31mred?xxx"), std::string::npos) << result.output.substr(0, 200);
+  EXPECT_NE(result.output.find("a\\x1b[31mred\\x07xxx"), std::string::npos)
+      << result.output.substr(0, 200);
 }
 
 }  // namespace

@@ -1,11 +1,17 @@
 // SPDX-License-Identifier: MIT
 #include "test_support.h"
 
+#include <gtest/gtest.h>
+
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <cstdlib>
+#include <fstream>
+#include <map>
 #include <memory>
 #include <random>
+#include <sstream>
 
 #include <fcntl.h>
 #include <spawn.h>
@@ -54,7 +60,108 @@ ProcessResult runCommand(const std::string& commandLine) {
   return result;
 }
 
+namespace {
+
+namespace fs = std::filesystem;
+
+// The values of these options are what illum writes; every other path it is given, it reads.
+bool isOutputOption(const std::string& option, bool update) {
+  return option == "--out" || option == "--junit" || option == "--report" || option == "--diff" ||
+         option == "--video" || option == "--screenshot" || (update && option == "--check");
+}
+
+struct FileState {
+  std::string bytes;
+  fs::file_time_type time;
+};
+
+std::optional<FileState> stateOf(const fs::path& path) {
+  std::error_code ec;
+  if (!fs::is_regular_file(path, ec) || fs::file_size(path, ec) > (32u << 20)) return std::nullopt;
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream bytes;
+  bytes << in.rdbuf();
+  return FileState{bytes.str(), fs::last_write_time(path, ec)};
+}
+
+// Every regular file named by an argument that is not an output, or lying in a folder so
+// named (three levels down at most): illum must leave each as it found it.
+class InputSnapshot {
+ public:
+  explicit InputSnapshot(const std::vector<std::string>& arguments) {
+    const bool update =
+        std::find(arguments.begin(), arguments.end(), "--update") != arguments.end();
+    std::vector<fs::path> candidates;
+    for (std::size_t i = 0; i < arguments.size(); ++i) {
+      const std::string& argument = arguments[i];
+      if (argument.rfind("--", 0) != 0) {
+        candidates.push_back(argument);
+        continue;
+      }
+      const auto equals = argument.find('=');
+      const std::string option = argument.substr(0, equals);
+      std::optional<std::string> value;
+      if (equals != std::string::npos)
+        value = argument.substr(equals + 1);
+      else if (i + 1 < arguments.size() && arguments[i + 1].rfind("--", 0) != 0)
+        value = arguments[i + 1];
+      if (!value) continue;
+      if (isOutputOption(option, update)) {
+        outputs_.push_back(fs::absolute(*value).lexically_normal());
+        if (equals == std::string::npos) ++i;
+      }
+    }
+    for (const fs::path& candidate : candidates) add(candidate, candidate, 0);
+  }
+
+  void expectUnchanged() const {
+    for (const auto& [path, before] : files_) {
+      const auto after = stateOf(path);
+      if (!after)
+        ADD_FAILURE() << "illum removed or replaced its input " << path;
+      else if (after->bytes != before.bytes || after->time != before.time)
+        ADD_FAILURE() << "illum changed its input " << path << " (it never writes a file it reads)";
+    }
+  }
+
+ private:
+  static bool isInside(const fs::path& path, const fs::path& folder) {
+    const fs::path relative = path.lexically_relative(folder);
+    return !relative.empty() && *relative.begin() != "..";
+  }
+
+  // An output folder inside a folder given as input (OUT inside the scenes' folder) holds what
+  // earlier runs wrote, not inputs. An output that is the input folder or holds it does not
+  // make its files outputs: that overlap is what illum must refuse.
+  bool isOutputWithin(const fs::path& path, const fs::path& top) const {
+    const fs::path absolute = fs::absolute(path).lexically_normal();
+    const fs::path topFolder = fs::absolute(top).lexically_normal();
+    for (const fs::path& output : outputs_)
+      if (isInside(absolute, output) && output != topFolder && !isInside(topFolder, output))
+        return true;
+    return false;
+  }
+
+  void add(const fs::path& path, const fs::path& top, int depth) {
+    std::error_code ec;
+    if (files_.size() > 4000 || (depth > 0 && isOutputWithin(path, top))) return;
+    const fs::file_status status = fs::status(path, ec);
+    if (fs::is_regular_file(status)) {
+      if (auto state = stateOf(path)) files_.emplace(fs::absolute(path), std::move(*state));
+    } else if (fs::is_directory(status) && depth < 3) {
+      for (fs::directory_iterator it(path, ec), end; !ec && it != end; it.increment(ec))
+        add(it->path(), top, depth + 1);
+    }
+  }
+
+  std::vector<fs::path> outputs_;
+  std::map<fs::path, FileState> files_;
+};
+
+}  // namespace
+
 ProcessResult runIllum(const std::vector<std::string>& arguments, const std::string& environment) {
+  const InputSnapshot inputs(arguments);
   std::string line =
       environment + (environment.empty() ? "" : " ") + "'" + executable().string() + "'";
   for (const std::string& argument : arguments) {
@@ -62,12 +169,15 @@ ProcessResult runIllum(const std::vector<std::string>& arguments, const std::str
     for (char c : argument) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
     line += " '" + quoted + "'";
   }
-  return runCommand(line);
+  ProcessResult result = runCommand(line);
+  inputs.expectUnchanged();
+  return result;
 }
 
 int interruptIllumOnceWritten(const std::vector<std::string>& arguments,
                               const std::filesystem::path& folder, std::size_t entries,
                               int signal) {
+  const InputSnapshot inputs(arguments);
   const std::string program = executable().string();
   std::vector<char*> argv{const_cast<char*>(program.c_str())};
   for (const std::string& argument : arguments) argv.push_back(const_cast<char*>(argument.c_str()));
@@ -84,6 +194,7 @@ int interruptIllumOnceWritten(const std::vector<std::string>& arguments,
   kill(child, signal);
   int status = 0;
   waitpid(child, &status, 0);
+  inputs.expectUnchanged();
   return status;
 }
 

@@ -269,5 +269,93 @@ TEST_F(GltfSchema, FileLevelErrors) {
   expectError(R"({"asset": {"version": "1.0"}})", ErrorKind::BadScene, "asset.version is '1.0'");
 }
 
+// Data safety: what the glTF spec and RFC 3986 say a file means, or a refusal naming the
+// element; never a silent default or a different file.
+
+std::string withBufferUri(const std::string& uri) {
+  std::string text = gltf({});
+  const auto start = text.find("data:application");
+  const auto end = text.find('"', start);
+  return text.substr(0, start) + uri + text.substr(end);
+}
+
+void writeTriangleBuffer(const std::filesystem::path& path) {
+  const float data[] = {0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 1, 0, 0, 1};
+  std::ofstream(path, std::ios::binary).write(reinterpret_cast<const char*>(data), sizeof data);
+}
+
+TEST_F(GltfSchema, PercentEncodedUrisDecodeAsRfc3986Says) {
+  writeTriangleBuffer(scratch_ / "ok.bin");
+  expectError(withBufferUri("ok.bin%00.evil"), ErrorKind::BadScene,
+              "buffers[0].uri: '%00' at character 6 decodes to a NUL");
+  expectError(withBufferUri("ok.bin%zz"), ErrorKind::BadScene,
+              "buffers[0].uri: '%' at character 6 is not followed by two hex digits");
+  auto encoded = load(withBufferUri("o%6b.bin"));
+  EXPECT_TRUE(encoded) << encoded.error().line();
+}
+
+TEST_F(GltfSchema, APlusInAUriIsAPlusNotASpace) {
+  writeTriangleBuffer(scratch_ / "a+b.bin");
+  auto plus = load(withBufferUri("a+b.bin"));
+  ASSERT_TRUE(plus) << plus.error().line();
+  ASSERT_EQ(plus->externalFiles.size(), 1u);
+  EXPECT_EQ(plus->externalFiles[0].filename(), "a+b.bin");
+  std::filesystem::rename(scratch_ / "a+b.bin", scratch_ / "a b.bin");
+  auto space = load(withBufferUri("a+b.bin"));
+  EXPECT_FALSE(space) << "read 'a b.bin' for the URI 'a+b.bin'";
+}
+
+TEST_F(GltfSchema, NullIsNoDefault) {
+  Parts parts;
+  parts.material = R"({"extras": {"illum": {"k_diffuse": null}}})";
+  expectError(gltf(parts), ErrorKind::BadScene,
+              "materials[0].extras.illum.k_diffuse: expected a number <= 1e+30, got null");
+}
+
+TEST_F(GltfSchema, IllumExtrasOfTheWrongTypeAreRefused) {
+  Parts parts;
+  parts.sceneExtras = R"(, "extras": {"illum": "bright"})";
+  expectError(gltf(parts), ErrorKind::BadScene,
+              "scenes[0].extras.illum: expected an object, got a string");
+  parts.sceneExtras = R"(, "extras": "a note from the exporter")";
+  auto note = load(gltf(parts));
+  EXPECT_TRUE(note) << "extras may be any JSON value: " << note.error().line();
+}
+
+TEST_F(GltfSchema, AccessorBoundsHaveOneNumberPerComponent) {
+  std::string text = gltf({});
+  const std::string bounds = R"("min": [0, 0, 0])";
+  text.replace(text.find(bounds), bounds.size(), R"("min": [0, 0])");
+  expectError(text, ErrorKind::BadScene,
+              "accessors[0].min: expected an array of 3 numbers for a VEC3, got an array of 2");
+}
+
+// Finite in double, infinite in float: refused where the file says it, before a shader sees it.
+TEST_F(GltfSchema, NumbersBeyondFloatAreRefusedWithTheElementNamed) {
+  Parts parts;
+  parts.material = R"({"extras": {"illum": {"shininess": 1e39}}})";
+  expectError(gltf(parts), ErrorKind::BadScene, "materials[0].extras.illum.shininess: expected");
+  parts.material = R"({"name": "m"})";
+  parts.sceneExtras = R"(, "extras": {"illum": {"ambient": [1e39, 0, 0]}})";
+  expectError(gltf(parts), ErrorKind::BadScene, "scenes[0].extras.illum.ambient: expected");
+  parts.sceneExtras.clear();
+  parts.extraNodes =
+      R"(, {"translation": [0, 4, 0], "extensions": {"KHR_lights_punctual": {"light": 0}}})";
+  parts.top = R"(, "extensions": {"KHR_lights_punctual": {"lights": [
+      {"type": "point", "intensity": 1e39}]}})";
+  expectError(gltf(parts), ErrorKind::BadValue, "light 0 (''): colour times intensity is 1e+39");
+  parts.extraNodes =
+      R"(, {"translation": [1e39, 4, 0], "extensions": {"KHR_lights_punctual": {"light": 0}}})";
+  parts.top = R"(, "extensions": {"KHR_lights_punctual": {"lights": [{"type": "point"}]}})";
+  expectError(gltf(parts), ErrorKind::BadValue, "light 0 (''): its position has a coordinate");
+  // Each value in range, their product not: k_s f(n) I_in overflows float.
+  parts.extraNodes =
+      R"(, {"translation": [0, 4, 0], "extensions": {"KHR_lights_punctual": {"light": 0}}})";
+  parts.top = R"(, "extensions": {"KHR_lights_punctual": {"lights": [
+      {"type": "point", "intensity": 1e30}]}})";
+  parts.material = R"({"extras": {"illum": {"k_specular": 1, "shininess": 1e20}}})";
+  expectError(gltf(parts), ErrorKind::BadValue, "materials[0]: its brightest value");
+}
+
 }  // namespace
 }  // namespace illum

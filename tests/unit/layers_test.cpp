@@ -27,7 +27,7 @@ const Layers kMayUse = {
     {"render", {"core", "lighting", "scene", "image", "gl", "headless"}},
     {"choice", {"core", "lighting", "scene", "gl", "render"}},
     {"bench", {"core", "lighting", "scene", "image", "gl", "headless", "render", "choice"}},
-    {"batch", {"scene", "render", "choice"}},
+    {"batch", {"core", "scene", "render", "choice"}},
     {"ui", {"lighting", "scene", "reference"}},
     {"viewer", {"core", "lighting", "scene", "reference", "image", "gl", "render", "choice", "ui"}},
 };

@@ -54,8 +54,8 @@ TEST(ShaderLibrary, LineDirectivesMapBackToFiles) {
   auto source = assembleProgram(embeddedShaderFiles(), {ShadingModel::Phong, 1, false},
                                 GlslTarget::Glsl330, true);
   ASSERT_TRUE(source);
-  EXPECT_TRUE(contains(source->fragment, "#line 1 1\n// SPDX"));
-  EXPECT_TRUE(contains(source->fragment, "#line 1 2\n"));
+  EXPECT_TRUE(contains(source->fragment, "#line 1000001 1\n// SPDX"));
+  EXPECT_TRUE(contains(source->fragment, "#line 2000001 2\n"));
   EXPECT_EQ(
       describeCompileLog("1:42(7): error: `foo' undeclared\n2:3(1): error: x", "per_pixel.frag"),
       "lighting.glsl:42(7): error: `foo' undeclared\nper_pixel.frag:3(1): error: x");

@@ -1,0 +1,397 @@
+// SPDX-License-Identifier: MIT
+// illum never writes to a file it reads, and never outside the folder it was given: outputs
+// that alias inputs (by name, through links), names that would leave their folder, the video
+// path, all-or-nothing exports and reports that agree with the exit code. Every run goes
+// through test::runIllum, which also checks that no input file changed.
+#include "test_support.h"
+
+#include <gtest/gtest.h>
+
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <fstream>
+#include <iterator>
+#include <random>
+
+namespace illum {
+namespace {
+
+namespace fs = std::filesystem;
+
+const fs::path kScene = test::sourceDir() / "assets" / "coarse-sphere.gltf";
+
+std::string bytesOf(const fs::path& path) {
+  std::ifstream file(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(file), {}};
+}
+
+bool contains(const std::string& text, const std::string& part) {
+  return text.find(part) != std::string::npos;
+}
+
+std::vector<std::string> tinyRender(std::vector<std::string> extra) {
+  std::vector<std::string> arguments = {"render", "--size", "32x24", "--model", "phong"};
+  arguments.insert(arguments.end(), extra.begin(), extra.end());
+  return arguments;
+}
+
+// Bounded: a hang is a failure (exit 137), not a stuck suite.
+test::ProcessResult run(const std::vector<std::string>& arguments, const std::string& env = "") {
+  return test::runIllum(arguments, env + (env.empty() ? "" : " ") + "timeout -s KILL 60");
+}
+
+// goldens/phong-0000.png and phong-0001.png of the built-in scene.
+fs::path makeGoldens(const test::ScratchDir& scratch) {
+  const fs::path goldens = scratch / "goldens";
+  const auto made = run(tinyRender({"--frames", "2", "--check", goldens.string(), "--update",
+                                    "--out", (scratch / "made").string()}));
+  EXPECT_EQ(made.exitCode, 0) << made.output;
+  return goldens;
+}
+
+TEST(DataSafety, FramesNeverOverwriteTheGoldensTheyAreCheckedAgainst) {
+  test::ScratchDir scratch;
+  const fs::path goldens = makeGoldens(scratch);
+  const auto result =
+      run(tinyRender({"--frames", "2", "--check", goldens.string(), "--out", goldens.string()}));
+  EXPECT_EQ(result.exitCode, 2) << result.output;
+  EXPECT_TRUE(contains(result.output, "illum: error: --out: '" + goldens.string() +
+                                          "' and the goldens folder '" + goldens.string() +
+                                          "' (--check) overlap"))
+      << result.output;
+  EXPECT_FALSE(contains(result.output, "EGL")) << "refused only after the context was made";
+  const auto nested = run(tinyRender(
+      {"--frames", "2", "--check", goldens.string(), "--out", (goldens / "new").string()}));
+  EXPECT_EQ(nested.exitCode, 2) << nested.output;
+}
+
+TEST(DataSafety, ReportsNeverOverwriteAGoldenOrTheScene) {
+  test::ScratchDir scratch;
+  const fs::path goldens = makeGoldens(scratch);
+  const fs::path golden = goldens / "phong-0000.png";
+  for (const fs::path& victim : {golden, fs::path(kScene)}) {
+    const auto result =
+        run(tinyRender({kScene.string(), "--frames", "2", "--check", goldens.string(), "--out",
+                        (scratch / "out").string(), "--junit", victim.string()}));
+    EXPECT_EQ(result.exitCode, 2) << result.output;
+    EXPECT_TRUE(contains(result.output, "illum: error: --junit: '" + victim.string() + "' is "))
+        << result.output;
+    EXPECT_TRUE(contains(result.output, "it never writes to a file it reads")) << result.output;
+  }
+}
+
+TEST(DataSafety, ALinkToAnInputIsTheInput) {
+  test::ScratchDir scratch;
+  fs::copy_file(kScene, scratch / "scene.gltf");
+  fs::create_symlink(scratch / "scene.gltf", scratch / "v.mp4");
+  const auto video =
+      run(tinyRender({(scratch / "scene.gltf").string(), "--video", (scratch / "v.mp4").string()}));
+  EXPECT_EQ(video.exitCode, 2) << video.output;
+  EXPECT_TRUE(contains(video.output, "(through a symbolic link)")) << video.output;
+  ASSERT_EQ(::link((scratch / "scene.gltf").c_str(), (scratch / "hard.xml").c_str()), 0);
+  const auto junit = run(tinyRender(
+      {(scratch / "scene.gltf").string(), "--check", (scratch / "g").string(), "--update", "--out",
+       (scratch / "o").string(), "--junit", (scratch / "hard.xml").string()}));
+  EXPECT_EQ(junit.exitCode, 2) << junit.output;
+  EXPECT_TRUE(contains(junit.output, "(a hard link of it)")) << junit.output;
+  EXPECT_EQ(bytesOf(scratch / "scene.gltf"), bytesOf(kScene));
+}
+
+TEST(DataSafety, CompareNeverWritesOverAFrameItCompares) {
+  test::ScratchDir scratch;
+  const fs::path goldens = makeGoldens(scratch);
+  const std::string a = (goldens / "phong-0000.png").string();
+  const std::string b = (goldens / "phong-0001.png").string();
+  for (const char* option : {"--report", "--junit"})
+    for (const std::string& victim : {a, b}) {
+      const auto result = run({"compare", a, b, option, victim});
+      EXPECT_EQ(result.exitCode, 2) << option << " " << victim << "\n" << result.output;
+    }
+  // Folder mode: a report inside a compared folder under a compared name.
+  const auto folder = run({"compare", goldens.string(), goldens.string(), "--report", a});
+  EXPECT_EQ(folder.exitCode, 2) << folder.output;
+}
+
+TEST(DataSafety, DiffImagesNeverLandInAComparedFolderOrOnAFrame) {
+  test::ScratchDir scratch;
+  const fs::path goldens = makeGoldens(scratch);
+  fs::create_directories(scratch / "test");
+  fs::copy_file(goldens / "phong-0000.png", scratch / "test" / "phong-0000.png");
+  fs::copy_file(goldens / "phong-0001.png", scratch / "test" / "phong-0001.png");
+  const auto intoTest = run({"compare", goldens.string(), (scratch / "test").string(), "--diff",
+                             (scratch / "test").string()});
+  EXPECT_EQ(intoTest.exitCode, 2) << intoTest.output;
+  EXPECT_TRUE(contains(intoTest.output, "its diff images would become frames")) << intoTest.output;
+  // A reference named like the diff image of the test frame.
+  fs::copy_file(goldens / "phong-0000.png", scratch / "x.diff.png");
+  fs::copy_file(goldens / "phong-0001.png", scratch / "x.png");
+  const auto onFrame = run({"compare", (scratch / "x.diff.png").string(),
+                            (scratch / "x.png").string(), "--diff", scratch.path().string()});
+  EXPECT_EQ(onFrame.exitCode, 2) << onFrame.output;
+  EXPECT_TRUE(contains(onFrame.output, "--diff: would write '")) << onFrame.output;
+}
+
+TEST(DataSafety, SceneNamesThatWouldLeaveTheirFolderAreRefused) {
+  test::ScratchDir scratch;
+  fs::create_directories(scratch / "scenes" / "inner");
+  for (const char* name : {"...gltf", "..gltf"}) {
+    fs::remove_all(scratch / "scenes" / "inner");
+    fs::create_directories(scratch / "scenes" / "inner");
+    fs::copy_file(kScene, scratch / "scenes" / "inner" / name);
+    fs::copy_file(kScene, scratch / "scenes" / "inner" / "b.gltf");
+    const auto result = run(tinyRender({(scratch / "scenes" / "inner").string(), "--out",
+                                        (scratch / "scenes" / "inner" / "out").string()}));
+    EXPECT_EQ(result.exitCode, 2) << name << "\n" << result.output;
+    EXPECT_TRUE(contains(result.output, "its name gives no folder of its own")) << result.output;
+    EXPECT_FALSE(fs::exists(scratch / "scenes" / "inner" / "out")) << name;
+    EXPECT_FALSE(fs::exists(scratch / "scenes" / "inner" / "phong-0000.png")) << name;
+  }
+}
+
+TEST(DataSafety, APerSceneFolderThatLinksOutOfOutIsRefused) {
+  test::ScratchDir scratch;
+  fs::create_directories(scratch / "scenes");
+  fs::create_directories(scratch / "elsewhere");
+  fs::create_directories(scratch / "out");
+  fs::copy_file(kScene, scratch / "scenes" / "a.gltf");
+  fs::copy_file(kScene, scratch / "scenes" / "b.gltf");
+  fs::create_directory_symlink(scratch / "elsewhere", scratch / "out" / "a");
+  const auto result =
+      run(tinyRender({(scratch / "scenes").string(), "--out", (scratch / "out").string()}));
+  EXPECT_EQ(result.exitCode, 2) << result.output;
+  EXPECT_TRUE(contains(result.output, "is a symbolic link that leads out of")) << result.output;
+  EXPECT_TRUE(fs::is_empty(scratch / "elsewhere"));
+}
+
+// A stand-in for ffmpeg: its behaviour is the first word of ILLUM_FAKE_FFMPEG.
+fs::path fakeFfmpeg(const test::ScratchDir& scratch) {
+  const fs::path bin = scratch / "bin";
+  fs::create_directories(bin);
+  std::ofstream(bin / "ffmpeg") << R"(#!/bin/sh
+for last; do :; done
+target=${last#file:}
+case $ILLUM_FAKE_FFMPEG in
+  trailer) cat >/dev/null; printf 'ftyp' >"$target"; echo "Error writing trailer: No space left on device" >&2; exit 0 ;;
+  truncated) cat >/dev/null; printf '\000\000\000\020ftypisom\000\000\000\000\000\000\100\000mdat' >"$target"; exit 0 ;;
+  stall) exec sleep 600 ;;
+  args) cat >/dev/null; printf '%s\n' "$@" >"$ILLUM_FAKE_ARGS"; exit 1 ;;
+esac
+)";
+  fs::permissions(bin / "ffmpeg", fs::perms::owner_all);
+  return bin;
+}
+
+TEST(DataSafety, AFailedVideoLeavesTheOldOneAndNoTemporary) {
+  test::ScratchDir scratch;
+  const fs::path bin = fakeFfmpeg(scratch);
+  const fs::path video = scratch / "v.mp4";
+  std::ofstream(video) << "the old video";
+  for (const char* behaviour : {"trailer", "truncated"}) {
+    const auto result =
+        run(tinyRender({"--frames", "3", "--video", video.string()}),
+            "ILLUM_FAKE_FFMPEG=" + std::string(behaviour) + " PATH=" + bin.string() + ":$PATH");
+    EXPECT_EQ(result.exitCode, 1) << behaviour << "\n" << result.output;
+    EXPECT_TRUE(contains(result.output, "no video was written")) << result.output;
+    EXPECT_FALSE(contains(result.output, "wrote 3 frames")) << result.output;
+    EXPECT_EQ(bytesOf(video), "the old video") << behaviour;
+    EXPECT_EQ(test::entryCount(scratch.path()), 2u) << behaviour << ": a temporary was left";
+  }
+}
+
+TEST(DataSafety, FfmpegGetsAPathItCannotMisread) {
+  test::ScratchDir scratch;
+  const fs::path bin = fakeFfmpeg(scratch);
+  const fs::path args = scratch / "args.txt";
+  const auto result = run(tinyRender({"--video", (scratch / "-y.mp4").string()}),
+                          "ILLUM_FAKE_FFMPEG=args ILLUM_FAKE_ARGS=" + args.string() +
+                              " PATH=" + bin.string() + ":$PATH");
+  EXPECT_EQ(result.exitCode, 1) << result.output;
+  const std::string given = bytesOf(args);
+  const std::string last = given.substr(given.rfind('\n', given.size() - 2) + 1);
+  EXPECT_EQ(last.rfind("file:" + scratch.path().string() + "/.illum-video-", 0), 0u) << given;
+}
+
+TEST(DataSafety, AStalledFfmpegStopsOnSigterm) {
+  test::ScratchDir scratch;
+  const fs::path bin = fakeFfmpeg(scratch);
+  // SIGTERM to illum alone, as a CI runner or a user's kill sends it; ffmpeg keeps stalling.
+  const auto result =
+      test::runCommand("timeout -s KILL 60 sh -c 'ILLUM_FAKE_FFMPEG=stall PATH=" + bin.string() +
+                       ":$PATH \"" + test::executable().string() +
+                       "\" render --size 256x256 --model phong --frames 400 --video \"" +
+                       (scratch / "v.mp4").string() +
+                       "\" & pid=$!; sleep 3; kill -TERM $pid; wait $pid; " + "echo \"exit $?\"'");
+  EXPECT_TRUE(contains(result.output, "exit 143")) << result.output;
+  EXPECT_TRUE(contains(result.output, "interrupted")) << result.output;
+  EXPECT_EQ(test::entryCount(scratch.path()), 1u) << "a temporary or a video was left";
+}
+
+TEST(DataSafety, RealVideoNamesThatLookLikeOptionsOrProtocols) {
+  test::ScratchDir scratch;
+  for (const char* name : {"-y.mp4", "10:30.mp4", "file:x.mp4"}) {
+    const auto result = run(tinyRender({"--frames", "2", "--video", (scratch / name).string()}));
+    if (contains(result.output, "not on PATH")) GTEST_SKIP() << "no ffmpeg";
+    EXPECT_EQ(result.exitCode, 0) << name << "\n" << result.output;
+    EXPECT_TRUE(fs::is_regular_file(scratch / name)) << name;
+  }
+  EXPECT_EQ(test::entryCount(scratch.path()), 3u) << "file:x.mp4 must not also write x.mp4";
+}
+
+TEST(DataSafety, ExportWritesEveryFileOrNone) {
+  test::ScratchDir scratch;
+  fs::create_directories(scratch / "out" / "blinn.frag");  // a folder where a file goes
+  const auto result = run({"export-shaders", "--out", (scratch / "out").string()});
+  EXPECT_EQ(result.exitCode, 2) << result.output;
+  EXPECT_TRUE(contains(result.output, "blinn.frag' is a folder")) << result.output;
+  EXPECT_EQ(test::entryCount(scratch / "out"), 1u) << "half the files were written";
+  const auto proc = run({"export-shaders", "--out", "/proc/illum-x"});
+  EXPECT_EQ(proc.exitCode, 1) << proc.output;
+  EXPECT_TRUE(contains(proc.output, "cannot create the output folder (")) << proc.output;
+}
+
+TEST(DataSafety, AMissingGoldenIsAnErrorInEveryReport) {
+  test::ScratchDir scratch;
+  const fs::path goldens = makeGoldens(scratch);
+  fs::remove(goldens / "phong-0001.png");
+  const fs::path junit = scratch / "reports" / "deep" / "junit.xml";
+  const auto result = run(tinyRender({"--frames", "2", "--check", goldens.string(), "--out",
+                                      (scratch / "out").string(), "--junit", junit.string()}));
+  EXPECT_EQ(result.exitCode, 2) << result.output;
+  EXPECT_TRUE(contains(result.output, "1 passed, 0 failed, 1 error")) << result.output;
+  EXPECT_FALSE(contains(result.output, "all within the thresholds")) << result.output;
+  const std::string xml = bytesOf(junit);
+  EXPECT_TRUE(contains(xml, "failures=\"0\" errors=\"1\"")) << xml;
+  EXPECT_TRUE(contains(xml, "<error type=\"input\" message=\"")) << xml;
+  const std::string json = bytesOf(scratch / "out" / "check-report.json");
+  EXPECT_TRUE(contains(json, "\"counts\": {\"passed\": 1, \"failed\": 0, \"errors\": 1}")) << json;
+}
+
+TEST(DataSafety, NamesThatAreNotUtf8AreEscapedInReportsAndErrors) {
+  test::ScratchDir scratch;
+  fs::create_directories(scratch / "scenes");
+  fs::copy_file(kScene, scratch / "scenes" / "ok.gltf");
+  std::ofstream(scratch / "scenes" / "bad\xff.gltf") << "{";
+  const fs::path junit = scratch / "junit.xml";
+  const auto result =
+      run(tinyRender({(scratch / "scenes").string(), "--check", (scratch / "g").string(),
+                      "--update", "--out", (scratch / "out").string()}));
+  EXPECT_EQ(result.exitCode, 2) << result.output;
+  EXPECT_TRUE(contains(result.output, "bad\\xff.gltf")) << result.output;
+  EXPECT_FALSE(contains(result.output, "bad\xff")) << "a raw byte that is not UTF-8 printed";
+  const auto checked =
+      run(tinyRender({(scratch / "scenes").string(), "--check", (scratch / "g").string(), "--out",
+                      (scratch / "out").string(), "--junit", junit.string()}));
+  EXPECT_EQ(checked.exitCode, 2) << checked.output;
+  const std::string xml = bytesOf(junit);
+  EXPECT_TRUE(contains(xml, "bad\\xff.gltf")) << xml;
+  EXPECT_FALSE(contains(xml, "\xff")) << "JUnit XML with a byte that is not UTF-8";
+  EXPECT_TRUE(contains(xml, "errors=\"1\"")) << xml;
+}
+
+TEST(DataSafety, ADecodeThatRunsOutOfMemoryIsExitOne) {
+#if defined(__SANITIZE_ADDRESS__)
+  GTEST_SKIP() << "address-space limits mean nothing under ASan";
+#endif
+  test::ScratchDir scratch;
+  // A valid header declaring 16384 x 16384 pixels (1 GiB decoded) and an empty IDAT.
+  const unsigned char header[] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n', 0,    0, 0,    13,
+                                  'I',  'H', 'D', 'R', 0,    0,    0x40, 0,    0,    0, 0x40, 0,
+                                  8,    6,   0,   0,   0,    0xa9, 0xc8, 0x10, 0x84, 0, 0,    0,
+                                  0,    'I', 'D', 'A', 'T',  0x35, 0xaf, 0x06, 0x1e};
+  std::ofstream(scratch / "big.png", std::ios::binary)
+      .write(reinterpret_cast<const char*>(header), sizeof header);
+  const auto result = test::runCommand("ulimit -v 400000; '" + test::executable().string() +
+                                       "' compare '" + (scratch / "big.png").string() + "' '" +
+                                       (scratch / "big.png").string() + "'");
+  EXPECT_EQ(result.exitCode, 1) << result.output;
+  EXPECT_TRUE(contains(result.output, "ran out of memory")) << result.output;
+}
+
+class ViewerWrites : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    if (!std::getenv("DISPLAY")) GTEST_SKIP() << "no display: scripts/test runs these under Xvfb";
+  }
+  test::ProcessResult view(std::vector<std::string> extra) {
+    std::vector<std::string> arguments = {"view", "--size", "320x180"};
+    arguments.insert(arguments.end(), extra.begin(), extra.end());
+    return run(arguments);
+  }
+};
+
+TEST_F(ViewerWrites, AFailedScriptedWriteIsExitOneWithOneLine) {
+  for (const std::vector<std::string>& extra :
+       {std::vector<std::string>{"--actions", "screenshot /nonexistent/y.png; quit"},
+        {"--screenshot", "/nonexistent/y.png"},
+        {"--actions", "save /proc/illum.gltf; quit"},
+        {"--actions", "record /dev/full; wait 2; record stop; quit"}}) {
+    const auto result = view(extra);
+    EXPECT_EQ(result.exitCode, 1) << extra[1] << "\n" << result.output;
+    EXPECT_FALSE(contains(result.output, "illum: illum:")) << result.output;
+    EXPECT_TRUE(contains(result.output, "illum: error: ")) << result.output;
+  }
+}
+
+TEST_F(ViewerWrites, TheViewerNeverWritesOverItsSceneAndSavesOnlyWhatLoads) {
+  test::ScratchDir scratch;
+  fs::copy_file(kScene, scratch / "scene.gltf");
+  const std::string scene = (scratch / "scene.gltf").string();
+  const auto over = view({scene, "--actions", "save " + scene + "; quit"});
+  EXPECT_EQ(over.exitCode, 2) << over.output;
+  EXPECT_TRUE(contains(over.output, "illum: error: save: '" + scene + "' is the scene"))
+      << over.output;
+  const auto shot = view({scene, "--screenshot", scene});
+  EXPECT_EQ(shot.exitCode, 2) << shot.output;
+  const auto negative = view({"--actions", "set k_diffuse -1; save x.gltf; quit"});
+  EXPECT_EQ(negative.exitCode, 2) << negative.output;
+  EXPECT_TRUE(contains(negative.output, "k_diffuse must be from 0 to 1e30")) << negative.output;
+  const fs::path saved = scratch / "saved.gltf";
+  const auto good =
+      view({scene, "--actions", "set k_diffuse 0.3; save " + saved.string() + "; quit"});
+  EXPECT_EQ(good.exitCode, 0) << good.output;
+  const auto rendered = run(tinyRender({saved.string(), "--out", (scratch / "o").string()}));
+  EXPECT_EQ(rendered.exitCode, 0) << "the viewer saved what illum render refuses:\n"
+                                  << rendered.output;
+}
+
+// Random option combinations over a small tree of files and links: whatever is refused or
+// written, no input changes (test::runIllum checks every file it was given).
+TEST(DataSafety, RandomPlansNeverChangeAnInput) {
+  test::ScratchDir scratch;
+  const fs::path goldens = makeGoldens(scratch);
+  fs::copy_file(kScene, scratch / "scene.gltf");
+  fs::create_symlink(scratch / "scene.gltf", scratch / "link.gltf");
+  fs::create_symlink(goldens / "phong-0000.png", scratch / "golden-link.png");
+  fs::create_symlink(goldens, scratch / "goldens-link");
+  const std::vector<std::string> paths = {(scratch / "scene.gltf").string(),
+                                          (scratch / "link.gltf").string(),
+                                          (goldens / "phong-0000.png").string(),
+                                          (scratch / "golden-link.png").string(),
+                                          goldens.string(),
+                                          (scratch / "goldens-link").string(),
+                                          scratch.path().string(),
+                                          (scratch / "new" / "x.png").string()};
+  std::mt19937 random(17);
+  const auto pick = [&] { return paths[random() % paths.size()]; };
+  for (int round = 0; round < 24; ++round) {
+    std::vector<std::string> arguments;
+    if (random() % 2) {
+      arguments = tinyRender({(scratch / "scene.gltf").string(), "--frames", "2", "--check",
+                              goldens.string(), "--out", pick()});
+      if (random() % 2) arguments.insert(arguments.end(), {"--junit", pick()});
+    } else {
+      arguments = {"compare", (goldens / "phong-0000.png").string(),
+                   (goldens / "phong-0001.png").string()};
+      for (const char* option : {"--report", "--junit", "--diff"})
+        if (random() % 2) arguments.insert(arguments.end(), {option, pick()});
+    }
+    const auto result = run(arguments);
+    EXPECT_TRUE(result.exitCode == 0 || result.exitCode == 1 || result.exitCode == 2)
+        << result.exitCode << "\n"
+        << result.output;
+  }
+}
+
+}  // namespace
+}  // namespace illum
