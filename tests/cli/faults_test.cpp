@@ -121,5 +121,30 @@ TEST(Faults, ShaderThatDoesNotCompileExitsWithTwoAndItsLine) {
   EXPECT_FALSE(std::filesystem::exists(scratch / "out")) << "a frame was written with a bad shader";
 }
 
+// Mesa reports an undeclared name at source string 0, whatever "#line" said: the file must
+// still be named, with the line inside it.
+TEST(Faults, AnUndeclaredNameNamesTheShaderFile) {
+  test::ScratchDir scratch;
+  std::filesystem::create_directories(scratch / "shaders");
+  for (const auto& entry : std::filesystem::directory_iterator(test::sourceDir() / "shaders"))
+    std::filesystem::copy_file(entry.path(), scratch / "shaders" / entry.path().filename());
+  std::ifstream in(scratch / "shaders" / "per_pixel.frag");
+  std::string text{std::istreambuf_iterator<char>(in), {}};
+  in.close();
+  const auto at = text.find("void main() {");
+  ASSERT_NE(at, std::string::npos);
+  const int line = int(std::count(text.begin(), text.begin() + long(at), '\n')) + 1;
+  text.insert(at + 13, " undeclaredThing = 1.0;");
+  std::ofstream(scratch / "shaders" / "per_pixel.frag") << text;
+  const auto result =
+      test::runIllum({"render", "--model", "phong", "--shader-dir", (scratch / "shaders").string(),
+                      "--out", (scratch / "out").string()});
+  EXPECT_EQ(result.exitCode, 2) << result.output;
+  EXPECT_NE(result.output.find("illum: error: per_pixel.frag:" + std::to_string(line) + "("),
+            std::string::npos)
+      << result.output;
+  EXPECT_EQ(result.output.find("<prefix>"), std::string::npos) << result.output;
+}
+
 }  // namespace
 }  // namespace illum
