@@ -113,6 +113,18 @@ Status checkCompareOutputs(const CompareJob& job) {
   }
   if (job.report) plan.write(*job.report, "--report");
   if (job.junit) plan.write(*job.junit, "--junit");
+  if (job.options.diffDir) {
+    // Every diff image's name is free or a file before the first is written.
+    const fs::path& diffs = *job.options.diffDir;
+    if (fs::exists(fs::symlink_status(diffs, ec)) && !fs::is_directory(diffs, ec))
+      return Error{ErrorKind::BadOption, "--diff", "'" + diffs.string() + "' is not a folder"};
+    for (const std::string& stem : stems)
+      for (const char* ending : {".diff.png", ".flip.png"})
+        if (const fs::path image = diffs / (stem + ending);
+            fs::exists(fs::symlink_status(image, ec)) && !fs::is_regular_file(image, ec))
+          return Error{ErrorKind::BadOption, "--diff",
+                       "'" + image.string() + "' is not a regular file, where a diff image goes"};
+  }
   if (job.options.diffDir)
     plan.writeInto(*job.options.diffDir, "--diff", [&stems](const fs::path& relative) {
       const std::string name = relative.string();

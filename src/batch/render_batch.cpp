@@ -91,33 +91,63 @@ Error refusal(const std::string& option, const std::string& message) {
   return Error{ErrorKind::BadOption, option, message};
 }
 
+// A folder the run writes into: absent, or a folder (a link to nothing or a file there is bad
+// input, named now rather than when the first frame is due).
+Status checkOutputFolder(const fs::path& folder, const std::string& option) {
+  std::error_code ec;
+  const fs::file_status link = fs::symlink_status(folder, ec);
+  if (!fs::exists(link)) return success();
+  const fs::file_status target = fs::status(folder, ec);
+  if (!fs::exists(target))
+    return refusal(option, "'" + folder.string() + "' is a symbolic link to nothing");
+  if (!fs::is_directory(target))
+    return refusal(option, "'" + folder.string() + "' is " +
+                               (fs::is_regular_file(target) ? "a file" : "not a folder") +
+                               ", not a folder");
+  return success();
+}
+
+// Per-scene folders that already exist must not lead out of the folder they belong to.
+Status checkSceneFolders(const BatchPlan& batch, const fs::path& folder,
+                         const std::string& option) {
+  if (!batch.perSceneFolders) return success();
+  for (const BatchScene& scene : batch.scenes) {
+    std::error_code ec;
+    const fs::path inner = folder / scene.stem;
+    if (fs::exists(fs::symlink_status(inner, ec)) && !isSameOrInside(inner, folder))
+      return refusal(option, "'" + inner.string() + "' is a symbolic link that leads out of '" +
+                                 folder.string() + "'; illum writes only inside it");
+  }
+  return success();
+}
+
 }  // namespace
 
 Expected<OutputPlan> planRenderOutputs(const RenderJob& job, const BatchPlan& batch) {
   OutputPlan plan;
-  for (const BatchScene& scene : batch.scenes)
-    if (!scene.path.empty()) plan.read(scene.path, "the scene");
+  for (const BatchScene& scene : batch.scenes) {
+    if (scene.path.empty()) continue;
+    plan.read(scene.path, "the scene");
+    for (const fs::path& file : gltfExternalFiles(scene.path))
+      plan.read(file, "a file of the scene " + scene.path.string());
+  }
   if (job.shaderDir)
     for (const ShaderFile& file : embeddedShaderFiles())
       plan.read(*job.shaderDir / file.name, "a shader of --shader-dir");
   if (job.check && job.check->junit) plan.write(*job.check->junit, "--junit");
+  if (job.check && !job.check->update) plan.write(job.out / kCheckReportName, "--check's report");
   if (job.video) {
+    std::error_code ec;
+    if (fs::exists(fs::symlink_status(*job.video, ec)) && !fs::is_regular_file(*job.video, ec))
+      return refusal("--video", "'" + job.video->string() +
+                                    "' is not a regular file; illum writes the MP4 as one");
     plan.write(*job.video, "--video");
   } else {
-    plan.writeInto(job.out, "--out", namesUnder(batch, [](const std::string& name, bool top) {
-                     return isFrameName(name, {".png", ".exr", ".diff.png", ".flip.png"}) ||
-                            (top && name == kCheckReportName);
+    if (Status status = checkOutputFolder(job.out, "--out"); !status) return status.error();
+    if (Status status = checkSceneFolders(batch, job.out, "--out"); !status) return status.error();
+    plan.writeInto(job.out, "--out", namesUnder(batch, [](const std::string& name, bool) {
+                     return isFrameName(name, {".png", ".exr", ".diff.png", ".flip.png"});
                    }));
-    // A per-scene folder that already exists must not lead out of OUT.
-    if (batch.perSceneFolders)
-      for (const BatchScene& scene : batch.scenes) {
-        std::error_code ec;
-        const fs::path folder = job.out / scene.stem;
-        if (fs::exists(fs::symlink_status(folder, ec)) && !isSameOrInside(folder, job.out))
-          return refusal("--out", "'" + folder.string() +
-                                      "' is a symbolic link that leads out of '" +
-                                      job.out.string() + "'; illum writes only inside it");
-      }
   }
   if (job.check) {
     const fs::path& goldens = job.check->goldenDir;
@@ -125,12 +155,16 @@ Expected<OutputPlan> planRenderOutputs(const RenderJob& job, const BatchPlan& ba
       return refusal("--out", "'" + job.out.string() + "' and the goldens folder '" +
                                   goldens.string() +
                                   "' (--check) overlap; frames and goldens must live apart");
-    if (job.check->update)
+    if (job.check->update) {
+      if (Status status = checkOutputFolder(goldens, "--check"); !status) return status.error();
+      if (Status status = checkSceneFolders(batch, goldens, "--check"); !status)
+        return status.error();
       plan.writeInto(goldens, "--update", namesUnder(batch, [](const std::string& name, bool) {
                        return isStillGoldenName(name) || isFrameName(name, {".png"});
                      }));
-    else
+    } else {
       for (const fs::path& golden : pngsUnder(goldens)) plan.read(golden, "a golden (--check)");
+    }
   }
   if (Status status = plan.check(); !status) return status.error();
   return plan;
@@ -245,16 +279,13 @@ int runRenderBatch(const RenderJob& job, const BatchHooks& hooks) {
     }
     for (const std::string& warning : scene->warnings)
       hooks.log("warning: " + entry.path.string() + ": " + warning);
-    // A scene's own buffers are inputs too; they are known once it is read.
+    // What the scene read beside it, checked once more against every write.
     Status buffersSafe = success();
     for (const fs::path& buffer : scene->externalFiles)
       if (buffersSafe) buffersSafe = outputs->checkRead(buffer, "a buffer of " + sceneName);
-    if (!buffersSafe) {
-      code = worse(code, hooks.report(buffersSafe.error()));
-      if (checker) checker->recordError(sceneName, buffersSafe.error());
-      ++failedScenes;
-      continue;
-    }
+    // The plan knew them from the pre-check; should the parser have read another, nothing
+    // more is written, reports included.
+    if (!buffersSafe) return finish(hooks.report(buffersSafe.error()));
     // The context waits for the first good scene, so a run whose scenes are all bad input
     // fails without touching the GL.
     if (!context) {

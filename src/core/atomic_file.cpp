@@ -3,6 +3,7 @@
 
 #include "core/file_read.h"
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -18,10 +19,17 @@ namespace illum {
 
 namespace {
 
+std::optional<std::size_t> gFailAfterBytes;
+
 // 0 on success, else the errno of the failed write.
 int writeAll(int fd, std::string_view bytes) {
   for (std::size_t written = 0; written < bytes.size();) {
-    const ssize_t n = ::write(fd, bytes.data() + written, bytes.size() - written);
+    std::size_t chunk = bytes.size() - written;
+    if (gFailAfterBytes) {
+      if (written >= *gFailAfterBytes) return ENOSPC;
+      chunk = std::min(chunk, *gFailAfterBytes - written);
+    }
+    const ssize_t n = ::write(fd, bytes.data() + written, chunk);
     if (n < 0 && errno == EINTR) continue;
     if (n <= 0) return n < 0 ? errno : ENOSPC;
     written += std::size_t(n);
@@ -146,10 +154,19 @@ Status writeFileAtomically(const std::filesystem::path& path, std::string_view b
   return writeNamedThenRename(name, bytes);
 }
 
+void failWritesAfterBytesForTesting(std::optional<std::size_t> bytes) {
+  gFailAfterBytes = bytes;
+}
+
 Status writeFileSet(const std::filesystem::path& folder, const std::vector<NamedFile>& files,
                     const std::string& option) {
   namespace fs = std::filesystem;
   std::error_code ec;
+  if (fs::exists(fs::symlink_status(folder, ec)) && !fs::is_directory(folder, ec))
+    return Error{ErrorKind::BadOption, option,
+                 "'" + folder.string() + "' is " +
+                     (fs::exists(folder, ec) ? "not a folder" : "a symbolic link to nothing") +
+                     "; nothing was written"};
   for (const NamedFile& file : files) {
     const fs::path path = folder / file.name;
     const fs::file_status status = fs::symlink_status(path, ec);

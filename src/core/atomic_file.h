@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -17,9 +18,16 @@ namespace illum {
 // temporary beside path is renamed into place instead. An existing character device
 // (/dev/null) is written in place, a FIFO only while something reads it; other kinds of file
 // are refused by name.
+//
+// No fsync: the promise covers illum failing or being killed (SIGKILL included), not the
+// machine losing power, after which the newest files may be lost (never torn by illum).
 Status writeFileAtomically(const std::filesystem::path& path, std::string_view bytes);
 Status writeFileAtomically(const std::filesystem::path& path,
                            const std::vector<std::uint8_t>& bytes);
+
+// For tests, a deterministic full disk: with a value, every later write fails with ENOSPC
+// once that many bytes of the file are written; nullopt restores real writes.
+void failWritesAfterBytesForTesting(std::optional<std::size_t> bytes);
 
 struct NamedFile {
   std::string name;  // inside the folder

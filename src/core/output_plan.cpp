@@ -34,11 +34,24 @@ bool sameFile(const Resolved& a, const Resolved& b) {
   return a.real == b.real || (a.inode && b.inode && *a.inode == *b.inode);
 }
 
-// The path below `outer`, or nullopt when `inner` is not inside it.
+// The path below `outer`, or nullopt when `inner` is not inside it. Both are real paths; a
+// folder of `inner` counts as `outer` when it is the same folder by device and inode, so a
+// bind mount of a folder is that folder.
 std::optional<fs::path> below(const fs::path& inner, const fs::path& outer) {
-  const fs::path relative = inner.lexically_relative(outer);
-  if (relative.empty() || *relative.begin() == "..") return std::nullopt;
-  return relative;
+  if (const fs::path relative = inner.lexically_relative(outer);
+      !relative.empty() && *relative.begin() != "..")
+    return relative;
+  struct stat target {};
+  if (::stat(outer.c_str(), &target) != 0) return std::nullopt;
+  fs::path tail;
+  for (fs::path folder = inner;; folder = folder.parent_path()) {
+    struct stat info {};
+    if (::stat(folder.c_str(), &info) == 0 && info.st_dev == target.st_dev &&
+        info.st_ino == target.st_ino)
+      return tail.empty() ? fs::path(".") : tail;
+    if (folder == folder.parent_path()) return std::nullopt;
+    tail = tail.empty() ? folder.filename() : folder.filename() / tail;
+  }
 }
 
 std::string quoted(const fs::path& path) {

@@ -23,12 +23,14 @@ std::string number(double value) {
   return text;
 }
 
+// Any .png but a folder: a FIFO or a device of that name is a frame the reader refuses by
+// name, not one that is "missing".
 bool isPng(const fs::directory_entry& entry) {
   std::string extension = entry.path().extension().string();
   std::transform(extension.begin(), extension.end(), extension.begin(),
                  [](unsigned char c) { return char(std::tolower(c)); });
   std::error_code ec;
-  return extension == ".png" && entry.is_regular_file(ec);
+  return extension == ".png" && !entry.is_directory(ec);
 }
 
 }  // namespace

@@ -89,6 +89,14 @@ Status GoldenChecker::compareWithGolden(const RenderedFrame& frame, const fs::pa
                      "cannot create the golden folder (" + ec.message() + ")"};
       if (Status status = writePng(golden, frame.image, job_.srgb); !status) return status;
       ++updated_;
+      // In the JUnit file an updated golden is a passing test case.
+      FrameComparison updated;
+      updated.name = name;
+      updated.reference = golden;
+      updated.test = frame.path;
+      updated.seconds =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      outcome_.frames.push_back(std::move(updated));
       return success();
     }
     std::error_code ec;
@@ -130,6 +138,9 @@ Status GoldenChecker::compareWithGolden(const RenderedFrame& frame, const fs::pa
 Status GoldenChecker::finish() {
   return timings_.time(Phase::Check, [&]() -> Status {
     if (job_.check->update) {
+      if (job_.check->junit)
+        if (Status status = writeReport(*job_.check->junit, compareReportJunit(outcome_)); !status)
+          return status;
       log_("updated " + std::to_string(updated_) + " golden(s) in " +
            job_.check->goldenDir.string());
       return success();

@@ -13,8 +13,9 @@
 
 namespace illum {
 
-// When no threshold is given: those of the project's own goldens (tests/golden/thresholds.txt),
-// which absorb a rounding change in a Mesa update and nothing more.
+// When no threshold is given: max 2 and mean 0.01 levels, which absorb a rounding change in a
+// Mesa update and nothing more. (The project's own goldens, checked on the renderer that made
+// them, use tighter ones: tests/golden/thresholds.txt.)
 CompareThresholds defaultCheckThresholds();
 
 // The golden of a frame, relative to GOLDEN_DIR: <model>.png for a one-frame render (so a set

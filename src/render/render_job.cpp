@@ -162,7 +162,8 @@ Status SceneRenderer::render(const Scene& scene, const std::vector<ShadingModel>
   }
   if (video) {
     if (Status status = video->finish(); !status) return status;
-    log("wrote " + std::to_string(written) + " frames to " + job.video->string());
+    log("wrote " + std::to_string(written) + (written == 1 ? " frame to " : " frames to ") +
+        job.video->string());
   }
   return success();
 }

@@ -456,18 +456,23 @@ Status checkGltfBytes(std::string_view bytes, const std::string& name,
     if (auto fault = checkPath(document, kSegments[r], 0, kRules[r], ""))
       return Error{ErrorKind::BadScene, name, *fault};
   if (auto fault = accessorBoundsFault(document)) return Error{ErrorKind::BadScene, name, *fault};
-  if (const auto buffers = document.find("buffers"); buffers != document.end())
-    for (std::size_t i = 0; i < buffers->size(); ++i) {
-      const auto uri = (*buffers)[i].find("uri");
-      if (uri == (*buffers)[i].end()) continue;
+  for (const char* kind : {"buffers", "images"}) {
+    const auto list = document.find(kind);
+    if (list == document.end() || !list->is_array()) continue;
+    for (std::size_t i = 0; i < list->size(); ++i) {
+      if (!(*list)[i].is_object()) continue;
+      const auto uri = (*list)[i].find("uri");
+      if (uri == (*list)[i].end() || !uri->is_string()) continue;
       const std::string text = uri->get<std::string>();
       if (text.rfind("data:", 0) == 0) continue;
       std::string fault;
       if (!decodeFileUri(text, fault))
-        return Error{ErrorKind::BadScene, name,
-                     "buffers[" + std::to_string(i) + "].uri: " + fault + " (RFC 3986)"};
+        return Error{
+            ErrorKind::BadScene, name,
+            std::string(kind) + "[" + std::to_string(i) + "].uri: " + fault + " (RFC 3986)"};
       if (fileUris) fileUris->push_back(text);
     }
+  }
   if (const auto required = document.find("extensionsRequired"); required != document.end())
     for (std::size_t i = 0; i < required->size(); ++i) {
       const std::string extension = (*required)[i].get<std::string>();

@@ -38,7 +38,8 @@ std::string tinygltfDecodedUri(std::string_view uri);
 // The whole pre-check: container (for GLB), nesting, the JSON syntax, the JSON types and
 // ranges of the core properties illum reads (an element named in every message), file URIs
 // well formed, and that extensionsRequired names only extensions illum implements. name is the
-// Error's subject. fileUris, when given, receives every buffer URI that names a file.
+// Error's subject. fileUris, when given, receives every buffer and image URI that names a
+// file.
 Status checkGltfBytes(std::string_view bytes, const std::string& name,
                       std::vector<std::string>* fileUris = nullptr);
 

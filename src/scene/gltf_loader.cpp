@@ -99,6 +99,19 @@ Expected<Scene> loadGltfScene(const std::filesystem::path& path) {
   return parseGltfScene(*bytes, std::filesystem::absolute(path).parent_path(), path.string());
 }
 
+std::vector<std::filesystem::path> gltfExternalFiles(const std::filesystem::path& path) {
+  auto bytes = readRegularFile(path, kMaxSceneFileBytes, ErrorKind::BadScene);
+  std::vector<std::string> uris;
+  if (!bytes || !checkGltfBytes(*bytes, path.string(), &uris)) return {};
+  std::vector<std::filesystem::path> files;
+  for (const std::string& uri : uris) {
+    std::string fault;
+    if (auto decoded = decodeFileUri(uri, fault))
+      files.push_back(std::filesystem::absolute(path).parent_path() / *decoded);
+  }
+  return files;
+}
+
 Expected<Scene> parseGltfScene(const std::string& bytes, const std::filesystem::path& folder,
                                const std::string& name) {
   if (bytes.empty()) return Error{ErrorKind::BadJson, name, "file is empty"};

@@ -5,6 +5,7 @@
 #include "scene/scene.h"
 
 #include <filesystem>
+#include <vector>
 
 namespace illum {
 
@@ -21,5 +22,10 @@ Expected<Scene> loadGltfScene(const std::filesystem::path& path);
 // the subject of any Error. (The fuzzer's entry point.)
 Expected<Scene> parseGltfScene(const std::string& bytes, const std::filesystem::path& folder,
                                const std::string& name);
+
+// The files beside it that a scene would read (its buffers' and images' URIs, decoded as RFC
+// 3986 says), found by the pre-check alone, so that an output plan knows them before anything
+// is written. A file the pre-check refuses lists none: loading it fails before reading any.
+std::vector<std::filesystem::path> gltfExternalFiles(const std::filesystem::path& path);
 
 }  // namespace illum

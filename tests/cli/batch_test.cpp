@@ -184,17 +184,10 @@ TEST(Shard, BadValuesAreExit2NamingTheOption) {
 
 // The project's goldens through the CLI, with the thresholds of tests/golden/thresholds.txt.
 std::vector<std::string> goldenThresholds() {
-  std::ifstream file(test::sourceDir() / "tests/golden/thresholds.txt");
+  const CompareThresholds thresholds = test::goldenThresholds();
   std::vector<std::string> options;
-  for (std::string key; file >> key;) {
-    if (key == "max_levels" || key == "mean_levels") {
-      std::string value;
-      file >> value;
-      options.insert(options.end(), {key == "max_levels" ? "--max" : "--mean", value});
-    } else {
-      std::getline(file, key);  // a comment
-    }
-  }
+  if (thresholds.max) options.insert(options.end(), {"--max", std::to_string(*thresholds.max)});
+  if (thresholds.mean) options.insert(options.end(), {"--mean", std::to_string(*thresholds.mean)});
   return options;
 }
 

@@ -164,6 +164,127 @@ TEST(DataSafety, APerSceneFolderThatLinksOutOfOutIsRefused) {
   EXPECT_TRUE(fs::is_empty(scratch / "elsewhere"));
 }
 
+// coarse-sphere.gltf with its buffer moved out to `uri` beside it.
+void sceneWithExternalBuffer(const fs::path& scene, const std::string& uri) {
+  std::string text = bytesOf(kScene);
+  const auto start = text.find("data:application/octet-stream;base64,");
+  ASSERT_NE(start, std::string::npos);
+  const auto end = text.find('"', start);
+  const std::string base64 = text.substr(start + 37, end - start - 37);
+  std::string bytes;
+  int bits = 0, value = 0;
+  for (char c : base64) {
+    const auto at =
+        std::string("ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/").find(c);
+    if (at == std::string::npos) continue;
+    value = value << 6 | int(at);
+    if ((bits += 6) >= 8) bytes += char((value >> (bits -= 8)) & 0xff);
+  }
+  fs::create_directories((scene.parent_path() / uri).parent_path());
+  std::ofstream(scene.parent_path() / uri, std::ios::binary) << bytes;
+  std::ofstream(scene) << text.substr(0, start) + uri + text.substr(end);
+}
+
+TEST(DataSafety, AScenesBuffersAreInputsKnownBeforeAnythingIsWritten) {
+  test::ScratchDir scratch;
+  const fs::path goldens = makeGoldens(scratch);
+  const fs::path scene = scratch / "b.gltf";
+  sceneWithExternalBuffer(scene, "buf.bin");
+  const std::string buffer = bytesOf(scratch / "buf.bin");
+  const auto junit =
+      run(tinyRender({scene.string(), "--frames", "2", "--check", goldens.string(), "--out",
+                      (scratch / "o").string(), "--junit", (scratch / "buf.bin").string()}));
+  EXPECT_EQ(junit.exitCode, 2) << junit.output;
+  EXPECT_TRUE(contains(junit.output, "is a file of the scene")) << junit.output;
+  EXPECT_EQ(bytesOf(scratch / "buf.bin"), buffer) << "the JUnit file was written over a buffer";
+  EXPECT_FALSE(fs::exists(scratch / "o")) << "frames written after a refusal";
+  // One scene's frame over another scene's buffer, in a batch.
+  fs::create_directories(scratch / "x");
+  fs::copy_file(test::sourceDir() / "assets" / "torus.gltf", scratch / "x" / "t.gltf");
+  sceneWithExternalBuffer(scratch / "x" / "a.gltf", "o/t/phong-0000.png");
+  const std::string aBuffer = bytesOf(scratch / "x" / "o" / "t" / "phong-0000.png");
+  const auto batch =
+      run(tinyRender({(scratch / "x" / "a.gltf").string(), (scratch / "x" / "t.gltf").string(),
+                      "--out", (scratch / "x" / "o").string()}));
+  EXPECT_EQ(batch.exitCode, 2) << batch.output;
+  EXPECT_EQ(bytesOf(scratch / "x" / "o" / "t" / "phong-0000.png"), aBuffer)
+      << "a frame of t.gltf was written over a buffer of a.gltf";
+}
+
+TEST(DataSafety, ABindMountOfTheGoldensIsTheGoldens) {
+  test::ScratchDir scratch;
+  const fs::path goldens = makeGoldens(scratch);
+  fs::create_directories(scratch / "bound");
+  if (test::runCommand("mount --bind '" + goldens.string() + "' '" + (scratch / "bound").string() +
+                       "'")
+          .exitCode != 0)
+    GTEST_SKIP() << "no bind mounts here";
+  const auto result = run(tinyRender(
+      {"--frames", "2", "--check", goldens.string(), "--out", (scratch / "bound").string()}));
+  test::runCommand("umount '" + (scratch / "bound").string() + "'");
+  EXPECT_EQ(result.exitCode, 2) << result.output;
+  EXPECT_TRUE(contains(result.output, "overlap")) << result.output;
+}
+
+TEST(DataSafety, UpdateWritesItsJunitAndStaysInsideTheGoldens) {
+  test::ScratchDir scratch;
+  fs::create_directories(scratch / "in");
+  fs::create_directories(scratch / "outside");
+  fs::create_directories(scratch / "g");
+  fs::copy_file(kScene, scratch / "in" / "t.gltf");
+  fs::copy_file(kScene, scratch / "in" / "b.gltf");
+  const auto junit = scratch / "j.xml";
+  const auto updated =
+      run(tinyRender({(scratch / "in").string(), "--check", (scratch / "g").string(), "--update",
+                      "--out", (scratch / "o").string(), "--junit", junit.string()}));
+  EXPECT_EQ(updated.exitCode, 0) << updated.output;
+  EXPECT_TRUE(contains(bytesOf(junit), "tests=\"2\" failures=\"0\" errors=\"0\""))
+      << bytesOf(junit);
+  fs::remove_all(scratch / "g" / "t");
+  fs::create_directory_symlink(scratch / "outside", scratch / "g" / "t");
+  const auto linked =
+      run(tinyRender({(scratch / "in").string(), "--check", (scratch / "g").string(), "--update",
+                      "--out", (scratch / "o").string()}));
+  EXPECT_EQ(linked.exitCode, 2) << linked.output;
+  EXPECT_TRUE(contains(linked.output, "--check: '")) << linked.output;
+  EXPECT_TRUE(fs::is_empty(scratch / "outside")) << "a golden was written outside the goldens";
+}
+
+TEST(DataSafety, AFileWhereAFolderGoesIsBadInputNamingTheOption) {
+  test::ScratchDir scratch;
+  std::ofstream(scratch / "file") << "not a folder";
+  const auto render = run(tinyRender({"--out", (scratch / "file").string()}));
+  EXPECT_EQ(render.exitCode, 2) << render.output;
+  EXPECT_TRUE(contains(render.output, "illum: error: --out: '")) << render.output;
+  const auto update = run(tinyRender(
+      {"--check", (scratch / "file").string(), "--update", "--out", (scratch / "o").string()}));
+  EXPECT_EQ(update.exitCode, 2) << update.output;
+  EXPECT_FALSE(fs::exists(scratch / "o")) << "frames written before the bad --check was seen";
+  const auto exported = run({"export-shaders", "--out", (scratch / "file").string()});
+  EXPECT_EQ(exported.exitCode, 2) << exported.output;
+  const auto goldens = makeGoldens(scratch);
+  const auto diff =
+      run({"compare", (goldens / "phong-0000.png").string(), (goldens / "phong-0001.png").string(),
+           "--diff", (scratch / "file").string()});
+  EXPECT_EQ(diff.exitCode, 2) << diff.output;
+}
+
+TEST(DataSafety, CompareChecksEveryDiffNameBeforeWritingAndNamesAFifo) {
+  test::ScratchDir scratch;
+  const fs::path goldens = makeGoldens(scratch);
+  fs::create_directories(scratch / "d" / "phong-0001.flip.png");
+  const auto result =
+      run({"compare", goldens.string(), goldens.string(), "--diff", (scratch / "d").string()});
+  EXPECT_EQ(result.exitCode, 2) << result.output;
+  EXPECT_EQ(test::entryCount(scratch / "d"), 1u) << "diff images written before the refusal";
+  fs::create_directories(scratch / "t");
+  fs::copy_file(goldens / "phong-0000.png", scratch / "t" / "phong-0000.png");
+  ASSERT_EQ(::mkfifo((scratch / "t" / "phong-0001.png").c_str(), 0600), 0);
+  const auto fifo = run({"compare", goldens.string(), (scratch / "t").string()});
+  EXPECT_EQ(fifo.exitCode, 2) << fifo.output;
+  EXPECT_TRUE(contains(fifo.output, "phong-0001.png: is a FIFO")) << fifo.output;
+}
+
 // A stand-in for ffmpeg: its behaviour is the first word of ILLUM_FAKE_FFMPEG.
 fs::path fakeFfmpeg(const test::ScratchDir& scratch) {
   const fs::path bin = scratch / "bin";

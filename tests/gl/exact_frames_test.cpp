@@ -2,11 +2,12 @@
 // The accuracy proof: every program, through the real renderer, against the CPU reference
 // of the same algorithm, pixel by pixel.
 //
-// Tolerances: interior pixels within 2/255 per channel, mean within 0.5/255. llvmpipe's fp32
-// agrees with float64 to about 1 level (docs/stability.md), so 2 leaves room for rounding at the
-// .5 boundary and nothing more. Silhouette and occlusion-edge pixels are excluded by
-// reference::interiorPixels: a pixel counts only where it and its 8 neighbours see the same
-// draw, since coverage at an edge depends on rasterization rules, not on the lighting.
+// Tolerances: test::tolerances(), by renderer. On llvmpipe, interior pixels within 1 level per
+// channel and a mean within 0.002 levels (observed: 1 and 8e-5; fp32 against float64 rounds a
+// value at the .5 boundary the other way); other renderers within 2 and 0.5. Silhouette and
+// occlusion-edge pixels are excluded by reference::interiorPixels: a pixel counts only where it and
+// its 8 neighbours see the same draw, since coverage at an edge depends on rasterization rules, not
+// on the lighting.
 #include "gl_support.h"
 #include "test_scenes.h"
 #include "test_support.h"
@@ -15,9 +16,6 @@
 
 namespace illum {
 namespace {
-
-constexpr int kMaxLevels = 2;
-constexpr double kMaxMeanLevels = 0.5;
 
 class ExactFrames : public ::testing::TestWithParam<std::tuple<int, ShadingModel>> {};
 
@@ -31,8 +29,9 @@ TEST_P(ExactFrames, MatchTheCpuReference) {
 
   // The comparison must cover the picture, not a corner of it.
   EXPECT_GT(difference.pixels, std::size_t(test.width * test.height) / 5);
-  EXPECT_LE(difference.maxLevels, kMaxLevels);
-  EXPECT_LE(difference.meanLevels, kMaxMeanLevels);
+  const test::Tolerances& tolerance = test::tolerances();
+  EXPECT_LE(difference.maxLevels, tolerance.frameMaxLevels) << tolerance.profile << " profile";
+  EXPECT_LE(difference.meanLevels, tolerance.frameMeanLevels) << tolerance.profile << " profile";
   if (HasFailure()) {
     Image reference{test.width, test.height, {}};
     for (std::size_t i = 0; i < expected.color.size(); ++i)

@@ -191,8 +191,10 @@ std::vector<std::string> disagreements(const std::string& library) {
       const dvec4 expected = twin.cpp(seen);
       for (int k = 0; k < 4; ++k) {
         const double actual = pixels[std::size_t(4 * i + k)];
-        // fp32 against float64: relative 1e-4 (pow(x, 128) multiplies x's rounding by 128).
-        if (!(std::abs(actual - expected[k]) <= 1e-4 * std::max(1.0, std::abs(expected[k])))) {
+        // fp32 against float64 (pow(x, 128) multiplies x's rounding by 128): the profile's
+        // relative bound, 3e-5 on llvmpipe where 8.9e-6 is seen.
+        const double bound = test::tolerances().twinRelative;
+        if (!(std::abs(actual - expected[k]) <= bound * std::max(1.0, std::abs(expected[k])))) {
           std::ostringstream line;
           line << twin.name << " at input " << i << " (" << describe(seen) << "), component " << k
                << ": GLSL " << actual << ", C++ " << expected[k];

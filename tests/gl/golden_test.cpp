@@ -9,32 +9,11 @@
 
 #include <gtest/gtest.h>
 
-#include <fstream>
-
 namespace illum {
 
 bool gUpdateGoldens = false;  // set by --update-goldens, see gl_main.cpp
 
 namespace {
-
-struct Thresholds {
-  int maxLevels = -1;
-  double meanLevels = -1.0;
-};
-
-Thresholds readThresholds() {
-  Thresholds thresholds;
-  std::ifstream file(test::sourceDir() / "tests/golden/thresholds.txt");
-  for (std::string key; file >> key;) {
-    if (key == "max_levels")
-      file >> thresholds.maxLevels;
-    else if (key == "mean_levels")
-      file >> thresholds.meanLevels;
-    else
-      std::getline(file, key);  // a comment
-  }
-  return thresholds;
-}
 
 class Golden : public ::testing::TestWithParam<ShadingModel> {};
 
@@ -50,9 +29,8 @@ TEST_P(Golden, DefaultSceneMatchesItsGolden) {
   }
   if (test::glDescription().find("llvmpipe") == std::string::npos)
     GTEST_SKIP() << "the goldens are llvmpipe's; this is " << test::glDescription();
-  const Thresholds thresholds = readThresholds();
-  ASSERT_GE(thresholds.maxLevels, 0) << "tests/golden/thresholds.txt lacks max_levels";
-  ASSERT_GE(thresholds.meanLevels, 0.0) << "tests/golden/thresholds.txt lacks mean_levels";
+  const CompareThresholds limits = test::goldenThresholds();
+  ASSERT_TRUE(limits.max && limits.mean) << "tests/golden/thresholds.txt lacks a threshold";
   const auto golden = test::readPng(path);
   ASSERT_TRUE(golden) << path << " is missing or unreadable; scripts/update-goldens makes it";
   ASSERT_EQ(golden->width, frame.width);
@@ -60,9 +38,6 @@ TEST_P(Golden, DefaultSceneMatchesItsGolden) {
 
   // The figures of `illum compare` and `illum render --check` (tests/cli/batch_test.cpp runs
   // the same goldens through the command line).
-  CompareThresholds limits;
-  limits.max = thresholds.maxLevels;
-  limits.mean = thresholds.meanLevels;
   const ImageComparison comparison = compareImages(*golden, frame, 67.0);
   const std::vector<ThresholdFailure> failures = checkThresholds(comparison.figures, limits);
   if (!failures.empty()) {

@@ -51,6 +51,12 @@ gl::RenderTarget drawn(const Scene& scene, const Camera& camera, ShadingModel mo
 
 }  // namespace
 
+const Tolerances& tolerances() {
+  static const Tolerances llvmpipe{"llvmpipe", 1, 0.002, 3e-5};
+  static const Tolerances other{"other", 2, 0.5, 1e-4};
+  return glDescription().find("llvmpipe") != std::string::npos ? llvmpipe : other;
+}
+
 const std::string& glDescription() {
   return GlEnvironment::description_;
 }

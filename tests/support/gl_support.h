@@ -17,6 +17,19 @@ namespace illum::test {
 // GL_RENDERER and GL_VERSION of the context the tests run on, for failure messages.
 const std::string& glDescription();
 
+// How close the GL must come to the CPU reference. The "llvmpipe" profile is what the suite is
+// calibrated on (Mesa 22.3's llvmpipe, Debian 12), at a small factor of what it shows: exact
+// frames max 1 level and mean 8e-5 levels over interior pixels, the GLSL twins 8.9e-6
+// relative. A uniform bias of 0.1 level (about one pixel in ten a level off) fails it. Any
+// other renderer (another Mesa driver, a GPU) gets the looser "other" profile.
+struct Tolerances {
+  const char* profile;
+  int frameMaxLevels;
+  double frameMeanLevels;
+  double twinRelative;
+};
+const Tolerances& tolerances();
+
 Image renderRgba8(const Scene& scene, const Camera& camera, ShadingModel model, int width,
                   int height);
 // Unclamped floats, RGBA, row 0 at the top.

@@ -207,6 +207,21 @@ std::optional<Image> readPng(const std::filesystem::path& path) {
   return std::move(image.value());
 }
 
+CompareThresholds goldenThresholds() {
+  CompareThresholds thresholds;
+  std::ifstream file(sourceDir() / "tests/golden/thresholds.txt");
+  for (std::string key; file >> key;) {
+    double value = 0.0;
+    if (key == "max_levels" && file >> value)
+      thresholds.max = value;
+    else if (key == "mean_levels" && file >> value)
+      thresholds.mean = value;
+    else
+      std::getline(file, key);  // a comment
+  }
+  return thresholds;
+}
+
 std::size_t entryCount(const std::filesystem::path& folder) {
   std::error_code ec;
   if (!std::filesystem::is_directory(folder, ec)) return 0;

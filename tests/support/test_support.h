@@ -5,6 +5,7 @@
 // illum's own encoder.
 #pragma once
 
+#include "image/compare.h"
 #include "image/png.h"
 
 #include <filesystem>
@@ -50,6 +51,10 @@ int interruptIllumOnceWritten(const std::vector<std::string>& arguments,
                               const std::filesystem::path& folder, std::size_t entries, int signal);
 
 std::optional<Image> readPng(const std::filesystem::path& path);
+
+// tests/golden/thresholds.txt, the one place the project's golden thresholds live (max and
+// mean given; a key missing from the file stays unset).
+CompareThresholds goldenThresholds();
 
 // Number of entries in a folder; 0 when it does not exist.
 std::size_t entryCount(const std::filesystem::path& folder);

@@ -6,12 +6,14 @@
 #include "options.h"
 #include "render/golden_check.h"
 #include "render_options.h"
+#include "test_support.h"
 
 #include <gtest/gtest.h>
 
 #include <png.h>
 #include <zlib.h>
 
+#include <fstream>
 #include <map>
 #include <set>
 
@@ -93,12 +95,40 @@ TEST(Shards, PartitionEveryCountExactly) {
     }
 }
 
+// The planner over a real folder: every scene of the sorted list lands in exactly one shard,
+// the last one included.
+TEST(Shards, ThePlanOfEveryShardTogetherHoldsEveryScene) {
+  test::ScratchDir scratch;
+  std::set<std::string> all;
+  for (int i = 0; i < 7; ++i) {
+    const std::string name = "scene-" + std::to_string(i) + ".gltf";
+    std::ofstream(scratch / name) << "{}";
+    all.insert((scratch / name).string());
+  }
+  for (int count = 1; count <= 8; ++count) {
+    std::map<std::string, int> owner;
+    for (int index = 1; index <= count; ++index) {
+      RenderJob job;
+      job.scenes = {scratch.path()};
+      job.shard = Shard{index, count};
+      auto plan = planBatch(job);
+      ASSERT_TRUE(plan) << plan.error().line();
+      EXPECT_EQ(plan->totalScenes, all.size());
+      for (const BatchScene& scene : plan->scenes)
+        EXPECT_TRUE(owner.emplace(scene.path.string(), index).second)
+            << scene.path << " is in two shards of " << count;
+    }
+    for (const std::string& scene : all)
+      EXPECT_EQ(owner.count(scene), 1u) << scene << " is in no shard of " << count;
+  }
+}
+
 TEST(Goldens, StillsAreNamedByProgramAndOrbitsByFrame) {
   EXPECT_EQ(goldenName("", ShadingModel::Phong, 0, 1), "phong.png");
   EXPECT_EQ(goldenName("torus", ShadingModel::GouraudBlinn, 0, 1), "torus/gouraud-blinn.png");
   EXPECT_EQ(goldenName("torus", ShadingModel::Blinn, 3, 8), "torus/blinn-0003.png");
   const CompareThresholds defaults = defaultCheckThresholds();
-  EXPECT_EQ(defaults.max, 2.0);  // tests/golden/thresholds.txt
+  EXPECT_EQ(defaults.max, 2.0);  // golden_check.h
   EXPECT_EQ(defaults.mean, 0.01);
 }
 

@@ -51,12 +51,14 @@ TEST(Flip, MatchesTheReferenceToolOnEveryPair) {
     auto test = readPng(kData / row.test);
     ASSERT_TRUE(reference && test);
     const FlipResult result = computeFlip(*reference, *test, row.ppd);
-    // The issue asks for 1e-3 on the mean; this implementation is within 2e-6 of the tool.
-    EXPECT_NEAR(result.mean, row.mean, 2e-5);
-    EXPECT_NEAR(result.weightedMedian, row.weightedMedian, 1e-4);
-    EXPECT_NEAR(result.weightedFirstQuartile, row.weightedFirstQuartile, 1e-4);
-    EXPECT_NEAR(result.weightedThirdQuartile, row.weightedThirdQuartile, 1e-4);
-    EXPECT_NEAR(result.max, row.max, 1e-4);
+    // Tolerances at 2 to 3 times what this implementation shows against the tool over the 12
+    // pairs (mean 1.1e-6, quartiles 3.6e-5, max 1.4e-5): a filter constant 9% off moves the
+    // mean by 4.6e-5 and fails here.
+    EXPECT_NEAR(result.mean, row.mean, 3e-6);
+    EXPECT_NEAR(result.weightedMedian, row.weightedMedian, 5e-5);
+    EXPECT_NEAR(result.weightedFirstQuartile, row.weightedFirstQuartile, 5e-5);
+    EXPECT_NEAR(result.weightedThirdQuartile, row.weightedThirdQuartile, 8e-5);
+    EXPECT_NEAR(result.max, row.max, 3e-5);
     for (float error : result.errorMap) ASSERT_TRUE(error >= 0.0f && error <= 1.0f) << error;
   }
 }

@@ -140,6 +140,27 @@ TEST_F(GltfImport, InterleavedAttributesWithAByteStride) {
   EXPECT_TRUE(scene->warnings.empty());
 }
 
+// The bound of an interleaved accessor is in strides: 3 vertices of 28 bytes hold 3 elements,
+// not the 6 that 84 / 12 would allow (reading the 4th from 12 bytes past the view).
+TEST_F(GltfImport, AnInterleavedAccessorMustEndInsideItsViewCountedInStrides) {
+  GltfBuilder b;
+  std::vector<float> interleaved;
+  for (int v = 0; v < 3; ++v) {
+    interleaved.insert(interleaved.end(), kTriangle + 3 * v, kTriangle + 3 * v + 3);
+    interleaved.insert(interleaved.end(), {0.0f, 0.0f, 1.0f, 99.0f});
+  }
+  b.view(interleaved.data(), interleaved.size() * 4, 28);
+  const float more[] = {5, 5, 5, 5, 5, 5, 5};  // what an over-read would find next
+  b.view(more, sizeof more);
+  b.accessor(R"({"bufferView": 0, "componentType": 5126, "count": 4, "type": "VEC3"})");
+  b.primitive = R"({"attributes": {"POSITION": 0}})";
+  auto scene = load(b);
+  ASSERT_FALSE(scene) << "an accessor of 4 strided elements was read from a view of 3";
+  EXPECT_NE(scene.error().message.find("accessors[0]: 4 elements exceed bufferViews[0]"),
+            std::string::npos)
+      << scene.error().line();
+}
+
 TEST_F(GltfImport, SparseAccessorOverridesAndReplacesAZeroBase) {
   GltfBuilder b;
   const float base[] = {0, 0, 0, 5, 5, 5, 0, 1, 0};

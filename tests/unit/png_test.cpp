@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // illum's PNG encoder, read back by libpng: an independent decoder.
 #include "image/png.h"
+#include "core/atomic_file.h"
 #include "test_support.h"
 
 #include <gtest/gtest.h>
@@ -74,6 +75,30 @@ TEST(Png, ReplacesAnExistingFileWhole) {
   EXPECT_EQ(test::entryCount(scratch.path()), 1u);  // no temporary left behind
 }
 
+// A write that fails part-way (a full disk, simulated deterministically) must leave the old
+// file whole: illum writes a new file and links it into place, never into the old one.
+TEST(AtomicFile, AWriteThatFailsPartWayLeavesTheOldFileWhole) {
+  test::ScratchDir scratch;
+  const auto path = scratch / "frame.bin";
+  ASSERT_TRUE(writeFileAtomically(path, std::string("the old frame, whole")));
+  for (std::size_t after : {0u, 1u, 7u, 4095u}) {
+    failWritesAfterBytesForTesting(after);
+    const Status status = writeFileAtomically(path, std::string(10000, 'n'));
+    failWritesAfterBytesForTesting(std::nullopt);
+    ASSERT_FALSE(status) << "the injected failure after " << after << " bytes did not fail";
+    EXPECT_EQ(status.error().message, "No space left on device");
+    std::ifstream in(path, std::ios::binary);
+    EXPECT_EQ(std::string(std::istreambuf_iterator<char>(in), {}), "the old frame, whole")
+        << "after " << after << " bytes the old file was changed";
+    EXPECT_EQ(test::entryCount(scratch.path()), 1u) << "a temporary was left";
+  }
+  const auto fresh = scratch / "new.bin";
+  failWritesAfterBytesForTesting(3);
+  EXPECT_FALSE(writeFileAtomically(fresh, std::string("never half")));
+  failWritesAfterBytesForTesting(std::nullopt);
+  EXPECT_FALSE(std::filesystem::exists(fresh)) << "a half-written file got its name";
+}
+
 // readPng, illum's decoder, against the encoder and against libpng's writer.
 
 void writeBytes(const std::filesystem::path& path, const std::vector<std::uint8_t>& bytes) {
@@ -90,6 +115,36 @@ TEST(PngReader, ReadsWhatTheEncoderWrote) {
   EXPECT_EQ(decoded->width, 37);
   EXPECT_EQ(decoded->height, 21);
   EXPECT_EQ(decoded->rgba, image.rgba);
+}
+
+// The 16-bit path (render --format png16, another tool's 16-bit PNG): each sample scaled to
+// 8 bits, k * 257 to k exactly.
+TEST(PngReader, ScalesSixteenBitSamplesToEightBits) {
+  test::ScratchDir scratch;
+  png_image png{};
+  png.version = PNG_IMAGE_VERSION;
+  png.width = 5;
+  png.height = 1;
+  png.format = PNG_FORMAT_LINEAR_RGB;
+  std::vector<std::uint16_t> samples;
+  const std::vector<int> levels = {0, 1, 128, 200, 255};
+  for (int level : levels) samples.insert(samples.end(), 3, std::uint16_t(level * 257));
+  const std::string path = (scratch / "sixteen.png").string();
+  ASSERT_TRUE(png_image_write_to_file(&png, path.c_str(), 0, samples.data(), 0, nullptr));
+  const auto decoded = readPng(path);
+  ASSERT_TRUE(decoded) << "a 16-bit PNG: " << decoded.error().line();
+  ASSERT_EQ(decoded->rgba.size(), 20u);
+  for (std::size_t i = 0; i < levels.size(); ++i)
+    EXPECT_EQ(decoded->rgba[4 * i], levels[i]) << "pixel " << i;
+  // illum's own png16 frames read back the same way.
+  Image16 ours{2, 1, {0, 257 * 10, 65535, 65535, 257 * 128, 257 * 129, 0, 65535}};
+  std::ofstream(scratch / "ours.png", std::ios::binary) << [&] {
+    const auto bytes = encodePng16(ours, false);
+    return std::string(bytes.begin(), bytes.end());
+  }();
+  const auto back = readPng(scratch / "ours.png");
+  ASSERT_TRUE(back) << back.error().line();
+  EXPECT_EQ(back->rgba, (std::vector<std::uint8_t>{0, 10, 255, 255, 128, 129, 0, 255}));
 }
 
 TEST(PngReader, ExpandsGreyToOpaqueRgba) {
