@@ -95,6 +95,8 @@ set_tests_properties(bench_tests PROPERTIES RUN_SERIAL TRUE TIMEOUT 600)
 add_subdirectory(${PROJECT_SOURCE_DIR}/examples ${CMAKE_CURRENT_BINARY_DIR}/examples)
 add_executable(example_compare examples/example_compare.cpp)
 target_link_libraries(example_compare PRIVATE illum_image illum_warnings)
+add_executable(reference_frame examples/reference_frame.cpp)
+target_link_libraries(reference_frame PRIVATE illum_reference illum_image illum_warnings)
 set(ILLUM_EXAMPLE_ENVIRONMENT
   ILLUM_SOURCE_DIR=${PROJECT_SOURCE_DIR}
   ILLUM_EXECUTABLE=$<TARGET_FILE:illum>
@@ -102,6 +104,7 @@ set(ILLUM_EXAMPLE_ENVIRONMENT
   ILLUM_GL33_HOST=$<TARGET_FILE:gl33_host>
   ILLUM_VULKAN_HOST=$<TARGET_FILE:vulkan_host>
   ILLUM_EXAMPLE_COMPARE=$<TARGET_FILE:example_compare>
+  ILLUM_REFERENCE_FRAME=$<TARGET_FILE:reference_frame>
   ILLUM_SPIRV_VAL=${ILLUM_SPIRV_VAL}
   ILLUM_NODE=${ILLUM_NODE}
   ILLUM_EXAMPLE_OUTPUT=${PROJECT_BINARY_DIR}/test-output/examples)
@@ -117,14 +120,15 @@ foreach(host gl33 vulkan webgl2 three three-shader)
     endforeach()
   endforeach()
 endforeach()
-# The comparison can fail: a Blinn frame against illum's Phong frame of the same scene is over
-# the budget (the highlights differ), so this test passes only when example_compare says so.
+# The comparison can fail: a Blinn frame against the reference's Phong frame of the same scene
+# is over the budget (the highlights differ), so this test passes only when example_compare
+# says so.
 add_test(NAME example_compare_rejects_another_program
          COMMAND bash -c "set -e; w=$ILLUM_EXAMPLE_OUTPUT/reject; rm -rf $w; mkdir -p $w; \
 $ILLUM_WRITE_SCENE $w/scene.gltf 1; \
-$ILLUM_EXECUTABLE render $w/scene.gltf --model phong --size 320x240 --out $w/illum 2>/dev/null; \
+$ILLUM_REFERENCE_FRAME $w/scene.gltf phong 320x240 $w/reference.png; \
 $ILLUM_EXECUTABLE export-shaders --lights 1 --out $w/shaders >/dev/null; \
 $ILLUM_GL33_HOST $w/shaders blinn 1 $w/blinn.png; \
-! $ILLUM_EXAMPLE_COMPARE $w/illum/phong-0000.png $w/blinn.png 'blinn against phong'")
+! $ILLUM_EXAMPLE_COMPARE $w/reference.png $w/blinn.png 'blinn against phong'")
 set_tests_properties(example_compare_rejects_another_program PROPERTIES
                      ENVIRONMENT "${ILLUM_EXAMPLE_ENVIRONMENT}" LABELS examples)

@@ -1,12 +1,14 @@
 // SPDX-License-Identifier: MIT
 //
-// Compares an example host's frame with illum's frame of the same scene and camera:
-//   example_compare ILLUM.png HOST.png LABEL
-// over the interior pixels of the object: those whose 3x3 neighbourhood in illum's frame is
+// Compares an example host's frame with the CPU reference's frame of the same scene and camera:
+//   example_compare REFERENCE.png HOST.png LABEL
+// over the interior pixels of the object: those whose 3x3 neighbourhood in the reference is
 // all object (not the background colour of pixel (0, 0)); silhouette pixels depend on each
 // rasterizer's coverage rules and are left out. A pixel's difference is its largest over R, G
-// and B, in 8-bit levels. Prints one line of figures and exits with 1 beyond the budget of
-// illum's own exact-frame tests (max 2 levels, mean 0.5), 2 when a file cannot be read.
+// and B, in 8-bit levels. Prints one line of figures and exits with 1 beyond the "other"
+// profile of illum's exact-frame tests (max 2 levels, mean 0.5: the hosts run on lavapipe and
+// SwiftShader, not the llvmpipe the tight profile is calibrated on), 2 when a file cannot be
+// read.
 #include "image/png.h"
 
 #include <algorithm>
@@ -15,7 +17,7 @@
 
 int main(int argc, char** argv) {
   if (argc != 4) {
-    std::fprintf(stderr, "usage: example_compare ILLUM.png HOST.png LABEL\n");
+    std::fprintf(stderr, "usage: example_compare REFERENCE.png HOST.png LABEL\n");
     return 2;
   }
   auto reference = illum::readPng(argv[1]);
@@ -26,7 +28,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   if (reference->width != host->width || reference->height != host->height) {
-    std::fprintf(stderr, "example_compare: %s: %dx%d, illum's frame is %dx%d\n", argv[2],
+    std::fprintf(stderr, "example_compare: %s: %dx%d, the reference is %dx%d\n", argv[2],
                  host->width, host->height, reference->width, reference->height);
     return 1;
   }

@@ -1,11 +1,13 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: MIT
-# One example host against illum, as CTest runs it:
+# One example host against the CPU reference, as CTest runs it:
 #   run_example.sh HOST PROGRAM LIGHTS
 # HOST is gl33, vulkan, webgl2, three (RawShaderMaterial) or three-shader (ShaderMaterial).
-# It writes the scene (examples/common/write_scene), renders it with `illum render`, exports
-# the host's shaders with `illum export-shaders`, runs the host, and compares the two frames
-# with example_compare. The tools come from the environment CTest sets (tests/CMakeLists.txt).
+# It writes the scene (examples/common/write_scene), renders it with the CPU reference
+# (reference_frame: float64, independent of the exported GLSL, so a bug in the lighting
+# library shows), exports the host's shaders with `illum export-shaders`, runs the host, and
+# compares the two frames with example_compare. The tools come from the environment CTest sets
+# (tests/CMakeLists.txt).
 set -euo pipefail
 host=$1 program=$2 lights=$3
 work=$ILLUM_EXAMPLE_OUTPUT/$host-$program-$lights
@@ -21,8 +23,7 @@ case $host in
   three | three-shader) target=three srgb=(--srgb) ;;  # three expects sRGB: see the README
   *) echo "run_example.sh: unknown host $host" >&2; exit 2 ;;
 esac
-"$ILLUM_EXECUTABLE" render "$work/scene.gltf" --model "$program" --size 320x240 "${srgb[@]}" \
-  --out "$work/illum" 2>"$work/illum.log" || { cat "$work/illum.log" >&2; exit 1; }
+"$ILLUM_REFERENCE_FRAME" "$work/scene.gltf" "$program" 320x240 "$work/reference.png" "${srgb[@]}"
 "$ILLUM_EXECUTABLE" export-shaders --target "$target" --lights "$lights" --out "$work/shaders" \
   >/dev/null
 
@@ -58,4 +59,4 @@ case $host in
     timeout 150 "$ILLUM_NODE" "$ILLUM_SOURCE_DIR/tests/browser/render_page.mjs" --root "$www" \
       --page "examples/$page/index.html?$query" --out "$frame" --timeout 90 ;;
 esac
-"$ILLUM_EXAMPLE_COMPARE" "$work/illum/$program-0000.png" "$frame" "$host $program, $lights light(s)"
+"$ILLUM_EXAMPLE_COMPARE" "$work/reference.png" "$frame" "$host $program, $lights light(s)"
