@@ -7,10 +7,12 @@ find_program(ILLUM_NODE node REQUIRED)
 find_program(ILLUM_SPIRV_VAL spirv-val REQUIRED)  # SPIRV-Tools: the exported SPIR-V is valid
 include(GoogleTest)
 
+# stb_image decodes the frames tests check: a decoder that is not illum's (Debian's libstb-dev).
+find_library(ILLUM_STB_LIBRARY stb REQUIRED)
 add_library(illum_test_support STATIC support/test_support.cpp)
 target_include_directories(illum_test_support PUBLIC support)
 target_link_libraries(illum_test_support PUBLIC illum_core GTest::gtest PNG::PNG
-                      PRIVATE illum_warnings)
+                      PRIVATE ${ILLUM_STB_LIBRARY} illum_warnings)
 target_compile_definitions(illum_test_support PUBLIC
   ILLUM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   ILLUM_EXECUTABLE="$<TARGET_FILE:illum>"

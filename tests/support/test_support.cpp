@@ -2,6 +2,7 @@
 #include "test_support.h"
 
 #include <gtest/gtest.h>
+#include <stb/stb_image.h>
 
 #include <algorithm>
 #include <array>
@@ -199,12 +200,16 @@ int interruptIllumOnceWritten(const std::vector<std::string>& arguments,
 }
 
 std::optional<Image> readPng(const std::filesystem::path& path) {
-  // libpng's low-level reader through illum::readPng, not its simplified API: that one
-  // honours gAMA, as a viewer should, and would turn a linear frame (gAMA 1.0) into sRGB
-  // values instead of the stored numbers the tests compare.
-  auto image = illum::readPng(path);
-  if (!image) return std::nullopt;
-  return std::move(image.value());
+  // stb_image (Debian's libstb), not illum::readPng: the frames a test checks are decoded by
+  // code that is not under test. It returns the stored samples, ignoring gAMA and sRGB, as the
+  // tests want (libpng's simplified API would convert a linear frame to sRGB).
+  int width = 0, height = 0, channels = 0;
+  stbi_uc* pixels = stbi_load(path.c_str(), &width, &height, &channels, 4);
+  if (pixels == nullptr) return std::nullopt;
+  Image image{width, height,
+              std::vector<std::uint8_t>(pixels, pixels + std::size_t(width) * height * 4)};
+  stbi_image_free(pixels);
+  return image;
 }
 
 CompareThresholds goldenThresholds() {

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: MIT
 //
 // Helpers shared by the test tiers: paths configured by CMake (never found through "../"),
-// a scratch folder, a child process, and PNG decoding with libpng, which is independent of
-// illum's own encoder.
+// a scratch folder, a child process, and PNG decoding with stb_image, which is independent of
+// illum's own encoder and decoder.
 #pragma once
 
 #include "image/compare.h"
