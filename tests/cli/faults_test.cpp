@@ -87,7 +87,7 @@ TEST_P(Interrupt, StopsAtAFrameBoundaryWithOnlyWholeFrames) {
     ++frames;
   }
   EXPECT_GE(frames, 5u);
-  EXPECT_LT(frames, 20000u);
+  EXPECT_LT(frames, 5u * 5000u) << "not stopped: every frame of the five programs was written";
 }
 
 INSTANTIATE_TEST_SUITE_P(Signals, Interrupt, ::testing::Values(SIGINT, SIGTERM, SIGHUP),

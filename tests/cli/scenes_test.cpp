@@ -6,7 +6,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstdlib>
 #include <fstream>
+#include <map>
 
 namespace illum {
 namespace {
@@ -29,6 +32,30 @@ std::string testName(const std::string& file) {
 
 const std::filesystem::path kCorpus = test::sourceDir() / "tests/data/corpus";
 
+// A frame in which the scene is seen: at least 1% of the pixels away from the background
+// (illum's default, linear 0.08, 0.08, 0.1: bytes 20, 20, 26) by more than 2 levels, and none
+// magenta-NaN or black-Inf in every channel.
+// With nothing to draw, every pixel is the background instead.
+void expectSomethingDrawn(const std::filesystem::path& frame, bool nothingToDraw = false) {
+  const auto image = test::readPng(frame);
+  ASSERT_TRUE(image) << frame << " is missing or unreadable";
+  const std::uint8_t background[3] = {20, 20, 26};
+  std::size_t drawn = 0;
+  const std::size_t pixels = std::size_t(image->width) * image->height;
+  for (std::size_t i = 0; i < pixels; ++i) {
+    int difference = 0;
+    for (int c = 0; c < 3; ++c)
+      difference = std::max(difference, std::abs(int(image->rgba[4 * i + c]) - background[c]));
+    drawn += difference > 2 ? 1 : 0;
+  }
+  if (nothingToDraw) {
+    EXPECT_EQ(drawn, 0u) << frame << ": a scene without triangles drew something";
+    return;
+  }
+  EXPECT_GT(drawn, pixels / 100) << frame << ": only " << drawn << " of " << pixels
+                                 << " pixels show the scene";
+}
+
 class ValidCorpus : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(ValidCorpus, LoadsAndRendersWithEveryProgram) {
@@ -37,6 +64,9 @@ TEST_P(ValidCorpus, LoadsAndRendersWithEveryProgram) {
                                       "64x48", "--out", out.path().string()});
   EXPECT_EQ(result.exitCode, 0) << result.output;
   EXPECT_EQ(test::entryCount(out.path()), kPrograms.size()) << result.output;
+  expectSomethingDrawn(
+      out / "phong-0000.png",
+      result.output.find("the scene has no triangles to draw") != std::string::npos);
 }
 
 INSTANTIATE_TEST_SUITE_P(Corpus, ValidCorpus,
@@ -45,22 +75,34 @@ INSTANTIATE_TEST_SUITE_P(Corpus, ValidCorpus,
 
 class InvalidCorpus : public ::testing::TestWithParam<std::string> {};
 
-TEST_P(InvalidCorpus, IsRefusedWithAMessageOrRenders) {
+// invalid-expected.tsv: each file's outcome, "renders" or its error line.
+std::map<std::string, std::string> invalidOutcomes() {
+  std::map<std::string, std::string> outcomes;
+  std::ifstream in(kCorpus / "invalid-expected.tsv");
+  for (std::string line; std::getline(in, line);)
+    if (const auto tab = line.find('\t'); line[0] != '#' && tab != std::string::npos)
+      outcomes[line.substr(0, tab)] = line.substr(tab + 1);
+  return outcomes;
+}
+
+TEST_P(InvalidCorpus, GivesItsExpectedOutcome) {
   test::ScratchDir out;
   const auto path = kCorpus / "invalid" / GetParam();
+  const auto outcomes = invalidOutcomes();
+  const auto expected = outcomes.find(GetParam());
+  ASSERT_NE(expected, outcomes.end()) << GetParam() << " has no row in invalid-expected.tsv";
   const auto result = test::runIllum({"render", path.string(), "--model", "phong", "--size",
                                       "32x32", "--out", out.path().string()},
                                      "timeout 30");
-  ASSERT_TRUE(result.exitCode == 0 || result.exitCode == 2)
-      << "exit " << result.exitCode << " (a crash or hang is never acceptable):\n"
-      << result.output;
-  if (result.exitCode == 2) {
-    EXPECT_EQ(result.output.rfind("illum: error: " + path.string() + ": ", 0), 0u) << result.output;
-    EXPECT_EQ(std::count(result.output.begin(), result.output.end(), '\n'), 1) << result.output;
-    EXPECT_EQ(test::entryCount(out.path()), 0u);
-  } else {
-    EXPECT_EQ(test::entryCount(out.path()), 1u);
+  if (expected->second == "renders") {
+    EXPECT_EQ(result.exitCode, 0) << result.output;
+    EXPECT_TRUE(test::readPng(out / "phong-0000.png")) << result.output;
+    return;
   }
+  EXPECT_EQ(result.exitCode, 2) << result.output;
+  const std::string line = "illum: error: " + path.string() + ": " + expected->second + "\n";
+  EXPECT_NE(result.output.find(line), std::string::npos) << result.output;
+  EXPECT_EQ(test::entryCount(out.path()), 0u) << "a refused scene wrote something";
 }
 
 INSTANTIATE_TEST_SUITE_P(Corpus, InvalidCorpus,
@@ -77,13 +119,24 @@ TEST_P(LectureAsset, RendersWithEveryProgramAndNoWarning) {
   EXPECT_EQ(result.exitCode, 0) << result.output;
   EXPECT_EQ(result.output.find("warning"), std::string::npos) << result.output;
   EXPECT_EQ(test::entryCount(out.path()), kPrograms.size());
+  for (ShadingModel model : kAllShadingModels)
+    expectSomethingDrawn(out / (std::string(nameOf(model)) + "-0000.png"));
 }
 
 INSTANTIATE_TEST_SUITE_P(Assets, LectureAsset,
                          ::testing::ValuesIn(filesIn(test::sourceDir() / "assets", ".gltf")),
                          [](const auto& testInfo) { return testName(testInfo.param); });
 
+// The pinned validator must be installed: without it node fails with exit 1, which would pass
+// CatchesABrokenFile for the wrong reason.
+void requireValidator() {
+  const auto package = test::sourceDir() / "tests/validator/node_modules/gltf-validator";
+  ASSERT_TRUE(std::filesystem::is_directory(package))
+      << package << " is missing: run scripts/setup --tests (npm ci in tests/validator)";
+}
+
 TEST(GltfValidator, AcceptsEverythingIllumWrites) {
+  requireValidator();
   test::ScratchDir out;
   const auto made = test::runIllum({"make-assets", "--out", out.path().string()});
   ASSERT_EQ(made.exitCode, 0) << made.output;
@@ -104,6 +157,7 @@ TEST(GltfValidator, AcceptsEverythingIllumWrites) {
 
 TEST(GltfValidator, CatchesABrokenFile) {
   // The check above must be able to fail: a file with an accessor past its buffer.
+  requireValidator();
   test::ScratchDir out;
   std::ofstream(out / "bad.gltf") << R"({"asset": {"version": "2.0"},
     "buffers": [{"byteLength": 4, "uri": "data:application/octet-stream;base64,AAAAAA=="}],
@@ -113,6 +167,8 @@ TEST(GltfValidator, CatchesABrokenFile) {
       ILLUM_NODE " '" + (test::sourceDir() / "tests/validator/validate.mjs").string() + "' '" +
       (out / "bad.gltf").string() + "'");
   EXPECT_EQ(result.exitCode, 1) << result.output;
+  EXPECT_NE(result.output.find("bad.gltf: "), std::string::npos) << result.output;
+  EXPECT_EQ(result.output.find(": 0 errors"), std::string::npos) << "the validator found nothing";
 }
 
 }  // namespace

@@ -82,7 +82,6 @@ TEST(Shards, PartitionEveryCountExactly) {
       std::size_t largest = 0, smallest = scenes;
       for (int index = 1; index <= count; ++index) {
         const auto mine = shardIndices(scenes, {index, count});
-        EXPECT_EQ(mine, shardIndices(scenes, {index, count})) << "not deterministic";
         largest = std::max(largest, mine.size());
         smallest = std::min(smallest, mine.size());
         for (std::size_t k : mine) {

@@ -8,11 +8,13 @@
 #include "scene/gltf_guard.h"
 #include "scene/gltf_loader.h"
 #include "test_support.h"
+#include "viewer/actions.h"
 
 #include <gtest/gtest.h>
 
 #include <sys/stat.h>
 
+#include <cctype>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -33,37 +35,89 @@ Expected<Scene> loadRegression(const std::string& name) {
   return parseGltfScene(fileBytes(kRegressions / name), kRegressions, "input");
 }
 
-// expected.tsv: each regression file and what loading it must give, "loads" or the error
-// message after "input: ".
-std::map<std::string, std::string> expectedOutcomes() {
+// expected.tsv (in a folder of regressions): each file and its outcome; for scenes "loads" or
+// the error message after "input: ", for --actions scripts "parses" or "refused".
+std::map<std::string, std::string> expectedOutcomes(const std::filesystem::path& folder) {
   std::map<std::string, std::string> outcomes;
-  std::ifstream in(kRegressions / "expected.tsv");
+  std::ifstream in(folder / "expected.tsv");
   for (std::string line; std::getline(in, line);)
     if (const auto tab = line.find('\t'); tab != std::string::npos)
       outcomes[line.substr(0, tab)] = line.substr(tab + 1);
   return outcomes;
 }
 
-TEST(FuzzRegressions, EveryInputThatEverCrashedGivesItsExpectedOutcome) {
-  const auto outcomes = expectedOutcomes();
-  std::size_t files = 0;
-  for (const auto& entry : std::filesystem::directory_iterator(kRegressions)) {
-    const std::string name = entry.path().filename().string();
-    if (name == "README.md" || name == "expected.tsv") continue;
-    ++files;
-    const auto expected = outcomes.find(name);
-    ASSERT_NE(expected, outcomes.end()) << name << " has no row in expected.tsv";
-    auto scene = loadRegression(name);
-    if (expected->second == "loads") {
-      EXPECT_TRUE(scene) << name << ": " << scene.error().line();
-    } else {
-      ASSERT_FALSE(scene) << name << " loaded; expected: " << expected->second;
-      EXPECT_EQ(exitCodeFor(scene.error().kind), 2) << name;
-      EXPECT_EQ(scene.error().line(), "illum: error: input: " + expected->second) << name;
-    }
-  }
-  EXPECT_EQ(files, outcomes.size()) << "expected.tsv names files that are not there";
+std::vector<std::string> namesOf(const std::map<std::string, std::string>& outcomes) {
+  std::vector<std::string> names;
+  for (const auto& [name, outcome] : outcomes) names.push_back(name);
+  return names;
 }
+
+// Every file of a folder has its row, and every row its file.
+void expectRowsMatchFiles(const std::filesystem::path& folder) {
+  const auto outcomes = expectedOutcomes(folder);
+  std::size_t files = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(folder)) {
+    const std::string name = entry.path().filename().string();
+    if (name == "README.md" || name == "expected.tsv" || entry.is_directory()) continue;
+    ++files;
+    EXPECT_EQ(outcomes.count(name), 1u) << name << " has no row in expected.tsv";
+  }
+  EXPECT_EQ(files, outcomes.size()) << folder << "/expected.tsv names files that are not there";
+}
+
+TEST(FuzzRegressions, EveryFileHasItsExpectedOutcome) {
+  expectRowsMatchFiles(kRegressions);
+  expectRowsMatchFiles(kRegressions / "actions");
+}
+
+// One CTest entry per input that ever crashed a fuzz target, in both builds.
+class SceneRegression : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(SceneRegression, GivesItsExpectedOutcome) {
+  const std::string& name = GetParam();
+  const std::string expected = expectedOutcomes(kRegressions).at(name);
+  auto scene = loadRegression(name);
+  if (expected == "loads") {
+    EXPECT_TRUE(scene) << name << ": " << scene.error().line();
+  } else {
+    ASSERT_FALSE(scene) << name << " loaded; expected: " << expected;
+    EXPECT_EQ(exitCodeFor(scene.error().kind), 2) << name;
+    EXPECT_EQ(scene.error().line(), "illum: error: input: " + expected) << name;
+  }
+}
+
+std::string testName(const ::testing::TestParamInfo<std::string>& info) {
+  std::string name = info.param;
+  for (char& c : name)
+    if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+  return name;
+}
+
+INSTANTIATE_TEST_SUITE_P(FuzzRegressions, SceneRegression,
+                         ::testing::ValuesIn(namesOf(expectedOutcomes(kRegressions))), testName);
+
+class ActionsRegression : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(ActionsRegression, ParsesOrGivesOneBoundedPrintableLine) {
+  const std::string& name = GetParam();
+  const std::string expected = expectedOutcomes(kRegressions / "actions").at(name);
+  auto parsed = parseActions(fileBytes(kRegressions / "actions" / name));
+  if (expected == "parses") {
+    EXPECT_TRUE(parsed) << name << ": " << parsed.error().line();
+    return;
+  }
+  ASSERT_FALSE(parsed) << name << " parsed; expected a refusal";
+  const std::string line = parsed.error().line();
+  EXPECT_EQ(parsed.error().kind, ErrorKind::BadOption);
+  EXPECT_EQ(line.rfind("illum: error: --actions: action ", 0), 0u) << line;
+  EXPECT_LE(line.size(), 600u);
+  EXPECT_EQ(line.find('\n'), std::string::npos);
+  for (char c : line) EXPECT_FALSE(static_cast<unsigned char>(c) < 0x20) << "a control byte";
+}
+
+INSTANTIATE_TEST_SUITE_P(FuzzRegressions, ActionsRegression,
+                         ::testing::ValuesIn(namesOf(expectedOutcomes(kRegressions / "actions"))),
+                         testName);
 
 TEST(HostileScenes, ATenThousandLevelHierarchyIsWalkedWithoutRecursion) {
   auto scene = loadRegression("deep-node-hierarchy.gltf");

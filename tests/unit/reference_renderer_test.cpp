@@ -90,9 +90,31 @@ TEST(ReferenceRenderer, GouraudIsTheInterpolatedVertexLighting) {
       glm::inverse(glm::lookAt(glm::dvec3(0, 2, 0), glm::dvec3(0.0), glm::dvec3(0, 0, -1)));
   const auto gouraud = reference::render(scene, camera, ShadingModel::Gouraud, 33, 33);
   const auto phong = reference::render(scene, camera, ShadingModel::Phong, 33, 33);
-  const std::size_t centre = gouraud.index(16, 16);
-  EXPECT_LT(gouraud.color[centre].g, 0.5);
-  EXPECT_GT(phong.color[centre].g, 2.0);  // the normalized peak, unclamped
+  // By hand: the model at a corner (1, 0, 1) and at the centre, in view space. The four
+  // corners see light and eye alike, so the interpolated lighting is the corner's everywhere.
+  const glm::dmat4 view = viewFromWorld(camera);
+  const std::vector<lighting::PointLight> lights = {
+      {glm::dvec3(view * glm::dvec4(0, 1, 0, 1)), glm::dvec3(1.0)}};
+  const glm::dvec3 normalView = glm::normalize(glm::dmat3(view) * glm::dvec3(0, 1, 0));
+  const auto lit = [&](glm::dvec3 world) {
+    const glm::dvec3 positionView(view * glm::dvec4(world, 1.0));
+    return lighting::illuminate(scene.materials[0].constants, scene.ambient, lights, normalView,
+                                lighting::viewDirection(positionView), positionView,
+                                lighting::Lobe::Phong);
+  };
+  const glm::dvec3 corner = lit({1, 0, 1}), centre = lit({0, 0, 0});
+  int onQuad = 0;
+  for (int y = 0; y < 33; ++y)
+    for (int x = 0; x < 33; ++x) {
+      const std::size_t i = gouraud.index(x, y);
+      if (gouraud.draw[i] != 0) continue;
+      ++onQuad;
+      for (int c = 0; c < 3; ++c)
+        ASSERT_NEAR(gouraud.color[i][c], corner[c], 1e-9) << "pixel " << x << "," << y;
+    }
+  EXPECT_GT(onQuad, 33 * 33 / 4);
+  for (int c = 0; c < 3; ++c) EXPECT_NEAR(phong.color[gouraud.index(16, 16)][c], centre[c], 1e-3);
+  EXPECT_GT(centre.g, 4.0 * corner.g) << "the highlight Gouraud loses";
 }
 
 TEST(ReferenceRenderer, InteriorExcludesEdgesAndBorders) {
