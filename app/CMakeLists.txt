@@ -2,7 +2,7 @@
 # Argument parsing is a library of its own so the tests can check it without a process.
 add_library(illum_cli STATIC options.cpp render_options.cpp command_usage.cpp)
 target_include_directories(illum_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(illum_cli PUBLIC illum_core PRIVATE illum_warnings)
+target_link_libraries(illum_cli PUBLIC illum_all PRIVATE illum_warnings)
 
 add_executable(illum main.cpp)
 target_link_libraries(illum PRIVATE illum_cli illum_warnings)

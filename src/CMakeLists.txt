@@ -3,14 +3,14 @@
 # lower layer that calls into a higher one does not link (and tests/unit/layers_test.cpp
 # checks the include graph against the same table). Only gl and the layers above know GL.
 
-add_library(illum_base STATIC
+add_library(illum_core STATIC
   core/error.cpp
   core/atomic_file.cpp
   core/file_read.cpp
   core/output_plan.cpp
   core/process_stats.cpp)
-target_include_directories(illum_base PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(illum_base PRIVATE illum_warnings)
+target_include_directories(illum_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(illum_core PRIVATE illum_warnings)
 
 # Images without GL: PNG encoding (libdeflate) and decoding (libpng), FLIP and `illum compare`,
 # so that a comparison never needs a context.
@@ -23,7 +23,7 @@ add_library(illum_image STATIC
   image/compare.cpp
   image/compare_report.cpp
   image/exr.cpp)
-target_link_libraries(illum_image PUBLIC illum_base
+target_link_libraries(illum_image PUBLIC illum_core
                       PRIVATE PNG::PNG PkgConfig::LIBDEFLATE Threads::Threads illum_warnings)
 if(OpenEXR_FOUND)
   # Public: the tests read EXR back with OpenEXR's reader and skip without it.
@@ -36,7 +36,7 @@ target_compile_options(illum_image PRIVATE $<$<CONFIG:Release>:-O3>)
 add_library(illum_lighting STATIC
   lighting/lighting.cpp
   lighting/shading_model.cpp)
-target_link_libraries(illum_lighting PUBLIC illum_base glm::glm PRIVATE illum_warnings)
+target_link_libraries(illum_lighting PUBLIC illum_core glm::glm PRIVATE illum_warnings)
 
 add_library(illum_scene STATIC
   scene/scene.cpp
@@ -93,7 +93,7 @@ add_library(illum_gl STATIC
   headless/egl_device.cpp
   headless/egl_surfaceless.cpp
   headless/osmesa.cpp)
-target_link_libraries(illum_gl PUBLIC illum_base PRIVATE PkgConfig::EGL illum_warnings)
+target_link_libraries(illum_gl PUBLIC illum_core PRIVATE PkgConfig::EGL illum_warnings)
 if(OSMESA_FOUND)
   target_compile_definitions(illum_gl PRIVATE ILLUM_HAVE_OSMESA)
   target_link_libraries(illum_gl PRIVATE PkgConfig::OSMESA)
@@ -155,9 +155,9 @@ target_link_libraries(illum_viewer PUBLIC illum_choice illum_reference
                       PRIVATE PkgConfig::GLFW illum_imgui_backends illum_warnings)
 
 # Everything, for the executable and the tests.
-add_library(illum_core INTERFACE)
-target_link_libraries(illum_core INTERFACE illum_batch illum_bench illum_viewer)
-target_compile_definitions(illum_base PUBLIC ILLUM_VERSION="${PROJECT_VERSION}")
+add_library(illum_all INTERFACE)
+target_link_libraries(illum_all INTERFACE illum_batch illum_bench illum_viewer)
+target_compile_definitions(illum_core PUBLIC ILLUM_VERSION="${PROJECT_VERSION}")
 # `export-shaders --target vulkan` compiles SPIR-V with Khronos' glslang library (Debian's
 # glslang-dev, static); without it that target reports that it is missing.
 find_package(glslang CONFIG QUIET)

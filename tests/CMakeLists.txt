@@ -11,8 +11,8 @@ include(GoogleTest)
 find_library(ILLUM_STB_LIBRARY stb REQUIRED)
 add_library(illum_test_support STATIC support/test_support.cpp)
 target_include_directories(illum_test_support PUBLIC support)
-target_link_libraries(illum_test_support PUBLIC illum_core GTest::gtest PNG::PNG
-                      PRIVATE ${ILLUM_STB_LIBRARY} illum_warnings)
+target_link_libraries(illum_test_support PUBLIC illum_all GTest::gtest PNG::PNG
+                      ${ILLUM_STB_LIBRARY} PRIVATE illum_warnings)
 target_compile_definitions(illum_test_support PUBLIC
   ILLUM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   ILLUM_EXECUTABLE="$<TARGET_FILE:illum>"

@@ -9,7 +9,8 @@
 
 namespace illum {
 
-// Every failure illum reports. Tests assert the kind, not the wording.
+// Every failure illum reports. Tests assert the kind, and the exact line where the line is what
+// the user is promised (docs/bad-input.md lists them).
 enum class ErrorKind {
   BadOption,     // a command-line option or its value
   FileNotFound,  // an input file that does not exist

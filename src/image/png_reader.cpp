@@ -28,9 +28,9 @@ struct ReadState {
 void onError(png_structp png, png_const_charp message) {
   auto* state = static_cast<ReadState*>(png_get_error_ptr(png));
   std::snprintf(state->message, sizeof state->message, "%s", message);
-  // libpng's own allocation failures: "Out of memory", "Insufficient memory", ...
-  const std::string text = message;
-  state->outOfMemory |= text.find("memory") != std::string::npos;
+  // libpng's own allocation failures: "Out of memory", "Insufficient memory", ... (no object
+  // with a destructor here: the longjmp below would skip it)
+  state->outOfMemory |= std::strstr(message, "memory") != nullptr;
   png_longjmp(png, 1);
 }
 

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 #include <png.h>
+#include <stb/stb_image.h>
 
 #include <algorithm>
 #include <cmath>
@@ -21,11 +22,6 @@ namespace fs = std::filesystem;
 const fs::path kAssets = test::sourceDir() / "assets";
 const std::vector<std::string> kSceneStems = {"coarse-sphere", "coloured-lights", "fine-sphere",
                                               "grazing-floor", "sharp-vs-rough",  "torus"};
-
-std::string bytesOf(const fs::path& path) {
-  std::ifstream file(path, std::ios::binary);
-  return {std::istreambuf_iterator<char>(file), {}};
-}
 
 // A folder with copies of the lecture scenes (and whatever else a test adds).
 void copyScenes(const fs::path& folder, const std::vector<std::string>& stems = kSceneStems) {
@@ -90,7 +86,8 @@ TEST(Batch, NothingLeaksFromOneSceneToTheNext) {
     ASSERT_EQ(result.exitCode, 0) << result.output;
     for (const char* model : {"gouraud", "phong", "blinn", "gouraud-blinn"}) {
       const std::string name = std::string(model) + "-0000.png";
-      EXPECT_EQ(bytesOf(batch / (stem + "/" + name)), bytesOf(alone / (stem + "/" + name)))
+      EXPECT_EQ(test::fileBytes(batch / (stem + "/" + name)),
+                test::fileBytes(alone / (stem + "/" + name)))
           << stem << " " << name << " differs in the batch";
     }
   }
@@ -232,7 +229,7 @@ TEST(Check, UpdateThenCheckPassesAndAChangedFrameFails) {
                              out.path().string(), "--junit", (junit / "a.xml").string()}));
   EXPECT_EQ(pass.exitCode, 0) << pass.output;
   EXPECT_FALSE(fs::exists(out / "check-report.json"));
-  EXPECT_NE(bytesOf(junit / "a.xml").find("failures=\"0\""), std::string::npos);
+  EXPECT_NE(test::fileBytes(junit / "a.xml").find("failures=\"0\""), std::string::npos);
 
   // Paint one golden's top-left quarter white: that frame alone fails.
   auto golden = test::readPng(goldens / "torus/phong.png");
@@ -249,10 +246,10 @@ TEST(Check, UpdateThenCheckPassesAndAChangedFrameFails) {
   EXPECT_TRUE(test::readPng(out / "torus/phong-0000.diff.png"));
   EXPECT_TRUE(test::readPng(out / "torus/phong-0000.flip.png"));
   EXPECT_FALSE(fs::exists(out / "coarse-sphere/phong-0000.diff.png"));  // it passed
-  const std::string report = bytesOf(out / "check-report.json");
+  const std::string report = test::fileBytes(out / "check-report.json");
   EXPECT_NE(report.find("\"passed\": false"), std::string::npos) << report;
   EXPECT_NE(report.find("torus/phong-0000.png"), std::string::npos);
-  const std::string xml = bytesOf(junit / "b.xml");
+  const std::string xml = test::fileBytes(junit / "b.xml");
   EXPECT_NE(xml.find("failures=\"1\""), std::string::npos) << xml;
   EXPECT_NE(xml.find("<failure"), std::string::npos);
 
@@ -334,7 +331,7 @@ TEST(Formats, Png16AndExrCarryTheFrameWithoutEightBitRounding) {
   ASSERT_EQ(width, 96);
   ASSERT_EQ(height, 64);
   // IHDR says 16 bits.
-  EXPECT_EQ(bytesOf(png16 / "blinn-0000.png")[24], 16);
+  EXPECT_EQ(test::fileBytes(png16 / "blinn-0000.png")[24], 16);
 #ifndef ILLUM_HAVE_OPENEXR
   GTEST_SKIP() << "built without OpenEXR";
 #else
@@ -357,6 +354,27 @@ TEST(Formats, Png16AndExrCarryTheFrameWithoutEightBitRounding) {
   EXPECT_LE(worstEight, 1);
   EXPECT_EQ(worstSixteen, 0);
   EXPECT_GT(fractional, 1000) << "the 16-bit frame looks like an 8-bit one widened";
+
+  // --srgb: the same values through the sRGB formula of docs/model.md (13), written out here,
+  // against the stored samples (stb_image reads them raw; libpng's simplified reader would
+  // decode with its own 2.2 approximation of sRGB).
+  test::ScratchDir srgb16;
+  const auto encoded = test::runIllum({"render", "--size", "96x64", "--model", "blinn", "--format",
+                                       "png16", "--srgb", "--out", srgb16.path().string()});
+  ASSERT_EQ(encoded.exitCode, 0) << encoded.output;
+  int channels = 0;
+  stbi_us* stored =
+      stbi_load_16((srgb16 / "blinn-0000.png").c_str(), &width, &height, &channels, 4);
+  ASSERT_NE(stored, nullptr);
+  int worstSrgb = 0;
+  for (std::size_t i = 0; i < floats->rgba.size(); ++i) {
+    if (i % 4 == 3) continue;
+    const double x = std::clamp(double(floats->rgba[i]), 0.0, 1.0);
+    const double formula = x <= 0.0031308 ? 12.92 * x : 1.055 * std::pow(x, 1.0 / 2.4) - 0.055;
+    worstSrgb = std::max(worstSrgb, std::abs(int(std::lround(65535.0 * formula)) - stored[i]));
+  }
+  stbi_image_free(stored);
+  EXPECT_LE(worstSrgb, 1) << "the sRGB encoding is not docs/model.md (13), in 1/65535 units";
 #endif
 }
 

@@ -15,13 +15,6 @@ namespace fs = std::filesystem;
 
 const fs::path kFrames = test::sourceDir() / "tests" / "data" / "flip";
 
-std::string readText(const fs::path& path) {
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
 std::size_t count(const std::string& text, const std::string& part) {
   std::size_t found = 0;
   for (auto at = text.find(part); at != std::string::npos; at = text.find(part, at + 1)) ++found;
@@ -82,7 +75,7 @@ TEST(CompareCli, FoldersAreMatchedByNameAndReported) {
   // Name order: gouraud before phong.
   EXPECT_LT(result.output.find("gouraud.png: max"), result.output.find("phong.png: max"));
 
-  const std::string json = readText(report);
+  const std::string json = test::fileBytes(report);
   EXPECT_NE(json.find("\"passed\": false"), std::string::npos) << json;
   EXPECT_NE(json.find("\"ppd\": 67"), std::string::npos);
   EXPECT_NE(json.find("\"name\": \"gouraud.png\""), std::string::npos);
@@ -92,7 +85,7 @@ TEST(CompareCli, FoldersAreMatchedByNameAndReported) {
   EXPECT_EQ(count(json, "\"failures\": []"), 1u);  // phong.png's
   EXPECT_EQ(count(json, "{"), count(json, "}"));
 
-  const std::string xml = readText(junit);
+  const std::string xml = test::fileBytes(junit);
   EXPECT_EQ(xml.rfind("<?xml version=\"1.0\" encoding=\"UTF-8\"?>", 0), 0u);
   EXPECT_EQ(count(xml, "<testsuites "), 1u);
   EXPECT_EQ(count(xml, "</testsuites>"), 1u);
@@ -132,7 +125,7 @@ TEST(CompareCli, AFrameOnOneSideIsBadInputUnlessAllowed) {
   EXPECT_EQ(allowed.exitCode, 0) << allowed.output;
   EXPECT_NE(allowed.output.find("warning: blinn.png: only in the test folder, skipped"),
             std::string::npos);
-  EXPECT_NE(readText(junit).find("<skipped message=\"only in the test folder\"/>"),
+  EXPECT_NE(test::fileBytes(junit).find("<skipped message=\"only in the test folder\"/>"),
             std::string::npos);
 }
 

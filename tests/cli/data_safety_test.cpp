@@ -21,11 +21,6 @@ namespace fs = std::filesystem;
 
 const fs::path kScene = test::sourceDir() / "assets" / "coarse-sphere.gltf";
 
-std::string bytesOf(const fs::path& path) {
-  std::ifstream file(path, std::ios::binary);
-  return {std::istreambuf_iterator<char>(file), {}};
-}
-
 bool contains(const std::string& text, const std::string& part) {
   return text.find(part) != std::string::npos;
 }
@@ -95,7 +90,7 @@ TEST(DataSafety, ALinkToAnInputIsTheInput) {
        (scratch / "o").string(), "--junit", (scratch / "hard.xml").string()}));
   EXPECT_EQ(junit.exitCode, 2) << junit.output;
   EXPECT_TRUE(contains(junit.output, "(a hard link of it)")) << junit.output;
-  EXPECT_EQ(bytesOf(scratch / "scene.gltf"), bytesOf(kScene));
+  EXPECT_EQ(test::fileBytes(scratch / "scene.gltf"), test::fileBytes(kScene));
 }
 
 TEST(DataSafety, CompareNeverWritesOverAFrameItCompares) {
@@ -166,19 +161,20 @@ TEST(DataSafety, APerSceneFolderThatLinksOutOfOutIsRefused) {
 
 // coarse-sphere.gltf with its buffer moved out to `uri` beside it.
 void sceneWithExternalBuffer(const fs::path& scene, const std::string& uri) {
-  std::string text = bytesOf(kScene);
+  std::string text = test::fileBytes(kScene);
   const auto start = text.find("data:application/octet-stream;base64,");
   ASSERT_NE(start, std::string::npos);
   const auto end = text.find('"', start);
   const std::string base64 = text.substr(start + 37, end - start - 37);
   std::string bytes;
-  int bits = 0, value = 0;
+  int bits = 0;
+  unsigned value = 0;
   for (char c : base64) {
     const auto at =
         std::string("ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/").find(c);
     if (at == std::string::npos) continue;
-    value = value << 6 | int(at);
-    if ((bits += 6) >= 8) bytes += char((value >> (bits -= 8)) & 0xff);
+    value = (value << 6 | unsigned(at)) & 0xffffu;  // never more than 14 bits are pending
+    if ((bits += 6) >= 8) bytes += char((value >> (bits -= 8)) & 0xffu);
   }
   fs::create_directories((scene.parent_path() / uri).parent_path());
   std::ofstream(scene.parent_path() / uri, std::ios::binary) << bytes;
@@ -190,24 +186,25 @@ TEST(DataSafety, AScenesBuffersAreInputsKnownBeforeAnythingIsWritten) {
   const fs::path goldens = makeGoldens(scratch);
   const fs::path scene = scratch / "b.gltf";
   sceneWithExternalBuffer(scene, "buf.bin");
-  const std::string buffer = bytesOf(scratch / "buf.bin");
+  const std::string buffer = test::fileBytes(scratch / "buf.bin");
   const auto junit =
       run(tinyRender({scene.string(), "--frames", "2", "--check", goldens.string(), "--out",
                       (scratch / "o").string(), "--junit", (scratch / "buf.bin").string()}));
   EXPECT_EQ(junit.exitCode, 2) << junit.output;
   EXPECT_TRUE(contains(junit.output, "is a file of the scene")) << junit.output;
-  EXPECT_EQ(bytesOf(scratch / "buf.bin"), buffer) << "the JUnit file was written over a buffer";
+  EXPECT_EQ(test::fileBytes(scratch / "buf.bin"), buffer)
+      << "the JUnit file was written over a buffer";
   EXPECT_FALSE(fs::exists(scratch / "o")) << "frames written after a refusal";
   // One scene's frame over another scene's buffer, in a batch.
   fs::create_directories(scratch / "x");
   fs::copy_file(test::sourceDir() / "assets" / "torus.gltf", scratch / "x" / "t.gltf");
   sceneWithExternalBuffer(scratch / "x" / "a.gltf", "o/t/phong-0000.png");
-  const std::string aBuffer = bytesOf(scratch / "x" / "o" / "t" / "phong-0000.png");
+  const std::string aBuffer = test::fileBytes(scratch / "x" / "o" / "t" / "phong-0000.png");
   const auto batch =
       run(tinyRender({(scratch / "x" / "a.gltf").string(), (scratch / "x" / "t.gltf").string(),
                       "--out", (scratch / "x" / "o").string()}));
   EXPECT_EQ(batch.exitCode, 2) << batch.output;
-  EXPECT_EQ(bytesOf(scratch / "x" / "o" / "t" / "phong-0000.png"), aBuffer)
+  EXPECT_EQ(test::fileBytes(scratch / "x" / "o" / "t" / "phong-0000.png"), aBuffer)
       << "a frame of t.gltf was written over a buffer of a.gltf";
 }
 
@@ -238,8 +235,8 @@ TEST(DataSafety, UpdateWritesItsJunitAndStaysInsideTheGoldens) {
       run(tinyRender({(scratch / "in").string(), "--check", (scratch / "g").string(), "--update",
                       "--out", (scratch / "o").string(), "--junit", junit.string()}));
   EXPECT_EQ(updated.exitCode, 0) << updated.output;
-  EXPECT_TRUE(contains(bytesOf(junit), "tests=\"2\" failures=\"0\" errors=\"0\""))
-      << bytesOf(junit);
+  EXPECT_TRUE(contains(test::fileBytes(junit), "tests=\"2\" failures=\"0\" errors=\"0\""))
+      << test::fileBytes(junit);
   fs::remove_all(scratch / "g" / "t");
   fs::create_directory_symlink(scratch / "outside", scratch / "g" / "t");
   const auto linked =
@@ -315,7 +312,7 @@ TEST(DataSafety, AFailedVideoLeavesTheOldOneAndNoTemporary) {
     EXPECT_EQ(result.exitCode, 1) << behaviour << "\n" << result.output;
     EXPECT_TRUE(contains(result.output, "no video was written")) << result.output;
     EXPECT_FALSE(contains(result.output, "wrote 3 frames")) << result.output;
-    EXPECT_EQ(bytesOf(video), "the old video") << behaviour;
+    EXPECT_EQ(test::fileBytes(video), "the old video") << behaviour;
     EXPECT_EQ(test::entryCount(scratch.path()), 2u) << behaviour << ": a temporary was left";
   }
 }
@@ -328,7 +325,7 @@ TEST(DataSafety, FfmpegGetsAPathItCannotMisread) {
                           "ILLUM_FAKE_FFMPEG=args ILLUM_FAKE_ARGS=" + args.string() +
                               " PATH=" + bin.string() + ":$PATH");
   EXPECT_EQ(result.exitCode, 1) << result.output;
-  const std::string given = bytesOf(args);
+  const std::string given = test::fileBytes(args);
   const std::string last = given.substr(given.rfind('\n', given.size() - 2) + 1);
   EXPECT_EQ(last.rfind("file:" + scratch.path().string() + "/.illum-video-", 0), 0u) << given;
 }
@@ -381,10 +378,10 @@ TEST(DataSafety, AMissingGoldenIsAnErrorInEveryReport) {
   EXPECT_EQ(result.exitCode, 2) << result.output;
   EXPECT_TRUE(contains(result.output, "1 passed, 0 failed, 1 error")) << result.output;
   EXPECT_FALSE(contains(result.output, "all within the thresholds")) << result.output;
-  const std::string xml = bytesOf(junit);
+  const std::string xml = test::fileBytes(junit);
   EXPECT_TRUE(contains(xml, "failures=\"0\" errors=\"1\"")) << xml;
   EXPECT_TRUE(contains(xml, "<error type=\"input\" message=\"")) << xml;
-  const std::string json = bytesOf(scratch / "out" / "check-report.json");
+  const std::string json = test::fileBytes(scratch / "out" / "check-report.json");
   EXPECT_TRUE(contains(json, "\"counts\": {\"passed\": 1, \"failed\": 0, \"errors\": 1}")) << json;
 }
 
@@ -404,7 +401,7 @@ TEST(DataSafety, NamesThatAreNotUtf8AreEscapedInReportsAndErrors) {
       run(tinyRender({(scratch / "scenes").string(), "--check", (scratch / "g").string(), "--out",
                       (scratch / "out").string(), "--junit", junit.string()}));
   EXPECT_EQ(checked.exitCode, 2) << checked.output;
-  const std::string xml = bytesOf(junit);
+  const std::string xml = test::fileBytes(junit);
   EXPECT_TRUE(contains(xml, "bad\\xff.gltf")) << xml;
   EXPECT_FALSE(contains(xml, "\xff")) << "JUnit XML with a byte that is not UTF-8";
   EXPECT_TRUE(contains(xml, "errors=\"1\"")) << xml;

@@ -14,11 +14,6 @@
 namespace illum {
 namespace {
 
-std::string readText(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  return {std::istreambuf_iterator<char>(in), {}};
-}
-
 void writeText(const std::filesystem::path& path, const std::string& text) {
   std::ofstream(path) << text;
 }
@@ -71,7 +66,8 @@ TEST_P(ExportShaders, EveryFileValidatesWithGlslang) {
         for (bool raw : {true, false}) {  // RawShaderMaterial and ShaderMaterial
           const std::filesystem::path assembled =
               scratch / ((raw ? "raw-" : "shader-") + path.filename().string());
-          writeText(assembled, threePrefix(raw, path.extension() == ".frag") + readText(path));
+          writeText(assembled,
+                    threePrefix(raw, path.extension() == ".frag") + test::fileBytes(path));
           const auto check = validate(assembled);
           EXPECT_EQ(check.exitCode, 0)
               << path << (raw ? " as RawShaderMaterial" : " as ShaderMaterial") << ":\n"
@@ -84,7 +80,7 @@ TEST_P(ExportShaders, EveryFileValidatesWithGlslang) {
     }
     EXPECT_EQ(files, (target == "vulkan" ? 4 : 2) * kPrograms.size());
   }
-  const std::string text = readText(scratch / "1" / "phong.frag");
+  const std::string text = test::fileBytes(scratch / "1" / "phong.frag");
   const std::string first = target == "es300"    ? "#version 300 es\n"
                             : target == "vulkan" ? "#version 450\n"
                             : target == "three"  ? "// illum's phong program"
@@ -112,7 +108,7 @@ TEST(ExportShaders, TheLibraryPastesBesideHostCode) {
   const auto result = test::runIllum({"export-shaders", "--part", "library", "--target", "three",
                                       "--lights", "2", "--out", scratch.path().string()});
   ASSERT_EQ(result.exitCode, 0) << result.output;
-  const std::string library = readText(scratch / "illum_lighting.glsl");
+  const std::string library = test::fileBytes(scratch / "illum_lighting.glsl");
   ASSERT_FALSE(library.empty());
   EXPECT_EQ(library.find("\n#version"), std::string::npos);
   EXPECT_EQ(library.find("\nuniform "), std::string::npos);
@@ -151,7 +147,8 @@ TEST(ExportShaders, TheLibraryPastesBesideHostCode) {
   }
   // Without ILLUM_LIGHT_COUNT from the file's default, the library says what it needs.
   const std::filesystem::path bare = scratch / "bare.frag";
-  writeText(bare, "#version 330 core\n" + readText(test::sourceDir() / "shaders/lighting.glsl") +
+  writeText(bare, "#version 330 core\n" +
+                      test::fileBytes(test::sourceDir() / "shaders/lighting.glsl") +
                       "\nvoid main() {}\n");
   const auto check = validate(bare);
   EXPECT_NE(check.exitCode, 0);

@@ -11,11 +11,6 @@
 namespace illum {
 namespace {
 
-std::string bytesOf(const std::filesystem::path& path) {
-  std::ifstream file(path, std::ios::binary);
-  return {std::istreambuf_iterator<char>(file), {}};
-}
-
 TEST(Render, WritesOneFramePerModelAndFrame) {
   test::ScratchDir scratch;
   const auto result = test::runIllum(
@@ -32,7 +27,8 @@ TEST(Render, WritesOneFramePerModelAndFrame) {
   // and nothing else (no temporaries)
   EXPECT_EQ(test::entryCount(scratch.path()), 3 * kPrograms.size());
   // The orbit moves the camera: frames differ.
-  EXPECT_NE(bytesOf(scratch / "phong-0000.png"), bytesOf(scratch / "phong-0001.png"));
+  EXPECT_NE(test::fileBytes(scratch / "phong-0000.png"),
+            test::fileBytes(scratch / "phong-0001.png"));
   EXPECT_NE(result.output.find("illum: EGL"), std::string::npos) << "renderer not logged";
 }
 
@@ -50,8 +46,10 @@ TEST(Render, IsDeterministicAcrossRunsAndThreadCounts) {
   std::size_t compared = 0;
   for (const auto& entry : std::filesystem::directory_iterator(a.path())) {
     const auto name = entry.path().filename().string();
-    EXPECT_EQ(bytesOf(entry.path()), bytesOf(b / name)) << name << " differs between runs";
-    EXPECT_EQ(bytesOf(entry.path()), bytesOf(c / name)) << name << " differs with one thread";
+    EXPECT_EQ(test::fileBytes(entry.path()), test::fileBytes(b / name))
+        << name << " differs between runs";
+    EXPECT_EQ(test::fileBytes(entry.path()), test::fileBytes(c / name))
+        << name << " differs with one thread";
     ++compared;
   }
   EXPECT_EQ(compared, 2 * kPrograms.size());  // two frames of every program

@@ -138,11 +138,6 @@ void writeText(const std::filesystem::path& path, const std::string& text) {
   std::ofstream(path) << text;
 }
 
-std::string readText(const std::filesystem::path& path) {
-  std::ifstream file(path);
-  return {std::istreambuf_iterator<char>(file), {}};
-}
-
 TEST_F(Viewer, HotReloadKeepsTheLastGoodProgramAndRecovers) {
   const auto shaders = test::sourceDir() / "shaders";
   for (const char* folder : {"good", "broken"}) {
@@ -151,7 +146,7 @@ TEST_F(Viewer, HotReloadKeepsTheLastGoodProgramAndRecovers) {
       std::filesystem::copy_file(entry.path(), scratch_ / folder / entry.path().filename());
   }
   // Break lighting.glsl: illumPhongNormalization now returns an undeclared name.
-  std::string library = readText(scratch_ / "broken" / "lighting.glsl");
+  std::string library = test::fileBytes(scratch_ / "broken" / "lighting.glsl");
   const std::string body = "return (n + 2.0) / (2.0 * ILLUM_PI);";
   const auto at = library.find(body);
   ASSERT_NE(at, std::string::npos);

@@ -53,6 +53,10 @@ case $host in
       }
       ln -s "$ILLUM_SOURCE_DIR/examples/three/node_modules" "$www/examples/three/node_modules"
     fi
+    [[ -d $ILLUM_SOURCE_DIR/tests/browser/node_modules/puppeteer-core ]] || {
+      echo "run_example.sh: tests/browser/node_modules is missing: run scripts/setup --tests" >&2
+      exit 1
+    }
     mv "$work/shaders" "$www/shaders"
     cp "$work/scene.gltf" "$www/scene.gltf"
     query="scene=/scene.gltf&shaders=/shaders/&program=$program&size=320x240&ui=0&material=$material"

@@ -7,10 +7,10 @@ target_link_options(scene_loader_fuzzer PRIVATE -fsanitize=fuzzer)
 
 # The driver compile-log parser.
 add_executable(compile_log_fuzzer compile_log_fuzzer.cpp)
-target_link_libraries(compile_log_fuzzer PRIVATE illum_core)
+target_link_libraries(compile_log_fuzzer PRIVATE illum_all)
 target_link_options(compile_log_fuzzer PRIVATE -fsanitize=fuzzer)
 
 # The viewer's --actions parser.
 add_executable(actions_fuzzer actions_fuzzer.cpp)
-target_link_libraries(actions_fuzzer PRIVATE illum_core)
+target_link_libraries(actions_fuzzer PRIVATE illum_all)
 target_link_options(actions_fuzzer PRIVATE -fsanitize=fuzzer)

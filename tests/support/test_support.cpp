@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <iterator>
 #include <map>
 #include <memory>
 #include <random>
@@ -79,10 +80,7 @@ struct FileState {
 std::optional<FileState> stateOf(const fs::path& path) {
   std::error_code ec;
   if (!fs::is_regular_file(path, ec) || fs::file_size(path, ec) > (32u << 20)) return std::nullopt;
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream bytes;
-  bytes << in.rdbuf();
-  return FileState{bytes.str(), fs::last_write_time(path, ec)};
+  return FileState{fileBytes(path), fs::last_write_time(path, ec)};
 }
 
 // Every regular file named by an argument that is not an output, or lying in a folder so
@@ -210,6 +208,11 @@ std::optional<Image> readPng(const std::filesystem::path& path) {
               std::vector<std::uint8_t>(pixels, pixels + std::size_t(width) * height * 4)};
   stbi_image_free(pixels);
   return image;
+}
+
+std::string fileBytes(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), {}};
 }
 
 CompareThresholds goldenThresholds() {

@@ -56,6 +56,9 @@ std::optional<Image> readPng(const std::filesystem::path& path);
 // mean given; a key missing from the file stays unset).
 CompareThresholds goldenThresholds();
 
+// A whole file's bytes; empty when it cannot be read.
+std::string fileBytes(const std::filesystem::path& path);
+
 // Number of entries in a folder; 0 when it does not exist.
 std::size_t entryCount(const std::filesystem::path& folder);
 

@@ -56,6 +56,8 @@ TEST(Actions, EveryMistakeIsABadOptionNamingItsPosition) {
             "report, quit)");
   EXPECT_NE(errorOf("wait 1; key Q").find("action 2 ('key Q'): unknown key 'Q' (expected 1,"),
             std::string::npos);
+  EXPECT_TRUE(parseActions("wait 1000000")) << "the largest wait the help promises";
+  EXPECT_NE(errorOf("wait 1000001").find("from 0 to 1000000"), std::string::npos);
   EXPECT_EQ(errorOf("wait x"),
             "illum: error: --actions: action 1 ('wait x'): expected a whole number of frames from "
             "0 to 1000000, got 'x'");
@@ -64,6 +66,11 @@ TEST(Actions, EveryMistakeIsABadOptionNamingItsPosition) {
             "'lots'");
   EXPECT_NE(errorOf("set k_specular nan").find("expected a number"), std::string::npos);
   EXPECT_NE(errorOf("set colour 1").find("cannot set 'colour'"), std::string::npos);
+  // The loader's range, so that what the viewer saves loads again.
+  EXPECT_NE(errorOf("set k_diffuse -0.5").find("k_diffuse must be from 0 to 1e30"),
+            std::string::npos);
+  EXPECT_NE(errorOf("set shininess 1e31").find("shininess must be from 0 to 1e30"),
+            std::string::npos);
   EXPECT_NE(errorOf("probe 1").find("action 1 ('probe 1'): expected probe X Y"), std::string::npos);
   EXPECT_NE(errorOf("probe -1 2").find("expected two whole numbers"), std::string::npos);
   EXPECT_NE(errorOf("quit now").find("expected quit"), std::string::npos);

@@ -343,11 +343,6 @@ TEST_F(GltfImport, ExternalBufferInsideTheFolderIsRead) {
   expectTriangle(*scene);
 }
 
-std::string fileText(const std::filesystem::path& path) {
-  std::ifstream file(path, std::ios::binary);
-  return {std::istreambuf_iterator<char>(file), {}};
-}
-
 TEST(GltfWriter, RoundTripsEveryValueExactly) {
   test::ScratchDir scratch;
   Scene scene = defaultScene();
@@ -404,10 +399,10 @@ TEST(LectureAssets, RegeneratingReproducesTheCommittedFiles) {
   for (const LectureAsset& asset : assets) {
     const auto committed = test::sourceDir() / "assets" / asset.fileName;
     ASSERT_TRUE(std::filesystem::exists(committed)) << committed << ": run illum make-assets";
-    EXPECT_TRUE(gltfText(asset.scene, "illum make-assets") == fileText(committed))
+    EXPECT_TRUE(gltfText(asset.scene, "illum make-assets") == test::fileBytes(committed))
         << asset.fileName << " differs from what `illum make-assets` writes now";
   }
-  EXPECT_TRUE(lectureAssetsReadme() == fileText(test::sourceDir() / "assets/README.md"));
+  EXPECT_TRUE(lectureAssetsReadme() == test::fileBytes(test::sourceDir() / "assets/README.md"));
 }
 
 }  // namespace

@@ -24,15 +24,8 @@ namespace {
 
 const std::filesystem::path kRegressions = test::sourceDir() / "tests/fuzz/regressions";
 
-std::string fileBytes(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
 Expected<Scene> loadRegression(const std::string& name) {
-  return parseGltfScene(fileBytes(kRegressions / name), kRegressions, "input");
+  return parseGltfScene(test::fileBytes(kRegressions / name), kRegressions, "input");
 }
 
 // expected.tsv (in a folder of regressions): each file and its outcome; for scenes "loads" or
@@ -101,7 +94,7 @@ class ActionsRegression : public ::testing::TestWithParam<std::string> {};
 TEST_P(ActionsRegression, ParsesOrGivesOneBoundedPrintableLine) {
   const std::string& name = GetParam();
   const std::string expected = expectedOutcomes(kRegressions / "actions").at(name);
-  auto parsed = parseActions(fileBytes(kRegressions / "actions" / name));
+  auto parsed = parseActions(test::fileBytes(kRegressions / "actions" / name));
   if (expected == "parses") {
     EXPECT_TRUE(parsed) << name << ": " << parsed.error().line();
     return;
@@ -251,7 +244,7 @@ TEST(SpecialFiles, WritesLeaveNoTemporaryBehindAndReplaceWhole) {
   const auto path = scratch / "frame.png";
   ASSERT_TRUE(writeFileAtomically(path, std::string_view("first")));
   ASSERT_TRUE(writeFileAtomically(path, std::string_view("second")));
-  EXPECT_EQ(fileBytes(path), "second");
+  EXPECT_EQ(test::fileBytes(path), "second");
   EXPECT_EQ(test::entryCount(scratch.path()), 1u);
   struct stat info {};
   ASSERT_EQ(::stat(path.c_str(), &info), 0);

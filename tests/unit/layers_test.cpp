@@ -32,18 +32,63 @@ const Layers kMayUse = {
     {"viewer", {"core", "lighting", "scene", "reference", "image", "gl", "render", "choice", "ui"}},
 };
 
-// Every include of a folder the table does not allow, as "file: includes folder/...".
-std::vector<std::string> violations(const std::string& folder, const std::string& file,
-                                    const std::string& text, const Layers& mayUse) {
+// The libraries outside the project the table names, by the start of their headers' names.
+const std::vector<std::pair<std::string, std::string>> kLibraries = {{"glm/", "GLM"},
+                                                                     {"tiny_gltf.h", "tinygltf"},
+                                                                     {"nlohmann/", "nlohmann-json"},
+                                                                     {"imgui", "ImGui"},
+                                                                     {"GLFW/", "GLFW"},
+                                                                     {"EGL/", "EGL"},
+                                                                     {"GL/osmesa", "OSMesa"},
+                                                                     {"GL/", "GL headers"},
+                                                                     {"png.h", "libpng"},
+                                                                     {"libdeflate", "libdeflate"},
+                                                                     {"Imf", "OpenEXR"},
+                                                                     {"glslang/", "glslang"}};
+
+// What each row allows of those libraries, read from docs/architecture.md.
+std::map<std::string, std::set<std::string>> documentedLibraries() {
+  std::ifstream in(test::sourceDir() / "docs/architecture.md");
+  std::map<std::string, std::set<std::string>> allowed;
+  for (std::string line; std::getline(in, line);) {
+    if (line.rfind("| `", 0) != 0) continue;
+    const std::string folder = line.substr(3, line.find('/') - 3);
+    const std::string mayUse = line.substr(line.rfind('|', line.size() - 2) + 1);
+    for (const auto& [prefix, library] : kLibraries)
+      if (mayUse.find(library) != std::string::npos) allowed[folder].insert(library);
+  }
+  return allowed;
+}
+
+// Every include of a folder or a library the table does not allow, as "file: includes
+// folder/..." or "file: includes <library>". Includes are read wherever the line starts with
+// optional spaces and "#include", in quotes or angle brackets.
+std::vector<std::string> violations(
+    const std::string& folder, const std::string& file, const std::string& text,
+    const Layers& mayUse,
+    const std::map<std::string, std::set<std::string>>& libraries = documentedLibraries()) {
   std::vector<std::string> found;
   const auto allowed = mayUse.find(folder);
   std::istringstream lines(text);
   for (std::string line; std::getline(lines, line);) {
-    const auto quote = line.find("#include \"");
-    if (quote != 0) continue;
-    const auto slash = line.find('/', quote + 10);
+    const auto hash = line.find_first_not_of(" \t");
+    if (hash == std::string::npos || line.compare(hash, 8, "#include") != 0) continue;
+    const auto open = line.find_first_of("\"<", hash + 8);
+    if (open == std::string::npos) continue;
+    if (line[open] == '<') {
+      const std::string header = line.substr(open + 1, line.find('>', open) - open - 1);
+      for (const auto& [prefix, library] : kLibraries)
+        if (header.rfind(prefix, 0) == 0) {
+          const auto row = libraries.find(folder);
+          if (row == libraries.end() || !row->second.count(library))
+            found.push_back(file + ": includes <" + library + ">");
+          break;
+        }
+      continue;
+    }
+    const auto slash = line.find('/', open + 1);
     if (slash == std::string::npos) continue;
-    const std::string included = line.substr(quote + 10, slash - quote - 10);
+    const std::string included = line.substr(open + 1, slash - open - 1);
     if (included == folder) continue;
     if (allowed == mayUse.end() || !allowed->second.count(included))
       found.push_back(file + ": includes " + included + "/");
@@ -90,10 +135,12 @@ TEST(Layers, TheTableHereIsTheTableInTheDocument) {
 
 TEST(Layers, TheCheckFindsAnIncludeAgainstTheTable) {
   // The reference renderer reaching up into GL would break the GL-free tier.
-  const auto found = violations("reference", "reference/x.cpp",
-                                "#include \"scene/scene.h\"\n#include \"gl/gl.h\"\n", kMayUse);
-  ASSERT_EQ(found.size(), 1u);
+  const auto found = violations(
+      "reference", "reference/x.cpp",
+      "#include \"scene/scene.h\"\n  #include \"gl/gl.h\"\n#include <GLFW/glfw3.h>\n", kMayUse);
+  ASSERT_EQ(found.size(), 2u);
   EXPECT_EQ(found[0], "reference/x.cpp: includes gl/");
+  EXPECT_EQ(found[1], "reference/x.cpp: includes <GLFW>");
 }
 
 }  // namespace
