@@ -23,6 +23,29 @@ int maxDifference(const Image& a, const Image& b) {
   return largest;
 }
 
+// Each channel of b minus a, summed over the frame: which way a change went.
+long long brightening(const Image& a, const Image& b) {
+  long long sum = 0;
+  for (std::size_t i = 0; i < std::min(a.rgba.size(), b.rgba.size()); ++i)
+    if (i % 4 != 3) sum += int(b.rgba[i]) - int(a.rgba[i]);
+  return sum;
+}
+
+// Pixels where b is brighter than a in some channel, and where it is darker in some channel.
+std::pair<std::size_t, std::size_t> brighterAndDarker(const Image& a, const Image& b) {
+  std::size_t brighter = 0, darker = 0;
+  for (std::size_t i = 0; i + 3 < std::min(a.rgba.size(), b.rgba.size()); i += 4) {
+    bool up = false, down = false;
+    for (int c = 0; c < 3; ++c) {
+      up |= b.rgba[i + c] > a.rgba[i + c] + 2;
+      down |= b.rgba[i + c] + 2 < a.rgba[i + c];
+    }
+    brighter += up;
+    darker += down;
+  }
+  return {brighter, darker};
+}
+
 class Viewer : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -132,6 +155,14 @@ TEST_F(Viewer, MaterialChangesAndAddedLightsAlterTheFrame) {
               light = shot("light.png");
   EXPECT_GT(maxDifference(before, specular), 20);
   EXPECT_GT(maxDifference(specular, light), 20);
+  // More k_s and one more light only ever add light: brighter somewhere, darker nowhere.
+  const auto [moreSpecular, lessSpecular] = brighterAndDarker(before, specular);
+  EXPECT_GT(moreSpecular, 20u) << "k_s 0.9 brightened nothing";
+  EXPECT_EQ(lessSpecular, 0u) << "raising k_s darkened pixels";
+  const auto [lit, unlit] = brighterAndDarker(specular, light);
+  EXPECT_GT(lit, 100u) << "the added light lit nothing";
+  EXPECT_EQ(unlit, 0u) << "adding a light darkened pixels";
+  EXPECT_GT(brightening(specular, light), 0);
 }
 
 void writeText(const std::filesystem::path& path, const std::string& text) {

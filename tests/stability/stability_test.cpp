@@ -192,19 +192,30 @@ TEST_P(Stability, NoNonFiniteValueAndAgreementWithTheReference) {
   const auto expected = reference::render(scene, camera, model, width, height);
   const auto interior = reference::interiorPixels(expected);
   int maxLevels = 0;
-  std::size_t compared = 0;
+  // Above 1, unclamped and relative: the 8-bit levels of such a value are all 255 whatever it
+  // was (F17's point), and the RGBA32F target keeps it. 2%: F10's light on the surface, where
+  // L turns fastest, reaches 1.04% on llvmpipe; a clamp in the wrong place is off by tens.
+  double worstRelative = 0.0;
+  std::size_t compared = 0, aboveOne = 0;
   for (std::size_t i = 0; i < interior.size(); ++i) {
     if (!interior[i]) continue;
     ++compared;
     for (int c = 0; c < 3; ++c) {
-      const int actual = reference::toByte(double(pixels[4 * i + c]));
-      maxLevels =
-          std::max(maxLevels, std::abs(actual - int(reference::toByte(expected.color[i][c]))));
+      const double actual = double(pixels[4 * i + c]), wanted = expected.color[i][c];
+      maxLevels = std::max(maxLevels, std::abs(int(reference::toByte(actual)) -
+                                               int(reference::toByte(wanted))));
+      if (wanted <= 1.0) continue;
+      worstRelative = std::max(worstRelative, std::abs(actual - wanted) / wanted);
+      ++aboveOne;
     }
   }
   EXPECT_GT(compared, std::size_t(width * height) / 10) << stabilityCase.id;
   EXPECT_LE(maxLevels, 2) << stabilityCase.id << " (" << stabilityCase.description << ") on "
                           << test::glDescription();
+  EXPECT_LE(worstRelative, 0.02) << stabilityCase.id << ": values above 1, unclamped";
+  if (stabilityCase.id == "F17") {
+    EXPECT_GT(aboveOne, compared / 10) << "F17 never exceeds 1";
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(EveryCaseAndProgram, Stability,
