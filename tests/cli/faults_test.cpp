@@ -8,6 +8,7 @@
 #include <sys/wait.h>
 #include <csignal>
 #include <fstream>
+#include <functional>
 #include <iterator>
 
 namespace illum {
@@ -97,20 +98,22 @@ INSTANTIATE_TEST_SUITE_P(Signals, Interrupt, ::testing::Values(SIGINT, SIGTERM, 
                                                                           : "SIGHUP");
                          });
 
-TEST(Faults, ShaderThatDoesNotCompileExitsWithTwoAndItsLine) {
+// A copy of the shaders with per_pixel.frag broken at the first line holding `anchor`
+// (edit(text, offset of the anchor)); renders Phong from it and expects exit 2 and an error
+// naming per_pixel.frag at that line. Returns the output.
+std::string renderWithABrokenFragmentShader(
+    const std::string& anchor, const std::function<void(std::string&, std::size_t)>& edit) {
   test::ScratchDir scratch;
   std::filesystem::create_directories(scratch / "shaders");
   for (const auto& entry : std::filesystem::directory_iterator(test::sourceDir() / "shaders"))
     std::filesystem::copy_file(entry.path(), scratch / "shaders" / entry.path().filename());
-  std::ifstream in(scratch / "shaders" / "per_pixel.frag");
-  std::string text{std::istreambuf_iterator<char>(in), {}};
-  in.close();
-  const auto at = text.find("vec3 N = ILLUM_UNIT_NORMAL ? illumShadingNormal(illumNormalView, V)");
-  ASSERT_NE(at, std::string::npos);
+  std::string text = test::fileBytes(scratch / "shaders" / "per_pixel.frag");
+  const auto at = text.find(anchor);
+  EXPECT_NE(at, std::string::npos) << anchor;
+  if (at == std::string::npos) return {};
   const int line = int(std::count(text.begin(), text.begin() + long(at), '\n')) + 1;
-  text.replace(at, 3, "vec4");  // a vec4 from a vec3 function: a type error
+  edit(text, at);
   std::ofstream(scratch / "shaders" / "per_pixel.frag") << text;
-
   const auto result =
       test::runIllum({"render", "--model", "phong", "--shader-dir", (scratch / "shaders").string(),
                       "--out", (scratch / "out").string()});
@@ -119,31 +122,23 @@ TEST(Faults, ShaderThatDoesNotCompileExitsWithTwoAndItsLine) {
             std::string::npos)
       << result.output;
   EXPECT_FALSE(std::filesystem::exists(scratch / "out")) << "a frame was written with a bad shader";
+  return result.output;
+}
+
+TEST(Faults, ShaderThatDoesNotCompileExitsWithTwoAndItsLine) {
+  // A vec4 from a vec3 function: a type error.
+  renderWithABrokenFragmentShader(
+      "vec3 N = ILLUM_UNIT_NORMAL ? illumShadingNormal(illumNormalView, V)",
+      [](std::string& text, std::size_t at) { text.replace(at, 3, "vec4"); });
 }
 
 // Mesa reports an undeclared name at source string 0, whatever "#line" said: the file must
 // still be named, with the line inside it.
 TEST(Faults, AnUndeclaredNameNamesTheShaderFile) {
-  test::ScratchDir scratch;
-  std::filesystem::create_directories(scratch / "shaders");
-  for (const auto& entry : std::filesystem::directory_iterator(test::sourceDir() / "shaders"))
-    std::filesystem::copy_file(entry.path(), scratch / "shaders" / entry.path().filename());
-  std::ifstream in(scratch / "shaders" / "per_pixel.frag");
-  std::string text{std::istreambuf_iterator<char>(in), {}};
-  in.close();
-  const auto at = text.find("void main() {");
-  ASSERT_NE(at, std::string::npos);
-  const int line = int(std::count(text.begin(), text.begin() + long(at), '\n')) + 1;
-  text.insert(at + 13, " undeclaredThing = 1.0;");
-  std::ofstream(scratch / "shaders" / "per_pixel.frag") << text;
-  const auto result =
-      test::runIllum({"render", "--model", "phong", "--shader-dir", (scratch / "shaders").string(),
-                      "--out", (scratch / "out").string()});
-  EXPECT_EQ(result.exitCode, 2) << result.output;
-  EXPECT_NE(result.output.find("illum: error: per_pixel.frag:" + std::to_string(line) + "("),
-            std::string::npos)
-      << result.output;
-  EXPECT_EQ(result.output.find("<prefix>"), std::string::npos) << result.output;
+  const std::string output = renderWithABrokenFragmentShader(
+      "void main() {",
+      [](std::string& text, std::size_t at) { text.insert(at + 13, " undeclaredThing = 1.0;"); });
+  EXPECT_EQ(output.find("<prefix>"), std::string::npos) << output;
 }
 
 }  // namespace

@@ -28,7 +28,8 @@ int main(int argc, char** argv) {
   int width = 0, height = 0;
   if ((argc != 5 && argc != 6) || std::sscanf(argv[3], "%dx%d", &width, &height) != 2 ||
       width <= 0 || height <= 0 || (argc == 6 && std::strcmp(argv[5], "--srgb") != 0)) {
-    std::fprintf(stderr, "usage: reference_frame SCENE.gltf PROGRAM WIDTHxHEIGHT OUT.png [--srgb]\n");
+    std::fprintf(stderr,
+                 "usage: reference_frame SCENE.gltf PROGRAM WIDTHxHEIGHT OUT.png [--srgb]\n");
     return 2;
   }
   const bool srgb = argc == 6;

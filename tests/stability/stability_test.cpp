@@ -202,8 +202,8 @@ TEST_P(Stability, NoNonFiniteValueAndAgreementWithTheReference) {
     ++compared;
     for (int c = 0; c < 3; ++c) {
       const double actual = double(pixels[4 * i + c]), wanted = expected.color[i][c];
-      maxLevels = std::max(maxLevels, std::abs(int(reference::toByte(actual)) -
-                                               int(reference::toByte(wanted))));
+      maxLevels = std::max(
+          maxLevels, std::abs(int(reference::toByte(actual)) - int(reference::toByte(wanted))));
       if (wanted <= 1.0) continue;
       worstRelative = std::max(worstRelative, std::abs(actual - wanted) / wanted);
       ++aboveOne;

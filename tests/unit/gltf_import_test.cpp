@@ -120,14 +120,20 @@ TEST_F(GltfImport, NoIndicesAndNormalizedIntegerPositions) {
   EXPECT_EQ(mesh.indices, (std::vector<std::uint32_t>{0, 1, 2}));  // the 4th vertex is no triangle
 }
 
-TEST_F(GltfImport, InterleavedAttributesWithAByteStride) {
-  GltfBuilder b;
-  // position, normal, position, normal, ... with an unused float after each pair.
+// Position, normal, position, normal, ... with an unused float after each pair: 28 bytes a
+// vertex.
+std::vector<float> interleavedTriangle() {
   std::vector<float> interleaved;
   for (int v = 0; v < 3; ++v) {
     interleaved.insert(interleaved.end(), kTriangle + 3 * v, kTriangle + 3 * v + 3);
     interleaved.insert(interleaved.end(), {0.0f, 0.0f, 1.0f, 99.0f});
   }
+  return interleaved;
+}
+
+TEST_F(GltfImport, InterleavedAttributesWithAByteStride) {
+  GltfBuilder b;
+  const std::vector<float> interleaved = interleavedTriangle();
   b.view(interleaved.data(), interleaved.size() * 4, 28);
   b.accessor(R"({"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3"})");
   b.accessor(
@@ -144,11 +150,7 @@ TEST_F(GltfImport, InterleavedAttributesWithAByteStride) {
 // not the 6 that 84 / 12 would allow (reading the 4th from 12 bytes past the view).
 TEST_F(GltfImport, AnInterleavedAccessorMustEndInsideItsViewCountedInStrides) {
   GltfBuilder b;
-  std::vector<float> interleaved;
-  for (int v = 0; v < 3; ++v) {
-    interleaved.insert(interleaved.end(), kTriangle + 3 * v, kTriangle + 3 * v + 3);
-    interleaved.insert(interleaved.end(), {0.0f, 0.0f, 1.0f, 99.0f});
-  }
+  const std::vector<float> interleaved = interleavedTriangle();
   b.view(interleaved.data(), interleaved.size() * 4, 28);
   const float more[] = {5, 5, 5, 5, 5, 5, 5};  // what an over-read would find next
   b.view(more, sizeof more);
