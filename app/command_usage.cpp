@@ -98,7 +98,7 @@ usage:
   illum bench [--quick] [--out DIR] cost and error of every program (out/bench)
 
 render options:
-  --model M        one of the programs below, or all             (all)
+  --model M        a program below, several (phong,blinn), or all  (all)
   --size WxH       frame size in pixels, each side up to 16384   (1280x720)
   --frames N       orbit the camera about the scene in N frames  (1)
   --out DIR        write DIR/<model>-<frame>.png                 (out)
@@ -118,8 +118,13 @@ several scenes or a folder write DIR/<scene>/<model>-<frame>.png):
                    --frames N: <model>-<frame>.png); exit 1 when one is over
   --update         with --check: rewrite the goldens from the frames instead
   --max M, --mean M, --p99 M, --bad-share S, --flip F
-                   --check's thresholds, as illum compare's  (--max 2 --mean 0.01)
-  --junit FILE     with --check: write JUnit XML, one testcase per frame
+                   --check's thresholds, as illum compare's: each given one replaces its
+                   figure's default and adds to the rest       (--max 2 --mean 0.01)
+  --thresholds-only  only the thresholds given count, no defaults
+  --junit FILE     with --check: write JUnit XML, one testcase per frame (and per
+                   scene that failed), its folder made as needed
+  --report FILE    with --check: write the JSON report there on every run
+                   (default: OUT/check-report.json, when a frame fails or errs)
   --video F.mp4    write the frames as one H.264 MP4 instead of PNGs (needs ffmpeg)
 
 view options:
@@ -175,12 +180,16 @@ Per frame it prints the largest difference (max), the mean, the RMSE, the 99th p
 weighted median of LDR-FLIP (Andersson et al. 2020; 0 = identical, 1 = as different as it
 gets; the values are read as sRGB).
 
-thresholds (a frame passes a figure when it is <= the threshold; only those given count):
-  --max M          largest difference, in levels 0..255
-  --mean M         mean difference, in levels
+thresholds (a frame passes a figure when it is <= the threshold). Without any, max 2 and
+mean 0.01 levels (a Mesa update's rounding, nothing more: two different frames fail); a
+given threshold replaces its figure's default and adds to the others; the run prints the
+thresholds in effect first:
+  --max M          largest difference, in levels 0..255           (2)
+  --mean M         mean difference, in levels                      (0.01)
   --p99 M          99th-percentile difference, in levels
   --bad-share S    share of pixels more than 2 levels off, a fraction 0..1
   --flip F         mean LDR-FLIP error, 0..1
+  --thresholds-only  only the thresholds given count, no defaults
 
 options:
   --ppd P          FLIP's viewing condition in pixels per degree   (67: a 0.7 m wide

@@ -159,7 +159,8 @@ int compare(const CompareJob& job) {
       return fail(status.error());
   std::size_t failed = 0;
   for (const FrameComparison& frame : outcome->frames) failed += frame.passed() ? 0 : 1;
-  say("compared " + std::to_string(outcome->frames.size()) + " frame(s): " +
+  say("compared " + std::to_string(outcome->frames.size()) + " frame(s) with thresholds " +
+      describeThresholds(job.options.thresholds) + ": " +
       (failed ? std::to_string(failed) + " outside the thresholds" : "all within the thresholds"));
   return failed ? 1 : 0;
 }

@@ -57,12 +57,24 @@ class ArgumentCursor {
   std::optional<std::string> inlineValue_;
 };
 
+// "all", one program, or several separated by commas ("phong,blinn"), each once.
 Expected<std::vector<ShadingModel>> parseModels(const std::string& text) {
   if (text == "all")
     return std::vector<ShadingModel>(kAllShadingModels.begin(), kAllShadingModels.end());
-  if (auto model = shadingModelNamed(text)) return std::vector<ShadingModel>{*model};
-  return badOption("--model",
-                   "unknown model '" + text + "' (expected " + programNameList(", ") + " or all)");
+  std::vector<ShadingModel> models;
+  for (std::size_t start = 0; start <= text.size();) {
+    const std::size_t comma = std::min(text.find(',', start), text.size());
+    const std::string name = text.substr(start, comma - start);
+    const auto model = shadingModelNamed(name);
+    if (!model)
+      return badOption("--model", "unknown model '" + name + "' (expected " +
+                                      programNameList(", ") + " or all, or a list: phong,blinn)");
+    if (std::find(models.begin(), models.end(), *model) != models.end())
+      return badOption("--model", "'" + name + "' is listed twice");
+    models.push_back(*model);
+    start = comma + 1;
+  }
+  return models;
 }
 
 Status parseFolder(const std::string& option, ArgumentCursor& cursor,
@@ -235,9 +247,9 @@ Expected<double> parseNumber(const std::string& option, const std::string& text,
 }
 
 Status parseCompareOption(const std::string& option, ArgumentCursor& cursor, CompareJob& job) {
-  if (option == "--allow-missing") {
+  if (option == "--allow-missing" || option == "--thresholds-only") {
     if (cursor.hasInlineValue()) return badOption(option, "takes no value");
-    job.options.allowMissing = true;
+    (option == "--allow-missing" ? job.options.allowMissing : job.thresholdsOnly) = true;
     return success();
   }
   if (option != "--max" && option != "--mean" && option != "--p99" && option != "--bad-share" &&
@@ -387,8 +399,15 @@ Expected<CommandLine> parseCommandLine(const std::vector<std::string>& arguments
     }
     if (!status) return status.error();
   }
-  if (result.command == CommandLine::Command::Compare && result.compare.test.empty())
-    return badOption("compare", "needs REFERENCE and TEST: two PNG files or two folders of them");
+  if (result.command == CommandLine::Command::Compare) {
+    if (result.compare.test.empty())
+      return badOption("compare", "needs REFERENCE and TEST: two PNG files or two folders of them");
+    CompareThresholds& thresholds = result.compare.options.thresholds;
+    if (result.compare.thresholdsOnly &&
+        describeThresholds(thresholds) == describeThresholds(CompareThresholds{}))
+      return badOption("--thresholds-only", "needs at least one threshold (--max, --mean, ...)");
+    thresholds = thresholdsInEffect(thresholds, result.compare.thresholdsOnly);
+  }
   if (result.command == CommandLine::Command::Render)
     if (Status status = checkCiRenderOptions(result.render); !status) return status.error();
   if (result.view.viewer.screenshot && result.view.viewer.exitAfterFrames == 0)

@@ -30,6 +30,7 @@ struct CompareJob {
   CompareOptions options;
   std::optional<std::filesystem::path> report;  // --report FILE.json
   std::optional<std::filesystem::path> junit;   // --junit FILE.xml
+  bool thresholdsOnly = false;                  // the given thresholds alone, no defaults
 };
 
 struct CommandLine {

@@ -57,17 +57,19 @@ Expected<Shard> parseShard(const std::string& text) {
 Expected<bool> parseCiRenderOption(const std::string& option,
                                    const std::function<Expected<std::string>()>& value,
                                    bool hasInlineValue, RenderJob& job) {
-  if (option == "--timings" || option == "--update") {
+  if (option == "--timings" || option == "--update" || option == "--thresholds-only") {
     if (hasInlineValue) return badOption(option, "takes no value");
     if (option == "--timings")
       job.timings = true;
-    else
+    else if (option == "--update")
       checkOf(job).update = true;
+    else
+      checkOf(job).thresholdsOnly = true;
     return true;
   }
   if (option != "--format" && option != "--shard" && option != "--check" && option != "--junit" &&
-      option != "--max" && option != "--mean" && option != "--p99" && option != "--bad-share" &&
-      option != "--flip")
+      option != "--report" && option != "--max" && option != "--mean" && option != "--p99" &&
+      option != "--bad-share" && option != "--flip")
     return false;
   auto text = value();
   if (!text) return text.error();
@@ -88,14 +90,16 @@ Expected<bool> parseCiRenderOption(const std::string& option,
     job.shard = *shard;
     return true;
   }
-  if (option == "--check" || option == "--junit") {
+  if (option == "--check" || option == "--junit" || option == "--report") {
     if (text->empty())
       return badOption(option, option == "--check" ? "expected a folder, got ''"
                                                    : "expected a file name, got ''");
     if (option == "--check")
       checkOf(job).goldenDir = *text;
-    else
+    else if (option == "--junit")
       checkOf(job).junit = std::filesystem::path(*text);
+    else
+      checkOf(job).report = std::filesystem::path(*text);
     return true;
   }
   const bool levels = option == "--max" || option == "--mean" || option == "--p99";
@@ -132,8 +136,11 @@ Status checkCiRenderOptions(RenderJob& job) {
   if (!job.check) return success();
   if (job.check->goldenDir.empty())
     return badOption("--check",
-                     "--update, --junit and the thresholds (--max, --mean, --p99, --bad-share, "
-                     "--flip) need --check GOLDEN_DIR");
+                     "--update, --junit, --report and the thresholds (--max, --mean, --p99, "
+                     "--bad-share, --flip, --thresholds-only) need --check GOLDEN_DIR");
+  if (job.check->thresholdsOnly &&
+      describeThresholds(job.check->thresholds) == describeThresholds(CompareThresholds{}))
+    return badOption("--thresholds-only", "needs at least one threshold (--max, --mean, ...)");
   if (job.format != FrameFormat::Png)
     return badOption("--check", "compares 8-bit PNG frames; drop --format png16 or exr");
   std::error_code ec;

@@ -135,7 +135,9 @@ Expected<OutputPlan> planRenderOutputs(const RenderJob& job, const BatchPlan& ba
     for (const ShaderFile& file : embeddedShaderFiles())
       plan.read(*job.shaderDir / file.name, "a shader of --shader-dir");
   if (job.check && job.check->junit) plan.write(*job.check->junit, "--junit");
-  if (job.check && !job.check->update) plan.write(job.out / kCheckReportName, "--check's report");
+  if (job.check && !job.check->update)
+    plan.write(job.check->report.value_or(job.out / kCheckReportName),
+               job.check->report ? "--report" : "--check's report");
   if (job.video) {
     std::error_code ec;
     if (fs::exists(fs::symlink_status(*job.video, ec)) && !fs::is_regular_file(*job.video, ec))

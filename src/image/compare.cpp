@@ -59,6 +59,37 @@ Status writeDiffImages(const fs::path& folder, const std::string& name,
                   magmaImage(comparison.flipError, figures.width, figures.height), true);
 }
 
+CompareThresholds defaultThresholds() {
+  CompareThresholds thresholds;
+  thresholds.max = 2.0;
+  thresholds.mean = 0.01;
+  return thresholds;
+}
+
+CompareThresholds thresholdsInEffect(const CompareThresholds& given, bool thresholdsOnly) {
+  CompareThresholds effect = thresholdsOnly ? CompareThresholds{} : defaultThresholds();
+  for (auto [from, to] : {std::pair{&given.max, &effect.max},
+                          {&given.mean, &effect.mean},
+                          {&given.p99, &effect.p99},
+                          {&given.badShare, &effect.badShare},
+                          {&given.flipMean, &effect.flipMean}})
+    if (*from) *to = *from;
+  return effect;
+}
+
+std::string describeThresholds(const CompareThresholds& thresholds) {
+  std::string text;
+  const auto add = [&](const char* figure, const std::optional<double>& value) {
+    if (value) text += (text.empty() ? "" : ", ") + std::string(figure) + " " + number(*value);
+  };
+  add("max", thresholds.max);
+  add("mean", thresholds.mean);
+  add("p99", thresholds.p99);
+  add("bad-share", thresholds.badShare);
+  add("flip", thresholds.flipMean);
+  return text.empty() ? "none" : text;
+}
+
 std::string ThresholdFailure::describe() const {
   return figure + " " + number(value) + " > " + number(threshold);
 }

@@ -44,6 +44,16 @@ struct FrameFigures {
   double flipWeightedThirdQuartile = 0.0;
 };
 
+// The thresholds of a comparison when none is given, and to which a given one adds: max 2 and
+// mean 0.01 levels, which absorb a rounding change of a Mesa update and nothing more, so two
+// different frames fail unless the user says how different they may be.
+CompareThresholds defaultThresholds();
+// The defaults with each given threshold in its figure's place; only the given ones when
+// thresholdsOnly (--thresholds-only).
+CompareThresholds thresholdsInEffect(const CompareThresholds& given, bool thresholdsOnly);
+// "max 2, mean 0.01", as the runs print them; "none" when empty.
+std::string describeThresholds(const CompareThresholds& thresholds);
+
 struct ThresholdFailure {
   std::string figure;  // "max", "mean", "p99", "bad-share" or "flip", as the option is named
   double value = 0.0;

@@ -11,19 +11,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-bool anyGiven(const CompareThresholds& thresholds) {
-  return thresholds.max || thresholds.mean || thresholds.p99 || thresholds.badShare ||
-         thresholds.flipMean;
-}
-
 }  // namespace
-
-CompareThresholds defaultCheckThresholds() {
-  CompareThresholds thresholds;
-  thresholds.max = 2.0;
-  thresholds.mean = 0.01;
-  return thresholds;
-}
 
 fs::path goldenName(const fs::path& sceneFolder, ShadingModel model, int frame, int frameCount) {
   if (frameCount > 1) return framePath(sceneFolder, model, frame).lexically_normal();
@@ -33,8 +21,7 @@ fs::path goldenName(const fs::path& sceneFolder, ShadingModel model, int frame, 
 GoldenChecker::GoldenChecker(const RenderJob& job, PhaseTimings& timings,
                              const std::function<void(const std::string&)>& log)
     : job_(job), timings_(timings), log_(log) {
-  options_.thresholds =
-      anyGiven(job.check->thresholds) ? job.check->thresholds : defaultCheckThresholds();
+  options_.thresholds = thresholdsInEffect(job.check->thresholds, job.check->thresholdsOnly);
 }
 
 std::size_t GoldenChecker::failedFrames() const {
@@ -146,8 +133,8 @@ Status GoldenChecker::finish() {
       return success();
     }
     outcome_.folders = true;
-    if (!outcome_.passed()) {
-      const fs::path report = job_.out / kCheckReportName;
+    if (!outcome_.passed() || job_.check->report) {
+      const fs::path report = job_.check->report.value_or(job_.out / kCheckReportName);
       if (Status status = writeReport(report, compareReportJson(outcome_, options_)); !status)
         return status;
       log_("wrote " + report.string());
@@ -156,7 +143,8 @@ Status GoldenChecker::finish() {
       if (Status status = writeReport(*job_.check->junit, compareReportJunit(outcome_)); !status)
         return status;
     log_("checked " + std::to_string(outcome_.frames.size()) + " frame(s) against " +
-         job_.check->goldenDir.string() + ": " + outcomeCounts(outcome_) +
+         job_.check->goldenDir.string() + " with thresholds " +
+         describeThresholds(options_.thresholds) + ": " + outcomeCounts(outcome_) +
          (outcome_.passed()    ? " (all within the thresholds)"
           : failedFrames() > 0 ? "; diff images beside the failed frames"
                                : ""));

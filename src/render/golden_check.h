@@ -13,11 +13,6 @@
 
 namespace illum {
 
-// When no threshold is given: max 2 and mean 0.01 levels, which absorb a rounding change in a
-// Mesa update and nothing more. (The project's own goldens, checked on the renderer that made
-// them, use tighter ones: tests/golden/thresholds.txt.)
-CompareThresholds defaultCheckThresholds();
-
 // The golden of a frame, relative to GOLDEN_DIR: <model>.png for a one-frame render (so a set
 // of stills reads phong.png, blinn.png, ...), <model>-<frame>.png with --frames N > 1; under
 // <scene stem>/ when the frames are (a batch).

@@ -41,8 +41,12 @@ struct Shard {
 struct GoldenCheck {
   std::filesystem::path goldenDir;
   bool update = false;
-  CompareThresholds thresholds;  // none given: kDefaultCheckThresholds
+  CompareThresholds thresholds;  // as given; thresholdsInEffect() adds the defaults
+  bool thresholdsOnly = false;   // --thresholds-only: the given ones alone
   std::optional<std::filesystem::path> junit;
+  // --report FILE: the JSON report (default OUT/check-report.json, written when a frame fails
+  // or errs); given, it is written on every run.
+  std::optional<std::filesystem::path> report;
 };
 
 struct RenderJob {

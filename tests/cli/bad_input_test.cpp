@@ -52,7 +52,7 @@ std::vector<BadInput> badInputs() {
        "",
        2,
        "illum: error: --model: unknown model 'toon' (expected " + programNameList(", ") +
-           " or all)"},
+           " or all, or a list: phong,blinn)"},
       {"unknown_backend",
        {"render", "--backend", "metal"},
        "",

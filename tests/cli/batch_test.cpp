@@ -229,6 +229,13 @@ TEST(Check, UpdateThenCheckPassesAndAChangedFrameFails) {
                              out.path().string(), "--junit", (junit / "a.xml").string()}));
   EXPECT_EQ(pass.exitCode, 0) << pass.output;
   EXPECT_FALSE(fs::exists(out / "check-report.json"));
+  // --report: written where asked, on a passing run too.
+  const auto reported = test::runIllum(
+      render({scenes.path().string(), "--check", goldens.path().string(), "--out",
+              out.path().string(), "--report", (junit / "new" / "report.json").string()}));
+  EXPECT_EQ(reported.exitCode, 0) << reported.output;
+  EXPECT_NE(test::fileBytes(junit / "new" / "report.json").find("\"passed\": true"),
+            std::string::npos);
   EXPECT_NE(test::fileBytes(junit / "a.xml").find("failures=\"0\""), std::string::npos);
 
   // Paint one golden's top-left quarter white: that frame alone fails.
@@ -253,11 +260,18 @@ TEST(Check, UpdateThenCheckPassesAndAChangedFrameFails) {
   EXPECT_NE(xml.find("failures=\"1\""), std::string::npos) << xml;
   EXPECT_NE(xml.find("<failure"), std::string::npos);
 
-  // Thresholds given replace the defaults: a loose --max lets the changed frame through.
+  // A threshold given replaces its figure's default and keeps the others: a loose --max alone
+  // still fails on the default mean; with --thresholds-only it lets the changed frame through.
   const auto loose =
       test::runIllum(render({scenes.path().string(), "--check", goldens.path().string(), "--max",
                              "255", "--out", out.path().string()}));
-  EXPECT_EQ(loose.exitCode, 0) << loose.output;
+  EXPECT_EQ(loose.exitCode, 1) << "--max dropped the default mean:\n" << loose.output;
+  EXPECT_NE(loose.output.find("with thresholds max 255, mean 0.01"), std::string::npos)
+      << loose.output;
+  const auto only =
+      test::runIllum(render({scenes.path().string(), "--check", goldens.path().string(), "--max",
+                             "255", "--thresholds-only", "--out", out.path().string()}));
+  EXPECT_EQ(only.exitCode, 0) << only.output;
 }
 
 TEST(Check, AMissingGoldenIsExit2AndTheOthersAreStillChecked) {

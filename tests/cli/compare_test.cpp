@@ -49,17 +49,36 @@ TEST(CompareCli, EqualFramesPassWithZeroFigures) {
 TEST(CompareCli, AFrameOverAThresholdExitsWith1AndSaysWhich) {
   const auto result = test::runIllum({"compare", (kFrames / "default-phong.png").string(),
                                       (kFrames / "default-gouraud.png").string(), "--flip", "0.01",
-                                      "--mean", "100"});
+                                      "--mean", "100", "--max", "255"});
   EXPECT_EQ(result.exitCode, 1) << result.output;
   EXPECT_NE(result.output.find("default-gouraud.png: "), std::string::npos);
   EXPECT_NE(result.output.find("FAILED: flip 0.04113 > 0.01"), std::string::npos) << result.output;
   EXPECT_NE(result.output.find("1 outside the thresholds"), std::string::npos);
 }
 
-TEST(CompareCli, WithoutThresholdsEveryFramePasses) {
-  const auto result = test::runIllum({"compare", (kFrames / "default-phong.png").string(),
-                                      (kFrames / "default-gouraud.png").string()});
-  EXPECT_EQ(result.exitCode, 0) << result.output;
+// As ImageMagick's `compare -metric AE` and jest-image-snapshot do, two different frames fail
+// unless the user says how different they may be; a threshold given adds to the defaults.
+TEST(CompareCli, WithoutThresholdsTheDefaultsFailDifferentFrames) {
+  const std::string phong = (kFrames / "default-phong.png").string();
+  const std::string gouraud = (kFrames / "default-gouraud.png").string();
+  const auto different = test::runIllum({"compare", phong, gouraud});
+  EXPECT_EQ(different.exitCode, 1) << different.output;
+  EXPECT_NE(different.output.find("FAILED: max 149 > 2; mean 1.943 > 0.01"), std::string::npos)
+      << different.output;
+  EXPECT_NE(different.output.find("with thresholds max 2, mean 0.01: 1 outside"),
+            std::string::npos)
+      << different.output;
+  const auto same = test::runIllum({"compare", phong, phong});
+  EXPECT_EQ(same.exitCode, 0) << same.output;
+  const auto flipAdded = test::runIllum({"compare", phong, gouraud, "--flip", "0.5"});
+  EXPECT_EQ(flipAdded.exitCode, 1) << "--flip 0.5 dropped the default max and mean";
+  EXPECT_NE(flipAdded.output.find("thresholds max 2, mean 0.01, flip 0.5"), std::string::npos)
+      << flipAdded.output;
+  const auto only = test::runIllum({"compare", phong, gouraud, "--flip", "0.5", "--thresholds-only"});
+  EXPECT_EQ(only.exitCode, 0) << only.output;
+  EXPECT_NE(only.output.find("with thresholds flip 0.5:"), std::string::npos) << only.output;
+  const auto none = test::runIllum({"compare", phong, gouraud, "--thresholds-only"});
+  EXPECT_EQ(none.exitCode, 2) << none.output;
 }
 
 TEST(CompareCli, FoldersAreMatchedByNameAndReported) {
@@ -69,7 +88,8 @@ TEST(CompareCli, FoldersAreMatchedByNameAndReported) {
   const fs::path diff = folders.scratch / "diff";
   fs::create_directories(report.parent_path());
   const auto result = test::runIllum({"compare", folders.reference.string(), folders.test.string(),
-                                      "--max", "10", "--report", report.string(), "--junit",
+                                      "--max", "10", "--thresholds-only", "--report",
+                                      report.string(), "--junit",
                                       junit.string(), "--diff", diff.string()});
   EXPECT_EQ(result.exitCode, 1) << result.output;
   // Name order: gouraud before phong.
@@ -121,7 +141,8 @@ TEST(CompareCli, AFrameOnOneSideIsBadInputUnlessAllowed) {
 
   const fs::path junit = folders.scratch / "junit.xml";
   const auto allowed = test::runIllum({"compare", folders.reference.string(), folders.test.string(),
-                                       "--allow-missing", "--junit", junit.string()});
+                                       "--allow-missing", "--max", "255", "--mean", "255",
+                                       "--junit", junit.string()});
   EXPECT_EQ(allowed.exitCode, 0) << allowed.output;
   EXPECT_NE(allowed.output.find("warning: blinn.png: only in the test folder, skipped"),
             std::string::npos);

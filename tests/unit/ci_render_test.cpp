@@ -44,6 +44,35 @@ TEST(CiOptions, RenderTakesManyScenesAndTheCiOptions) {
   EXPECT_EQ(job.format, FrameFormat::Png);
 }
 
+TEST(CiOptions, AGivenThresholdAddsToTheDefaultsUnlessOnlyTheGivenCount) {
+  CompareThresholds given;
+  given.max = 5.0;
+  given.flipMean = 0.1;
+  const CompareThresholds both = thresholdsInEffect(given, false);
+  EXPECT_EQ(both.max, 5.0);
+  EXPECT_EQ(both.mean, 0.01);  // the default kept
+  EXPECT_EQ(both.flipMean, 0.1);
+  EXPECT_EQ(describeThresholds(both), "max 5, mean 0.01, flip 0.1");
+  const CompareThresholds only = thresholdsInEffect(given, true);
+  EXPECT_FALSE(only.mean);
+  EXPECT_EQ(describeThresholds(thresholdsInEffect({}, false)), "max 2, mean 0.01");
+  auto compare = parse({"compare", "a.png", "b.png", "--p99", "1"});
+  ASSERT_TRUE(compare) << compare.error().line();
+  EXPECT_EQ(describeThresholds(compare->compare.options.thresholds), "max 2, mean 0.01, p99 1");
+  EXPECT_FALSE(parse({"compare", "a.png", "b.png", "--thresholds-only"}));
+  EXPECT_FALSE(parse({"render", "--check", "g", "--thresholds-only"}));
+}
+
+TEST(CiOptions, ModelsMayBeListed) {
+  auto listed = parse({"render", "--model", "phong,gouraud-blinn"});
+  ASSERT_TRUE(listed) << listed.error().line();
+  EXPECT_EQ(listed->render.models,
+            (std::vector<ShadingModel>{ShadingModel::Phong, ShadingModel::GouraudBlinn}));
+  EXPECT_EQ(parse({"render", "--model", "phong,phong"}).error().line(),
+            "illum: error: --model: 'phong' is listed twice");
+  EXPECT_FALSE(parse({"render", "--model", "phong,"}));
+}
+
 TEST(CiOptions, FormatsAndBadValues) {
   auto png16 = parse({"render", "--format", "png16"});
   ASSERT_TRUE(png16);
@@ -126,7 +155,7 @@ TEST(Goldens, StillsAreNamedByProgramAndOrbitsByFrame) {
   EXPECT_EQ(goldenName("", ShadingModel::Phong, 0, 1), "phong.png");
   EXPECT_EQ(goldenName("torus", ShadingModel::GouraudBlinn, 0, 1), "torus/gouraud-blinn.png");
   EXPECT_EQ(goldenName("torus", ShadingModel::Blinn, 3, 8), "torus/blinn-0003.png");
-  const CompareThresholds defaults = defaultCheckThresholds();
+  const CompareThresholds defaults = defaultThresholds();
   EXPECT_EQ(defaults.max, 2.0);  // golden_check.h
   EXPECT_EQ(defaults.mean, 0.01);
 }
