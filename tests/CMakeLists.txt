@@ -96,7 +96,7 @@ set_tests_properties(bench_tests PROPERTIES RUN_SERIAL TRUE TIMEOUT 600)
 # Phong, Blinn and Gouraud, 1 and 4 lights, in four hosts (three.js with both materials).
 add_subdirectory(${PROJECT_SOURCE_DIR}/examples ${CMAKE_CURRENT_BINARY_DIR}/examples)
 add_executable(example_compare examples/example_compare.cpp)
-target_link_libraries(example_compare PRIVATE illum_image illum_warnings)
+target_link_libraries(example_compare PRIVATE illum_image ${ILLUM_STB_LIBRARY} illum_warnings)
 add_executable(reference_frame examples/reference_frame.cpp)
 target_link_libraries(reference_frame PRIVATE illum_reference illum_image illum_warnings)
 set(ILLUM_EXAMPLE_ENVIRONMENT
@@ -131,6 +131,7 @@ $ILLUM_WRITE_SCENE $w/scene.gltf 1; \
 $ILLUM_REFERENCE_FRAME $w/scene.gltf phong 320x240 $w/reference.png; \
 $ILLUM_EXECUTABLE export-shaders --lights 1 --out $w/shaders >/dev/null; \
 $ILLUM_GL33_HOST $w/shaders blinn 1 $w/blinn.png; \
-! $ILLUM_EXAMPLE_COMPARE $w/reference.png $w/blinn.png 'blinn against phong'")
+rc=0; $ILLUM_EXAMPLE_COMPARE $w/reference.png $w/blinn.png 'blinn against phong' || rc=\$?; \
+test \$rc -eq 1")
 set_tests_properties(example_compare_rejects_another_program PROPERTIES
                      ENVIRONMENT "${ILLUM_EXAMPLE_ENVIRONMENT}" LABELS examples)

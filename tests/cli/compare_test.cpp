@@ -65,8 +65,7 @@ TEST(CompareCli, WithoutThresholdsTheDefaultsFailDifferentFrames) {
   EXPECT_EQ(different.exitCode, 1) << different.output;
   EXPECT_NE(different.output.find("FAILED: max 149 > 2; mean 1.943 > 0.01"), std::string::npos)
       << different.output;
-  EXPECT_NE(different.output.find("with thresholds max 2, mean 0.01: 1 outside"),
-            std::string::npos)
+  EXPECT_NE(different.output.find("with thresholds max 2, mean 0.01: 1 outside"), std::string::npos)
       << different.output;
   const auto same = test::runIllum({"compare", phong, phong});
   EXPECT_EQ(same.exitCode, 0) << same.output;
@@ -74,7 +73,8 @@ TEST(CompareCli, WithoutThresholdsTheDefaultsFailDifferentFrames) {
   EXPECT_EQ(flipAdded.exitCode, 1) << "--flip 0.5 dropped the default max and mean";
   EXPECT_NE(flipAdded.output.find("thresholds max 2, mean 0.01, flip 0.5"), std::string::npos)
       << flipAdded.output;
-  const auto only = test::runIllum({"compare", phong, gouraud, "--flip", "0.5", "--thresholds-only"});
+  const auto only =
+      test::runIllum({"compare", phong, gouraud, "--flip", "0.5", "--thresholds-only"});
   EXPECT_EQ(only.exitCode, 0) << only.output;
   EXPECT_NE(only.output.find("with thresholds flip 0.5:"), std::string::npos) << only.output;
   const auto none = test::runIllum({"compare", phong, gouraud, "--thresholds-only"});
@@ -87,10 +87,10 @@ TEST(CompareCli, FoldersAreMatchedByNameAndReported) {
   const fs::path junit = folders.scratch / "out" / "junit.xml";
   const fs::path diff = folders.scratch / "diff";
   fs::create_directories(report.parent_path());
-  const auto result = test::runIllum({"compare", folders.reference.string(), folders.test.string(),
-                                      "--max", "10", "--thresholds-only", "--report",
-                                      report.string(), "--junit",
-                                      junit.string(), "--diff", diff.string()});
+  const auto result =
+      test::runIllum({"compare", folders.reference.string(), folders.test.string(), "--max", "10",
+                      "--thresholds-only", "--report", report.string(), "--junit", junit.string(),
+                      "--diff", diff.string()});
   EXPECT_EQ(result.exitCode, 1) << result.output;
   // Name order: gouraud before phong.
   EXPECT_LT(result.output.find("gouraud.png: max"), result.output.find("phong.png: max"));

@@ -65,9 +65,11 @@ TEST(DataSafety, ReportsNeverOverwriteAGoldenOrTheScene) {
   test::ScratchDir scratch;
   const fs::path goldens = makeGoldens(scratch);
   const fs::path golden = goldens / "phong-0000.png";
-  for (const fs::path& victim : {golden, fs::path(kScene)}) {
+  const fs::path scene = scratch / "scene.gltf";  // a copy: a regression must not hit the repo
+  fs::copy_file(kScene, scene);
+  for (const fs::path& victim : {golden, scene}) {
     const auto result =
-        run(tinyRender({kScene.string(), "--frames", "2", "--check", goldens.string(), "--out",
+        run(tinyRender({scene.string(), "--frames", "2", "--check", goldens.string(), "--out",
                         (scratch / "out").string(), "--junit", victim.string()}));
     EXPECT_EQ(result.exitCode, 2) << result.output;
     EXPECT_TRUE(contains(result.output, "illum: error: --junit: '" + victim.string() + "' is "))
@@ -461,7 +463,8 @@ TEST_F(ViewerWrites, TheViewerNeverWritesOverItsSceneAndSavesOnlyWhatLoads) {
       << over.output;
   const auto shot = view({scene, "--screenshot", scene});
   EXPECT_EQ(shot.exitCode, 2) << shot.output;
-  const auto negative = view({"--actions", "set k_diffuse -1; save x.gltf; quit"});
+  const auto negative =
+      view({"--actions", "set k_diffuse -1; save " + (scratch / "x.gltf").string() + "; quit"});
   EXPECT_EQ(negative.exitCode, 2) << negative.output;
   EXPECT_TRUE(contains(negative.output, "k_diffuse must be from 0 to 1e30")) << negative.output;
   const fs::path saved = scratch / "saved.gltf";

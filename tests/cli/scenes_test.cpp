@@ -33,8 +33,7 @@ std::string testName(const std::string& file) {
 const std::filesystem::path kCorpus = test::sourceDir() / "tests/data/corpus";
 
 // A frame in which the scene is seen: at least 1% of the pixels away from the background
-// (illum's default, linear 0.08, 0.08, 0.1: bytes 20, 20, 26) by more than 2 levels, and none
-// magenta-NaN or black-Inf in every channel.
+// (illum's default, linear 0.08, 0.08, 0.1: bytes 20, 20, 26) by more than 2 levels.
 // With nothing to draw, every pixel is the background instead.
 void expectSomethingDrawn(const std::filesystem::path& frame, bool nothingToDraw = false) {
   const auto image = test::readPng(frame);
@@ -100,8 +99,7 @@ TEST_P(InvalidCorpus, GivesItsExpectedOutcome) {
     return;
   }
   EXPECT_EQ(result.exitCode, 2) << result.output;
-  const std::string line = "illum: error: " + path.string() + ": " + expected->second + "\n";
-  EXPECT_NE(result.output.find(line), std::string::npos) << result.output;
+  EXPECT_EQ(result.output, "illum: error: " + path.string() + ": " + expected->second + "\n");
   EXPECT_EQ(test::entryCount(out.path()), 0u) << "a refused scene wrote something";
 }
 

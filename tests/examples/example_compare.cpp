@@ -11,20 +11,39 @@
 // read.
 #include "image/png.h"
 
+#include <stb/stb_image.h>
+
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
+#include <optional>
+#include <vector>
+
+namespace {
+
+// stb_image, not illum's reader: the comparison judges illum's output with nothing of illum's.
+std::optional<illum::Image> decoded(const char* path) {
+  int width = 0, height = 0, channels = 0;
+  stbi_uc* pixels = stbi_load(path, &width, &height, &channels, 4);
+  if (pixels == nullptr) return std::nullopt;
+  illum::Image image{width, height,
+                     std::vector<std::uint8_t>(pixels, pixels + std::size_t(width) * height * 4)};
+  stbi_image_free(pixels);
+  return image;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   if (argc != 4) {
     std::fprintf(stderr, "usage: example_compare REFERENCE.png HOST.png LABEL\n");
     return 2;
   }
-  auto reference = illum::readPng(argv[1]);
-  auto host = illum::readPng(argv[2]);
+  auto reference = decoded(argv[1]);
+  auto host = decoded(argv[2]);
   if (!reference || !host) {
-    std::fprintf(stderr, "example_compare: %s\n",
-                 (!reference ? reference.error() : host.error()).line().c_str());
+    std::fprintf(stderr, "example_compare: %s: cannot be decoded (%s)\n",
+                 !reference ? argv[1] : argv[2], stbi_failure_reason());
     return 2;
   }
   if (reference->width != host->width || reference->height != host->height) {

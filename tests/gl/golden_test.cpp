@@ -27,8 +27,8 @@ TEST_P(Golden, DefaultSceneMatchesItsGolden) {
     std::printf("updated %s\n", path.c_str());
     return;
   }
-  if (test::glDescription().find("llvmpipe") == std::string::npos)
-    GTEST_SKIP() << "the goldens are llvmpipe's; this is " << test::glDescription();
+  if (std::string(test::tolerances().profile) != "llvmpipe")
+    GTEST_SKIP() << "the goldens are Mesa 22.3 llvmpipe's; this is " << test::glDescription();
   const CompareThresholds limits = test::goldenThresholds();
   ASSERT_TRUE(limits.max && limits.mean) << "tests/golden/thresholds.txt lacks a threshold";
   const auto golden = test::readPng(path);

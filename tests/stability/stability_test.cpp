@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include <glm/gtc/matrix_transform.hpp>
+#include <glm/vector_relational.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -200,13 +201,13 @@ TEST_P(Stability, NoNonFiniteValueAndAgreementWithTheReference) {
   for (std::size_t i = 0; i < interior.size(); ++i) {
     if (!interior[i]) continue;
     ++compared;
+    aboveOne += glm::any(glm::greaterThan(expected.color[i], glm::dvec3(1.0))) ? 1 : 0;
     for (int c = 0; c < 3; ++c) {
       const double actual = double(pixels[4 * i + c]), wanted = expected.color[i][c];
       maxLevels = std::max(
           maxLevels, std::abs(int(reference::toByte(actual)) - int(reference::toByte(wanted))));
       if (wanted <= 1.0) continue;
       worstRelative = std::max(worstRelative, std::abs(actual - wanted) / wanted);
-      ++aboveOne;
     }
   }
   EXPECT_GT(compared, std::size_t(width * height) / 10) << stabilityCase.id;
@@ -214,7 +215,7 @@ TEST_P(Stability, NoNonFiniteValueAndAgreementWithTheReference) {
                           << test::glDescription();
   EXPECT_LE(worstRelative, 0.02) << stabilityCase.id << ": values above 1, unclamped";
   if (stabilityCase.id == "F17") {
-    EXPECT_GT(aboveOne, compared / 10) << "F17 never exceeds 1";
+    EXPECT_GT(aboveOne, compared / 10) << "F17 exceeds 1 on too few pixels";
   }
 }
 

@@ -54,7 +54,12 @@ gl::RenderTarget drawn(const Scene& scene, const Camera& camera, ShadingModel mo
 const Tolerances& tolerances() {
   static const Tolerances llvmpipe{"llvmpipe", 1, 0.002, 3e-5};
   static const Tolerances other{"other", 2, 0.5, 1e-4};
-  return glDescription().find("llvmpipe") != std::string::npos ? llvmpipe : other;
+  // The goldens' own renderer: llvmpipe of Mesa 22.3 (Debian 12).
+  const std::string& renderer = glDescription();
+  return renderer.find("llvmpipe") != std::string::npos &&
+                 renderer.find("Mesa 22.3") != std::string::npos
+             ? llvmpipe
+             : other;
 }
 
 const std::string& glDescription() {
