@@ -43,7 +43,7 @@ set ylabel "relative L2 error of the lobe"
 set y2label "best m"
 set y2tics
 set ytics nomirror
-plot sprintf("%s/blinn_rule.csv", data) using 1:2 with linespoints lw 2 pt 7 title "m = 4 (the seed's rule)", \
+plot sprintf("%s/blinn_rule.csv", data) using 1:2 with linespoints lw 2 pt 7 title "m = 4 (the lecture notes' rule)", \
      "" using 1:4 with linespoints lw 2 pt 5 title "best m", \
      "" using 1:3 axes x1y2 with lines dt 2 lw 2 title "best m (right axis)"
 unset y2tics
@@ -52,7 +52,7 @@ set ytics mirror
 
 # 4. Energy: directional albedo against incidence.
 set output sprintf("%s/chart-albedo.png", images)
-set title "Directional albedo of the seed's model (k_s = 1, normalized Phong lobe)"
+set title "Directional albedo of the lecture notes' model (k_s = 1, normalized Phong lobe)"
 set xlabel "angle of incidence (degrees)"
 set ylabel "reflected / arriving"
 set yrange [0:3]

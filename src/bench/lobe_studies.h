@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 //
 // Two properties of the model itself, integrated numerically over the hemisphere: how well
-// Blinn with exponent m*n stands in for Phong with n, and how much light the seed's model
+// Blinn with exponent m*n stands in for Phong with n, and how much light the lecture notes' model
 // reflects. No GL.
 #pragma once
 

@@ -11,24 +11,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Resolved {
-  fs::path real;  // symbolic links of the existing part followed
-  std::optional<std::pair<dev_t, ino_t>> inode;
-  bool folder = false;
-};
-
-Resolved resolve(const fs::path& path) {
-  std::error_code ec;
-  Resolved resolved;
-  resolved.real = fs::weakly_canonical(fs::absolute(path, ec), ec);
-  if (ec) resolved.real = fs::absolute(path, ec).lexically_normal();
-  struct stat info {};
-  if (::stat(path.c_str(), &info) == 0) {
-    resolved.inode = std::pair{info.st_dev, info.st_ino};
-    resolved.folder = S_ISDIR(info.st_mode);
-  }
-  return resolved;
-}
+using Resolved = OutputPlan::Resolved;
 
 bool sameFile(const Resolved& a, const Resolved& b) {
   return a.real == b.real || (a.inode && b.inode && *a.inode == *b.inode);
@@ -64,26 +47,39 @@ Error refusal(const std::string& option, const std::string& message) {
 
 }  // namespace
 
+OutputPlan::Resolved OutputPlan::resolve(const fs::path& path) {
+  std::error_code ec;
+  Resolved resolved;
+  resolved.real = fs::weakly_canonical(fs::absolute(path, ec), ec);
+  if (ec) resolved.real = fs::absolute(path, ec).lexically_normal();
+  struct stat info {};
+  if (::stat(path.c_str(), &info) == 0) {
+    resolved.inode = std::pair<std::uint64_t, std::uint64_t>{info.st_dev, info.st_ino};
+    resolved.folder = S_ISDIR(info.st_mode);
+  }
+  return resolved;
+}
+
 bool isSameOrInside(const fs::path& inner, const fs::path& outer) {
-  return below(resolve(inner).real, resolve(outer).real).has_value();
+  return below(OutputPlan::resolve(inner).real, OutputPlan::resolve(outer).real).has_value();
 }
 
 void OutputPlan::read(const fs::path& file, std::string role) {
-  reads_.push_back({file, std::move(role), nullptr});
+  reads_.push_back({file, std::move(role), nullptr, resolve(file)});
 }
 
 void OutputPlan::write(const fs::path& file, std::string option) {
-  writes_.push_back({file, std::move(option), nullptr});
+  writes_.push_back({file, std::move(option), nullptr, resolve(file)});
 }
 
 void OutputPlan::writeInto(const fs::path& folder, std::string option, NamePattern mayWrite) {
-  folders_.push_back({folder, std::move(option), std::move(mayWrite)});
+  folders_.push_back({folder, std::move(option), std::move(mayWrite), resolve(folder)});
 }
 
 Status OutputPlan::checkWrite(const fs::path& file, const std::string& option) const {
   const Resolved written = resolve(file);
   for (const Entry& read : reads_) {
-    const Resolved input = resolve(read.path);
+    const Resolved& input = read.resolved;
     if (!sameFile(written, input)) continue;
     const bool sameName =
         fs::absolute(file).lexically_normal() == fs::absolute(read.path).lexically_normal();
@@ -100,31 +96,28 @@ Status OutputPlan::checkWrite(const fs::path& file, const std::string& option) c
 
 Status OutputPlan::checkRead(const fs::path& file, const std::string& role) const {
   OutputPlan late = *this;
-  late.reads_ = {{file, role, nullptr}};
+  late.reads_ = {{file, role, nullptr, resolve(file)}};
   return late.check();
 }
 
 Status OutputPlan::check() const {
   for (std::size_t w = 0; w < writes_.size(); ++w) {
     if (Status status = checkWrite(writes_[w].path, writes_[w].label); !status) return status;
-    const Resolved written = resolve(writes_[w].path);
     for (std::size_t other = 0; other < w; ++other)
-      if (sameFile(written, resolve(writes_[other].path)))
+      if (sameFile(writes_[w].resolved, writes_[other].resolved))
         return refusal(writes_[w].label, quoted(writes_[w].path) + " is also the file of " +
                                              writes_[other].label +
                                              "; give each output its own file");
   }
   for (const Entry& folder : folders_) {
-    const fs::path real = resolve(folder.path).real;
+    const fs::path& real = folder.resolved.real;
     for (const Entry& read : reads_)
-      if (auto relative = below(resolve(read.path).real, real);
-          relative && folder.mayWrite(*relative))
+      if (auto relative = below(read.resolved.real, real); relative && folder.mayWrite(*relative))
         return refusal(folder.label, "would write " + quoted(folder.path / *relative) +
                                          ", which is " + read.label + " " + quoted(read.path) +
                                          "; illum never writes to a file it reads");
     for (const Entry& write : writes_)
-      if (auto relative = below(resolve(write.path).real, real);
-          relative && folder.mayWrite(*relative))
+      if (auto relative = below(write.resolved.real, real); relative && folder.mayWrite(*relative))
         return refusal(write.label, quoted(write.path) + " is also a file that " + folder.label +
                                         " writes; give it another name");
   }

@@ -9,9 +9,12 @@
 
 #include "core/error.h"
 
+#include <cstdint>
 #include <filesystem>
 #include <functional>
+#include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace illum {
@@ -39,11 +42,20 @@ class OutputPlan {
   // One more read, checked against the writes (a scene's buffers, known once it is parsed).
   Status checkRead(const std::filesystem::path& file, const std::string& role) const;
 
+  // A path as the plan compares it, resolved once when it is added.
+  struct Resolved {
+    std::filesystem::path real;  // symbolic links of the existing part followed
+    std::optional<std::pair<std::uint64_t, std::uint64_t>> inode;  // device, inode
+    bool folder = false;
+  };
+  static Resolved resolve(const std::filesystem::path& path);
+
  private:
   struct Entry {
     std::filesystem::path path;
     std::string label;  // a read's role, a write's option
     NamePattern mayWrite;
+    Resolved resolved;
   };
   std::vector<Entry> reads_, writes_, folders_;
 };

@@ -220,6 +220,18 @@ std::string VideoWriter::ffmpegSaid() const {
   return line;
 }
 
+Status VideoWriter::stillWaiting(std::chrono::steady_clock::time_point since,
+                                 const char* what) const {
+  if (stopRequested_ && stopRequested_())
+    return Error{ErrorKind::Interrupted, path_.string(),
+                 "interrupted while ffmpeg worked; no video was written"};
+  if (Clock::now() - since > std::chrono::seconds(kStallSeconds))
+    return videoError(path_, std::string("ffmpeg ") + what + " in " +
+                                 std::to_string(kStallSeconds) +
+                                 " s; stopped it, no video was written");
+  return success();
+}
+
 Status VideoWriter::write(const std::vector<std::uint8_t>& rgba) {
   if (pipe_ < 0) return videoError(path_, "the video is finished");
   if (rgba.size() != std::size_t(width_) * height_ * 4)
@@ -240,12 +252,7 @@ Status VideoWriter::write(const std::vector<std::uint8_t>& rgba) {
       return videoError(path_, "ffmpeg stopped taking frames (" +
                                    (said.empty() ? std::string(std::strerror(errno)) : said) + ")");
     }
-    if (stopRequested_ && stopRequested_())
-      return Error{ErrorKind::Interrupted, path_.string(),
-                   "interrupted while ffmpeg encoded; no video was written"};
-    if (Clock::now() - lastProgress > std::chrono::seconds(kStallSeconds))
-      return videoError(path_, "ffmpeg took no frame for " + std::to_string(kStallSeconds) +
-                                   " s; stopped it, no video was written");
+    if (Status waiting = stillWaiting(lastProgress, "took no frame"); !waiting) return waiting;
     pollfd ready{pipe_, POLLOUT, 0};
     ::poll(&ready, 1, 200);
   }
@@ -260,12 +267,7 @@ Status VideoWriter::waitForFfmpeg() {
     const pid_t done = ::waitpid(child_, &status, WNOHANG);
     if (done == child_) break;
     if (done < 0 && errno != EINTR) return videoError(path_, "lost track of ffmpeg");
-    if (stopRequested_ && stopRequested_())
-      return Error{ErrorKind::Interrupted, path_.string(),
-                   "interrupted while ffmpeg finished; no video was written"};
-    if (Clock::now() - start > std::chrono::seconds(kStallSeconds))
-      return videoError(path_, "ffmpeg did not finish within " + std::to_string(kStallSeconds) +
-                                   " s; stopped it, no video was written");
+    if (Status waiting = stillWaiting(start, "did not finish"); !waiting) return waiting;
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
   child_ = -1;

@@ -15,6 +15,7 @@
 
 #include <sys/types.h>
 
+#include <chrono>
 #include <cstdint>
 #include <filesystem>
 #include <functional>
@@ -56,6 +57,8 @@ class VideoWriter {
   VideoWriter() = default;
   void abandon();
   Status waitForFfmpeg();
+  // Interrupted when a stop was asked for, failed after kStallSeconds since `since`.
+  Status stillWaiting(std::chrono::steady_clock::time_point since, const char* what) const;
   std::string ffmpegSaid() const;
 
   std::filesystem::path path_, temporary_;

@@ -56,7 +56,7 @@ struct ViewerSettings {
   std::string savePath = "illum-scene.gltf";
 };
 
-// The side-by-side view is the seed's Figure 1, left to right. The grid shows every program,
+// The side-by-side view is the lecture notes' Figure 1, left to right. The grid shows every program,
 // in kPrograms' order.
 inline constexpr std::array<ShadingModel, 3> kSideBySideModels = {
     ShadingModel::Gouraud, ShadingModel::Phong, ShadingModel::Blinn};

@@ -130,7 +130,7 @@ TEST_F(GltfSchema, AmbientMayBeOneNumber) {
   EXPECT_EQ(scene->ambient, glm::dvec3(0.25));
 }
 
-TEST_F(GltfSchema, ConstantsBeyondTheSeedsAdviceWarn) {
+TEST_F(GltfSchema, ConstantsBeyondTheLectureNotesAdviceWarn) {
   Parts parts;
   parts.material = R"({"extras": {"illum": {"k_diffuse": 0.8, "k_specular": 0.5}}})";
   auto scene = load(gltf(parts));

@@ -133,6 +133,21 @@ TEST(Layers, TheTableHereIsTheTableInTheDocument) {
   }
 }
 
+// The model's source is "the lecture notes" (README, "What each program computes"); an older
+// name for it, "the seed", told a reader nothing.
+TEST(Docs, TheLectureNotesAreCalledByTheirName) {
+  for (const char* file :
+       {"README.md", "docs/model.md", "docs/stability.md", "docs/bad-input.md",
+        "docs/architecture.md", "docs/charts/charts.gp", "scripts/render-docs"}) {
+    const std::string text = test::fileBytes(test::sourceDir() / file);
+    ASSERT_FALSE(text.empty()) << file;
+    for (const char* stale : {"the seed", "The seed", "seed's"})
+      EXPECT_EQ(text.find(stale), std::string::npos) << file << " still says '" << stale << "'";
+  }
+  EXPECT_NE(test::fileBytes(test::sourceDir() / "README.md").find("**the lecture notes**"),
+            std::string::npos);
+}
+
 TEST(Layers, TheCheckFindsAnIncludeAgainstTheTable) {
   // The reference renderer reaching up into GL would break the GL-free tier.
   const auto found = violations(

@@ -84,7 +84,7 @@ TEST_P(PanelFit, TheMainTabFitsWithoutScrollingInEveryView) {
     settings_.selectTab = PanelTab::Scene;
     expectAllFit(draw(), true, "view " + std::to_string(layout));
   }
-  // The warning for constants beyond the seed's advice, too.
+  // The warning for constants beyond the lecture notes' advice, too.
   scene_.materials.back().constants.kDiffuse = 0.9;
   settings_.matchPhong = true;
   expectAllFit(draw(), true, "k_d + k_s > 1");
