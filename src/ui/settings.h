@@ -56,8 +56,8 @@ struct ViewerSettings {
   std::string savePath = "illum-scene.gltf";
 };
 
-// The side-by-side view is the lecture notes' Figure 1, left to right. The grid shows every program,
-// in kPrograms' order.
+// The side-by-side view is the lecture notes' Figure 1, left to right. The grid shows every
+// program, in kPrograms' order.
 inline constexpr std::array<ShadingModel, 3> kSideBySideModels = {
     ShadingModel::Gouraud, ShadingModel::Phong, ShadingModel::Blinn};
 
