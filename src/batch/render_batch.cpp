@@ -57,7 +57,7 @@ bool isFrameName(const std::string& name, std::initializer_list<std::string_view
 
 bool isStillGoldenName(const std::string& name) {
   for (ShadingModel model : kAllShadingModels)
-    if (name == std::string(nameOf(model)) + ".png") return true;
+    if (name == goldenName("", model, 0, 1).string()) return true;
   return false;
 }
 
@@ -102,7 +102,7 @@ Status checkOutputFolder(const fs::path& folder, const std::string& option) {
     return refusal(option, "'" + folder.string() + "' is a symbolic link to nothing");
   if (!fs::is_directory(target))
     return refusal(option, "'" + folder.string() + "' is " +
-                               (fs::is_regular_file(target) ? "a file" : "not a folder") +
+                               (fs::is_regular_file(target) ? "a file" : "a special file") +
                                ", not a folder");
   return success();
 }
