@@ -45,7 +45,7 @@ int fail(const Error& error) {
     line = line.substr(0, cut) + "...";
   }
   std::fprintf(stderr, "%s\n", line.c_str());
-  if (error.kind == ErrorKind::Interrupted && gStopSignal != 0) return 128 + gStopSignal;
+  if (error.kind == ErrorKind::Interrupted && gStopSignal != 0) return kExitSignalBase + gStopSignal;
   return exitCodeFor(error.kind);
 }
 
@@ -138,7 +138,6 @@ Status checkCompareOutputs(const CompareJob& job) {
   return plan.check();
 }
 
-// Exit 0 when every frame is within every threshold, 1 when one is not, 2 for bad input.
 int compare(const CompareJob& job) {
   if (Status safe = checkCompareOutputs(job); !safe) return fail(safe.error());
   auto outcome =
@@ -162,7 +161,7 @@ int compare(const CompareJob& job) {
   say("compared " + std::to_string(outcome->frames.size()) + " frame(s) with thresholds " +
       describeThresholds(job.options.thresholds) + ": " +
       (failed ? std::to_string(failed) + " outside the thresholds" : "all within the thresholds"));
-  return failed ? 1 : 0;
+  return failed ? kExitCheckFailed : kExitSuccess;
 }
 
 int run(const std::vector<std::string>& arguments, double startupSeconds) {
@@ -223,7 +222,7 @@ int run(const std::vector<std::string>& arguments, double startupSeconds) {
       return 0;
     }
   }
-  return 1;
+  return kExitCouldNotRun;
 }
 
 }  // namespace

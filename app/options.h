@@ -42,7 +42,6 @@ struct CommandLine {
   std::filesystem::path assetsOut = "assets";  // make-assets --out
   BenchJob bench;
   CompareJob compare;
-  bool compareHelp = false;  // `illum compare --help`: compareUsageText() instead of usageText()
   // With Help: the command whose --help was asked (View also for a bare `illum --help`,
   // which prints the general usage; see usageFor).
   Command helpTopic = Command::Help;
@@ -54,9 +53,10 @@ Expected<CommandLine> parseCommandLine(const std::vector<std::string>& arguments
 // "WxH" with both sides in 1..kMaxFrameSide.
 Expected<std::pair<int, int>> parseSize(const std::string& text);
 
-const char* usageText();
-const char* compareUsageText();
-// `illum <command> --help`: that command's options (the general usage for Help).
+// `illum --help`: the commands, the programs and the exit codes.
+std::string usageText();
+// `illum <command> --help`: that command's options (the general usage for Help), from the
+// command's option table (option_table.h).
 std::string usageFor(CommandLine::Command command);
 
 }  // namespace illum

@@ -24,21 +24,6 @@ std::optional<int> parseWhole(const std::string& text) {
   return value;
 }
 
-// A finite number in [min, max], as `illum compare` takes its thresholds.
-Expected<double> parseNumber(const std::string& option, const std::string& text, double min,
-                             double max, const std::string& expected) {
-  char* end = nullptr;
-  const double number = std::strtod(text.c_str(), &end);
-  if (text.empty() || *end != '\0' || !std::isfinite(number) || number < min || number > max)
-    return badOption(option, "expected " + expected + ", got '" + text + "'");
-  return number;
-}
-
-GoldenCheck& checkOf(RenderJob& job) {
-  if (!job.check) job.check.emplace();
-  return *job.check;
-}
-
 }  // namespace
 
 Expected<Shard> parseShard(const std::string& text) {
@@ -52,67 +37,6 @@ Expected<Shard> parseShard(const std::string& text) {
   return badOption("--shard", "expected I/N with 1 <= I <= N <= " + std::to_string(kMaxShards) +
                                   " (I counts from 1, as a CI matrix lists it), got '" + text +
                                   "'");
-}
-
-Expected<bool> parseCiRenderOption(const std::string& option,
-                                   const std::function<Expected<std::string>()>& value,
-                                   bool hasInlineValue, RenderJob& job) {
-  if (option == "--timings" || option == "--update" || option == "--thresholds-only") {
-    if (hasInlineValue) return badOption(option, "takes no value");
-    if (option == "--timings")
-      job.timings = true;
-    else if (option == "--update")
-      checkOf(job).update = true;
-    else
-      checkOf(job).thresholdsOnly = true;
-    return true;
-  }
-  if (option != "--format" && option != "--shard" && option != "--check" && option != "--junit" &&
-      option != "--report" && option != "--max" && option != "--mean" && option != "--p99" &&
-      option != "--bad-share" && option != "--flip")
-    return false;
-  auto text = value();
-  if (!text) return text.error();
-  if (option == "--format") {
-    if (*text == "png")
-      job.format = FrameFormat::Png;
-    else if (*text == "png16")
-      job.format = FrameFormat::Png16;
-    else if (*text == "exr")
-      job.format = FrameFormat::Exr;
-    else
-      return badOption(option, "unknown format '" + *text + "' (expected png, png16 or exr)");
-    return true;
-  }
-  if (option == "--shard") {
-    auto shard = parseShard(*text);
-    if (!shard) return shard.error();
-    job.shard = *shard;
-    return true;
-  }
-  if (option == "--check" || option == "--junit" || option == "--report") {
-    if (text->empty())
-      return badOption(option, option == "--check" ? "expected a folder, got ''"
-                                                   : "expected a file name, got ''");
-    if (option == "--check")
-      checkOf(job).goldenDir = *text;
-    else if (option == "--junit")
-      checkOf(job).junit = std::filesystem::path(*text);
-    else
-      checkOf(job).report = std::filesystem::path(*text);
-    return true;
-  }
-  const bool levels = option == "--max" || option == "--mean" || option == "--p99";
-  auto number = levels ? parseNumber(option, *text, 0.0, 255.0, "levels from 0 to 255")
-                       : parseNumber(option, *text, 0.0, 1.0, "a fraction from 0 to 1");
-  if (!number) return number.error();
-  CompareThresholds& thresholds = checkOf(job).thresholds;
-  (option == "--max"         ? thresholds.max
-   : option == "--mean"      ? thresholds.mean
-   : option == "--p99"       ? thresholds.p99
-   : option == "--bad-share" ? thresholds.badShare
-                             : thresholds.flipMean) = *number;
-  return true;
 }
 
 Status checkCiRenderOptions(RenderJob& job) {

@@ -1,22 +1,14 @@
 // SPDX-License-Identifier: MIT
 //
-// The options of `illum render` for batches and CI: --format, --shard, --check, --update, the
-// --check thresholds, --junit and --timings. Kept apart from options.cpp, which holds the rest.
+// The checks of `illum render`'s options that look at more than one of them.
 #pragma once
 
 #include "core/error.h"
 #include "render/render_job.h"
 
-#include <functional>
 #include <string>
 
 namespace illum {
-
-// True when option is one of these (and was parsed into job), false when it is not one of
-// them; an Error is a bad value, naming the option. value() fetches the option's value.
-Expected<bool> parseCiRenderOption(const std::string& option,
-                                   const std::function<Expected<std::string>()>& value,
-                                   bool hasInlineValue, RenderJob& job);
 
 // The checks across options, once all are parsed (--update needs --check, EXR is linear, ...).
 Status checkCiRenderOptions(RenderJob& job);

@@ -105,13 +105,15 @@ add_library(illum_render STATIC
   render/renderer.cpp
   render/render_job.cpp
   render/golden_check.cpp
+  render/golden_manifest.cpp
   render/phase_timings.cpp
   render/export_shaders.cpp
   render/export_spirv.cpp
   render/video_writer.cpp
   render/presenter.cpp
   ${ILLUM_EMBEDDED_SHADERS})
-target_link_libraries(illum_render PUBLIC illum_gl illum_scene illum_image PRIVATE illum_warnings)
+target_link_libraries(illum_render PUBLIC illum_gl illum_scene illum_image PRIVATE nlohmann_json::nlohmann_json
+                      illum_warnings)
 
 # choice/: --max-error, the cheapest program within an error bound, and the measurements
 # (timing in alternating frames, the exact analytic sphere) it is calibrated by.

@@ -27,6 +27,7 @@ endif()
 add_executable(unit_tests
   unit/lighting_test.cpp
   unit/options_test.cpp
+  unit/option_table_test.cpp
   unit/gltf_schema_test.cpp
   unit/gltf_import_test.cpp
   unit/hostile_input_test.cpp

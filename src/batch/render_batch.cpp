@@ -26,10 +26,9 @@ bool isSceneFile(const fs::directory_entry& entry) {
   return (extension == ".gltf" || extension == ".glb") && entry.is_regular_file(ec);
 }
 
-// Bad input outweighs a runtime failure or a failed check: a CI job whose scenes or goldens
-// are broken should say so before it says a frame drifted.
+// The exit codes rise with what the run could not tell: a batch that could not write a scene
+// (3) or read one (2) says so before it says a frame drifted (1).
 int worse(int a, int b) {
-  if (a == 2 || b == 2) return 2;
   return std::max(a, b);
 }
 
@@ -333,7 +332,7 @@ int runRenderBatch(const RenderJob& job, const BatchHooks& hooks) {
   if (checker) {
     if (Status status = checker->finish(); !status)
       code = worse(code, hooks.report(status.error()));
-    if (checker->failedFrames() > 0) code = worse(code, 1);
+    if (checker->failedFrames() > 0) code = worse(code, kExitCheckFailed);
   }
   if (plan->perSceneFolders)
     hooks.log("rendered " + std::to_string(count - failedScenes) + " of " + std::to_string(count) +

@@ -6,6 +6,7 @@
 #include <string_view>
 #include <utility>
 #include <variant>
+#include <vector>
 
 namespace illum {
 
@@ -26,8 +27,26 @@ enum class ErrorKind {
   Interrupted,   // SIGINT or SIGTERM: stopped at a frame boundary
 };
 
-// Bad input exits with 2, runtime failures with 1 (docs/model.md, section 8), an
-// interrupted run with 130 (128 + SIGINT; main uses the signal that actually came).
+// Each exit code means one thing, so a CI job can tell a drifted frame (1) from broken input
+// (2) and from a machine that could not render at all (3).
+enum ExitCode : int {
+  kExitSuccess = 0,
+  kExitCheckFailed = 1,
+  kExitBadInput = 2,
+  kExitCouldNotRun = 3,
+  kExitSignalBase = 128,  // plus the signal that stopped the run
+};
+
+struct ExitCodeRow {
+  const char* code;  // "0", or "128 + N"
+  const char* meaning;
+};
+
+// The table `illum --help`, the README and docs/model.md show (a test keeps them equal).
+const std::vector<ExitCodeRow>& exitCodeTable();
+
+// 2 for bad input, 3 for what stopped a run that was given good input, 130 for a signal
+// (main uses the signal that actually came).
 int exitCodeFor(ErrorKind kind);
 
 struct Error {

@@ -132,7 +132,7 @@ TEST(BadOutput, UnwritableOutputFolderFailsWithoutPartialFiles) {
   std::ofstream(scratch / "file") << "not a folder";
   const auto result =
       test::runIllum({"render", "--size", "32x32", "--out", (scratch / "file" / "out").string()});
-  EXPECT_EQ(result.exitCode, 1) << result.output;
+  EXPECT_EQ(result.exitCode, 3) << result.output;
   EXPECT_NE(result.output.find("cannot create the output folder"), std::string::npos)
       << result.output;
 }

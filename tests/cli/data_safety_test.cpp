@@ -311,7 +311,7 @@ TEST(DataSafety, AFailedVideoLeavesTheOldOneAndNoTemporary) {
     const auto result =
         run(tinyRender({"--frames", "3", "--video", video.string()}),
             "ILLUM_FAKE_FFMPEG=" + std::string(behaviour) + " PATH=" + bin.string() + ":$PATH");
-    EXPECT_EQ(result.exitCode, 1) << behaviour << "\n" << result.output;
+    EXPECT_EQ(result.exitCode, 3) << behaviour << "\n" << result.output;
     EXPECT_TRUE(contains(result.output, "no video was written")) << result.output;
     EXPECT_FALSE(contains(result.output, "wrote 3 frames")) << result.output;
     EXPECT_EQ(test::fileBytes(video), "the old video") << behaviour;
@@ -326,7 +326,7 @@ TEST(DataSafety, FfmpegGetsAPathItCannotMisread) {
   const auto result = run(tinyRender({"--video", (scratch / "-y.mp4").string()}),
                           "ILLUM_FAKE_FFMPEG=args ILLUM_FAKE_ARGS=" + args.string() +
                               " PATH=" + bin.string() + ":$PATH");
-  EXPECT_EQ(result.exitCode, 1) << result.output;
+  EXPECT_EQ(result.exitCode, 3) << result.output;
   const std::string given = test::fileBytes(args);
   const std::string last = given.substr(given.rfind('\n', given.size() - 2) + 1);
   EXPECT_EQ(last.rfind("file:" + scratch.path().string() + "/.illum-video-", 0), 0u) << given;
@@ -366,7 +366,7 @@ TEST(DataSafety, ExportWritesEveryFileOrNone) {
   EXPECT_TRUE(contains(result.output, "blinn.frag' is a folder")) << result.output;
   EXPECT_EQ(test::entryCount(scratch / "out"), 1u) << "half the files were written";
   const auto proc = run({"export-shaders", "--out", "/proc/illum-x"});
-  EXPECT_EQ(proc.exitCode, 1) << proc.output;
+  EXPECT_EQ(proc.exitCode, 3) << proc.output;
   EXPECT_TRUE(contains(proc.output, "cannot create the output folder (")) << proc.output;
 }
 
@@ -409,7 +409,7 @@ TEST(DataSafety, NamesThatAreNotUtf8AreEscapedInReportsAndErrors) {
   EXPECT_TRUE(contains(xml, "errors=\"1\"")) << xml;
 }
 
-TEST(DataSafety, ADecodeThatRunsOutOfMemoryIsExitOne) {
+TEST(DataSafety, ADecodeThatRunsOutOfMemoryIsExitThree) {
 #if defined(__SANITIZE_ADDRESS__)
   GTEST_SKIP() << "address-space limits mean nothing under ASan";
 #endif
@@ -424,7 +424,7 @@ TEST(DataSafety, ADecodeThatRunsOutOfMemoryIsExitOne) {
   const auto result = test::runCommand("ulimit -v 400000; '" + test::executable().string() +
                                        "' compare '" + (scratch / "big.png").string() + "' '" +
                                        (scratch / "big.png").string() + "'");
-  EXPECT_EQ(result.exitCode, 1) << result.output;
+  EXPECT_EQ(result.exitCode, 3) << result.output;
   EXPECT_TRUE(contains(result.output, "ran out of memory")) << result.output;
 }
 
@@ -440,14 +440,14 @@ class ViewerWrites : public ::testing::Test {
   }
 };
 
-TEST_F(ViewerWrites, AFailedScriptedWriteIsExitOneWithOneLine) {
+TEST_F(ViewerWrites, AFailedScriptedWriteIsExitThreeWithOneLine) {
   for (const std::vector<std::string>& extra :
        {std::vector<std::string>{"--actions", "screenshot /nonexistent/y.png; quit"},
         {"--screenshot", "/nonexistent/y.png"},
         {"--actions", "save /proc/illum.gltf; quit"},
         {"--actions", "record /dev/full; wait 2; record stop; quit"}}) {
     const auto result = view(extra);
-    EXPECT_EQ(result.exitCode, 1) << extra[1] << "\n" << result.output;
+    EXPECT_EQ(result.exitCode, 3) << extra[1] << "\n" << result.output;
     EXPECT_FALSE(contains(result.output, "illum: illum:")) << result.output;
     EXPECT_TRUE(contains(result.output, "illum: error: ")) << result.output;
   }
@@ -508,7 +508,7 @@ TEST(DataSafety, RandomPlansNeverChangeAnInput) {
         if (random() % 2) arguments.insert(arguments.end(), {option, pick()});
     }
     const auto result = run(arguments);
-    EXPECT_TRUE(result.exitCode == 0 || result.exitCode == 1 || result.exitCode == 2)
+    EXPECT_TRUE(result.exitCode >= 0 && result.exitCode <= 3)
         << result.exitCode << "\n"
         << result.output;
   }

@@ -34,11 +34,11 @@ TEST(Faults, NoUsableEglFallsBackToOsMesaWithOneLine) {
   EXPECT_TRUE(test::readPng(out / "phong-0000.png"));
 }
 
-TEST(Faults, NoBackendAtAllExitsWithOneAndNamesWhatWasTried) {
+TEST(Faults, NoBackendAtAllExitsWithThreeAndNamesWhatWasTried) {
   test::ScratchDir out;
   const auto result =
       test::runIllum({"render", "--backend", "egl", "--out", (out / "o").string()}, kNoEgl);
-  EXPECT_EQ(result.exitCode, 1) << result.output;
+  EXPECT_EQ(result.exitCode, 3) << result.output;
   EXPECT_NE(
       result.output.find("illum: error: --backend: no OpenGL 3.3 context could be created (EGL "
                          "device: no EGL_EXT_platform_device; EGL surfaceless: no "
@@ -50,7 +50,7 @@ TEST(Faults, NoBackendAtAllExitsWithOneAndNamesWhatWasTried) {
 
 TEST(Faults, OutputFolderThatCannotBeCreated) {
   const auto result = test::runIllum({"render", "--size", "16x16", "--out", "/proc/illum-out"});
-  EXPECT_EQ(result.exitCode, 1) << result.output;
+  EXPECT_EQ(result.exitCode, 3) << result.output;
   EXPECT_NE(
       result.output.find("\nillum: error: /proc/illum-out: cannot create the output folder ("),
       std::string::npos)
@@ -63,7 +63,7 @@ TEST(Faults, FullDiskLeavesNoPartialFile) {
   std::filesystem::create_symlink("/dev/full", out / "phong-0000.png");
   const auto result = test::runIllum(
       {"render", "--model", "phong", "--size", "64x64", "--out", out.path().string()});
-  EXPECT_EQ(result.exitCode, 1) << result.output;
+  EXPECT_EQ(result.exitCode, 3) << result.output;
   EXPECT_NE(result.output.find("phong-0000.png: No space left on device"), std::string::npos)
       << result.output;
   EXPECT_EQ(test::entryCount(out.path()), 1u);  // only the link: no temporary left behind

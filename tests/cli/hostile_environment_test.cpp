@@ -45,7 +45,7 @@ TEST(HostileFiles, AFifoAtAnOutputPathIsAnErrorNotAHang) {
   ASSERT_EQ(::mkfifo((out / "phong-0000.png").c_str(), 0600), 0);
   const auto result =
       runBounded({"render", "--model", "phong", "--size", "32x32", "--out", out.path().string()});
-  EXPECT_EQ(result.exitCode, 1) << result.output;
+  EXPECT_EQ(result.exitCode, 3) << result.output;
   EXPECT_NE(result.output.find("illum: error: " + (out / "phong-0000.png").string() +
                                ": is a FIFO that nothing reads"),
             std::string::npos)
@@ -117,7 +117,7 @@ TEST(HostileFiles, ATooLongNameSaysSo) {
 
 TEST(HostileFiles, AFolderThatCannotBeCreatedIsNamedWithTheRealCause) {
   const auto result = runBounded({"make-assets", "--out", "/proc/illum-assets"});
-  EXPECT_EQ(result.exitCode, 1) << result.output;
+  EXPECT_EQ(result.exitCode, 3) << result.output;
   EXPECT_NE(
       result.output.find("illum: error: /proc/illum-assets: cannot create the output folder ("),
       std::string::npos)
@@ -139,7 +139,7 @@ TEST(HostileEnvironment, SigkillMidRunLeavesOnlyWholeFrames) {
   EXPECT_GE(frames, 3u);
 }
 
-TEST(HostileEnvironment, ABrokenGalliumDriverIsExitOneNamingEachAttempt) {
+TEST(HostileEnvironment, ABrokenGalliumDriverIsExitThreeNamingEachAttempt) {
 #ifndef ILLUM_HAVE_OSMESA
   GTEST_SKIP() << "built without OSMesa";
 #endif
@@ -150,7 +150,7 @@ TEST(HostileEnvironment, ABrokenGalliumDriverIsExitOneNamingEachAttempt) {
                  // never-freed bytes to whatever is mapped there later and cannot suppress
                  // them; leaks are checked by every other test.
                  "GALLIUM_DRIVER=nosuch ASAN_OPTIONS=\"$ASAN_OPTIONS:detect_leaks=0\"");
-  EXPECT_EQ(result.exitCode, 1) << result.output;
+  EXPECT_EQ(result.exitCode, 3) << result.output;
   EXPECT_NE(result.output.find("illum: error: --backend: no OpenGL 3.3 context could be created ("),
             std::string::npos)
       << result.output;
@@ -176,7 +176,7 @@ TEST(HostileEnvironment, AFrameThatCannotFitInMemoryIsRefusedBeforeAllocating) {
   const auto result = test::runCommand("ulimit -v 3000000; '" + test::executable().string() +
                                        "' render --model phong --size 16384x16384 --out '" +
                                        (out / "o").string() + "'");
-  EXPECT_EQ(result.exitCode, 1) << result.output;
+  EXPECT_EQ(result.exitCode, 3) << result.output;
   EXPECT_NE(result.output.find("illum: error: --size: 16384x16384 needs about 6144 MiB for its "
                                "frame, more than the "),
             std::string::npos)
@@ -184,7 +184,7 @@ TEST(HostileEnvironment, AFrameThatCannotFitInMemoryIsRefusedBeforeAllocating) {
   EXPECT_FALSE(std::filesystem::exists(out / "o"));
 }
 
-TEST(HostileEnvironment, RunningOutOfMemoryIsExitOneWithAMessage) {
+TEST(HostileEnvironment, RunningOutOfMemoryIsExitThreeWithAMessage) {
   if (ILLUM_UNDER_ASAN) GTEST_SKIP() << "address-space limits do not apply under ASan";
   // A valid scene of 4 Mi vertices (a 48 MiB GLB, within every budget) under a 400 MB address
   // space: the loader's allocations fail, and that is a runtime failure, not a crash.
@@ -214,7 +214,7 @@ TEST(HostileEnvironment, RunningOutOfMemoryIsExitOneWithAMessage) {
   const auto result = test::runCommand("ulimit -v 400000; '" + test::executable().string() +
                                        "' render '" + (scratch / "big.glb").string() + "' --out '" +
                                        (scratch / "o").string() + "'");
-  EXPECT_EQ(result.exitCode, 1) << result.output;
+  EXPECT_EQ(result.exitCode, 3) << result.output;
   EXPECT_NE(result.output.find("ran out of memory"), std::string::npos) << result.output;
   EXPECT_EQ(std::count(result.output.begin(), result.output.end(), '\n'), 1) << result.output;
   EXPECT_FALSE(std::filesystem::exists(scratch / "o"));

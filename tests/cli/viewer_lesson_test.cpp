@@ -236,7 +236,7 @@ TEST_F(Lesson, LightsOutOfViewGetEdgeMarkersAndFFramesTightly) {
 TEST_F(Lesson, RecordingWritesAnMp4OrSaysFfmpegIsMissing) {
   const auto missing = view("160x90", "record " + at("none.mp4") + "; wait 3; quit",
                             "timeout 60 env PATH=/nonexistent");
-  EXPECT_EQ(missing.exitCode, 1) << missing.output;
+  EXPECT_EQ(missing.exitCode, 3) << missing.output;
   EXPECT_NE(missing.output.find("needs the ffmpeg program, which is not on PATH"),
             std::string::npos)
       << missing.output;
@@ -244,7 +244,7 @@ TEST_F(Lesson, RecordingWritesAnMp4OrSaysFfmpegIsMissing) {
   const auto headless = test::runIllum({"render", "--model", "phong", "--size", "64x36", "--video",
                                         at("none2.mp4"), "--out", at("none-out")},
                                        "env PATH=/nonexistent");
-  EXPECT_EQ(headless.exitCode, 1) << headless.output;
+  EXPECT_EQ(headless.exitCode, 3) << headless.output;
   EXPECT_NE(headless.output.find("illum: error: " + at("none2.mp4") +
                                  ": an MP4 needs the ffmpeg program, which is not on PATH"),
             std::string::npos)

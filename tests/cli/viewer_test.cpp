@@ -75,7 +75,7 @@ class Viewer : public ::testing::Test {
 
 TEST(View, WithoutADisplaySaysSoAndPointsToRender) {
   const auto result = test::runIllum({}, "env -u DISPLAY -u WAYLAND_DISPLAY");
-  EXPECT_EQ(result.exitCode, 1) << result.output;
+  EXPECT_EQ(result.exitCode, 3) << result.output;
   EXPECT_EQ(result.output,
             "illum: error: display: no display to open a window on; 'illum render' renders "
             "headless to PNG\n");

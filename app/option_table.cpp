@@ -1,0 +1,634 @@
+// SPDX-License-Identifier: MIT
+#include "option_table.h"
+
+#include "render_options.h"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <cstdlib>
+
+namespace illum {
+namespace {
+
+Error badOption(const std::string& option, const std::string& message) {
+  return Error{ErrorKind::BadOption, option, message};
+}
+
+Expected<int> wholeNumber(const std::string& option, const std::string& text, int min, int max) {
+  int value = 0;
+  const char* end = text.data() + text.size();
+  const auto [at, error] = std::from_chars(text.data(), end, value);
+  if (text.empty() || error != std::errc() || at != end || value < min || value > max)
+    return badOption(option, "expected a whole number from " + std::to_string(min) + " to " +
+                                 std::to_string(max) + ", got '" + text + "'");
+  return value;
+}
+
+// A finite number in [min, max].
+Expected<double> number(const std::string& option, const std::string& text, double min,
+                        double max, const std::string& expected) {
+  char* end = nullptr;
+  const double value = std::strtod(text.c_str(), &end);
+  if (text.empty() || *end != '\0' || !std::isfinite(value) || value < min || value > max)
+    return badOption(option, "expected " + expected + ", got '" + text + "'");
+  return value;
+}
+
+Expected<std::filesystem::path> nonEmpty(const std::string& option, const std::string& text,
+                                         const std::string& what) {
+  if (text.empty()) return badOption(option, "expected " + what + ", got ''");
+  return std::filesystem::path(text);
+}
+
+Expected<std::filesystem::path> existingFolder(const std::string& option,
+                                               const std::string& text) {
+  if (!std::filesystem::is_directory(text))
+    return badOption(option, "'" + text + "' is not a folder");
+  return std::filesystem::path(text);
+}
+
+// Stores a parsed value, or passes its error on.
+template <typename T, typename Store>
+Status store(Expected<T> parsed, Store&& into) {
+  if (!parsed) return parsed.error();
+  into(std::move(parsed.value()));
+  return success();
+}
+
+// "all", one program, or several separated by commas ("phong,blinn"), each once.
+Expected<std::vector<ShadingModel>> parseModels(const std::string& text) {
+  if (text == "all")
+    return std::vector<ShadingModel>(kAllShadingModels.begin(), kAllShadingModels.end());
+  std::vector<ShadingModel> models;
+  for (std::size_t start = 0; start <= text.size();) {
+    const std::size_t comma = std::min(text.find(',', start), text.size());
+    const std::string name = text.substr(start, comma - start);
+    const auto model = shadingModelNamed(name);
+    if (!model)
+      return badOption("--model", "unknown model '" + name + "' (expected " +
+                                      programNameList(", ") + " or all, or a list: phong,blinn)");
+    if (std::find(models.begin(), models.end(), *model) != models.end())
+      return badOption("--model", "'" + name + "' is listed twice");
+    models.push_back(*model);
+    start = comma + 1;
+  }
+  return models;
+}
+
+GoldenCheck& checkOf(CommandLine& line) {
+  if (!line.render.check) line.render.check.emplace();
+  return *line.render.check;
+}
+
+// The five thresholds, for `illum compare` and for `illum render --check` alike.
+std::vector<OptionRow> thresholdRows(const std::string& scope,
+                                     CompareThresholds& (*thresholdsOf)(CommandLine&)) {
+  struct Figure {
+    const char* name;
+    const char* value;
+    const char* meaning;
+    std::optional<double> CompareThresholds::*field;
+    bool levels;
+  };
+  const CompareThresholds defaults = defaultThresholds();
+  const auto defaultOf = [&](std::optional<double> CompareThresholds::*field) -> std::string {
+    if (!(defaults.*field)) return "";
+    char text[32];
+    std::snprintf(text, sizeof text, "%g", *(defaults.*field));
+    return text;
+  };
+  std::vector<OptionRow> rows;
+  for (const Figure& figure : {
+           Figure{"--max", "M", "the largest difference allowed, in levels 0 to 255",
+                  &CompareThresholds::max, true},
+           Figure{"--mean", "M", "the mean difference allowed, in levels", &CompareThresholds::mean, true},
+           Figure{"--p99", "M", "the 99th-percentile difference allowed, in levels",
+                  &CompareThresholds::p99, true},
+           Figure{"--bad-share", "S", "the share of pixels more than 2 levels off allowed, 0 to 1",
+                  &CompareThresholds::badShare, false},
+           Figure{"--flip", "F", "the mean LDR-FLIP error allowed, 0 to 1", &CompareThresholds::flipMean,
+                  false},
+       }) {
+    const std::string name = figure.name;
+    const auto field = figure.field;
+    const bool levels = figure.levels;
+    rows.push_back({name, figure.value, scope + figure.meaning,
+                    defaultOf(field), [=](CommandLine& line, const std::string& text) {
+                      return store(levels ? number(name, text, 0.0, 255.0, "levels from 0 to 255")
+                                          : number(name, text, 0.0, 1.0, "a fraction from 0 to 1"),
+                                   [&](double value) { thresholdsOf(line).*field = value; });
+                    }});
+  }
+  return rows;
+}
+
+std::string programsList() {
+  std::string list;
+  for (const ProgramInfo& program : kPrograms) list += "`" + std::string(program.name) + "`, ";
+  return list;
+}
+
+std::vector<OptionRow> viewRows() {
+  return {
+      {"--size", "WxH", "window size in screen units, each side 1 to 16384", "1280x720",
+       [](CommandLine& line, const std::string& text) {
+         return store(parseSize(text), [&](std::pair<int, int> size) {
+           std::tie(line.view.viewer.width, line.view.viewer.height) = size;
+         });
+       }},
+      {"--ui-scale", "S",
+       "the panel's presentation scale, 0.5 to 3, times the automatic one that follows the window "
+       "and the monitor",
+       "1",
+       [](CommandLine& line, const std::string& text) {
+         return store(number("--ui-scale", text, 0.5, 3.0, "a scale from 0.5 to 3"),
+                      [&](double scale) { line.view.viewer.uiScale = float(scale); });
+       }},
+      {"--no-panel", "", "start with the panel hidden (`H` cycles docked, bar, hidden)", "",
+       [](CommandLine& line, const std::string&) {
+         line.view.viewer.showPanel = false;
+         return success();
+       }},
+      {"--shader-dir", "DIR", "rebuild the programs when DIR's shaders change (and on Ctrl+R)",
+       "the checkout's `shaders/`",
+       [](CommandLine& line, const std::string& text) {
+         return store(existingFolder("--shader-dir", text),
+                      [&](std::filesystem::path dir) { line.view.viewer.shaderDir = dir; });
+       }},
+      {"--screenshot", "FILE", "write the window to FILE after `--exit-after-frames` frames, then exit",
+       "",
+       [](CommandLine& line, const std::string& text) {
+         return store(nonEmpty("--screenshot", text, "a file name"),
+                      [&](std::filesystem::path file) { line.view.viewer.screenshot = file; });
+       }},
+      {"--exit-after-frames", "N", "exit after N frames, 1 to 100000", "3 with `--screenshot`",
+       [](CommandLine& line, const std::string& text) {
+         return store(wholeNumber("--exit-after-frames", text, 1, kMaxFrames),
+                      [&](int frames) { line.view.viewer.exitAfterFrames = frames; });
+       }},
+      {"--actions", "\"A; B; ...\"",
+       "scripted input, e.g. `\"key 2; wait 3; screenshot a.png; quit\"`, parsed whole before "
+       "the window opens (a bad action is exit 2, naming its position) and run from the first "
+       "frame; every action and key: `illum view --help`",
+       "",
+       [](CommandLine& line, const std::string& text) {
+         return store(parseActions(text),
+                      [&](std::vector<Action> actions) { line.view.viewer.actions = actions; });
+       }},
+  };
+}
+
+std::vector<OptionRow> renderRows() {
+  std::vector<OptionRow> rows = {
+      {"--model", "M",
+       programsList() + "a list of them (`phong,blinn`: each once, in the order given) or `all`",
+       "all",
+       [](CommandLine& line, const std::string& text) {
+         return store(parseModels(text), [&](auto models) { line.render.models = models; });
+       }},
+      {"--size", "WxH", "frame size in pixels, each side 1 to 16384 (and within the GL's limit)",
+       "1280x720",
+       [](CommandLine& line, const std::string& text) {
+         return store(parseSize(text), [&](std::pair<int, int> size) {
+           std::tie(line.render.width, line.render.height) = size;
+         });
+       }},
+      {"--frames", "N",
+       "1 to 100000; frame 0 uses the scene's camera, frame i orbits it about the bounding-box "
+       "centre, around +Y, by 360 i / N degrees",
+       "1",
+       [](CommandLine& line, const std::string& text) {
+         return store(wholeNumber("--frames", text, 1, kMaxFrames),
+                      [&](int frames) { line.render.frames = frames; });
+       }},
+      {"--out", "DIR",
+       "the output folder, made when needed: `DIR/<model>-<frame, 4 digits>.png`, and "
+       "`DIR/<scene>/...` for a batch",
+       "out",
+       [](CommandLine& line, const std::string& text) {
+         return store(nonEmpty("--out", text, "a folder"),
+                      [&](std::filesystem::path out) { line.render.out = out; });
+       }},
+      {"--backend", "B", "`auto` (an EGL device, then EGL surfaceless, then OSMesa), `egl` or `osmesa`",
+       "auto",
+       [](CommandLine& line, const std::string& text) {
+         const auto backend = backendNamed(text);
+         if (!backend)
+           return Status(badOption("--backend", "unknown backend '" + text +
+                                                    "' (expected auto, egl or osmesa)"));
+         line.render.backend = *backend;
+         return success();
+       }},
+      {"--srgb", "", "encode the frames as sRGB instead of linear `round(255 clamp(I_out))`", "",
+       [](CommandLine& line, const std::string&) {
+         line.render.srgb = true;
+         return success();
+       }},
+      {"--format", "F",
+       "`png` (8-bit), `png16` (16-bit, from a float target: no 8-bit rounding) or `exr` (32-bit "
+       "float, linear, unclamped; needs OpenEXR)",
+       "png",
+       [](CommandLine& line, const std::string& text) {
+         for (const auto& [name, format] :
+              {std::pair{"png", FrameFormat::Png}, std::pair{"png16", FrameFormat::Png16},
+               std::pair{"exr", FrameFormat::Exr}})
+           if (text == name) {
+             line.render.format = format;
+             return success();
+           }
+         return Status(
+             badOption("--format", "unknown format '" + text + "' (expected png, png16 or exr)"));
+       }},
+      {"--shader-dir", "DIR", "compile the programs from DIR instead of the built-in shaders", "",
+       [](CommandLine& line, const std::string& text) {
+         return store(existingFolder("--shader-dir", text),
+                      [&](std::filesystem::path dir) { line.render.shaderDir = dir; });
+       }},
+      {"--max-error", "E",
+       "0 < E <= 1: render only with the cheapest program (and, for the built-in scene, "
+       "tessellation) whose RMSE stays within 255 E levels and highlight loss within E, as "
+       "calibrated on this machine",
+       "",
+       [](CommandLine& line, const std::string& text) {
+         char* end = nullptr;
+         const double fraction = std::strtod(text.c_str(), &end);
+         if (text.empty() || *end != '\0' || !(fraction > 0.0 && fraction <= 1.0))
+           return Status(badOption("--max-error",
+                                   "expected a fraction in (0, 1], e.g. 0.01 for RMSE within "
+                                   "2.55 levels and 1% of the highlight, got '" +
+                                       text + "'"));
+         line.render.maxError = fraction;
+         return success();
+       }},
+      {"--video", "FILE.mp4",
+       "write the frames as one H.264 MP4 instead of PNGs, through the `ffmpeg` program (exit 3 "
+       "naming it when it is not installed)",
+       "",
+       [](CommandLine& line, const std::string& text) {
+         if (std::filesystem::path(text).extension() != ".mp4")
+           return Status(
+               badOption("--video", "expected a file name ending in .mp4, got '" + text + "'"));
+         line.render.video = text;
+         return success();
+       }},
+      {"--timings", "",
+       "after the run, a line per phase on stderr: start-up, context, scene load, compile, draw, "
+       "readback, encode, write, check, total",
+       "",
+       [](CommandLine& line, const std::string&) {
+         line.render.timings = true;
+         return success();
+       }},
+      {"--shard", "I/N",
+       "1 <= I <= N <= 100000: only part I of N of the sorted scenes (I from 1, as a CI matrix "
+       "counts)",
+       "",
+       [](CommandLine& line, const std::string& text) {
+         return store(parseShard(text), [&](Shard shard) { line.render.shard = shard; });
+       }},
+      {"--check", "GOLDEN_DIR",
+       "compare each frame with `GOLDEN_DIR/[<scene>/]<model>.png` (`<model>-<frame>.png` with "
+       "`--frames`); exit 1 when one is over a threshold",
+       "",
+       [](CommandLine& line, const std::string& text) {
+         return store(nonEmpty("--check", text, "a folder"),
+                      [&](std::filesystem::path dir) { checkOf(line).goldenDir = dir; });
+       }},
+      {"--update", "",
+       "with `--check`: write the goldens and their manifest from the frames instead of comparing",
+       "",
+       [](CommandLine& line, const std::string&) {
+         checkOf(line).update = true;
+         return success();
+       }},
+  };
+  for (OptionRow& row : thresholdRows("with `--check`: ", [](CommandLine& line) -> CompareThresholds& {
+         return checkOf(line).thresholds;
+       }))
+    rows.push_back(std::move(row));
+  rows.push_back({"--thresholds-only", "",
+                  "with `--check`: only the thresholds given count, not the defaults or the "
+                  "goldens' manifest",
+                  "", [](CommandLine& line, const std::string&) {
+                    checkOf(line).thresholdsOnly = true;
+                    return success();
+                  }});
+  rows.push_back(
+      {"--junit", "FILE",
+       "with `--check`: JUnit XML, one testcase per frame and per scene that failed, written on "
+       "every run (its folder made when needed)",
+       "", [](CommandLine& line, const std::string& text) {
+         return store(nonEmpty("--junit", text, "a file name"),
+                      [&](std::filesystem::path file) { checkOf(line).junit = file; });
+       }});
+  rows.push_back(
+      {"--report", "FILE", "with `--check`: the JSON report, written there on every run",
+       "`OUT/check-report.json`, when a frame fails or errs",
+       [](CommandLine& line, const std::string& text) {
+         return store(nonEmpty("--report", text, "a file name"),
+                      [&](std::filesystem::path file) { checkOf(line).report = file; });
+       }});
+  return rows;
+}
+
+std::vector<OptionRow> compareRows() {
+  std::vector<OptionRow> rows =
+      thresholdRows("", [](CommandLine& line) -> CompareThresholds& {
+        return line.compare.options.thresholds;
+      });
+  const auto path = [](const char* option, std::optional<std::filesystem::path> CompareJob::*field) {
+    return [=](CommandLine& line, const std::string& text) {
+      return store(nonEmpty(option, text, "a path"),
+                   [&](std::filesystem::path file) { line.compare.*field = file; });
+    };
+  };
+  std::vector<OptionRow> more = {
+      {"--thresholds-only", "", "only the thresholds given count, not the defaults", "",
+       [](CommandLine& line, const std::string&) {
+         line.compare.thresholdsOnly = true;
+         return success();
+       }},
+      {"--ppd", "P",
+       "FLIP's viewing condition in pixels per degree: 67 is a 0.7 m wide 4K display seen from "
+       "0.7 m, 30 about a lecture hall's back row",
+       "67",
+       [](CommandLine& line, const std::string& text) {
+         return store(number("--ppd", text, 1e-3, 1e4, "pixels per degree, above 0"),
+                      [&](double ppd) { line.compare.options.pixelsPerDegree = ppd; });
+       }},
+      {"--diff", "DIR",
+       "write `DIR/<frame>.diff.png` (the difference on a heat scale whose top is the frame's "
+       "largest difference, printed on the image) and `DIR/<frame>.flip.png` (FLIP's error map "
+       "in magma)",
+       "",
+       [](CommandLine& line, const std::string& text) {
+         return store(nonEmpty("--diff", text, "a path"),
+                      [&](std::filesystem::path dir) { line.compare.options.diffDir = dir; });
+       }},
+      {"--report", "FILE", "write the figures, thresholds and failures as JSON", "",
+       path("--report", &CompareJob::report)},
+      {"--junit", "FILE", "write JUnit XML, one testcase per frame", "",
+       path("--junit", &CompareJob::junit)},
+      {"--allow-missing", "", "skip a PNG found in one folder only instead of failing", "",
+       [](CommandLine& line, const std::string&) {
+         line.compare.options.allowMissing = true;
+         return success();
+       }},
+  };
+  rows.insert(rows.end(), more.begin(), more.end());
+  return rows;
+}
+
+std::vector<OptionRow> exportRows() {
+  return {
+      {"--target", "T",
+       "`glsl330`, `es300` (WebGL2), `three` (three.js ShaderMaterial) or `vulkan` (GLSL 450 "
+       "and SPIR-V)",
+       "glsl330",
+       [](CommandLine& line, const std::string& text) {
+         for (GlslTarget target :
+              {GlslTarget::Glsl330, GlslTarget::Es300, GlslTarget::Three, GlslTarget::Vulkan})
+           if (text == targetName(target)) {
+             line.exportShaders.target = target;
+             return success();
+           }
+         return Status(badOption(
+             "--target", "unknown target '" + text + "' (expected glsl330, es300, three or vulkan)"));
+       }},
+      {"--part", "P",
+       "`programs`: `DIR/<program>.vert` and `.frag` for every program (vulkan: and `.spv`); "
+       "`library`: `DIR/illum_lighting.glsl`, the lighting functions alone",
+       "programs",
+       [](CommandLine& line, const std::string& text) {
+         if (text != "programs" && text != "library")
+           return Status(
+               badOption("--part", "unknown part '" + text + "' (expected programs or library)"));
+         line.exportShaders.part = text == "library" ? ExportPart::Library : ExportPart::Programs;
+         return success();
+       }},
+      {"--out", "DIR", "the output folder", "out/shaders",
+       [](CommandLine& line, const std::string& text) {
+         return store(nonEmpty("--out", text, "a folder"),
+                      [&](std::filesystem::path out) { line.exportShaders.out = out; });
+       }},
+      {"--lights", "N", "the number of point lights compiled in (`ILLUM_LIGHT_COUNT`), 1 to 16",
+       "4",
+       [](CommandLine& line, const std::string& text) {
+         return store(wholeNumber("--lights", text, 1, 16),
+                      [&](int count) { line.exportShaders.lightCount = count; });
+       }},
+  };
+}
+
+std::vector<CommandRow> buildCommandTable() {
+  using Command = CommandLine::Command;
+  return {
+      {Command::View, "view", "illum [view] [SCENE] [options]",
+       "open the viewer on SCENE (a glTF 2.0 file) or the built-in scene",
+       "Opens the viewer on SCENE (a glTF 2.0 file) or the built-in scene. The panel is docked at "
+       "the left and the picture drawn beside it, never under it. On a machine without a "
+       "display, run it under `xvfb-run -a illum ...`.",
+       viewRows()},
+      {Command::Render, "render", "illum render [SCENE...] [options]",
+       "render frames headless to PNG (or EXR): scene files or folders of them",
+       "Renders frames headless (EGL or OSMesa) to `OUT/<model>-<frame>.png`. Several scenes, or "
+       "folders of them, are one batch in one process: `OUT/<scene>/<model>-<frame>.png`. "
+       "Without SCENE, the built-in scene.",
+       renderRows()},
+      {Command::Compare, "compare", "illum compare REFERENCE TEST [options]",
+       "compare frames: two PNGs, or two folders matched by file name",
+       "Compares two PNGs, or two folders whose PNGs are matched by file name. A pixel's "
+       "difference is the largest absolute difference over R, G and B, in 8-bit levels (alpha "
+       "is ignored). Per frame it prints the largest difference (max), the mean, the RMSE, the "
+       "99th percentile (p99), the share of pixels more than 2 levels off (bad), and the mean "
+       "and weighted median of LDR-FLIP (0 = identical, 1 = as different as it gets; the values "
+       "are read as sRGB). A frame passes a figure when it is at most the threshold. Without "
+       "any, `--max 2 --mean 0.01` apply, so two different frames fail; a threshold given "
+       "replaces its own default and keeps the others. The summary names the thresholds in "
+       "effect.",
+       compareRows()},
+      {Command::ExportShaders, "export-shaders", "illum export-shaders [options]",
+       "write each program's GLSL, ready to paste elsewhere",
+       "Writes every program's complete GLSL (or the lighting library alone) for the target, "
+       "ready to paste into another app or engine.",
+       exportRows()},
+      {Command::Bench, "bench", "illum bench [options]",
+       "cost and error of every program (`out/bench`)",
+       "Measures the cost and the error of every program over tessellation, light count and "
+       "frame size, and writes `bench.csv`, `highlight.csv`, `blinn_rule.csv`, `albedo.csv` and "
+       "`targets.csv`.",
+       {{"--quick", "", "the small matrix (about 15 s), as CI runs it", "",
+         [](CommandLine& line, const std::string&) {
+           line.bench.quick = true;
+           return success();
+         }},
+        {"--out", "DIR", "the output folder", "out/bench",
+         [](CommandLine& line, const std::string& text) {
+           return store(nonEmpty("--out", text, "a folder"),
+                        [&](std::filesystem::path out) { line.bench.out = out; });
+         }}}},
+      {Command::MakeAssets, "make-assets", "illum make-assets [options]",
+       "regenerate the lecture scenes (`assets/`)",
+       "Writes the lecture scenes and their README.md, byte for byte as committed in `assets/`.",
+       {{"--out", "DIR", "the output folder", "assets",
+         [](CommandLine& line, const std::string& text) {
+           return store(nonEmpty("--out", text, "a folder"),
+                        [&](std::filesystem::path out) { line.assetsOut = out; });
+         }}}},
+  };
+}
+
+std::string withoutBackticks(std::string text) {
+  text.erase(std::remove(text.begin(), text.end(), '`'), text.end());
+  return text;
+}
+
+// Words filled to `width` columns, every line after the first indented by `indent`.
+std::string wrapped(const std::string& text, std::size_t indent, std::size_t firstColumn,
+                    std::size_t width = 96) {
+  std::string out;
+  std::size_t column = firstColumn;
+  for (std::size_t at = 0; at < text.size();) {
+    const std::size_t space = std::min(text.find(' ', at), text.size());
+    const std::string word = text.substr(at, space - at);
+    at = space + 1;
+    if (column > indent && column + 1 + word.size() > width) {
+      out += "\n" + std::string(indent, ' ');
+      column = indent;
+    } else if (column > indent || (column == indent && !out.empty() && out.back() != ' ')) {
+      out += ' ';
+      ++column;
+    }
+    out += word;
+    column += word.size();
+  }
+  return out;
+}
+
+std::string markdownCell(const std::string& text) {
+  std::string out;
+  for (char c : text) out += c == '|' ? std::string("\\|") : std::string(1, c);
+  return out;
+}
+
+std::string invocation(const OptionRow& row) {
+  return row.value.empty() ? row.name : row.name + " " + row.value;
+}
+
+}  // namespace
+
+Expected<std::pair<int, int>> parseSize(const std::string& text) {
+  const auto side = [](const std::string& digits) -> std::optional<int> {
+    int value = 0;
+    const char* end = digits.data() + digits.size();
+    const auto [at, error] = std::from_chars(digits.data(), end, value);
+    if (digits.empty() || error != std::errc() || at != end || value < 1 || value > kMaxFrameSide)
+      return std::nullopt;
+    return value;
+  };
+  if (const auto x = text.find('x'); x != std::string::npos) {
+    const auto width = side(text.substr(0, x));
+    const auto height = side(text.substr(x + 1));
+    if (width && height) return std::pair{*width, *height};
+  }
+  return badOption("--size", "expected WxH with each side from 1 to " +
+                                 std::to_string(kMaxFrameSide) + ", got '" + text + "'");
+}
+
+const std::vector<CommandRow>& commandTable() {
+  static const std::vector<CommandRow> table = buildCommandTable();
+  return table;
+}
+
+const CommandRow& commandRow(CommandLine::Command command) {
+  for (const CommandRow& row : commandTable())
+    if (row.command == command) return row;
+  return commandTable().front();
+}
+
+const OptionRow* findOption(const CommandRow& command, const std::string& name) {
+  for (const OptionRow& row : command.options)
+    if (row.name == name) return &row;
+  return nullptr;
+}
+
+std::string usageFor(CommandLine::Command command) {
+  if (command == CommandLine::Command::Help) return usageText();
+  const CommandRow& row = commandRow(command);
+  std::string text = "usage: " + row.synopsis + "\n\n" +
+                     wrapped(withoutBackticks(row.description), 0, 0) + "\n\noptions:\n";
+  constexpr std::size_t kMeaningColumn = 22;
+  for (const OptionRow& option : row.options) {
+    std::string line = "  " + invocation(option);
+    if (line.size() + 1 < kMeaningColumn) {
+      line.resize(kMeaningColumn, ' ');
+    } else {
+      line += "\n" + std::string(kMeaningColumn, ' ');
+    }
+    std::string meaning = withoutBackticks(option.meaning);
+    if (!option.byDefault.empty()) meaning += " (default: " + withoutBackticks(option.byDefault) + ")";
+    text += line + wrapped(meaning, kMeaningColumn, kMeaningColumn) + "\n";
+  }
+  if (command == CommandLine::Command::View)
+    text += "\n" + actionsHelpText() + "\nkeys:\n" + keyHelpText();
+  text += "\nExit codes: illum --help.\n";
+  return text;
+}
+
+std::string usageText() {
+  std::string text =
+      "illum: the Phong illumination model, its Blinn-Phong variant and Gouraud shading\n\n"
+      "usage:\n";
+  for (const CommandRow& row : commandTable()) {
+    std::string line = "  " + row.synopsis;
+    line.resize(std::max<std::size_t>(line.size() + 2, 42), ' ');
+    text += line + wrapped(withoutBackticks(row.summary), 42, line.size()) + "\n";
+  }
+  text += "\nprograms (--model, export-shaders, bench, the viewer's number keys in this order):\n";
+  for (const ProgramInfo& program : kPrograms) {
+    std::string name(program.name);
+    name.resize(std::max<std::size_t>(name.size() + 2, 20), ' ');
+    text += "  " + name + std::string(program.label) +
+            (program.evaluation == Evaluation::PerVertex ? ", per vertex\n" : ", per pixel\n");
+  }
+  text +=
+      "\nEach command's own options: illum <command> --help. SCENE is a glTF 2.0 file (.gltf or "
+      ".glb).\n\nexit codes:\n";
+  for (const ExitCodeRow& row : exitCodeTable()) {
+    std::string code = "  " + std::string(row.code);
+    code.resize(12, ' ');
+    text += code + wrapped(withoutBackticks(row.meaning), 12, 12) + "\n";
+  }
+  return text;
+}
+
+std::string generatedMarkdown(const std::string& key) {
+  if (key == "exit codes") {
+    std::string text = "| exit | meaning |\n|---|---|\n";
+    for (const ExitCodeRow& row : exitCodeTable())
+      text += "| " + std::string(row.code) + " | " + markdownCell(row.meaning) + " |\n";
+    return text;
+  }
+  if (key == "commands") {
+    std::string text = "| command | does |\n|---|---|\n";
+    for (const CommandRow& row : commandTable())
+      text += "| `" + row.synopsis + "` | " + markdownCell(row.summary) + " |\n";
+    return text;
+  }
+  for (const CommandRow& row : commandTable()) {
+    if (key != "options " + row.word) continue;
+    std::string text = "| option | meaning | default |\n|---|---|---|\n";
+    for (const OptionRow& option : row.options) {
+      std::string byDefault = option.byDefault;
+      if (!byDefault.empty() && byDefault.find('`') == std::string::npos)
+        byDefault = "`" + byDefault + "`";
+      text += "| `" + markdownCell(invocation(option)) + "` | " + markdownCell(option.meaning) +
+              " | " + markdownCell(byDefault) + " |\n";
+    }
+    return text;
+  }
+  return "";
+}
+
+}  // namespace illum

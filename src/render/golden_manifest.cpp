@@ -1,0 +1,128 @@
+// SPDX-License-Identifier: MIT
+#include "render/golden_manifest.h"
+
+#include "core/file_read.h"
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <sstream>
+
+namespace illum {
+namespace {
+
+using Json = nlohmann::json;
+
+constexpr std::uintmax_t kMaxManifestBytes = 4u << 20;
+
+struct Figure {
+  const char* key;
+  std::optional<double> CompareThresholds::*field;
+  double most;  // levels go to 255, shares and FLIP to 1
+};
+constexpr Figure kFigures[] = {
+    {"max", &CompareThresholds::max, 255.0},
+    {"mean", &CompareThresholds::mean, 255.0},
+    {"p99", &CompareThresholds::p99, 255.0},
+    {"bad_share", &CompareThresholds::badShare, 1.0},
+    {"flip", &CompareThresholds::flipMean, 1.0},
+};
+
+Expected<CompareThresholds> thresholdsFrom(const Json& object, const std::string& where,
+                                           const std::string& file) {
+  const auto bad = [&](const std::string& what) {
+    return Error{ErrorKind::BadValue, file, where + ": " + what};
+  };
+  if (!object.is_object()) return bad("must be an object of thresholds");
+  CompareThresholds thresholds;
+  for (const auto& [key, value] : object.items()) {
+    const Figure* figure = nullptr;
+    for (const Figure& candidate : kFigures)
+      if (key == candidate.key) figure = &candidate;
+    if (!figure)
+      return bad("unknown threshold '" + displayText(key) +
+                 "' (expected max, mean, p99, bad_share or flip)");
+    if (!value.is_number() || !std::isfinite(value.get<double>()) || value.get<double>() < 0 ||
+        value.get<double>() > figure->most)
+      return bad(std::string(figure->key) + " must be a number from 0 to " +
+                 (figure->most > 1 ? "255" : "1"));
+    thresholds.*(figure->field) = value.get<double>();
+  }
+  return thresholds;
+}
+
+Json thresholdsJson(const CompareThresholds& thresholds) {
+  Json object = Json::object();
+  for (const Figure& figure : kFigures)
+    if (thresholds.*(figure.field)) object[figure.key] = *(thresholds.*(figure.field));
+  return object;
+}
+
+std::string text(const Json& object, const char* key) {
+  const auto it = object.find(key);
+  return it != object.end() && it->is_string() ? it->get<std::string>() : std::string();
+}
+
+int whole(const Json& object, const char* key) {
+  const auto it = object.find(key);
+  return it != object.end() && it->is_number_integer() ? it->get<int>() : 0;
+}
+
+}  // namespace
+
+Expected<std::optional<GoldenManifest>> readGoldenManifest(const std::filesystem::path& goldenDir) {
+  const std::filesystem::path path = goldenDir / kGoldenManifestName;
+  std::error_code ec;
+  if (!std::filesystem::exists(std::filesystem::symlink_status(path, ec)))
+    return std::optional<GoldenManifest>();
+  auto bytes = readRegularFile(path, kMaxManifestBytes);
+  if (!bytes) return bytes.error();
+  const Json json = Json::parse(*bytes, nullptr, false);
+  if (json.is_discarded() || !json.is_object())
+    return Error{ErrorKind::BadValue, path.string(), "is not a JSON object"};
+  GoldenManifest manifest;
+  manifest.illumVersion = text(json, "illum");
+  manifest.renderer = text(json, "renderer");
+  manifest.glVersion = text(json, "gl_version");
+  manifest.srgb = text(json, "encoding") == "srgb";
+  manifest.frames = whole(json, "frames");
+  if (const auto size = json.find("size");
+      size != json.end() && size->is_array() && size->size() == 2 &&
+      (*size)[0].is_number_integer() && (*size)[1].is_number_integer()) {
+    manifest.width = (*size)[0].get<int>();
+    manifest.height = (*size)[1].get<int>();
+  }
+  if (const auto it = json.find("thresholds"); it != json.end()) {
+    auto thresholds = thresholdsFrom(*it, "thresholds", path.string());
+    if (!thresholds) return thresholds.error();
+    manifest.thresholds = *thresholds;
+  }
+  if (const auto it = json.find("scenes"); it != json.end()) {
+    if (!it->is_object())
+      return Error{ErrorKind::BadValue, path.string(),
+                   "scenes: must be an object of scene names, each with its thresholds"};
+    for (const auto& [scene, thresholds] : it->items()) {
+      auto parsed = thresholdsFrom(thresholds, "scenes." + displayText(scene), path.string());
+      if (!parsed) return parsed.error();
+      manifest.scenes[scene] = *parsed;
+    }
+  }
+  return std::optional<GoldenManifest>(std::move(manifest));
+}
+
+std::string goldenManifestJson(const GoldenManifest& manifest) {
+  Json json = Json::object();
+  json["illum"] = manifest.illumVersion;
+  json["renderer"] = manifest.renderer;
+  json["gl_version"] = manifest.glVersion;
+  json["size"] = {manifest.width, manifest.height};
+  json["encoding"] = manifest.srgb ? "srgb" : "linear";
+  json["frames"] = manifest.frames;
+  json["thresholds"] = thresholdsJson(manifest.thresholds);
+  Json scenes = Json::object();
+  for (const auto& [scene, thresholds] : manifest.scenes) scenes[scene] = thresholdsJson(thresholds);
+  json["scenes"] = scenes;
+  return json.dump(2) + "\n";
+}
+
+}  // namespace illum
