@@ -45,7 +45,8 @@ int fail(const Error& error) {
     line = line.substr(0, cut) + "...";
   }
   std::fprintf(stderr, "%s\n", line.c_str());
-  if (error.kind == ErrorKind::Interrupted && gStopSignal != 0) return kExitSignalBase + gStopSignal;
+  if (error.kind == ErrorKind::Interrupted && gStopSignal != 0)
+    return kExitSignalBase + gStopSignal;
   return exitCodeFor(error.kind);
 }
 
@@ -88,7 +89,7 @@ int makeAssets(const std::filesystem::path& folder) {
 Status checkCompareOutputs(const CompareJob& job) {
   namespace fs = std::filesystem;
   OutputPlan plan;
-  std::set<std::string> stems;  // the diff images are <stem>.diff.png and <stem>.flip.png
+  std::set<std::string> stems;  // the diff images are <stem> + kDiffImageEndings
   std::error_code ec;
   if (fs::is_directory(job.reference, ec) && fs::is_directory(job.test, ec)) {
     for (const auto& [folder, role] :
@@ -119,7 +120,7 @@ Status checkCompareOutputs(const CompareJob& job) {
     if (fs::exists(fs::symlink_status(diffs, ec)) && !fs::is_directory(diffs, ec))
       return Error{ErrorKind::BadOption, "--diff", "'" + diffs.string() + "' is not a folder"};
     for (const std::string& stem : stems)
-      for (const char* ending : {".diff.png", ".flip.png"})
+      for (const char* ending : kDiffImageEndings)
         if (const fs::path image = diffs / (stem + ending);
             fs::exists(fs::symlink_status(image, ec)) && !fs::is_regular_file(image, ec))
           return Error{ErrorKind::BadOption, "--diff",
@@ -128,7 +129,7 @@ Status checkCompareOutputs(const CompareJob& job) {
   if (job.options.diffDir)
     plan.writeInto(*job.options.diffDir, "--diff", [&stems](const fs::path& relative) {
       const std::string name = relative.string();
-      for (const char* ending : {".diff.png", ".flip.png"})
+      for (const char* ending : kDiffImageEndings)
         if (name.size() > std::strlen(ending) &&
             name.compare(name.size() - std::strlen(ending), std::string::npos, ending) == 0 &&
             stems.count(name.substr(0, name.size() - std::strlen(ending))) > 0)

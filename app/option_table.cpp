@@ -26,8 +26,8 @@ Expected<int> wholeNumber(const std::string& option, const std::string& text, in
 }
 
 // A finite number in [min, max].
-Expected<double> number(const std::string& option, const std::string& text, double min,
-                        double max, const std::string& expected) {
+Expected<double> number(const std::string& option, const std::string& text, double min, double max,
+                        const std::string& expected) {
   char* end = nullptr;
   const double value = std::strtod(text.c_str(), &end);
   if (text.empty() || *end != '\0' || !std::isfinite(value) || value < min || value > max)
@@ -41,8 +41,7 @@ Expected<std::filesystem::path> nonEmpty(const std::string& option, const std::s
   return std::filesystem::path(text);
 }
 
-Expected<std::filesystem::path> existingFolder(const std::string& option,
-                                               const std::string& text) {
+Expected<std::filesystem::path> existingFolder(const std::string& option, const std::string& text) {
   if (!std::filesystem::is_directory(text))
     return badOption(option, "'" + text + "' is not a folder");
   return std::filesystem::path(text);
@@ -102,19 +101,20 @@ std::vector<OptionRow> thresholdRows(const std::string& scope,
   for (const Figure& figure : {
            Figure{"--max", "M", "the largest difference allowed, in levels 0 to 255",
                   &CompareThresholds::max, true},
-           Figure{"--mean", "M", "the mean difference allowed, in levels", &CompareThresholds::mean, true},
+           Figure{"--mean", "M", "the mean difference allowed, in levels", &CompareThresholds::mean,
+                  true},
            Figure{"--p99", "M", "the 99th-percentile difference allowed, in levels",
                   &CompareThresholds::p99, true},
            Figure{"--bad-share", "S", "the share of pixels more than 2 levels off allowed, 0 to 1",
                   &CompareThresholds::badShare, false},
-           Figure{"--flip", "F", "the mean LDR-FLIP error allowed, 0 to 1", &CompareThresholds::flipMean,
-                  false},
+           Figure{"--flip", "F", "the mean LDR-FLIP error allowed, 0 to 1",
+                  &CompareThresholds::flipMean, false},
        }) {
     const std::string name = figure.name;
     const auto field = figure.field;
     const bool levels = figure.levels;
-    rows.push_back({name, figure.value, scope + figure.meaning,
-                    defaultOf(field), [=](CommandLine& line, const std::string& text) {
+    rows.push_back({name, figure.value, scope + figure.meaning, defaultOf(field),
+                    [=](CommandLine& line, const std::string& text) {
                       return store(levels ? number(name, text, 0.0, 255.0, "levels from 0 to 255")
                                           : number(name, text, 0.0, 1.0, "a fraction from 0 to 1"),
                                    [&](double value) { thresholdsOf(line).*field = value; });
@@ -156,8 +156,8 @@ std::vector<OptionRow> viewRows() {
          return store(existingFolder("--shader-dir", text),
                       [&](std::filesystem::path dir) { line.view.viewer.shaderDir = dir; });
        }},
-      {"--screenshot", "FILE", "write the window to FILE after `--exit-after-frames` frames, then exit",
-       "",
+      {"--screenshot", "FILE",
+       "write the window to FILE after `--exit-after-frames` frames, then exit", "",
        [](CommandLine& line, const std::string& text) {
          return store(nonEmpty("--screenshot", text, "a file name"),
                       [&](std::filesystem::path file) { line.view.viewer.screenshot = file; });
@@ -210,13 +210,13 @@ std::vector<OptionRow> renderRows() {
          return store(nonEmpty("--out", text, "a folder"),
                       [&](std::filesystem::path out) { line.render.out = out; });
        }},
-      {"--backend", "B", "`auto` (an EGL device, then EGL surfaceless, then OSMesa), `egl` or `osmesa`",
-       "auto",
+      {"--backend", "B",
+       "`auto` (an EGL device, then EGL surfaceless, then OSMesa), `egl` or `osmesa`", "auto",
        [](CommandLine& line, const std::string& text) {
          const auto backend = backendNamed(text);
          if (!backend)
-           return Status(badOption("--backend", "unknown backend '" + text +
-                                                    "' (expected auto, egl or osmesa)"));
+           return Status(badOption(
+               "--backend", "unknown backend '" + text + "' (expected auto, egl or osmesa)"));
          line.render.backend = *backend;
          return success();
        }},
@@ -303,7 +303,8 @@ std::vector<OptionRow> renderRows() {
          return success();
        }},
   };
-  for (OptionRow& row : thresholdRows("with `--check`: ", [](CommandLine& line) -> CompareThresholds& {
+  for (OptionRow& row :
+       thresholdRows("with `--check`: ", [](CommandLine& line) -> CompareThresholds& {
          return checkOf(line).thresholds;
        }))
     rows.push_back(std::move(row));
@@ -322,22 +323,20 @@ std::vector<OptionRow> renderRows() {
          return store(nonEmpty("--junit", text, "a file name"),
                       [&](std::filesystem::path file) { checkOf(line).junit = file; });
        }});
-  rows.push_back(
-      {"--report", "FILE", "with `--check`: the JSON report, written there on every run",
-       "`OUT/check-report.json`, when a frame fails or errs",
-       [](CommandLine& line, const std::string& text) {
-         return store(nonEmpty("--report", text, "a file name"),
-                      [&](std::filesystem::path file) { checkOf(line).report = file; });
-       }});
+  rows.push_back({"--report", "FILE", "with `--check`: the JSON report, written there on every run",
+                  "`OUT/check-report.json`, when a frame fails or errs",
+                  [](CommandLine& line, const std::string& text) {
+                    return store(nonEmpty("--report", text, "a file name"),
+                                 [&](std::filesystem::path file) { checkOf(line).report = file; });
+                  }});
   return rows;
 }
 
 std::vector<OptionRow> compareRows() {
-  std::vector<OptionRow> rows =
-      thresholdRows("", [](CommandLine& line) -> CompareThresholds& {
-        return line.compare.options.thresholds;
-      });
-  const auto path = [](const char* option, std::optional<std::filesystem::path> CompareJob::*field) {
+  std::vector<OptionRow> rows = thresholdRows(
+      "", [](CommandLine& line) -> CompareThresholds& { return line.compare.options.thresholds; });
+  const auto path = [](const char* option,
+                       std::optional<std::filesystem::path> CompareJob::*field) {
     return [=](CommandLine& line, const std::string& text) {
       return store(nonEmpty(option, text, "a path"),
                    [&](std::filesystem::path file) { line.compare.*field = file; });
@@ -393,8 +392,8 @@ std::vector<OptionRow> exportRows() {
              line.exportShaders.target = target;
              return success();
            }
-         return Status(badOption(
-             "--target", "unknown target '" + text + "' (expected glsl330, es300, three or vulkan)"));
+         return Status(badOption("--target", "unknown target '" + text +
+                                                 "' (expected glsl330, es300, three or vulkan)"));
        }},
       {"--part", "P",
        "`programs`: `DIR/<program>.vert` and `.frag` for every program (vulkan: and `.spv`); "
@@ -453,7 +452,9 @@ std::vector<CommandRow> buildCommandTable() {
        "Writes every program's complete GLSL (or the lighting library alone) for the target, "
        "ready to paste into another app or engine.",
        exportRows()},
-      {Command::Bench, "bench", "illum bench [options]",
+      {Command::Bench,
+       "bench",
+       "illum bench [options]",
        "cost and error of every program (`out/bench`)",
        "Measures the cost and the error of every program over tessellation, light count and "
        "frame size, and writes `bench.csv`, `highlight.csv`, `blinn_rule.csv`, `albedo.csv` and "
@@ -468,7 +469,9 @@ std::vector<CommandRow> buildCommandTable() {
            return store(nonEmpty("--out", text, "a folder"),
                         [&](std::filesystem::path out) { line.bench.out = out; });
          }}}},
-      {Command::MakeAssets, "make-assets", "illum make-assets [options]",
+      {Command::MakeAssets,
+       "make-assets",
+       "illum make-assets [options]",
        "regenerate the lecture scenes (`assets/`)",
        "Writes the lecture scenes and their README.md, byte for byte as committed in `assets/`.",
        {{"--out", "DIR", "the output folder", "assets",
@@ -567,7 +570,8 @@ std::string usageFor(CommandLine::Command command) {
       line += "\n" + std::string(kMeaningColumn, ' ');
     }
     std::string meaning = withoutBackticks(option.meaning);
-    if (!option.byDefault.empty()) meaning += " (default: " + withoutBackticks(option.byDefault) + ")";
+    if (!option.byDefault.empty())
+      meaning += " (default: " + withoutBackticks(option.byDefault) + ")";
     text += line + wrapped(meaning, kMeaningColumn, kMeaningColumn) + "\n";
   }
   if (command == CommandLine::Command::View)

@@ -18,6 +18,7 @@ add_library(illum_image STATIC
   image/png.cpp
   image/png_reader.cpp
   image/colormap.cpp
+  image/label.cpp
   image/flip.cpp
   image/flip_filters.cpp
   image/compare.cpp

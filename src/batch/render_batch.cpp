@@ -147,7 +147,10 @@ Expected<OutputPlan> planRenderOutputs(const RenderJob& job, const BatchPlan& ba
     if (Status status = checkOutputFolder(job.out, "--out"); !status) return status.error();
     if (Status status = checkSceneFolders(batch, job.out, "--out"); !status) return status.error();
     plan.writeInto(job.out, "--out", namesUnder(batch, [](const std::string& name, bool) {
-                     return isFrameName(name, {".png", ".exr", ".diff.png", ".flip.png"});
+                     return isFrameName(name, {".png", ".exr"}) ||
+                            std::any_of(
+                                std::begin(kDiffImageEndings), std::end(kDiffImageEndings),
+                                [&](const char* ending) { return isFrameName(name, {ending}); });
                    }));
   }
   if (job.check) {
@@ -160,11 +163,13 @@ Expected<OutputPlan> planRenderOutputs(const RenderJob& job, const BatchPlan& ba
       if (Status status = checkOutputFolder(goldens, "--check"); !status) return status.error();
       if (Status status = checkSceneFolders(batch, goldens, "--check"); !status)
         return status.error();
-      plan.writeInto(goldens, "--update", namesUnder(batch, [](const std::string& name, bool) {
-                       return isStillGoldenName(name) || isFrameName(name, {".png"});
+      plan.writeInto(goldens, "--update", namesUnder(batch, [](const std::string& name, bool top) {
+                       return isStillGoldenName(name) || isFrameName(name, {".png"}) ||
+                              (top && name == kGoldenManifestName);
                      }));
     } else {
       for (const fs::path& golden : pngsUnder(goldens)) plan.read(golden, "a golden (--check)");
+      plan.read(goldens / kGoldenManifestName, "the goldens' manifest (--check)");
     }
   }
   if (Status status = plan.check(); !status) return status.error();
@@ -213,6 +218,7 @@ Expected<BatchPlan> planBatch(const RenderJob& job) {
     plan.scenes.push_back({path, stem});
   }
   plan.totalScenes = plan.scenes.size();
+  for (const BatchScene& scene : plan.scenes) plan.allStems.push_back(scene.stem);
   if (job.shard) {
     std::vector<BatchScene> mine;
     for (std::size_t k : shardIndices(plan.scenes.size(), *job.shard))
@@ -248,7 +254,12 @@ int runRenderBatch(const RenderJob& job, const BatchHooks& hooks) {
               " scene(s)");
 
   std::optional<GoldenChecker> checker;
-  if (job.check) checker.emplace(job, timings, hooks.log);
+  if (job.check) {
+    auto opened =
+        GoldenChecker::open(job, timings, hooks.log, plan->allStems, plan->perSceneFolders);
+    if (!opened) return finish(hooks.report(opened.error()));
+    checker.emplace(std::move(opened.value()));
+  }
   // A failure that ends the whole batch still leaves reports that say so.
   const auto stopBatch = [&](const Error& error, const std::string& scene) {
     const int stopped = hooks.report(error);
@@ -297,6 +308,7 @@ int runRenderBatch(const RenderJob& job, const BatchHooks& hooks) {
       if (!created) return stopBatch(created.error(), sceneName);
       context = std::move(created.value());
       hooks.log(context->description());
+      if (checker) checker->noteRenderer();
       auto made = SceneRenderer::create(job, timings, shaders);
       if (!made) return stopBatch(made.error(), sceneName);
       renderer.emplace(std::move(made.value()));

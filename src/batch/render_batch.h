@@ -20,8 +20,9 @@ struct BatchScene {
 };
 
 struct BatchPlan {
-  std::vector<BatchScene> scenes;  // this shard's, in order
-  std::size_t totalScenes = 0;     // before sharding
+  std::vector<BatchScene> scenes;     // this shard's, in order
+  std::size_t totalScenes = 0;        // before sharding
+  std::vector<std::string> allStems;  // every scene's, before sharding
   // OUT/<stem>/ per scene when the command names more than one scene or any folder; a single
   // scene file (or the built-in scene) keeps OUT/<model>-<frame>.png. Decided before sharding,
   // so every shard writes the same layout.

@@ -27,15 +27,19 @@ int exitCodeFor(ErrorKind kind) {
 const std::vector<ExitCodeRow>& exitCodeTable() {
   static const std::vector<ExitCodeRow> table = {
       {"0", "success, warnings included"},
-      {"1", "a check failed: a frame over a threshold (`illum compare`, `illum render --check`); "
-            "the output and the reports name the frame and the figure"},
-      {"2", "bad input: an unknown command or option, a bad value, a missing, unreadable or "
-            "invalid scene, golden or frame, a shader that does not compile, an output path "
-            "that would overwrite an input; one line names the file or option"},
-      {"3", "could not run: no usable GL backend, no display for the viewer, an output that "
-            "cannot be written, ffmpeg missing or failing, a GL failure, out of memory"},
-      {"128 + N", "signal N (SIGINT 130, SIGTERM 143, SIGHUP 129) stopped `illum render` at a "
-                  "frame boundary; every frame written is whole"},
+      {"1",
+       "a check failed: a frame over a threshold (`illum compare`, `illum render --check`); "
+       "the output and the reports name the frame and the figure"},
+      {"2",
+       "bad input: an unknown command or option, a bad value, a missing, unreadable or "
+       "invalid scene, golden or frame, a shader that does not compile, an output path "
+       "that would overwrite an input; one line names the file or option"},
+      {"3",
+       "could not run: no usable GL backend, no display for the viewer, an output that "
+       "cannot be written, ffmpeg missing or failing, a GL failure, out of memory"},
+      {"128 + N",
+       "signal N (SIGINT 130, SIGTERM 143, SIGHUP 129) stopped `illum render` at a "
+       "frame boundary; every frame written is whole"},
   };
   return table;
 }

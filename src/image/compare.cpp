@@ -3,6 +3,7 @@
 
 #include "image/colormap.h"
 #include "image/flip.h"
+#include "image/label.h"
 
 #include <algorithm>
 #include <array>
@@ -45,18 +46,85 @@ Expected<std::vector<std::string>> pngFileNames(const fs::path& folder) {
   return names;
 }
 
+namespace {
+
+// Labels are drawn twice as large on frames wide enough to hold them.
+int labelScale(int width) {
+  return width >= 480 ? 2 : 1;
+}
+
+// The heat image with a strip below: the scale from black to white, and what white means.
+Image withHeatLegend(const Image& heat, float topLevels) {
+  const int scale = labelScale(heat.width);
+  const int bar = 4 * scale, margin = 2 * scale;
+  Image out{heat.width, heat.height + bar + kLabelHeight * scale + 3 * margin, {}};
+  out.rgba.assign(std::size_t(out.width) * out.height * 4, 0);
+  for (std::size_t i = 3; i < out.rgba.size(); i += 4) out.rgba[i] = 255;
+  std::copy(heat.rgba.begin(), heat.rgba.end(), out.rgba.begin());
+  for (int y = heat.height + margin; y < heat.height + margin + bar; ++y)
+    for (int x = 0; x < out.width; ++x) {
+      const Rgb8 colour = heatRgb8(out.width > 1 ? float(x) / float(out.width - 1) : 1.0f);
+      std::copy(colour.begin(), colour.end(), &out.rgba[4 * (std::size_t(y) * out.width + x)]);
+    }
+  char text[64];
+  std::snprintf(text, sizeof text, "heat 0 to %g levels", double(topLevels));
+  drawLabel(out, margin, heat.height + 2 * margin + bar, text, {255, 255, 255}, scale);
+  return out;
+}
+
+// Panels side by side, each with its label above, on black; 2 px of grey between them.
+Image sideBySide(const std::vector<std::pair<const Image*, const char*>>& panels) {
+  int width = 0, height = 0;
+  for (const auto& [image, label] : panels) {
+    width += image->width + (width ? 2 : 0);
+    height = std::max(height, image->height);
+  }
+  const int scale = labelScale(panels.front().first->width);
+  const int top = (kLabelHeight + 4) * scale;
+  Image out{width, height + top,
+            std::vector<std::uint8_t>(std::size_t(width) * (height + top) * 4)};
+  for (std::size_t i = 3; i < out.rgba.size(); i += 4) out.rgba[i] = 255;
+  int left = 0;
+  for (const auto& [image, label] : panels) {
+    if (left) {
+      for (int y = 0; y < out.height; ++y)
+        for (int x = left - 2; x < left; ++x)
+          std::fill_n(&out.rgba[4 * (std::size_t(y) * out.width + x)], 3, std::uint8_t(96));
+    }
+    for (int y = 0; y < image->height; ++y)
+      std::copy_n(&image->rgba[4 * std::size_t(y) * image->width], 4 * image->width,
+                  &out.rgba[4 * (std::size_t(y + top) * out.width + left)]);
+    drawLabel(out, left + 2 * scale, 2 * scale, label, {255, 255, 255}, scale);
+    left += image->width + 2;
+  }
+  return out;
+}
+
+}  // namespace
+
 Status writeDiffImages(const fs::path& folder, const std::string& name,
-                       const ImageComparison& comparison) {
+                       const ImageComparison& comparison, const ComparedPair& frames) {
   std::error_code ec;
   fs::create_directories(folder, ec);
   if (ec) return Error{ErrorKind::OutputFailed, folder.string(), ec.message()};
   const std::string stem = fs::path(name).stem().string();
   const FrameFigures& figures = comparison.figures;
+  // White at the frame's own largest difference, so a drift of 2 levels shows in full colour
+  // rather than as near black on a fixed scale.
+  const float top = float(std::max(figures.max, 1));
   const Image heat =
-      heatImage(comparison.difference, figures.width, figures.height, kDiffHeatScale * 255.0f);
+      withHeatLegend(heatImage(comparison.difference, figures.width, figures.height, top), top);
   if (Status status = writePng(folder / (stem + ".diff.png"), heat, true); !status) return status;
-  return writePng(folder / (stem + ".flip.png"),
-                  magmaImage(comparison.flipError, figures.width, figures.height), true);
+  if (Status status =
+          writePng(folder / (stem + ".flip.png"),
+                   magmaImage(comparison.flipError, figures.width, figures.height), true);
+      !status)
+    return status;
+  return writePng(folder / (stem + ".compare.png"),
+                  sideBySide({{&frames.reference, frames.referenceLabel},
+                              {&frames.test, frames.testLabel},
+                              {&heat, "difference"}}),
+                  true);
 }
 
 CompareThresholds defaultThresholds() {
@@ -66,15 +134,19 @@ CompareThresholds defaultThresholds() {
   return thresholds;
 }
 
-CompareThresholds thresholdsInEffect(const CompareThresholds& given, bool thresholdsOnly) {
-  CompareThresholds effect = thresholdsOnly ? CompareThresholds{} : defaultThresholds();
-  for (auto [from, to] : {std::pair{&given.max, &effect.max},
-                          {&given.mean, &effect.mean},
-                          {&given.p99, &effect.p99},
-                          {&given.badShare, &effect.badShare},
-                          {&given.flipMean, &effect.flipMean}})
+CompareThresholds overlaid(const CompareThresholds& base, const CompareThresholds& top) {
+  CompareThresholds effect = base;
+  for (auto [from, to] : {std::pair{&top.max, &effect.max},
+                          {&top.mean, &effect.mean},
+                          {&top.p99, &effect.p99},
+                          {&top.badShare, &effect.badShare},
+                          {&top.flipMean, &effect.flipMean}})
     if (*from) *to = *from;
   return effect;
+}
+
+CompareThresholds thresholdsInEffect(const CompareThresholds& given, bool thresholdsOnly) {
+  return thresholdsOnly ? given : overlaid(defaultThresholds(), given);
 }
 
 std::string describeThresholds(const CompareThresholds& thresholds) {
@@ -184,7 +256,9 @@ Expected<FrameComparison> compareFiles(const fs::path& reference, const fs::path
   const ImageComparison comparison =
       compareImages(*referenceImage, *testImage, options.pixelsPerDegree);
   if (options.diffDir)
-    if (Status status = writeDiffImages(*options.diffDir, name, comparison); !status)
+    if (Status status =
+            writeDiffImages(*options.diffDir, name, comparison, {*referenceImage, *testImage});
+        !status)
       return status.error();
   FrameComparison frame{name,
                         reference,

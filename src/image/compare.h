@@ -50,6 +50,9 @@ struct FrameFigures {
 CompareThresholds defaultThresholds();
 // The defaults with each given threshold in its figure's place; only the given ones when
 // thresholdsOnly (--thresholds-only).
+// `top`'s thresholds where it has them, `base`'s for the other figures.
+CompareThresholds overlaid(const CompareThresholds& base, const CompareThresholds& top);
+
 CompareThresholds thresholdsInEffect(const CompareThresholds& given, bool thresholdsOnly);
 // "max 2, mean 0.01", as the runs print them; "none" when empty.
 std::string describeThresholds(const CompareThresholds& thresholds);
@@ -76,15 +79,10 @@ std::vector<ThresholdFailure> checkThresholds(const FrameFigures& figures,
 struct CompareOptions {
   CompareThresholds thresholds;
   double pixelsPerDegree = 67.0;
-  // Writes <name>.diff.png (the viewer's heat scale, the top at kDiffHeatScale) and
-  // <name>.flip.png (FLIP's error in magma) per frame.
+  // Writes the diff images of each frame there (writeDiffImages).
   std::optional<std::filesystem::path> diffDir;
   bool allowMissing = false;  // a PNG on one side only is skipped instead of an error
 };
-
-// The difference at the top of the --diff heat scale, as a fraction of 255: the viewer's
-// default (so 64 levels and more show white).
-constexpr float kDiffHeatScale = 0.25f;
 
 struct FrameComparison {
   std::string name;  // the file name the frames were matched by
@@ -107,6 +105,9 @@ struct CompareOutcome {
   bool folders = false;
   std::vector<FrameComparison> frames;
   std::vector<MissingFrame> missing;  // only with allowMissing
+  // Goldens no frame of the run can be checked against (their scene is gone): folders, named
+  // relative to GOLDEN_DIR. They fail nothing; the report lists them.
+  std::vector<std::string> stale;
   bool passed() const;
   std::size_t count(bool (*which)(const FrameComparison&)) const;
 };
@@ -128,9 +129,22 @@ std::string outcomeCounts(const CompareOutcome& outcome);
 // matches.
 Expected<std::vector<std::string>> pngFileNames(const std::filesystem::path& folder);
 
-// Writes folder/<name's stem>.diff.png and .flip.png (the --diff images), creating folder.
+// The two frames a comparison was made of, and what to call them on the composite.
+struct ComparedPair {
+  const Image& reference;
+  const Image& test;
+  const char* referenceLabel = "reference";
+  const char* testLabel = "test";
+};
+
+// What writeDiffImages appends to a frame's stem.
+inline constexpr const char* kDiffImageEndings[] = {".diff.png", ".flip.png", ".compare.png"};
+
+// Writes folder/<name's stem>.diff.png (the difference on the heat scale, white at the frame's
+// largest difference, which a strip below states), .flip.png (FLIP's error in magma) and
+// .compare.png (reference | test | difference, labelled), creating folder.
 Status writeDiffImages(const std::filesystem::path& folder, const std::string& name,
-                       const ImageComparison& comparison);
+                       const ImageComparison& comparison, const ComparedPair& frames);
 
 // Reads both PNGs, compares them and writes the diff images if asked.
 Expected<FrameComparison> compareFiles(const std::filesystem::path& reference,

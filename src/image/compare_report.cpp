@@ -129,6 +129,9 @@ std::string compareReportJson(const CompareOutcome& outcome, const CompareOption
     out += std::string(i ? ", " : "") + "{\"name\": " + jsonString(missing.name) +
            ", \"only_in\": \"" + (missing.inReference ? "reference" : "test") + "\"}";
   }
+  out += "],\n  \"stale\": [";
+  for (std::size_t i = 0; i < outcome.stale.size(); ++i)
+    out += std::string(i ? ", " : "") + jsonString(outcome.stale[i]);
   return out + "]\n}\n";
 }
 

@@ -2,7 +2,9 @@
 #include "render/golden_check.h"
 
 #include "core/atomic_file.h"
+#include "gl/gl.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 
@@ -20,8 +22,63 @@ fs::path goldenName(const fs::path& sceneFolder, ShadingModel model, int frame, 
 
 GoldenChecker::GoldenChecker(const RenderJob& job, PhaseTimings& timings,
                              const std::function<void(const std::string&)>& log)
-    : job_(job), timings_(timings), log_(log) {
-  options_.thresholds = thresholdsInEffect(job.check->thresholds, job.check->thresholdsOnly);
+    : job_(job), timings_(timings), log_(log) {}
+
+Expected<GoldenChecker> GoldenChecker::open(const RenderJob& job, PhaseTimings& timings,
+                                            const std::function<void(const std::string&)>& log,
+                                            std::vector<std::string> allStems,
+                                            bool perSceneFolders) {
+  GoldenChecker checker(job, timings, log);
+  auto manifest = readGoldenManifest(job.check->goldenDir);
+  if (!manifest) return manifest.error();
+  checker.manifest_ = std::move(manifest.value());
+  checker.allStems_ = std::move(allStems);
+  checker.perSceneFolders_ = perSceneFolders;
+  checker.options_.thresholds = checker.thresholdsFor({});
+  return checker;
+}
+
+CompareThresholds GoldenChecker::thresholdsFor(const fs::path& sceneFolder) const {
+  const GoldenCheck& check = *job_.check;
+  if (check.thresholdsOnly || !manifest_ || check.update)
+    return thresholdsInEffect(check.thresholds, check.thresholdsOnly);
+  CompareThresholds thresholds = overlaid(defaultThresholds(), manifest_->thresholds);
+  if (const auto scene = manifest_->scenes.find(sceneFolder.string());
+      !sceneFolder.empty() && scene != manifest_->scenes.end())
+    thresholds = overlaid(thresholds, scene->second);
+  return overlaid(thresholds, check.thresholds);
+}
+
+void GoldenChecker::noteRenderer() {
+  renderer_ = gl::text(GL_RENDERER);
+  glVersion_ = gl::text(GL_VERSION);
+  const std::string& renderer = renderer_;
+  const std::string& glVersion = glVersion_;
+  if (job_.check->update || !manifest_ || manifest_->renderer.empty()) return;
+  if (manifest_->renderer != renderer || manifest_->glVersion != glVersion)
+    log_("warning: " + (job_.check->goldenDir / kGoldenManifestName).string() +
+         ": the goldens were made with " + manifest_->renderer + ", OpenGL " +
+         manifest_->glVersion + "; this run renders with " + renderer + ", OpenGL " + glVersion +
+         ". Another renderer differs at silhouettes: see the README's \"Goldens from another "
+         "renderer\" for thresholds that hold");
+}
+
+void GoldenChecker::findStaleGoldens() {
+  if (!perSceneFolders_) return;
+  std::error_code ec;
+  for (fs::directory_iterator it(job_.check->goldenDir, ec), end; !ec && it != end;
+       it.increment(ec)) {
+    const std::string name = it->path().filename().string();
+    if (!it->is_directory(ec) ||
+        std::find(allStems_.begin(), allStems_.end(), name) != allStems_.end())
+      continue;
+    outcome_.stale.push_back(name + "/");
+  }
+  std::sort(outcome_.stale.begin(), outcome_.stale.end());
+  for (const std::string& folder : outcome_.stale)
+    log_("warning: " + (job_.check->goldenDir / folder).string() +
+         ": no scene of this run is named " + folder.substr(0, folder.size() - 1) +
+         "; stale goldens (delete the folder, or render its scene again)");
 }
 
 std::size_t GoldenChecker::failedFrames() const {
@@ -104,13 +161,13 @@ Status GoldenChecker::compareWithGolden(const RenderedFrame& frame, const fs::pa
                            golden,
                            frame.path,
                            comparison.figures,
-                           checkThresholds(comparison.figures, options_.thresholds),
+                           checkThresholds(comparison.figures, thresholdsFor(sceneFolder)),
                            0.0,
                            {}};
     // Only a failing frame leaves diff images, beside it.
     if (!result.passed())
-      if (Status status =
-              writeDiffImages(frame.path.parent_path(), frame.path.filename().string(), comparison);
+      if (Status status = writeDiffImages(frame.path.parent_path(), frame.path.filename().string(),
+                                          comparison, {*reference, frame.image, "golden", "new"});
           !status)
         return status;
     result.seconds =
@@ -125,14 +182,32 @@ Status GoldenChecker::compareWithGolden(const RenderedFrame& frame, const fs::pa
 Status GoldenChecker::finish() {
   return timings_.time(Phase::Check, [&]() -> Status {
     if (job_.check->update) {
+      // What the goldens were made with; the per-scene thresholds someone wrote stay.
+      GoldenManifest made;
+      made.illumVersion = ILLUM_VERSION;
+      made.renderer = renderer_;
+      made.glVersion = glVersion_;
+      made.width = job_.width;
+      made.height = job_.height;
+      made.srgb = job_.srgb;
+      made.frames = job_.frames;
+      made.thresholds = manifest_ && !job_.check->thresholdsOnly
+                            ? overlaid(manifest_->thresholds, job_.check->thresholds)
+                            : job_.check->thresholds;
+      if (manifest_) made.scenes = manifest_->scenes;
+      if (Status status =
+              writeReport(job_.check->goldenDir / kGoldenManifestName, goldenManifestJson(made));
+          !status)
+        return status;
       if (job_.check->junit)
         if (Status status = writeReport(*job_.check->junit, compareReportJunit(outcome_)); !status)
           return status;
-      log_("updated " + std::to_string(updated_) + " golden(s) in " +
-           job_.check->goldenDir.string());
+      log_("updated " + std::to_string(updated_) + " golden(s) and " + kGoldenManifestName +
+           " in " + job_.check->goldenDir.string());
       return success();
     }
     outcome_.folders = true;
+    findStaleGoldens();
     if (!outcome_.passed() || job_.check->report) {
       const fs::path report = job_.check->report.value_or(job_.out / kCheckReportName);
       if (Status status = writeReport(report, compareReportJson(outcome_, options_)); !status)
@@ -145,6 +220,9 @@ Status GoldenChecker::finish() {
     log_("checked " + std::to_string(outcome_.frames.size()) + " frame(s) against " +
          job_.check->goldenDir.string() + " with thresholds " +
          describeThresholds(options_.thresholds) + ": " + outcomeCounts(outcome_) +
+         (outcome_.stale.empty()
+              ? ""
+              : ", " + std::to_string(outcome_.stale.size()) + " stale golden folder(s)") +
          (outcome_.passed()    ? " (all within the thresholds)"
           : failedFrames() > 0 ? "; diff images beside the failed frames"
                                : ""));

@@ -5,6 +5,7 @@
 #pragma once
 
 #include "image/compare.h"
+#include "render/golden_manifest.h"
 #include "render/render_job.h"
 
 #include <filesystem>
@@ -24,8 +25,16 @@ inline constexpr const char* kCheckReportName = "check-report.json";
 
 class GoldenChecker {
  public:
-  GoldenChecker(const RenderJob& job, PhaseTimings& timings,
-                const std::function<void(const std::string&)>& log);
+  // Reads GOLDEN_DIR's manifest (bad input when it is malformed). allStems are the stems of
+  // every scene of the run before sharding; with per-scene folders, a golden folder of no such
+  // scene is stale.
+  static Expected<GoldenChecker> open(const RenderJob& job, PhaseTimings& timings,
+                                      const std::function<void(const std::string&)>& log,
+                                      std::vector<std::string> allStems, bool perSceneFolders);
+
+  // The GL renderer and version the frames come from: recorded by --update, compared with the
+  // manifest's by --check (a warning when they differ). Call once the context is current.
+  void noteRenderer();
 
   // Compares (or, with --update, rewrites) the golden of one frame. sceneFolder is the
   // frame's folder relative to the output folder ("" or the scene's stem). An Error is bad
@@ -40,10 +49,17 @@ class GoldenChecker {
 
   // Writes the JSON report into the output folder when a frame failed or errored, and the
   // JUnit file whenever one was asked for (a CI system wants it from passing runs too), each
-  // folder created as needed.
+  // folder created as needed; with --update, the manifest.
   Status finish();
 
  private:
+  GoldenChecker(const RenderJob& job, PhaseTimings& timings,
+                const std::function<void(const std::string&)>& log);
+  // The defaults, under the manifest's thresholds, under its scene's, under those given (or
+  // those given alone, with --thresholds-only).
+  CompareThresholds thresholdsFor(const std::filesystem::path& sceneFolder) const;
+  void findStaleGoldens();
+
   Status compareWithGolden(const RenderedFrame& frame, const std::filesystem::path& sceneFolder,
                            const std::string& name);
 
@@ -53,6 +69,10 @@ class GoldenChecker {
   CompareOptions options_;
   CompareOutcome outcome_;
   std::size_t updated_ = 0;
+  std::optional<GoldenManifest> manifest_;  // as read from GOLDEN_DIR
+  std::string renderer_, glVersion_;
+  std::vector<std::string> allStems_;
+  bool perSceneFolders_ = false;
 };
 
 }  // namespace illum

@@ -21,10 +21,8 @@ struct Figure {
   double most;  // levels go to 255, shares and FLIP to 1
 };
 constexpr Figure kFigures[] = {
-    {"max", &CompareThresholds::max, 255.0},
-    {"mean", &CompareThresholds::mean, 255.0},
-    {"p99", &CompareThresholds::p99, 255.0},
-    {"bad_share", &CompareThresholds::badShare, 1.0},
+    {"max", &CompareThresholds::max, 255.0},     {"mean", &CompareThresholds::mean, 255.0},
+    {"p99", &CompareThresholds::p99, 255.0},     {"bad_share", &CompareThresholds::badShare, 1.0},
     {"flip", &CompareThresholds::flipMean, 1.0},
 };
 
@@ -86,9 +84,9 @@ Expected<std::optional<GoldenManifest>> readGoldenManifest(const std::filesystem
   manifest.glVersion = text(json, "gl_version");
   manifest.srgb = text(json, "encoding") == "srgb";
   manifest.frames = whole(json, "frames");
-  if (const auto size = json.find("size");
-      size != json.end() && size->is_array() && size->size() == 2 &&
-      (*size)[0].is_number_integer() && (*size)[1].is_number_integer()) {
+  if (const auto size = json.find("size"); size != json.end() && size->is_array() &&
+                                           size->size() == 2 && (*size)[0].is_number_integer() &&
+                                           (*size)[1].is_number_integer()) {
     manifest.width = (*size)[0].get<int>();
     manifest.height = (*size)[1].get<int>();
   }
@@ -120,7 +118,8 @@ std::string goldenManifestJson(const GoldenManifest& manifest) {
   json["frames"] = manifest.frames;
   json["thresholds"] = thresholdsJson(manifest.thresholds);
   Json scenes = Json::object();
-  for (const auto& [scene, thresholds] : manifest.scenes) scenes[scene] = thresholdsJson(thresholds);
+  for (const auto& [scene, thresholds] : manifest.scenes)
+    scenes[scene] = thresholdsJson(thresholds);
   json["scenes"] = scenes;
   return json.dump(2) + "\n";
 }

@@ -277,10 +277,10 @@ TEST(Check, UpdateThenCheckPassesAndAChangedFrameFails) {
 TEST(Check, AMissingGoldenIsExit2AndTheOthersAreStillChecked) {
   test::ScratchDir scenes, goldens, out;
   copyScenes(scenes.path(), {"coarse-sphere", "torus"});
-  ASSERT_EQ(test::runIllum(render({scenes.path().string(), "--check", goldens.path().string(),
-                                   "--update", "--out", out.path().string()}))
-                .exitCode,
-            0);
+  const auto update =
+      test::runIllum(render({scenes.path().string(), "--check", goldens.path().string(), "--update",
+                             "--out", out.path().string()}));
+  ASSERT_EQ(update.exitCode, 0) << update.output;
   fs::remove(goldens / "coarse-sphere/phong.png");
   const auto result = test::runIllum(render(
       {scenes.path().string(), "--check", goldens.path().string(), "--out", out.path().string()}));
@@ -404,6 +404,117 @@ TEST(Timings, PrintsALinePerPhase) {
   EXPECT_EQ(test::runIllum(render({"--out", out.path().string()})).output.find("time:"),
             std::string::npos)
       << "timings without --timings";
+}
+
+// GL_RENDERER, from the line a render logs first: "illum: <platform>: <renderer>, OpenGL ...".
+std::string rendererLogged(const std::string& output) {
+  const std::size_t end = output.find(", OpenGL ");
+  if (end == std::string::npos) return "?";
+  const std::size_t line = output.rfind('\n', end) + 1;  // npos + 1 is 0: the first line
+  const std::size_t platform = output.find(": ", line + 7);
+  return output.substr(platform + 2, end - platform - 2);
+}
+
+// The manifest --update writes beside the goldens: what made them, and the thresholds --check
+// then applies, for every scene and per scene, beneath those given on the command line.
+TEST(Goldens, TheManifestSaysWhatMadeThemAndCarriesTheirThresholds) {
+  test::ScratchDir scenes, goldens, out;
+  copyScenes(scenes.path(), {"torus", "fine-sphere"});
+  const auto update =
+      test::runIllum(render({scenes.path().string(), "--check", goldens.path().string(), "--update",
+                             "--max", "3", "--out", out.path().string()}));
+  ASSERT_EQ(update.exitCode, 0) << update.output;
+  const std::string manifest = test::fileBytes(goldens / "illum-goldens.json");
+  EXPECT_NE(manifest.find("\"renderer\": \"" + rendererLogged(update.output) + "\""),
+            std::string::npos)
+      << manifest;
+  EXPECT_NE(manifest.find("\"illum\": \"" ILLUM_VERSION "\""), std::string::npos) << manifest;
+  EXPECT_NE(manifest.find("\"encoding\": \"linear\""), std::string::npos) << manifest;
+  EXPECT_NE(manifest.find("\"max\": 3.0"), std::string::npos) << manifest;
+  EXPECT_NE(manifest.find("\"size\": [\n    64,\n    48\n  ]"), std::string::npos) << manifest;
+  const auto check = test::runIllum(render(
+      {scenes.path().string(), "--check", goldens.path().string(), "--out", out.path().string()}));
+  EXPECT_EQ(check.exitCode, 0) << check.output;
+  EXPECT_NE(check.output.find("with thresholds max 3, mean 0.01:"), std::string::npos)
+      << check.output;
+
+  // A brighter torus fails; a threshold for that scene alone in the manifest lets it through
+  // while the other scene keeps the set's, and a later --update keeps the scene's entry.
+  std::string torus = test::fileBytes(scenes / "torus.gltf");
+  const auto at = torus.find("\"shininess\"");
+  ASSERT_NE(at, std::string::npos);
+  torus.replace(at, torus.find_first_of(",}", at) - at, "\"shininess\": 3");
+  std::ofstream(scenes / "torus.gltf") << torus;
+  const auto changed = test::runIllum(render(
+      {scenes.path().string(), "--check", goldens.path().string(), "--out", out.path().string()}));
+  EXPECT_EQ(changed.exitCode, 1) << changed.output;
+  std::string edited = test::fileBytes(goldens / "illum-goldens.json");
+  edited.replace(edited.find("\"scenes\": {}"), 12,
+                 "\"scenes\": {\"torus\": {\"max\": 255, \"mean\": 255}}");
+  std::ofstream(goldens / "illum-goldens.json") << edited;
+  const auto perScene = test::runIllum(render(
+      {scenes.path().string(), "--check", goldens.path().string(), "--out", out.path().string()}));
+  EXPECT_EQ(perScene.exitCode, 0) << perScene.output;
+  const auto given =
+      test::runIllum(render({scenes.path().string(), "--check", goldens.path().string(), "--max",
+                             "2", "--thresholds-only", "--out", out.path().string()}));
+  EXPECT_EQ(given.exitCode, 1) << "--thresholds-only still took the manifest's:\n" << given.output;
+  const auto again =
+      test::runIllum(render({scenes.path().string(), "--check", goldens.path().string(), "--update",
+                             "--out", out.path().string()}));
+  ASSERT_EQ(again.exitCode, 0) << again.output;
+  EXPECT_NE(test::fileBytes(goldens / "illum-goldens.json").find("\"torus\": {"),
+            std::string::npos);
+
+  // A manifest that is not what it should be is bad input, naming the field.
+  edited = test::fileBytes(goldens / "illum-goldens.json");
+  edited.replace(edited.find("\"max\": 3.0"), 10, "\"max\": -1");
+  std::ofstream(goldens / "illum-goldens.json") << edited;
+  const auto broken = test::runIllum(render(
+      {scenes.path().string(), "--check", goldens.path().string(), "--out", out.path().string()}));
+  EXPECT_EQ(broken.exitCode, 2) << broken.output;
+  EXPECT_NE(broken.output.find("illum-goldens.json: thresholds: max must be a number from 0 to "
+                               "255"),
+            std::string::npos)
+      << broken.output;
+}
+
+TEST(Goldens, AnotherRendererIsWarnedAboutAndStaleGoldensAreListed) {
+  test::ScratchDir scenes, goldens, out;
+  copyScenes(scenes.path(), {"torus", "fine-sphere"});
+  const auto update =
+      test::runIllum(render({scenes.path().string(), "--check", goldens.path().string(), "--update",
+                             "--out", out.path().string()}));
+  ASSERT_EQ(update.exitCode, 0) << update.output;
+  fs::remove(scenes / "fine-sphere.gltf");  // its goldens are now stale
+  fs::copy_file(kAssets / "coarse-sphere.gltf", scenes / "coarse-sphere.gltf");
+  const auto check =
+      test::runIllum(render({scenes.path().string(), "--check", goldens.path().string(), "--out",
+                             out.path().string(), "--report", (out / "report.json").string()}));
+  EXPECT_EQ(check.exitCode, 2) << check.output;  // coarse-sphere has no golden
+  EXPECT_NE(check.output.find("warning: " + (goldens / "fine-sphere/").string() +
+                              ": no scene of this run is named fine-sphere; stale goldens"),
+            std::string::npos)
+      << check.output;
+  EXPECT_NE(check.output.find("1 passed, 0 failed, 1 error, 1 stale golden folder(s)"),
+            std::string::npos)
+      << check.output;
+  EXPECT_NE(test::fileBytes(out / "report.json").find("\"stale\": [\"fine-sphere/\"]"),
+            std::string::npos);
+
+  // Mesa's softpipe is another renderer on the same machine.
+  const auto softpipe =
+      test::runIllum(render({scenes.path().string(), "--check", goldens.path().string(), "--out",
+                             out.path().string()}),
+                     "env GALLIUM_DRIVER=softpipe");
+  if (softpipe.output.find(": softpipe, OpenGL") == std::string::npos)
+    GTEST_SKIP() << "this Mesa has no softpipe:\n" << softpipe.output;
+  EXPECT_NE(softpipe.output.find("warning: " + (goldens / "illum-goldens.json").string() +
+                                 ": the goldens were made with " + rendererLogged(update.output)),
+            std::string::npos)
+      << softpipe.output;
+  EXPECT_NE(softpipe.output.find("this run renders with softpipe, OpenGL"), std::string::npos)
+      << softpipe.output;
 }
 
 }  // namespace

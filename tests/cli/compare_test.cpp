@@ -113,13 +113,24 @@ TEST(CompareCli, FoldersAreMatchedByNameAndReported) {
   EXPECT_EQ(count(xml, "<failure type=\"threshold\" message=\"max 149 &gt; 10\">"), 1u) << xml;
   EXPECT_NE(xml.find("tests=\"2\" failures=\"1\""), std::string::npos);
 
-  for (const char* name :
-       {"gouraud.diff.png", "gouraud.flip.png", "phong.diff.png", "phong.flip.png"}) {
+  for (const char* name : {"gouraud.flip.png", "phong.flip.png"}) {
     const auto image = test::readPng(diff / name);
     ASSERT_TRUE(image) << name;
     EXPECT_EQ(image->width, 320);
     EXPECT_EQ(image->height, 240);
   }
+  // The heat image has its scale in a strip below the frame; the composite holds reference,
+  // test and that image side by side, 2 px apart, under a row of labels.
+  for (const char* name : {"gouraud.diff.png", "phong.diff.png"}) {
+    const auto image = test::readPng(diff / name);
+    ASSERT_TRUE(image) << name;
+    EXPECT_EQ(image->width, 320);
+    EXPECT_EQ(image->height, 240 + 4 + 8 + 6);
+  }
+  const auto composite = test::readPng(diff / "gouraud.compare.png");
+  ASSERT_TRUE(composite);
+  EXPECT_EQ(composite->width, 3 * 320 + 2 * 2);
+  EXPECT_EQ(composite->height, 12 + 240 + 18);
   // Equal frames paint the bottom of both scales everywhere: black, and magma's darkest.
   const auto equalHeat = test::readPng(diff / "phong.diff.png");
   EXPECT_EQ(std::vector<std::uint8_t>(equalHeat->rgba.begin(), equalHeat->rgba.begin() + 4),
@@ -127,6 +138,29 @@ TEST(CompareCli, FoldersAreMatchedByNameAndReported) {
   const auto equalFlip = test::readPng(diff / "phong.flip.png");
   EXPECT_EQ(std::vector<std::uint8_t>(equalFlip->rgba.begin(), equalFlip->rgba.begin() + 4),
             (std::vector<std::uint8_t>{0, 0, 4, 255}));
+}
+
+// A drift of 2 levels is white on the heat image, not the near black of a fixed 64-level scale.
+TEST(CompareCli, TheHeatScaleEndsAtTheFramesLargestDifference) {
+  test::ScratchDir scratch;
+  Image reference{8, 8, std::vector<std::uint8_t>(8 * 8 * 4, 100)};
+  Image test = reference;
+  test.rgba[0] = 102;  // pixel (0, 0), red, 2 levels up
+  test.rgba[4] = 101;  // pixel (1, 0), 1 level
+  ASSERT_TRUE(writePng(scratch / "reference.png", reference, true));
+  ASSERT_TRUE(writePng(scratch / "test.png", test, true));
+  const auto result =
+      test::runIllum({"compare", (scratch / "reference.png").string(),
+                      (scratch / "test.png").string(), "--diff", (scratch / "diff").string()});
+  EXPECT_EQ(result.exitCode, 1) << result.output;  // max 2 is within, mean 3/64 is not
+  const auto heat = test::readPng(scratch / "diff" / "test.diff.png");
+  ASSERT_TRUE(heat);
+  EXPECT_EQ(std::vector<std::uint8_t>(heat->rgba.begin(), heat->rgba.begin() + 3),
+            (std::vector<std::uint8_t>{255, 255, 255}))
+      << "the largest difference is the top of the scale";
+  EXPECT_EQ(std::vector<std::uint8_t>(heat->rgba.begin() + 4, heat->rgba.begin() + 7),
+            (std::vector<std::uint8_t>{255, 128, 0}))
+      << "half of it is half way up: red to yellow";
 }
 
 TEST(CompareCli, AFrameOnOneSideIsBadInputUnlessAllowed) {

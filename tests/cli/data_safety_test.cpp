@@ -508,9 +508,8 @@ TEST(DataSafety, RandomPlansNeverChangeAnInput) {
         if (random() % 2) arguments.insert(arguments.end(), {option, pick()});
     }
     const auto result = run(arguments);
-    EXPECT_TRUE(result.exitCode >= 0 && result.exitCode <= 3)
-        << result.exitCode << "\n"
-        << result.output;
+    EXPECT_TRUE(result.exitCode >= 0 && result.exitCode <= 3) << result.exitCode << "\n"
+                                                              << result.output;
   }
 }
 

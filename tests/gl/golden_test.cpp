@@ -44,7 +44,7 @@ TEST_P(Golden, DefaultSceneMatchesItsGolden) {
     const std::string stem = "golden-" + std::string(nameOf(model));
     const auto folder = test::outputDir();
     (void)writePng(folder / (stem + "-actual.png"), frame, false);
-    (void)writeDiffImages(folder, stem + ".png", comparison);
+    (void)writeDiffImages(folder, stem + ".png", comparison, {*golden, frame, "golden", "new"});
     std::string over;
     for (const ThresholdFailure& failure : failures) over += " " + failure.describe() + ";";
     ADD_FAILURE() << nameOf(model) << " differs from " << path << " on " << test::glDescription()

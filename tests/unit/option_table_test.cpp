@@ -34,8 +34,8 @@ std::vector<Block> generatedBlocks(const std::string& text) {
     const std::size_t keyEnd = text.find(" -->\n", at);
     const std::size_t end = text.find(kEnd, at);
     if (keyEnd == std::string::npos || end == std::string::npos) break;
-    blocks.push_back({text.substr(at + kBegin.size(), keyEnd - at - kBegin.size()),
-                      keyEnd + 5, end});
+    blocks.push_back(
+        {text.substr(at + kBegin.size(), keyEnd - at - kBegin.size()), keyEnd + 5, end});
   }
   return blocks;
 }
@@ -102,10 +102,11 @@ TEST(OptionTable, EveryCommandsHelpListsEveryOptionWithItsDefault) {
 // command, with the value its row names, and refused by a command without it.
 TEST(OptionTable, EveryRowIsWhatTheParserAccepts) {
   const std::map<std::string, std::string> sample = {
-      {"WxH", "64x36"},  {"S", "0.5"},        {"DIR", "."},         {"FILE", "x.json"},
-      {"N", "2"},        {"M", "3"},          {"B", "auto"},        {"F", "0.1"},
-      {"E", "0.1"},      {"I/N", "1/2"},      {"GOLDEN_DIR", "."},  {"FILE.mp4", "x.mp4"},
-      {"T", "es300"},    {"P", "programs"},   {"\"A; B; ...\"", "quit"}};
+      {"WxH", "64x36"},   {"S", "0.5"},        {"DIR", "."},
+      {"FILE", "x.json"}, {"N", "2"},          {"M", "3"},
+      {"B", "auto"},      {"F", "0.1"},        {"E", "0.1"},
+      {"I/N", "1/2"},     {"GOLDEN_DIR", "."}, {"FILE.mp4", "x.mp4"},
+      {"T", "es300"},     {"P", "programs"},   {"\"A; B; ...\"", "quit"}};
   for (const CommandRow& command : commandTable()) {
     for (const OptionRow& option : command.options) {
       std::vector<std::string> arguments = {command.word, option.name};
@@ -134,8 +135,10 @@ TEST(OptionTable, EveryRowIsWhatTheParserAccepts) {
       std::string outsideCode;
       bool inCode = false;
       for (char c : option.meaning) {
-        if (c == '`') inCode = !inCode;
-        else if (!inCode) outsideCode += c;
+        if (c == '`')
+          inCode = !inCode;
+        else if (!inCode)
+          outsideCode += c;
       }
       EXPECT_FALSE(std::regex_search(outsideCode, std::regex("<[a-zA-Z]")))
           << command.word << " " << option.name;
