@@ -136,3 +136,18 @@ rc=0; $ILLUM_EXAMPLE_COMPARE $w/reference.png $w/blinn.png 'blinn against phong'
 test \$rc -eq 1")
 set_tests_properties(example_compare_rejects_another_program PROPERTIES
                      ENVIRONMENT "${ILLUM_EXAMPLE_ENVIRONMENT}" LABELS examples)
+
+# The README's advice for goldens checked on another renderer holds on the lecture scenes
+# (camera jitter and Mesa's softpipe within it, a 10% exponent change outside it).
+add_test(NAME cross_renderer_advice
+         COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/cross-renderer ${PROJECT_SOURCE_DIR}/assets
+                 ${PROJECT_BINARY_DIR}/test-output/cross-renderer.csv)
+set_tests_properties(cross_renderer_advice PROPERTIES
+                     ENVIRONMENT "ILLUM=$<TARGET_FILE:illum>;ILLUM_CHECK_ADVICE=1;PATH=$ENV{PATH}")
+
+# The README's GitHub Actions workflow parses, passes GitHub's workflow schema, and its goldens
+# command and render step work as written on the lecture scenes.
+add_test(NAME readme_workflow
+         COMMAND ${ILLUM_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/validator/workflow.mjs
+                 ${PROJECT_SOURCE_DIR}/README.md $<TARGET_FILE:illum> ${PROJECT_SOURCE_DIR}/assets
+                 ${PROJECT_BINARY_DIR}/test-output/workflow)
