@@ -15,8 +15,17 @@
 #include <cmath>
 #include <csignal>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <set>
+
+#if defined(__SANITIZE_ADDRESS__)
+#define ILLUM_SANITIZED 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define ILLUM_SANITIZED 1
+#endif
+#endif
 
 namespace illum {
 namespace {
@@ -71,6 +80,18 @@ int render(const RenderJob& job, double startupSeconds) {
   hooks.report = fail;
   hooks.stopRequested = [] { return gStopSignal != 0; };
   hooks.startupSeconds = startupSeconds;
+  // Tearing down the context, its driver threads and the scene costs a process that renders
+  // one scene several milliseconds (tens on a loaded machine) and writes nothing. The sanitizer
+  // build keeps it, so LeakSanitizer still sees every allocation; ILLUM_FULL_TEARDOWN=1 keeps it
+  // too, for scripts/bench-process and for valgrind.
+#if !defined(ILLUM_SANITIZED)
+  if (std::getenv("ILLUM_FULL_TEARDOWN") == nullptr)
+    hooks.finishedEverything = [](int code) {
+      std::fflush(stdout);
+      std::fflush(stderr);
+      std::_Exit(code);
+    };
+#endif
   return runRenderBatch(job, hooks);
 }
 

@@ -151,3 +151,13 @@ add_test(NAME readme_workflow
          COMMAND ${ILLUM_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/validator/workflow.mjs
                  ${PROJECT_SOURCE_DIR}/README.md $<TARGET_FILE:illum> ${PROJECT_SOURCE_DIR}/assets
                  ${PROJECT_BINARY_DIR}/test-output/workflow)
+
+# `cmake --install` gives a working illum: it renders from the installed path, with nothing of
+# the build tree beside it.
+add_test(NAME cmake_install
+         COMMAND bash -c "set -e; p=${PROJECT_BINARY_DIR}/test-output/install; rm -rf $p; \
+${CMAKE_COMMAND} --install ${PROJECT_BINARY_DIR} --prefix $p >/dev/null; \
+test -f $p/share/doc/illum/LICENSE; \
+$p/bin/illum --version | grep -q '^illum ${PROJECT_VERSION}$'; \
+cd $p && ./bin/illum render --size 32x18 --model phong --out frames 2>/dev/null; \
+test -s frames/phong-0000.png")

@@ -350,7 +350,11 @@ int runRenderBatch(const RenderJob& job, const BatchHooks& hooks) {
     hooks.log("rendered " + std::to_string(count - failedScenes) + " of " + std::to_string(count) +
               " scene(s)" +
               (failedScenes ? "; " + std::to_string(failedScenes) + " failed (above)" : ""));
-  return finish(code);
+  finish(code);
+  // A video writer's child is waited for and its file linked when it finishes; ending the
+  // process before its destructor would orphan a failed one, so videos take the long way.
+  if (hooks.finishedEverything && !job.video) hooks.finishedEverything(code);
+  return code;
 }
 
 }  // namespace illum

@@ -47,6 +47,10 @@ struct BatchHooks {
   std::function<int(const Error&)> report;      // prints the error line, gives its exit code
   std::function<bool()> stopRequested;          // polled between frames
   double startupSeconds = 0.0;                  // exec to main, for --timings
+  // Called with the exit code once a run has written everything and stopped every child:
+  // what is left (GL objects, the context, the driver's threads, the scene's memory) is the
+  // kernel's to reclaim, so the caller may end the process here. Empty: return normally.
+  std::function<void(int)> finishedEverything;
 };
 
 // Renders the job; returns the exit code: 0, 1 when a frame is outside the --check

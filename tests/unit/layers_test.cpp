@@ -148,6 +148,32 @@ TEST(Docs, TheLectureNotesAreCalledByTheirName) {
             std::string::npos);
 }
 
+// The README names the run set package by package, as scripts/setup installs it.
+TEST(Docs, TheReadmesRunSetIsTheSetupScripts) {
+  const std::string setup = test::fileBytes(test::sourceDir() / "scripts/setup");
+  const std::size_t begin = setup.find("run_packages=(\n");
+  ASSERT_NE(begin, std::string::npos);
+  std::istringstream lines(setup.substr(begin, setup.find("\n)", begin) - begin));
+  std::vector<std::string> installed;
+  std::string line;
+  std::getline(lines, line);  // run_packages=(
+  while (std::getline(lines, line)) {
+    std::istringstream words(line.substr(0, line.find('#')));
+    for (std::string word; words >> word;) installed.push_back(word);
+  }
+  const std::string readme = test::fileBytes(test::sourceDir() / "README.md");
+  const std::string opening = "The run set, all that `scripts/demo` installs, is ";
+  const std::size_t at = readme.find(opening);
+  ASSERT_NE(at, std::string::npos);
+  const std::string listed =
+      readme.substr(at + opening.size(), readme.find(';', at) - at - opening.size());
+  std::vector<std::string> named;
+  for (std::size_t tick = listed.find('`'); tick != std::string::npos;
+       tick = listed.find('`', listed.find('`', tick + 1) + 1))
+    named.push_back(listed.substr(tick + 1, listed.find('`', tick + 1) - tick - 1));
+  EXPECT_EQ(named, installed);
+}
+
 TEST(Layers, TheCheckFindsAnIncludeAgainstTheTable) {
   // The reference renderer reaching up into GL would break the GL-free tier.
   const auto found = violations(
