@@ -172,11 +172,12 @@ int compare(const CompareJob& job) {
     say("warning: " + missing.name + ": only in the " +
         (missing.inReference ? "reference" : "test") + " folder, skipped");
   if (job.report)
-    if (Status status = writeFileAtomically(*job.report, compareReportJson(*outcome, job.options));
+    if (Status status =
+            writeFileMakingFolder(*job.report, compareReportJson(*outcome, job.options));
         !status)
       return fail(status.error());
   if (job.junit)
-    if (Status status = writeFileAtomically(*job.junit, compareReportJunit(*outcome)); !status)
+    if (Status status = writeFileMakingFolder(*job.junit, compareReportJunit(*outcome)); !status)
       return fail(status.error());
   std::size_t failed = 0;
   for (const FrameComparison& frame : outcome->frames) failed += frame.passed() ? 0 : 1;

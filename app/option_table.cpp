@@ -308,6 +308,13 @@ std::vector<OptionRow> renderRows() {
          return checkOf(line).thresholds;
        }))
     rows.push_back(std::move(row));
+  rows.push_back({"--ppd", "P",
+                  "with `--check`: FLIP's viewing condition in pixels per degree, as for `illum "
+                  "compare`",
+                  "67", [](CommandLine& line, const std::string& text) {
+                    return store(number("--ppd", text, 1e-3, 1e4, "pixels per degree, above 0"),
+                                 [&](double ppd) { checkOf(line).pixelsPerDegree = ppd; });
+                  }});
   rows.push_back({"--thresholds-only", "",
                   "with `--check`: only the thresholds given count, not the defaults or the "
                   "goldens' manifest",
@@ -358,8 +365,8 @@ std::vector<OptionRow> compareRows() {
        }},
       {"--diff", "DIR",
        "write `DIR/<frame>.diff.png` (the difference on a heat scale whose top is the frame's "
-       "largest difference, printed on the image) and `DIR/<frame>.flip.png` (FLIP's error map "
-       "in magma)",
+       "largest difference, printed on the image), `DIR/<frame>.flip.png` (FLIP's error map in "
+       "magma) and `DIR/<frame>.compare.png` (reference, test and difference side by side)",
        "",
        [](CommandLine& line, const std::string& text) {
          return store(nonEmpty("--diff", text, "a path"),
@@ -618,7 +625,9 @@ std::string generatedMarkdown(const std::string& key) {
     std::string text = "| command | does |\n|---|---|\n";
     for (const CommandRow& row : commandTable())
       text += "| `" + row.synopsis + "` | " + markdownCell(row.summary) + " |\n";
-    return text;
+    return text +
+           "| `illum --help`, `illum <command> --help`, `illum --version` | usage or the "
+           "version on stdout, exit 0 (`-h` and `illum help` too) |\n";
   }
   for (const CommandRow& row : commandTable()) {
     if (key != "options " + row.word) continue;

@@ -60,7 +60,7 @@ Status checkCiRenderOptions(RenderJob& job) {
   if (!job.check) return success();
   if (job.check->goldenDir.empty())
     return badOption("--check",
-                     "--update, --junit, --report and the thresholds (--max, --mean, --p99, "
+                     "--update, --junit, --report, --ppd and the thresholds (--max, --mean, --p99, "
                      "--bad-share, --flip, --thresholds-only) need --check GOLDEN_DIR");
   if (job.check->thresholdsOnly &&
       describeThresholds(job.check->thresholds) == describeThresholds(CompareThresholds{}))

@@ -11,11 +11,14 @@
 //
 // Space: every position and direction handed to these functions is in one space whose origin
 // is the eye, view space in illum (the camera at the origin, looking down -Z). Units: colours
-// and intensities are linear RGB; no distance falloff anywhere (the model has none).
+// and intensities are linear RGB, no distance falloff anywhere (the model has none).
 // Results are linear and unclamped: clamp once when storing them, and encode with
 // illumLinearToSrgb() if the target expects sRGB.
-// Each function's comment states the equation it implements; the numbers (1)..(13) are
-// those of illum's specification (docs/model.md in illum's repository).
+// Each function's comment states the equation it implements. The numbers (1)..(13) are
+// those of illum's specification (docs/model.md in illum's repository). Every float it
+// declares is highp: inside a mediump shader (common on mobile) the lobe would lose its peak
+// (fp16 holds 11 bits: max(R.V, 0)^256 falls to 0.88 one step below 1). In GLSL 330 and 450
+// the qualifier changes nothing.
 
 #ifndef ILLUM_LIGHT_COUNT
 #error "illum: #define ILLUM_LIGHT_COUNT (the number of point lights, 0..16) before this library"
@@ -28,80 +31,82 @@
 #endif
 #endif
 
-const float ILLUM_PI = 3.14159265358979323846;
+const highp float ILLUM_PI = 3.14159265358979323846;
 
 // Below these squared lengths a direction does not exist: a zero normal, a light on the
 // shaded point, L + V = 0. Never hand such a vector to normalize(): normalize(0) is NaN.
-const float ILLUM_MIN_DIRECTION_LENGTH2 = 1e-12;
-const float ILLUM_MIN_HALFWAY_LENGTH2 = 1e-6;
+const highp float ILLUM_MIN_DIRECTION_LENGTH2 = 1e-12;
+const highp float ILLUM_MIN_HALFWAY_LENGTH2 = 1e-6;
 
 // The specular lobes, the values of the `lobe` argument of illumSpecularLobe() and
 // illumIlluminate().
 const int ILLUM_LOBE_PHONG = 0;
 const int ILLUM_LOBE_BLINN = 1;
 
-// A material's constants; all unitless.
+// A material's constants: all unitless.
 struct IllumMaterial {
-  vec3 baseColor;   // C, linear RGB (glTF baseColorFactor); tints ambient and diffuse, not specular
-  float kAmbient;   // k_a >= 0
-  float kDiffuse;   // k_d >= 0
-  float kSpecular;  // k_s >= 0
-  float shininess;  // n >= 0, finite; the lobe's exponent
-  bool normalized;  // true: the lobe times f(n), (9) or (10); false: the unnormalized model
+  highp vec3 baseColor;   // C, linear RGB (glTF baseColorFactor), tints ambient and diffuse
+  highp float kAmbient;   // k_a >= 0
+  highp float kDiffuse;   // k_d >= 0
+  highp float kSpecular;  // k_s >= 0
+  highp float shininess;  // n >= 0, finite, the lobe's exponent
+  bool normalized;  // true: the lobe times f(n), (9) or (10), false: the unnormalized model
 };
 
 // A point light.
 struct IllumPointLight {
-  vec3 position;   // in the same space as the shaded point (view space: the eye at the origin)
-  vec3 intensity;  // I_in = colour * intensity, linear RGB; no falloff with distance
+  highp vec3 position;   // in the shaded point's space (view space: the eye at the origin)
+  highp vec3 intensity;  // I_in = colour * intensity, linear RGB, no falloff with distance
 };
 
 // (2) Ambient: I_a k_a C
-vec3 illumAmbientTerm(vec3 ambientIntensity, float kAmbient, vec3 baseColor) {
+highp vec3 illumAmbientTerm(highp vec3 ambientIntensity, highp float kAmbient,
+                            highp vec3 baseColor) {
   return ambientIntensity * kAmbient * baseColor;
 }
 
 // (3) Lambert diffuse: k_d C max(N.L, 0)
-vec3 illumDiffuseTerm(float NoL, float kDiffuse, vec3 baseColor) {
+highp vec3 illumDiffuseTerm(highp float NoL, highp float kDiffuse, highp vec3 baseColor) {
   return kDiffuse * baseColor * max(NoL, 0.0);
 }
 
 // (9) Phong normalization: f_P(n) = (n + 2) / (2 pi)
-float illumPhongNormalization(float n) {
+highp float illumPhongNormalization(highp float n) {
   return (n + 2.0) / (2.0 * ILLUM_PI);
 }
 
 // (10) Blinn normalization: f_B(n) = (n + 8) / (8 pi), so that f_B(4n) = f_P(n)
-float illumBlinnNormalization(float n) {
+highp float illumBlinnNormalization(highp float n) {
   return (n + 8.0) / (8.0 * ILLUM_PI);
 }
 
 // (11) max(x, 0)^n with x^0 = 1.
 // GLSL leaves pow(x < 0, n) and pow(0, 0) undefined, and drivers disagree on both.
-float illumPowGuarded(float x, float n) {
+highp float illumPowGuarded(highp float x, highp float n) {
   if (n == 0.0) return 1.0;
   return pow(max(x, 0.0), n);
 }
 
 // (5) Phong lobe: max(R.V, 0)^n with (6) R = 2 (N.L) N - L, the mirror direction of L.
 // N, L, V: unit vectors (normal, towards the light, towards the eye).
-float illumPhongLobe(vec3 N, vec3 L, vec3 V, float n) {
-  vec3 R = 2.0 * dot(N, L) * N - L;
+highp float illumPhongLobe(highp vec3 N, highp vec3 L, highp vec3 V, highp float n) {
+  highp vec3 R = 2.0 * dot(N, L) * N - L;
   return illumPowGuarded(dot(R, V), n);
 }
 
 // (7) Blinn lobe: max(N.H, 0)^n with (8) H = normalize(L + V), the halfway vector
-float illumBlinnLobe(vec3 N, vec3 L, vec3 V, float n) {
-  vec3 halfway = L + V;
-  float length2 = dot(halfway, halfway);
+highp float illumBlinnLobe(highp vec3 N, highp vec3 L, highp vec3 V, highp float n) {
+  highp vec3 halfway = L + V;
+  highp float length2 = dot(halfway, halfway);
   if (length2 < ILLUM_MIN_HALFWAY_LENGTH2) return 0.0;  // V = -L: H does not exist
-  float NoH = dot(N, halfway) * inversesqrt(length2);   // H itself is never needed
+  highp float NoH = dot(N, halfway) * inversesqrt(length2);  // H itself is never needed
   return illumPowGuarded(NoH, n);
 }
 
 // The lobe named by `lobe` (an ILLUM_LOBE_* value): (5) or (7), with its normalization
-// factor f(n), (9) or (10). The one place that chooses a lobe; a new one is a case here.
-float illumSpecularLobe(int lobe, vec3 N, vec3 L, vec3 V, float n, out float factor) {
+// factor f(n), (9) or (10). The one place that chooses a lobe: a new one is a case here.
+highp float illumSpecularLobe(int lobe, highp vec3 N, highp vec3 L, highp vec3 V, highp float n,
+                              out highp float factor) {
   if (lobe == ILLUM_LOBE_BLINN) {
     factor = illumBlinnNormalization(n);
     return illumBlinnLobe(N, L, V, n);
@@ -110,31 +115,32 @@ float illumSpecularLobe(int lobe, vec3 N, vec3 L, vec3 V, float n, out float fac
   return illumPhongLobe(N, L, V, n);
 }
 
-// (4) Specular: S = f(n) lobe, with f = f_P or f_B when normalized and 1 otherwise;
+// (4) Specular: S = f(n) lobe, with f = f_P or f_B when normalized and 1 otherwise,
 // S = 0 where N.L <= 0, so no highlight comes from a light behind the surface.
-float illumSpecularTerm(vec3 N, vec3 L, vec3 V, float n, bool normalized, int lobe) {
+highp float illumSpecularTerm(highp vec3 N, highp vec3 L, highp vec3 V, highp float n,
+                              bool normalized, int lobe) {
   if (dot(N, L) <= 0.0) return 0.0;
-  float factor;
-  float value = illumSpecularLobe(lobe, N, L, V, n, factor);
+  highp float factor;
+  highp float value = illumSpecularLobe(lobe, N, L, V, n, factor);
   if (value <= 0.0) return 0.0;  // a huge f(n) times a zero lobe stays exactly zero
   return (normalized ? factor : 1.0) * value;
 }
 
 // normalize(v), or fallback where v has no direction.
-vec3 illumSafeNormalize(vec3 v, vec3 fallback) {
-  float length2 = dot(v, v);
+highp vec3 illumSafeNormalize(highp vec3 v, highp vec3 fallback) {
+  highp float length2 = dot(v, v);
   return length2 > ILLUM_MIN_DIRECTION_LENGTH2 ? v * inversesqrt(length2) : fallback;
 }
 
 // The unit vector from the shaded point (view space) to the eye at the origin. The eye's own
-// position has none; it is taken to look down -Z, as a view-space camera does.
-vec3 illumViewDirection(vec3 positionView) {
+// position has none: it is taken to look down -Z, as a view-space camera does.
+highp vec3 illumViewDirection(highp vec3 positionView) {
   return illumSafeNormalize(-positionView, vec3(0.0, 0.0, 1.0));
 }
 
 // The unit normal to shade with. Interpolation can cancel a normal out and a file can hold a
-// zero one; such a point is shaded as if it faced the eye (N = V) rather than turning NaN.
-vec3 illumShadingNormal(vec3 normal, vec3 V) {
+// zero one: such a point is shaded as if it faced the eye (N = V) rather than turning NaN.
+highp vec3 illumShadingNormal(highp vec3 normal, highp vec3 V) {
   return illumSafeNormalize(normal, V);
 }
 
@@ -143,15 +149,15 @@ vec3 illumShadingNormal(vec3 normal, vec3 V) {
 //   I_out = I_a k_a C + sum_j I_in_j (k_d C max(N.L_j, 0) + k_s S_j)
 // ambientIntensity is I_a, linear RGB. The result is linear and not clamped: clamping
 // happens once, when the frame stores it.
-vec3 illumIlluminate(IllumMaterial material, vec3 ambientIntensity,
-                     IllumPointLight lights[ILLUM_LIGHT_ARRAY_SIZE], vec3 N, vec3 V,
-                     vec3 positionView, int lobe) {
-  vec3 result = illumAmbientTerm(ambientIntensity, material.kAmbient, material.baseColor);
+highp vec3 illumIlluminate(IllumMaterial material, highp vec3 ambientIntensity,
+                           IllumPointLight lights[ILLUM_LIGHT_ARRAY_SIZE], highp vec3 N,
+                           highp vec3 V, highp vec3 positionView, int lobe) {
+  highp vec3 result = illumAmbientTerm(ambientIntensity, material.kAmbient, material.baseColor);
   for (int j = 0; j < ILLUM_LIGHT_COUNT; ++j) {
-    // A light exactly on the point has no direction; treat it as straight above.
-    vec3 L = illumSafeNormalize(lights[j].position - positionView, N);
-    float NoL = dot(N, L);
-    float S = illumSpecularTerm(N, L, V, material.shininess, material.normalized, lobe);
+    // A light exactly on the point has no direction: treat it as straight above.
+    highp vec3 L = illumSafeNormalize(lights[j].position - positionView, N);
+    highp float NoL = dot(N, L);
+    highp float S = illumSpecularTerm(N, L, V, material.shininess, material.normalized, lobe);
     result += lights[j].intensity *
               (illumDiffuseTerm(NoL, material.kDiffuse, material.baseColor) + material.kSpecular * S);
   }

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 // Per-pixel (Phong) shading, vertex stage: passes the view-space position and normal on for
-// interpolation; the lighting is in the fragment stage.
+// interpolation. The lighting is in the fragment stage.
 
 layout(location = 0) in vec3 illumPosition;  // vertex position, local (object) space
 layout(location = 1) in vec3 illumNormal;    // vertex normal, local space, any length

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 // Gouraud shading: the model is evaluated at each vertex and the colour interpolated
-// (perspective-correct) across the triangle. Highlights that fall between vertices are lost;
+// (perspective-correct) across the triangle. Highlights that fall between vertices are lost:
 // that is the method, not a bug.
 
 layout(location = 0) in vec3 illumPosition;  // vertex position, local (object) space

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
-// Shows the unclamped frame the programs drew: clamped once, as a PNG would store it; or
-// the difference from per-pixel Phong as a heat map; non-finite pixels painted magenta.
+// Shows the unclamped frame the programs drew: clamped once, as a PNG would store it, or
+// the difference from per-pixel Phong as a heat map, non-finite pixels painted magenta.
 
 in vec2 uv;
 
@@ -12,14 +12,14 @@ uniform bool markNonFinite;
 
 layout(location = 0) out vec4 fragColor;
 
-// Black, red, yellow, white as t goes 0 to 1; the panel draws its legend the same way.
+// Black, red, yellow, white as t goes 0 to 1. The panel draws its legend the same way.
 vec3 heat(float t) {
   return clamp(vec3(3.0 * t, 3.0 * t - 1.0, 3.0 * t - 2.0), 0.0, 1.0);
 }
 
 void main() {
   vec3 color = texture(frame, uv).rgb;
-  // An 8-bit framebuffer would store NaN as 0 and Inf as 1 (docs/stability.md F15); look first.
+  // An 8-bit framebuffer would store NaN as 0 and Inf as 1 (docs/stability.md F15): look first.
   if (markNonFinite && (any(isnan(color)) || any(isinf(color)))) {
     fragColor = vec4(1.0, 0.0, 1.0, 1.0);
     return;

@@ -95,7 +95,20 @@ Error refusal(const std::string& option, const std::string& message) {
 Status checkOutputFolder(const fs::path& folder, const std::string& option) {
   std::error_code ec;
   const fs::file_status link = fs::symlink_status(folder, ec);
-  if (!fs::exists(link)) return success();
+  if (!fs::exists(link)) {
+    // The nearest part of the path that exists must be a folder, or none can be made below it.
+    for (fs::path above = folder.parent_path(); !above.empty(); above = above.parent_path()) {
+      if (!fs::exists(fs::symlink_status(above, ec))) {
+        if (above == above.parent_path()) break;
+        continue;
+      }
+      if (!fs::is_directory(above, ec))
+        return refusal(option, "'" + folder.string() + "' cannot be made: '" + above.string() +
+                                   "' is a file, not a folder");
+      break;
+    }
+    return success();
+  }
   const fs::file_status target = fs::status(folder, ec);
   if (!fs::exists(target))
     return refusal(option, "'" + folder.string() + "' is a symbolic link to nothing");
@@ -255,10 +268,20 @@ int runRenderBatch(const RenderJob& job, const BatchHooks& hooks) {
 
   std::optional<GoldenChecker> checker;
   if (job.check) {
-    auto opened =
-        GoldenChecker::open(job, timings, hooks.log, plan->allStems, plan->perSceneFolders);
-    if (!opened) return finish(hooks.report(opened.error()));
-    checker.emplace(std::move(opened.value()));
+    const bool wholeFolders =
+        !job.scenes.empty() &&
+        std::all_of(job.scenes.begin(), job.scenes.end(), [](const fs::path& p) {
+          std::error_code ec;
+          return fs::is_directory(p, ec);
+        });
+    checker.emplace(GoldenChecker::open(job, timings, hooks.log,
+                                        {plan->allStems, plan->perSceneFolders, wholeFolders}));
+    if (const auto& bad = checker->manifestError()) {
+      const int code = hooks.report(*bad);
+      checker->recordError(kGoldenManifestName, *bad);
+      if (Status status = checker->finish(); !status) hooks.report(status.error());
+      return finish(code);
+    }
   }
   // A failure that ends the whole batch still leaves reports that say so.
   const auto stopBatch = [&](const Error& error, const std::string& scene) {

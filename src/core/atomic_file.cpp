@@ -141,6 +141,15 @@ Status writeNamedThenRename(const std::string& name, std::string_view bytes) {
 
 }  // namespace
 
+Status writeFileMakingFolder(const std::filesystem::path& path, std::string_view bytes) {
+  std::error_code ec;
+  if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path(), ec);
+  if (ec)
+    return Error{ErrorKind::OutputFailed, path.string(),
+                 "cannot create its folder (" + ec.message() + ")"};
+  return writeFileAtomically(path, bytes);
+}
+
 Status writeFileAtomically(const std::filesystem::path& path, std::string_view bytes) {
   const std::string name = path.string();
   struct stat info {};

@@ -25,6 +25,10 @@ Status writeFileAtomically(const std::filesystem::path& path, std::string_view b
 Status writeFileAtomically(const std::filesystem::path& path,
                            const std::vector<std::uint8_t>& bytes);
 
+// writeFileAtomically, with path's folder (and its parents) made first: for the reports a CI
+// job names in a folder of its own (--junit out/reports/junit.xml).
+Status writeFileMakingFolder(const std::filesystem::path& path, std::string_view bytes);
+
 // For tests, a deterministic full disk: with a value, every later write fails with ENOSPC
 // once that many bytes of the file are written; nullopt restores real writes.
 void failWritesAfterBytesForTesting(std::optional<std::size_t> bytes);

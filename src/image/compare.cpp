@@ -48,9 +48,20 @@ Expected<std::vector<std::string>> pngFileNames(const fs::path& folder) {
 
 namespace {
 
-// Labels are drawn twice as large on frames wide enough to hold them.
+// Labels grow with the frame, so a 1080p composite reads at the size a 480p one does.
 int labelScale(int width) {
-  return width >= 480 ? 2 : 1;
+  return std::clamp(width / 480 + (width >= 480 ? 1 : 0), 1, 5);
+}
+
+// The longest of the ways to say the scale that fits in `width` pixels.
+std::string heatLabel(float topLevels, int width, int scale) {
+  char levels[32];
+  std::snprintf(levels, sizeof levels, "%g", double(topLevels));
+  for (const std::string& text :
+       {"heat 0 to " + std::string(levels) + " levels", "0 to " + std::string(levels) + " levels",
+        "0-" + std::string(levels)})
+    if (labelWidth(text, scale) + 4 * scale <= width) return text;
+  return levels;
 }
 
 // The heat image with a strip below: the scale from black to white, and what white means.
@@ -66,9 +77,8 @@ Image withHeatLegend(const Image& heat, float topLevels) {
       const Rgb8 colour = heatRgb8(out.width > 1 ? float(x) / float(out.width - 1) : 1.0f);
       std::copy(colour.begin(), colour.end(), &out.rgba[4 * (std::size_t(y) * out.width + x)]);
     }
-  char text[64];
-  std::snprintf(text, sizeof text, "heat 0 to %g levels", double(topLevels));
-  drawLabel(out, margin, heat.height + 2 * margin + bar, text, {255, 255, 255}, scale);
+  drawLabel(out, margin, heat.height + 2 * margin + bar, heatLabel(topLevels, out.width, scale),
+            {255, 255, 255}, scale);
   return out;
 }
 
@@ -267,6 +277,7 @@ Expected<FrameComparison> compareFiles(const fs::path& reference, const fs::path
                         checkThresholds(comparison.figures, options.thresholds),
                         0.0,
                         {}};
+  frame.thresholds = options.thresholds;
   frame.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return frame;
 }

@@ -93,6 +93,8 @@ struct FrameComparison {
   // Why the frame could not be compared at all (a missing, corrupt or wrongly sized golden, a
   // scene that did not load): an error in the reports, not a failure.
   std::string error;
+  bool errorIsRuntime = false;   // the run could not go on (no GL, ...), not a bad input
+  CompareThresholds thresholds;  // what the frame was checked against
   bool passed() const { return failures.empty() && error.empty(); }
 };
 

@@ -106,15 +106,19 @@ std::string compareReportJson(const CompareOutcome& outcome, const CompareOption
            ", \"test\": " + jsonString(frame.test.string()) +
            ",\n     \"passed\": " + (frame.passed() ? "true" : "false") +
            (frame.error.empty() ? "" : ", \"error\": " + jsonString(frame.error)) +
-           ", \"width\": " + std::to_string(f.width) + ", \"height\": " + std::to_string(f.height) +
-           ",\n     \"max\": " + std::to_string(f.max) + ", \"mean\": " + jsonNumber(f.mean) +
-           ", \"rmse\": " + jsonNumber(f.rmse) + ", \"p99\": " + std::to_string(f.p99) +
-           ", \"bad_share\": " + jsonNumber(f.badShare) +
-           ",\n     \"flip_mean\": " + jsonNumber(f.flipMean) +
-           ", \"flip_weighted_median\": " + jsonNumber(f.flipWeightedMedian) +
-           ", \"flip_weighted_q1\": " + jsonNumber(f.flipWeightedFirstQuartile) +
-           ", \"flip_weighted_q3\": " + jsonNumber(f.flipWeightedThirdQuartile) +
-           ",\n     \"failures\": [";
+           ", \"thresholds\": " + thresholdsJson(frame.thresholds);
+    // A frame that could not be compared has no figures, rather than figures of zero.
+    if (frame.error.empty())
+      out += ", \"width\": " + std::to_string(f.width) +
+             ", \"height\": " + std::to_string(f.height) +
+             ",\n     \"max\": " + std::to_string(f.max) + ", \"mean\": " + jsonNumber(f.mean) +
+             ", \"rmse\": " + jsonNumber(f.rmse) + ", \"p99\": " + std::to_string(f.p99) +
+             ", \"bad_share\": " + jsonNumber(f.badShare) +
+             ",\n     \"flip_mean\": " + jsonNumber(f.flipMean) +
+             ", \"flip_weighted_median\": " + jsonNumber(f.flipWeightedMedian) +
+             ", \"flip_weighted_q1\": " + jsonNumber(f.flipWeightedFirstQuartile) +
+             ", \"flip_weighted_q3\": " + jsonNumber(f.flipWeightedThirdQuartile);
+    out += ",\n     \"failures\": [";
     for (std::size_t j = 0; j < frame.failures.size(); ++j) {
       const ThresholdFailure& failure = frame.failures[j];
       out += std::string(j ? ", " : "") + "{\"figure\": " + jsonString(failure.figure) +
@@ -154,8 +158,8 @@ std::string compareReportJunit(const CompareOutcome& outcome) {
       continue;
     }
     if (!frame.error.empty()) {
-      out += ">\n      <error type=\"input\" message=\"" + xmlEscaped(frame.error) +
-             "\"/>\n    </testcase>\n";
+      out += std::string(">\n      <error type=\"") + (frame.errorIsRuntime ? "runtime" : "input") +
+             "\" message=\"" + xmlEscaped(frame.error) + "\"/>\n    </testcase>\n";
       continue;
     }
     // One failure element (most readers keep only the first), naming every figure over.

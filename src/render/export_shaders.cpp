@@ -5,6 +5,7 @@
 #include "render/export_spirv.h"
 
 #include <sstream>
+#include <vector>
 
 namespace illum {
 namespace {
@@ -24,7 +25,7 @@ std::string_view hostName(GlslTarget target) {
     case GlslTarget::Three:
       return "three.js: ShaderMaterial or RawShaderMaterial with glslVersion: THREE.GLSL3";
     case GlslTarget::Vulkan:
-      return "Vulkan (GLSL 450; the .spv beside it is this file compiled)";
+      return "Vulkan (GLSL 450, and the .spv beside it is this file compiled)";
   }
   return "";
 }
@@ -43,42 +44,65 @@ std::string_view readmeSection(GlslTarget target) {
   return "";
 }
 
-// What a host must set for one stage of a program, in the target's names.
-std::string inputsToSet(GlslTarget target, Evaluation evaluation, bool fragment, int lights) {
+// What a host must set for one stage of a program, in the target's names: one item a line.
+std::vector<std::string> inputsToSet(GlslTarget target, Evaluation evaluation, bool fragment,
+                                     int lights) {
   const std::string lighting = "illumMaterial, illumAmbientIntensity, illumLights[0.." +
                                std::to_string(lights - 1) + "] (positions in view space)";
-  const bool lights_here = (evaluation == Evaluation::PerVertex) != fragment;
-  if (target == GlslTarget::Vulkan)
-    return "the uniform block IllumUniforms (set 0, binding 0; byte offsets below)" +
-           std::string(fragment ? ""
-                                : "; vertex attributes at location 0 illumPosition, "
-                                  "location 1 illumNormal (vec3, local space)");
-  if (fragment) return lights_here ? lighting : "nothing (it reads the vertex stage's outputs)";
-  const std::string matrices =
-      target == GlslTarget::Three
-          ? "three.js sets position, normal, modelViewMatrix, projectionMatrix, normalMatrix"
-          : "illumClipFromLocal, illumViewFromLocal, illumNormalViewFromLocal; attributes at "
-            "location 0 illumPosition and 1 illumNormal (vec3, local space)";
-  return matrices + (lights_here ? "; " + lighting : std::string());
+  const bool lightsHere = (evaluation == Evaluation::PerVertex) != fragment;
+  if (target == GlslTarget::Vulkan) {
+    std::vector<std::string> items = {
+        "the uniform block IllumUniforms (set 0, binding 0, byte offsets below)"};
+    if (!fragment)
+      items.push_back(
+          "vertex attributes at location 0 illumPosition, location 1 illumNormal "
+          "(vec3, local space)");
+    return items;
+  }
+  if (fragment) return {lightsHere ? lighting : "nothing (it reads the vertex stage's outputs)"};
+  std::vector<std::string> items;
+  if (target == GlslTarget::Three) {
+    items.push_back(
+        "three.js sets position, normal, modelViewMatrix, projectionMatrix, "
+        "normalMatrix");
+  } else {
+    items.push_back("illumClipFromLocal, illumViewFromLocal, illumNormalViewFromLocal");
+    items.push_back(
+        "attributes at location 0 illumPosition and 1 illumNormal (vec3, local "
+        "space)");
+  }
+  if (lightsHere) items.push_back(lighting);
+  return items;
 }
 
-std::string banner(const ExportJob& job, const std::string& what, const std::string& set) {
+std::string banner(const ExportJob& job, const std::string& what,
+                   const std::vector<std::string>& set) {
   std::ostringstream out;
   out << "// " << what << "\n"
       << "// For "
       << (job.part == ExportPart::Library
               ? "any GLSL 330, ES 300 or 450 shader, three.js chunks included"
               : hostName(job.target))
-      << ". Made by illum " << ILLUM_VERSION << " (illum export-shaders --target "
+      << ".\n// Made by illum " << ILLUM_VERSION << " (illum export-shaders --target "
       << targetName(job.target) << (job.part == ExportPart::Library ? " --part library" : "")
-      << " --lights " << job.lightCount << ").\n"
-      << "// Set: " << set << ".\n"
-      << "// "
+      << " --lights " << job.lightCount << ").\n";
+  for (std::size_t i = 0; i < set.size(); ++i)
+    out << (i ? "//      " : "// Set: ") << set[i] << "\n";
+  out << "// "
       << (job.part == ExportPart::Library
-              ? "Results: linear RGB, unclamped; illumLinearToSrgb() encodes for an sRGB target."
+              ? "Results: linear RGB, unclamped. illumLinearToSrgb() encodes for an sRGB target."
           : job.target == GlslTarget::Three
-              ? "Output: sRGB-encoded RGB (ILLUM_OUTPUT_SRGB 1), as three.js expects."
+              ? "Output: in a ShaderMaterial, three's linearToOutputTexel() (it follows\n"
+                "// outputColorSpace, render targets and EffectComposer). In a RawShaderMaterial, "
+                "sRGB\n// (ILLUM_OUTPUT_SRGB 1: define it 0 for a linear target)."
               : "Output: linear RGB (ILLUM_OUTPUT_SRGB 0), clamped by the framebuffer.")
+      << "\n// Defines (each overridable: a #define before this file, or an engine's defines):\n"
+      << (job.part == ExportPart::Library
+              ? "//   ILLUM_LIGHT_COUNT, ILLUM_LIGHT_ARRAY_SIZE, ILLUM_OUTPUT_SRGB, "
+                "ILLUM_OUTPUT_FUNCTION."
+              : "//   ILLUM_LIGHT_COUNT, ILLUM_LIGHT_ARRAY_SIZE, ILLUM_LOBE, ILLUM_UNIT_NORMAL,\n"
+                "//   ILLUM_DOUBLE_SIDED, ILLUM_OUTPUT_SRGB, ILLUM_OUTPUT_FUNCTION.")
+      << "\n// illum's docs/model.md (section 5) says what each means."
       << "\n// Read illum's README.md, \"Use the shaders in your app\" ("
       << (job.part == ExportPart::Library ? "#use-the-shaders-in-your-app"
                                           : readmeSection(job.target))
@@ -120,8 +144,8 @@ Expected<std::string> exportedSource(const std::vector<ShaderFile>& files, const
     return banner(job,
                   "illum's lighting library: the Phong and Blinn-Phong model as functions, for "
                   "your own main().",
-                  "nothing: it declares no uniforms, inputs or outputs; call "
-                  "illumIlluminate() with your values") +
+                  {"nothing: it declares no uniforms, inputs or outputs",
+                   "call illumIlluminate() with your values"}) +
            "#ifndef ILLUM_LIGHT_COUNT\n#define ILLUM_LIGHT_COUNT " + count +
            "  // define your own before this file to change it\n#endif\n\n" + library->text + "\n" +
            encoding->text;
@@ -132,7 +156,7 @@ Expected<std::string> exportedSource(const std::vector<ShaderFile>& files, const
   const std::string what = "illum's " + std::string(info.name) + " program (" +
                            std::string(info.label) + "), " + (fragment ? "fragment" : "vertex") +
                            " stage.";
-  const std::string set = inputsToSet(job.target, info.evaluation, fragment, job.lightCount);
+  const auto set = inputsToSet(job.target, info.evaluation, fragment, job.lightCount);
   return withBanner(fragment ? source->fragment : source->vertex, banner(job, what, set));
 }
 

@@ -24,17 +24,37 @@ GoldenChecker::GoldenChecker(const RenderJob& job, PhaseTimings& timings,
                              const std::function<void(const std::string&)>& log)
     : job_(job), timings_(timings), log_(log) {}
 
-Expected<GoldenChecker> GoldenChecker::open(const RenderJob& job, PhaseTimings& timings,
-                                            const std::function<void(const std::string&)>& log,
-                                            std::vector<std::string> allStems,
-                                            bool perSceneFolders) {
+GoldenChecker GoldenChecker::open(const RenderJob& job, PhaseTimings& timings,
+                                  const std::function<void(const std::string&)>& log, Run run) {
   GoldenChecker checker(job, timings, log);
+  checker.run_ = std::move(run);
   auto manifest = readGoldenManifest(job.check->goldenDir);
-  if (!manifest) return manifest.error();
-  checker.manifest_ = std::move(manifest.value());
-  checker.allStems_ = std::move(allStems);
-  checker.perSceneFolders_ = perSceneFolders;
+  if (!manifest) {
+    checker.manifestError_ = manifest.error();
+  } else {
+    checker.manifest_ = std::move(manifest.value());
+  }
   checker.options_.thresholds = checker.thresholdsFor({});
+  if (job.check->pixelsPerDegree) checker.options_.pixelsPerDegree = *job.check->pixelsPerDegree;
+  const GoldenManifest* made = checker.manifest_ ? &*checker.manifest_ : nullptr;
+  if (!made || job.check->update) return checker;
+  const std::string where = (job.check->goldenDir / kGoldenManifestName).string();
+  // A run set up otherwise than the goldens fails every frame; say why once.
+  if (made->width > 0 && (made->width != job.width || made->height != job.height))
+    log("warning: " + where + ": the goldens are " + std::to_string(made->width) + "x" +
+        std::to_string(made->height) + ", this run renders " + std::to_string(job.width) + "x" +
+        std::to_string(job.height) + " (give --size " + std::to_string(made->width) + "x" +
+        std::to_string(made->height) + ")");
+  if (made->srgb != job.srgb)
+    log("warning: " + where + ": the goldens are " + (made->srgb ? "sRGB" : "linear") +
+        ", this run writes " + (job.srgb ? "sRGB" : "linear") + " frames (" +
+        (made->srgb ? "add --srgb" : "drop --srgb") + ")");
+  for (const auto& [scene, thresholds] : made->scenes)
+    if (std::find(checker.run_.allStems.begin(), checker.run_.allStems.end(), scene) ==
+        checker.run_.allStems.end())
+      log("warning: " + where + ": scenes." + displayText(scene) +
+          ": no scene of this run is named so; its thresholds apply to nothing (a scene's name "
+          "is its file name without the extension)");
   return checker;
 }
 
@@ -63,45 +83,45 @@ void GoldenChecker::noteRenderer() {
          "renderer\" for thresholds that hold");
 }
 
+std::string GoldenChecker::ownThresholds() const {
+  std::string text;
+  for (const std::string& scene : scenesWithOwnThresholds_)
+    text += (text.empty() ? " (" : ", ") + scene +
+            " by the manifest's: " + describeThresholds(thresholdsFor(scene));
+  return text.empty() ? text : text + ")";
+}
+
 void GoldenChecker::findStaleGoldens() {
-  if (!perSceneFolders_) return;
+  if (!run_.perSceneFolders || !run_.wholeFolders || (job_.shard && job_.shard->index != 1)) return;
   std::error_code ec;
   for (fs::directory_iterator it(job_.check->goldenDir, ec), end; !ec && it != end;
        it.increment(ec)) {
     const std::string name = it->path().filename().string();
-    if (!it->is_directory(ec) ||
-        std::find(allStems_.begin(), allStems_.end(), name) != allStems_.end())
-      continue;
-    outcome_.stale.push_back(name + "/");
+    const bool folder = it->is_directory(ec);
+    // A folder of no scene, or a PNG at the top, where goldens of a single scene go.
+    if (folder ? std::find(run_.allStems.begin(), run_.allStems.end(), name) == run_.allStems.end()
+               : it->path().extension() == ".png")
+      outcome_.stale.push_back(folder ? name + "/" : name);
   }
   std::sort(outcome_.stale.begin(), outcome_.stale.end());
-  for (const std::string& folder : outcome_.stale)
-    log_("warning: " + (job_.check->goldenDir / folder).string() +
-         ": no scene of this run is named " + folder.substr(0, folder.size() - 1) +
-         "; stale goldens (delete the folder, or render its scene again)");
+  for (const std::string& stale : outcome_.stale)
+    log_("warning: " + (job_.check->goldenDir / stale).string() +
+         (stale.back() == '/'
+              ? ": no scene of this run is named " + stale.substr(0, stale.size() - 1) +
+                    ": stale goldens (delete the folder, or render its scene again)"
+              : ": a golden of a single scene among per-scene folders: stale"));
 }
 
 std::size_t GoldenChecker::failedFrames() const {
   return outcome_.count(isFailed);
 }
 
-namespace {
-
-Status writeReport(const fs::path& path, const std::string& text) {
-  std::error_code ec;
-  if (path.has_parent_path()) fs::create_directories(path.parent_path(), ec);
-  if (ec)
-    return Error{ErrorKind::OutputFailed, path.string(),
-                 "cannot create its folder (" + ec.message() + ")"};
-  return writeFileAtomically(path, text);
-}
-
-}  // namespace
-
 void GoldenChecker::recordError(const std::string& name, const Error& error) {
   FrameComparison errored;
   errored.name = name;
   errored.error = displayText(error.line().substr(std::string("illum: error: ").size()));
+  errored.errorIsRuntime = exitCodeFor(error.kind) == kExitCouldNotRun;
+  errored.thresholds = options_.thresholds;
   std::printf("%s\n", frameSummary(errored).c_str());
   std::fflush(stdout);
   outcome_.frames.push_back(std::move(errored));
@@ -170,6 +190,9 @@ Status GoldenChecker::compareWithGolden(const RenderedFrame& frame, const fs::pa
                                           comparison, {*reference, frame.image, "golden", "new"});
           !status)
         return status;
+    result.thresholds = thresholdsFor(sceneFolder);
+    if (manifest_ && !job_.check->thresholdsOnly && manifest_->scenes.count(sceneFolder.string()))
+      scenesWithOwnThresholds_.insert(sceneFolder.string());
     result.seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     std::printf("%s\n", frameSummary(result).c_str());
@@ -191,16 +214,15 @@ Status GoldenChecker::finish() {
       made.height = job_.height;
       made.srgb = job_.srgb;
       made.frames = job_.frames;
-      made.thresholds = manifest_ && !job_.check->thresholdsOnly
-                            ? overlaid(manifest_->thresholds, job_.check->thresholds)
-                            : job_.check->thresholds;
+      made.thresholds = job_.check->thresholds;  // those given to this --update, no others
       if (manifest_) made.scenes = manifest_->scenes;
-      if (Status status =
-              writeReport(job_.check->goldenDir / kGoldenManifestName, goldenManifestJson(made));
+      if (Status status = writeFileMakingFolder(job_.check->goldenDir / kGoldenManifestName,
+                                                goldenManifestJson(made));
           !status)
         return status;
       if (job_.check->junit)
-        if (Status status = writeReport(*job_.check->junit, compareReportJunit(outcome_)); !status)
+        if (Status status = writeFileMakingFolder(*job_.check->junit, compareReportJunit(outcome_));
+            !status)
           return status;
       log_("updated " + std::to_string(updated_) + " golden(s) and " + kGoldenManifestName +
            " in " + job_.check->goldenDir.string());
@@ -210,16 +232,19 @@ Status GoldenChecker::finish() {
     findStaleGoldens();
     if (!outcome_.passed() || job_.check->report) {
       const fs::path report = job_.check->report.value_or(job_.out / kCheckReportName);
-      if (Status status = writeReport(report, compareReportJson(outcome_, options_)); !status)
+      if (Status status = writeFileMakingFolder(report, compareReportJson(outcome_, options_));
+          !status)
         return status;
       log_("wrote " + report.string());
     }
     if (job_.check->junit)
-      if (Status status = writeReport(*job_.check->junit, compareReportJunit(outcome_)); !status)
+      if (Status status = writeFileMakingFolder(*job_.check->junit, compareReportJunit(outcome_));
+          !status)
         return status;
     log_("checked " + std::to_string(outcome_.frames.size()) + " frame(s) against " +
          job_.check->goldenDir.string() + " with thresholds " +
-         describeThresholds(options_.thresholds) + ": " + outcomeCounts(outcome_) +
+         describeThresholds(options_.thresholds) + ownThresholds() + ": " +
+         outcomeCounts(outcome_) +
          (outcome_.stale.empty()
               ? ""
               : ", " + std::to_string(outcome_.stale.size()) + " stale golden folder(s)") +

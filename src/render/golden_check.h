@@ -10,6 +10,8 @@
 
 #include <filesystem>
 #include <functional>
+#include <optional>
+#include <set>
 #include <string>
 
 namespace illum {
@@ -25,12 +27,20 @@ inline constexpr const char* kCheckReportName = "check-report.json";
 
 class GoldenChecker {
  public:
-  // Reads GOLDEN_DIR's manifest (bad input when it is malformed). allStems are the stems of
-  // every scene of the run before sharding; with per-scene folders, a golden folder of no such
-  // scene is stale.
-  static Expected<GoldenChecker> open(const RenderJob& job, PhaseTimings& timings,
-                                      const std::function<void(const std::string&)>& log,
-                                      std::vector<std::string> allStems, bool perSceneFolders);
+  // What the run is, for the manifest's checks: the stems of every scene before sharding, and
+  // whether goldens are per scene. Stale goldens are looked for only when the run names whole
+  // folders (a run of some files of a set says nothing of the others), by shard 1 alone.
+  struct Run {
+    std::vector<std::string> allStems;
+    bool perSceneFolders = false;
+    bool wholeFolders = false;
+  };
+
+  // Reads GOLDEN_DIR's manifest. A malformed one is bad input: manifestError() says so, and the
+  // checker still writes the reports, with it as their one error.
+  static GoldenChecker open(const RenderJob& job, PhaseTimings& timings,
+                            const std::function<void(const std::string&)>& log, Run run);
+  const std::optional<Error>& manifestError() const { return manifestError_; }
 
   // The GL renderer and version the frames come from: recorded by --update, compared with the
   // manifest's by --check (a warning when they differ). Call once the context is current.
@@ -59,6 +69,8 @@ class GoldenChecker {
   // those given alone, with --thresholds-only).
   CompareThresholds thresholdsFor(const std::filesystem::path& sceneFolder) const;
   void findStaleGoldens();
+  // " (torus by the manifest's: max 20, mean 0.5)" for the scenes checked under their own.
+  std::string ownThresholds() const;
 
   Status compareWithGolden(const RenderedFrame& frame, const std::filesystem::path& sceneFolder,
                            const std::string& name);
@@ -71,8 +83,9 @@ class GoldenChecker {
   std::size_t updated_ = 0;
   std::optional<GoldenManifest> manifest_;  // as read from GOLDEN_DIR
   std::string renderer_, glVersion_;
-  std::vector<std::string> allStems_;
-  bool perSceneFolders_ = false;
+  Run run_;
+  std::optional<Error> manifestError_;
+  std::set<std::string> scenesWithOwnThresholds_;  // checked under a manifest scene entry
 };
 
 }  // namespace illum

@@ -75,20 +75,48 @@ Expected<std::optional<GoldenManifest>> readGoldenManifest(const std::filesystem
     return std::optional<GoldenManifest>();
   auto bytes = readRegularFile(path, kMaxManifestBytes);
   if (!bytes) return bytes.error();
-  const Json json = Json::parse(*bytes, nullptr, false);
-  if (json.is_discarded() || !json.is_object())
-    return Error{ErrorKind::BadValue, path.string(), "is not a JSON object"};
+  Json json;
+  try {
+    json = Json::parse(*bytes);
+  } catch (const Json::parse_error& error) {
+    return Error{ErrorKind::BadValue, path.string(),
+                 "is not valid JSON (at byte " + std::to_string(error.byte) + ")"};
+  }
+  if (!json.is_object())
+    return Error{ErrorKind::BadValue, path.string(), "must hold one JSON object"};
+  const auto bad = [&](const std::string& key, const std::string& what) {
+    return Error{ErrorKind::BadValue, path.string(), key + ": " + what};
+  };
+  for (const auto& [key, value] : json.items()) {
+    if (key == "illum" || key == "renderer" || key == "gl_version" || key == "encoding") {
+      if (!value.is_string()) return bad(key, "must be a string");
+    } else if (key == "frames") {
+      if (!value.is_number_integer() || value.get<long long>() < 1 ||
+          value.get<long long>() > 100000)
+        return bad(key, "must be a whole number from 1 to 100000");
+    } else if (key == "size") {
+      if (!value.is_array() || value.size() != 2 || !value[0].is_number_integer() ||
+          !value[1].is_number_integer() || value[0].get<long long>() < 1 ||
+          value[1].get<long long>() < 1 || value[0].get<long long>() > 1 << 20 ||
+          value[1].get<long long>() > 1 << 20)
+        return bad(key, "must be [width, height] in pixels");
+    } else if (key != "thresholds" && key != "scenes") {
+      return bad(displayText(key),
+                 "unknown key (expected illum, renderer, gl_version, size, encoding, frames, "
+                 "thresholds or scenes)");
+    }
+  }
+  if (json.contains("encoding") && json["encoding"] != "linear" && json["encoding"] != "srgb")
+    return bad("encoding", "must be \"linear\" or \"srgb\"");
   GoldenManifest manifest;
   manifest.illumVersion = text(json, "illum");
   manifest.renderer = text(json, "renderer");
   manifest.glVersion = text(json, "gl_version");
   manifest.srgb = text(json, "encoding") == "srgb";
   manifest.frames = whole(json, "frames");
-  if (const auto size = json.find("size"); size != json.end() && size->is_array() &&
-                                           size->size() == 2 && (*size)[0].is_number_integer() &&
-                                           (*size)[1].is_number_integer()) {
-    manifest.width = (*size)[0].get<int>();
-    manifest.height = (*size)[1].get<int>();
+  if (json.contains("size")) {
+    manifest.width = json["size"][0].get<int>();
+    manifest.height = json["size"][1].get<int>();
   }
   if (const auto it = json.find("thresholds"); it != json.end()) {
     auto thresholds = thresholdsFrom(*it, "thresholds", path.string());

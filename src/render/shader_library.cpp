@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cctype>
 #include <sstream>
+#include <string>
 #include <tuple>
 
 namespace illum {
@@ -39,33 +40,47 @@ std::string header(GlslTarget target) {
   return "#version 300 es\nprecision highp float;\nprecision highp int;\n";
 }
 
-std::string variantConstants(const ProgramVariant& variant) {
-  std::ostringstream out;
-  if (variant.uniformLightLoop)
-    out << "uniform int illumLightCount;\n#define ILLUM_LIGHT_COUNT illumLightCount\n"
-        << "#define ILLUM_LIGHT_ARRAY_SIZE " << kMaxLights << "\n";
-  else
-    out << "#define ILLUM_LIGHT_COUNT " << variant.lightCount
-        << "  // point lights, compiled in: the size of illumLights\n";
-  out << "#define ILLUM_LOBE " << int(programInfo(variant.model).lobe)
-      << "  // the specular lobe, an ILLUM_LOBE_* value\n"
-      << "#define ILLUM_UNIT_NORMAL " << (programInfo(variant.model).unitNormal ? "true" : "false")
-      << "  // renormalize the interpolated normal\n"
-      << "#define ILLUM_DOUBLE_SIDED " << (variant.doubleSided ? "true" : "false")
-      << "  // back faces lit with -N\n";
-  return out.str();
+// Every switch is guarded, so an engine that sets defines from outside (three.js's `defines`,
+// Babylon's, a `#define` before the file) overrides it instead of redefining it.
+std::string guardedDefine(const std::string& name, const std::string& value,
+                          const std::string& meaning) {
+  return "#ifndef " + name + "\n#define " + name + " " + value + "  // " + meaning + "\n#endif\n";
 }
 
-// The output encoding: linear everywhere but three.js, whose renderer expects the sRGB values
-// its own materials write (outputColorSpace = SRGBColorSpace) and does not encode a
-// ShaderMaterial's or RawShaderMaterial's output itself. A three.js host can override it
-// through the material's `defines`, which three puts before the source.
+std::string variantConstants(const ProgramVariant& variant) {
+  std::string out;
+  if (variant.uniformLightLoop)
+    out +=
+        "uniform int illumLightCount;\n#define ILLUM_LIGHT_COUNT illumLightCount\n"
+        "#define ILLUM_LIGHT_ARRAY_SIZE " +
+        std::to_string(kMaxLights) + "\n";
+  else
+    out += guardedDefine("ILLUM_LIGHT_COUNT", std::to_string(variant.lightCount),
+                         "point lights, compiled in: the size of illumLights");
+  const ProgramInfo& info = programInfo(variant.model);
+  return out +
+         guardedDefine("ILLUM_LOBE", std::to_string(int(info.lobe)),
+                       "the specular lobe: ILLUM_LOBE_PHONG 0, ILLUM_LOBE_BLINN 1") +
+         guardedDefine("ILLUM_UNIT_NORMAL", info.unitNormal ? "true" : "false",
+                       "renormalize the interpolated normal") +
+         guardedDefine("ILLUM_DOUBLE_SIDED", variant.doubleSided ? "true" : "false",
+                       "back faces lit with -N");
+}
+
+// The output encoding. Linear everywhere but three.js. There, a ShaderMaterial's fragment stage
+// (the one whose prefix defines textureCube) finishes with three's own linearToOutputTexel(),
+// so it follows renderer.outputColorSpace, render targets and EffectComposer as three's own
+// materials do; a RawShaderMaterial gets nothing from three and writes sRGB for a canvas unless
+// the host defines ILLUM_OUTPUT_SRGB 0.
 std::string outputEncoding(GlslTarget target) {
-  if (target == GlslTarget::Three)
-    return "#ifndef ILLUM_OUTPUT_SRGB\n#define ILLUM_OUTPUT_SRGB 1  // three.js expects sRGB "
-           "output\n"
-           "#endif\n";
-  return "#define ILLUM_OUTPUT_SRGB 0  // 0: write linear values; 1: sRGB-encoded (13)\n";
+  if (target != GlslTarget::Three)
+    return guardedDefine("ILLUM_OUTPUT_SRGB", "0", "0: write linear values, 1: sRGB-encoded (13)");
+  return "#if defined(textureCube) && !defined(ILLUM_OUTPUT_SRGB) && "
+         "!defined(ILLUM_OUTPUT_FUNCTION)\n"
+         "#define ILLUM_OUTPUT_FUNCTION linearToOutputTexel  // three encodes for its target\n"
+         "#endif\n" +
+         guardedDefine("ILLUM_OUTPUT_SRGB", "1",
+                       "RawShaderMaterial: sRGB for a canvas, 0 for a linear target");
 }
 
 bool startsWith(std::string_view text, std::string_view prefix) {
@@ -76,8 +91,8 @@ bool startsWith(std::string_view text, std::string_view prefix) {
 // ShaderMaterial declares them itself (and defines `attribute` as `in`); RawShaderMaterial
 // declares nothing, so the block is compiled only where `attribute` is not a macro.
 constexpr const char* kThreeVertexInterface =
-    R"(// three.js supplies these for every mesh it draws (ShaderMaterial declares them; a
-// RawShaderMaterial, which declares nothing, gets them from here).
+    R"(// three.js supplies these for every mesh it draws. A ShaderMaterial declares them, a
+// RawShaderMaterial, which declares nothing, gets them from here.
 #ifndef attribute
 in vec3 position;             // local (object) space
 in vec3 normal;               // local space, any length
@@ -85,11 +100,23 @@ uniform mat4 modelViewMatrix;   // V * M: local space to view space (eye at the 
 uniform mat4 projectionMatrix;  // P: view space to clip space
 uniform mat3 normalMatrix;      // inverse transpose of modelViewMatrix's 3x3
 #endif
+// illum's names for them, each overridable (a host whose attribute is aPosition defines
+// illumPosition aPosition first).
+#ifndef illumPosition
 #define illumPosition position
+#endif
+#ifndef illumNormal
 #define illumNormal normal
+#endif
+#ifndef illumViewFromLocal
 #define illumViewFromLocal modelViewMatrix
+#endif
+#ifndef illumNormalViewFromLocal
 #define illumNormalViewFromLocal normalMatrix
+#endif
+#ifndef illumClipFromLocal
 #define illumClipFromLocal (projectionMatrix * modelViewMatrix)
+#endif
 )";
 
 // Vulkan has no loose uniforms: every program's uniforms are one std140 block at set 0,

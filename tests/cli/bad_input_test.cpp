@@ -132,9 +132,9 @@ TEST(BadOutput, UnwritableOutputFolderFailsWithoutPartialFiles) {
   std::ofstream(scratch / "file") << "not a folder";
   const auto result =
       test::runIllum({"render", "--size", "32x32", "--out", (scratch / "file" / "out").string()});
-  EXPECT_EQ(result.exitCode, 3) << result.output;
-  EXPECT_NE(result.output.find("cannot create the output folder"), std::string::npos)
-      << result.output;
+  // Known before the GL context: bad input, naming the part of the path that is a file.
+  EXPECT_EQ(result.exitCode, 2) << result.output;
+  EXPECT_NE(result.output.find("' is a file, not a folder"), std::string::npos) << result.output;
 }
 
 }  // namespace

@@ -468,13 +468,13 @@ TEST(Goldens, TheManifestSaysWhatMadeThemAndCarriesTheirThresholds) {
 
   // A manifest that is not what it should be is bad input, naming the field.
   edited = test::fileBytes(goldens / "illum-goldens.json");
-  edited.replace(edited.find("\"max\": 3.0"), 10, "\"max\": -1");
+  edited.replace(edited.find("\"max\": 255.0"), 12, "\"max\": -1");
   std::ofstream(goldens / "illum-goldens.json") << edited;
   const auto broken = test::runIllum(render(
       {scenes.path().string(), "--check", goldens.path().string(), "--out", out.path().string()}));
   EXPECT_EQ(broken.exitCode, 2) << broken.output;
-  EXPECT_NE(broken.output.find("illum-goldens.json: thresholds: max must be a number from 0 to "
-                               "255"),
+  EXPECT_NE(broken.output.find("illum-goldens.json: scenes.torus: max must be a number from 0 "
+                               "to 255"),
             std::string::npos)
       << broken.output;
 }
@@ -493,7 +493,7 @@ TEST(Goldens, AnotherRendererIsWarnedAboutAndStaleGoldensAreListed) {
                              out.path().string(), "--report", (out / "report.json").string()}));
   EXPECT_EQ(check.exitCode, 2) << check.output;  // coarse-sphere has no golden
   EXPECT_NE(check.output.find("warning: " + (goldens / "fine-sphere/").string() +
-                              ": no scene of this run is named fine-sphere; stale goldens"),
+                              ": no scene of this run is named fine-sphere: stale goldens"),
             std::string::npos)
       << check.output;
   EXPECT_NE(check.output.find("1 passed, 0 failed, 1 error, 1 stale golden folder(s)"),

@@ -8,8 +8,13 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <fstream>
 #include <iterator>
+#include <map>
+#include <regex>
+#include <set>
+#include <sstream>
 
 namespace illum {
 namespace {
@@ -24,17 +29,26 @@ test::ProcessResult validate(const std::filesystem::path& file, const std::strin
 
 // What three.js r187 puts before a material's source (WebGLProgram.js), in brief: a
 // RawShaderMaterial gets the version line and its defines; a ShaderMaterial also gets its
-// built-in declarations and `#define attribute in`.
+// built-in declarations, `#define attribute in`, the texture macros and, in the fragment stage,
+// linearToOutputTexel() for the renderer's output colour space.
 std::string threePrefix(bool raw, bool fragment) {
   std::string prefix = "#version 300 es\n#define SHADER_TYPE ShaderMaterial\n";
   if (raw) return prefix;
   if (fragment)
     return prefix +
-           "#define varying in\nprecision highp float;\nprecision highp int;\n"
+           "#define varying in\n#define texture2D texture\n#define textureCube texture\n"
+           "precision highp float;\nprecision highp int;\n"
            "uniform mat4 viewMatrix;\nuniform vec3 cameraPosition;\n"
-           "uniform bool isOrthographic;\n";
+           "uniform bool isOrthographic;\n"
+           "vec4 sRGBTransferOETF(in vec4 value) {\n"
+           "  return vec4(mix(pow(value.rgb, vec3(0.41666)) * 1.055 - vec3(0.055),\n"
+           "                  value.rgb * 12.92, vec3(lessThanEqual(value.rgb, "
+           "vec3(0.0031308)))),\n"
+           "              value.a);\n}\n"
+           "vec4 linearToOutputTexel(vec4 value) { return sRGBTransferOETF(value); }\n";
   return prefix +
-         "#define attribute in\n#define varying out\nprecision highp float;\n"
+         "#define attribute in\n#define varying out\n#define texture2D texture\n"
+         "precision highp float;\n"
          "precision highp int;\nuniform mat4 modelMatrix;\nuniform mat4 modelViewMatrix;\n"
          "uniform mat4 projectionMatrix;\nuniform mat4 viewMatrix;\n"
          "uniform mat3 normalMatrix;\nuniform vec3 cameraPosition;\n"
@@ -91,7 +105,9 @@ TEST_P(ExportShaders, EveryFileValidatesWithGlslang) {
   EXPECT_NE(text.find("Made by illum " ILLUM_VERSION), std::string::npos);
   EXPECT_NE(text.find("// Set: "), std::string::npos);
   EXPECT_NE(text.find("\"Use the shaders in your app\""), std::string::npos);
-  EXPECT_NE(text.find("float illumPhongLobe(vec3 N, vec3 L, vec3 V, float n)"), std::string::npos);
+  EXPECT_NE(text.find("highp float illumPhongLobe(highp vec3 N, highp vec3 L, highp vec3 V, "
+                      "highp float n)"),
+            std::string::npos);
   // Comments point only at what the reader has.
   EXPECT_EQ(text.find("src/"), std::string::npos);
   EXPECT_EQ(text.find("no #version, no uniforms, no in/out"), std::string::npos);
@@ -153,6 +169,158 @@ TEST(ExportShaders, TheLibraryPastesBesideHostCode) {
   const auto check = validate(bare);
   EXPECT_NE(check.exitCode, 0);
   EXPECT_NE(check.output.find("define ILLUM_LIGHT_COUNT"), std::string::npos) << check.output;
+}
+
+// The exported files of a target (GLSL only), with the three target's as three.js assembles a
+// ShaderMaterial.
+std::vector<std::pair<std::filesystem::path, std::string>> exportedFiles(
+    const std::string& target, const std::filesystem::path& out, const std::string& part) {
+  const auto result = test::runIllum({"export-shaders", "--target", target, "--part", part,
+                                      "--lights", "2", "--out", out.string()});
+  EXPECT_EQ(result.exitCode, 0) << result.output;
+  std::vector<std::pair<std::filesystem::path, std::string>> files;
+  for (const auto& entry : std::filesystem::directory_iterator(out))
+    if (entry.path().extension() != ".spv")
+      files.push_back({entry.path(), test::fileBytes(entry.path())});
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+// Where an engine puts its defines: after the version line (and precision), before the source.
+std::string withDefine(const std::string& target, const std::string& file, bool fragment,
+                       const std::string& define) {
+  if (target == "three") return threePrefix(false, fragment) + define + file;
+  if (file.rfind("#version", 0) != 0)  // the library: pasted after the host's own lines
+    return "#version 330 core\n" + define + file + "\nout vec4 o;\nvoid main() {}\n";
+  const std::size_t line = file.find('\n') + 1;
+  return file.substr(0, line) + define + file.substr(line);
+}
+
+class Defines : public ::testing::TestWithParam<std::pair<std::string, std::string>> {};
+
+// Every #define of every exported file is guarded, its banner lists it, and each compiles when
+// an engine sets it first (three.js's `defines`, Babylon's, a line before the file).
+TEST_P(Defines, EveryDefineIsGuardedListedAndOverridable) {
+  const auto& [target, part] = GetParam();
+  test::ScratchDir scratch;
+  const std::map<std::string, std::string> outside = {
+      {"ILLUM_LIGHT_COUNT", "1"},       {"ILLUM_LIGHT_ARRAY_SIZE", "8"}, {"ILLUM_LOBE", "1"},
+      {"ILLUM_UNIT_NORMAL", "false"},   {"ILLUM_DOUBLE_SIDED", "true"},  {"ILLUM_OUTPUT_SRGB", "1"},
+      {"ILLUM_OUTPUT_FUNCTION", "vec4"}};  // vec4(vec4(c, 1.0)) is an encoding too
+  for (const auto& [path, text] : exportedFiles(target, scratch / "out", part)) {
+    const bool fragment = path.extension() == ".frag";
+    std::set<std::string> guarded;
+    std::istringstream lines(text);
+    std::vector<std::string> conditions;  // the #if lines around this one
+    for (std::string line; std::getline(lines, line);) {
+      if (line.rfind("#if", 0) == 0) conditions.push_back(line);
+      if (line.rfind("#endif", 0) == 0 && !conditions.empty()) conditions.pop_back();
+      if (line.rfind("#define ", 0) != 0) continue;
+      std::istringstream words(line.substr(8));
+      std::string name;
+      words >> name;
+      const bool isGuarded =
+          std::any_of(conditions.begin(), conditions.end(), [&](const std::string& condition) {
+            return condition == "#ifndef " + name ||
+                   condition.find("!defined(" + name + ")") != std::string::npos;
+          });
+      EXPECT_TRUE(isGuarded) << path.filename() << ": '" << line << "' is not guarded";
+      if (name.rfind("ILLUM_", 0) == 0) guarded.insert(name);
+    }
+    const std::size_t banner = text.find("// Defines (each overridable");
+    ASSERT_NE(banner, std::string::npos) << path.filename();
+    std::string listed = text.substr(banner, text.find(".\n", banner) - banner);
+    listed = std::regex_replace(listed, std::regex("\n// "), " ");
+    for (const std::string& name : guarded)
+      EXPECT_NE(listed.find(name), std::string::npos)
+          << path.filename() << ": the banner does not list " << name;
+    for (const std::string& name : guarded) {
+      const auto value = outside.find(name);
+      ASSERT_NE(value, outside.end()) << path.filename() << ": no test value for " << name;
+      // glslang takes the stage from the extension: the library is tried in a fragment shader.
+      const std::filesystem::path assembled =
+          scratch /
+          (name + "-" + path.filename().string() + (path.extension() == ".glsl" ? ".frag" : ""));
+      writeText(assembled,
+                withDefine(target, text, fragment, "#define " + name + " " + value->second + "\n"));
+      const auto check = validate(assembled, target == "vulkan" ? "-V -o /dev/null" : "");
+      EXPECT_EQ(check.exitCode, 0) << path.filename() << " with " << name << " set first:\n"
+                                   << check.output;
+    }
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    EveryTargetAndPart, Defines,
+    ::testing::Values(std::pair{"glsl330", "programs"}, std::pair{"es300", "programs"},
+                      std::pair{"three", "programs"}, std::pair{"vulkan", "programs"},
+                      std::pair{"es300", "library"}),
+    [](const auto& info) { return info.param.first + "_" + info.param.second; });
+
+// Engines that split a GLSL 1.00-style source at ';' (Babylon.js's preprocessor does, even
+// inside a comment) see every exported file whole: no comment holds one.
+TEST(ExportShaders, NoCommentHoldsASemicolon) {
+  test::ScratchDir scratch;
+  for (const char* target : {"glsl330", "es300", "three", "vulkan"})
+    for (const char* part : {"programs", "library"})
+      for (const auto& [path, text] :
+           exportedFiles(target, scratch / (std::string(target) + part), part)) {
+        std::istringstream lines(text);
+        int number = 0;
+        for (std::string line; std::getline(lines, line);) {
+          ++number;
+          const std::size_t comment = line.find("//");
+          if (comment == std::string::npos) continue;
+          EXPECT_EQ(line.find(';', comment), std::string::npos)
+              << target << " " << path.filename().string() << ":" << number << ": " << line;
+        }
+      }
+}
+
+// Inside a host's `precision mediump float` shader (common on mobile), where a lobe of n = 256
+// would keep 0.88 of its peak one fp16 step below R.V = 1, every float operation of the
+// library is highp: glslang's intermediate tree gives each node's precision.
+TEST(ExportShaders, TheLibraryStaysHighpInsideAMediumpShader) {
+  test::ScratchDir scratch;
+  const auto files = exportedFiles("es300", scratch / "out", "library");
+  ASSERT_EQ(files.size(), 1u);
+  const std::string host =
+      "#version 300 es\nprecision mediump float;\nin vec3 hostNormal;\nin vec3 hostPosition;\n"
+      "uniform IllumMaterial hostMaterial;\n";
+  const std::string use =
+      "uniform IllumPointLight hostLights[ILLUM_LIGHT_ARRAY_SIZE];\nout vec4 hostColor;\n"
+      "void main() {\n  vec3 V = illumViewDirection(hostPosition);\n"
+      "  vec3 c = illumIlluminate(hostMaterial, vec3(0.1), hostLights,\n"
+      "                           illumShadingNormal(hostNormal, V), V, hostPosition, 1);\n"
+      "  hostColor = illumEncodeOutput(c);\n}\n";
+  // The struct must exist before the host's uniform of its type.
+  std::string library = files[0].second;
+  const std::filesystem::path shader = scratch / "mediump.frag";
+  writeText(shader,
+            "#version 300 es\nprecision mediump float;\nin vec3 hostNormal;\n"
+            "in vec3 hostPosition;\n" +
+                library + "\nuniform IllumMaterial hostMaterial;\n" + use);
+  (void)host;
+  const auto tree = validate(shader, "-i");
+  ASSERT_EQ(tree.exitCode, 0) << tree.output;
+  // Each function definition of the library, from its line to the next definition.
+  std::size_t functions = 0;
+  std::string current;
+  std::istringstream lines(tree.output);
+  for (std::string line; std::getline(lines, line);) {
+    if (const auto at = line.find("Function Definition: "); at != std::string::npos) {
+      current = line.substr(at + 21, line.find('(', at) - at - 21);
+      functions += current.rfind("illum", 0) == 0 ? 1 : 0;
+      continue;
+    }
+    if (current.rfind("illum", 0) != 0) continue;
+    // Integers (a loop counter, the lobe's number) are exact at mediump; floats are not.
+    const bool lowFloat =
+        (line.find("mediump") != std::string::npos || line.find("lowp") != std::string::npos) &&
+        line.find("float") != std::string::npos;
+    EXPECT_FALSE(lowFloat) << current << ": " << line;
+  }
+  EXPECT_GE(functions, 12u) << tree.output.substr(0, 2000);
 }
 
 TEST(ExportShaders, AnUnknownPartIsRefused) {

@@ -2,7 +2,9 @@
 # SPDX-License-Identifier: MIT
 # One example host against the CPU reference, as CTest runs it:
 #   run_example.sh HOST PROGRAM LIGHTS
-# HOST is gl33, vulkan, webgl2, three (RawShaderMaterial) or three-shader (ShaderMaterial).
+# HOST is gl33, vulkan, webgl2, three (RawShaderMaterial), three-shader (ShaderMaterial),
+# three-linear (ShaderMaterial, outputColorSpace linear) or three-composer (ShaderMaterial
+# through EffectComposer, RenderPass and OutputPass).
 # It writes the scene (examples/common/write_scene), renders it with the CPU reference
 # (reference_frame: float64, independent of the exported GLSL, so a bug in the lighting
 # library shows), exports the host's shaders with `illum export-shaders`, runs the host, and
@@ -20,7 +22,8 @@ case $host in
   gl33) target=glsl330 ;;
   vulkan) target=vulkan ;;
   webgl2) target=es300 ;;
-  three | three-shader) target=three srgb=(--srgb) ;;  # three expects sRGB: see the README
+  three | three-shader | three-composer) target=three srgb=(--srgb) ;;  # three encodes sRGB
+  three-linear) target=three ;;  # outputColorSpace linear: three writes the linear values
   *) echo "run_example.sh: unknown host $host" >&2; exit 2 ;;
 esac
 "$ILLUM_REFERENCE_FRAME" "$work/scene.gltf" "$program" 320x240 "$work/reference.png" "${srgb[@]}"
@@ -41,9 +44,11 @@ case $host in
     www=$work/www
     mkdir -p "$www/examples"
     cp -r "$ILLUM_SOURCE_DIR/examples/common" "$www/examples/"
-    page=webgl2 material=raw
+    page=webgl2 material=raw output=canvas
     [[ $host == webgl2 ]] || page=three
-    [[ $host != three-shader ]] || material=shader
+    [[ $host == three || $host == webgl2 ]] || material=shader
+    [[ $host != three-linear ]] || output=linear
+    [[ $host != three-composer ]] || output=composer
     mkdir -p "$www/examples/$page"
     cp "$ILLUM_SOURCE_DIR/examples/$page/index.html" "$www/examples/$page/"
     if [[ $page == three ]]; then  # three.js as npm ci installed it, not copied
@@ -59,7 +64,7 @@ case $host in
     }
     mv "$work/shaders" "$www/shaders"
     cp "$work/scene.gltf" "$www/scene.gltf"
-    query="scene=/scene.gltf&shaders=/shaders/&program=$program&size=320x240&ui=0&material=$material"
+    query="scene=/scene.gltf&shaders=/shaders/&program=$program&size=320x240&ui=0&material=$material&output=$output"
     timeout 150 "$ILLUM_NODE" "$ILLUM_SOURCE_DIR/tests/browser/render_page.mjs" --root "$www" \
       --page "examples/$page/index.html?$query" --out "$frame" --timeout 90 ;;
 esac

@@ -8,6 +8,10 @@
 namespace illum::test {
 namespace {
 
+bool isIdentifierChar(char c) {
+  return std::isalnum(static_cast<unsigned char>(c)) || c == '_';
+}
+
 std::string withoutComments(const std::string& source) {
   std::string out;
   out.reserve(source.size());
@@ -24,6 +28,18 @@ std::string withoutComments(const std::string& source) {
     }
   }
   return out;
+}
+
+// Precision qualifiers say nothing about a function's twin: the C++ is all double.
+std::string withoutPrecision(std::string text) {
+  for (const char* qualifier : {"highp ", "mediump ", "lowp "})
+    for (std::size_t at = text.find(qualifier); at != std::string::npos;
+         at = text.find(qualifier, at))
+      if (at == 0 || !isIdentifierChar(text[at - 1]))
+        text.erase(at, std::char_traits<char>::length(qualifier));
+      else
+        ++at;
+  return text;
 }
 
 // Collapses runs of white space to one space and drops it next to & and <>, so that
@@ -46,7 +62,7 @@ std::string tidy(const std::string& text) {
 }
 
 bool isIdentifier(char c) {
-  return std::isalnum(static_cast<unsigned char>(c)) || c == '_';
+  return isIdentifierChar(c);
 }
 
 // "out float factor" -> {"out float", "factor"}; "PointLight lights[N]" -> {"PointLight[]",
@@ -105,7 +121,7 @@ std::string cppNameOf(const std::string& glslName) {
 }
 
 std::vector<Signature> readSignatures(const std::string& source, int depth) {
-  const std::string text = withoutComments(source);
+  const std::string text = withoutPrecision(withoutComments(source));
   std::vector<Signature> signatures;
   int level = 0;
   std::string chunk;
@@ -127,7 +143,7 @@ std::vector<Signature> readSignatures(const std::string& source, int depth) {
 
 std::map<std::string, std::string> readGlslConstants(const std::string& source) {
   std::map<std::string, std::string> constants;
-  std::istringstream lines(withoutComments(source));
+  std::istringstream lines(withoutPrecision(withoutComments(source)));
   for (std::string line; std::getline(lines, line);) {
     std::istringstream words(line);
     std::string keyword, type, name, equals, value;

@@ -73,8 +73,8 @@ TEST(GlslTwins, ReadsParametersWithTheirQualifiersAndArrays) {
 
 TEST(GlslTwins, AChangedConstantIsReportedByName) {
   const std::string glsl =
-      replacedOnce(embeddedLibrary(), "const float ILLUM_MIN_HALFWAY_LENGTH2 = 1e-6;",
-                   "const float ILLUM_MIN_HALFWAY_LENGTH2 = 1e-5;");
+      replacedOnce(embeddedLibrary(), "const highp float ILLUM_MIN_HALFWAY_LENGTH2 = 1e-6;",
+                   "const highp float ILLUM_MIN_HALFWAY_LENGTH2 = 1e-5;");
   EXPECT_EQ(test::twinDifferences(glsl, cppHeader(), kCppConstants),
             std::vector<std::string>{
                 "constant ILLUM_MIN_HALFWAY_LENGTH2: 1e-5 in GLSL, 9.9999999999999995e-07 in C++"});
@@ -82,16 +82,17 @@ TEST(GlslTwins, AChangedConstantIsReportedByName) {
 
 TEST(GlslTwins, SwappedParametersAreReportedWithTheirPosition) {
   const std::string glsl =
-      replacedOnce(embeddedLibrary(), "float illumPhongLobe(vec3 N, vec3 L, vec3 V, float n)",
-                   "float illumPhongLobe(vec3 N, vec3 V, vec3 L, float n)");
+      replacedOnce(embeddedLibrary(), "illumPhongLobe(highp vec3 N, highp vec3 L, highp vec3 V,",
+                   "illumPhongLobe(highp vec3 N, highp vec3 V, highp vec3 L,");
   EXPECT_EQ(test::twinDifferences(glsl, cppHeader(), kCppConstants),
             (std::vector<std::string>{"illumPhongLobe: parameter 2 is V in GLSL, L in C++",
                                       "illumPhongLobe: parameter 3 is L in GLSL, V in C++"}));
 }
 
 TEST(GlslTwins, AChangedTypeAMissingTwinAndANewLobeAreReported) {
-  std::string glsl = replacedOnce(embeddedLibrary(), "float illumPowGuarded(float x, float n)",
-                                  "float illumPowGuarded(float x, int n)");
+  std::string glsl =
+      replacedOnce(embeddedLibrary(), "illumPowGuarded(highp float x, highp float n)",
+                   "illumPowGuarded(highp float x, int n)");
   glsl = replacedOnce(glsl, "vec3 illumSafeNormalize(", "vec3 illumSafeNormalise(");
   glsl = replacedOnce(glsl, "const int ILLUM_LOBE_BLINN = 1;",
                       "const int ILLUM_LOBE_BLINN = 1;\nconst int ILLUM_LOBE_WARD = 2;");

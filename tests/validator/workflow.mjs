@@ -25,7 +25,7 @@ const block = (language, firstLine) => {
   return readme.slice(body, readme.indexOf('\n```', body) + 1);
 };
 const source = block('yaml', '# .github/workflows/frames.yml');
-const goldens = block('sh', '# docker run');
+const goldens = block('sh', '# From the folder that holds illum/ and project/');
 
 const document = YAML.parseDocument(source, { strict: true, uniqueKeys: true, prettyErrors: true });
 if (document.errors.length) fail(`not valid YAML: ${document.errors.map(String).join('; ')}`);
@@ -55,12 +55,13 @@ fs.mkdirSync(path.join(project, 'scenes'), { recursive: true });
 for (const name of fs.readdirSync(scenesDir).filter((n) => n.endsWith('.gltf')))
   fs.copyFileSync(path.join(scenesDir, name), path.join(project, 'scenes', name));
 
-// The README's goldens command, run from the folder that holds illum/ (its /tmp output kept
-// inside the work folder), then each shard's render step as the runner would run it.
-const make = goldens.split('\n').find((line) => line.startsWith('illum/build/release/app/illum '));
-if (!make) fail('the goldens block has no illum command');
+// The README's goldens command, run from the folder that holds illum/ and project/, then each
+// shard's render step as the runner would run it.
+const make = goldens.split('\n').find((line) => line.includes('illum/build/release/app/illum render'));
+if (!make) fail('the goldens block has no illum render command');
 const shell = (command, cwd) => spawnSync('bash', ['-e', '-c', command], { cwd, encoding: 'utf8' });
-const made = shell(`cd project && ../${make.replace('/tmp/frames', '../golden-frames')}`, work);
+// As written, but with the throw-away frames kept inside the work folder.
+const made = shell(make.replace('/tmp/frames', `${work}/golden-frames`), work);
 if (made.status !== 0) fail(`the goldens command exited ${made.status}:\n${made.stderr}`);
 const render = named('Render and check');
 const runShards = () =>
