@@ -111,7 +111,7 @@ set(ILLUM_EXAMPLE_ENVIRONMENT
   ILLUM_SPIRV_VAL=${ILLUM_SPIRV_VAL}
   ILLUM_NODE=${ILLUM_NODE}
   ILLUM_EXAMPLE_OUTPUT=${PROJECT_BINARY_DIR}/test-output/examples)
-foreach(host gl33 vulkan webgl2 three three-shader three-linear three-composer)
+foreach(host gl33 vulkan webgl2 three three-shader three-linear three-composer babylon)
   foreach(program phong blinn gouraud)
     foreach(lights 1 4)
       set(name example_${host}_${program}_${lights})

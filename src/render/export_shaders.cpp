@@ -51,6 +51,8 @@ std::vector<std::string> inputsToSet(GlslTarget target, Evaluation evaluation, b
                                std::to_string(lights - 1) + "] (positions in view space)";
   const bool lightsHere = (evaluation == Evaluation::PerVertex) != fragment;
   if (target == GlslTarget::Vulkan) {
+    // Gouraud's fragment stage reads only the vertex stage's outputs: no block there.
+    if (fragment && !lightsHere) return {"nothing (it reads the vertex stage's outputs)"};
     std::vector<std::string> items = {
         "the uniform block IllumUniforms (set 0, binding 0, byte offsets below)"};
     if (!fragment)

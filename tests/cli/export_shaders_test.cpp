@@ -323,6 +323,51 @@ TEST(ExportShaders, TheLibraryStaysHighpInsideAMediumpShader) {
   EXPECT_GE(functions, 12u) << tree.output.substr(0, 2000);
 }
 
+// Each program file's header says what the file holds: every uniform it declares (or its
+// block) is named under "Set:", every name there is declared (three's, which three sets, aside),
+// and byte offsets are promised only where the block that has them is.
+TEST(ExportShaders, EachHeaderNamesWhatItsFileDeclares) {
+  test::ScratchDir scratch;
+  for (const char* target : {"glsl330", "es300", "three", "vulkan"})
+    for (const auto& [path, text] : exportedFiles(target, scratch / target, "programs")) {
+      const std::string name = std::string(target) + " " + path.filename().string();
+      std::string set;
+      std::istringstream lines(text);
+      for (std::string line; std::getline(lines, line);)
+        if (line.rfind("// Set: ", 0) == 0 || (!set.empty() && line.rfind("//      ", 0) == 0))
+          set += line + "\n";
+        else if (!set.empty())
+          break;
+      ASSERT_FALSE(set.empty()) << name;
+      const std::string code = std::regex_replace(text, std::regex("//[^\n]*"), "");
+      std::set<std::string> declared;
+      const std::regex uniform(R"(uniform\s+\w+\s+(\w+))");
+      const std::regex uniformBlock(R"(uniform\s+(\w+)\s*\{)");
+      for (const std::regex* pattern : {&uniform, &uniformBlock})
+        for (auto it = std::sregex_iterator(code.begin(), code.end(), *pattern);
+             it != std::sregex_iterator(); ++it)
+          declared.insert((*it)[1]);
+      const bool block = declared.count("IllumUniforms") > 0;
+      for (const std::string& uniformName : declared) {
+        if (block && uniformName != "IllumUniforms") continue;  // the block's members
+        if (std::string(target) == "three" && uniformName.rfind("illum", 0) != 0) continue;
+        EXPECT_NE(set.find(uniformName), std::string::npos)
+            << name << " declares " << uniformName << " but its header does not say to set it:\n"
+            << set;
+      }
+      for (const char* mentioned : {"illumMaterial", "illumAmbientIntensity", "illumLights",
+                                    "illumClipFromLocal", "IllumUniforms"})
+        if (set.find(mentioned) != std::string::npos)
+          EXPECT_TRUE(declared.count(mentioned) > 0 ||
+                      (block && std::regex_search(code, std::regex(std::string("\\b") + mentioned +
+                                                                   "\\s*[;\\[]"))))
+              << name << "'s header names " << mentioned << ", which the file does not declare";
+      EXPECT_EQ(set.find("byte offsets below") != std::string::npos,
+                text.find("Byte offsets:") != std::string::npos)
+          << name << ": the header and the file disagree about byte offsets";
+    }
+}
+
 TEST(ExportShaders, AnUnknownPartIsRefused) {
   const auto result = test::runIllum({"export-shaders", "--part", "everything"});
   EXPECT_EQ(result.exitCode, 2);

@@ -4,7 +4,7 @@
 #   run_example.sh HOST PROGRAM LIGHTS
 # HOST is gl33, vulkan, webgl2, three (RawShaderMaterial), three-shader (ShaderMaterial),
 # three-linear (ShaderMaterial, outputColorSpace linear) or three-composer (ShaderMaterial
-# through EffectComposer, RenderPass and OutputPass).
+# through EffectComposer, RenderPass and OutputPass) or babylon (Babylon.js ShaderMaterial).
 # It writes the scene (examples/common/write_scene), renders it with the CPU reference
 # (reference_frame: float64, independent of the exported GLSL, so a bug in the lighting
 # library shows), exports the host's shaders with `illum export-shaders`, runs the host, and
@@ -22,6 +22,7 @@ case $host in
   gl33) target=glsl330 ;;
   vulkan) target=vulkan ;;
   webgl2) target=es300 ;;
+  babylon) target=es300 srgb=(--srgb) ;;  # the page asks for sRGB through Babylon's defines
   three | three-shader | three-composer) target=three srgb=(--srgb) ;;  # three encodes sRGB
   three-linear) target=three ;;  # outputColorSpace linear: three writes the linear values
   *) echo "run_example.sh: unknown host $host" >&2; exit 2 ;;
@@ -46,17 +47,18 @@ case $host in
     cp -r "$ILLUM_SOURCE_DIR/examples/common" "$www/examples/"
     page=webgl2 material=raw output=canvas
     [[ $host == webgl2 ]] || page=three
-    [[ $host == three || $host == webgl2 ]] || material=shader
+    [[ $host != babylon ]] || page=babylon
+    [[ $host == three || $host == webgl2 || $host == babylon ]] || material=shader
     [[ $host != three-linear ]] || output=linear
     [[ $host != three-composer ]] || output=composer
     mkdir -p "$www/examples/$page"
     cp "$ILLUM_SOURCE_DIR/examples/$page/index.html" "$www/examples/$page/"
-    if [[ $page == three ]]; then  # three.js as npm ci installed it, not copied
-      [[ -d $ILLUM_SOURCE_DIR/examples/three/node_modules/three ]] || {
-        echo "run_example.sh: examples/three/node_modules is missing: run scripts/setup --tests" >&2
+    if [[ $page == three || $page == babylon ]]; then  # the engine as npm ci installed it
+      [[ -d $ILLUM_SOURCE_DIR/examples/$page/node_modules ]] || {
+        echo "run_example.sh: examples/$page/node_modules is missing: run scripts/setup --tests" >&2
         exit 1
       }
-      ln -s "$ILLUM_SOURCE_DIR/examples/three/node_modules" "$www/examples/three/node_modules"
+      ln -s "$ILLUM_SOURCE_DIR/examples/$page/node_modules" "$www/examples/$page/node_modules"
     fi
     [[ -d $ILLUM_SOURCE_DIR/tests/browser/node_modules/puppeteer-core ]] || {
       echo "run_example.sh: tests/browser/node_modules is missing: run scripts/setup --tests" >&2
