@@ -111,8 +111,13 @@ set(ILLUM_EXAMPLE_ENVIRONMENT
   ILLUM_SPIRV_VAL=${ILLUM_SPIRV_VAL}
   ILLUM_NODE=${ILLUM_NODE}
   ILLUM_EXAMPLE_OUTPUT=${PROJECT_BINARY_DIR}/test-output/examples)
-foreach(host gl33 vulkan webgl2 three three-shader three-linear three-composer babylon)
-  foreach(program phong blinn gouraud)
+foreach(host gl33 vulkan webgl2 three three-shader three-linear three-composer babylon
+        three-lights)
+  set(programs phong blinn gouraud)
+  if(host STREQUAL "three-lights")
+    set(programs phong blinn)  # the bridge is a per-pixel fragment stage
+  endif()
+  foreach(program ${programs})
     foreach(lights 1 4)
       set(name example_${host}_${program}_${lights})
       add_test(NAME ${name}

@@ -4,7 +4,8 @@
 #   run_example.sh HOST PROGRAM LIGHTS
 # HOST is gl33, vulkan, webgl2, three (RawShaderMaterial), three-shader (ShaderMaterial),
 # three-linear (ShaderMaterial, outputColorSpace linear) or three-composer (ShaderMaterial
-# through EffectComposer, RenderPass and OutputPass) or babylon (Babylon.js ShaderMaterial).
+# through EffectComposer, RenderPass and OutputPass), three-lights (the library lit by three's
+# own lights, examples/three/lights-bridge.js) or babylon (Babylon.js ShaderMaterial).
 # It writes the scene (examples/common/write_scene), renders it with the CPU reference
 # (reference_frame: float64, independent of the exported GLSL, so a bug in the lighting
 # library shows), exports the host's shaders with `illum export-shaders`, runs the host, and
@@ -23,13 +24,15 @@ case $host in
   vulkan) target=vulkan ;;
   webgl2) target=es300 ;;
   babylon) target=es300 srgb=(--srgb) ;;  # the page asks for sRGB through Babylon's defines
-  three | three-shader | three-composer) target=three srgb=(--srgb) ;;  # three encodes sRGB
+  three | three-shader | three-composer | three-lights) target=three srgb=(--srgb) ;;  # sRGB
   three-linear) target=three ;;  # outputColorSpace linear: three writes the linear values
   *) echo "run_example.sh: unknown host $host" >&2; exit 2 ;;
 esac
 "$ILLUM_REFERENCE_FRAME" "$work/scene.gltf" "$program" 320x240 "$work/reference.png" "${srgb[@]}"
-"$ILLUM_EXECUTABLE" export-shaders --target "$target" --lights "$lights" --out "$work/shaders" \
-  >/dev/null
+part=programs
+[[ $host != three-lights ]] || part=library
+"$ILLUM_EXECUTABLE" export-shaders --target "$target" --part "$part" --lights "$lights" \
+  --out "$work/shaders" >/dev/null
 
 frame=$work/$host.png
 case $host in
@@ -51,8 +54,10 @@ case $host in
     [[ $host == three || $host == webgl2 || $host == babylon ]] || material=shader
     [[ $host != three-linear ]] || output=linear
     [[ $host != three-composer ]] || output=composer
+    [[ $host != three-lights ]] || material=lights
     mkdir -p "$www/examples/$page"
-    cp "$ILLUM_SOURCE_DIR/examples/$page/index.html" "$www/examples/$page/"
+    cp "$ILLUM_SOURCE_DIR/examples/$page/"*.html "$www/examples/$page/"
+    [[ $page != three ]] || cp "$ILLUM_SOURCE_DIR/examples/three/lights-bridge.js" "$www/examples/three/"
     if [[ $page == three || $page == babylon ]]; then  # the engine as npm ci installed it
       [[ -d $ILLUM_SOURCE_DIR/examples/$page/node_modules ]] || {
         echo "run_example.sh: examples/$page/node_modules is missing: run scripts/setup --tests" >&2

@@ -136,5 +136,25 @@ TEST(Lighting, NoLightsIsAmbientOnly) {
   EXPECT_NEAR(result.g, 0.025, kTolerance);
 }
 
+
+// What mediump would cost the lobe, which is why the GLSL library is highp throughout: fp16
+// keeps 11 significant bits, so the largest R.V below 1 it holds is 1 - 2^-11, and near the
+// peak every step loses a fixed share of a sharp lobe.
+double toHalfPrecision(double x) {
+  int exponent = 0;
+  const double significand = std::frexp(x, &exponent);  // in [0.5, 1)
+  return std::ldexp(std::round(std::ldexp(significand, 11)), exponent - 11);
+}
+
+TEST(Lighting, AMediumpLobeLosesItsPeak) {
+  const double belowOne = toHalfPrecision(1.0 - std::ldexp(1.0, -12) - 1e-9);
+  EXPECT_EQ(belowOne, 1.0 - std::ldexp(1.0, -11));
+  // The library's comment and the README say 0.88 for n = 256.
+  EXPECT_NEAR(powGuarded(belowOne, 256.0), 0.8825, 0.0005);
+  EXPECT_NEAR(powGuarded(belowOne, 64.0), 0.9692, 0.0005);
+  // At highp (fp32: 24 bits) the same step costs nothing visible.
+  EXPECT_GT(powGuarded(1.0 - std::ldexp(1.0, -24), 256.0), 0.99998);
+}
+
 }  // namespace
 }  // namespace illum::lighting
