@@ -403,7 +403,8 @@ std::vector<OptionRow> exportRows() {
                                                  "' (expected glsl330, es300, three or vulkan)"));
        }},
       {"--part", "P",
-       "`programs`: `DIR/<program>.vert` and `.frag` for every program (vulkan: and `.spv`); "
+       "`programs`: `DIR/<program>.vert` and `.frag` for every program (vulkan: and `.spv`, and "
+       "`illum_uniforms.h`, the uniform block as a C struct); "
        "`library`: `DIR/illum_lighting.glsl`, the lighting functions alone",
        "programs",
        [](CommandLine& line, const std::string& text) {

@@ -4,15 +4,8 @@
 // ILLUM_UNIT_NORMAL false it is used as it is: the phong-unnormalized program shows that
 // mistake.
 
-in vec3 illumPositionView;  // view space
-in vec3 illumNormalView;    // view space, interpolated
-
-uniform IllumMaterial illumMaterial;                     // see IllumMaterial
-uniform vec3 illumAmbientIntensity;                      // I_a, linear RGB
-uniform IllumPointLight illumLights[ILLUM_LIGHT_ARRAY_SIZE];  // positions in view space
-
-layout(location = 0) out vec4 illumFragColor;  // linear, or sRGB under ILLUM_OUTPUT_SRGB
-
+// Its inputs, uniforms and output are declared before it, for each target, from one
+// description of the program's interface in illum.
 void main() {
   vec3 V = illumViewDirection(illumPositionView);
   vec3 N = ILLUM_UNIT_NORMAL ? illumShadingNormal(illumNormalView, V) : illumNormalView;

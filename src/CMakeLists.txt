@@ -107,6 +107,7 @@ add_library(illum_render STATIC
   render/render_job.cpp
   render/golden_check.cpp
   render/golden_manifest.cpp
+  render/shader_interface.cpp
   render/phase_timings.cpp
   render/export_shaders.cpp
   render/export_spirv.cpp

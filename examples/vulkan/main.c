@@ -25,21 +25,10 @@
     }                                                                                \
   } while (0)
 
-// The uniform block IllumUniforms (set 0, binding 0) of the exported sources, std140.
-typedef struct {
-  float clipFromLocal[16];        // offset 0
-  float viewFromLocal[16];        // 64
-  float normalViewFromLocal[12];  // 128: a mat3 is three columns of 16 bytes
-  float ambientIntensity[4];      // 176
-  float baseColor[3];             // 192 (IllumMaterial)
-  float kAmbient;                 // 204
-  float kDiffuse, kSpecular, shininess;
-  uint32_t normalized;  // 220: a bool is 4 bytes
-  struct {
-    float position[4];         // view space
-    float intensity[4];        // linear RGB
-  } lights[SCENE_MAX_LIGHTS];  // 224 + 32 j
-} Uniforms;
+// The uniform block IllumUniforms (set 0, binding 0) of the exported sources, std140, as the
+// C struct illum writes beside them (illum_uniforms.h), for up to SCENE_MAX_LIGHTS lights.
+#define ILLUM_LIGHTS SCENE_MAX_LIGHTS
+#include "illum_uniforms.h"
 
 static VkDevice device;
 static VkPhysicalDeviceMemoryProperties memoryTypes;
@@ -256,7 +245,7 @@ int main(int argc, char** argv) {
                  mesh.indices, &indexMemory);
 
   // The uniforms: the matrices (Vulkan's clip depth 0..1), the material, lights in view space.
-  Uniforms uniforms;
+  IllumUniforms uniforms;
   memset(&uniforms, 0, sizeof uniforms);
   float model[16], view[16], projection[16], normalView[9];
   sceneModel(model);
@@ -268,9 +257,10 @@ int main(int argc, char** argv) {
   for (int column = 0; column < 3; ++column)
     memcpy(&uniforms.normalViewFromLocal[4 * column], &normalView[3 * column], 3 * sizeof(float));
   memcpy(uniforms.ambientIntensity, kAmbientIntensity, sizeof kAmbientIntensity);
-  memcpy(uniforms.baseColor, kBaseColor, sizeof kBaseColor);
-  uniforms.kAmbient = kAmbient, uniforms.kDiffuse = kDiffuse, uniforms.kSpecular = kSpecular;
-  uniforms.shininess = kShininess, uniforms.normalized = 1;
+  memcpy(uniforms.material.baseColor, kBaseColor, sizeof kBaseColor);
+  uniforms.material.kAmbient = kAmbient, uniforms.material.kDiffuse = kDiffuse;
+  uniforms.material.kSpecular = kSpecular;
+  uniforms.material.shininess = kShininess, uniforms.material.normalized = 1;
   for (int j = 0; j < lights; ++j) {
     toView(view, kLightPosition[j], uniforms.lights[j].position);
     memcpy(uniforms.lights[j].intensity, kLightIntensity[j], sizeof kLightIntensity[j]);

@@ -3,6 +3,7 @@
 
 #include "core/atomic_file.h"
 #include "render/export_spirv.h"
+#include "render/shader_interface.h"
 
 #include <sstream>
 #include <vector>
@@ -186,6 +187,9 @@ Status exportShaders(const ExportJob& job, const std::vector<ShaderFile>& files)
                                                      spirv->size() * sizeof(std::uint32_t))});
     }
   }
+  // A Vulkan host fills the uniform block: its layout as a C struct, from the same description.
+  if (job.target == GlslTarget::Vulkan)
+    exported.push_back({kUniformBlockHeader, uniformBlockHeader()});
   return writeFileSet(job.out, exported, "--out");
 }
 

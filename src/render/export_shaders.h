@@ -24,6 +24,8 @@ std::string_view targetName(GlslTarget target);
 
 // The file name of the library part.
 inline constexpr const char* kExportedLibraryFile = "illum_lighting.glsl";
+// Written beside the vulkan target's programs: the uniform block as a C struct.
+inline constexpr const char* kUniformBlockHeader = "illum_uniforms.h";
 
 // One exported file's text: the header comment (what it is, which illum made it, what to set,
 // where to read more) and the source. For the library part `model` and `stage` are ignored.

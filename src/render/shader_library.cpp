@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "render/shader_library.h"
 
+#include "render/shader_interface.h"
+
 #include "core/file_read.h"
 #include "scene/scene.h"
 
@@ -87,102 +89,6 @@ bool startsWith(std::string_view text, std::string_view prefix) {
   return text.substr(0, prefix.size()) == prefix;
 }
 
-// The declarations that three.js makes for every mesh, and the illum names they stand for.
-// ShaderMaterial declares them itself (and defines `attribute` as `in`); RawShaderMaterial
-// declares nothing, so the block is compiled only where `attribute` is not a macro.
-constexpr const char* kThreeVertexInterface =
-    R"(// three.js supplies these for every mesh it draws. A ShaderMaterial declares them, a
-// RawShaderMaterial, which declares nothing, gets them from here.
-#ifndef attribute
-in vec3 position;             // local (object) space
-in vec3 normal;               // local space, any length
-uniform mat4 modelViewMatrix;   // V * M: local space to view space (eye at the origin)
-uniform mat4 projectionMatrix;  // P: view space to clip space
-uniform mat3 normalMatrix;      // inverse transpose of modelViewMatrix's 3x3
-#endif
-// illum's names for them, each overridable (a host whose attribute is aPosition defines
-// illumPosition aPosition first).
-#ifndef illumPosition
-#define illumPosition position
-#endif
-#ifndef illumNormal
-#define illumNormal normal
-#endif
-#ifndef illumViewFromLocal
-#define illumViewFromLocal modelViewMatrix
-#endif
-#ifndef illumNormalViewFromLocal
-#define illumNormalViewFromLocal normalMatrix
-#endif
-#ifndef illumClipFromLocal
-#define illumClipFromLocal (projectionMatrix * modelViewMatrix)
-#endif
-)";
-
-// Vulkan has no loose uniforms: every program's uniforms are one std140 block at set 0,
-// binding 0, the same in both stages, whose members keep their GLSL names.
-constexpr const char* kVulkanUniformBlock =
-    R"(// One uniform buffer, std140, at set 0, binding 0, read by both stages. Byte offsets:
-// 0 illumClipFromLocal, 64 illumViewFromLocal, 128 illumNormalViewFromLocal (3 columns of
-// 16 bytes), 176 illumAmbientIntensity, 192 illumMaterial (baseColor 192, kAmbient 204,
-// kDiffuse 208, kSpecular 212, shininess 216, normalized 220 as a 4-byte bool),
-// 224 + 32 j illumLights[j] (position, then intensity at +16).
-layout(std140, set = 0, binding = 0) uniform IllumUniforms {
-  mat4 illumClipFromLocal;        // P * V * M, P in Vulkan's clip space (depth 0..1)
-  mat4 illumViewFromLocal;        // V * M: local space to view space (eye at the origin)
-  mat3 illumNormalViewFromLocal;  // inverse transpose of V * M's 3x3
-  vec3 illumAmbientIntensity;     // I_a, linear RGB
-  IllumMaterial illumMaterial;    // see IllumMaterial
-  IllumPointLight illumLights[ILLUM_LIGHT_ARRAY_SIZE];  // positions in view space
-};
-)";
-
-std::string declaredName(std::string_view line) {
-  const std::size_t end = line.find_first_of("[;");
-  if (end == std::string_view::npos) return {};
-  std::size_t start = end;
-  while (start > 0 &&
-         (std::isalnum(static_cast<unsigned char>(line[start - 1])) || line[start - 1] == '_'))
-    --start;
-  return std::string(line.substr(start, end - start));
-}
-
-// An entry file declares its interface one declaration a line, as GLSL 330 wants it. Other
-// hosts want it otherwise: three.js's own names for the attributes and matrices; Vulkan a
-// uniform block and a location on every stage input and output.
-std::string adaptEntry(const std::string& text, GlslTarget target) {
-  if (target == GlslTarget::Glsl330 || target == GlslTarget::Es300) return text;
-  std::istringstream lines(text);
-  std::string out;
-  bool interfaceWritten = false;
-  int inputs = 0, outputs = 0;
-  for (std::string line; std::getline(lines, line);) {
-    const std::string name = declaredName(line);
-    if (target == GlslTarget::Three) {
-      const bool threeOwns = name == "illumPosition" || name == "illumNormal" ||
-                             name == "illumClipFromLocal" || name == "illumViewFromLocal" ||
-                             name == "illumNormalViewFromLocal";
-      if (threeOwns && (startsWith(line, "layout(location") || startsWith(line, "uniform "))) {
-        if (!interfaceWritten) out += kThreeVertexInterface;
-        interfaceWritten = true;
-        continue;
-      }
-    } else {  // Vulkan
-      if (startsWith(line, "uniform ")) {
-        if (!interfaceWritten) out += kVulkanUniformBlock;
-        interfaceWritten = true;
-        continue;
-      }
-      if (startsWith(line, "in "))
-        line = "layout(location = " + std::to_string(inputs++) + ") " + line;
-      if (startsWith(line, "out "))
-        line = "layout(location = " + std::to_string(outputs++) + ") " + line;
-    }
-    out += line + "\n";
-  }
-  return out;
-}
-
 }  // namespace
 
 bool ProgramVariant::operator<(const ProgramVariant& other) const {
@@ -237,8 +143,10 @@ Expected<ProgramSource> assembleProgram(const std::vector<ShaderFile>& files,
     return (lineDirectives ? partLineDirective(index) : std::string("\n")) + text;
   };
   const std::string common = prefix + part(1, library->text) + part(3, encoding->text);
-  return ProgramSource{common + part(2, adaptEntry(vertex->text, target)),
-                       common + part(2, adaptEntry(fragment->text, target))};
+  const Evaluation evaluation = programInfo(variant.model).evaluation;
+  return ProgramSource{
+      common + interfaceDeclarations(evaluation, false, target) + part(2, vertex->text),
+      common + interfaceDeclarations(evaluation, true, target) + part(2, fragment->text)};
 }
 
 Expected<ProgramSource> assembleUtilityProgram(const std::vector<ShaderFile>& files,

@@ -70,6 +70,13 @@ TEST_P(ExportShaders, EveryFileValidatesWithGlslang) {
     for (const auto& entry : std::filesystem::directory_iterator(out)) {
       const std::filesystem::path path = entry.path();
       ++files;
+      if (path.filename() == "illum_uniforms.h") {  // the block's C struct, for a C host
+        const auto check =
+            test::runCommand("cc -fsyntax-only -std=c11 -DILLUM_LIGHTS=" + std::string(lights) +
+                             " -x c '" + path.string() + "'");
+        EXPECT_EQ(check.exitCode, 0) << path << ":\n" << check.output;
+        continue;
+      }
       if (path.extension() == ".spv") {
         const auto check =
             test::runCommand(ILLUM_SPIRV_VAL " --target-env vulkan1.0 '" + path.string() + "'");
@@ -92,7 +99,7 @@ TEST_P(ExportShaders, EveryFileValidatesWithGlslang) {
       const auto check = validate(path, target == "vulkan" ? "-V -o /dev/null" : "");
       EXPECT_EQ(check.exitCode, 0) << path << " with " << lights << " lights:\n" << check.output;
     }
-    EXPECT_EQ(files, (target == "vulkan" ? 4 : 2) * kPrograms.size());
+    EXPECT_EQ(files, target == "vulkan" ? 4 * kPrograms.size() + 1 : 2 * kPrograms.size());
   }
   const std::string text = test::fileBytes(scratch / "1" / "phong.frag");
   const std::string first = target == "es300"    ? "#version 300 es\n"
@@ -180,7 +187,7 @@ std::vector<std::pair<std::filesystem::path, std::string>> exportedFiles(
   EXPECT_EQ(result.exitCode, 0) << result.output;
   std::vector<std::pair<std::filesystem::path, std::string>> files;
   for (const auto& entry : std::filesystem::directory_iterator(out))
-    if (entry.path().extension() != ".spv")
+    if (entry.path().extension() != ".spv" && entry.path().extension() != ".h")
       files.push_back({entry.path(), test::fileBytes(entry.path())});
   std::sort(files.begin(), files.end());
   return files;
@@ -363,7 +370,7 @@ TEST(ExportShaders, EachHeaderNamesWhatItsFileDeclares) {
                                                                    "\\s*[;\\[]"))))
               << name << "'s header names " << mentioned << ", which the file does not declare";
       EXPECT_EQ(set.find("byte offsets below") != std::string::npos,
-                text.find("Byte offsets:") != std::string::npos)
+                text.find("Byte offsets") != std::string::npos)
           << name << ": the header and the file disagree about byte offsets";
     }
 }

@@ -136,7 +136,6 @@ TEST(Lighting, NoLightsIsAmbientOnly) {
   EXPECT_NEAR(result.g, 0.025, kTolerance);
 }
 
-
 // What mediump would cost the lobe, which is why the GLSL library is highp throughout: fp16
 // keeps 11 significant bits, so the largest R.V below 1 it holds is 1 - 2^-11, and near the
 // peak every step loses a fixed share of a sharp lobe.

@@ -1,7 +1,10 @@
 // SPDX-License-Identifier: MIT
 #include "render/shader_library.h"
+#include "render/shader_interface.h"
 
 #include <gtest/gtest.h>
+
+#include <sstream>
 
 namespace illum {
 namespace {
@@ -100,6 +103,66 @@ TEST(ShaderLibrary, VulkanSourcesHaveExplicitLayout) {
   EXPECT_TRUE(contains(vulkan->vertex, "layout(location = 1) out vec3 illumNormalView;"));
   EXPECT_TRUE(contains(vulkan->fragment, "layout(location = 1) in vec3 illumNormalView;"));
   EXPECT_TRUE(contains(vulkan->fragment, "layout(location = 0) out vec4 illumFragColor;"));
+}
+
+}  // namespace
+}  // namespace illum
+
+namespace illum {
+namespace {
+
+// The block layout's structs are the library's: the same members in the same order (their
+// types are checked where it counts, by the Vulkan host that fills the block from them).
+TEST(ShaderInterface, StructsMatchTheLibrary) {
+  std::string library;
+  for (const ShaderFile& file : embeddedShaderFiles())
+    if (file.name == "lighting.glsl") library = file.text;
+  const auto membersOf = [&](const std::string& structName) {
+    std::vector<std::string> names;
+    const std::size_t open = library.find("struct " + structName + " {");
+    const std::size_t close = library.find("};", open);
+    std::istringstream body(library.substr(open, close - open));
+    std::string line;
+    std::getline(body, line);
+    while (std::getline(body, line)) {
+      const std::size_t semicolon = line.find(';');
+      if (semicolon == std::string::npos) continue;
+      std::size_t start = line.rfind(' ', semicolon) + 1;
+      names.push_back(line.substr(start, semicolon - start));
+    }
+    return names;
+  };
+  const auto inBlock = [](const std::string& prefix) {
+    std::vector<std::string> names;
+    for (const BlockMember& member : uniformBlockLayout().members)
+      if (member.name.rfind(prefix, 0) == 0) names.push_back(member.name.substr(prefix.size()));
+    return names;
+  };
+  EXPECT_EQ(inBlock("illumMaterial."), membersOf("IllumMaterial"));
+  EXPECT_EQ(inBlock("illumLights[0]."), membersOf("IllumPointLight"));
+  EXPECT_EQ(uniformBlockLayout().lightsOffset, 224u);
+  EXPECT_EQ(uniformBlockLayout().lightStride, 32u);
+}
+
+// Each stage's outputs and the next stage's inputs come from one list, so they agree in name,
+// type and (for Vulkan) location whatever the entry files say.
+TEST(ShaderInterface, VaryingsMatchAcrossStages) {
+  for (Evaluation evaluation : {Evaluation::PerVertex, Evaluation::PerPixel}) {
+    const std::string vertex = interfaceDeclarations(evaluation, false, GlslTarget::Vulkan);
+    const std::string fragment = interfaceDeclarations(evaluation, true, GlslTarget::Vulkan);
+    for (const InterfaceVariable& variable : programInterface(evaluation)) {
+      if (variable.kind != InterfaceVariable::Kind::Varying) continue;
+      const std::size_t out = vertex.find(") out vec3 " + variable.name + ";");
+      const std::size_t in = fragment.find(") in vec3 " + variable.name + ";");
+      ASSERT_NE(out, std::string::npos) << variable.name;
+      ASSERT_NE(in, std::string::npos) << variable.name;
+      const auto locationBefore = [](const std::string& text, std::size_t at) {
+        const std::size_t start = text.rfind("location = ", at) + 11;
+        return text.substr(start, text.find(')', start) - start);
+      };
+      EXPECT_EQ(locationBefore(vertex, out), locationBefore(fragment, in)) << variable.name;
+    }
+  }
 }
 
 }  // namespace
