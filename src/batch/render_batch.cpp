@@ -284,10 +284,20 @@ int runRenderBatch(const RenderJob& job, const BatchHooks& hooks) {
     }
   }
   // A failure that ends the whole batch still leaves reports that say so.
+  std::size_t current = 0;  // the scene the batch is at
+  const auto nameOfScene = [&](std::size_t index) {
+    return plan->scenes[index].path.empty() ? std::string("(the built-in scene)")
+                                            : plan->scenes[index].path.string();
+  };
   const auto stopBatch = [&](const Error& error, const std::string& scene) {
     const int stopped = hooks.report(error);
     if (checker) {
       checker->recordError(scene, error);
+      // The scenes after it were meant to be checked too: each is an error of the reports.
+      for (std::size_t later = current + 1; later < count; ++later)
+        checker->recordError(nameOfScene(later), {error.kind, nameOfScene(later),
+                                                  "not rendered: the run stopped at " + scene +
+                                                      " (" + error.message + ")"});
       if (Status status = checker->finish(); !status) hooks.report(status.error());
     }
     return finish(stopped);
@@ -297,9 +307,10 @@ int runRenderBatch(const RenderJob& job, const BatchHooks& hooks) {
   int code = 0;
   std::size_t failedScenes = 0;
   for (std::size_t i = 0; i < count; ++i) {
+    current = i;
     const BatchScene& entry = plan->scenes[i];
     const bool builtIn = entry.path.empty();
-    const std::string sceneName = builtIn ? "(the built-in scene)" : entry.path.string();
+    const std::string sceneName = nameOfScene(i);
     if (plan->perSceneFolders)
       hooks.log("[" + std::to_string(i + 1) + "/" + std::to_string(count) + "] " + sceneName);
     auto scene = timings.time(Phase::SceneLoad, [&]() -> Expected<Scene> {

@@ -248,6 +248,18 @@ bool CompareOutcome::passed() const {
                      [](const FrameComparison& frame) { return frame.passed(); });
 }
 
+FrameComparison judgedFrame(std::string name, fs::path reference, fs::path test,
+                            const FrameFigures& figures, const CompareThresholds& thresholds) {
+  FrameComparison frame;
+  frame.name = std::move(name);
+  frame.reference = std::move(reference);
+  frame.test = std::move(test);
+  frame.figures = figures;
+  frame.failures = checkThresholds(figures, thresholds);
+  frame.thresholds = thresholds;
+  return frame;
+}
+
 Expected<FrameComparison> compareFiles(const fs::path& reference, const fs::path& test,
                                        const std::string& name, const CompareOptions& options) {
   const auto start = std::chrono::steady_clock::now();
@@ -270,14 +282,8 @@ Expected<FrameComparison> compareFiles(const fs::path& reference, const fs::path
             writeDiffImages(*options.diffDir, name, comparison, {*referenceImage, *testImage});
         !status)
       return status.error();
-  FrameComparison frame{name,
-                        reference,
-                        test,
-                        comparison.figures,
-                        checkThresholds(comparison.figures, options.thresholds),
-                        0.0,
-                        {}};
-  frame.thresholds = options.thresholds;
+  FrameComparison frame =
+      judgedFrame(name, reference, test, comparison.figures, options.thresholds);
   frame.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return frame;
 }

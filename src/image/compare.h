@@ -98,6 +98,11 @@ struct FrameComparison {
   bool passed() const { return failures.empty() && error.empty(); }
 };
 
+// A frame compared under thresholds: its figures, the thresholds and those it is over.
+FrameComparison judgedFrame(std::string name, std::filesystem::path reference,
+                            std::filesystem::path test, const FrameFigures& figures,
+                            const CompareThresholds& thresholds);
+
 struct MissingFrame {
   std::string name;
   bool inReference = false;  // true: only the reference has it; false: only the test

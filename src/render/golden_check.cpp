@@ -177,20 +177,14 @@ Status GoldenChecker::compareWithGolden(const RenderedFrame& frame, const fs::pa
                        std::to_string(frame.image.height)};
     const ImageComparison comparison =
         compareImages(*reference, frame.image, options_.pixelsPerDegree);
-    FrameComparison result{name,
-                           golden,
-                           frame.path,
-                           comparison.figures,
-                           checkThresholds(comparison.figures, thresholdsFor(sceneFolder)),
-                           0.0,
-                           {}};
+    FrameComparison result =
+        judgedFrame(name, golden, frame.path, comparison.figures, thresholdsFor(sceneFolder));
     // Only a failing frame leaves diff images, beside it.
     if (!result.passed())
       if (Status status = writeDiffImages(frame.path.parent_path(), frame.path.filename().string(),
                                           comparison, {*reference, frame.image, "golden", "new"});
           !status)
         return status;
-    result.thresholds = thresholdsFor(sceneFolder);
     if (manifest_ && !job_.check->thresholdsOnly && manifest_->scenes.count(sceneFolder.string()))
       scenesWithOwnThresholds_.insert(sceneFolder.string());
     result.seconds =
@@ -241,7 +235,8 @@ Status GoldenChecker::finish() {
       if (Status status = writeFileMakingFolder(*job_.check->junit, compareReportJunit(outcome_));
           !status)
         return status;
-    log_("checked " + std::to_string(outcome_.frames.size()) + " frame(s) against " +
+    // A scene that failed to load is a test case of the reports, not a frame.
+    log_("checked " + std::to_string(outcome_.frames.size()) + " test case(s) against " +
          job_.check->goldenDir.string() + " with thresholds " +
          describeThresholds(options_.thresholds) + ownThresholds() + ": " +
          outcomeCounts(outcome_) +

@@ -517,5 +517,31 @@ TEST(Goldens, AnotherRendererIsWarnedAboutAndStaleGoldensAreListed) {
       << softpipe.output;
 }
 
+// A run that cannot render at all (no GL) exits 3, and its JUnit file still holds every scene
+// it meant to check, each a runtime error, not an input one.
+TEST(Goldens, ARunThatCannotRenderReportsEverySceneAsARuntimeError) {
+  test::ScratchDir scenes, goldens, out;
+  copyScenes(scenes.path(), {"torus", "fine-sphere", "coarse-sphere"});
+  ASSERT_EQ(test::runIllum(render({scenes.path().string(), "--check", goldens.path().string(),
+                                   "--update", "--out", out.path().string()}))
+                .exitCode,
+            0);
+  const auto broken = test::runIllum(
+      render({scenes.path().string(), "--check", goldens.path().string(), "--out",
+              out.path().string(), "--junit", (out / "junit.xml").string()}),
+      // As in HostileEnvironment: Mesa's unloaded driver leaks where LeakSanitizer cannot tell.
+      "env LIBGL_ALWAYS_SOFTWARE=0 GALLIUM_DRIVER=nosuch "
+      "ASAN_OPTIONS=\"$ASAN_OPTIONS:detect_leaks=0\"");
+  EXPECT_EQ(broken.exitCode, 3) << broken.output;
+  const std::string xml = test::fileBytes(out / "junit.xml");
+  std::size_t runtimeErrors = 0;
+  for (auto at = xml.find("<error type=\"runtime\""); at != std::string::npos;
+       at = xml.find("<error type=\"runtime\"", at + 1))
+    ++runtimeErrors;
+  EXPECT_EQ(runtimeErrors, 3u) << xml;
+  EXPECT_EQ(xml.find("type=\"input\""), std::string::npos) << xml;
+  EXPECT_NE(broken.output.find("checked 3 test case(s)"), std::string::npos) << broken.output;
+}
+
 }  // namespace
 }  // namespace illum

@@ -262,7 +262,7 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(std::pair{"glsl330", "programs"}, std::pair{"es300", "programs"},
                       std::pair{"three", "programs"}, std::pair{"vulkan", "programs"},
                       std::pair{"es300", "library"}),
-    [](const auto& info) { return info.param.first + "_" + info.param.second; });
+    [](const auto& test) { return test.param.first + "_" + test.param.second; });
 
 // Engines that split a GLSL 1.00-style source at ';' (Babylon.js's preprocessor does, even
 // inside a comment) see every exported file whole: no comment holds one.
@@ -364,11 +364,12 @@ TEST(ExportShaders, EachHeaderNamesWhatItsFileDeclares) {
       }
       for (const char* mentioned : {"illumMaterial", "illumAmbientIntensity", "illumLights",
                                     "illumClipFromLocal", "IllumUniforms"})
-        if (set.find(mentioned) != std::string::npos)
+        if (set.find(mentioned) != std::string::npos) {
           EXPECT_TRUE(declared.count(mentioned) > 0 ||
                       (block && std::regex_search(code, std::regex(std::string("\\b") + mentioned +
                                                                    "\\s*[;\\[]"))))
               << name << "'s header names " << mentioned << ", which the file does not declare";
+        }
       EXPECT_EQ(set.find("byte offsets below") != std::string::npos,
                 text.find("Byte offsets") != std::string::npos)
           << name << ": the header and the file disagree about byte offsets";

@@ -76,8 +76,9 @@ TEST(Compare, AThresholdIsMetAtItsValueAndMissedAbove) {
 CompareOutcome sampleOutcome() {
   CompareOutcome outcome;
   outcome.folders = true;
-  FrameComparison good{"a.png", "ref/a.png", "test/a.png", {}, {}, 0.5, {}};
-  FrameComparison bad{"b&<\"x\">.png", "ref/b.png", "test/b.png", {}, {{"max", 12, 4}}, 0.25, {}};
+  FrameComparison good{"a.png", "ref/a.png", "test/a.png", {}, {}, 0.5, {}, false, {}};
+  FrameComparison bad{"b&<\"x\">.png", "ref/b.png", "test/b.png", {}, {{"max", 12, 4}}, 0.25, {},
+                      false,           {}};
   bad.figures.max = 12;
   outcome.frames = {good, bad};
   outcome.missing = {{"c.png", true}};
