@@ -477,6 +477,17 @@ TEST(Goldens, TheManifestSaysWhatMadeThemAndCarriesTheirThresholds) {
                                "to 255"),
             std::string::npos)
       << broken.output;
+  std::ofstream(goldens / "illum-goldens.json") << "{\"thresholds\": {\"max\": 2,}";
+  const auto notJson = test::runIllum(
+      render({scenes.path().string(), "--check", goldens.path().string(), "--out",
+              out.path().string(), "--junit", (out / "new" / "junit.xml").string()}));
+  EXPECT_EQ(notJson.exitCode, 2) << notJson.output;
+  EXPECT_NE(notJson.output.find("illum-goldens.json: is not valid JSON (at byte 26)"),
+            std::string::npos)
+      << notJson.output;
+  EXPECT_NE(test::fileBytes(out / "new" / "junit.xml").find("illum-goldens.json"),
+            std::string::npos)
+      << "a broken manifest still writes the JUnit file, with it as the error";
 }
 
 TEST(Goldens, AnotherRendererIsWarnedAboutAndStaleGoldensAreListed) {
