@@ -389,7 +389,8 @@ std::vector<OptionRow> compareRows() {
 std::vector<OptionRow> exportRows() {
   return {
       {"--target", "T",
-       "`glsl330`, `es300` (WebGL2), `three` (three.js ShaderMaterial) or `vulkan` (GLSL 450 "
+       "`glsl330`, `es300` (WebGL2, Babylon.js), `three` (three.js ShaderMaterial or "
+       "RawShaderMaterial) or `vulkan` (GLSL 450 "
        "and SPIR-V)",
        "glsl330",
        [](CommandLine& line, const std::string& text) {

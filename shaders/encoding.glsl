@@ -5,7 +5,8 @@
 // that expects sRGB-encoded values (a canvas, an UNORM swapchain). A target with hardware
 // encoding (GL_FRAMEBUFFER_SRGB, an *_SRGB format) wants linear. An engine with an output
 // encoding of its own names its vec4 -> vec4 function in ILLUM_OUTPUT_FUNCTION (three.js's
-// linearToOutputTexel, which the three target sets for a ShaderMaterial) and it is used instead.
+// linearToOutputTexel, which the three target sets for a ShaderMaterial) and it is used instead:
+// the function must be declared before this file.
 
 #ifndef ILLUM_OUTPUT_SRGB
 #define ILLUM_OUTPUT_SRGB 0

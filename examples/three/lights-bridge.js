@@ -14,11 +14,14 @@
 
 const vertexShader = /* glsl */ `
 out vec3 illumPositionView;  // view space
-out vec3 illumNormalView;    // view space, any length
+out vec3 illumNormalView;    // view space, unit length at the vertices, as illum's programs
 void main() {
   vec4 positionView = modelViewMatrix * vec4(position, 1.0);
   illumPositionView = positionView.xyz;
-  illumNormalView = normalMatrix * normal;
+  // Unit length at each vertex, so a scaled mesh interpolates as illum's programs do; a zero
+  // normal stays zero, and illumShadingNormal() makes it face the eye.
+  vec3 normalView = normalMatrix * normal;
+  illumNormalView = dot(normalView, normalView) > 0.0 ? normalize(normalView) : normalView;
   gl_Position = projectionMatrix * positionView;
 }
 `;

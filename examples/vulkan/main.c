@@ -27,7 +27,7 @@
 
 // The uniform block IllumUniforms (set 0, binding 0) of the exported sources, std140, as the
 // C struct illum writes beside them (illum_uniforms.h), for up to SCENE_MAX_LIGHTS lights.
-#define ILLUM_LIGHTS SCENE_MAX_LIGHTS
+#define ILLUM_LIGHT_COUNT SCENE_MAX_LIGHTS
 #include "illum_uniforms.h"
 
 static VkDevice device;

@@ -5,6 +5,8 @@
 #include "render/export_spirv.h"
 #include "render/shader_interface.h"
 
+#include <algorithm>
+#include <cctype>
 #include <sstream>
 #include <vector>
 
@@ -78,8 +80,28 @@ std::vector<std::string> inputsToSet(GlslTarget target, Evaluation evaluation, b
   return items;
 }
 
+// The switches a file holds: every ILLUM_ name it guards with #ifndef or !defined().
+std::vector<std::string> guardedSwitches(const std::string& source) {
+  std::vector<std::string> names;
+  const auto add = [&](std::size_t at) {
+    std::size_t end = at;
+    while (end < source.size() &&
+           (std::isalnum(static_cast<unsigned char>(source[end])) || source[end] == '_'))
+      ++end;
+    const std::string name = source.substr(at, end - at);
+    if (name.rfind("ILLUM_", 0) == 0 && std::find(names.begin(), names.end(), name) == names.end())
+      names.push_back(name);
+  };
+  for (const std::string marker : {"#ifndef ", "!defined("})
+    for (std::size_t at = source.find(marker); at != std::string::npos;
+         at = source.find(marker, at + 1))
+      add(at + marker.size());
+  return names;
+}
+
 std::string banner(const ExportJob& job, const std::string& what,
-                   const std::vector<std::string>& set) {
+                   const std::vector<std::string>& set, const std::vector<std::string>& switches,
+                   bool fragment) {
   std::ostringstream out;
   out << "// " << what << "\n"
       << "// For "
@@ -91,22 +113,32 @@ std::string banner(const ExportJob& job, const std::string& what,
       << " --lights " << job.lightCount << ").\n";
   for (std::size_t i = 0; i < set.size(); ++i)
     out << (i ? "//      " : "// Set: ") << set[i] << "\n";
-  out << "// "
-      << (job.part == ExportPart::Library
-              ? "Results: linear RGB, unclamped. illumLinearToSrgb() encodes for an sRGB target."
-          : job.target == GlslTarget::Three
-              ? "Output: in a ShaderMaterial, three's linearToOutputTexel() (it follows\n"
-                "// outputColorSpace, render targets and EffectComposer). In a RawShaderMaterial, "
-                "sRGB\n// (ILLUM_OUTPUT_SRGB 1: define it 0 for a linear target)."
-              : "Output: linear RGB (ILLUM_OUTPUT_SRGB 0), clamped by the framebuffer.")
-      << "\n// Defines (each overridable: a #define before this file, or an engine's defines):\n"
-      << (job.part == ExportPart::Library
-              ? "//   ILLUM_LIGHT_COUNT, ILLUM_LIGHT_ARRAY_SIZE, ILLUM_OUTPUT_SRGB, "
-                "ILLUM_OUTPUT_FUNCTION."
-              : "//   ILLUM_LIGHT_COUNT, ILLUM_LIGHT_ARRAY_SIZE, ILLUM_LOBE, ILLUM_UNIT_NORMAL,\n"
-                "//   ILLUM_DOUBLE_SIDED, ILLUM_OUTPUT_SRGB, ILLUM_OUTPUT_FUNCTION.")
-      << "\n// illum's docs/model.md (section 5) says what each means."
-      << "\n// Read illum's README.md, \"Use the shaders in your app\" ("
+  if (job.part == ExportPart::Library)
+    out << "// Results: linear RGB, unclamped. illumLinearToSrgb() encodes for an sRGB target.\n";
+  else if (fragment && job.target == GlslTarget::Three)
+    out << "// Output: in a ShaderMaterial, three's linearToOutputTexel() (it follows\n"
+           "// outputColorSpace, render targets and EffectComposer) as long as ILLUM_OUTPUT_SRGB\n"
+           "// is not defined. In a RawShaderMaterial, sRGB (ILLUM_OUTPUT_SRGB 1: define it 0\n"
+           "// for a linear target).\n";
+  else if (fragment)
+    out << "// Output: linear RGB (ILLUM_OUTPUT_SRGB 0), clamped by the framebuffer.\n";
+  out << "// Defines, each overridable by defining it first ("
+      << (job.target == GlslTarget::Three || job.part == ExportPart::Library
+              ? "a #define before this file"
+              : "after the #version line")
+      << ", or an\n// engine's defines):";
+  std::size_t column = 21;  // after "// engine's defines):"
+  for (std::size_t i = 0; i < switches.size(); ++i) {
+    const std::string item = " " + switches[i] + (i + 1 < switches.size() ? "," : ".");
+    if (column + item.size() > 96) {
+      out << "\n//  ";
+      column = 4;
+    }
+    out << item;
+    column += item.size();
+  }
+  out << "\n// illum's docs/model.md (section 5) says what each means.\n"
+      << "// Read illum's README.md, \"Use the shaders in your app\" ("
       << (job.part == ExportPart::Library ? "#use-the-shaders-in-your-app"
                                           : readmeSection(job.target))
       << ").\n";
@@ -143,15 +175,17 @@ Expected<std::string> exportedSource(const std::vector<ShaderFile>& files, const
     const ShaderFile* encoding = find(files, "encoding.glsl");
     if (!library) return Error{ErrorKind::FileNotFound, "lighting.glsl", "shader file missing"};
     if (!encoding) return Error{ErrorKind::FileNotFound, "encoding.glsl", "shader file missing"};
-    const std::string count = std::to_string(job.lightCount);
+    const std::string body = "#ifndef ILLUM_LIGHT_COUNT\n#define ILLUM_LIGHT_COUNT " +
+                             std::to_string(job.lightCount) +
+                             "  // define your own before this file to change it\n#endif\n\n" +
+                             library->text + "\n" + encoding->text;
     return banner(job,
                   "illum's lighting library: the Phong and Blinn-Phong model as functions, for "
                   "your own main().",
                   {"nothing: it declares no uniforms, inputs or outputs",
-                   "call illumIlluminate() with your values"}) +
-           "#ifndef ILLUM_LIGHT_COUNT\n#define ILLUM_LIGHT_COUNT " + count +
-           "  // define your own before this file to change it\n#endif\n\n" + library->text + "\n" +
-           encoding->text;
+                   "call illumIlluminate() with your values"},
+                  guardedSwitches(body), false) +
+           body;
   }
   auto source = assembleProgram(files, {model, job.lightCount, false}, job.target, false);
   if (!source) return source.error();
@@ -160,7 +194,8 @@ Expected<std::string> exportedSource(const std::vector<ShaderFile>& files, const
                            std::string(info.label) + "), " + (fragment ? "fragment" : "vertex") +
                            " stage.";
   const auto set = inputsToSet(job.target, info.evaluation, fragment, job.lightCount);
-  return withBanner(fragment ? source->fragment : source->vertex, banner(job, what, set));
+  const std::string& text = fragment ? source->fragment : source->vertex;
+  return withBanner(text, banner(job, what, set, guardedSwitches(text), fragment));
 }
 
 Status exportShaders(const ExportJob& job, const std::vector<ShaderFile>& files) {

@@ -295,20 +295,25 @@ std::string uniformBlockHeader() {
   out << "/* illum's uniform block IllumUniforms (the Vulkan target's GLSL 450, std140, set 0,\n"
          " * binding 0) as a C struct of the same layout. Made by illum "
       << ILLUM_VERSION
-      << ". Define ILLUM_LIGHTS, the --lights\n"
-         " * the shaders were exported with, before including it. */\n"
+      << ". C11 or C++11.\n"
+         " * Define ILLUM_LIGHT_COUNT, as the shaders have it (export-shaders --lights), before\n"
+         " * including it. A matN is N columns of 16 bytes: the floats of column c start at 4 c. "
+         "*/\n"
          "#ifndef ILLUM_UNIFORMS_H\n#define ILLUM_UNIFORMS_H\n\n#include <stddef.h>\n"
-         "#include <stdint.h>\n\n#ifndef ILLUM_LIGHTS\n"
-         "#error \"define ILLUM_LIGHTS (export-shaders --lights) before illum_uniforms.h\"\n"
-         "#endif\n\n";
+         "#include <stdint.h>\n\n#ifndef ILLUM_LIGHT_COUNT\n"
+         "#error \"define ILLUM_LIGHT_COUNT (export-shaders --lights) before illum_uniforms.h\"\n"
+         "#endif\n/* GLSL has no empty arrays: with no lights the block still holds one. */\n"
+         "#define ILLUM_LIGHT_ARRAY_SIZE (ILLUM_LIGHT_COUNT > 0 ? ILLUM_LIGHT_COUNT : 1)\n"
+         "#ifdef __cplusplus\n#define ILLUM_STATIC_ASSERT static_assert\n#else\n"
+         "#define ILLUM_STATIC_ASSERT _Static_assert\n#endif\n\n";
   for (const auto& [name, members] : structs())
     out << "typedef struct {\n"
         << cMembers(members, "  ", sizeAndAlignment(name).first) << "} " << name << "Std140;\n\n";
   std::vector<std::pair<std::string, std::string>> block;
   for (const InterfaceVariable& variable : programInterface(Evaluation::PerVertex))
     if (variable.kind == Kind::Uniform)
-      block.push_back(
-          {variable.type, cName(variable.name) + (variable.lightArray ? "[ILLUM_LIGHTS]" : "")});
+      block.push_back({variable.type, cName(variable.name) +
+                                          (variable.lightArray ? "[ILLUM_LIGHT_ARRAY_SIZE]" : "")});
   out << "typedef struct {\n" << cMembers(block, "  ") << "} IllumUniforms;\n\n";
   const BlockLayout& layout = uniformBlockLayout();
   for (const BlockMember& member : layout.members) {
@@ -325,9 +330,9 @@ std::string uniformBlockHeader() {
   }
   out << "#define ILLUM_LIGHT_STRIDE " << layout.lightStride << "\n"
       << "#define ILLUM_UNIFORMS_SIZE (" << layout.lightsOffset << " + " << layout.lightStride
-      << " * ILLUM_LIGHTS)\n\n"
-      << "_Static_assert(sizeof(IllumUniforms) == ILLUM_UNIFORMS_SIZE, \"std140 layout\");\n"
-      << "_Static_assert(offsetof(IllumUniforms, lights) == " << layout.lightsOffset
+      << " * ILLUM_LIGHT_ARRAY_SIZE)\n\n"
+      << "ILLUM_STATIC_ASSERT(sizeof(IllumUniforms) == ILLUM_UNIFORMS_SIZE, \"std140 layout\");\n"
+      << "ILLUM_STATIC_ASSERT(offsetof(IllumUniforms, lights) == " << layout.lightsOffset
       << ", \"std140 layout\");\n\n#endif\n";
   return out.str();
 }

@@ -49,7 +49,8 @@ std::string guardedDefine(const std::string& name, const std::string& value,
   return "#ifndef " + name + "\n#define " + name + " " + value + "  // " + meaning + "\n#endif\n";
 }
 
-std::string variantConstants(const ProgramVariant& variant) {
+// The switches one stage reads, and only those: a file lists what changes it.
+std::string variantConstants(const ProgramVariant& variant, bool fragment) {
   std::string out;
   if (variant.uniformLightLoop)
     out +=
@@ -60,13 +61,18 @@ std::string variantConstants(const ProgramVariant& variant) {
     out += guardedDefine("ILLUM_LIGHT_COUNT", std::to_string(variant.lightCount),
                          "point lights, compiled in: the size of illumLights");
   const ProgramInfo& info = programInfo(variant.model);
-  return out +
-         guardedDefine("ILLUM_LOBE", std::to_string(int(info.lobe)),
-                       "the specular lobe: ILLUM_LOBE_PHONG 0, ILLUM_LOBE_BLINN 1") +
-         guardedDefine("ILLUM_UNIT_NORMAL", info.unitNormal ? "true" : "false",
-                       "renormalize the interpolated normal") +
-         guardedDefine("ILLUM_DOUBLE_SIDED", variant.doubleSided ? "true" : "false",
-                       "back faces lit with -N");
+  const bool lit = (info.evaluation == Evaluation::PerVertex) != fragment;
+  if (lit)
+    out += guardedDefine("ILLUM_LOBE", std::to_string(int(info.lobe)),
+                         "the specular lobe: ILLUM_LOBE_PHONG 0, ILLUM_LOBE_BLINN 1");
+  if (lit && info.evaluation == Evaluation::PerPixel)
+    out += guardedDefine("ILLUM_UNIT_NORMAL", info.unitNormal ? "true" : "false",
+                         "renormalize the interpolated normal");
+  // Gouraud lights both sides at the vertices and picks one per fragment: set it alike in both.
+  if (lit || info.evaluation == Evaluation::PerVertex)
+    out += guardedDefine("ILLUM_DOUBLE_SIDED", variant.doubleSided ? "true" : "false",
+                         "back faces lit with -N");
+  return out;
 }
 
 // The output encoding. Linear everywhere but three.js. There, a ShaderMaterial's fragment stage
@@ -83,10 +89,6 @@ std::string outputEncoding(GlslTarget target) {
          "#endif\n" +
          guardedDefine("ILLUM_OUTPUT_SRGB", "1",
                        "RawShaderMaterial: sRGB for a canvas, 0 for a linear target");
-}
-
-bool startsWith(std::string_view text, std::string_view prefix) {
-  return text.substr(0, prefix.size()) == prefix;
 }
 
 }  // namespace
@@ -136,17 +138,19 @@ Expected<ProgramSource> assembleProgram(const std::vector<ShaderFile>& files,
                             {fragment, stem + ".frag"}})
     if (file == nullptr) return Error{ErrorKind::FileNotFound, name, "shader file missing"};
 
-  const std::string prefix = header(target) + variantConstants(variant) + outputEncoding(target);
   // Part 1 is lighting.glsl, part 3 encoding.glsl and part 2 the entry file;
   // describeCompileLog maps them back.
   const auto part = [lineDirectives](int index, const std::string& text) {
     return (lineDirectives ? partLineDirective(index) : std::string("\n")) + text;
   };
-  const std::string common = prefix + part(1, library->text) + part(3, encoding->text);
   const Evaluation evaluation = programInfo(variant.model).evaluation;
-  return ProgramSource{
-      common + interfaceDeclarations(evaluation, false, target) + part(2, vertex->text),
-      common + interfaceDeclarations(evaluation, true, target) + part(2, fragment->text)};
+  const auto stage = [&](bool isFragment, const ShaderFile& entry) {
+    return header(target) + variantConstants(variant, isFragment) +
+           (isFragment ? outputEncoding(target) : std::string()) + part(1, library->text) +
+           part(3, encoding->text) + interfaceDeclarations(evaluation, isFragment, target) +
+           part(2, entry.text);
+  };
+  return ProgramSource{stage(false, *vertex), stage(true, *fragment)};
 }
 
 Expected<ProgramSource> assembleUtilityProgram(const std::vector<ShaderFile>& files,

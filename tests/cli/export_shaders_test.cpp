@@ -71,10 +71,17 @@ TEST_P(ExportShaders, EveryFileValidatesWithGlslang) {
       const std::filesystem::path path = entry.path();
       ++files;
       if (path.filename() == "illum_uniforms.h") {  // the block's C struct, for a C host
-        const auto check =
-            test::runCommand("cc -fsyntax-only -std=c11 -DILLUM_LIGHTS=" + std::string(lights) +
-                             " -x c '" + path.string() + "'");
-        EXPECT_EQ(check.exitCode, 0) << path << ":\n" << check.output;
+        // C and C++ hosts alike, 0 lights included (GLSL's block still holds one then).
+        for (const char* language : {"c -std=c11", "c++ -std=c++17"})
+          for (const std::string& count : {std::string(lights), std::string("0")}) {
+            const auto check = test::runCommand(
+                std::string(language[1] == ' ' ? "cc" : "c++") +
+                " -fsyntax-only -Wall -Wextra -pedantic -Werror -DILLUM_LIGHT_COUNT=" + count +
+                " -x " + language + " '" + path.string() + "'");
+            EXPECT_EQ(check.exitCode, 0)
+                << path << " as " << language << ", " << count << " lights:\n"
+                << check.output;
+          }
         continue;
       }
       if (path.extension() == ".spv") {
@@ -234,7 +241,7 @@ TEST_P(Defines, EveryDefineIsGuardedListedAndOverridable) {
       EXPECT_TRUE(isGuarded) << path.filename() << ": '" << line << "' is not guarded";
       if (name.rfind("ILLUM_", 0) == 0) guarded.insert(name);
     }
-    const std::size_t banner = text.find("// Defines (each overridable");
+    const std::size_t banner = text.find("// Defines, each overridable");
     ASSERT_NE(banner, std::string::npos) << path.filename();
     std::string listed = text.substr(banner, text.find(".\n", banner) - banner);
     listed = std::regex_replace(listed, std::regex("\n// "), " ");

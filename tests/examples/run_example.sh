@@ -5,7 +5,8 @@
 # HOST is gl33, vulkan, webgl2, three (RawShaderMaterial), three-shader (ShaderMaterial),
 # three-linear (ShaderMaterial, outputColorSpace linear) or three-composer (ShaderMaterial
 # through EffectComposer, RenderPass and OutputPass), three-lights (the library lit by three's
-# own lights, examples/three/lights-bridge.js) or babylon (Babylon.js ShaderMaterial).
+# own lights, examples/three/lights-bridge.js; three-lights-linear: under a linear output) or
+# babylon (Babylon.js ShaderMaterial).
 # It writes the scene (examples/common/write_scene), renders it with the CPU reference
 # (reference_frame: float64, independent of the exported GLSL, so a bug in the lighting
 # library shows), exports the host's shaders with `illum export-shaders`, runs the host, and
@@ -25,12 +26,12 @@ case $host in
   webgl2) target=es300 ;;
   babylon) target=es300 srgb=(--srgb) ;;  # the page asks for sRGB through Babylon's defines
   three | three-shader | three-composer | three-lights) target=three srgb=(--srgb) ;;  # sRGB
-  three-linear) target=three ;;  # outputColorSpace linear: three writes the linear values
+  three-linear | three-lights-linear) target=three ;;  # outputColorSpace linear: as they are
   *) echo "run_example.sh: unknown host $host" >&2; exit 2 ;;
 esac
 "$ILLUM_REFERENCE_FRAME" "$work/scene.gltf" "$program" 320x240 "$work/reference.png" "${srgb[@]}"
 part=programs
-[[ $host != three-lights ]] || part=library
+[[ $host != three-lights* ]] || part=library
 "$ILLUM_EXECUTABLE" export-shaders --target "$target" --part "$part" --lights "$lights" \
   --out "$work/shaders" >/dev/null
 
@@ -52,9 +53,9 @@ case $host in
     [[ $host == webgl2 ]] || page=three
     [[ $host != babylon ]] || page=babylon
     [[ $host == three || $host == webgl2 || $host == babylon ]] || material=shader
-    [[ $host != three-linear ]] || output=linear
+    [[ $host != three-linear && $host != three-lights-linear ]] || output=linear
     [[ $host != three-composer ]] || output=composer
-    [[ $host != three-lights ]] || material=lights
+    [[ $host != three-lights* ]] || material=lights
     mkdir -p "$www/examples/$page"
     cp "$ILLUM_SOURCE_DIR/examples/$page/"*.html "$www/examples/$page/"
     [[ $page != three ]] || cp "$ILLUM_SOURCE_DIR/examples/three/lights-bridge.js" "$www/examples/three/"
