@@ -57,10 +57,12 @@ add_executable(gl_tests
   gl/long_run_test.cpp
   gl/glsl_twins_test.cpp
   stability/stability_test.cpp
+  stability/accepted_extremes_test.cpp
   support/gl_support.cpp
   support/glsl_signatures.cpp
   support/test_scenes.cpp)
-target_link_libraries(gl_tests PRIVATE illum_reference illum_test_support illum_warnings)
+target_link_libraries(gl_tests PRIVATE illum_reference illum_test_support
+                      nlohmann_json::nlohmann_json illum_warnings)
 # One process for the whole tier: a context is made once, not once per test.
 add_test(NAME gl_tests COMMAND gl_tests)
 
