@@ -155,5 +155,19 @@ TEST(Lighting, AMediumpLobeLosesItsPeak) {
   EXPECT_GT(powGuarded(1.0 - std::ldexp(1.0, -24), 256.0), 0.99998);
 }
 
+// The README's words on Blinn's factor: (n+8)/(8 pi) is an approximation of the exact
+// normalization of (N.H)^n N.L (Giesen's), 7.5% high at n = 8 and 4.6% at n = 32, closer as n
+// grows; and it makes the 4n rule exact: f_B(4n) = f_P(n).
+TEST(Lighting, BlinnsFactorIsTheUsualApproximation) {
+  const auto exact = [](double n) {
+    return (n + 2.0) * (n + 4.0) / (8.0 * kPi * (std::pow(2.0, -n / 2.0) + n));
+  };
+  EXPECT_NEAR(blinnNormalization(8.0) / exact(8.0), 1.075, 0.0005);
+  EXPECT_NEAR(blinnNormalization(32.0) / exact(32.0), 1.046, 0.0005);
+  EXPECT_LT(blinnNormalization(512.0) / exact(512.0), blinnNormalization(32.0) / exact(32.0));
+  for (double n : {1.0, 8.0, 64.0, 512.0})
+    EXPECT_NEAR(blinnNormalization(4.0 * n), phongNormalization(n), 1e-12) << n;
+}
+
 }  // namespace
 }  // namespace illum::lighting
