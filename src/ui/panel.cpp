@@ -96,11 +96,20 @@ void materialControls(ViewerSettings& settings, Scene& scene) {
 
   const double sum = c.kDiffuse + c.kSpecular;
   const bool within = sum <= 1.0 && c.kAmbient <= 1.0;
-  if (within)
+  if (within) {
     text("k_d + k_s = %.2f <= 1, k_a <= 1", sum);
-  else
-    ImGui::TextColored({1.0f, 0.45f, 0.3f, 1.0f}, "k_d + k_s = %.2f: more out than in", sum),
-        noteItem("k_d + k_s = 0.00: more out than in");
+  } else {
+    // Name what is over: k_a alone above 1 is as much "more out than in" as the sum.
+    char over[96];
+    if (sum > 1.0 && c.kAmbient > 1.0)
+      std::snprintf(over, sizeof over, "k_d + k_s = %.2f, k_a = %.2f > 1", sum, c.kAmbient);
+    else if (sum > 1.0)
+      std::snprintf(over, sizeof over, "k_d + k_s = %.2f: more out than in", sum);
+    else
+      std::snprintf(over, sizeof over, "k_a = %.2f: more out than in", c.kAmbient);
+    ImGui::TextColored({1.0f, 0.45f, 0.3f, 1.0f}, "%s", over);
+    noteItem(over);
+  }
   checkbox("keep within k_d + k_s <= 1", settings.keepConstraint);
   checkbox("match Phong: Blinn uses 4n (M)", settings.matchPhong);
 }

@@ -7,6 +7,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdlib>
+#include <map>
 #include <optional>
 #include <sstream>
 
@@ -24,7 +25,8 @@ const VerbRow kVerbs[] = {
      "key NAME        a key of the table below, e.g. key 2, key s, key ctrl+r"},
     {"wait", Action::Verb::Wait, "wait N          let N frames pass"},
     {"set", Action::Verb::Set,
-     "set NAME VALUE  NAME: k_ambient k_diffuse k_specular shininess ambient"},
+     "set NAME VALUE  NAME: k_ambient k_diffuse k_specular shininess ambient, or as the "
+     "panel names them: k_a k_d k_s n"},
     {"add-light", Action::Verb::AddLight, "add-light       add a point light"},
     {"panel", Action::Verb::Panel,
      "panel on|bar|off  dock the panel, collapse it to a bar, hide it"},
@@ -122,9 +124,14 @@ std::optional<std::string> parseOne(const std::vector<std::string>& words, Actio
     case Action::Verb::Set: {
       if (auto bad = expect(2, 2)) return bad;
       action.name = lowered(first);
+      // The panel's short names, so a lecturer can script what the slider says.
+      static const std::map<std::string, std::string> kPanelNames = {
+          {"k_a", "k_ambient"}, {"k_d", "k_diffuse"}, {"k_s", "k_specular"}, {"n", "shininess"}};
+      if (const auto alias = kPanelNames.find(action.name); alias != kPanelNames.end())
+        action.name = alias->second;
       const auto& names = settableNames();
       if (std::find(names.begin(), names.end(), action.name) == names.end())
-        return "cannot set '" + first + "' (expected " + joined(names) + ")";
+        return "cannot set '" + first + "' (expected " + joined(names) + ", or k_a k_d k_s n)";
       const auto value = finiteNumber(words[2]);
       if (!value) return "expected a number, got '" + words[2] + "'";
       // The scene's own numbers obey the loader's rule, so what the viewer saves loads again.

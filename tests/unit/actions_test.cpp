@@ -38,6 +38,21 @@ TEST(Actions, AWholeScriptParsesIntoItsActions) {
   EXPECT_EQ((*parsed)[15].position, 16);
 }
 
+// The panel labels the sliders k_a, k_d, k_s and n: a script may use those names too.
+TEST(Actions, SetTakesThePanelsNames) {
+  for (const auto& [panel, name] :
+       {std::pair{"n", "shininess"}, std::pair{"k_a", "k_ambient"}, std::pair{"K_D", "k_diffuse"},
+        std::pair{"k_s", "k_specular"}}) {
+    auto actions = parseActions(std::string("set ") + panel + " 8");
+    ASSERT_TRUE(actions) << panel << ": " << actions.error().line();
+    EXPECT_EQ(actions->front().name, name) << panel;
+    EXPECT_EQ(actions->front().value, 8.0) << panel;
+  }
+  auto bad = parseActions("set m 8");
+  ASSERT_FALSE(bad);
+  EXPECT_NE(bad.error().message.find("or k_a k_d k_s n"), std::string::npos) << bad.error().line();
+}
+
 TEST(Actions, KeyNamesAreCaseInsensitiveAndCtrlRExists) {
   for (const char* name : {"s", "S", "f12", "F12", "ctrl+r", "Ctrl+R", "CTRL+r"}) {
     auto parsed = parseActions(std::string("key ") + name);

@@ -88,6 +88,8 @@ TEST_P(PanelFit, TheMainTabFitsWithoutScrollingInEveryView) {
   scene_.materials.back().constants.kDiffuse = 0.9;
   settings_.matchPhong = true;
   expectAllFit(draw(), true, "k_d + k_s > 1");
+  scene_.materials.back().constants.kAmbient = 1.5;  // both over: the longest warning
+  expectAllFit(draw(), true, "k_d + k_s > 1 and k_a > 1");
 }
 
 TEST_P(PanelFit, NoLabelIsClippedInAnyTabOrTheBar) {
