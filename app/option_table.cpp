@@ -11,19 +11,23 @@
 namespace illum {
 namespace {
 
-Error badOption(const std::string& option, const std::string& message) {
-  return Error{ErrorKind::BadOption, option, message};
-}
-
-Expected<int> wholeNumber(const std::string& option, const std::string& text, int min, int max) {
+// All of text as a whole number in [min, max], or nothing.
+std::optional<int> wholeIn(const std::string& text, int min, int max) {
   int value = 0;
   const char* end = text.data() + text.size();
   const auto [at, error] = std::from_chars(text.data(), end, value);
   if (text.empty() || error != std::errc() || at != end || value < min || value > max)
-    return badOption(option, "expected a whole number from " + std::to_string(min) + " to " +
-                                 std::to_string(max) + ", got '" + text + "'");
+    return std::nullopt;
   return value;
 }
+
+Expected<int> wholeNumber(const std::string& option, const std::string& text, int min, int max) {
+  if (const auto value = wholeIn(text, min, max)) return *value;
+  return badOption(option, "expected a whole number from " + std::to_string(min) + " to " +
+                               std::to_string(max) + ", got '" + text + "'");
+}
+
+constexpr int kMaxShards = 100000;
 
 // A finite number in [min, max].
 Expected<double> number(const std::string& option, const std::string& text, double min, double max,
@@ -530,22 +534,29 @@ std::string invocation(const OptionRow& row) {
 
 }  // namespace
 
+Error badOption(const std::string& option, const std::string& message) {
+  return Error{ErrorKind::BadOption, option, message};
+}
+
 Expected<std::pair<int, int>> parseSize(const std::string& text) {
-  const auto side = [](const std::string& digits) -> std::optional<int> {
-    int value = 0;
-    const char* end = digits.data() + digits.size();
-    const auto [at, error] = std::from_chars(digits.data(), end, value);
-    if (digits.empty() || error != std::errc() || at != end || value < 1 || value > kMaxFrameSide)
-      return std::nullopt;
-    return value;
-  };
   if (const auto x = text.find('x'); x != std::string::npos) {
-    const auto width = side(text.substr(0, x));
-    const auto height = side(text.substr(x + 1));
+    const auto width = wholeIn(text.substr(0, x), 1, kMaxFrameSide);
+    const auto height = wholeIn(text.substr(x + 1), 1, kMaxFrameSide);
     if (width && height) return std::pair{*width, *height};
   }
   return badOption("--size", "expected WxH with each side from 1 to " +
                                  std::to_string(kMaxFrameSide) + ", got '" + text + "'");
+}
+
+Expected<Shard> parseShard(const std::string& text) {
+  if (const auto slash = text.find('/'); slash != std::string::npos) {
+    const auto count = wholeIn(text.substr(slash + 1), 1, kMaxShards);
+    const auto index = count ? wholeIn(text.substr(0, slash), 1, *count) : std::nullopt;
+    if (index) return Shard{*index, *count};
+  }
+  return badOption("--shard", "expected I/N with 1 <= I <= N <= " + std::to_string(kMaxShards) +
+                                  " (I counts from 1, as a CI matrix lists it), got '" + text +
+                                  "'");
 }
 
 const std::vector<CommandRow>& commandTable() {

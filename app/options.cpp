@@ -9,10 +9,6 @@
 namespace illum {
 namespace {
 
-Error badOption(const std::string& option, const std::string& message) {
-  return Error{ErrorKind::BadOption, option, message};
-}
-
 // Walks the arguments, splitting "--name=value" and fetching separate values.
 class ArgumentCursor {
  public:

@@ -50,8 +50,14 @@ struct CommandLine {
 // Never prints or exits; a bad argument comes back as a BadOption Error naming it.
 Expected<CommandLine> parseCommandLine(const std::vector<std::string>& arguments);
 
+// The error of a bad command-line value: exit 2, one line naming the option.
+Error badOption(const std::string& option, const std::string& message);
+
 // "WxH" with both sides in 1..kMaxFrameSide.
 Expected<std::pair<int, int>> parseSize(const std::string& text);
+
+// "I/N" with 1 <= I <= N: the 1-based index a CI matrix lists (GitHub's strategy.matrix).
+Expected<Shard> parseShard(const std::string& text);
 
 // `illum --help`: the commands, the programs and the exit codes.
 std::string usageText();

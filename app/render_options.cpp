@@ -1,44 +1,11 @@
 // SPDX-License-Identifier: MIT
 #include "render_options.h"
 
+#include "options.h"
+
 #include "image/exr.h"
 
-#include <charconv>
-#include <cmath>
-#include <cstdlib>
-
 namespace illum {
-namespace {
-
-constexpr int kMaxShards = 100000;
-
-Error badOption(const std::string& option, const std::string& message) {
-  return Error{ErrorKind::BadOption, option, message};
-}
-
-std::optional<int> parseWhole(const std::string& text) {
-  int value = 0;
-  const char* end = text.data() + text.size();
-  const auto [at, error] = std::from_chars(text.data(), end, value);
-  if (text.empty() || error != std::errc() || at != end) return std::nullopt;
-  return value;
-}
-
-}  // namespace
-
-Expected<Shard> parseShard(const std::string& text) {
-  const auto slash = text.find('/');
-  if (slash != std::string::npos) {
-    const auto index = parseWhole(text.substr(0, slash));
-    const auto count = parseWhole(text.substr(slash + 1));
-    if (index && count && *count >= 1 && *count <= kMaxShards && *index >= 1 && *index <= *count)
-      return Shard{*index, *count};
-  }
-  return badOption("--shard", "expected I/N with 1 <= I <= N <= " + std::to_string(kMaxShards) +
-                                  " (I counts from 1, as a CI matrix lists it), got '" + text +
-                                  "'");
-}
-
 Status checkCiRenderOptions(RenderJob& job) {
   if (job.format == FrameFormat::Exr && !exrSupported())
     return badOption("--format",

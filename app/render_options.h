@@ -13,7 +13,4 @@ namespace illum {
 // The checks across options, once all are parsed (--update needs --check, EXR is linear, ...).
 Status checkCiRenderOptions(RenderJob& job);
 
-// "I/N" with 1 <= I <= N: the 1-based index a CI matrix lists (GitHub's strategy.matrix).
-Expected<Shard> parseShard(const std::string& text);
-
 }  // namespace illum

@@ -26,12 +26,6 @@ bool isSceneFile(const fs::directory_entry& entry) {
   return (extension == ".gltf" || extension == ".glb") && entry.is_regular_file(ec);
 }
 
-// The exit codes rise with what the run could not tell: a batch that could not write a scene
-// (3) or read one (2) says so before it says a frame drifted (1).
-int worse(int a, int b) {
-  return std::max(a, b);
-}
-
 // Failures that are no scene's fault: they would hit every scene alike, so the batch stops.
 bool stopsTheBatch(ErrorKind kind) {
   return kind == ErrorKind::ShaderCompile || kind == ErrorKind::NoBackend ||
@@ -304,6 +298,8 @@ int runRenderBatch(const RenderJob& job, const BatchHooks& hooks) {
   };
   std::unique_ptr<HeadlessContext> context;
   std::optional<SceneRenderer> renderer;
+  // The exit codes rise with what the run could not tell: a batch that could not write a scene
+  // (3) or read one (2) says so before it says a frame drifted (1), so the worst one wins.
   int code = 0;
   std::size_t failedScenes = 0;
   for (std::size_t i = 0; i < count; ++i) {
@@ -318,7 +314,7 @@ int runRenderBatch(const RenderJob& job, const BatchHooks& hooks) {
       return loadGltfScene(entry.path);
     });
     if (!scene) {
-      code = worse(code, hooks.report(scene.error()));
+      code = std::max(code, hooks.report(scene.error()));
       if (checker) checker->recordError(sceneName, scene.error());
       ++failedScenes;
       continue;
@@ -361,7 +357,7 @@ int runRenderBatch(const RenderJob& job, const BatchHooks& hooks) {
       if (Status status = checker->check(frame, sceneFolder); !status) {
         // A missing or mismatched golden fails that frame alone.
         if (stopsTheBatch(status.error().kind)) return status;
-        code = worse(code, hooks.report(status.error()));
+        code = std::max(code, hooks.report(status.error()));
       }
       return success();
     };
@@ -370,15 +366,15 @@ int runRenderBatch(const RenderJob& job, const BatchHooks& hooks) {
                              hooks.log, hooks.stopRequested, checkFrame);
         !status) {
       if (stopsTheBatch(status.error().kind)) return stopBatch(status.error(), sceneName);
-      code = worse(code, hooks.report(status.error()));
+      code = std::max(code, hooks.report(status.error()));
       if (checker) checker->recordError(sceneName, status.error());
       ++failedScenes;
     }
   }
   if (checker) {
     if (Status status = checker->finish(); !status)
-      code = worse(code, hooks.report(status.error()));
-    if (checker->failedFrames() > 0) code = worse(code, kExitCheckFailed);
+      code = std::max(code, hooks.report(status.error()));
+    if (checker->failedFrames() > 0) code = std::max(code, kExitCheckFailed);
   }
   if (plan->perSceneFolders)
     hooks.log("rendered " + std::to_string(count - failedScenes) + " of " + std::to_string(count) +
