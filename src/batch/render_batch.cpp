@@ -374,7 +374,7 @@ int runRenderBatch(const RenderJob& job, const BatchHooks& hooks) {
   if (checker) {
     if (Status status = checker->finish(); !status)
       code = std::max(code, hooks.report(status.error()));
-    if (checker->failedFrames() > 0) code = std::max(code, kExitCheckFailed);
+    if (checker->failedFrames() > 0) code = std::max(code, int(kExitCheckFailed));
   }
   if (plan->perSceneFolders)
     hooks.log("rendered " + std::to_string(count - failedScenes) + " of " + std::to_string(count) +
