@@ -15,6 +15,6 @@ namespace illum {
 void drawLabel(Image& image, int x, int y, std::string_view text, Rgb8 colour, int scale = 1);
 
 int labelWidth(std::string_view text, int scale = 1);
-inline constexpr int kLabelHeight = 8;  // one line at scale 1, with its spacing
+inline constexpr int kLabelHeight = 8;  // one line at scale 1, descenders included
 
 }  // namespace illum
