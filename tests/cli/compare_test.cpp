@@ -163,6 +163,18 @@ TEST(CompareCli, TheHeatScaleEndsAtTheFramesLargestDifference) {
       << "half of it is half way up: red to yellow";
 }
 
+// A CI job names its reports in a folder of its own: compare makes it, as render --check does.
+TEST(CompareCli, ReportsGoIntoFoldersThatDoNotExistYet) {
+  Folders folders;
+  const fs::path junit = folders.scratch / "new" / "reports" / "junit.xml";
+  const fs::path report = folders.scratch / "other" / "report.json";
+  const auto result = test::runIllum({"compare", folders.reference.string(), folders.test.string(),
+                                      "--junit", junit.string(), "--report", report.string()});
+  EXPECT_EQ(result.exitCode, 1) << result.output;  // gouraud.png differs: the check, not a write
+  EXPECT_NE(test::fileBytes(junit).find("<testsuites "), std::string::npos) << result.output;
+  EXPECT_NE(test::fileBytes(report).find("\"frames\""), std::string::npos) << result.output;
+}
+
 TEST(CompareCli, AFrameOnOneSideIsBadInputUnlessAllowed) {
   Folders folders;
   fs::copy_file(kFrames / "default-blinn.png", folders.test / "blinn.png");
