@@ -56,12 +56,13 @@ add_executable(gl_tests
   gl/golden_test.cpp
   gl/long_run_test.cpp
   gl/glsl_twins_test.cpp
+  gl/model_choice_test.cpp
   stability/stability_test.cpp
   stability/accepted_extremes_test.cpp
   support/gl_support.cpp
   support/glsl_signatures.cpp
   support/test_scenes.cpp)
-target_link_libraries(gl_tests PRIVATE illum_reference illum_test_support
+target_link_libraries(gl_tests PRIVATE illum_reference illum_choice illum_test_support
                       nlohmann_json::nlohmann_json illum_warnings)
 # One process for the whole tier: a context is made once, not once per test.
 add_test(NAME gl_tests COMMAND gl_tests)

@@ -346,10 +346,10 @@ int runRenderBatch(const RenderJob& job, const BatchHooks& hooks) {
     std::vector<ShadingModel> models = job.models;
     if (job.maxError) {
       auto picked = choice::pickForScene(*scene, builtIn, *job.maxError, job.width, job.height,
-                                         choice::defaultCalibrationCache(), hooks.log);
+                                         job.srgb, choice::defaultCalibrationCache(), hooks.log);
       if (!picked) return stopBatch(picked.error(), sceneName);
       models = {picked->model};
-      if (builtIn) *scene = defaultScene(picked->segments / 10.0);  // its coarsest sphere has 10
+      if (builtIn) scene->meshes = defaultScene(picked->tessellation).meshes;
     }
     const fs::path sceneFolder = plan->perSceneFolders ? fs::path(entry.stem) : fs::path();
     const auto checkFrame = [&](const RenderedFrame& frame) -> Status {

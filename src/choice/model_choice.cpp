@@ -1,25 +1,26 @@
 // SPDX-License-Identifier: MIT
 #include "choice/model_choice.h"
 
-#include "choice/measure.h"
 #include "core/atomic_file.h"
 #include "gl/render_target.h"
 #include "render/renderer.h"
+#include "scene/default_scene.h"
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <fstream>
 #include <iterator>
+#include <memory>
 #include <sstream>
 
 namespace illum::choice {
 namespace {
 
-const int kSegments[] = {12, 24, 48, 96, 192};
-
-// The programs a choice may pick: not one that exists to show a mistake.
+// Not a program that exists to show a mistake, however cheap it is.
 std::vector<ShadingModel> choosablePrograms() {
   std::vector<ShadingModel> models;
   for (const ProgramInfo& program : kPrograms)
@@ -27,106 +28,282 @@ std::vector<ShadingModel> choosablePrograms() {
   return models;
 }
 
+// FNV-1a over everything a frame depends on, so a cached answer is never another scene's.
+class Fingerprint {
+ public:
+  void bytes(const void* data, std::size_t size) {
+    const auto* p = static_cast<const unsigned char*>(data);
+    for (std::size_t i = 0; i < size; ++i) hash_ = (hash_ ^ p[i]) * 1099511628211ull;
+  }
+  template <typename T>
+  void value(const T& v) {
+    bytes(&v, sizeof v);
+  }
+  template <typename T>
+  void values(const std::vector<T>& v) {
+    value(v.size());
+    if (!v.empty()) bytes(v.data(), v.size() * sizeof(T));
+  }
+  std::uint64_t hash() const { return hash_; }
+
+ private:
+  std::uint64_t hash_ = 14695981039346656037ull;
+};
+
+std::uint64_t fingerprint(const Scene& scene) {
+  Fingerprint f;
+  for (const Mesh& mesh : scene.meshes) {
+    f.values(mesh.positions);
+    f.values(mesh.normals);
+    f.values(mesh.indices);
+  }
+  for (const Material& m : scene.materials) {
+    const lighting::MaterialConstants& c = m.constants;
+    f.value(c.baseColor), f.value(c.kAmbient), f.value(c.kDiffuse), f.value(c.kSpecular);
+    f.value(c.shininess), f.value(c.normalized), f.value(m.doubleSided);
+    f.value(m.reference ? int(*m.reference) : -1);
+  }
+  for (const Draw& d : scene.draws) f.value(d.mesh), f.value(d.material), f.value(d.worldFromLocal);
+  for (const Light& l : scene.lights)
+    f.value(l.positionWorld), f.value(l.color), f.value(l.intensity);
+  const Camera camera = sceneCamera(scene);
+  f.value(camera.worldFromCamera), f.value(camera.projection), f.value(camera.yfov);
+  f.value(camera.ymag), f.value(camera.znear), f.value(camera.zfar.value_or(-1.0));
+  f.value(scene.ambient), f.value(scene.background);
+  return f.hash();
+}
+
 // The cache is a CSV whose first column is the key; commas in the renderer become ';'.
-std::string cacheKey(int lights, double shininess, int width, int height) {
-  std::string key = gl::text(GL_RENDERER) + " " + gl::text(GL_VERSION) +
-                    " lights=" + std::to_string(lights) + " n=" + std::to_string(shininess) +
-                    " size=" + std::to_string(width) + "x" + std::to_string(height);
+std::string cacheKey(const SceneUnderTest& under, int width, int height, bool srgb) {
+  std::uint64_t hash = 0;
+  for (double t : under.tessellations) hash = hash * 31 + fingerprint(under.sceneAt(t));
+  char hex[17];
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(hash));
+  std::string key = "v2 " + gl::text(GL_RENDERER) + " " + gl::text(GL_VERSION) + " scene=" + hex +
+                    " size=" + std::to_string(width) + "x" + std::to_string(height) +
+                    (srgb ? " srgb" : " linear");
   for (char& c : key)
     if (c == ',') c = ';';
   return key;
 }
 
-std::vector<Candidate> cached(const std::filesystem::path& file, const std::string& key) {
-  std::vector<Candidate> candidates;
+std::optional<Measurement> cached(const std::filesystem::path& file, const std::string& key,
+                                  std::size_t expected) {
+  Measurement measurement;
   std::ifstream in(file);
   for (std::string line; std::getline(in, line);) {
     std::istringstream fields(line);
-    std::string rowKey, model;
+    std::string rowKey, when, model;
     std::getline(fields, rowKey, ',');
+    if (rowKey != key) continue;
+    std::getline(fields, when, ',');
     std::getline(fields, model, ',');
-    Candidate c;
-    char comma = 0;
     const auto named = shadingModelNamed(model);
-    if (rowKey != key || !named || !programInfo(*named).choosable) continue;
+    if (!named || !programInfo(*named).choosable) continue;
+    Candidate c;
     c.model = *named;
-    if (fields >> c.segments >> comma >> c.cost >> comma >> c.rmseLevels >> comma >>
-        c.highlightKept)
-      candidates.push_back(c);
+    char comma = 0;
+    if (fields >> c.tessellation >> comma >> c.work.vertices >> comma >> c.work.pixels >> comma >>
+        c.work.lights >> comma >> c.loss.rmseLevels >> comma >> c.loss.maxLevels >> comma >>
+        c.loss.relative >> comma >> c.loss.pixels) {
+      measurement.candidates.push_back(c);
+      measurement.measuredAt = when;
+    }
   }
-  return candidates;
+  if (measurement.candidates.size() != expected) return std::nullopt;
+  measurement.fromCache = true;
+  return measurement;
+}
+
+std::string utcNow() {
+  const std::time_t now = std::time(nullptr);
+  std::tm utc{};
+  gmtime_r(&now, &utc);
+  char text[32];
+  std::strftime(text, sizeof text, "%Y-%m-%d %H:%M UTC", &utc);
+  return text;
+}
+
+// 8-bit levels of a linear value as written. The sRGB curve is tabulated (linear between 4097
+// samples, within 0.01 levels of the formula): the choice encodes millions of values.
+class Encoder {
+ public:
+  explicit Encoder(bool srgb) : srgb_(srgb) {
+    for (std::size_t i = 0; i < kSamples; ++i) {
+      const double v = double(i) / (kSamples - 1);
+      table_[i] = 255.0 * (v <= 0.0031308 ? 12.92 * v : 1.055 * std::pow(v, 1.0 / 2.4) - 0.055);
+    }
+  }
+  double operator()(double linear) const {
+    const double v = std::clamp(linear, 0.0, 1.0);
+    if (!srgb_) return 255.0 * v;
+    const double at = v * (kSamples - 1);
+    const std::size_t i = std::min(std::size_t(at), kSamples - 2);
+    return table_[i] + (at - double(i)) * (table_[i + 1] - table_[i]);
+  }
+
+ private:
+  static constexpr std::size_t kSamples = 4097;
+  bool srgb_;
+  double table_[kSamples];
+};
+
+// Each pixel's draw, from an unlit frame whose colour is the draw's index; -1 for background.
+Expected<std::vector<int>> drawIndices(Renderer& renderer, const Scene& scene, const Camera& camera,
+                                       gl::RenderTarget& target) {
+  Scene indexed = scene;
+  indexed.background = glm::dvec3(-1.0);
+  indexed.materials.clear();
+  for (std::size_t d = 0; d < indexed.draws.size(); ++d) {
+    Material material;
+    material.constants.baseColor = glm::dvec3(double(d));
+    indexed.materials.push_back(material);
+    indexed.draws[d].material = d;
+  }
+  target.bind();
+  if (Status status = renderer.drawUnlit(indexed, camera, {0, 0, target.width(), target.height()});
+      !status)
+    return status.error();
+  const std::vector<float> pixels = target.readRgba32F();
+  std::vector<int> draws(pixels.size() / 4);
+  for (std::size_t i = 0; i < draws.size(); ++i) draws[i] = int(std::lround(pixels[4 * i]));
+  return draws;
+}
+
+// Pixels whose 3x3 neighbourhood sees one draw in this frame and the same one in the reference.
+std::vector<bool> interior(const std::vector<int>& draws, const std::vector<int>& reference,
+                           int width, int height) {
+  std::vector<bool> inside(draws.size(), false);
+  for (int y = 1; y + 1 < height; ++y)
+    for (int x = 1; x + 1 < width; ++x) {
+      const std::size_t i = std::size_t(y) * width + x;
+      bool same = draws[i] >= 0 && reference[i] == draws[i];
+      for (int dy = -1; dy <= 1 && same; ++dy)
+        for (int dx = -1; dx <= 1 && same; ++dx) {
+          const std::size_t j = std::size_t(y + dy) * width + (x + dx);
+          same = draws[j] == draws[i] && reference[j] == draws[i];
+        }
+      inside[i] = same;
+    }
+  return inside;
 }
 
 }  // namespace
 
+double workUnits(const Work& work, ShadingModel model) {
+  const double lights = std::max(1, work.lights);
+  return isPerVertex(model) ? double(work.vertices) * (1.0 + lights) + double(work.pixels)
+                            : double(work.vertices) + double(work.pixels) * (1.0 + lights);
+}
+
+ShadingModel referenceProgram(lighting::Lobe lobe) {
+  for (const ProgramInfo& program : kPrograms)
+    if (program.evaluation == Evaluation::PerPixel && program.unitNormal && program.lobe == lobe)
+      return program.model;
+  return ShadingModel::Phong;
+}
+
 std::optional<std::filesystem::path> defaultCalibrationCache() {
   if (const char* cache = std::getenv("XDG_CACHE_HOME"); cache && *cache)
-    return std::filesystem::path(cache) / "illum" / "calibration.csv";
+    return std::filesystem::path(cache) / "illum" / "choice.csv";
   if (const char* home = std::getenv("HOME"); home && *home)
-    return std::filesystem::path(home) / ".cache" / "illum" / "calibration.csv";
+    return std::filesystem::path(home) / ".cache" / "illum" / "choice.csv";
   return std::nullopt;
 }
 
-Expected<std::vector<Candidate>> calibrate(int lights, double shininess, int width, int height,
-                                           const std::optional<std::filesystem::path>& cacheFile,
-                                           const std::function<void(const std::string&)>& log) {
-  const std::string key = cacheKey(lights, shininess, width, height);
-  if (cacheFile) {
-    auto candidates = cached(*cacheFile, key);
-    if (candidates.size() == std::size(kSegments) * choosablePrograms().size()) {
-      log("calibration for this machine read from " + cacheFile->string());
-      return candidates;
+Expected<Measurement> measure(const SceneUnderTest& under, int width, int height, bool srgb,
+                              const std::optional<std::filesystem::path>& cacheFile) {
+  const std::vector<ShadingModel> programs = choosablePrograms();
+  const std::string key = cacheKey(under, width, height, srgb);
+  if (cacheFile)
+    if (auto hit = cached(*cacheFile, key, programs.size() * under.tessellations.size()))
+      return *hit;
+
+  auto target = gl::RenderTarget::create(width, height, gl::ColorFormat::Rgba32F);
+  if (!target) return target.error();
+  const auto render = [&](Renderer& renderer, const Scene& scene, const Camera& camera,
+                          ShadingModel model) -> Expected<std::vector<float>> {
+    if (Status status = renderer.prepare(scene, model); !status) return status.error();
+    target->bind();
+    if (Status status = renderer.draw(scene, camera, model, {0, 0, width, height}); !status)
+      return status.error();
+    return target->readRgba32F();
+  };
+
+  // The reference: each material's own lobe, per pixel, on the finest meshes.
+  const Scene finest = under.sceneAt(under.tessellations.back());
+  const Camera camera = sceneCamera(finest);
+  std::vector<std::vector<float>> referenceFrames(2);  // by lighting::Lobe
+  std::vector<int> referenceDraws;
+  {
+    Renderer renderer;
+    renderer.upload(finest);
+    auto draws = drawIndices(renderer, finest, camera, *target);
+    if (!draws) return draws.error();
+    referenceDraws = std::move(draws.value());
+    for (lighting::Lobe lobe : {lighting::Lobe::Phong, lighting::Lobe::Blinn}) {
+      auto frame = render(renderer, finest, camera, referenceProgram(lobe));
+      if (!frame) return frame.error();
+      referenceFrames[std::size_t(lobe)] = std::move(frame.value());
     }
   }
-  log("calibrating on this machine (once; then cached)");
-  // Error is measured at a fixed 640x360, cost at the frame size asked for.
-  const int errorWidth = 640, errorHeight = 360;
-  auto costTarget = gl::RenderTarget::create(width, height, gl::ColorFormat::Rgba8);
-  if (!costTarget) return costTarget.error();
-  auto errorTarget = gl::RenderTarget::create(errorWidth, errorHeight, gl::ColorFormat::Rgba32F);
-  if (!errorTarget) return errorTarget.error();
-  std::vector<Candidate> candidates;
+
+  const auto encoder = std::make_unique<Encoder>(srgb);
+  Measurement measurement;
+  measurement.measuredAt = utcNow();
   std::ostringstream rows;
-  for (int segments : kSegments) {
-    const Scene scene = benchScene(segments, lights, shininess);
-    Scene specular = scene;
-    specular.materials[0].constants.kAmbient = specular.materials[0].constants.kDiffuse = 0.0;
+  for (double tessellation : under.tessellations) {
+    const Scene scene = under.sceneAt(tessellation);
     Renderer renderer;
     renderer.upload(scene);
-    for (ShadingModel model : choosablePrograms()) {
-      if (Status status = renderer.prepare(scene, model); !status) return status.error();
-      const Camera& camera = *scene.camera;
-      const Timing timing = alternate(
-          [&] {
-            costTarget->bind();
-            (void)renderer.draw(scene, camera, model, {0, 0, width, height});
-          },
-          [&] {
-            costTarget->bind();
-            (void)renderer.drawUnlit(scene, camera, {0, 0, width, height});
-          },
-          3);
-      errorTarget->bind();
-      (void)renderer.draw(scene, camera, model, {0, 0, errorWidth, errorHeight});
-      const auto pixels = errorTarget->readRgba32F();
-      errorTarget->bind();
-      (void)renderer.draw(specular, camera, model, {0, 0, errorWidth, errorHeight});
-      const auto specularPixels = errorTarget->readRgba32F();
-      lighting::MaterialConstants material = scene.materials[0].constants;
-      const lighting::Lobe lobe = programInfo(model).lobe;
-      const ExactFrame exact =
-          exactSphere(kRadius, material, scene, camera, errorWidth, errorHeight, lobe);
-      material.kAmbient = material.kDiffuse = 0.0;
-      const ExactFrame exactSpecular =
-          exactSphere(kRadius, material, scene, camera, errorWidth, errorHeight, lobe);
-      const Accuracy accuracy = compare(pixels, exact, specularPixels, exactSpecular);
-      candidates.push_back({model, segments, timing.ratio, accuracy.rmse, accuracy.highlightKept});
-      rows << key << ',' << nameOf(model) << ',' << segments << ',' << timing.ratio << ','
-           << accuracy.rmse << ',' << accuracy.highlightKept << '\n';
+    auto draws = drawIndices(renderer, scene, camera, *target);
+    if (!draws) return draws.error();
+    const std::vector<bool> inside = interior(*draws, referenceDraws, width, height);
+    Work work;
+    work.lights = int(scene.lights.size());
+    for (const Draw& draw : scene.draws) work.vertices += scene.meshes[draw.mesh].positions.size();
+    work.pixels =
+        std::size_t(std::count_if(draws->begin(), draws->end(), [](int d) { return d >= 0; }));
+    for (ShadingModel model : programs) {
+      // The finest meshes' per-pixel frames are the references themselves.
+      const bool isReference = tessellation == under.tessellations.back() &&
+                               referenceProgram(programInfo(model).lobe) == model;
+      auto frame =
+          isReference
+              ? Expected<std::vector<float>>(referenceFrames[std::size_t(programInfo(model).lobe)])
+              : render(renderer, scene, camera, model);
+      if (!frame) return frame.error();
+      double squaredLevels = 0.0, squaredError = 0.0, squaredReference = 0.0;
+      const Encoder& encoded = *encoder;
+      Loss loss;
+      for (std::size_t i = 0; i < inside.size(); ++i) {
+        if (!inside[i]) continue;
+        const auto& reference =
+            finest.materials[finest.draws[std::size_t(referenceDraws[i])].material].reference;
+        const std::vector<float>& expected =
+            referenceFrames[std::size_t(reference.value_or(programInfo(model).lobe))];
+        for (std::size_t c = 0; c < 3; ++c) {
+          const double got = (*frame)[4 * i + c], want = expected[4 * i + c];
+          const double levels = std::abs(encoded(got) - encoded(want));
+          squaredLevels += levels * levels;
+          loss.maxLevels = std::max(loss.maxLevels, levels);
+          squaredError += (got - want) * (got - want);
+          squaredReference += want * want;
+        }
+        ++loss.pixels;
+      }
+      if (loss.pixels > 0) loss.rmseLevels = std::sqrt(squaredLevels / (3.0 * double(loss.pixels)));
+      if (squaredReference > 0.0) loss.relative = std::sqrt(squaredError / squaredReference);
+      const Candidate candidate{model, tessellation, work, loss};
+      measurement.candidates.push_back(candidate);
+      rows << key << ',' << measurement.measuredAt << ',' << nameOf(model) << ',' << tessellation
+           << ',' << work.vertices << ',' << work.pixels << ',' << work.lights << ','
+           << loss.rmseLevels << ',' << loss.maxLevels << ',' << loss.relative << ',' << loss.pixels
+           << '\n';
     }
   }
   if (cacheFile) {
-    // Appended to what is there: other light counts and sizes stay cached.
+    // Appended to what is there: other scenes and sizes stay cached.
     std::error_code ec;
     std::filesystem::create_directories(cacheFile->parent_path(), ec);
     std::string all;
@@ -134,80 +311,101 @@ Expected<std::vector<Candidate>> calibrate(int lights, double shininess, int wid
     all += rows.str();
     (void)writeFileAtomically(*cacheFile, all);  // a cache: best effort
   }
-  return candidates;
+  return measurement;
 }
 
-Choice choose(const std::vector<Candidate>& candidates, double maxError,
-              std::optional<int> segments) {
+namespace {
+
+bool withinBound(const Candidate& c, double maxError) {
+  return c.loss.rmseLevels <= 255.0 * maxError && c.loss.relative <= maxError;
+}
+
+std::string describe(const Candidate& c, bool withTessellation) {
+  char text[200];
+  std::snprintf(text, sizeof text, "%s%s: work %.2fM, RMSE %.2f levels, unclamped %.2f%%",
+                std::string(nameOf(c.model)).c_str(),
+                withTessellation ? (" x" + std::to_string(int(c.tessellation))).c_str() : "",
+                c.cost() / 1e6, c.loss.rmseLevels, 100.0 * c.loss.relative);
+  return text;
+}
+
+bool severalTessellations(const std::vector<Candidate>& candidates) {
+  for (const Candidate& c : candidates)
+    if (c.tessellation != candidates.front().tessellation) return true;
+  return false;
+}
+
+}  // namespace
+
+Choice choose(const std::vector<Candidate>& candidates, double maxError) {
   Choice choice;
+  const bool tessellations = severalTessellations(candidates);
   const Candidate* best = nullptr;
   for (const Candidate& c : candidates) {
-    if (segments && c.segments != *segments) continue;
-    if (c.rmseLevels > 255.0 * maxError || 1.0 - c.highlightKept > maxError) continue;
-    if (!best || c.cost < best->cost) best = &c;
+    if (!withinBound(c, maxError)) continue;
+    if (!best || c.cost() < best->cost() ||
+        (c.cost() == best->cost() && c.loss.relative < best->loss.relative))
+      best = &c;
   }
   char line[400];
   if (!best) {
-    std::snprintf(line, sizeof line,
-                  "no program%s keeps RMSE within %.2f levels and highlight loss within %.1f%%",
-                  segments ? " at this tessellation" : " at any tessellation", 255.0 * maxError,
-                  100.0 * maxError);
+    std::snprintf(
+        line, sizeof line,
+        "no program%s keeps RMSE within %.2f levels and the unclamped error within %.1f%%",
+        tessellations ? " at any tessellation" : "", 255.0 * maxError, 100.0 * maxError);
     choice.explanation = line;
     return choice;
   }
   choice.picked = *best;
-  // Name the cheapest candidate that was turned down, to say why the pick costs what it does.
+  choice.explanation = "picked " + describe(*best, tessellations);
+  // The cheapest candidate turned down says why the pick costs what it does.
   const Candidate* cheaper = nullptr;
   for (const Candidate& c : candidates)
-    if ((!segments || c.segments == *segments) && c.cost < best->cost &&
-        (!cheaper || c.cost < cheaper->cost))
-      cheaper = &c;
-  std::snprintf(line, sizeof line,
-                "picked %s at %d segments: %.2fx the unlit floor, RMSE %.2f levels, highlight kept "
-                "%.1f%%",
-                std::string(nameOf(best->model)).c_str(), best->segments, best->cost,
-                best->rmseLevels, 100.0 * best->highlightKept);
-  choice.explanation = line;
-  if (cheaper) {
-    std::snprintf(line, sizeof line,
-                  "; the cheaper %s at %d segments (%.2fx) misses it: RMSE %.2f levels, highlight "
-                  "kept %.1f%%",
-                  std::string(nameOf(cheaper->model)).c_str(), cheaper->segments, cheaper->cost,
-                  cheaper->rmseLevels, 100.0 * cheaper->highlightKept);
-    choice.explanation += line;
-  }
+    if (c.cost() < best->cost() && (!cheaper || c.cost() < cheaper->cost())) cheaper = &c;
+  if (cheaper)
+    choice.explanation += "; the cheaper " + describe(*cheaper, tessellations) + " misses it";
   return choice;
 }
 
 Expected<Candidate> pickForScene(const Scene& scene, bool builtInScene, double maxError, int width,
-                                 int height, const std::optional<std::filesystem::path>& cacheFile,
+                                 int height, bool srgb,
+                                 const std::optional<std::filesystem::path>& cacheFile,
                                  const std::function<void(const std::string&)>& log) {
-  const int lights = std::max<int>(1, int(scene.lights.size()));
-  double shininess = 0.0;  // the sharpest material sets the bar
-  for (const Material& material : scene.materials)
-    shininess = std::max(shininess, material.constants.shininess);
-  auto candidates = calibrate(lights, shininess, width, height, cacheFile, log);
-  if (!candidates) return candidates.error();
-  // A file's meshes are what they are: its densest one picks the calibration row (a
-  // k-segment sphere has about k^2 triangles), rounded down to stay on the safe side.
-  std::optional<int> segments;
-  if (!builtInScene) {
-    std::size_t triangles = 0;
-    for (const Draw& draw : scene.draws)
-      triangles = std::max(triangles, scene.meshes[draw.mesh].triangleCount());
-    segments = kSegments[0];
-    for (int k : kSegments)
-      if (k <= std::sqrt(double(triangles))) segments = k;
+  SceneUnderTest under;
+  if (builtInScene) {
+    // The scene as it is (the viewer's sliders may have changed it), its spheres rebuilt.
+    under = {[&scene](double t) {
+               Scene rebuilt = scene;
+               rebuilt.meshes = defaultScene(t).meshes;
+               return rebuilt;
+             },
+             {1.0, 2.0, 4.0, 8.0}};
+  } else {
+    under = {[&scene](double) { return scene; }, {1.0}};
   }
-  const Choice choice = choose(*candidates, maxError, segments);
-  char bound[32];
-  std::snprintf(bound, sizeof bound, "%g", maxError);
-  log("--max-error " + std::string(bound) + ": " + choice.explanation);
+  auto measured = measure(under, width, height, srgb, cacheFile);
+  if (!measured) return measured.error();
+  const std::vector<Candidate>& candidates = measured->candidates;
+  const bool tessellations = under.tessellations.size() > 1;
+  char bound[32], line[200];
+  std::snprintf(bound, sizeof bound, "--max-error %g: ", maxError);
+  std::snprintf(line, sizeof line,
+                "RMSE within %.2f levels (%s) and unclamped error within %.1f%%, against each "
+                "material's reference",
+                255.0 * maxError, srgb ? "sRGB" : "linear", 100.0 * maxError);
+  log(bound + std::string(line));
+  for (const Candidate& c : candidates)
+    log("  " + describe(c, tessellations) + (withinBound(c, maxError) ? "" : "  (over)"));
+  log(std::string(measured->fromCache ? "  losses read from the cache (measured " : "  measured ") +
+      measured->measuredAt + (measured->fromCache ? ")" : "") +
+      (cacheFile ? std::string(measured->fromCache ? ": " : ", cached in ") + cacheFile->string()
+                 : std::string()));
+  const Choice choice = choose(candidates, maxError);
+  log(bound + choice.explanation);
   if (choice.picked) return *choice.picked;
   const Candidate* best = nullptr;
-  for (const Candidate& c : *candidates)
-    if ((!segments || c.segments == *segments) && (!best || c.rmseLevels < best->rmseLevels))
-      best = &c;
+  for (const Candidate& c : candidates)
+    if (!best || c.loss.relative < best->loss.relative) best = &c;
   log("warning: nothing meets the bound; rendering with the most accurate, " +
       std::string(nameOf(best->model)));
   return *best;

@@ -1,13 +1,15 @@
 // SPDX-License-Identifier: MIT
 //
-// "Model no more than a scene needs": the cheapest program (and, where illum can rebuild the
-// meshes, tessellation) whose error stays within a bound, from measurements on this machine.
+// "Model no more than a scene needs": the cheapest program (and, for the built-in scene,
+// tessellation) whose frame stays within a bound of what each material means, measured on the
+// scene itself: its meshes, materials, lights, camera and frame size (docs/model.md, section 9).
 #pragma once
 
 #include "core/error.h"
 #include "lighting/shading_model.h"
 #include "scene/scene.h"
 
+#include <cstddef>
 #include <filesystem>
 #include <functional>
 #include <optional>
@@ -16,42 +18,72 @@
 
 namespace illum::choice {
 
-// One program at one tessellation, measured on the benchmark sphere.
-struct Candidate {
-  ShadingModel model = ShadingModel::Phong;
-  int segments = 0;
-  double cost = 0.0;           // frame time over the unlit floor's, in alternating frames
-  double rmseLevels = 0.0;     // against the exact sphere, 8-bit levels
-  double highlightKept = 0.0;  // share of the true specular peak
+// What a candidate's frame loses against the reference frame, over the interior pixels (those
+// whose 3x3 neighbourhood sees one draw in both frames: edges depend on coverage, not shading).
+struct Loss {
+  double rmseLevels = 0.0;  // 8-bit levels of the frame as written: sRGB or linear
+  double maxLevels = 0.0;
+  double relative = 0.0;  // unclamped linear values: |frame - reference| / |reference|, L2
+  std::size_t pixels = 0;
 };
 
-// Measures every choosable program (ProgramInfo::choosable) at 12 to 192 segments for this light
-// count, shininess and frame size, or reads the same measurements from cacheFile when it has them
-// (the key includes the GL renderer, so another machine or driver measures afresh). Needs a current
-// context.
-Expected<std::vector<Candidate>> calibrate(int lights, double shininess, int width, int height,
-                                           const std::optional<std::filesystem::path>& cacheFile,
-                                           const std::function<void(const std::string&)>& log);
+// The cost model: shading work per frame, counted, not timed, so the same scene gives the same
+// answer on a busy machine. A lighting evaluation (one light at one vertex or one pixel) counts 1,
+// and so does each vertex transformed and each pixel drawn. `illum bench SCENE` prints the
+// measured time beside it.
+struct Work {
+  std::size_t vertices = 0;
+  std::size_t pixels = 0;  // covered after the depth test
+  int lights = 0;
+};
+double workUnits(const Work& work, ShadingModel model);
+
+struct Candidate {
+  ShadingModel model = ShadingModel::Phong;
+  double tessellation = 1.0;  // the built-in scene's sphere multiplier; 1 for a file
+  Work work;
+  Loss loss;
+  double cost() const { return workUnits(work, model); }
+};
+
+// Renders every choosable program (at each tessellation, for the built-in scene) and the per-pixel
+// reference of each material, and measures each candidate's loss. Needs a current context.
+struct Measurement {
+  std::vector<Candidate> candidates;
+  std::string measuredAt;  // UTC, when the losses were measured (maybe on an earlier run)
+  bool fromCache = false;
+};
+
+// The scenes to measure: `sceneAt(t)` for each tessellation t (the last is the finest, whose
+// per-pixel frames are the reference); a file is {1}.
+struct SceneUnderTest {
+  std::function<Scene(double)> sceneAt;
+  std::vector<double> tessellations;
+};
+Expected<Measurement> measure(const SceneUnderTest& scene, int width, int height, bool srgb,
+                              const std::optional<std::filesystem::path>& cacheFile);
 
 struct Choice {
   std::optional<Candidate> picked;  // none when nothing meets the bound
   std::string explanation;          // what was picked and why, one line
 };
 
-// The cheapest candidate with rmse <= 255 maxError and highlight loss <= maxError, among
-// those at `segments` when the scene's tessellation is fixed (nullopt: any tessellation).
-Choice choose(const std::vector<Candidate>& candidates, double maxError,
-              std::optional<int> segments);
+// The candidate of least work whose RMSE is within 255 maxError levels and whose unclamped error
+// is within maxError; equal work goes to the smaller unclamped error.
+Choice choose(const std::vector<Candidate>& candidates, double maxError);
 
-// The --max-error pick for a scene: calibrated for its light count, its sharpest material and
-// the frame size; tessellation is free for the built-in scene (rebuilt by the caller) and,
-// for a file, read off its densest mesh. Logs what it picked and why; when nothing meets the
-// bound it says so and returns the most accurate candidate.
+// The --max-error (and the viewer's "auto") pick for a scene; the built-in scene's tessellation is
+// free (1, 2, 4 or 8 times its spheres). Logs each candidate, the pick and why; when nothing
+// meets the bound it says so and returns the candidate of least unclamped error.
 Expected<Candidate> pickForScene(const Scene& scene, bool builtInScene, double maxError, int width,
-                                 int height, const std::optional<std::filesystem::path>& cacheFile,
+                                 int height, bool srgb,
+                                 const std::optional<std::filesystem::path>& cacheFile,
                                  const std::function<void(const std::string&)>& log);
 
-// $XDG_CACHE_HOME/illum/calibration.csv, or ~/.cache/illum/calibration.csv; none without a home.
+// The per-pixel program whose lobe is `lobe`: a material's reference.
+ShadingModel referenceProgram(lighting::Lobe lobe);
+
+// $XDG_CACHE_HOME/illum/choice.csv, or ~/.cache/illum/choice.csv; none without a home.
 std::optional<std::filesystem::path> defaultCalibrationCache();
 
 }  // namespace illum::choice

@@ -122,6 +122,17 @@ Status Reader::readMaterials() {
           return Error{ErrorKind::BadScene, "", illumWhere + ".normalize: expected true or false"};
         c.normalized = illum.Get("normalize").Get<bool>();
       }
+      if (illum.Has("reference")) {
+        const Value& reference = illum.Get("reference");
+        const std::string name = reference.IsString() ? reference.Get<std::string>() : "";
+        if (name == "phong" || name == "blinn")
+          material.reference = name == "phong" ? lighting::Lobe::Phong : lighting::Lobe::Blinn;
+        else if (name == "either")
+          material.reference.reset();
+        else
+          return Error{ErrorKind::BadScene, "",
+                       illumWhere + ".reference: expected \"phong\", \"blinn\" or \"either\""};
+      }
       if (c.kDiffuse + c.kSpecular > 1.0 || c.kAmbient > 1.0)
         note("energy",
              where +

@@ -128,7 +128,13 @@ std::string materialJson(const Material& material) {
   if (material.doubleSided) out += R"("doubleSided": true, )";
   out += R"("extras": {"illum": {"k_ambient": )" + number(c.kAmbient) + R"(, "k_diffuse": )" +
          number(c.kDiffuse) + R"(, "k_specular": )" + number(c.kSpecular) + R"(, "shininess": )" +
-         number(c.shininess) + R"(, "normalize": )" + (c.normalized ? "true" : "false") + "}}}";
+         number(c.shininess) + R"(, "normalize": )" + (c.normalized ? "true" : "false");
+  if (material.reference != lighting::Lobe::Phong)
+    out += std::string(R"(, "reference": )") + (!material.reference ? R"("either")"
+                                                : *material.reference == lighting::Lobe::Blinn
+                                                    ? R"("blinn")"
+                                                    : R"("phong")");
+  out += "}}}";
   return out;
 }
 

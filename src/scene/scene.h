@@ -29,6 +29,9 @@ struct Material {
   std::string name;
   lighting::MaterialConstants constants;
   bool doubleSided = false;
+  // The model the material means, evaluated per pixel: what --max-error measures a program
+  // against (extras.illum.reference). None: either lobe is right, so a lobe swap is free.
+  std::optional<lighting::Lobe> reference = lighting::Lobe::Phong;
 };
 
 // One mesh placed in the world with one material (a glTF primitive under a node).

@@ -301,7 +301,7 @@ void Viewer::autoPick() {
   std::string said;
   const Viewport area = layout().scene;
   auto picked = choice::pickForScene(scene_, options_.builtInScene, settings_.autoError, area.width,
-                                     area.height, choice::defaultCalibrationCache(),
+                                     area.height, true, choice::defaultCalibrationCache(),
                                      [&said](const std::string& line) { said = line; });
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   if (!picked) {
@@ -310,7 +310,7 @@ void Viewer::autoPick() {
   }
   settings_.model = picked->model;
   if (options_.builtInScene) {
-    settings_.tessellation = float(picked->segments / 10.0);  // the coarsest sphere has 10
+    settings_.tessellation = float(picked->tessellation);
     retessellate();
   }
   info_.status = said;

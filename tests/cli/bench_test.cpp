@@ -174,21 +174,27 @@ TEST_F(Bench, TheModelStudiesMatchStability) {
   EXPECT_EQ(readCsv(scratch_->path() / "targets.csv").size(), 11u);
 }
 
-TEST(MaxError, PicksOneProgramSaysWhyAndCachesTheCalibration) {
+TEST(MaxError, PicksOneProgramSaysWhyAndCachesTheLosses) {
   test::ScratchDir scratch;
   const std::string environment = "XDG_CACHE_HOME='" + (scratch / "cache").string() + "'";
   const std::vector<std::string> arguments = {
       "render", "--max-error", "0.02", "--size", "160x90", "--out", (scratch / "out").string()};
   const auto first = test::runIllum(arguments, environment);
   ASSERT_EQ(first.exitCode, 0) << first.output;
-  EXPECT_NE(first.output.find("calibrating on this machine"), std::string::npos) << first.output;
+  EXPECT_NE(first.output.find("illum:   measured "), std::string::npos) << first.output;
   EXPECT_NE(first.output.find("illum: --max-error 0.02: picked "), std::string::npos)
       << first.output;
   EXPECT_EQ(test::entryCount(scratch / "out"), 1u);  // one program, the one picked
   const auto second = test::runIllum(arguments, environment);
   ASSERT_EQ(second.exitCode, 0) << second.output;
-  EXPECT_NE(second.output.find("calibration for this machine read from"), std::string::npos)
+  EXPECT_NE(second.output.find("illum:   losses read from the cache (measured "), std::string::npos)
       << second.output;
+  // The same scene, size and budget: the same pick, whatever the machine's load.
+  const auto picked = [](const std::string& output) {
+    return output.substr(output.find("picked "),
+                         output.find(':', output.find("picked ")) - output.find("picked "));
+  };
+  EXPECT_EQ(picked(first.output), picked(second.output));
 }
 
 TEST(MaxError, BadBoundsAreBadOptions) {

@@ -107,7 +107,7 @@ TEST_F(GltfSchema, ReadsExtrasIllumAndBaseColor) {
   parts.material = R"({"pbrMetallicRoughness": {"baseColorFactor": [0.5, 0.25, 1, 1]},
     "doubleSided": true,
     "extras": {"illum": {"k_ambient": 0.3, "k_diffuse": 0.4, "k_specular": 0.5,
-                         "shininess": 128, "normalize": false}}})";
+                         "shininess": 128, "normalize": false, "reference": "blinn"}}})";
   parts.sceneExtras = R"(, "extras": {"illum": {"ambient": [0.1, 0.2, 0.3]}})";
   auto scene = load(gltf(parts));
   ASSERT_TRUE(scene) << scene.error().line();
@@ -119,6 +119,7 @@ TEST_F(GltfSchema, ReadsExtrasIllumAndBaseColor) {
   EXPECT_EQ(m.constants.kSpecular, 0.5);
   EXPECT_EQ(m.constants.shininess, 128.0);
   EXPECT_FALSE(m.constants.normalized);
+  EXPECT_EQ(m.reference, lighting::Lobe::Blinn);
   EXPECT_EQ(scene->ambient, glm::dvec3(0.1, 0.2, 0.3));
 }
 
@@ -151,6 +152,9 @@ TEST_F(GltfSchema, WrongTypesAndNegativeValuesAreErrors) {
   expectError(gltf(parts), ErrorKind::BadValue, "k_diffuse: must not be negative");
   parts.material = R"({"extras": {"illum": {"normalize": 1}}})";
   expectError(gltf(parts), ErrorKind::BadScene, "normalize: expected true or false");
+  parts.material = R"({"extras": {"illum": {"reference": "gouraud"}}})";
+  expectError(gltf(parts), ErrorKind::BadScene,
+              R"(materials[0].extras.illum.reference: expected "phong", "blinn" or "either")");
   parts.material = R"({"extras": {"illum": [1, 2]}})";
   expectError(gltf(parts), ErrorKind::BadScene, "extras.illum: expected an object");
   parts = {};

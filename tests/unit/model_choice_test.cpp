@@ -6,42 +6,60 @@
 namespace illum::choice {
 namespace {
 
-// cost, RMSE (levels), highlight kept
-const std::vector<Candidate> kCandidates = {
-    {ShadingModel::Gouraud, 24, 0.9, 18.0, 0.57},
-    {ShadingModel::Gouraud, 96, 1.0, 1.9, 0.985},
-    {ShadingModel::GouraudBlinn, 96, 1.05, 1.8, 0.993},
-    {ShadingModel::Phong, 24, 2.2, 1.0, 0.999},
-    {ShadingModel::Phong, 96, 2.6, 0.1, 1.0},
-};
-
-TEST(ModelChoice, PicksTheCheapestWithinBothBounds) {
-  // 1%: Gouraud at 96 keeps the RMSE (1.9 <= 2.55) but loses 1.5% of the highlight.
-  const Choice choice = choose(kCandidates, 0.01, std::nullopt);
-  ASSERT_TRUE(choice.picked);
-  EXPECT_EQ(choice.picked->model, ShadingModel::GouraudBlinn);
-  EXPECT_EQ(choice.picked->segments, 96);
-  EXPECT_NE(choice.explanation.find("picked gouraud-blinn at 96 segments"), std::string::npos);
-  EXPECT_NE(choice.explanation.find("the cheaper gouraud at 24 segments (0.90x) misses it"),
-            std::string::npos)
-      << choice.explanation;
-  // 2%: now Gouraud at 96 is good enough and cheaper.
-  EXPECT_EQ(choose(kCandidates, 0.02, std::nullopt).picked->model, ShadingModel::Gouraud);
+Candidate candidate(ShadingModel model, double tessellation, std::size_t vertices,
+                    double rmseLevels, double relative) {
+  Candidate c;
+  c.model = model;
+  c.tessellation = tessellation;
+  c.work = {vertices, 100000, 2};
+  c.loss = {rmseLevels, 2.0 * rmseLevels, relative, 90000};
+  return c;
 }
 
-TEST(ModelChoice, AFixedTessellationLimitsTheChoiceToPrograms) {
-  const Choice choice = choose(kCandidates, 0.01, 24);
+// Work: per vertex 3 vertices + 100000 pixels, per pixel vertices + 300000.
+const std::vector<Candidate> kCandidates = {
+    candidate(ShadingModel::Gouraud, 1, 2000, 18.0, 0.2),
+    candidate(ShadingModel::Gouraud, 8, 60000, 1.9, 0.015),
+    candidate(ShadingModel::GouraudBlinn, 8, 60000, 1.8, 0.008),
+    candidate(ShadingModel::Phong, 1, 2000, 1.0, 0.004),
+    candidate(ShadingModel::Blinn, 1, 2000, 1.0, 0.15),
+};
+
+TEST(ModelChoice, WorkCountsLightsWherePerVertexOrPerPixelEvaluatesThem) {
+  const Work work{1000, 5000, 3};
+  EXPECT_EQ(workUnits(work, ShadingModel::Gouraud), 1000 * 4 + 5000);
+  EXPECT_EQ(workUnits(work, ShadingModel::Phong), 1000 + 5000 * 4);
+  EXPECT_EQ(workUnits({1000, 5000, 0}, ShadingModel::Blinn), 1000 + 5000 * 2);  // ambient only
+}
+
+TEST(ModelChoice, PicksTheLeastWorkWithinBothBounds) {
+  // 1%: Gouraud x8 keeps the RMSE (1.9 <= 2.55) but its unclamped error is 1.5%.
+  const Choice choice = choose(kCandidates, 0.01);
   ASSERT_TRUE(choice.picked);
-  EXPECT_EQ(choice.picked->model, ShadingModel::Phong);
-  EXPECT_EQ(choice.picked->segments, 24);
+  EXPECT_EQ(choice.picked->model, ShadingModel::GouraudBlinn);
+  EXPECT_EQ(choice.explanation,
+            "picked gouraud-blinn x8: work 0.28M, RMSE 1.80 levels, unclamped 0.80%; the cheaper "
+            "gouraud x1: work 0.11M, RMSE 18.00 levels, unclamped 20.00% misses it");
+  // 2%: both per-vertex candidates at x8 qualify with equal work; the smaller error wins.
+  EXPECT_EQ(choose(kCandidates, 0.02).picked->model, ShadingModel::GouraudBlinn);
+  // 30%: the coarse Gouraud.
+  EXPECT_EQ(choose(kCandidates, 0.3).picked->tessellation, 1.0);
+}
+
+TEST(ModelChoice, ALobeSwapIsAnErrorLikeAnyOther) {
+  // Blinn costs what Phong costs; it loses 15% against a Phong material and is never picked
+  // below that.
+  const std::vector<Candidate> perPixel = {kCandidates[3], kCandidates[4]};
+  EXPECT_EQ(choose(perPixel, 0.1).picked->model, ShadingModel::Phong);
+  EXPECT_EQ(choose({kCandidates[4]}, 0.1).picked, std::nullopt);
 }
 
 TEST(ModelChoice, NothingWithinTheBoundIsSaid) {
-  const Choice choice = choose(kCandidates, 0.0001, std::nullopt);
+  const Choice choice = choose(kCandidates, 0.0001);
   EXPECT_FALSE(choice.picked);
   EXPECT_EQ(choice.explanation,
-            "no program at any tessellation keeps RMSE within 0.03 levels and highlight loss "
-            "within 0.0%");
+            "no program at any tessellation keeps RMSE within 0.03 levels and the unclamped "
+            "error within 0.0%");
 }
 
 }  // namespace
