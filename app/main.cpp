@@ -222,7 +222,9 @@ int run(const std::vector<std::string>& arguments, double startupSeconds) {
       BenchJob job = commandLine->bench;
       job.context = context->get();
       job.executable = std::filesystem::read_symlink("/proc/self/exe");
-      if (Status status = runBench(job, say); !status) return fail(status.error());
+      const bool oneScene = job.scene || job.builtInScene;
+      if (Status status = oneScene ? runSceneBench(job, say) : runBench(job, say); !status)
+        return fail(status.error());
       return 0;
     }
     case CommandLine::Command::View: {

@@ -467,11 +467,13 @@ std::vector<CommandRow> buildCommandTable() {
        exportRows()},
       {Command::Bench,
        "bench",
-       "illum bench [options]",
+       "illum bench [SCENE] [options]",
        "cost and error of every program (`out/bench`)",
        "Measures the cost and the error of every program over tessellation, light count and "
        "frame size, and writes `bench.csv`, `highlight.csv`, `blinn_rule.csv`, `albedo.csv` and "
-       "`targets.csv`.",
+       "`targets.csv`. Given a SCENE (a glTF file) or `--built-in`, it measures that scene "
+       "instead, as `--max-error` does: every program against each material's reference, and "
+       "writes `STEM.csv` and the chart `STEM-error-vs-cost.svg`.",
        {{"--quick", "", "the small matrix (about 15 s), as CI runs it", "",
          [](CommandLine& line, const std::string&) {
            line.bench.quick = true;
@@ -481,6 +483,23 @@ std::vector<CommandRow> buildCommandTable() {
          [](CommandLine& line, const std::string& text) {
            return store(nonEmpty("--out", text, "a folder"),
                         [&](std::filesystem::path out) { line.bench.out = out; });
+         }},
+        {"--built-in", "", "chart the built-in scene, at 1, 2, 4 and 8 times its spheres' segments",
+         "",
+         [](CommandLine& line, const std::string&) {
+           line.bench.builtInScene = true;
+           return success();
+         }},
+        {"--size", "WxH", "the scene chart's frame size", "640x360",
+         [](CommandLine& line, const std::string& text) {
+           return store(parseSize(text), [&](std::pair<int, int> size) {
+             std::tie(line.bench.width, line.bench.height) = size;
+           });
+         }},
+        {"--srgb", "", "the scene chart's RMSE in sRGB levels instead of linear", "",
+         [](CommandLine& line, const std::string&) {
+           line.bench.srgb = true;
+           return success();
          }}}},
       {Command::MakeAssets,
        "make-assets",

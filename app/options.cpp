@@ -81,7 +81,10 @@ Expected<CommandLine> parseCommandLine(const std::vector<std::string>& arguments
                                     [&](const CommandRow& row) { return row.word == first; });
     if (named != commandTable().end()) {
       result.command = named->command;
-      if (result.command != CommandLine::Command::View) scene = nullptr;  // not one scene
+      if (result.command == CommandLine::Command::Bench)
+        scene = &result.bench.scene;
+      else if (result.command != CommandLine::Command::View)
+        scene = nullptr;  // not one scene
     } else if (std::filesystem::path(first).has_extension()) {
       result.view.scene = first;  // "illum scene.gltf"
     } else {
@@ -129,6 +132,8 @@ Expected<CommandLine> parseCommandLine(const std::vector<std::string>& arguments
       return badOption("--thresholds-only", "needs at least one threshold (--max, --mean, ...)");
     thresholds = thresholdsInEffect(thresholds, result.compare.thresholdsOnly);
   }
+  if (result.bench.scene && result.bench.builtInScene)
+    return badOption("--built-in", "charts the built-in scene; give it or a SCENE, not both");
   if (result.command == CommandLine::Command::Render)
     if (Status status = checkCiRenderOptions(result.render); !status) return status.error();
   if (result.view.viewer.screenshot && result.view.viewer.exitAfterFrames == 0)

@@ -129,7 +129,9 @@ target_link_libraries(illum_choice PUBLIC illum_render PRIVATE illum_warnings)
 add_library(illum_bench STATIC
   bench/bench.cpp
   bench/lobe_studies.cpp
-  bench/fixed_function.cpp)
+  bench/fixed_function.cpp
+  bench/scene_bench.cpp
+  bench/chart.cpp)
 target_link_libraries(illum_bench PUBLIC illum_choice PRIVATE illum_warnings)
 
 # batch/: `illum render`'s run: the context, many scenes, shards, --check, --max-error.

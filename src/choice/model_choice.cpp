@@ -1,8 +1,10 @@
 // SPDX-License-Identifier: MIT
 #include "choice/model_choice.h"
 
+#include "choice/measure.h"
 #include "core/atomic_file.h"
 #include "gl/render_target.h"
+#include "image/flip.h"
 #include "render/renderer.h"
 #include "scene/default_scene.h"
 
@@ -79,7 +81,7 @@ std::string cacheKey(const SceneUnderTest& under, int width, int height, bool sr
   for (double t : under.tessellations) hash = hash * 31 + fingerprint(under.sceneAt(t));
   char hex[17];
   std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(hash));
-  std::string key = "v2 " + gl::text(GL_RENDERER) + " " + gl::text(GL_VERSION) + " scene=" + hex +
+  std::string key = "v3 " + gl::text(GL_RENDERER) + " " + gl::text(GL_VERSION) + " scene=" + hex +
                     " size=" + std::to_string(width) + "x" + std::to_string(height) +
                     (srgb ? " srgb" : " linear");
   for (char& c : key)
@@ -103,9 +105,9 @@ std::optional<Measurement> cached(const std::filesystem::path& file, const std::
     Candidate c;
     c.model = *named;
     char comma = 0;
-    if (fields >> c.tessellation >> comma >> c.work.vertices >> comma >> c.work.pixels >> comma >>
-        c.work.lights >> comma >> c.loss.rmseLevels >> comma >> c.loss.maxLevels >> comma >>
-        c.loss.relative >> comma >> c.loss.pixels) {
+    if (fields >> c.tessellation >> comma >> c.work.triangles >> comma >> c.work.vertices >>
+        comma >> c.work.pixels >> comma >> c.work.lights >> comma >> c.loss.rmseLevels >> comma >>
+        c.loss.maxLevels >> comma >> c.loss.relative >> comma >> c.loss.pixels) {
       measurement.candidates.push_back(c);
       measurement.measuredAt = when;
     }
@@ -188,12 +190,139 @@ std::vector<bool> interior(const std::vector<int>& draws, const std::vector<int>
   return inside;
 }
 
+// LDR-FLIP between the frame and its reference, both sRGB-encoded, averaged over `inside`.
+double meanFlip(const std::vector<float>& frame,
+                const std::vector<std::vector<float>>& referenceFrames,
+                const std::vector<int>& referenceDraws, const Scene& finest, ShadingModel model,
+                const std::vector<bool>& inside, int width, int height) {
+  const Encoder srgb(true);
+  Image test{width, height, std::vector<std::uint8_t>(frame.size(), 255)};
+  Image reference = test;
+  for (std::size_t i = 0; i < inside.size(); ++i) {
+    const int draw = referenceDraws[i];
+    const auto lobe =
+        draw < 0 ? programInfo(model).lobe
+                 : finest.materials[finest.draws[std::size_t(draw)].material].reference.value_or(
+                       programInfo(model).lobe);
+    for (std::size_t c = 0; c < 3; ++c) {
+      test.rgba[4 * i + c] = std::uint8_t(std::lround(srgb(frame[4 * i + c])));
+      reference.rgba[4 * i + c] =
+          std::uint8_t(std::lround(srgb(referenceFrames[std::size_t(lobe)][4 * i + c])));
+    }
+  }
+  const FlipResult flip = computeFlip(reference, test, kDefaultPixelsPerDegree);
+  double sum = 0.0;
+  std::size_t count = 0;
+  for (std::size_t i = 0; i < inside.size(); ++i)
+    if (inside[i]) sum += flip.errorMap[i], ++count;
+  return count ? sum / double(count) : 0.0;
+}
+
 }  // namespace
 
-double workUnits(const Work& work, ShadingModel model) {
-  const double lights = std::max(1, work.lights);
-  return isPerVertex(model) ? double(work.vertices) * (1.0 + lights) + double(work.pixels)
-                            : double(work.vertices) + double(work.pixels) * (1.0 + lights);
+double predictedMs(const CostModel& model, const Work& work, ShadingModel program) {
+  const double lights = work.lights;
+  const double lighting = isPerVertex(program)
+                              ? model.perVertexLight * double(work.vertices) * lights
+                              : model.perPixelLight * double(work.pixels) * lights;
+  return model.perTriangle * double(work.triangles) + model.perPixel * double(work.pixels) +
+         lighting;
+}
+
+Expected<CostModel> measureCostModel(const std::optional<std::filesystem::path>& requestedCache) {
+  const std::optional<std::filesystem::path> cacheFile =
+      requestedCache ? std::optional(requestedCache->parent_path() / "cost-model.csv")
+                     : std::nullopt;
+  std::string key = "v1 " + gl::text(GL_RENDERER) + " " + gl::text(GL_VERSION);
+  for (char& c : key)
+    if (c == ',') c = ';';
+  if (cacheFile) {
+    std::ifstream in(*cacheFile);
+    for (std::string line; std::getline(in, line);) {
+      std::istringstream fields(line);
+      std::string rowKey, when;
+      std::getline(fields, rowKey, ',');
+      std::getline(fields, when, ',');
+      CostModel model;
+      char comma = 0;
+      if (rowKey == key && fields >> model.perTriangle >> comma >> model.perVertexLight >> comma >>
+                               model.perPixel >> comma >> model.perPixelLight) {
+        model.measuredAt = when;
+        model.fromCache = true;
+        return model;
+      }
+    }
+  }
+  // Each coefficient from one pair of frames that differ only in what it prices, timed in
+  // alternation (medians of 9 pairs) on the benchmark sphere at 640x360.
+  const int width = 640, height = 360, pairs = 9;
+  auto target = gl::RenderTarget::create(width, height, gl::ColorFormat::Rgba32F);
+  if (!target) return target.error();
+  const Viewport whole{0, 0, width, height};
+  struct Setup {
+    Scene scene;
+    Renderer renderer;
+    Work work;
+  };
+  std::vector<std::unique_ptr<Setup>> setups;
+  const auto setup = [&](int segments, int lights) -> Expected<Setup*> {
+    auto made = std::make_unique<Setup>();
+    made->scene = benchScene(segments, lights, 32.0);
+    made->renderer.upload(made->scene);
+    auto draws = drawIndices(made->renderer, made->scene, *made->scene.camera, *target);
+    if (!draws) return draws.error();
+    made->work = {
+        made->scene.meshes[0].triangleCount(), made->scene.meshes[0].positions.size(),
+        std::size_t(std::count_if(draws->begin(), draws->end(), [](int d) { return d >= 0; })),
+        lights};
+    for (ShadingModel model : {ShadingModel::Gouraud, ShadingModel::Phong})
+      if (Status status = made->renderer.prepare(made->scene, model); !status)
+        return status.error();
+    setups.push_back(std::move(made));
+    return setups.back().get();
+  };
+  const auto frame = [&](Setup& s, std::optional<ShadingModel> model) {
+    return [&s, model, &target, whole] {
+      target->bind();
+      if (model)
+        (void)s.renderer.draw(s.scene, *s.scene.camera, *model, whole);
+      else
+        (void)s.renderer.drawUnlit(s.scene, *s.scene.camera, whole);
+    };
+  };
+  auto coarse = setup(12, 1), fine = setup(192, 1), coarse8 = setup(12, 8), fine8 = setup(192, 8);
+  for (const auto* made : {&coarse, &fine, &coarse8, &fine8})
+    if (!*made) return made->error();
+  Setup &c1 = **coarse, &f1 = **fine, &c8 = **coarse8, &f8 = **fine8;
+  const auto difference = [&](Setup& a, std::optional<ShadingModel> am, Setup& b,
+                              std::optional<ShadingModel> bm) {
+    const Timing timing = alternate(frame(a, am), frame(b, bm), pairs);
+    return std::max(0.0, timing.medianA - timing.medianB);
+  };
+  CostModel model;
+  model.perTriangle = difference(f1, std::nullopt, c1, std::nullopt) /
+                      double(f1.work.triangles - c1.work.triangles);
+  const Timing unlit = alternate(frame(c1, std::nullopt), frame(c1, std::nullopt), pairs);
+  model.perPixel = std::max(0.0, unlit.medianA - model.perTriangle * double(c1.work.triangles)) /
+                   double(std::max<std::size_t>(1, c1.work.pixels));
+  model.perVertexLight = difference(f8, ShadingModel::Gouraud, f1, ShadingModel::Gouraud) /
+                         (7.0 * double(f1.work.vertices));
+  model.perPixelLight = difference(c8, ShadingModel::Phong, c1, ShadingModel::Phong) /
+                        (7.0 * double(std::max<std::size_t>(1, c1.work.pixels)));
+  model.measuredAt = utcNow();
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  if (cacheFile) {
+    std::error_code ec;
+    std::filesystem::create_directories(cacheFile->parent_path(), ec);
+    std::string all;
+    if (std::ifstream old(*cacheFile); old) all.assign(std::istreambuf_iterator<char>(old), {});
+    std::ostringstream row;
+    row.precision(9);
+    row << key << ',' << model.measuredAt << ',' << model.perTriangle << ',' << model.perVertexLight
+        << ',' << model.perPixel << ',' << model.perPixelLight << '\n';
+    (void)writeFileAtomically(*cacheFile, all + row.str());  // a cache: best effort
+  }
+  return model;
 }
 
 ShadingModel referenceProgram(lighting::Lobe lobe) {
@@ -211,9 +340,23 @@ std::optional<std::filesystem::path> defaultCalibrationCache() {
   return std::nullopt;
 }
 
+SceneUnderTest sceneUnderTest(const Scene& scene, bool builtInScene) {
+  if (!builtInScene) return {[scene](double) { return scene; }, {1.0}};
+  return {[scene](double t) {
+            Scene rebuilt = scene;
+            rebuilt.meshes = defaultScene(t).meshes;
+            return rebuilt;
+          },
+          {1.0, 2.0, 4.0, 8.0}};
+}
+
 Expected<Measurement> measure(const SceneUnderTest& under, int width, int height, bool srgb,
-                              const std::optional<std::filesystem::path>& cacheFile) {
-  const std::vector<ShadingModel> programs = choosablePrograms();
+                              const std::optional<std::filesystem::path>& requestedCache,
+                              const MeasureOptions& options) {
+  const bool usual = options.programs.empty() && !options.flip;
+  const std::vector<ShadingModel> programs = usual ? choosablePrograms() : options.programs;
+  const std::optional<std::filesystem::path> cacheFile =
+      usual ? requestedCache : std::optional<std::filesystem::path>();
   const std::string key = cacheKey(under, width, height, srgb);
   if (cacheFile)
     if (auto hit = cached(*cacheFile, key, programs.size() * under.tessellations.size()))
@@ -261,7 +404,10 @@ Expected<Measurement> measure(const SceneUnderTest& under, int width, int height
     const std::vector<bool> inside = interior(*draws, referenceDraws, width, height);
     Work work;
     work.lights = int(scene.lights.size());
-    for (const Draw& draw : scene.draws) work.vertices += scene.meshes[draw.mesh].positions.size();
+    for (const Draw& draw : scene.draws) {
+      work.vertices += scene.meshes[draw.mesh].positions.size();
+      work.triangles += scene.meshes[draw.mesh].triangleCount();
+    }
     work.pixels =
         std::size_t(std::count_if(draws->begin(), draws->end(), [](int d) { return d >= 0; }));
     for (ShadingModel model : programs) {
@@ -293,13 +439,16 @@ Expected<Measurement> measure(const SceneUnderTest& under, int width, int height
         ++loss.pixels;
       }
       if (loss.pixels > 0) loss.rmseLevels = std::sqrt(squaredLevels / (3.0 * double(loss.pixels)));
+      if (options.flip)
+        loss.flipMean =
+            meanFlip(*frame, referenceFrames, referenceDraws, finest, model, inside, width, height);
       if (squaredReference > 0.0) loss.relative = std::sqrt(squaredError / squaredReference);
-      const Candidate candidate{model, tessellation, work, loss};
+      const Candidate candidate{model, tessellation, work, loss, 0.0};
       measurement.candidates.push_back(candidate);
       rows << key << ',' << measurement.measuredAt << ',' << nameOf(model) << ',' << tessellation
-           << ',' << work.vertices << ',' << work.pixels << ',' << work.lights << ','
-           << loss.rmseLevels << ',' << loss.maxLevels << ',' << loss.relative << ',' << loss.pixels
-           << '\n';
+           << ',' << work.triangles << ',' << work.vertices << ',' << work.pixels << ','
+           << work.lights << ',' << loss.rmseLevels << ',' << loss.maxLevels << ',' << loss.relative
+           << ',' << loss.pixels << '\n';
     }
   }
   if (cacheFile) {
@@ -316,16 +465,22 @@ Expected<Measurement> measure(const SceneUnderTest& under, int width, int height
 
 namespace {
 
+std::string shortNumber(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3g", value);
+  return text;
+}
+
 bool withinBound(const Candidate& c, double maxError) {
   return c.loss.rmseLevels <= 255.0 * maxError && c.loss.relative <= maxError;
 }
 
 std::string describe(const Candidate& c, bool withTessellation) {
   char text[200];
-  std::snprintf(text, sizeof text, "%s%s: work %.2fM, RMSE %.2f levels, unclamped %.2f%%",
+  std::snprintf(text, sizeof text, "%s%s: %.2f ms, RMSE %.2f levels, unclamped %.2f%%",
                 std::string(nameOf(c.model)).c_str(),
                 withTessellation ? (" x" + std::to_string(int(c.tessellation))).c_str() : "",
-                c.cost() / 1e6, c.loss.rmseLevels, 100.0 * c.loss.relative);
+                c.cost, c.loss.rmseLevels, 100.0 * c.loss.relative);
   return text;
 }
 
@@ -343,8 +498,8 @@ Choice choose(const std::vector<Candidate>& candidates, double maxError) {
   const Candidate* best = nullptr;
   for (const Candidate& c : candidates) {
     if (!withinBound(c, maxError)) continue;
-    if (!best || c.cost() < best->cost() ||
-        (c.cost() == best->cost() && c.loss.relative < best->loss.relative))
+    if (!best || c.cost < best->cost ||
+        (c.cost == best->cost && c.loss.relative < best->loss.relative))
       best = &c;
   }
   char line[400];
@@ -361,7 +516,7 @@ Choice choose(const std::vector<Candidate>& candidates, double maxError) {
   // The cheapest candidate turned down says why the pick costs what it does.
   const Candidate* cheaper = nullptr;
   for (const Candidate& c : candidates)
-    if (c.cost() < best->cost() && (!cheaper || c.cost() < cheaper->cost())) cheaper = &c;
+    if (c.cost < best->cost && (!cheaper || c.cost < cheaper->cost)) cheaper = &c;
   if (cheaper)
     choice.explanation += "; the cheaper " + describe(*cheaper, tessellations) + " misses it";
   return choice;
@@ -371,21 +526,13 @@ Expected<Candidate> pickForScene(const Scene& scene, bool builtInScene, double m
                                  int height, bool srgb,
                                  const std::optional<std::filesystem::path>& cacheFile,
                                  const std::function<void(const std::string&)>& log) {
-  SceneUnderTest under;
-  if (builtInScene) {
-    // The scene as it is (the viewer's sliders may have changed it), its spheres rebuilt.
-    under = {[&scene](double t) {
-               Scene rebuilt = scene;
-               rebuilt.meshes = defaultScene(t).meshes;
-               return rebuilt;
-             },
-             {1.0, 2.0, 4.0, 8.0}};
-  } else {
-    under = {[&scene](double) { return scene; }, {1.0}};
-  }
+  const SceneUnderTest under = sceneUnderTest(scene, builtInScene);
   auto measured = measure(under, width, height, srgb, cacheFile);
   if (!measured) return measured.error();
-  const std::vector<Candidate>& candidates = measured->candidates;
+  auto costs = measureCostModel(cacheFile);
+  if (!costs) return costs.error();
+  std::vector<Candidate>& candidates = measured->candidates;
+  for (Candidate& c : candidates) c.cost = predictedMs(*costs, c.work, c.model);
   const bool tessellations = under.tessellations.size() > 1;
   char bound[32], line[200];
   std::snprintf(bound, sizeof bound, "--max-error %g: ", maxError);
@@ -400,6 +547,12 @@ Expected<Candidate> pickForScene(const Scene& scene, bool builtInScene, double m
       measured->measuredAt + (measured->fromCache ? ")" : "") +
       (cacheFile ? std::string(measured->fromCache ? ": " : ", cached in ") + cacheFile->string()
                  : std::string()));
+  log(std::string("  cost model ") +
+      (costs->fromCache ? "read from the cache (measured " : "measured ") + costs->measuredAt +
+      (costs->fromCache ? ")" : "") + ": ms per frame = triangles x " +
+      shortNumber(costs->perTriangle) + " + pixels x " + shortNumber(costs->perPixel) +
+      " + lights x (vertices x " + shortNumber(costs->perVertexLight) +
+      " per vertex, or pixels x " + shortNumber(costs->perPixelLight) + " per pixel)");
   const Choice choice = choose(candidates, maxError);
   log(bound + choice.explanation);
   if (choice.picked) return *choice.picked;

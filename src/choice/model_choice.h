@@ -25,25 +25,36 @@ struct Loss {
   double maxLevels = 0.0;
   double relative = 0.0;  // unclamped linear values: |frame - reference| / |reference|, L2
   std::size_t pixels = 0;
+  std::optional<double> flipMean;  // LDR-FLIP of the sRGB frames, when asked for
 };
 
-// The cost model: shading work per frame, counted, not timed, so the same scene gives the same
-// answer on a busy machine. A lighting evaluation (one light at one vertex or one pixel) counts 1,
-// and so does each vertex transformed and each pixel drawn. `illum bench SCENE` prints the
-// measured time beside it.
+// What a frame draws, which the cost model prices.
 struct Work {
+  std::size_t triangles = 0;
   std::size_t vertices = 0;
   std::size_t pixels = 0;  // covered after the depth test
   int lights = 0;
 };
-double workUnits(const Work& work, ShadingModel model);
+
+// The cost model: a frame's time predicted from what it draws, with coefficients measured once
+// per GL renderer and driver on the benchmark sphere (and cached), so the same scene gets the
+// same answer however busy the machine is. Per-vertex programs evaluate the lights at each
+// vertex, per-pixel ones at each covered pixel; every frame pays for its triangles and pixels.
+struct CostModel {
+  double perTriangle = 0.0, perVertexLight = 0.0, perPixel = 0.0, perPixelLight = 0.0;  // ms
+  std::string measuredAt;                                                               // UTC
+  bool fromCache = false;
+};
+double predictedMs(const CostModel& model, const Work& work, ShadingModel program);
+// Needs a current context.
+Expected<CostModel> measureCostModel(const std::optional<std::filesystem::path>& cacheFile);
 
 struct Candidate {
   ShadingModel model = ShadingModel::Phong;
   double tessellation = 1.0;  // the built-in scene's sphere multiplier; 1 for a file
   Work work;
   Loss loss;
-  double cost() const { return workUnits(work, model); }
+  double cost = 0.0;  // predicted ms per frame
 };
 
 // Renders every choosable program (at each tessellation, for the built-in scene) and the per-pixel
@@ -60,16 +71,25 @@ struct SceneUnderTest {
   std::function<Scene(double)> sceneAt;
   std::vector<double> tessellations;
 };
+// The built-in scene's spheres at 1, 2, 4 and 8 times their segments, its materials and lights
+// as `scene` has them (the viewer's sliders may have changed them); a file's scene as it is.
+SceneUnderTest sceneUnderTest(const Scene& scene, bool builtInScene);
+
+struct MeasureOptions {
+  std::vector<ShadingModel> programs;  // empty: the choosable ones (and then cached)
+  bool flip = false;                   // LDR-FLIP too, which costs more than the rest
+};
 Expected<Measurement> measure(const SceneUnderTest& scene, int width, int height, bool srgb,
-                              const std::optional<std::filesystem::path>& cacheFile);
+                              const std::optional<std::filesystem::path>& cacheFile,
+                              const MeasureOptions& options = {});
 
 struct Choice {
   std::optional<Candidate> picked;  // none when nothing meets the bound
   std::string explanation;          // what was picked and why, one line
 };
 
-// The candidate of least work whose RMSE is within 255 maxError levels and whose unclamped error
-// is within maxError; equal work goes to the smaller unclamped error.
+// The candidate of least cost whose RMSE is within 255 maxError levels and whose unclamped error
+// is within maxError; equal cost goes to the smaller unclamped error.
 Choice choose(const std::vector<Candidate>& candidates, double maxError);
 
 // The --max-error (and the viewer's "auto") pick for a scene; the built-in scene's tessellation is
@@ -83,7 +103,8 @@ Expected<Candidate> pickForScene(const Scene& scene, bool builtInScene, double m
 // The per-pixel program whose lobe is `lobe`: a material's reference.
 ShadingModel referenceProgram(lighting::Lobe lobe);
 
-// $XDG_CACHE_HOME/illum/choice.csv, or ~/.cache/illum/choice.csv; none without a home.
+// $XDG_CACHE_HOME/illum/choice.csv, or ~/.cache/illum/choice.csv; none without a home. The cost
+// model is kept beside it, in cost-model.csv.
 std::optional<std::filesystem::path> defaultCalibrationCache();
 
 }  // namespace illum::choice

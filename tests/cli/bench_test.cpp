@@ -207,5 +207,50 @@ TEST(MaxError, BadBoundsAreBadOptions) {
   }
 }
 
+TEST(SceneBench, ChartsEveryProgramOnTheUsersScene) {
+  test::ScratchDir scratch;
+  const auto result =
+      test::runIllum({"bench", (test::sourceDir() / "assets/torus.gltf").string(), "--size",
+                      "160x90", "--srgb", "--out", scratch.path().string()},
+                     "XDG_CACHE_HOME='" + (scratch / "cache").string() + "'");
+  ASSERT_EQ(result.exitCode, 0) << result.output;
+  const auto rows = readCsv(scratch / "torus.csv");
+  ASSERT_EQ(rows.size(), kPrograms.size());
+  std::ifstream chartFile(scratch / "torus-error-vs-cost.svg");
+  const std::string chart((std::istreambuf_iterator<char>(chartFile)), {});
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const Row& row = rows[i];
+    EXPECT_EQ(row.at("program"), kPrograms[i].name);
+    EXPECT_EQ(row.at("encoding"), "srgb");
+    EXPECT_GT(number(row, "interior_pixels"), 1000);
+    EXPECT_GT(number(row, "ms_median"), 0.0);
+    EXPECT_GT(number(row, "predicted_ms"), 0.0);
+    // Each point is labelled with its program and its triangle count.
+    EXPECT_NE(chart.find(">" + row.at("program") + ", " +
+                         std::to_string((std::stoul(row.at("triangles")) + 500) / 1000) +
+                         "k tris</text>"),
+              std::string::npos)
+        << row.at("program");
+  }
+  // The reference of the torus's materials is Phong, per pixel: Phong is exact and Blinn not.
+  EXPECT_LT(number(rows[1], "rmse_levels"), 0.01);
+  EXPECT_GT(number(rows[2], "rmse_levels"), 0.5);
+  EXPECT_NE(chart.find("RMSE, 8-bit sRGB levels"), std::string::npos);
+  EXPECT_NE(chart.find("frame time, ms"), std::string::npos);
+}
+
+TEST(SceneBench, AMissingSceneOrTwoScenesAreBadInput) {
+  test::ScratchDir scratch;
+  const auto missing =
+      test::runIllum({"bench", (scratch / "none.gltf").string(), "--out", scratch.path().string()});
+  EXPECT_EQ(missing.exitCode, 2) << missing.output;
+  EXPECT_NE(missing.output.find("none.gltf"), std::string::npos) << missing.output;
+  EXPECT_EQ(test::entryCount(scratch.path()), 0u);
+  const auto both = test::runIllum({"bench", "a.gltf", "--built-in"});
+  EXPECT_EQ(both.exitCode, 2) << both.output;
+  EXPECT_EQ(both.output,
+            "illum: error: --built-in: charts the built-in scene; give it or a SCENE, not both\n");
+}
+
 }  // namespace
 }  // namespace illum

@@ -9,6 +9,7 @@
 #include "choice/model_choice.h"
 #include "gl_support.h"
 #include "scene/shapes.h"
+#include "test_support.h"
 
 #include <gtest/gtest.h>
 #include <glm/gtc/matrix_transform.hpp>
@@ -131,9 +132,11 @@ TEST_P(MaxErrorOnUnseenScenes, PicksTheCheapestFrameWithinTheBound) {
   const int width = test.width, height = test.height;
   const Scene scene = test.make();
   std::vector<std::string> said;
+  // A cache of its own, so that the cost model read below is the one the choice used.
+  test::ScratchDir cache;
   auto picked =
-      choice::pickForScene(scene, false, test.budget, width, height, test.srgb, std::nullopt,
-                           [&](const std::string& s) { said.push_back(s); });
+      choice::pickForScene(scene, false, test.budget, width, height, test.srgb,
+                           cache / "choice.csv", [&](const std::string& s) { said.push_back(s); });
   ASSERT_TRUE(picked) << picked.error().line();
   ASSERT_FALSE(said.empty());
   std::string log;
@@ -152,11 +155,14 @@ TEST_P(MaxErrorOnUnseenScenes, PicksTheCheapestFrameWithinTheBound) {
   EXPECT_LE(got.relative, kSlack * test.budget) << nameOf(picked->model);
 
   // Every program of less work misses the bound, by the CPU reference's frame of it.
+  auto costs = choice::measureCostModel(cache / "choice.csv");
+  ASSERT_TRUE(costs);
+  ASSERT_TRUE(costs->fromCache);
   for (ShadingModel model : kAllShadingModels) {
     if (!programInfo(model).choosable) continue;
-    choice::Candidate other = *picked;
-    other.model = model;
-    if (other.cost() >= picked->cost()) continue;
+    if (choice::predictedMs(*costs, picked->work, model) >=
+        choice::predictedMs(*costs, picked->work, picked->model))
+      continue;
     const reference::Frame cheaper = reference::render(scene, *scene.camera, model, width, height);
     std::vector<double> values;
     for (const glm::dvec3& c : cheaper.color) values.insert(values.end(), {c.r, c.g, c.b});

@@ -6,30 +6,31 @@
 namespace illum::choice {
 namespace {
 
-Candidate candidate(ShadingModel model, double tessellation, std::size_t vertices,
-                    double rmseLevels, double relative) {
+Candidate candidate(ShadingModel model, double tessellation, double cost, double rmseLevels,
+                    double relative) {
   Candidate c;
   c.model = model;
   c.tessellation = tessellation;
-  c.work = {vertices, 100000, 2};
-  c.loss = {rmseLevels, 2.0 * rmseLevels, relative, 90000};
+  c.cost = cost;
+  c.loss = {rmseLevels, 2.0 * rmseLevels, relative, 90000, std::nullopt};
   return c;
 }
 
-// Work: per vertex 3 vertices + 100000 pixels, per pixel vertices + 300000.
+// cost (ms), RMSE (levels), unclamped error
 const std::vector<Candidate> kCandidates = {
-    candidate(ShadingModel::Gouraud, 1, 2000, 18.0, 0.2),
-    candidate(ShadingModel::Gouraud, 8, 60000, 1.9, 0.015),
-    candidate(ShadingModel::GouraudBlinn, 8, 60000, 1.8, 0.008),
-    candidate(ShadingModel::Phong, 1, 2000, 1.0, 0.004),
-    candidate(ShadingModel::Blinn, 1, 2000, 1.0, 0.15),
+    candidate(ShadingModel::Gouraud, 1, 0.11, 18.0, 0.2),
+    candidate(ShadingModel::Gouraud, 8, 0.28, 1.9, 0.015),
+    candidate(ShadingModel::GouraudBlinn, 8, 0.28, 1.8, 0.008),
+    candidate(ShadingModel::Phong, 1, 0.4, 1.0, 0.004),
+    candidate(ShadingModel::Blinn, 1, 0.4, 1.0, 0.15),
 };
 
-TEST(ModelChoice, WorkCountsLightsWherePerVertexOrPerPixelEvaluatesThem) {
-  const Work work{1000, 5000, 3};
-  EXPECT_EQ(workUnits(work, ShadingModel::Gouraud), 1000 * 4 + 5000);
-  EXPECT_EQ(workUnits(work, ShadingModel::Phong), 1000 + 5000 * 4);
-  EXPECT_EQ(workUnits({1000, 5000, 0}, ShadingModel::Blinn), 1000 + 5000 * 2);  // ambient only
+TEST(ModelChoice, TheCostModelPricesLightsWhereEachProgramEvaluatesThem) {
+  const CostModel model{1e-4, 1e-5, 1e-6, 1e-7, "", false};
+  const Work work{2000, 1000, 50000, 3};
+  EXPECT_DOUBLE_EQ(predictedMs(model, work, ShadingModel::Gouraud), 0.2 + 0.05 + 0.03);
+  EXPECT_DOUBLE_EQ(predictedMs(model, work, ShadingModel::Phong), 0.2 + 0.05 + 0.015);
+  EXPECT_DOUBLE_EQ(predictedMs(model, {2000, 1000, 50000, 0}, ShadingModel::Blinn), 0.25);
 }
 
 TEST(ModelChoice, PicksTheLeastWorkWithinBothBounds) {
@@ -38,9 +39,9 @@ TEST(ModelChoice, PicksTheLeastWorkWithinBothBounds) {
   ASSERT_TRUE(choice.picked);
   EXPECT_EQ(choice.picked->model, ShadingModel::GouraudBlinn);
   EXPECT_EQ(choice.explanation,
-            "picked gouraud-blinn x8: work 0.28M, RMSE 1.80 levels, unclamped 0.80%; the cheaper "
-            "gouraud x1: work 0.11M, RMSE 18.00 levels, unclamped 20.00% misses it");
-  // 2%: both per-vertex candidates at x8 qualify with equal work; the smaller error wins.
+            "picked gouraud-blinn x8: 0.28 ms, RMSE 1.80 levels, unclamped 0.80%; the cheaper "
+            "gouraud x1: 0.11 ms, RMSE 18.00 levels, unclamped 20.00% misses it");
+  // 2%: both per-vertex candidates at x8 qualify at equal cost; the smaller error wins.
   EXPECT_EQ(choose(kCandidates, 0.02).picked->model, ShadingModel::GouraudBlinn);
   // 30%: the coarse Gouraud.
   EXPECT_EQ(choose(kCandidates, 0.3).picked->tessellation, 1.0);
