@@ -251,8 +251,8 @@ std::vector<OptionRow> renderRows() {
        }},
       {"--max-error", "E",
        "0 < E <= 1: render only with the cheapest program (and, for the built-in scene, "
-       "tessellation) whose RMSE stays within 255 E levels and highlight loss within E, as "
-       "calibrated on this machine",
+       "tessellation) whose RMSE stays within 255 E levels and unclamped error within E of "
+       "each material's reference, measured on this scene",
        "",
        [](CommandLine& line, const std::string& text) {
          char* end = nullptr;
@@ -260,7 +260,7 @@ std::vector<OptionRow> renderRows() {
          if (text.empty() || *end != '\0' || !(fraction > 0.0 && fraction <= 1.0))
            return Status(badOption("--max-error",
                                    "expected a fraction in (0, 1], e.g. 0.01 for RMSE within "
-                                   "2.55 levels and 1% of the highlight, got '" +
+                                   "2.55 levels and 1% unclamped error, got '" +
                                        text + "'"));
          line.render.maxError = fraction;
          return success();

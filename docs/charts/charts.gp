@@ -1,22 +1,26 @@
 # SPDX-License-Identifier: MIT
-# The four charts of the README, from the CSV files `illum bench` writes.
+# The charts of the README, from the CSV files `illum bench` writes.
 # Run by scripts/charts: gnuplot -e "data='DIR'; images='DIR'" docs/charts/charts.gp
 set datafile separator ","
 set terminal pngcairo size 900,560 font "DejaVu Sans,11"
 set key outside right top
 set grid lc rgb "#dddddd"
-programs = "flat gouraud gouraud-blinn phong blinn"
-colors = "#777777 #d95f02 #e6ab02 #1b9e77 #7570b3"
+programs = "flat gouraud gouraud-blinn phong blinn phong-unnormalized"
+colors = "#777777 #d95f02 #e6ab02 #1b9e77 #7570b3 #a6761d"
 
 # 1. Error against cost: one line per program across tessellations, one chart per light count.
 do for [lights in "1 4 8 16"] {
   set output sprintf("%s/chart-error-vs-cost-%s-lights.png", images, lights)
-  set title sprintf("Error against cost, %s light(s), 640x360: each point a tessellation", lights)
+  set title sprintf("Error against cost, %s light(s), 640x360: each point a tessellation, labelled with its triangles", lights)
   set xlabel "cost: median frame time (ms, wall clock around glFinish)"
-  set ylabel "RMSE against the exact sphere (8-bit levels)"
+  set ylabel "RMSE against the exact sphere, own lobe (8-bit linear levels)"
   set logscale xy
-  plot for [i=2:5] sprintf("< awk -F, '$1 == \"%s\" && $4 == %s' %s/bench.csv", word(programs, i), lights, data) \
-       using 8:13 with linespoints lw 2 pt 7 lc rgb word(colors, i) title word(programs, i)
+  plot for [i=2:6] sprintf("< awk -F, '$1 == \"%s\" && $4 == %s' %s/bench.csv", word(programs, i), lights, data) \
+       using 8:13 with linespoints lw 2 pt 7 lc rgb word(colors, i) title word(programs, i), \
+       for [i=2:2] sprintf("< awk -F, '$1 == \"%s\" && $4 == %s' %s/bench.csv", word(programs, i), lights, data) \
+       using 8:13:(sprintf("%.3gk", $2 / 1000.0)) with labels offset 0,1 font ",9" tc rgb word(colors, i) notitle, \
+       for [i=4:4] sprintf("< awk -F, '$1 == \"%s\" && $4 == %s' %s/bench.csv", word(programs, i), lights, data) \
+       using 8:13:(sprintf("%.3gk", $2 / 1000.0)) with labels offset 0,-1 font ",9" tc rgb word(colors, i) notitle
   unset logscale
 }
 

@@ -2,7 +2,8 @@
 //
 // "Model no more than a scene needs": the cheapest program (and, for the built-in scene,
 // tessellation) whose frame stays within a bound of what each material means, measured on the
-// scene itself: its meshes, materials, lights, camera and frame size (docs/model.md, section 9).
+// scene itself: its meshes, materials, lights, camera and frame size (README, "Model no more than
+// a scene needs"; the reference of each material: docs/model.md, section 7).
 #pragma once
 
 #include "core/error.h"

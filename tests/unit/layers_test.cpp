@@ -26,7 +26,7 @@ const Layers kMayUse = {
     {"gl", {"core"}},
     {"headless", {"core", "gl"}},
     {"render", {"core", "lighting", "scene", "image", "gl", "headless"}},
-    {"choice", {"core", "lighting", "scene", "gl", "render"}},
+    {"choice", {"core", "lighting", "scene", "image", "gl", "render"}},
     {"bench", {"core", "lighting", "scene", "image", "gl", "headless", "render", "choice"}},
     {"batch", {"core", "scene", "render", "choice"}},
     {"ui", {"lighting", "scene", "reference"}},
