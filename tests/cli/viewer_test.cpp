@@ -105,6 +105,17 @@ TEST_F(Viewer, OpensAndShowsTheSceneAndThePanel) {
   EXPECT_GT(blue, 200u) << "no ImGui title bar";
 }
 
+TEST_F(Viewer, AutoPicksOnTheSceneOnScreenAndSaysWhy) {
+  const auto result =
+      test::runIllum({"view", "--size", "320x180", "--actions", "auto 0.02; wait 2; quit"},
+                     "timeout 60 env XDG_CACHE_HOME='" + at("cache") + "'");
+  ASSERT_EQ(result.exitCode, 0) << result.output;
+  EXPECT_NE(result.output.find("illum: --max-error 0.02: picked "), std::string::npos)
+      << result.output;
+  EXPECT_TRUE(std::filesystem::exists(scratch_ / "cache" / "illum" / "choice.csv"));
+  EXPECT_TRUE(std::filesystem::exists(scratch_ / "cache" / "illum" / "cost-model.csv"));
+}
+
 TEST_F(Viewer, KeysSwitchProgramsAndTheSceneMatchesTheHeadlessFrame) {
   // Key N is the N-th program of the table.
   std::string actions = "panel off; key L";
