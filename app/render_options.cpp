@@ -12,6 +12,8 @@ Status checkCiRenderOptions(RenderJob& job) {
                      "exr: this build has no OpenEXR (install libopenexr-dev and reconfigure)");
   if (job.format == FrameFormat::Exr && job.srgb)
     return badOption("--srgb", "EXR frames are linear floats; drop --srgb (or use --format png16)");
+  if (job.maxError && job.models.size() != kAllShadingModels.size())
+    return badOption("--max-error", "picks the program itself; drop --model");
   if (job.video) {
     // One MP4 holds one scene's frames; a batch would write each scene over the last.
     std::error_code ec;

@@ -23,6 +23,12 @@ std::string quoted(std::string text) {
   return '"' + text + '"';
 }
 
+// "224", "18k": what a chart's label has room for.
+std::string triangleCount(std::size_t triangles) {
+  return triangles < 1000 ? std::to_string(triangles)
+                          : std::to_string((triangles + 500) / 1000) + "k";
+}
+
 }  // namespace
 
 Status runSceneBench(const BenchJob& job, const std::function<void(const std::string&)>& log) {
@@ -100,9 +106,9 @@ Status runSceneBench(const BenchJob& job, const std::function<void(const std::st
                     c.loss.flipMean.value_or(0.0), c.loss.pixels, job.srgb ? "srgb" : "linear");
       csv << row << quoted(renderer) << '\n';
       char label[96];
-      std::snprintf(label, sizeof label, "%s%s, %zuk tris", std::string(nameOf(c.model)).c_str(),
+      std::snprintf(label, sizeof label, "%s%s, %s tris", std::string(nameOf(c.model)).c_str(),
                     severalTessellations ? (" x" + std::to_string(int(tessellation))).c_str() : "",
-                    (triangles + 500) / 1000);
+                    triangleCount(triangles).c_str());
       points.push_back({std::string(nameOf(c.model)), label, timing.medianA, c.loss.rmseLevels});
       std::snprintf(
           row, sizeof row,

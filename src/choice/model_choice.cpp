@@ -79,6 +79,12 @@ std::uint64_t fingerprint(const Scene& scene) {
 std::string cacheKey(const SceneUnderTest& under, int width, int height, bool srgb) {
   std::uint64_t hash = 0;
   for (double t : under.tessellations) hash = hash * 31 + fingerprint(under.sceneAt(t));
+  Fingerprint programs;
+  for (const ShaderFile& file : under.shaders) {
+    programs.bytes(file.name.data(), file.name.size());
+    programs.bytes(file.text.data(), file.text.size());
+  }
+  hash = hash * 31 + programs.hash();
   char hex[17];
   std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(hash));
   std::string key = "v3 " + gl::text(GL_RENDERER) + " " + gl::text(GL_VERSION) + " scene=" + hex +
@@ -379,7 +385,7 @@ Expected<Measurement> measure(const SceneUnderTest& under, int width, int height
   std::vector<std::vector<float>> referenceFrames(2);  // by lighting::Lobe
   std::vector<int> referenceDraws;
   {
-    Renderer renderer;
+    Renderer renderer(under.shaders);
     renderer.upload(finest);
     auto draws = drawIndices(renderer, finest, camera, *target);
     if (!draws) return draws.error();
@@ -397,7 +403,7 @@ Expected<Measurement> measure(const SceneUnderTest& under, int width, int height
   std::ostringstream rows;
   for (double tessellation : under.tessellations) {
     const Scene scene = under.sceneAt(tessellation);
-    Renderer renderer;
+    Renderer renderer(under.shaders);
     renderer.upload(scene);
     auto draws = drawIndices(renderer, scene, camera, *target);
     if (!draws) return draws.error();
@@ -506,17 +512,17 @@ Choice choose(const std::vector<Candidate>& candidates, double maxError) {
   if (!best) {
     std::snprintf(
         line, sizeof line,
-        "no program%s keeps RMSE within %.2f levels and the unclamped error within %.1f%%",
+        "no program%s keeps RMSE within %.3g levels and the unclamped error within %.3g%%",
         tessellations ? " at any tessellation" : "", 255.0 * maxError, 100.0 * maxError);
     choice.explanation = line;
     return choice;
   }
   choice.picked = *best;
   choice.explanation = "picked " + describe(*best, tessellations);
-  // The cheapest candidate turned down says why the pick costs what it does.
+  // The candidate just below the pick in cost says why the pick costs what it does.
   const Candidate* cheaper = nullptr;
   for (const Candidate& c : candidates)
-    if (c.cost < best->cost && (!cheaper || c.cost < cheaper->cost)) cheaper = &c;
+    if (c.cost < best->cost && (!cheaper || c.cost > cheaper->cost)) cheaper = &c;
   if (cheaper)
     choice.explanation += "; the cheaper " + describe(*cheaper, tessellations) + " misses it";
   return choice;
@@ -525,8 +531,10 @@ Choice choose(const std::vector<Candidate>& candidates, double maxError) {
 Expected<Candidate> pickForScene(const Scene& scene, bool builtInScene, double maxError, int width,
                                  int height, bool srgb,
                                  const std::optional<std::filesystem::path>& cacheFile,
-                                 const std::function<void(const std::string&)>& log) {
-  const SceneUnderTest under = sceneUnderTest(scene, builtInScene);
+                                 const std::function<void(const std::string&)>& log,
+                                 const std::vector<ShaderFile>& shaders) {
+  SceneUnderTest under = sceneUnderTest(scene, builtInScene);
+  under.shaders = shaders;
   auto measured = measure(under, width, height, srgb, cacheFile);
   if (!measured) return measured.error();
   auto costs = measureCostModel(cacheFile);
@@ -537,12 +545,19 @@ Expected<Candidate> pickForScene(const Scene& scene, bool builtInScene, double m
   char bound[32], line[200];
   std::snprintf(bound, sizeof bound, "--max-error %g: ", maxError);
   std::snprintf(line, sizeof line,
-                "RMSE within %.2f levels (%s) and unclamped error within %.1f%%, against each "
+                "RMSE within %.3g levels (%s) and unclamped error within %.3g%%, against each "
                 "material's reference",
                 255.0 * maxError, srgb ? "sRGB" : "linear", 100.0 * maxError);
   log(bound + std::string(line));
-  for (const Candidate& c : candidates)
-    log("  " + describe(c, tessellations) + (withinBound(c, maxError) ? "" : "  (over)"));
+  for (const Candidate& c : candidates) {
+    const bool overRmse = c.loss.rmseLevels > 255.0 * maxError,
+               overUnclamped = c.loss.relative > maxError;
+    log("  " + describe(c, tessellations) +
+        (overRmse && overUnclamped ? "  (over: both)"
+         : overRmse                ? "  (over: RMSE)"
+         : overUnclamped           ? "  (over: unclamped)"
+                                   : ""));
+  }
   log(std::string(measured->fromCache ? "  losses read from the cache (measured " : "  measured ") +
       measured->measuredAt + (measured->fromCache ? ")" : "") +
       (cacheFile ? std::string(measured->fromCache ? ": " : ", cached in ") + cacheFile->string()
@@ -553,14 +568,17 @@ Expected<Candidate> pickForScene(const Scene& scene, bool builtInScene, double m
       shortNumber(costs->perTriangle) + " + pixels x " + shortNumber(costs->perPixel) +
       " + lights x (vertices x " + shortNumber(costs->perVertexLight) +
       " per vertex, or pixels x " + shortNumber(costs->perPixelLight) + " per pixel)");
+  if (!candidates.empty() && candidates.front().loss.pixels == 0)
+    log("warning: no interior pixel of the scene is in view, so every program meets any bound: "
+        "the pick says nothing about the scene");
   const Choice choice = choose(candidates, maxError);
   log(bound + choice.explanation);
   if (choice.picked) return *choice.picked;
   const Candidate* best = nullptr;
   for (const Candidate& c : candidates)
     if (!best || c.loss.relative < best->loss.relative) best = &c;
-  log("warning: nothing meets the bound; rendering with the most accurate, " +
-      std::string(nameOf(best->model)));
+  log("warning: nothing meets the bound; rendering with the least unclamped error, " +
+      describe(*best, tessellations));
   return *best;
 }
 

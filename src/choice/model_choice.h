@@ -8,6 +8,7 @@
 
 #include "core/error.h"
 #include "lighting/shading_model.h"
+#include "render/shader_library.h"
 #include "scene/scene.h"
 
 #include <cstddef>
@@ -71,6 +72,7 @@ struct Measurement {
 struct SceneUnderTest {
   std::function<Scene(double)> sceneAt;
   std::vector<double> tessellations;
+  std::vector<ShaderFile> shaders = embeddedShaderFiles();  // --shader-dir's, when given
 };
 // The built-in scene's spheres at 1, 2, 4 and 8 times their segments, its materials and lights
 // as `scene` has them (the viewer's sliders may have changed them); a file's scene as it is.
@@ -99,7 +101,8 @@ Choice choose(const std::vector<Candidate>& candidates, double maxError);
 Expected<Candidate> pickForScene(const Scene& scene, bool builtInScene, double maxError, int width,
                                  int height, bool srgb,
                                  const std::optional<std::filesystem::path>& cacheFile,
-                                 const std::function<void(const std::string&)>& log);
+                                 const std::function<void(const std::string&)>& log,
+                                 const std::vector<ShaderFile>& shaders = embeddedShaderFiles());
 
 // The per-pixel program whose lobe is `lobe`: a material's reference.
 ShadingModel referenceProgram(lighting::Lobe lobe);

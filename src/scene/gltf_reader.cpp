@@ -106,6 +106,11 @@ Status Reader::readMaterials() {
       const std::string illumWhere = where + ".extras.illum";
       if (!illum.IsObject())
         return Error{ErrorKind::BadScene, "", illumWhere + ": expected an object"};
+      // A misspelt key would otherwise fall back to its default without a word.
+      for (const std::string& key : illum.Keys())
+        if (key != "k_ambient" && key != "k_diffuse" && key != "k_specular" && key != "shininess" &&
+            key != "normalize" && key != "reference")
+          note("unknown-key", illumWhere + ": unknown key '" + key + "', ignored");
       lighting::MaterialConstants& c = material.constants;
       for (auto [key, target] : {std::pair{"k_ambient", &c.kAmbient},
                                  {"k_diffuse", &c.kDiffuse},

@@ -197,6 +197,12 @@ TEST(MaxError, PicksOneProgramSaysWhyAndCachesTheLosses) {
   EXPECT_EQ(picked(first.output), picked(second.output));
 }
 
+TEST(MaxError, PicksTheProgramItselfSoModelIsAConflict) {
+  const auto result = test::runIllum({"render", "--max-error", "0.02", "--model", "gouraud"});
+  EXPECT_EQ(result.exitCode, 2) << result.output;
+  EXPECT_EQ(result.output, "illum: error: --max-error: picks the program itself; drop --model\n");
+}
+
 TEST(MaxError, BadBoundsAreBadOptions) {
   for (const char* bound : {"0", "-0.1", "1.5", "much", ""}) {
     const auto result = test::runIllum({"render", "--max-error", bound});

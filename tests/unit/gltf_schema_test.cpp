@@ -140,6 +140,18 @@ TEST_F(GltfSchema, ConstantsBeyondTheLectureNotesAdviceWarn) {
   EXPECT_NE(scene->warnings[0].find("k_diffuse + k_specular > 1"), std::string::npos);
 }
 
+TEST_F(GltfSchema, AMisspeltKeyIsNamedNotIgnored) {
+  Parts parts;
+  parts.material = R"({"extras": {"illum": {"refrence": "blinn"}}})";
+  auto scene = load(gltf(parts));
+  ASSERT_TRUE(scene) << scene.error().line();
+  ASSERT_EQ(scene->warnings.size(), 1u);
+  EXPECT_NE(scene->warnings[0].find("materials[0].extras.illum: unknown key 'refrence', ignored"),
+            std::string::npos)
+      << scene->warnings[0];
+  EXPECT_EQ(scene->materials[0].reference, lighting::Lobe::Phong);
+}
+
 TEST_F(GltfSchema, WrongTypesAndNegativeValuesAreErrors) {
   Parts parts;
   parts.material = R"({"extras": {"illum": {"shininess": "high"}}})";

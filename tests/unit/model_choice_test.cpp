@@ -59,8 +59,8 @@ TEST(ModelChoice, NothingWithinTheBoundIsSaid) {
   const Choice choice = choose(kCandidates, 0.0001);
   EXPECT_FALSE(choice.picked);
   EXPECT_EQ(choice.explanation,
-            "no program at any tessellation keeps RMSE within 0.03 levels and the unclamped "
-            "error within 0.0%");
+            "no program at any tessellation keeps RMSE within 0.0255 levels and the unclamped "
+            "error within 0.01%");
 }
 
 }  // namespace
