@@ -5,6 +5,7 @@
 #include "core/atomic_file.h"
 #include "gl/render_target.h"
 #include "image/flip.h"
+#include "image/png.h"
 #include "render/renderer.h"
 #include "scene/default_scene.h"
 
@@ -123,6 +124,15 @@ std::optional<Measurement> cached(const std::filesystem::path& file, const std::
   return measurement;
 }
 
+// Appended to what is there: other scenes, sizes and drivers stay cached. Best effort.
+void appendToCache(const std::filesystem::path& file, const std::string& rows) {
+  std::error_code ec;
+  std::filesystem::create_directories(file.parent_path(), ec);
+  std::string all;
+  if (std::ifstream old(file); old) all.assign(std::istreambuf_iterator<char>(old), {});
+  (void)writeFileAtomically(file, all + rows);
+}
+
 std::string utcNow() {
   const std::time_t now = std::time(nullptr);
   std::tm utc{};
@@ -138,8 +148,7 @@ class Encoder {
  public:
   explicit Encoder(bool srgb) : srgb_(srgb) {
     for (std::size_t i = 0; i < kSamples; ++i) {
-      const double v = double(i) / (kSamples - 1);
-      table_[i] = 255.0 * (v <= 0.0031308 ? 12.92 * v : 1.055 * std::pow(v, 1.0 / 2.4) - 0.055);
+      table_[i] = 255.0 * srgbEncoded(double(i) / (kSamples - 1));
     }
   }
   double operator()(double linear) const {
@@ -270,8 +279,7 @@ Expected<CostModel> measureCostModel(const std::optional<std::filesystem::path>&
     Renderer renderer;
     Work work;
   };
-  std::vector<std::unique_ptr<Setup>> setups;
-  const auto setup = [&](int segments, int lights) -> Expected<Setup*> {
+  const auto setup = [&](int segments, int lights) -> Expected<std::unique_ptr<Setup>> {
     auto made = std::make_unique<Setup>();
     made->scene = benchScene(segments, lights, 32.0);
     made->renderer.upload(made->scene);
@@ -284,8 +292,7 @@ Expected<CostModel> measureCostModel(const std::optional<std::filesystem::path>&
     for (ShadingModel model : {ShadingModel::Gouraud, ShadingModel::Phong})
       if (Status status = made->renderer.prepare(made->scene, model); !status)
         return status.error();
-    setups.push_back(std::move(made));
-    return setups.back().get();
+    return made;
   };
   const auto frame = [&](Setup& s, std::optional<ShadingModel> model) {
     return [&s, model, &target, whole] {
@@ -308,7 +315,8 @@ Expected<CostModel> measureCostModel(const std::optional<std::filesystem::path>&
   CostModel model;
   model.perTriangle = difference(f1, std::nullopt, c1, std::nullopt) /
                       double(f1.work.triangles - c1.work.triangles);
-  const Timing unlit = alternate(frame(c1, std::nullopt), frame(c1, std::nullopt), pairs);
+  const Timing unlit = alternate(
+      frame(c1, std::nullopt), [] {}, pairs);
   model.perPixel = std::max(0.0, unlit.medianA - model.perTriangle * double(c1.work.triangles)) /
                    double(std::max<std::size_t>(1, c1.work.pixels));
   model.perVertexLight = difference(f8, ShadingModel::Gouraud, f1, ShadingModel::Gouraud) /
@@ -318,15 +326,11 @@ Expected<CostModel> measureCostModel(const std::optional<std::filesystem::path>&
   model.measuredAt = utcNow();
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   if (cacheFile) {
-    std::error_code ec;
-    std::filesystem::create_directories(cacheFile->parent_path(), ec);
-    std::string all;
-    if (std::ifstream old(*cacheFile); old) all.assign(std::istreambuf_iterator<char>(old), {});
     std::ostringstream row;
     row.precision(9);
     row << key << ',' << model.measuredAt << ',' << model.perTriangle << ',' << model.perVertexLight
         << ',' << model.perPixel << ',' << model.perPixelLight << '\n';
-    (void)writeFileAtomically(*cacheFile, all + row.str());  // a cache: best effort
+    appendToCache(*cacheFile, row.str());
   }
   return model;
 }
@@ -457,15 +461,7 @@ Expected<Measurement> measure(const SceneUnderTest& under, int width, int height
            << ',' << loss.pixels << '\n';
     }
   }
-  if (cacheFile) {
-    // Appended to what is there: other scenes and sizes stay cached.
-    std::error_code ec;
-    std::filesystem::create_directories(cacheFile->parent_path(), ec);
-    std::string all;
-    if (std::ifstream old(*cacheFile); old) all.assign(std::istreambuf_iterator<char>(old), {});
-    all += rows.str();
-    (void)writeFileAtomically(*cacheFile, all);  // a cache: best effort
-  }
+  if (cacheFile) appendToCache(*cacheFile, rows.str());
   return measurement;
 }
 

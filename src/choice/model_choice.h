@@ -59,8 +59,6 @@ struct Candidate {
   double cost = 0.0;  // predicted ms per frame
 };
 
-// Renders every choosable program (at each tessellation, for the built-in scene) and the per-pixel
-// reference of each material, and measures each candidate's loss. Needs a current context.
 struct Measurement {
   std::vector<Candidate> candidates;
   std::string measuredAt;  // UTC, when the losses were measured (maybe on an earlier run)
@@ -82,6 +80,8 @@ struct MeasureOptions {
   std::vector<ShadingModel> programs;  // empty: the choosable ones (and then cached)
   bool flip = false;                   // LDR-FLIP too, which costs more than the rest
 };
+// Renders every program asked for (at each tessellation, for the built-in scene) and the per-pixel
+// reference of each material, and measures each candidate's loss. Needs a current context.
 Expected<Measurement> measure(const SceneUnderTest& scene, int width, int height, bool srgb,
                               const std::optional<std::filesystem::path>& cacheFile,
                               const MeasureOptions& options = {});

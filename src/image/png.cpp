@@ -4,6 +4,7 @@
 #include "core/atomic_file.h"
 
 #include <libdeflate.h>
+#include <cmath>
 
 #include <cassert>
 #include <cstring>
@@ -95,6 +96,10 @@ std::vector<std::uint8_t> encodePng16(const Image16& image, bool srgb) {
 
 Status writePng(const std::filesystem::path& path, const Image& image, bool srgb) {
   return writeFileAtomically(path, encodePng(image, srgb));
+}
+
+double srgbEncoded(double linear) {
+  return linear <= 0.0031308 ? 12.92 * linear : 1.055 * std::pow(linear, 1.0 / 2.4) - 0.055;
 }
 
 }  // namespace illum

@@ -23,6 +23,9 @@ struct Image16 {
   std::vector<std::uint16_t> rgba;
 };
 
+// docs/model.md (13): the sRGB curve e(x), for x in [0, 1].
+double srgbEncoded(double linear);
+
 // Encodes as an 8-bit RGB PNG (alpha is always opaque in illum's frames and is dropped).
 // Tuned for speed: no row filters and the fastest deflate level, which at 1080p is about ten
 // times faster than a default encoder for files about twice the size. With srgb the file

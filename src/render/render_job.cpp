@@ -16,11 +16,6 @@
 namespace illum {
 namespace {
 
-// docs/model.md (13), on the clamped value.
-double srgbEncoded(double linear) {
-  return linear <= 0.0031308 ? 12.92 * linear : 1.055 * std::pow(linear, 1.0 / 2.4) - 0.055;
-}
-
 // --format png16: clamped once and rounded to 16 bits, never through 8.
 Image16 toImage16(const std::vector<float>& rgba, int width, int height, bool srgb) {
   Image16 image{width, height, std::vector<std::uint16_t>(rgba.size())};

@@ -5,7 +5,9 @@
 // Tolerance: the choice measures against the GL's own per-pixel frames and its own interior
 // mask; the CPU reference differs from them by float rounding (exact frames: within a level at a
 // few pixels) and edge pixels. Both bounds get 3% of slack here, far below what any program swap
-// changes (the closest miss below is 1.9x its bound).
+// changes: on this project's machine the closest miss is 2.9 times its bound (Gouraud on the
+// shiny sphere at 30%), and the one pick that is not a reference itself (Gouraud-Blinn on the
+// mixed scene at 40%) uses 0.79 of it.
 #include "choice/model_choice.h"
 #include "gl_support.h"
 #include "scene/shapes.h"
