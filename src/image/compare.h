@@ -28,6 +28,19 @@ struct CompareThresholds {
   std::optional<double> flipMean;  // 0..1
 };
 
+// The five figures a threshold may bound, by the key the JSON report and the goldens' manifest
+// both use, with the largest value each can take.
+struct ThresholdFigure {
+  const char* key;
+  std::optional<double> CompareThresholds::*field;
+  double most;  // levels go to 255, shares and FLIP to 1
+};
+inline constexpr ThresholdFigure kThresholdFigures[] = {
+    {"max", &CompareThresholds::max, 255.0},     {"mean", &CompareThresholds::mean, 255.0},
+    {"p99", &CompareThresholds::p99, 255.0},     {"bad_share", &CompareThresholds::badShare, 1.0},
+    {"flip", &CompareThresholds::flipMean, 1.0},
+};
+
 // The per-pixel difference is the largest absolute difference over R, G and B in 8-bit levels
 // (alpha is ignored); every figure but FLIP's is over that one number per pixel.
 struct FrameFigures {

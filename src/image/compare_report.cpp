@@ -75,16 +75,12 @@ std::string xmlEscaped(const std::string& raw) {
 
 std::string thresholdsJson(const CompareThresholds& thresholds) {
   std::string out = "{";
-  const auto add = [&](const char* name, const std::optional<double>& value) {
-    if (!value) return;
+  for (const ThresholdFigure& figure : kThresholdFigures) {
+    const std::optional<double>& value = thresholds.*(figure.field);
+    if (!value) continue;
     if (out.size() > 1) out += ", ";
-    out += std::string("\"") + name + "\": " + jsonNumber(*value);
-  };
-  add("max", thresholds.max);
-  add("mean", thresholds.mean);
-  add("p99", thresholds.p99);
-  add("bad-share", thresholds.badShare);
-  add("flip", thresholds.flipMean);
+    out += std::string("\"") + figure.key + "\": " + jsonNumber(*value);
+  }
   return out + "}";
 }
 

@@ -15,17 +15,6 @@ using Json = nlohmann::json;
 
 constexpr std::uintmax_t kMaxManifestBytes = 4u << 20;
 
-struct Figure {
-  const char* key;
-  std::optional<double> CompareThresholds::*field;
-  double most;  // levels go to 255, shares and FLIP to 1
-};
-constexpr Figure kFigures[] = {
-    {"max", &CompareThresholds::max, 255.0},     {"mean", &CompareThresholds::mean, 255.0},
-    {"p99", &CompareThresholds::p99, 255.0},     {"bad_share", &CompareThresholds::badShare, 1.0},
-    {"flip", &CompareThresholds::flipMean, 1.0},
-};
-
 Expected<CompareThresholds> thresholdsFrom(const Json& object, const std::string& where,
                                            const std::string& file) {
   const auto bad = [&](const std::string& what) {
@@ -34,8 +23,8 @@ Expected<CompareThresholds> thresholdsFrom(const Json& object, const std::string
   if (!object.is_object()) return bad("must be an object of thresholds");
   CompareThresholds thresholds;
   for (const auto& [key, value] : object.items()) {
-    const Figure* figure = nullptr;
-    for (const Figure& candidate : kFigures)
+    const ThresholdFigure* figure = nullptr;
+    for (const ThresholdFigure& candidate : kThresholdFigures)
       if (key == candidate.key) figure = &candidate;
     if (!figure)
       return bad("unknown threshold '" + displayText(key) +
@@ -51,7 +40,7 @@ Expected<CompareThresholds> thresholdsFrom(const Json& object, const std::string
 
 Json thresholdsJson(const CompareThresholds& thresholds) {
   Json object = Json::object();
-  for (const Figure& figure : kFigures)
+  for (const ThresholdFigure& figure : kThresholdFigures)
     if (thresholds.*(figure.field)) object[figure.key] = *(thresholds.*(figure.field));
   return object;
 }

@@ -89,8 +89,8 @@ TEST(CompareCli, FoldersAreMatchedByNameAndReported) {
   fs::create_directories(report.parent_path());
   const auto result =
       test::runIllum({"compare", folders.reference.string(), folders.test.string(), "--max", "10",
-                      "--thresholds-only", "--report", report.string(), "--junit", junit.string(),
-                      "--diff", diff.string()});
+                      "--bad-share", "0.5", "--thresholds-only", "--report", report.string(),
+                      "--junit", junit.string(), "--diff", diff.string()});
   EXPECT_EQ(result.exitCode, 1) << result.output;
   // Name order: gouraud before phong.
   EXPECT_LT(result.output.find("gouraud.png: max"), result.output.find("phong.png: max"));
@@ -103,6 +103,8 @@ TEST(CompareCli, FoldersAreMatchedByNameAndReported) {
             std::string::npos)
       << json;
   EXPECT_EQ(count(json, "\"failures\": []"), 1u);  // phong.png's
+  // The run's thresholds and each frame's, under the keys the goldens' manifest uses.
+  EXPECT_EQ(count(json, "\"thresholds\": {\"max\": 10, \"bad_share\": 0.5}"), 3u) << json;
   EXPECT_EQ(count(json, "{"), count(json, "}"));
 
   const std::string xml = test::fileBytes(junit);
