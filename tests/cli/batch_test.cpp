@@ -455,25 +455,33 @@ TEST(Goldens, TheManifestSaysWhatMadeThemAndCarriesTheirThresholds) {
   const auto perScene = test::runIllum(render(
       {scenes.path().string(), "--check", goldens.path().string(), "--out", out.path().string()}));
   EXPECT_EQ(perScene.exitCode, 0) << perScene.output;
+  // --thresholds-only drops the manifest's: a scene entry that no frame can meet is ignored.
+  edited = test::fileBytes(goldens / "illum-goldens.json");
+  const std::string lenient = "{\"max\": 255, \"mean\": 255}";
+  ASSERT_NE(edited.find(lenient), std::string::npos) << edited;
+  edited.replace(edited.find(lenient), lenient.size(), "{\"mean\": 0}");
+  std::ofstream(goldens / "illum-goldens.json") << edited;
   const auto given =
       test::runIllum(render({scenes.path().string(), "--check", goldens.path().string(), "--max",
-                             "2", "--thresholds-only", "--out", out.path().string()}));
-  EXPECT_EQ(given.exitCode, 1) << "--thresholds-only still took the manifest's:\n" << given.output;
+                             "255", "--thresholds-only", "--out", out.path().string()}));
+  EXPECT_EQ(given.exitCode, 0) << "--thresholds-only still took the manifest's:\n" << given.output;
   const auto again =
       test::runIllum(render({scenes.path().string(), "--check", goldens.path().string(), "--update",
                              "--out", out.path().string()}));
   ASSERT_EQ(again.exitCode, 0) << again.output;
-  EXPECT_NE(test::fileBytes(goldens / "illum-goldens.json").find("\"torus\": {"),
-            std::string::npos);
+  const std::string kept = test::fileBytes(goldens / "illum-goldens.json");
+  EXPECT_NE(kept.find("\"torus\": {\n      \"mean\": 0.0\n    }"), std::string::npos) << kept;
+  // The run's own thresholds are those given to this --update: none, so none are kept.
+  EXPECT_NE(kept.find("\"thresholds\": {}"), std::string::npos) << kept;
 
   // A manifest that is not what it should be is bad input, naming the field.
   edited = test::fileBytes(goldens / "illum-goldens.json");
-  edited.replace(edited.find("\"max\": 255.0"), 12, "\"max\": -1");
+  edited.replace(edited.find("\"mean\": 0.0"), 12, "\"mean\": -1");
   std::ofstream(goldens / "illum-goldens.json") << edited;
   const auto broken = test::runIllum(render(
       {scenes.path().string(), "--check", goldens.path().string(), "--out", out.path().string()}));
   EXPECT_EQ(broken.exitCode, 2) << broken.output;
-  EXPECT_NE(broken.output.find("illum-goldens.json: scenes.torus: max must be a number from 0 "
+  EXPECT_NE(broken.output.find("illum-goldens.json: scenes.torus: mean must be a number from 0 "
                                "to 255"),
             std::string::npos)
       << broken.output;
