@@ -92,10 +92,7 @@ Status checkOutputFolder(const fs::path& folder, const std::string& option) {
   if (!fs::exists(link)) {
     // The nearest part of the path that exists must be a folder, or none can be made below it.
     for (fs::path above = folder.parent_path(); !above.empty(); above = above.parent_path()) {
-      if (!fs::exists(fs::symlink_status(above, ec))) {
-        if (above == above.parent_path()) break;
-        continue;
-      }
+      if (!fs::exists(fs::symlink_status(above, ec))) continue;
       if (!fs::is_directory(above, ec))
         return refusal(option, "'" + folder.string() + "' cannot be made: '" + above.string() +
                                    "' is a file, not a folder");

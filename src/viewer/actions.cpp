@@ -124,10 +124,10 @@ std::optional<std::string> parseOne(const std::vector<std::string>& words, Actio
     case Action::Verb::Set: {
       if (auto bad = expect(2, 2)) return bad;
       action.name = lowered(first);
-      // The panel's short names, so a lecturer can script what the slider says.
-      static const std::map<std::string, std::string> kPanelNames = {
+      // Short names beside the long ones; n is what the panel's slider calls the shininess.
+      static const std::map<std::string, std::string> kShortNames = {
           {"k_a", "k_ambient"}, {"k_d", "k_diffuse"}, {"k_s", "k_specular"}, {"n", "shininess"}};
-      if (const auto alias = kPanelNames.find(action.name); alias != kPanelNames.end())
+      if (const auto alias = kShortNames.find(action.name); alias != kShortNames.end())
         action.name = alias->second;
       const auto& names = settableNames();
       if (std::find(names.begin(), names.end(), action.name) == names.end())

@@ -298,9 +298,6 @@ TEST(ExportShaders, TheLibraryStaysHighpInsideAMediumpShader) {
   test::ScratchDir scratch;
   const auto files = exportedFiles("es300", scratch / "out", "library");
   ASSERT_EQ(files.size(), 1u);
-  const std::string host =
-      "#version 300 es\nprecision mediump float;\nin vec3 hostNormal;\nin vec3 hostPosition;\n"
-      "uniform IllumMaterial hostMaterial;\n";
   const std::string use =
       "uniform IllumPointLight hostLights[ILLUM_LIGHT_ARRAY_SIZE];\nout vec4 hostColor;\n"
       "void main() {\n  vec3 V = illumViewDirection(hostPosition);\n"
@@ -314,7 +311,6 @@ TEST(ExportShaders, TheLibraryStaysHighpInsideAMediumpShader) {
             "#version 300 es\nprecision mediump float;\nin vec3 hostNormal;\n"
             "in vec3 hostPosition;\n" +
                 library + "\nuniform IllumMaterial hostMaterial;\n" + use);
-  (void)host;
   const auto tree = validate(shader, "-i");
   ASSERT_EQ(tree.exitCode, 0) << tree.output;
   // Each function definition of the library, from its line to the next definition.

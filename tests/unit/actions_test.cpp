@@ -38,8 +38,8 @@ TEST(Actions, AWholeScriptParsesIntoItsActions) {
   EXPECT_EQ((*parsed)[15].position, 16);
 }
 
-// The panel labels the sliders k_a, k_d, k_s and n: a script may use those names too.
-TEST(Actions, SetTakesThePanelsNames) {
+// Short names: k_a, k_d, k_s, and n as the panel labels the shininess slider.
+TEST(Actions, SetTakesTheShortNames) {
   for (const auto& [panel, name] :
        {std::pair{"n", "shininess"}, std::pair{"k_a", "k_ambient"}, std::pair{"K_D", "k_diffuse"},
         std::pair{"k_s", "k_specular"}}) {
