@@ -8,6 +8,9 @@ set grid lc rgb "#dddddd"
 programs = "flat gouraud gouraud-blinn phong blinn phong-unnormalized"
 colors = "#777777 #d95f02 #e6ab02 #1b9e77 #7570b3 #a6761d"
 
+# "80", "960", "9.8k", "99k": a point's triangles, Gouraud's to its left and Phong's to its right.
+tris(n) = n < 1000 ? sprintf("%d", n) : (n < 10000 ? sprintf("%.1fk", n / 1000.0) : sprintf("%.0fk", n / 1000.0))
+
 # 1. Error against cost: one line per program across tessellations, one chart per light count.
 do for [lights in "1 4 8 16"] {
   set output sprintf("%s/chart-error-vs-cost-%s-lights.png", images, lights)
@@ -18,9 +21,9 @@ do for [lights in "1 4 8 16"] {
   plot for [i=2:6] sprintf("< awk -F, '$1 == \"%s\" && $4 == %s' %s/bench.csv", word(programs, i), lights, data) \
        using 8:13 with linespoints lw 2 pt 7 lc rgb word(colors, i) title word(programs, i), \
        for [i=2:2] sprintf("< awk -F, '$1 == \"%s\" && $4 == %s' %s/bench.csv", word(programs, i), lights, data) \
-       using 8:13:(sprintf("%.3gk", $2 / 1000.0)) with labels offset 0,1 font ",9" tc rgb word(colors, i) notitle, \
+       using 8:13:(tris($2)) with labels right offset -1,0.4 font ",9" tc rgb word(colors, i) notitle, \
        for [i=4:4] sprintf("< awk -F, '$1 == \"%s\" && $4 == %s' %s/bench.csv", word(programs, i), lights, data) \
-       using 8:13:(sprintf("%.3gk", $2 / 1000.0)) with labels offset 0,-1 font ",9" tc rgb word(colors, i) notitle
+       using 8:13:(tris($2)) with labels left offset 1,-0.4 font ",9" tc rgb word(colors, i) notitle
   unset logscale
 }
 
@@ -48,7 +51,7 @@ set y2label "best m"
 set y2tics
 set ytics nomirror
 plot sprintf("%s/blinn_rule.csv", data) using 1:2 with linespoints lw 2 pt 7 title "m = 4 (the lecture notes' rule)", \
-     "" using 1:4 with linespoints lw 2 pt 5 title "best m", \
+     "" using 1:4 with linespoints lw 2 pt 5 title "at the best m", \
      "" using 1:3 axes x1y2 with lines dt 2 lw 2 title "best m (right axis)"
 unset y2tics
 unset y2label
