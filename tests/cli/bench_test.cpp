@@ -185,9 +185,21 @@ TEST(MaxError, PicksOneProgramSaysWhyAndCachesTheLosses) {
   EXPECT_NE(first.output.find("illum: --max-error 0.02: picked "), std::string::npos)
       << first.output;
   EXPECT_EQ(test::entryCount(scratch / "out"), 1u);  // one program, the one picked
+  // The built-in scene's candidates: the four choosable programs at each tessellation, and
+  // never the program that shows a mistake.
+  for (const char* tessellation : {" x1:", " x2:", " x4:", " x8:"})
+    for (const char* program : {"gouraud", "phong", "blinn", "gouraud-blinn"})
+      EXPECT_NE(first.output.find("illum:   " + std::string(program) + tessellation),
+                std::string::npos)
+          << program << tessellation << "\n"
+          << first.output;
+  EXPECT_EQ(first.output.find("phong-unnormalized x"), std::string::npos) << first.output;
   const auto second = test::runIllum(arguments, environment);
   ASSERT_EQ(second.exitCode, 0) << second.output;
   EXPECT_NE(second.output.find("illum:   losses read from the cache (measured "), std::string::npos)
+      << second.output;
+  EXPECT_NE(second.output.find("illum:   cost model read from the cache (measured "),
+            std::string::npos)
       << second.output;
   // The same scene, size and budget: the same pick, whatever the machine's load.
   const auto picked = [](const std::string& output) {
