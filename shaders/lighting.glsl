@@ -8,6 +8,9 @@
 // Before it, define the number of point lights (0..16), compiled in:
 //   #define ILLUM_LIGHT_COUNT 4
 // The light array's size, ILLUM_LIGHT_ARRAY_SIZE, follows from it (GLSL has no empty arrays).
+// Two readings of the model may be switched on the same way, both 0 (off) unless defined:
+//   #define ILLUM_BLINN_FACTOR_EXACT 1  // Blinn's factor (10e), exact, instead of (10)
+//   #define ILLUM_SPECULAR_TIMES_NOL 1  // (4b) S times N.L: no hard edge at the terminator
 //
 // Space: every position and direction handed to these functions is in one space whose origin
 // is the eye, view space in illum (the camera at the origin, looking down -Z). Units: colours
@@ -29,6 +32,12 @@
 #else
 #define ILLUM_LIGHT_ARRAY_SIZE 1
 #endif
+#endif
+#ifndef ILLUM_BLINN_FACTOR_EXACT
+#define ILLUM_BLINN_FACTOR_EXACT 0
+#endif
+#ifndef ILLUM_SPECULAR_TIMES_NOL
+#define ILLUM_SPECULAR_TIMES_NOL 0
 #endif
 
 const highp float ILLUM_PI = 3.14159265358979323846;
@@ -80,6 +89,12 @@ highp float illumBlinnNormalization(highp float n) {
   return (n + 8.0) / (8.0 * ILLUM_PI);
 }
 
+// (10e) Blinn normalization, exact: f_B(n) = (n + 2) (n + 4) / (8 pi (2^(-n/2) + n)).
+// Factored so that a huge n divides before it multiplies: (n + 2) (n + 4) overflows first.
+highp float illumBlinnNormalizationExact(highp float n) {
+  return (n + 2.0) / (8.0 * ILLUM_PI) * ((n + 4.0) / (exp2(-0.5 * n) + n));
+}
+
 // (11) max(x, 0)^n with x^0 = 1.
 // GLSL leaves pow(x < 0, n) and pow(0, 0) undefined, and drivers disagree on both.
 highp float illumPowGuarded(highp float x, highp float n) {
@@ -104,11 +119,15 @@ highp float illumBlinnLobe(highp vec3 N, highp vec3 L, highp vec3 V, highp float
 }
 
 // The lobe named by `lobe` (an ILLUM_LOBE_* value): (5) or (7), with its normalization
-// factor f(n), (9) or (10). The one place that chooses a lobe: a new one is a case here.
+// factor f(n), (9), (10) or (10e). The one place that chooses a lobe: a new one is a case here.
 highp float illumSpecularLobe(int lobe, highp vec3 N, highp vec3 L, highp vec3 V, highp float n,
                               out highp float factor) {
   if (lobe == ILLUM_LOBE_BLINN) {
+#if ILLUM_BLINN_FACTOR_EXACT
+    factor = illumBlinnNormalizationExact(n);
+#else
     factor = illumBlinnNormalization(n);
+#endif
     return illumBlinnLobe(N, L, V, n);
   }
   factor = illumPhongNormalization(n);
@@ -117,13 +136,20 @@ highp float illumSpecularLobe(int lobe, highp vec3 N, highp vec3 L, highp vec3 V
 
 // (4) Specular: S = f(n) lobe, with f = f_P or f_B when normalized and 1 otherwise,
 // S = 0 where N.L <= 0, so no highlight comes from a light behind the surface.
+// (4b), with ILLUM_SPECULAR_TIMES_NOL: S times N.L, which fades the highlight out at the
+// terminator instead of cutting it off there.
 highp float illumSpecularTerm(highp vec3 N, highp vec3 L, highp vec3 V, highp float n,
                               bool normalized, int lobe) {
-  if (dot(N, L) <= 0.0) return 0.0;
+  highp float NoL = dot(N, L);
+  if (NoL <= 0.0) return 0.0;
   highp float factor;
   highp float value = illumSpecularLobe(lobe, N, L, V, n, factor);
   if (value <= 0.0) return 0.0;  // a huge f(n) times a zero lobe stays exactly zero
+#if ILLUM_SPECULAR_TIMES_NOL
+  return (normalized ? factor : 1.0) * value * NoL;
+#else
   return (normalized ? factor : 1.0) * value;
+#endif
 }
 
 // normalize(v), or fallback where v has no direction.

@@ -64,6 +64,7 @@ std::uint64_t fingerprint(const Scene& scene) {
     const lighting::MaterialConstants& c = m.constants;
     f.value(c.baseColor), f.value(c.kAmbient), f.value(c.kDiffuse), f.value(c.kSpecular);
     f.value(c.shininess), f.value(c.normalized), f.value(m.doubleSided);
+    f.value(c.form.exactBlinnFactor), f.value(c.form.specularTimesNoL);
     f.value(m.reference ? int(*m.reference) : -1);
   }
   for (const Draw& d : scene.draws) f.value(d.mesh), f.value(d.material), f.value(d.worldFromLocal);

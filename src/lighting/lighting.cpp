@@ -24,6 +24,11 @@ double blinnNormalization(double n) {
   return (n + 8.0) / (8.0 * kPi);
 }
 
+double blinnNormalizationExact(double n) {
+  // Factored so that a huge n divides before it multiplies: (n + 2)(n + 4) overflows first.
+  return (n + 2.0) / (8.0 * kPi) * ((n + 4.0) / (std::exp2(-0.5 * n) + n));
+}
+
 double powGuarded(double x, double n) {
   // pow(0, 0) and pow(x < 0, n) are undefined in GLSL; the model says x^0 = 1 (docs/model.md G1,
   // G2; docs/stability.md F1, F2).
@@ -44,10 +49,11 @@ double blinnLobe(dvec3 N, dvec3 L, dvec3 V, double n) {
   return powGuarded(NoH, n);
 }
 
-double specularLobe(Lobe lobe, dvec3 N, dvec3 L, dvec3 V, double n, double& factor) {
+double specularLobe(Lobe lobe, dvec3 N, dvec3 L, dvec3 V, double n, double& factor,
+                    const ModelForm& form) {
   switch (lobe) {
     case Lobe::Blinn:
-      factor = blinnNormalization(n);
+      factor = form.exactBlinnFactor ? blinnNormalizationExact(n) : blinnNormalization(n);
       return blinnLobe(N, L, V, n);
     case Lobe::Phong:
       break;
@@ -56,12 +62,14 @@ double specularLobe(Lobe lobe, dvec3 N, dvec3 L, dvec3 V, double n, double& fact
   return phongLobe(N, L, V, n);
 }
 
-double specularTerm(dvec3 N, dvec3 L, dvec3 V, double n, bool normalized, Lobe lobe) {
-  if (glm::dot(N, L) <= 0.0) return 0.0;  // no highlight from behind the surface (F6)
+double specularTerm(dvec3 N, dvec3 L, dvec3 V, double n, bool normalized, Lobe lobe,
+                    const ModelForm& form) {
+  const double NoL = glm::dot(N, L);
+  if (NoL <= 0.0) return 0.0;  // no highlight from behind the surface (F6)
   double factor = 1.0;
-  const double value = specularLobe(lobe, N, L, V, n, factor);
+  const double value = specularLobe(lobe, N, L, V, n, factor, form);
   if (value <= 0.0) return 0.0;  // keeps a huge factor away from a zero lobe (F8)
-  return (normalized ? factor : 1.0) * value;
+  return (normalized ? factor : 1.0) * value * (form.specularTimesNoL ? NoL : 1.0);
 }
 
 dvec3 safeNormalize(dvec3 v, dvec3 fallback) {
@@ -85,9 +93,10 @@ dvec3 illuminate(const MaterialConstants& material, dvec3 ambientIntensity,
     // A light exactly on the point has no direction; treat it as straight above (F10).
     const dvec3 L = safeNormalize(light.position - positionView, N);
     const double NoL = glm::dot(N, L);
-    result += light.intensity * (diffuseTerm(NoL, material.kDiffuse, material.baseColor) +
-                                 material.kSpecular * specularTerm(N, L, V, material.shininess,
-                                                                   material.normalized, lobe));
+    result += light.intensity *
+              (diffuseTerm(NoL, material.kDiffuse, material.baseColor) +
+               material.kSpecular * specularTerm(N, L, V, material.shininess, material.normalized,
+                                                 lobe, material.form));
   }
   return result;
 }

@@ -26,6 +26,18 @@ inline constexpr double kMinHalfwayLength2 = 1e-6;
 // identifier there, and one case in specularLobe on each side.
 enum class Lobe { Phong = 0, Blinn = 1 };
 
+// Two readings of the model that the lecture notes leave open (docs/model.md, section 3). The
+// defaults are the notes' own. GLSL compiles them in, as ILLUM_BLINN_FACTOR_EXACT and
+// ILLUM_SPECULAR_TIMES_NOL, so a host's uniforms do not change with them.
+struct ModelForm {
+  bool exactBlinnFactor = false;  // (10e) instead of (10)
+  bool specularTimesNoL = false;  // (4b) instead of (4): no edge at the terminator
+
+  bool operator==(const ModelForm& other) const {
+    return exactBlinnFactor == other.exactBlinnFactor && specularTimesNoL == other.specularTimesNoL;
+  }
+};
+
 struct MaterialConstants {
   dvec3 baseColor{1.0};
   double kAmbient = 0.1;
@@ -33,6 +45,7 @@ struct MaterialConstants {
   double kSpecular = 0.3;
   double shininess = 32.0;
   bool normalized = true;
+  ModelForm form;
 };
 
 // A point light in the space the shading happens in (view space in illum).
@@ -49,17 +62,21 @@ dvec3 diffuseTerm(double NoL, double kDiffuse, dvec3 baseColor);
 double phongNormalization(double n);
 // (10) f_B(n) = (n + 8) / (8 pi)
 double blinnNormalization(double n);
+// (10e) f_B(n) = (n + 2) (n + 4) / (8 pi (2^(-n/2) + n)), Giesen's exact factor
+double blinnNormalizationExact(double n);
 // (11) max(x, 0)^n with x^0 = 1
 double powGuarded(double x, double n);
 // (5) max(R.V, 0)^n, (6) R = 2 (N.L) N - L
 double phongLobe(dvec3 N, dvec3 L, dvec3 V, double n);
 // (7) max(N.H, 0)^n, (8) H = normalize(L + V); 0 where L + V vanishes
 double blinnLobe(dvec3 N, dvec3 L, dvec3 V, double n);
-// The lobe named by `lobe`, (5) or (7), with its normalization factor f(n), (9) or (10): the
-// one place that chooses a lobe.
-double specularLobe(Lobe lobe, dvec3 N, dvec3 L, dvec3 V, double n, double& factor);
-// (4) S = f(n) lobe, 0 where N.L <= 0
-double specularTerm(dvec3 N, dvec3 L, dvec3 V, double n, bool normalized, Lobe lobe);
+// The lobe named by `lobe`, (5) or (7), with its normalization factor f(n), (9), (10) or
+// (10e): the one place that chooses a lobe.
+double specularLobe(Lobe lobe, dvec3 N, dvec3 L, dvec3 V, double n, double& factor,
+                    const ModelForm& form = ModelForm());
+// (4) S = f(n) lobe, 0 where N.L <= 0; (4b) times N.L
+double specularTerm(dvec3 N, dvec3 L, dvec3 V, double n, bool normalized, Lobe lobe,
+                    const ModelForm& form = ModelForm());
 // normalize(v), or fallback where v has no direction
 dvec3 safeNormalize(dvec3 v, dvec3 fallback);
 // The unit vector to the eye at the origin; at the eye itself, +Z.

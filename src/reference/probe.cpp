@@ -59,7 +59,7 @@ Probe probePixel(const Scene& scene, const Camera& camera, ShadingModel model, i
           light.intensity * lighting::diffuseTerm(terms.NoL, material.kDiffuse, material.baseColor);
       terms.specular = light.intensity * material.kSpecular *
                        lighting::specularTerm(N, terms.L, probe.V, material.shininess,
-                                              material.normalized, program.lobe);
+                                              material.normalized, program.lobe, material.form);
       probe.lights.push_back(terms);
     }
     probe.perPixel = lighting::illuminate(material, scene.ambient, space.lights, probe.N, probe.V,

@@ -104,10 +104,16 @@ Expected<const Renderer::CompiledProgram*> Renderer::program(const ProgramVarian
 
 namespace {
 
+ProgramVariant variantOf(const Material& material, ShadingModel model, int lightCount,
+                         bool uniformLightLoop) {
+  return {model, lightCount, material.doubleSided, material.constants.form, uniformLightLoop};
+}
+
 std::set<ProgramVariant> variantsFor(const Scene& scene, ShadingModel model) {
   std::set<ProgramVariant> variants;
   for (const Draw& draw : scene.draws)
-    variants.insert({model, int(scene.lights.size()), scene.materials[draw.material].doubleSided});
+    variants.insert(
+        variantOf(scene.materials[draw.material], model, int(scene.lights.size()), false));
   return variants;
 }
 
@@ -199,8 +205,9 @@ Status Renderer::draw(const Scene& scene, const Camera& camera, ShadingModel mod
 
   for (const Draw& draw : scene.draws) {
     const Material& material = scene.materials[draw.material];
-    auto compiled = program({model, uniformLightLoop_ ? int(kMaxLights) : int(scene.lights.size()),
-                             material.doubleSided, uniformLightLoop_});
+    auto compiled = program(
+        variantOf(material, model, uniformLightLoop_ ? int(kMaxLights) : int(scene.lights.size()),
+                  uniformLightLoop_));
     if (!compiled) return compiled.error();
     const CompiledProgram& p = **compiled;
     glUseProgram(p.program.id());

@@ -65,6 +65,12 @@ std::string variantConstants(const ProgramVariant& variant, bool fragment) {
   if (lit)
     out += guardedDefine("ILLUM_LOBE", std::to_string(int(info.lobe)),
                          "the specular lobe: ILLUM_LOBE_PHONG 0, ILLUM_LOBE_BLINN 1");
+  if (lit) {
+    out += guardedDefine("ILLUM_BLINN_FACTOR_EXACT", variant.form.exactBlinnFactor ? "1" : "0",
+                         "Blinn's factor: 0 (n+8)/(8 pi), 1 the exact one (10e)");
+    out += guardedDefine("ILLUM_SPECULAR_TIMES_NOL", variant.form.specularTimesNoL ? "1" : "0",
+                         "0: S as (4), 1: S times N.L (4b)");
+  }
   if (lit && info.evaluation == Evaluation::PerPixel)
     out += guardedDefine("ILLUM_UNIT_NORMAL", info.unitNormal ? "true" : "false",
                          "renormalize the interpolated normal");
@@ -94,8 +100,10 @@ std::string outputEncoding(GlslTarget target) {
 }  // namespace
 
 bool ProgramVariant::operator<(const ProgramVariant& other) const {
-  return std::tie(model, lightCount, doubleSided, uniformLightLoop) <
-         std::tie(other.model, other.lightCount, other.doubleSided, other.uniformLightLoop);
+  return std::tie(model, lightCount, doubleSided, form.exactBlinnFactor, form.specularTimesNoL,
+                  uniformLightLoop) < std::tie(other.model, other.lightCount, other.doubleSided,
+                                               other.form.exactBlinnFactor,
+                                               other.form.specularTimesNoL, other.uniformLightLoop);
 }
 
 Expected<std::vector<ShaderFile>> loadShaderFiles(const std::filesystem::path& folder) {

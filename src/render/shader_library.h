@@ -4,6 +4,7 @@
 #pragma once
 
 #include "core/error.h"
+#include "lighting/lighting.h"
 #include "lighting/shading_model.h"
 
 #include <filesystem>
@@ -34,6 +35,7 @@ struct ProgramVariant {
   ShadingModel model = ShadingModel::Phong;
   int lightCount = 1;  // 0..kMaxLights
   bool doubleSided = false;
+  lighting::ModelForm form = {};
   // The alternative the light count replaces: arrays of kMaxLights and a loop bounded by the
   // uniform illumLightCount. Kept only so the benchmark can show what compiling the count saves.
   bool uniformLightLoop = false;

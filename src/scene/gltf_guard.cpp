@@ -104,6 +104,9 @@ const std::array kRules = {
     Rule{"materials[].extras.illum.k_specular", Kind::Number, -HUGE_VAL, kMaxShadingValue},
     Rule{"materials[].extras.illum.shininess", Kind::Number, -HUGE_VAL, kMaxShadingValue},
     Rule{"materials[].extras.illum.normalize", Kind::Bool},
+    Rule{"materials[].extras.illum.reference", Kind::String},
+    Rule{"materials[].extras.illum.blinn_factor", Kind::String},
+    Rule{"materials[].extras.illum.specular_form", Kind::String},
     Rule{"scenes[].extras.illum", Kind::Object},
     Rule{"scenes[].extras.illum.ambient", Kind::Colour, -HUGE_VAL, kMaxShadingValue},
 };

@@ -17,6 +17,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <tuple>
 
 namespace illum {
 namespace {
@@ -109,7 +110,8 @@ Status Reader::readMaterials() {
       // A misspelt key would otherwise fall back to its default without a word.
       for (const std::string& key : illum.Keys())
         if (key != "k_ambient" && key != "k_diffuse" && key != "k_specular" && key != "shininess" &&
-            key != "normalize" && key != "reference")
+            key != "normalize" && key != "reference" && key != "blinn_factor" &&
+            key != "specular_form")
           note("unknown-key", illumWhere + ": unknown key '" + key + "', ignored");
       lighting::MaterialConstants& c = material.constants;
       for (auto [key, target] : {std::pair{"k_ambient", &c.kAmbient},
@@ -137,6 +139,18 @@ Status Reader::readMaterials() {
         else
           return Error{ErrorKind::BadScene, "",
                        illumWhere + ".reference: expected \"phong\", \"blinn\" or \"either\""};
+      }
+      for (auto [key, choices, target] :
+           {std::tuple{"blinn_factor", std::pair{"approximate", "exact"}, &c.form.exactBlinnFactor},
+            std::tuple{"specular_form", std::pair{"lecture", "brdf"}, &c.form.specularTimesNoL}}) {
+        if (!illum.Has(key)) continue;
+        const Value& value = illum.Get(key);
+        const std::string name = value.IsString() ? value.Get<std::string>() : "";
+        if (name != choices.first && name != choices.second)
+          return Error{ErrorKind::BadScene, "",
+                       illumWhere + "." + key + ": expected \"" + choices.first + "\" or \"" +
+                           choices.second + "\""};
+        *target = name == choices.second;
       }
       if (c.kDiffuse + c.kSpecular > 1.0 || c.kAmbient > 1.0)
         note("energy",

@@ -134,6 +134,8 @@ std::string materialJson(const Material& material) {
                                                 : *material.reference == lighting::Lobe::Blinn
                                                     ? R"("blinn")"
                                                     : R"("phong")");
+  if (c.form.exactBlinnFactor) out += R"(, "blinn_factor": "exact")";
+  if (c.form.specularTimesNoL) out += R"(, "specular_form": "brdf")";
   out += "}}}";
   return out;
 }

@@ -91,7 +91,17 @@ void materialControls(ViewerSettings& settings, Scene& scene) {
   ImGui::PopItemWidth();
   ImGui::SameLine();
   if (button("n = 0")) c.shininess = 0.0;
-  checkbox("normalize (n+2)/2pi, (n+8)/8pi", c.normalized);
+  // The model's switches share lines where they fit: the scene tab must fit 1280x720
+  // unscrolled. docs/model.md names the factors each one picks.
+  const auto checkboxAlongside = [](const char* label, bool& value) {
+    sameLineIfFits(ImGui::GetFrameHeight() + ImGui::GetStyle().ItemInnerSpacing.x +
+                   ImGui::CalcTextSize(label).x);
+    checkbox(label, value);
+  };
+  checkbox("normalize f(n)", c.normalized);
+  checkboxAlongside("exact Blinn f", c.form.exactBlinnFactor);
+  checkboxAlongside("S times N.L", c.form.specularTimesNoL);
+  checkboxAlongside("match Phong: 4n (M)", settings.matchPhong);
   colorEdit("colour C", c.baseColor);
 
   const double sum = c.kDiffuse + c.kSpecular;
@@ -111,7 +121,6 @@ void materialControls(ViewerSettings& settings, Scene& scene) {
     noteItem(over);
   }
   checkbox("keep within k_d + k_s <= 1", settings.keepConstraint);
-  checkbox("match Phong: Blinn uses 4n (M)", settings.matchPhong);
 }
 
 void sceneTab(ViewerSettings& settings, Scene& scene, const PanelInfo& info,

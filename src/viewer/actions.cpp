@@ -210,12 +210,15 @@ std::optional<std::string> parseOne(const std::vector<std::string>& words, Actio
 
 const std::vector<std::string>& settableNames() {
   static const std::vector<std::string> names = {
-      "k_ambient",   "k_diffuse", "k_specular", "shininess", "ambient",
-      "incidence",    // the lobe plot's angle of incidence, degrees
-      "log-scale",    // the lobe plot's radial axis: 1 logarithmic, 0 linear
-      "ui-scale",     // the presentation scale, 0.5 to 3
-      "pane-times",   // 1: each pane's caption shows its frame time
-      "pane-errors",  // 1: ... and its RMSE against per-pixel Phong
+      "k_ambient",          "k_diffuse", "k_specular", "shininess", "ambient",
+      "normalize",           // 1: the lobe times f(n), 0: the unnormalized model
+      "exact-blinn-factor",  // 1: Blinn's exact factor (10e), 0: (n+8)/(8 pi)
+      "specular-times-nl",   // 1: S times N.L (4b), 0: S as (4)
+      "incidence",           // the lobe plot's angle of incidence, degrees
+      "log-scale",           // the lobe plot's radial axis: 1 logarithmic, 0 linear
+      "ui-scale",            // the presentation scale, 0.5 to 3
+      "pane-times",          // 1: each pane's caption shows its frame time
+      "pane-errors",         // 1: ... and its RMSE against per-pixel Phong
   };
   return names;
 }
@@ -255,7 +258,8 @@ std::string actionsHelpText() {
   std::string text;
   for (const VerbRow& row : kVerbs) text += std::string("    ") + row.usage + "\n";
   text +=
-      "    set also takes incidence (degrees), log-scale (0 or 1), ui-scale (0.5..3),\n"
+      "    set also takes normalize, exact-blinn-factor, specular-times-nl (0 or 1),\n"
+      "    incidence (degrees), log-scale (0 or 1), ui-scale (0.5..3),\n"
       "      pane-times and pane-errors (0 or 1: the captions' frame time, RMSE vs Phong)\n";
   return text;
 }

@@ -34,6 +34,9 @@ Status Viewer::runActions(std::optional<CaptureRequest>& captureNow) {
         if (action.name == "k_specular") c.kSpecular = value;
         if (action.name == "shininess") c.shininess = value;
         if (action.name == "ambient") scene_.ambient = glm::dvec3(value);
+        if (action.name == "normalize") c.normalized = value != 0.0;
+        if (action.name == "exact-blinn-factor") c.form.exactBlinnFactor = value != 0.0;
+        if (action.name == "specular-times-nl") c.form.specularTimesNoL = value != 0.0;
         if (action.name == "incidence") {
           settings_.incidenceDegrees = float(std::clamp(value, 0.0, 89.0));
           settings_.lobeFromProbe = false;

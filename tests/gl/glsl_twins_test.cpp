@@ -54,14 +54,16 @@ std::vector<Input> inputs() {
   return list;
 }
 
-L::MaterialConstants materialFor(const Input& in) {
+L::MaterialConstants materialFor(const Input& in, const L::ModelForm& form) {
   L::MaterialConstants m;
+  m.form = form;
   m.baseColor = {0.8, 0.25, 0.2};
   m.shininess = in.d.x;
   return m;
 }
 
-std::vector<Twin> twins() {
+// The rows for the model's form `form`, which the GLSL side compiles in.
+std::vector<Twin> twins(const L::ModelForm& form = {}) {
   const auto v3 = [](dvec3 v) { return dvec4(v, 0.0); };
   const auto f1 = [](double x) { return dvec4(x, 0, 0, 0); };
   const auto lobe = [](const Input& in) { return L::Lobe(int(in.d.y)); };
@@ -86,6 +88,8 @@ std::vector<Twin> twins() {
        [=](const Input& in) { return f1(L::phongNormalization(in.d.x)); }},
       {"illumBlinnNormalization", "result.x = illumBlinnNormalization(d.x);",
        [=](const Input& in) { return f1(L::blinnNormalization(in.d.x)); }},
+      {"illumBlinnNormalizationExact", "result.x = illumBlinnNormalizationExact(d.x);",
+       [=](const Input& in) { return f1(L::blinnNormalizationExact(in.d.x)); }},
       {"illumPowGuarded", "result.x = illumPowGuarded(dot(b.xyz, c.xyz), d.x);",
        [=](const Input& in) {
          return f1(L::powGuarded(glm::dot(dvec3(in.b), dvec3(in.c)), in.d.x));
@@ -99,15 +103,15 @@ std::vector<Twin> twins() {
        " result.y = factor;",
        [=](const Input& in) {
          double factor = 0.0;
-         const double value = L::specularLobe(lobe(in), in.a, in.b, in.c, in.d.x, factor);
+         const double value = L::specularLobe(lobe(in), in.a, in.b, in.c, in.d.x, factor, form);
          return dvec4(value, factor, 0, 0);
        }},
       {"illumSpecularTerm",
        "result.x = illumSpecularTerm(a.xyz, b.xyz, c.xyz, d.x, true, int(d.y));"
        " result.y = illumSpecularTerm(a.xyz, b.xyz, c.xyz, d.x, false, int(d.y));",
        [=](const Input& in) {
-         return dvec4(L::specularTerm(in.a, in.b, in.c, in.d.x, true, lobe(in)),
-                      L::specularTerm(in.a, in.b, in.c, in.d.x, false, lobe(in)), 0, 0);
+         return dvec4(L::specularTerm(in.a, in.b, in.c, in.d.x, true, lobe(in), form),
+                      L::specularTerm(in.a, in.b, in.c, in.d.x, false, lobe(in), form), 0, 0);
        }},
       {"illumSafeNormalize", "result.xyz = illumSafeNormalize(a.xyz * d.x, c.xyz);",
        [=](const Input& in) { return v3(L::safeNormalize(dvec3(in.a) * in.d.x, in.c)); }},
@@ -123,8 +127,8 @@ std::vector<Twin> twins() {
        [=](const Input& in) {
          const dvec3 p(0.2, -0.1, -2.0);
          const dvec3 V = L::viewDirection(p);
-         return v3(L::illuminate(materialFor(in), dvec3(1.0), lights(in), L::shadingNormal(in.a, V),
-                                 V, p, lobe(in)));
+         return v3(L::illuminate(materialFor(in, form), dvec3(1.0), lights(in),
+                                 L::shadingNormal(in.a, V), V, p, lobe(in)));
        }},
   };
 }
@@ -137,7 +141,8 @@ std::string describe(const Input& in) {
   return out.str();
 }
 
-// Evaluates every twin on every input through the GL and returns one line per disagreement.
+// Evaluates every twin on every input through the GL, with the model's form as the lecture notes
+// have it and with both switches on, and returns one line per disagreement.
 std::vector<std::string> disagreements(const std::string& library) {
   const std::vector<Input> table = inputs();
   const int count = int(table.size());
@@ -154,56 +159,62 @@ std::vector<std::string> disagreements(const std::string& library) {
       "  vec2 corner = vec2(gl_VertexID == 1 ? 3.0 : -1.0, gl_VertexID == 2 ? 3.0 : -1.0);\n"
       "  gl_Position = vec4(corner, 0.0, 1.0);\n}\n";
   std::vector<std::string> lines;
-  for (const Twin& twin : twins()) {
-    const std::string fragment =
-        "#version 330 core\n#define ILLUM_LIGHT_COUNT 2\n" + library + "\nuniform vec3 inputs[" +
-        std::to_string(4 * count) +
-        "];\nlayout(location = 0) out vec4 result;\nvoid main() {\n"
-        "  int i = int(gl_FragCoord.x);\n"
-        "  vec3 a = inputs[4 * i], b = inputs[4 * i + 1], c = inputs[4 * i + 2], d = inputs[4 * i "
-        "+ 3];\n"
-        "  result = vec4(0.0);\n" +
-        twin.glsl + "\n}\n";
-    auto program = gl::Program::link(twin.name, vertex, fragment);
-    if (!program) {
-      lines.push_back(twin.name + ": " + program.error().line());
-      continue;
-    }
-    target->bind();
-    // The state this pass needs, whatever earlier tests left: every pixel of the strip written
-    // as the shader computed it (a leftover scissor or depth test would keep the old pixel).
-    for (GLenum capability : {GL_DEPTH_TEST, GL_SCISSOR_TEST, GL_BLEND, GL_CULL_FACE})
-      glDisable(capability);
-    glClearColor(-12345.0f, -12345.0f, -12345.0f, -12345.0f);  // an unwritten pixel fails
-    glClear(GL_COLOR_BUFFER_BIT);
-    glUseProgram(program->id());
-    glUniform3fv(program->uniform("inputs"), 4 * count, packed.data());
-    glBindVertexArray(vertexArray.id());
-    glDrawArrays(GL_TRIANGLES, 0, 3);
-    glBindVertexArray(0);
-    glUseProgram(0);
-    const std::vector<float> pixels = target->readRgba32F();
-    for (int i = 0; i < count; ++i) {
-      // The inputs the GL saw are floats: the C++ side takes the same floats.
-      Input seen = table[std::size_t(i)];
-      for (dvec4* slot : {&seen.a, &seen.b, &seen.c, &seen.d})
-        for (int k = 0; k < 4; ++k) (*slot)[k] = double(float((*slot)[k]));
-      const dvec4 expected = twin.cpp(seen);
-      for (int k = 0; k < 4; ++k) {
-        const double actual = pixels[std::size_t(4 * i + k)];
-        // fp32 against float64 (pow(x, 128) multiplies x's rounding by 128): the profile's
-        // relative bound, 3e-5 on llvmpipe where 8.9e-6 is seen.
-        const double bound = test::tolerances().twinRelative;
-        if (!(std::abs(actual - expected[k]) <= bound * std::max(1.0, std::abs(expected[k])))) {
-          std::ostringstream line;
-          line << twin.name << " at input " << i << " (" << describe(seen) << "), component " << k
-               << ": GLSL " << actual << ", C++ " << expected[k];
-          lines.push_back(line.str());
-          break;
+  for (const L::ModelForm form : {L::ModelForm{}, L::ModelForm{true, true}})
+    for (const Twin& twin : twins(form)) {
+      const std::string switches =
+          form == L::ModelForm{} ? "" : " (ILLUM_BLINN_FACTOR_EXACT 1, ILLUM_SPECULAR_TIMES_NOL 1)";
+      const std::string fragment =
+          "#version 330 core\n#define ILLUM_LIGHT_COUNT 2\n#define ILLUM_BLINN_FACTOR_EXACT " +
+          std::to_string(int(form.exactBlinnFactor)) + "\n#define ILLUM_SPECULAR_TIMES_NOL " +
+          std::to_string(int(form.specularTimesNoL)) + "\n" + library + "\nuniform vec3 inputs[" +
+          std::to_string(4 * count) +
+          "];\nlayout(location = 0) out vec4 result;\nvoid main() {\n"
+          "  int i = int(gl_FragCoord.x);\n"
+          "  vec3 a = inputs[4 * i], b = inputs[4 * i + 1], c = inputs[4 * i + 2], d = inputs[4 * "
+          "i "
+          "+ 3];\n"
+          "  result = vec4(0.0);\n" +
+          twin.glsl + "\n}\n";
+      auto program = gl::Program::link(twin.name, vertex, fragment);
+      if (!program) {
+        lines.push_back(twin.name + ": " + program.error().line());
+        continue;
+      }
+      target->bind();
+      // The state this pass needs, whatever earlier tests left: every pixel of the strip written
+      // as the shader computed it (a leftover scissor or depth test would keep the old pixel).
+      for (GLenum capability : {GL_DEPTH_TEST, GL_SCISSOR_TEST, GL_BLEND, GL_CULL_FACE})
+        glDisable(capability);
+      glClearColor(-12345.0f, -12345.0f, -12345.0f, -12345.0f);  // an unwritten pixel fails
+      glClear(GL_COLOR_BUFFER_BIT);
+      glUseProgram(program->id());
+      glUniform3fv(program->uniform("inputs"), 4 * count, packed.data());
+      glBindVertexArray(vertexArray.id());
+      glDrawArrays(GL_TRIANGLES, 0, 3);
+      glBindVertexArray(0);
+      glUseProgram(0);
+      const std::vector<float> pixels = target->readRgba32F();
+      for (int i = 0; i < count; ++i) {
+        // The inputs the GL saw are floats: the C++ side takes the same floats.
+        Input seen = table[std::size_t(i)];
+        for (dvec4* slot : {&seen.a, &seen.b, &seen.c, &seen.d})
+          for (int k = 0; k < 4; ++k) (*slot)[k] = double(float((*slot)[k]));
+        const dvec4 expected = twin.cpp(seen);
+        for (int k = 0; k < 4; ++k) {
+          const double actual = pixels[std::size_t(4 * i + k)];
+          // fp32 against float64 (pow(x, 128) multiplies x's rounding by 128): the profile's
+          // relative bound, 3e-5 on llvmpipe where 8.9e-6 is seen.
+          const double bound = test::tolerances().twinRelative;
+          if (!(std::abs(actual - expected[k]) <= bound * std::max(1.0, std::abs(expected[k])))) {
+            std::ostringstream line;
+            line << twin.name << switches << " at input " << i << " (" << describe(seen)
+                 << "), component " << k << ": GLSL " << actual << ", C++ " << expected[k];
+            lines.push_back(line.str());
+            break;
+          }
         }
       }
     }
-  }
   return lines;
 }
 

@@ -68,7 +68,7 @@ bool isIdentifier(char c) {
 // "out float factor" -> {"out float", "factor"}; "PointLight lights[N]" -> {"PointLight[]",
 // "lights"}; "const std::vector<PointLight>& lights" -> {"const std::vector<PointLight>&", ...}.
 Parameter parameterOf(std::string text) {
-  text = tidy(text);
+  text = tidy(text.substr(0, text.find('=')));  // a C++ default argument is not the type
   std::string array;
   if (const auto open = text.find('['); open != std::string::npos) {
     text.erase(open);
@@ -85,7 +85,7 @@ bool signatureOf(const std::string& chunk, Signature& signature) {
   const std::string text = tidy(chunk);
   const auto open = text.find('('), close = text.rfind(')');
   if (open == std::string::npos || close == std::string::npos || close < open) return false;
-  if (text.find('=') != std::string::npos) return false;  // a variable, not a function
+  if (text.find('=') < open) return false;  // a variable, not a function
   std::string head = tidy(text.substr(0, open));
   std::size_t nameStart = head.size();
   while (nameStart > 0 && isIdentifier(head[nameStart - 1])) --nameStart;
@@ -201,7 +201,11 @@ std::vector<std::string> twinDifferences(const std::string& glsl, const std::str
       differences.push_back(g.name + ": no C++ twin");
       continue;
     }
-    const Signature& c = twin->second;
+    Signature c = twin->second;
+    // The GLSL compiles the model's form in (ILLUM_BLINN_FACTOR_EXACT, ILLUM_SPECULAR_TIMES_NOL);
+    // C++ takes it as a last argument instead.
+    if (!c.parameters.empty() && c.parameters.back().type == "const ModelForm&")
+      c.parameters.pop_back();
     if (cppType(g.returnType) != c.returnType)
       differences.push_back(g.name + ": returns " + g.returnType + " in GLSL, " + c.returnType +
                             " in C++");

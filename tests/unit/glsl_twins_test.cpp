@@ -49,8 +49,8 @@ TEST(GlslTwins, EveryConstantAndFunctionHasItsCppTwin) {
   const std::string header = cppHeader();
   ASSERT_FALSE(header.empty());
   // The reader sees the whole library: a parser that found nothing would agree with anything.
-  EXPECT_EQ(test::readSignatures(glsl, 0).size(), 13u);
-  EXPECT_EQ(test::readSignatures(header, 1).size(), 13u);
+  EXPECT_EQ(test::readSignatures(glsl, 0).size(), 14u);
+  EXPECT_EQ(test::readSignatures(header, 1).size(), 14u);
   EXPECT_EQ(test::readGlslConstants(glsl).size(), kCppConstants.size());
   EXPECT_EQ(test::twinDifferences(glsl, header, kCppConstants), std::vector<std::string>{});
 }

@@ -353,6 +353,8 @@ TEST(GltfWriter, RoundTripsEveryValueExactly) {
   scene.materials[1].constants.normalized = false;
   scene.materials[0].doubleSided = true;
   scene.materials[0].reference.reset();  // "either"; materials[1] keeps the default, Phong
+  scene.materials[0].constants.form = {true, false};
+  scene.materials[1].constants.form = {false, true};
   scene.lights[1].intensity = 0.1 + 0.2;
   ASSERT_TRUE(writeGltfScene(scratch / "s.gltf", scene, "test"));
   auto loaded = loadGltfScene(scratch / "s.gltf");
@@ -370,6 +372,7 @@ TEST(GltfWriter, RoundTripsEveryValueExactly) {
     EXPECT_EQ(a.constants.kSpecular, b.constants.kSpecular);
     EXPECT_EQ(a.constants.shininess, b.constants.shininess);
     EXPECT_EQ(a.constants.normalized, b.constants.normalized);
+    EXPECT_TRUE(a.constants.form == b.constants.form);
     EXPECT_EQ(a.reference, b.reference);
   }
   ASSERT_EQ(loaded->lights.size(), scene.lights.size());

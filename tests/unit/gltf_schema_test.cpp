@@ -107,7 +107,8 @@ TEST_F(GltfSchema, ReadsExtrasIllumAndBaseColor) {
   parts.material = R"({"pbrMetallicRoughness": {"baseColorFactor": [0.5, 0.25, 1, 1]},
     "doubleSided": true,
     "extras": {"illum": {"k_ambient": 0.3, "k_diffuse": 0.4, "k_specular": 0.5,
-                         "shininess": 128, "normalize": false, "reference": "blinn"}}})";
+                         "shininess": 128, "normalize": false, "reference": "blinn",
+                         "blinn_factor": "exact", "specular_form": "brdf"}}})";
   parts.sceneExtras = R"(, "extras": {"illum": {"ambient": [0.1, 0.2, 0.3]}})";
   auto scene = load(gltf(parts));
   ASSERT_TRUE(scene) << scene.error().line();
@@ -120,6 +121,8 @@ TEST_F(GltfSchema, ReadsExtrasIllumAndBaseColor) {
   EXPECT_EQ(m.constants.shininess, 128.0);
   EXPECT_FALSE(m.constants.normalized);
   EXPECT_EQ(m.reference, lighting::Lobe::Blinn);
+  EXPECT_TRUE(m.constants.form.exactBlinnFactor);
+  EXPECT_TRUE(m.constants.form.specularTimesNoL);
   EXPECT_EQ(scene->ambient, glm::dvec3(0.1, 0.2, 0.3));
 }
 
@@ -167,6 +170,12 @@ TEST_F(GltfSchema, WrongTypesAndNegativeValuesAreErrors) {
   parts.material = R"({"extras": {"illum": {"reference": "gouraud"}}})";
   expectError(gltf(parts), ErrorKind::BadScene,
               R"(materials[0].extras.illum.reference: expected "phong", "blinn" or "either")");
+  parts.material = R"({"extras": {"illum": {"blinn_factor": "giesen"}}})";
+  expectError(gltf(parts), ErrorKind::BadScene,
+              R"(materials[0].extras.illum.blinn_factor: expected "approximate" or "exact")");
+  parts.material = R"({"extras": {"illum": {"specular_form": true}}})";
+  expectError(gltf(parts), ErrorKind::BadScene,
+              "materials[0].extras.illum.specular_form: expected a string");
   parts.material = R"({"extras": {"illum": [1, 2]}})";
   expectError(gltf(parts), ErrorKind::BadScene, "extras.illum: expected an object");
   parts = {};

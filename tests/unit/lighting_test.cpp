@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <glm/geometric.hpp>
+
 #include <cmath>
 #include <limits>
 
@@ -159,14 +161,57 @@ TEST(Lighting, AMediumpLobeLosesItsPeak) {
 // normalization of (N.H)^n N.L (Giesen's), 7.5% high at n = 8 and 4.6% at n = 32, closer as n
 // grows; and it makes the 4n rule exact: f_B(4n) = f_P(n).
 TEST(Lighting, BlinnsFactorIsTheUsualApproximation) {
-  const auto exact = [](double n) {
-    return (n + 2.0) * (n + 4.0) / (8.0 * kPi * (std::pow(2.0, -n / 2.0) + n));
-  };
+  const auto exact = blinnNormalizationExact;
   EXPECT_NEAR(blinnNormalization(8.0) / exact(8.0), 1.075, 0.0005);
   EXPECT_NEAR(blinnNormalization(32.0) / exact(32.0), 1.046, 0.0005);
+  EXPECT_NEAR(blinnNormalization(128.0) / exact(128.0), 1.014, 0.0005);
   EXPECT_LT(blinnNormalization(512.0) / exact(512.0), blinnNormalization(32.0) / exact(32.0));
   for (double n : {1.0, 8.0, 64.0, 512.0})
     EXPECT_NEAR(blinnNormalization(4.0 * n), phongNormalization(n), 1e-12) << n;
+}
+
+// (10e) as docs/model.md derives it: the factor that makes (N.H)^n reflect exactly what arrives
+// at normal incidence (the integral of f (N.H)^n cos(theta) over the hemisphere is 1), 1/pi at
+// n = 0, (n + 6) / (8 pi) for large n, and finite where (n + 2) (n + 4) is not.
+TEST(Lighting, BlinnsExactFactorNormalizesTheLobeAtNormalIncidence) {
+  EXPECT_NEAR(blinnNormalizationExact(0.0), 1.0 / kPi, kTolerance);
+  for (double n : {1.0, 8.0, 32.0, 256.0}) {
+    // With L = N, N.H = cos(theta / 2): a one-dimensional integral over theta in [0, pi/2].
+    const int steps = 200000;
+    double integral = 0.0;
+    for (int i = 0; i < steps; ++i) {
+      const double theta = (i + 0.5) / steps * 0.5 * kPi;
+      integral += std::pow(std::cos(0.5 * theta), n) * std::cos(theta) * std::sin(theta);
+    }
+    integral *= 2.0 * kPi * (0.5 * kPi / steps);
+    EXPECT_NEAR(blinnNormalizationExact(n) * integral, 1.0, 1e-6) << n;
+  }
+  EXPECT_NEAR(8.0 * kPi * blinnNormalizationExact(1e6) - 1e6, 6.0, 1e-3);
+  EXPECT_TRUE(std::isfinite(blinnNormalizationExact(1e30)));
+  EXPECT_NEAR(blinnNormalizationExact(1e30) / (1e30 / (8.0 * kPi)), 1.0, 1e-12);
+}
+
+// The form switches: (10e) replaces only Blinn's factor, (4b) multiplies S by N.L and so
+// meets 0 at the terminator instead of jumping there.
+TEST(Lighting, TheModelFormSwitchesChangeWhatTheySay) {
+  const dvec3 N(0, 0, 1), L = glm::normalize(dvec3(0.6, 0, 0.8)),
+                          V = glm::normalize(dvec3(-0.6, 0, 0.8));
+  const ModelForm exact{true, false}, brdf{false, true};
+  EXPECT_EQ(specularTerm(N, L, V, 32.0, true, Lobe::Phong, exact),
+            specularTerm(N, L, V, 32.0, true, Lobe::Phong));
+  EXPECT_NEAR(specularTerm(N, L, V, 32.0, true, Lobe::Blinn, exact) /
+                  specularTerm(N, L, V, 32.0, true, Lobe::Blinn),
+              blinnNormalizationExact(32.0) / blinnNormalization(32.0), kTolerance);
+  EXPECT_NEAR(specularTerm(N, L, V, 32.0, false, Lobe::Blinn, exact),
+              specularTerm(N, L, V, 32.0, false, Lobe::Blinn), kTolerance);
+  for (Lobe lobe : {Lobe::Phong, Lobe::Blinn})
+    EXPECT_NEAR(specularTerm(N, L, V, 32.0, true, lobe, brdf),
+                0.8 * specularTerm(N, L, V, 32.0, true, lobe), kTolerance);
+  // Grazing light seen along its mirror direction: (4) keeps the peak, (4b) goes to 0 with N.L.
+  const dvec3 grazing = glm::normalize(dvec3(1, 0, 1e-4)),
+              mirror = glm::normalize(dvec3(-1, 0, 1e-4));
+  EXPECT_GT(specularTerm(N, grazing, mirror, 32.0, true, Lobe::Phong), 5.0);
+  EXPECT_LT(specularTerm(N, grazing, mirror, 32.0, true, Lobe::Phong, brdf), 1e-3);
 }
 
 }  // namespace
