@@ -59,6 +59,7 @@ add_executable(gl_tests
   gl/model_choice_test.cpp
   stability/stability_test.cpp
   stability/accepted_extremes_test.cpp
+  stability/failure_figures_test.cpp
   support/gl_support.cpp
   support/glsl_signatures.cpp
   support/test_scenes.cpp)

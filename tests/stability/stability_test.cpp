@@ -165,6 +165,24 @@ std::vector<StabilityCase> cases() {
          sphereScene(s, c, 8.0, {2, 2, 3});
          s.lights[0].intensity = 6.0;
        }},
+      {"F18", "a rim light: the terminator crosses the visible half (see FailureFigures.F18)",
+       [](Scene& s, Camera& c) {
+         sphereScene(s, c, 16.0, {-3.0, 0.3, -2.0});
+       }},
+      {"F18b", "the same under (4b) and (10e): S times N.L, Blinn's exact factor",
+       [](Scene& s, Camera& c) {
+         sphereScene(s, c, 16.0, {-3.0, 0.3, -2.0});
+         s.materials[0].constants.form = {true, true};
+       }},
+      {"F19", "a light 0.3 above a two-triangle floor",
+       [](Scene& s, Camera& c) {
+         quadScene(s, c, {0, 0, 1}, {0, 0, 0.3});
+       }},
+      {"F20", "a coarse sphere whose interpolated normals face away at the silhouette",
+       [](Scene& s, Camera& c) {
+         sphereScene(s, c, 32.0, {2, 2, 3});
+         s.meshes[0] = uvSphere(1.0, 8, 4);
+       }},
       {"L0", "no lights: ambient only",
        [](Scene& s, Camera& c) {
          sphereScene(s, c, 32.0, {2, 2, 3});
