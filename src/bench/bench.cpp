@@ -354,9 +354,13 @@ Status Bench::run(const BenchJob& job) {
   if (Status status = writeFileAtomically(job.out / "bench.csv", csv.str()); !status) return status;
 
   // Highlight kept against tessellation, per shininess (error only, at 640x360, one light).
-  log_("bench: highlight kept against tessellation");
+  // One highlight position flatters Gouraud, so the sphere is also turned by fractions of a
+  // cell (8 steps in longitude, 4 in latitude) to sweep the highlight across it: the mean and
+  // the worst of those, and the worst loss in levels, the exact peak times what was lost.
+  log_("bench: highlight kept against tessellation, swept across a cell");
   std::ostringstream highlight;
-  highlight << "program,segments,triangles,shininess,highlight_kept,rmse\n";
+  highlight << "program,segments,triangles,shininess,highlight_kept,rmse,kept_mean,kept_worst,"
+               "lost_levels_worst\n";
   for (double n : {8.0, 32.0, 128.0, 512.0}) {
     for (int segment : {16, 32, 64, 128, 256}) {
       Scene scene = benchScene(segment, 1, n);
@@ -366,6 +370,7 @@ Status Bench::run(const BenchJob& job) {
       r.upload(scene);
       auto target = gl::RenderTarget::create(640, 360, gl::ColorFormat::Rgba32F);
       if (!target) return target.error();
+      const choice::ExactFrame& exactSpecular = exact(scene, 640, 360, lighting::Lobe::Phong, true);
       for (ShadingModel model : {ShadingModel::Gouraud, ShadingModel::Phong}) {
         target->bind();
         if (Status s = r.draw(scene, *scene.camera, model, {0, 0, 640, 360}); !s) return s;
@@ -373,11 +378,34 @@ Status Bench::run(const BenchJob& job) {
         target->bind();
         if (Status s = r.draw(specular, *scene.camera, model, {0, 0, 640, 360}); !s) return s;
         const auto specularPixels = target->readRgba32F();
-        const Accuracy a =
-            compare(pixels, exact(scene, 640, 360, lighting::Lobe::Phong, false), specularPixels,
-                    exact(scene, 640, 360, lighting::Lobe::Phong, true));
+        const Accuracy a = compare(pixels, exact(scene, 640, 360, lighting::Lobe::Phong, false),
+                                   specularPixels, exactSpecular);
+        double keptSum = 0.0, keptWorst = 1e9;
+        int offsets = 0;
+        const double cell = 2.0 * lighting::kPi / segment;  // both a ring's and a segment's angle
+        for (int along = 0; along < 8; ++along) {
+          for (int across = 0; across < 4; ++across) {
+            Scene turned = specular;
+            turned.draws[0].worldFromLocal =
+                glm::rotate(glm::rotate(glm::dmat4(1.0), cell * along / 8.0, {0.0, 1.0, 0.0}),
+                            cell * across / 4.0, {1.0, 0.0, 0.0});
+            target->bind();
+            if (Status s = r.draw(turned, *scene.camera, model, {0, 0, 640, 360}); !s) return s;
+            const auto turnedPixels = target->readRgba32F();
+            const double kept =
+                compare(turnedPixels, exactSpecular, turnedPixels, exactSpecular).highlightKept;
+            keptSum += kept;
+            keptWorst = std::min(keptWorst, kept);
+            ++offsets;
+          }
+        }
+        double peak = 0.0;
+        for (std::size_t i = 0; i < exactSpecular.color.size(); ++i)
+          if (exactSpecular.interior[i]) peak = std::max(peak, exactSpecular.color[i].g);
         highlight << nameOf(model) << ',' << segment << ',' << scene.meshes[0].triangleCount()
-                  << ',' << n << ',' << a.highlightKept << ',' << a.rmse << '\n';
+                  << ',' << n << ',' << a.highlightKept << ',' << a.rmse << ',' << keptSum / offsets
+                  << ',' << keptWorst << ',' << 255.0 * peak * std::max(0.0, 1.0 - keptWorst)
+                  << '\n';
       }
     }
   }
@@ -392,10 +420,28 @@ Status Bench::run(const BenchJob& job) {
   if (Status status = writeFileAtomically(job.out / "blinn_rule.csv", rule.str()); !status)
     return status;
   std::ostringstream albedo;
-  albedo << "incidence_degrees,diffuse_kd1,specular_n8,specular_n32,specular_n128\n";
-  for (const auto& p : bench::directionalAlbedo({8.0, 32.0, 128.0}))
-    albedo << p.incidenceDegrees << ',' << p.diffuse << ',' << p.specular[0] << ',' << p.specular[1]
-           << ',' << p.specular[2] << '\n';
+  using lighting::Lobe;
+  const lighting::ModelForm lecture, exactBlinn{true, false}, brdf{false, true},
+      exactBlinnBrdf{true, true};
+  const std::vector<bench::AlbedoColumn> columns = {
+      {"specular_n8", 8.0, Lobe::Phong, true, lecture},
+      {"specular_n32", 32.0, Lobe::Phong, true, lecture},
+      {"specular_n128", 128.0, Lobe::Phong, true, lecture},
+      {"blinn_n32", 32.0, Lobe::Blinn, true, lecture},
+      {"blinn_exact_n32", 32.0, Lobe::Blinn, true, exactBlinn},
+      {"unnormalized_phong_n32", 32.0, Lobe::Phong, false, lecture},
+      {"unnormalized_blinn_n32", 32.0, Lobe::Blinn, false, lecture},
+      {"phong_nol_n32", 32.0, Lobe::Phong, true, brdf},
+      {"blinn_exact_nol_n32", 32.0, Lobe::Blinn, true, exactBlinnBrdf},
+  };
+  albedo << "incidence_degrees,diffuse_kd1";
+  for (const auto& column : columns) albedo << ',' << column.name;
+  albedo << '\n';
+  for (const auto& p : bench::directionalAlbedo(columns)) {
+    albedo << p.incidenceDegrees << ',' << p.diffuse;
+    for (double specular : p.specular) albedo << ',' << specular;
+    albedo << '\n';
+  }
   if (Status status = writeFileAtomically(job.out / "albedo.csv", albedo.str()); !status)
     return status;
 

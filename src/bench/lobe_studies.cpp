@@ -71,20 +71,21 @@ std::vector<BlinnRulePoint> blinnExponentRule(double n) {
   return points;
 }
 
-std::vector<AlbedoPoint> directionalAlbedo(const std::vector<double>& shininess) {
+std::vector<AlbedoPoint> directionalAlbedo(const std::vector<AlbedoColumn>& columns) {
   const Hemisphere hemisphere(400);
   std::vector<AlbedoPoint> points;
   for (int degrees = 0; degrees <= 88; degrees += 2) {
     const double theta = degrees * kPi / 180.0;
     const dvec3 L(std::sin(theta), 0.0, std::cos(theta));
     AlbedoPoint point{double(degrees), kPi, {}};
-    for (double n : shininess) {
+    for (const AlbedoColumn& column : columns) {
       // Reflected: the integral of S(V) cos(theta_v); arriving: cos(theta_i).
       double reflected = 0.0;
       for (std::size_t i = 0; i < hemisphere.directions.size(); ++i) {
         const dvec3& V = hemisphere.directions[i];
-        reflected += lighting::specularTerm(kNormal, L, V, n, true, Lobe::Phong) * V.z *
-                     hemisphere.weights[i];
+        reflected += lighting::specularTerm(kNormal, L, V, column.shininess, column.normalized,
+                                            column.lobe, column.form) *
+                     V.z * hemisphere.weights[i];
       }
       point.specular.push_back(reflected / std::cos(theta));
     }

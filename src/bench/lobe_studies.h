@@ -5,6 +5,9 @@
 // reflects. No GL.
 #pragma once
 
+#include "lighting/lighting.h"
+
+#include <string>
 #include <vector>
 
 namespace illum::bench {
@@ -19,13 +22,22 @@ struct BlinnRulePoint {
 // For Phong exponent n, psi from 0 to 160 degrees.
 std::vector<BlinnRulePoint> blinnExponentRule(double n);
 
+// One reading of the specular term whose albedo is measured: k_s = 1.
+struct AlbedoColumn {
+  std::string name;  // the CSV column
+  double shininess;
+  lighting::Lobe lobe;
+  bool normalized;
+  lighting::ModelForm form;
+};
+
 struct AlbedoPoint {
   double incidenceDegrees;
   double diffuse;                // pi k_d with k_d = 1 (the model has no 1/pi)
-  std::vector<double> specular;  // k_s = 1, normalized Phong lobe, one per shininess
+  std::vector<double> specular;  // one per column
 };
 
 // Directional albedo: reflected flux over incoming flux, for light arriving at each angle.
-std::vector<AlbedoPoint> directionalAlbedo(const std::vector<double>& shininess);
+std::vector<AlbedoPoint> directionalAlbedo(const std::vector<AlbedoColumn>& columns);
 
 }  // namespace illum::bench

@@ -131,6 +131,26 @@ TEST_F(Bench, PerPixelErrorNeverExceedsGouraudsAtEqualTessellation) {
   EXPECT_EQ(compared, 32u);
 }
 
+TEST_F(Bench, TheSweptHighlightShowsWhatOnePositionHides) {
+  // docs/stability.md (F13): swept across a cell, Gouraud's worst case at k = 64, n = 512
+  // keeps almost nothing of the highlight where one position said 38%; per pixel keeps it all.
+  std::size_t rows = 0;
+  for (const Row& row : readCsv(scratch_->path() / "highlight.csv")) {
+    const double mean = number(row, "kept_mean"), worst = number(row, "kept_worst");
+    EXPECT_LE(worst, mean);
+    EXPECT_GE(number(row, "lost_levels_worst"), 0.0);
+    if (row.at("program") == "phong") {
+      EXPECT_GT(worst, 0.99) << row.at("segments") << ", n " << row.at("shininess");
+    } else if (number(row, "segments") == 64.0 && number(row, "shininess") == 512.0) {
+      EXPECT_NEAR(number(row, "highlight_kept"), 0.38, 0.03);
+      EXPECT_LT(worst, 0.01);
+      EXPECT_NEAR(mean, 0.18, 0.03);
+    }
+    ++rows;
+  }
+  EXPECT_EQ(rows, 40u);
+}
+
 TEST_F(Bench, TheFloorIsTheCheapest) {
   // A sanity check of the measurement, not a speed limit: summed over the whole matrix, every
   // lit program takes longer than the unlit floor. Single cells are not held to a ratio: on a
@@ -148,8 +168,8 @@ TEST_F(Bench, TheFloorIsTheCheapest) {
 }
 
 TEST_F(Bench, TheModelStudiesMatchStability) {
-  // docs/stability.md: with m = 4 the Blinn lobe is off by 11% at 60 degrees and 27% at 90;
-  // the specular albedo at 80 degrees for n = 32 is 1.08.
+  // docs/stability.md: with m = 4 the Blinn lobe is off by 11% at 60 degrees, 27% at 90 and
+  // 82% at 160; the specular albedo of (4) at 80 degrees for n = 32 is 1.08.
   for (const Row& row : readCsv(scratch_->path() / "blinn_rule.csv")) {
     if (number(row, "psi_degrees") == 60.0) {
       EXPECT_NEAR(number(row, "error_m4"), 0.11, 0.02);
@@ -157,17 +177,38 @@ TEST_F(Bench, TheModelStudiesMatchStability) {
     if (number(row, "psi_degrees") == 90.0) {
       EXPECT_NEAR(number(row, "error_m4"), 0.27, 0.03);
     }
+    if (number(row, "psi_degrees") == 160.0) {
+      EXPECT_NEAR(number(row, "error_m4"), 0.82, 0.02);
+    }
     if (number(row, "psi_degrees") == 0.0) {
       EXPECT_NEAR(number(row, "best_m"), 4.0, 0.1);
     }
   }
-  for (const Row& row : readCsv(scratch_->path() / "albedo.csv")) {
-    if (number(row, "incidence_degrees") == 0.0) {
+  const std::vector<Row> albedo = readCsv(scratch_->path() / "albedo.csv");
+  ASSERT_EQ(albedo.size(), 45u);  // 0 to 88 degrees in steps of 2
+  for (const Row& row : albedo) {
+    const double degrees = number(row, "incidence_degrees");
+    if (degrees == 0.0) {
       EXPECT_NEAR(number(row, "specular_n32"), 1.0, 0.01);
+      // (10) rounds the factor up: 4.6% too much light at n = 32; (10e) is exact.
+      EXPECT_NEAR(number(row, "blinn_n32"), 1.046, 0.005);
+      EXPECT_NEAR(number(row, "blinn_exact_n32"), 1.0, 0.005);
+      // Without f(n) a lobe reflects 2 pi / (n + 2) of Phong's.
+      EXPECT_NEAR(number(row, "unnormalized_phong_n32"), 2.0 * 3.14159265 / 34.0, 0.002);
     }
-    if (number(row, "incidence_degrees") == 80.0) {
+    if (degrees == 60.0) {
+      EXPECT_NEAR(number(row, "phong_nol_n32"), 0.5, 0.01);  // (4b): cos of the incidence
+    }
+    if (degrees == 80.0) {
       EXPECT_NEAR(number(row, "specular_n32"), 1.08, 0.02);
     }
+    if (degrees == 88.0) {
+      EXPECT_NEAR(number(row, "specular_n32"), 2.5, 0.1);
+      EXPECT_NEAR(number(row, "blinn_exact_n32"), 1.12, 0.02);
+    }
+    // (4b) never gives back more than arrives.
+    EXPECT_LE(number(row, "phong_nol_n32"), 1.0 + 1e-3) << degrees;
+    EXPECT_LE(number(row, "blinn_exact_nol_n32"), 1.0 + 1e-3) << degrees;
     EXPECT_NEAR(number(row, "diffuse_kd1"), 3.14159, 1e-4);
   }
   EXPECT_EQ(readCsv(scratch_->path() / "highlight.csv").size(), 40u);
