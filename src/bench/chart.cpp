@@ -32,6 +32,14 @@ std::string number(double value) {
 
 }  // namespace
 
+double labelWidth(const std::string& label) { return 8.6 * double(label.size()); }
+
+double LabelBox::overlap(const LabelBox& other) const {
+  const double across = std::min(x + width, other.x + other.width) - std::max(x, other.x);
+  const double down = std::min(y + height, other.y + other.height) - std::max(y, other.y);
+  return across > 0.0 && down > 0.0 ? across * down : 0.0;
+}
+
 std::vector<double> niceTicks(double top, int count) {
   if (!(top > 0.0)) top = 1.0;
   const double rough = top / count, power = std::pow(10.0, std::floor(std::log10(rough)));
@@ -97,14 +105,32 @@ std::string svgChart(const Chart& chart) {
     svg += "<path d=\"" + path + "\" fill=\"none\" stroke=\"" + colour[series] +
            "\" stroke-width=\"2\"/>\n";
   }
-  for (const ChartPoint& p : chart.points) {
+  for (const ChartPoint& p : chart.points)
     svg += "<circle cx=\"" + number(px(p.x)) + "\" cy=\"" + number(py(p.y)) + "\" r=\"6\" fill=\"" +
            colour[p.series] + "\"/>\n";
-    // Labels of points in the right quarter go to their left, inside the plot.
-    const bool leftOfPoint = p.x > 0.75 * xTop;
-    svg += "<text x=\"" + number(px(p.x) + (leftOfPoint ? -10 : 10)) + "\" y=\"" +
-           number(py(p.y) - 8) + "\" fill=\"" + colour[p.series] + "\" font-size=\"15\"" +
-           (leftOfPoint ? " text-anchor=\"end\"" : "") + ">" + escaped(p.label) + "</text>\n";
+  // Each label takes the first place around its point that covers no other label and no
+  // point, or else the place that covers least: clustered points stay readable.
+  std::vector<LabelBox> taken;
+  for (const ChartPoint& p : chart.points)
+    taken.push_back({px(p.x) - 7, py(p.y) - 7, 14, 14});
+  const LabelBox plot{left, top, plotWidth, plotHeight};
+  for (const ChartPoint& p : chart.points) {
+    const double w = labelWidth(p.label), h = kLabelHeight;
+    const double x = px(p.x), y = py(p.y);
+    LabelBox best;
+    double bestOverlap = 1e300;
+    for (const auto& [dx, dy] : std::initializer_list<std::pair<double, double>>{
+             {10, -h - 6}, {10, 6}, {-10 - w, -h - 6}, {-10 - w, 6}, {-w / 2, -h - 12},
+             {-w / 2, 12}, {10, -2 * h - 8}, {10, h + 8}, {-10 - w, -2 * h - 8}, {-10 - w, h + 8}}) {
+      const LabelBox box{x + dx, y + dy, w, h};
+      double overlap = 1e6 * (box.area() - box.overlap(plot));  // outside the plot: worst
+      for (const LabelBox& other : taken) overlap += box.overlap(other);
+      if (overlap < bestOverlap) best = box, bestOverlap = overlap;
+      if (overlap == 0.0) break;
+    }
+    taken.push_back(best);
+    svg += "<text x=\"" + number(best.x) + "\" y=\"" + number(best.y + h - 3) + "\" fill=\"" +
+           colour[p.series] + "\" font-size=\"15\">" + escaped(p.label) + "</text>\n";
   }
   return svg + "</svg>\n";
 }
