@@ -43,7 +43,7 @@ const VerbRow kVerbs[] = {
     {"auto", Action::Verb::Auto, "auto [E]        the cheapest program within error E"},
     {"orbit-lights", Action::Verb::OrbitLights, "orbit-lights    every light orbits the scene"},
     {"report", Action::Verb::Report,
-     "report          RSS, GL objects, frame rate, pass times to stderr"},
+     "report          RSS, GL objects, frame rate, pass times, picture area to stderr"},
     {"quit", Action::Verb::Quit, "quit            close the window"},
 };
 

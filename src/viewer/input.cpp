@@ -92,7 +92,7 @@ void Viewer::probeAt(double windowX, double windowY) {
   const int fromTop = pane.viewport.height - 1 - paneY;
   Scene drawn = sceneToDraw(scene_, settings_, pane.model);
   drawn.meshes = scene_.meshes;
-  const Camera view = paneCamera(camera(), double(pane.viewport.width) / pane.viewport.height);
+  const Camera view = paneView(pane.viewport);
   info_.probe = reference::probePixel(drawn, view, pane.model, pane.viewport.width,
                                       pane.viewport.height, paneX, fromTop);
   // On stdout, so scripts and tests read the same numbers the panel shows.
@@ -108,7 +108,7 @@ int Viewer::lightUnderCursor(double x, double y) const {
   if (shown.size() != 1 || windowWidth_ <= 0) return -1;
   const Viewport& area = shown.front().viewport;
   const double toWindow = double(windowWidth_) / framebufferWidth_;
-  const Camera view = paneCamera(camera(), double(area.width) / area.height);
+  const Camera view = paneView(area);
   const glm::dmat4 clip =
       clipFromView(view, double(area.width) / area.height) * viewFromWorld(view);
   for (std::size_t j = 0; j < scene_.lights.size(); ++j) {

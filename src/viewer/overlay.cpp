@@ -17,7 +17,8 @@ void drawCaption(ImDrawList* draw, const PaneRect& pane, const std::string& capt
   // runs into the next pane.
   const float size =
       std::min(1.8f * base, (pane.width - 4.0f * padding) / std::max(measured, 1e-3f));
-  const ImVec2 text(pane.x + 0.5f * (pane.width - measured * size), pane.y + padding);
+  // At the top left: the panes frame their content centred, so a corner hides least of it.
+  const ImVec2 text(pane.x + 2.0f * padding, pane.y + padding);
   draw->AddRectFilled({text.x - padding, pane.y},
                       {text.x + measured * size + padding, text.y + size + padding},
                       IM_COL32(0, 0, 0, 170));

@@ -20,7 +20,7 @@ struct PaneRect {
   float x = 0.0f, y = 0.0f, width = 0.0f, height = 0.0f;
 };
 
-// The caption at the pane's top, as large as 1.8 times the panel's font when it fits the
+// The caption at the pane's top left, as large as 1.8 times the panel's font when it fits the
 // pane's width, on a dark band so it reads over any picture.
 void drawCaption(ImDrawList* draw, const PaneRect& pane, const std::string& caption);
 

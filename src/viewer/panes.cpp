@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "viewer/panes.h"
 
+#include <glm/gtc/matrix_transform.hpp>
+
 #include <algorithm>
 #include <cmath>
 
@@ -29,10 +31,11 @@ WindowLayout windowLayout(PanelMode mode, float windowWidth, float windowHeight,
   return layout;
 }
 
-std::vector<Viewport> gridViewports(int count, int width, int height) {
+std::vector<Viewport> gridViewports(int count, int width, int height, int columns) {
   std::vector<Viewport> viewports;
   if (count <= 0) return viewports;
-  const int columns = int(std::ceil(std::sqrt(double(count))));
+  if (columns <= 0) columns = int(std::ceil(std::sqrt(double(count))));
+  columns = std::min(columns, count);
   const int rows = (count + columns - 1) / columns;
   // Edges at i * size / n, so the panes tile the frame without a gap or an overlap.
   const auto edge = [](int i, int size, int n) { return int(std::int64_t(i) * size / n); };
@@ -49,14 +52,37 @@ std::vector<Viewport> gridViewports(int count, int width, int height) {
   return viewports;
 }
 
-std::vector<Pane> panesFor(Layout layout, ShadingModel current, const Viewport& area) {
+namespace {
+
+// The columns (rows following) that show content of `contentAspect` largest in each of
+// `count` panes of `area`; on a tie, more columns.
+int columnsFor(int count, const Viewport& area, double contentAspect) {
+  int best = count;
+  double largest = -1.0;
+  for (int columns = count; columns >= 1; --columns) {
+    const int rows = (count + columns - 1) / columns;
+    const double width = double(area.width) / columns, height = double(area.height) / rows;
+    const double shown = width >= height * contentAspect ? height * height * contentAspect
+                                                         : width * width / contentAspect;
+    if (shown > largest * 1.001) best = columns, largest = shown;
+  }
+  return best;
+}
+
+}  // namespace
+
+std::vector<Pane> panesFor(Layout layout, ShadingModel current, const Viewport& area,
+                           double contentAspect) {
   std::vector<Pane> panes;
-  const auto row = [&](const std::vector<ShadingModel>& models) {
+  const auto arrange = [&](const std::vector<ShadingModel>& models) {
     const int count = int(models.size());
+    const std::vector<Viewport> viewports = gridViewports(
+        count, area.width, area.height, columnsFor(count, area, contentAspect));
     for (int i = 0; i < count; ++i) {
-      const int x0 = int(std::int64_t(i) * area.width / count);
-      const int x1 = int(std::int64_t(i + 1) * area.width / count);
-      panes.push_back({models[std::size_t(i)], {area.x + x0, area.y, x1 - x0, area.height}});
+      Viewport v = viewports[std::size_t(i)];
+      v.x += area.x;
+      v.y += area.y;
+      panes.push_back({models[std::size_t(i)], v});
     }
   };
   switch (layout) {
@@ -65,34 +91,114 @@ std::vector<Pane> panesFor(Layout layout, ShadingModel current, const Viewport& 
       panes.push_back({current, area});
       break;
     case Layout::Pair:
-      row({current == ShadingModel::Phong ? ShadingModel::Gouraud : current, ShadingModel::Phong});
+      arrange({current == ShadingModel::Phong ? ShadingModel::Gouraud : current,
+               ShadingModel::Phong});
       break;
     case Layout::SideBySide:
-      row(std::vector<ShadingModel>(kSideBySideModels.begin(), kSideBySideModels.end()));
+      arrange(std::vector<ShadingModel>(kSideBySideModels.begin(), kSideBySideModels.end()));
       break;
     case Layout::Grid: {
-      const std::vector<Viewport> viewports =
-          gridViewports(int(kPrograms.size()), area.width, area.height);
-      for (std::size_t i = 0; i < kPrograms.size(); ++i) {
-        Viewport v = viewports[i];
-        v.x += area.x;
-        v.y += area.y;
-        panes.push_back({kPrograms[i].model, v});
-      }
+      std::vector<ShadingModel> all;
+      for (const ProgramInfo& program : kPrograms) all.push_back(program.model);
+      arrange(all);
       break;
     }
   }
   return panes;
 }
 
-Camera paneCamera(const Camera& camera, double aspect) {
+std::vector<glm::dvec3> contentCorners(const Scene& scene) {
+  std::vector<Bounds> local(scene.meshes.size());
+  for (std::size_t m = 0; m < scene.meshes.size(); ++m)
+    for (const glm::vec3& position : scene.meshes[m].positions) local[m].add(glm::dvec3(position));
+  std::vector<glm::dvec3> corners;
+  for (const Draw& draw : scene.draws) {
+    const Bounds& box = local[draw.mesh];
+    if (box.empty()) continue;
+    for (int corner = 0; corner < 8; ++corner) {
+      const glm::dvec3 p(corner & 1 ? box.max.x : box.min.x, corner & 2 ? box.max.y : box.min.y,
+                         corner & 4 ? box.max.z : box.min.z);
+      corners.push_back(glm::dvec3(draw.worldFromLocal * glm::dvec4(p, 1.0)));
+    }
+  }
+  return corners;
+}
+
+Framing framingOf(const Camera& camera, const std::vector<glm::dvec3>& contentPoints) {
+  const bool orthographic = camera.projection == Camera::Projection::Orthographic;
+  const double halfHeight = orthographic ? camera.ymag : std::tan(0.5 * camera.yfov);
+  const double halfWidth = halfHeight * kDesignAspect;
+  const glm::dmat4 view = viewFromWorld(camera);
+  double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
+  const auto add = [&](const glm::dvec3& q) {
+    const double depth = orthographic ? 1.0 : -q.z;
+    x0 = std::min(x0, q.x / depth), x1 = std::max(x1, q.x / depth);
+    y0 = std::min(y0, q.y / depth), y1 = std::max(y1, q.y / depth);
+  };
+  // Each box's edges, cut where they pass behind the near plane: a floor that runs under the
+  // camera reaches the frame's edge instead of folding over to the other side.
+  const double nearZ = -std::max(camera.znear, 1e-6);
+  for (std::size_t box = 0; box + 8 <= contentPoints.size(); box += 8) {
+    glm::dvec3 q[8];
+    for (int i = 0; i < 8; ++i) q[i] = glm::dvec3(view * glm::dvec4(contentPoints[box + i], 1.0));
+    for (int i = 0; i < 8; ++i)
+      for (int bit : {1, 2, 4}) {
+        const int j = i ^ bit;
+        if (j < i) continue;
+        const bool inFrontI = orthographic || q[i].z <= nearZ;
+        const bool inFrontJ = orthographic || q[j].z <= nearZ;
+        if (inFrontI) add(q[i]);
+        if (inFrontJ) add(q[j]);
+        if (inFrontI != inFrontJ)
+          add(q[i] + (q[j] - q[i]) * ((nearZ - q[i].z) / (q[j].z - q[i].z)));
+      }
+  }
+  x0 = std::max(x0, -halfWidth), x1 = std::min(x1, halfWidth);
+  y0 = std::max(y0, -halfHeight), y1 = std::min(y1, halfHeight);
+  Framing framing;
+  if (!(x1 > x0 && y1 > y0)) return framing;  // nothing in front of the camera, in its frame
+  framing.valid = true;
+  framing.centreX = 0.5 * (x0 + x1), framing.centreY = 0.5 * (y0 + y1);
+  framing.halfWidth = 0.5 * (x1 - x0), framing.halfHeight = 0.5 * (y1 - y0);
+  return framing;
+}
+
+Camera paneCamera(const Camera& camera, double aspect, const Framing& framing) {
   Camera fitted = camera;
-  if (!(aspect > 0.0) || aspect >= kDesignAspect) return fitted;
-  const double widen = kDesignAspect / aspect;
-  if (camera.projection == Camera::Projection::Orthographic)
-    fitted.ymag *= widen;
-  else
-    fitted.yfov = 2.0 * std::atan(std::tan(0.5 * camera.yfov) * widen);
+  if (!(aspect > 0.0)) return fitted;
+  const bool orthographic = camera.projection == Camera::Projection::Orthographic;
+  if (aspect < kDesignAspect) {
+    const double widen = kDesignAspect / aspect;
+    if (orthographic)
+      fitted.ymag *= widen;
+    else
+      fitted.yfov = 2.0 * std::atan(std::tan(0.5 * camera.yfov) * widen);
+  }
+  if (!framing.valid) return fitted;
+  const double margin = 1.04;  // the content does not touch the pane's edges
+  if (orthographic) {
+    fitted.worldFromCamera =
+        camera.worldFromCamera *
+        glm::translate(glm::dmat4(1.0), glm::dvec3(framing.centreX, framing.centreY, 0.0));
+    fitted.ymag =
+        std::min(fitted.ymag, margin * std::max(framing.halfHeight, framing.halfWidth / aspect));
+    return fitted;
+  }
+  // Turn to the content's centre, then measure the box again from there: lines of the image
+  // plane stay lines under the turn, so its corners still bound it.
+  const glm::dvec3 back = -glm::normalize(glm::dvec3(framing.centreX, framing.centreY, -1.0));
+  const glm::dvec3 right = glm::normalize(glm::cross(glm::dvec3(0.0, 1.0, 0.0), back));
+  const glm::dmat3 turn(right, glm::cross(back, right), back);
+  double half = 0.0;
+  for (double sx : {-1.0, 1.0})
+    for (double sy : {-1.0, 1.0}) {
+      const glm::dvec3 corner =
+          glm::transpose(turn) * glm::dvec3(framing.centreX + sx * framing.halfWidth,
+                                            framing.centreY + sy * framing.halfHeight, -1.0);
+      half = std::max({half, std::abs(corner.x / corner.z) / aspect, std::abs(corner.y / corner.z)});
+    }
+  fitted.worldFromCamera = camera.worldFromCamera * glm::dmat4(turn);
+  fitted.yfov = 2.0 * std::atan(std::min(std::tan(0.5 * fitted.yfov), margin * half));
   return fitted;
 }
 

@@ -50,7 +50,7 @@ Status Viewer::drawScene(const std::vector<Pane>& shown) {
       const Pane& pane = shown[p];
       const auto started = std::chrono::steady_clock::now();
       const ShadingModel model = reference ? ShadingModel::Phong : pane.model;
-      const Camera view = paneCamera(camera(), double(pane.viewport.width) / pane.viewport.height);
+      const Camera view = paneView(pane.viewport);
       if (Status s =
               renderer_->draw(sceneToDraw(scene_, settings_, model), view, model, pane.viewport);
           !s)
@@ -126,7 +126,7 @@ void Viewer::drawOverlay(const std::vector<Pane>& shown) {
       framebufferWidth_ > 0 ? float(windowWidth_) / float(framebufferWidth_) : 1.0f;
   for (std::size_t p = 0; p < shown.size(); ++p) {
     const Viewport& v = shown[p].viewport;
-    const Camera view = paneCamera(camera(), double(v.width) / v.height);
+    const Camera view = paneView(v);
     const PaneRect rect{float(v.x) * toWindow,
                         float(framebufferHeight_ - v.y - v.height) * toWindow,
                         float(v.width) * toWindow, float(v.height) * toWindow};

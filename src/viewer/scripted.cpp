@@ -109,10 +109,13 @@ Status Viewer::runActions(std::optional<CaptureRequest>& captureNow) {
       case Action::Verb::Report: {
         std::string errors;
         for (double rmse : paneErrors_) errors += " " + std::to_string(rmse);
-        std::fprintf(stderr, "illum: frame %d: RSS %zu KiB, GL objects %ld, %s a frame; %s%s%s\n",
+        const Viewport picture = layout().scene;
+        std::fprintf(stderr,
+                     "illum: frame %d: RSS %zu KiB, GL objects %ld, %s a frame; %s; picture %d,%d "
+                     "%dx%d%s%s\n",
                      frameCount_, residentKiB(), gl::liveObjectCount(), info_.frameRate.c_str(),
-                     info_.frameTime.c_str(), errors.empty() ? "" : "; pane RMSE vs Phong",
-                     errors.c_str());
+                     info_.frameTime.c_str(), picture.x, picture.y, picture.width, picture.height,
+                     errors.empty() ? "" : "; pane RMSE vs Phong", errors.c_str());
         break;
       }
       case Action::Verb::Quit:

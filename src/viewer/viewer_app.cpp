@@ -100,7 +100,14 @@ WindowLayout Viewer::layout() const {
 }
 
 std::vector<Pane> Viewer::panes() const {
-  return panesFor(settings_.layout, settings_.model, layout().scene);
+  return panesFor(settings_.layout, settings_.model, layout().scene, framing_.aspect());
+}
+
+Camera Viewer::paneView(const Viewport& pane) const {
+  const bool oneProgram =
+      settings_.layout == Layout::Single || settings_.layout == Layout::Difference;
+  return paneCamera(camera(), double(pane.width) / std::max(pane.height, 1),
+                    oneProgram ? Framing() : framing_);
 }
 
 void Viewer::drawPanel() {
@@ -294,6 +301,7 @@ void Viewer::retessellate() {
   const Scene rebuilt = defaultScene(settings_.tessellation);
   scene_.meshes = rebuilt.meshes;
   bounds_ = worldBounds(scene_);
+  framing_ = framingOf(sceneView_, contentCorners(scene_));
   renderer_->upload(scene_);
 }
 

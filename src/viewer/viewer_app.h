@@ -40,6 +40,9 @@ class Viewer {
 
  private:
   Camera camera() const { return orbit_ ? orbit_->camera() : sceneView_; }
+  // The camera `pane` draws with: one program's view keeps the camera's framing, the
+  // comparison views frame the content for their panes.
+  Camera paneView(const Viewport& pane) const;
   glm::dvec3 center() const { return bounds_.empty() ? glm::dvec3(0.0) : bounds_.center(); }
   OrbitCamera& orbit();
   // The window's split between panel and scene for this frame's size and scale.
@@ -78,6 +81,9 @@ class Viewer {
   // Found once (and again when the meshes are rebuilt), not per frame: both walk every vertex.
   Bounds bounds_ = worldBounds(scene_);
   Camera sceneView_ = sceneCamera(scene_);
+  // What the scene camera frames, found with bounds_: the comparison views fit it to their
+  // panes, relative to the camera as it orbits, so a zoom still zooms.
+  Framing framing_ = framingOf(sceneView_, contentCorners(scene_));
   ViewerOptions options_;
   ViewerSettings settings_;
   PanelInfo info_;

@@ -130,20 +130,29 @@ TEST_F(Lesson, TheProbeMatchesIllumRenderPixelForPixel) {
     EXPECT_LE(std::abs(int(pixel(*frame, 160, 95)[c]) - std::stoi(bytes[std::size_t(c + 1)])), 1);
 }
 
+// The arrangement the viewer picks for the built-in scene: from what its camera frames.
+double builtInContentAspect() {
+  const Scene scene = defaultScene();
+  return framingOf(sceneCamera(scene), contentCorners(scene)).aspect();
+}
+
 TEST_F(Lesson, TheThreeWaySplitShowsThreeWholeIdenticalViews) {
   const auto result =
       view("1280x720", "panel off; key L; key S; key S; wait 2; screenshot " + at("three.png") +
                            "; key S; wait 2; screenshot " + at("grid.png") + "; quit");
   ASSERT_EQ(result.exitCode, 0) << result.output;
   const Image three = shot("three.png");
-  const std::vector<Pane> panes = panesFor(Layout::SideBySide, ShadingModel::Phong, 1280, 720);
+  const std::vector<Pane> panes =
+      panesFor(Layout::SideBySide, ShadingModel::Phong, {0, 0, 1280, 720}, builtInContentAspect());
+  ASSERT_EQ(panes.size(), 3u);
   // The same geometry under the same camera: the panes' silhouettes agree (below the
   // captions), while their shading differs.
   const auto mask = [&](const Pane& pane, int x, int y) {
-    return isBackground(pixel(three, pane.viewport.x + x, y));
+    const int top = 720 - pane.viewport.y - pane.viewport.height;
+    return isBackground(pixel(three, pane.viewport.x + x, top + y));
   };
   std::size_t agree = 0, total = 0, objects = 0;
-  for (int y = 130; y < 720; y += 2)
+  for (int y = panes[0].viewport.height / 4; y < panes[0].viewport.height; y += 2)
     for (int x = 0; x < panes[0].viewport.width; x += 2) {
       const bool background = mask(panes[0], x, y);
       agree += background == mask(panes[1], x, y) && background == mask(panes[2], x, y);
@@ -155,14 +164,16 @@ TEST_F(Lesson, TheThreeWaySplitShowsThreeWholeIdenticalViews) {
   // Each pane is labelled: a caption's white text on its dark band at the pane's top.
   for (const Pane& pane : panes) {
     std::size_t white = 0;
-    for (int y = 0; y < 60; ++y)
+    const int top = 720 - pane.viewport.y - pane.viewport.height;
+    for (int y = top; y < top + 60; ++y)
       for (int x = pane.viewport.x; x < pane.viewport.x + pane.viewport.width; ++x)
         white += pixel(three, x, y)[0] > 240 && pixel(three, x, y)[1] > 240;
     EXPECT_GT(white, 60u) << nameOf(pane.model) << " has no caption";
   }
   // The grid: every program's pane holds the scene.
   const Image grid = shot("grid.png");
-  for (const Pane& pane : panesFor(Layout::Grid, ShadingModel::Phong, 1280, 720)) {
+  for (const Pane& pane :
+       panesFor(Layout::Grid, ShadingModel::Phong, {0, 0, 1280, 720}, builtInContentAspect())) {
     std::size_t drawn = 0;
     const int top = 720 - pane.viewport.y - pane.viewport.height;
     for (int y = top; y < top + pane.viewport.height; y += 2)
@@ -170,6 +181,47 @@ TEST_F(Lesson, TheThreeWaySplitShowsThreeWholeIdenticalViews) {
         drawn += !isBackground(pixel(grid, x, y));
     EXPECT_GT(drawn, std::size_t(pane.viewport.width * pane.viewport.height) / 4 / 10)
         << nameOf(pane.model);
+  }
+}
+
+// Issue 20's measure: the share of the picture (the window beside the docked panel) that
+// the scene covers. Captions (their dark band and white text) and background do not count,
+// and nor do white highlights, so the figure errs low.
+TEST_F(Lesson, TheComparisonViewsFillThePicture) {
+  static const glm::dvec3 background = defaultScene().background;
+  const auto isCaption = [](const unsigned char* p) {
+    bool band = true, white = true;
+    for (int c = 0; c < 3; ++c) {
+      const int dimmed = int(reference::toByte(background[c])) * 85 / 255;  // black at 170/255
+      band = band && std::abs(int(p[c]) - dimmed) <= 3;
+      white = white && p[c] > 235;
+    }
+    return band || white;
+  };
+  for (const char* size : {"1280x720", "1920x1080"}) {
+    const auto result = view(size, "key S; wait 2; screenshot " + at("pair.png") +
+                                       "; report; key S; wait 2; screenshot " + at("three.png") +
+                                       "; quit");
+    ASSERT_EQ(result.exitCode, 0) << result.output;
+    std::smatch picture;
+    ASSERT_TRUE(std::regex_search(result.output, picture,
+                                  std::regex(R"(picture (\d+),(\d+) (\d+)x(\d+))")))
+        << result.output;
+    const int x0 = std::stoi(picture[1]), width = std::stoi(picture[3]);
+    const int height = std::stoi(picture[4]);
+    for (const char* name : {"pair.png", "three.png"}) {
+      const Image image = shot(name);
+      ASSERT_EQ(image.height, height) << "the picture is not the window's height";
+      std::size_t covered = 0;
+      for (int y = 0; y < height; ++y)
+        for (int x = x0; x < x0 + width; ++x) {
+          const unsigned char* p = pixel(image, x, y);
+          covered += !isBackground(p) && !isCaption(p);
+        }
+      const double share = double(covered) / (double(width) * height);
+      std::printf("figure: %s %s: the scene covers %.2f of the picture\n", size, name, share);
+      EXPECT_GE(share, 0.45) << size << " " << name;
+    }
   }
 }
 
