@@ -175,6 +175,8 @@ Expected<std::vector<int>> drawIndices(Renderer& renderer, const Scene& scene, c
   for (std::size_t d = 0; d < indexed.draws.size(); ++d) {
     Material material;
     material.constants.baseColor = glm::dvec3(double(d));
+    // As drawn: a double-sided surface seen from behind is pixels to measure, not background.
+    material.doubleSided = scene.materials[scene.draws[d].material].doubleSided;
     indexed.materials.push_back(material);
     indexed.draws[d].material = d;
   }

@@ -277,9 +277,16 @@ Status Renderer::drawUnlit(const Scene& scene, const Camera& camera, const Viewp
   beginScenePass(scene, viewport, true);
   glUseProgram((*flat)->program.id());
   const glm::dmat4 clip = clipFromWorld(camera, viewport);
-  for (const Draw& draw : scene.draws)
+  for (const Draw& draw : scene.draws) {
+    const Material& material = scene.materials[draw.material];
+    // The same faces as draw(): a double-sided surface seen from behind covers its pixels.
+    if (material.doubleSided)
+      glDisable(GL_CULL_FACE);
+    else
+      glEnable(GL_CULL_FACE);
     drawFlat(**flat, meshes_[draw.mesh], clip * draw.worldFromLocal,
-             glm::vec3(scene.materials[draw.material].constants.baseColor));
+             glm::vec3(material.constants.baseColor));
+  }
   glBindVertexArray(0);
   glUseProgram(0);
   return success();

@@ -78,6 +78,19 @@ Scene shinyCoarseSphere() {
   return scene;
 }
 
+// A double-sided floor of two triangles seen from below, lit from below by a near light: every
+// pixel is a back face, drawn with -N, and Gouraud loses the pool.
+Scene undersideOfADoubleSidedFloor() {
+  Scene scene;
+  scene.meshes = {grid(4.0, 1)};
+  scene.materials = {material(0.3, 16.0, {0.6, 0.6, 0.55})};
+  scene.materials[0].doubleSided = true;
+  scene.draws = {{0, 0, glm::dmat4(1.0)}};
+  scene.lights = {{"under", {0.3, -0.4, 0.2}, {1, 1, 1}, 1.0}};
+  scene.camera = lookingAt({0, -3.0, 3.0}, {0, 0, 0});
+  return scene;
+}
+
 double encoded(double linear, bool srgb) {
   const double v = std::clamp(linear, 0.0, 1.0);
   return 255.0 * (!srgb || v <= 0.0031308 ? (srgb ? 12.92 * v : v)
@@ -198,13 +211,14 @@ TEST_P(MaxErrorOnUnseenScenes, EachCandidatesLossIsTheCpuReferences) {
 }
 
 INSTANTIATE_TEST_SUITE_P(
-    ThreeScenesTwoBudgets, MaxErrorOnUnseenScenes,
+    UnseenScenes, MaxErrorOnUnseenScenes,
     ::testing::Values(Case{"mixed_tight", sphereOverCoarseFloor, 0.02, true, 640, 360},
                       Case{"mixed_loose", sphereOverCoarseFloor, 0.4, true, 640, 360},
                       Case{"dull_tight", dullFineSphere, 0.005, false},
                       Case{"dull_loose", dullFineSphere, 0.02, false},
                       Case{"shiny_tight", shinyCoarseSphere, 0.02, true},
-                      Case{"shiny_loose", shinyCoarseSphere, 0.3, false}),
+                      Case{"shiny_loose", shinyCoarseSphere, 0.3, false},
+                      Case{"underside_tight", undersideOfADoubleSidedFloor, 0.05, true}),
     [](const ::testing::TestParamInfo<Case>& param) { return std::string(param.param.name); });
 
 }  // namespace
