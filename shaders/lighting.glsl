@@ -8,7 +8,8 @@
 // Before it, define the number of point lights (0..16), compiled in:
 //   #define ILLUM_LIGHT_COUNT 4
 // The light array's size, ILLUM_LIGHT_ARRAY_SIZE, follows from it (GLSL has no empty arrays).
-// Two readings of the model may be switched on the same way, both 0 (off) unless defined:
+// Two readings of the model may be switched on the same way, both off unless defined (as 1 or
+// true, 0 or false, like the other switches):
 //   #define ILLUM_BLINN_FACTOR_EXACT 1  // Blinn's factor (10e), exact, instead of (10)
 //   #define ILLUM_SPECULAR_TIMES_NOL 1  // (4b) S times N.L: no hard edge at the terminator
 //
@@ -123,11 +124,9 @@ highp float illumBlinnLobe(highp vec3 N, highp vec3 L, highp vec3 V, highp float
 highp float illumSpecularLobe(int lobe, highp vec3 N, highp vec3 L, highp vec3 V, highp float n,
                               out highp float factor) {
   if (lobe == ILLUM_LOBE_BLINN) {
-#if ILLUM_BLINN_FACTOR_EXACT
-    factor = illumBlinnNormalizationExact(n);
-#else
-    factor = illumBlinnNormalization(n);
-#endif
+    // bool(): a host may write 1 or true, as for ILLUM_UNIT_NORMAL. The branch folds away.
+    factor = bool(ILLUM_BLINN_FACTOR_EXACT) ? illumBlinnNormalizationExact(n)
+                                            : illumBlinnNormalization(n);
     return illumBlinnLobe(N, L, V, n);
   }
   factor = illumPhongNormalization(n);
@@ -145,11 +144,7 @@ highp float illumSpecularTerm(highp vec3 N, highp vec3 L, highp vec3 V, highp fl
   highp float factor;
   highp float value = illumSpecularLobe(lobe, N, L, V, n, factor);
   if (value <= 0.0) return 0.0;  // a huge f(n) times a zero lobe stays exactly zero
-#if ILLUM_SPECULAR_TIMES_NOL
-  return (normalized ? factor : 1.0) * value * NoL;
-#else
-  return (normalized ? factor : 1.0) * value;
-#endif
+  return (normalized ? factor : 1.0) * value * (bool(ILLUM_SPECULAR_TIMES_NOL) ? NoL : 1.0);
 }
 
 // normalize(v), or fallback where v has no direction.

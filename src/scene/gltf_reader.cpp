@@ -138,7 +138,9 @@ Status Reader::readMaterials() {
           material.reference.reset();
         else
           return Error{ErrorKind::BadScene, "",
-                       illumWhere + ".reference: expected \"phong\", \"blinn\" or \"either\""};
+                       illumWhere +
+                           ".reference: expected \"phong\", \"blinn\" or \"either\", got \"" +
+                           name + "\""};
       }
       for (auto [key, choices, target] :
            {std::tuple{"blinn_factor", std::pair{"approximate", "exact"}, &c.form.exactBlinnFactor},
@@ -149,7 +151,7 @@ Status Reader::readMaterials() {
         if (name != choices.first && name != choices.second)
           return Error{ErrorKind::BadScene, "",
                        illumWhere + "." + key + ": expected \"" + choices.first + "\" or \"" +
-                           choices.second + "\""};
+                           choices.second + "\", got \"" + name + "\""};
         *target = name == choices.second;
       }
       if (c.kDiffuse + c.kSpecular > 1.0 || c.kAmbient > 1.0)

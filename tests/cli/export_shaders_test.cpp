@@ -218,10 +218,15 @@ TEST_P(Defines, EveryDefineIsGuardedListedAndOverridable) {
   const auto& [target, part] = GetParam();
   test::ScratchDir scratch;
   const std::map<std::string, std::string> outside = {
-      {"ILLUM_LIGHT_COUNT", "1"},       {"ILLUM_LIGHT_ARRAY_SIZE", "8"}, {"ILLUM_LOBE", "1"},
-      {"ILLUM_UNIT_NORMAL", "false"},   {"ILLUM_DOUBLE_SIDED", "true"},  {"ILLUM_OUTPUT_SRGB", "1"},
+      {"ILLUM_LIGHT_COUNT", "1"},
+      {"ILLUM_LIGHT_ARRAY_SIZE", "8"},
+      {"ILLUM_LOBE", "1"},
+      {"ILLUM_UNIT_NORMAL", "false"},
+      {"ILLUM_DOUBLE_SIDED", "true"},
+      {"ILLUM_OUTPUT_SRGB", "1"},
       {"ILLUM_OUTPUT_FUNCTION", "vec4"},  // vec4(vec4(c, 1.0)) is an encoding too
-      {"ILLUM_BLINN_FACTOR_EXACT", "1"},  {"ILLUM_SPECULAR_TIMES_NOL", "1"}};
+      {"ILLUM_BLINN_FACTOR_EXACT", "1"},
+      {"ILLUM_SPECULAR_TIMES_NOL", "1"}};
   for (const auto& [path, text] : exportedFiles(target, scratch / "out", part)) {
     const bool fragment = path.extension() == ".frag";
     std::set<std::string> guarded;

@@ -168,11 +168,17 @@ TEST_F(GltfSchema, WrongTypesAndNegativeValuesAreErrors) {
   parts.material = R"({"extras": {"illum": {"normalize": 1}}})";
   expectError(gltf(parts), ErrorKind::BadScene, "normalize: expected true or false");
   parts.material = R"({"extras": {"illum": {"reference": "gouraud"}}})";
-  expectError(gltf(parts), ErrorKind::BadScene,
-              R"(materials[0].extras.illum.reference: expected "phong", "blinn" or "either")");
+  expectError(
+      gltf(parts), ErrorKind::BadScene,
+      R"(materials[0].extras.illum.reference: expected "phong", "blinn" or "either", got "gouraud")");
   parts.material = R"({"extras": {"illum": {"blinn_factor": "giesen"}}})";
-  expectError(gltf(parts), ErrorKind::BadScene,
-              R"(materials[0].extras.illum.blinn_factor: expected "approximate" or "exact")");
+  expectError(
+      gltf(parts), ErrorKind::BadScene,
+      R"(materials[0].extras.illum.blinn_factor: expected "approximate" or "exact", got "giesen")");
+  parts.material = R"({"extras": {"illum": {"specular_form": "pbr"}}})";
+  expectError(
+      gltf(parts), ErrorKind::BadScene,
+      R"(materials[0].extras.illum.specular_form: expected "lecture" or "brdf", got "pbr")");
   parts.material = R"({"extras": {"illum": {"specular_form": true}}})";
   expectError(gltf(parts), ErrorKind::BadScene,
               "materials[0].extras.illum.specular_form: expected a string");
