@@ -59,11 +59,15 @@ set ytics mirror
 
 # 4. Energy: directional albedo against incidence.
 set output sprintf("%s/chart-albedo.png", images)
-set title "Directional albedo of the lecture notes' model (k_s = 1, normalized Phong lobe)"
+set title "Directional albedo of the specular term (k_s = 1, normalized lobes)"
 set xlabel "angle of incidence (degrees)"
 set ylabel "reflected / arriving"
 set yrange [0:3]
-plot sprintf("%s/albedo.csv", data) using 1:3 with lines lw 2 title "specular, n = 8", \
-     "" using 1:4 with lines lw 2 title "specular, n = 32", \
-     "" using 1:5 with lines lw 2 title "specular, n = 128", \
+plot sprintf("%s/albedo.csv", data) using 1:3 with lines lw 2 title "Phong (4), n = 8", \
+     "" using 1:4 with lines lw 2 title "Phong (4), n = 32", \
+     "" using 1:5 with lines lw 2 title "Phong (4), n = 128", \
+     "" using 1:6 with lines lw 2 title "Blinn (4), (10), n = 32", \
+     "" using 1:7 with lines lw 3 dt 3 lc rgb "#8a5a00" title "Blinn (4), (10e), n = 32", \
+     "" using 1:10 with lines lw 2 dt 4 title "Phong (4b), n = 32", \
+     "" using 1:11 with lines lw 2 dt 5 title "Blinn (4b), (10e), n = 32", \
      1 with lines dt 2 lc rgb "black" title "energy conserved"
