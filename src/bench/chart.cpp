@@ -32,7 +32,9 @@ std::string number(double value) {
 
 }  // namespace
 
-double labelWidth(const std::string& label) { return 8.6 * double(label.size()); }
+double labelWidth(const std::string& label) {
+  return 8.6 * double(label.size());
+}
 
 double LabelBox::overlap(const LabelBox& other) const {
   const double across = std::min(x + width, other.x + other.width) - std::max(x, other.x);
@@ -111,17 +113,24 @@ std::string svgChart(const Chart& chart) {
   // Each label takes the first place around its point that covers no other label and no
   // point, or else the place that covers least: clustered points stay readable.
   std::vector<LabelBox> taken;
-  for (const ChartPoint& p : chart.points)
-    taken.push_back({px(p.x) - 7, py(p.y) - 7, 14, 14});
+  for (const ChartPoint& p : chart.points) taken.push_back({px(p.x) - 7, py(p.y) - 7, 14, 14});
   const LabelBox plot{left, top, plotWidth, plotHeight};
   for (const ChartPoint& p : chart.points) {
     const double w = labelWidth(p.label), h = kLabelHeight;
     const double x = px(p.x), y = py(p.y);
     LabelBox best;
     double bestOverlap = 1e300;
-    for (const auto& [dx, dy] : std::initializer_list<std::pair<double, double>>{
-             {10, -h - 6}, {10, 6}, {-10 - w, -h - 6}, {-10 - w, 6}, {-w / 2, -h - 12},
-             {-w / 2, 12}, {10, -2 * h - 8}, {10, h + 8}, {-10 - w, -2 * h - 8}, {-10 - w, h + 8}}) {
+    for (const auto& [dx, dy] :
+         std::initializer_list<std::pair<double, double>>{{10, -h - 6},
+                                                          {10, 6},
+                                                          {-10 - w, -h - 6},
+                                                          {-10 - w, 6},
+                                                          {-w / 2, -h - 12},
+                                                          {-w / 2, 12},
+                                                          {10, -2 * h - 8},
+                                                          {10, h + 8},
+                                                          {-10 - w, -2 * h - 8},
+                                                          {-10 - w, h + 8}}) {
       const LabelBox box{x + dx, y + dy, w, h};
       double overlap = 1e6 * (box.area() - box.overlap(plot));  // outside the plot: worst
       for (const LabelBox& other : taken) overlap += box.overlap(other);

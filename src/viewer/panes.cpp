@@ -76,8 +76,8 @@ std::vector<Pane> panesFor(Layout layout, ShadingModel current, const Viewport& 
   std::vector<Pane> panes;
   const auto arrange = [&](const std::vector<ShadingModel>& models) {
     const int count = int(models.size());
-    const std::vector<Viewport> viewports = gridViewports(
-        count, area.width, area.height, columnsFor(count, area, contentAspect));
+    const std::vector<Viewport> viewports =
+        gridViewports(count, area.width, area.height, columnsFor(count, area, contentAspect));
     for (int i = 0; i < count; ++i) {
       Viewport v = viewports[std::size_t(i)];
       v.x += area.x;
@@ -91,8 +91,8 @@ std::vector<Pane> panesFor(Layout layout, ShadingModel current, const Viewport& 
       panes.push_back({current, area});
       break;
     case Layout::Pair:
-      arrange({current == ShadingModel::Phong ? ShadingModel::Gouraud : current,
-               ShadingModel::Phong});
+      arrange(
+          {current == ShadingModel::Phong ? ShadingModel::Gouraud : current, ShadingModel::Phong});
       break;
     case Layout::SideBySide:
       arrange(std::vector<ShadingModel>(kSideBySideModels.begin(), kSideBySideModels.end()));
@@ -195,7 +195,8 @@ Camera paneCamera(const Camera& camera, double aspect, const Framing& framing) {
       const glm::dvec3 corner =
           glm::transpose(turn) * glm::dvec3(framing.centreX + sx * framing.halfWidth,
                                             framing.centreY + sy * framing.halfHeight, -1.0);
-      half = std::max({half, std::abs(corner.x / corner.z) / aspect, std::abs(corner.y / corner.z)});
+      half =
+          std::max({half, std::abs(corner.x / corner.z) / aspect, std::abs(corner.y / corner.z)});
     }
   fitted.worldFromCamera = camera.worldFromCamera * glm::dmat4(turn);
   fitted.yfov = 2.0 * std::atan(std::min(std::tan(0.5 * fitted.yfov), margin * half));

@@ -199,13 +199,13 @@ TEST_F(Lesson, TheComparisonViewsFillThePicture) {
     return band || white;
   };
   for (const char* size : {"1280x720", "1920x1080"}) {
-    const auto result = view(size, "key S; wait 2; screenshot " + at("pair.png") +
-                                       "; report; key S; wait 2; screenshot " + at("three.png") +
-                                       "; quit");
+    const auto result =
+        view(size, "key S; wait 2; screenshot " + at("pair.png") +
+                       "; report; key S; wait 2; screenshot " + at("three.png") + "; quit");
     ASSERT_EQ(result.exitCode, 0) << result.output;
     std::smatch picture;
-    ASSERT_TRUE(std::regex_search(result.output, picture,
-                                  std::regex(R"(picture (\d+),(\d+) (\d+)x(\d+))")))
+    ASSERT_TRUE(
+        std::regex_search(result.output, picture, std::regex(R"(picture (\d+),(\d+) (\d+)x(\d+))")))
         << result.output;
     const int x0 = std::stoi(picture[1]), width = std::stoi(picture[3]);
     const int height = std::stoi(picture[4]);

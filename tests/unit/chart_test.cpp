@@ -13,7 +13,8 @@ namespace {
 // The labels as the SVG places them: 15 px text whose baseline is `y`.
 std::vector<std::pair<std::string, LabelBox>> labelsOf(const std::string& svg) {
   std::vector<std::pair<std::string, LabelBox>> labels;
-  const std::regex text(R"re(<text x="([-0-9.e]+)" y="([-0-9.e]+)" fill="[^"]+" font-size="15">([^<]*)</text>)re");
+  const std::regex text(
+      R"re(<text x="([-0-9.e]+)" y="([-0-9.e]+)" fill="[^"]+" font-size="15">([^<]*)</text>)re");
   for (auto it = std::sregex_iterator(svg.begin(), svg.end(), text); it != std::sregex_iterator();
        ++it) {
     const std::string label = (*it)[3];
@@ -36,8 +37,9 @@ TEST(Chart, CrowdedLabelsNeitherOverlapNorLeaveThePlot) {
   const double xs[] = {1.0, 2.0, 7.3, 25.0};
   for (int s = 0; s < 5; ++s)
     for (int t = 0; t < 4; ++t)
-      chart.points.push_back({names[s], std::string(names[s]) + " x" + std::to_string(1 << t) +
-                                            ", " + std::to_string(4 << (2 * t)) + "k tris",
+      chart.points.push_back({names[s],
+                              std::string(names[s]) + " x" + std::to_string(1 << t) + ", " +
+                                  std::to_string(4 << (2 * t)) + "k tris",
                               xs[t] + 0.3 * s, ys[s][t]});
   const auto labels = labelsOf(svgChart(chart));
   ASSERT_EQ(labels.size(), chart.points.size());
