@@ -55,15 +55,6 @@ Status Viewer::drawScene(const std::vector<Pane>& shown) {
               renderer_->draw(sceneToDraw(scene_, settings_, model), view, model, pane.viewport);
           !s)
         return s;
-      if (!reference && settings_.wireframe)
-        if (Status s = renderer_->drawWireframe(scene_, view, pane.viewport, {0.9f, 0.9f, 0.9f});
-            !s)
-          return s;
-      if (!reference && settings_.showMarkers && settings_.layout != Layout::Difference)
-        if (Status s = renderer_->drawMarkers(markerPositions, markerColors, markerRadius, view,
-                                              pane.viewport);
-            !s)
-          return s;
       if (timePanes && !reference) {
         glFinish();  // only when asked: it stalls the pipeline once per pane
         paneMilliseconds_[p] =
@@ -106,6 +97,20 @@ Status Viewer::drawScene(const std::vector<Pane>& shown) {
     for (const Pane& pane : shown)
       paneErrors_.push_back(
           paneRmseLevels(drawn, phong, framebufferWidth_, framebufferHeight_, pane.viewport));
+  }
+  // The wireframe and the light markers go over the measured frame: they are no program's
+  // error, and a marker inside a pane would count as one.
+  frame_->bind();
+  for (const Pane& pane : shown) {
+    const Camera view = paneView(pane.viewport);
+    if (settings_.wireframe)
+      if (Status s = renderer_->drawWireframe(scene_, view, pane.viewport, {0.9f, 0.9f, 0.9f}); !s)
+        return s;
+    if (settings_.showMarkers && settings_.layout != Layout::Difference)
+      if (Status s = renderer_->drawMarkers(markerPositions, markerColors, markerRadius, view,
+                                            pane.viewport);
+          !s)
+        return s;
   }
 
   glBindFramebuffer(GL_FRAMEBUFFER, 0);

@@ -227,7 +227,9 @@ TEST_F(Lesson, TheComparisonViewsFillThePicture) {
 
 TEST_F(Lesson, CaptionsCanCarryEachPanesErrorAgainstPhong) {
   const auto result =
-      view("640x360", "panel off; key L; key S; key S; set pane-errors 1; wait 2; report; quit");
+      // With the light markers (one falls inside the framed panes) and the wireframe on: they
+      // are drawn over the picture, and are no program's error.
+      view("640x360", "panel off; key W; key S; key S; set pane-errors 1; wait 2; report; quit");
   ASSERT_EQ(result.exitCode, 0) << result.output;
   std::smatch errors;
   ASSERT_TRUE(std::regex_search(result.output, errors,
