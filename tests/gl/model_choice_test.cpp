@@ -11,6 +11,7 @@
 #include "choice/model_choice.h"
 #include "gl_support.h"
 #include "scene/shapes.h"
+#include "test_scenes.h"
 #include "test_support.h"
 
 #include <gtest/gtest.h>
@@ -20,6 +21,8 @@
 
 namespace illum {
 namespace {
+
+using test::lookingAt;
 
 constexpr double kSlack = 1.03;
 
@@ -33,15 +36,6 @@ Material material(double kSpecular, double shininess, glm::dvec3 color,
   m.constants.shininess = shininess;
   m.reference = reference;
   return m;
-}
-
-Camera lookingAt(glm::dvec3 eye, glm::dvec3 center) {
-  Camera camera;
-  camera.yfov = 0.8;
-  camera.znear = 0.1;
-  camera.zfar = 50.0;
-  camera.worldFromCamera = glm::inverse(glm::lookAt(eye, center, glm::dvec3(0, 1, 0)));
-  return camera;
 }
 
 // The first scene: a fine sphere over a floor of two triangles, a light 0.3 above it.

@@ -5,6 +5,7 @@
 // band, so the docs' numbers cannot drift from what illum does.
 #include "gl_support.h"
 #include "scene/shapes.h"
+#include "test_scenes.h"
 
 #include <gtest/gtest.h>
 
@@ -18,14 +19,7 @@
 namespace illum {
 namespace {
 
-Camera lookingAt(glm::dvec3 eye, glm::dvec3 center, glm::dvec3 up = {0, 1, 0}) {
-  Camera camera;
-  camera.yfov = 0.8;
-  camera.znear = 0.1;
-  camera.zfar = 50.0;
-  camera.worldFromCamera = glm::inverse(glm::lookAt(eye, center, up));
-  return camera;
-}
+using test::lookingAt;
 
 // Where each pixel's ray meets the scene, in view space, from the reference's own ray casting
 // and interpolation: the point and the interpolated normal (not renormalized; zero where the

@@ -5,6 +5,7 @@
 // conditioned. Inputs are uniforms, never constants, so nothing is folded away (F16).
 #include "gl_support.h"
 #include "scene/shapes.h"
+#include "test_scenes.h"
 
 #include <gtest/gtest.h>
 
@@ -17,6 +18,8 @@
 
 namespace illum {
 namespace {
+
+using test::lookingAt;
 
 constexpr int kWidth = 65, kHeight = 49;  // odd, so a ray runs through the frame's exact centre
 
@@ -55,15 +58,6 @@ void expectThePeakOnlyWithARenormalizedNormal(ShadingModel model, const Scene& s
     EXPECT_GT(peak, 0.98 * expected) << nameOf(model) << " lost the peak with a unit normal";
   else
     EXPECT_LT(peak, 0.5 * expected) << nameOf(model) << " kept the peak without renormalizing";
-}
-
-Camera lookingAt(glm::dvec3 eye, glm::dvec3 center, glm::dvec3 up = {0, 1, 0}) {
-  Camera camera;
-  camera.yfov = 0.8;
-  camera.znear = 0.1;
-  camera.zfar = 50.0;
-  camera.worldFromCamera = glm::inverse(glm::lookAt(eye, center, up));
-  return camera;
 }
 
 // A sphere in front of the camera with one light; the cases vary it.

@@ -7,16 +7,17 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 namespace illum::test {
-namespace {
 
-Camera lookingAt(glm::dvec3 eye, glm::dvec3 center, double yfov = 0.8) {
+Camera lookingAt(glm::dvec3 eye, glm::dvec3 center, glm::dvec3 up, double yfov) {
   Camera camera;
   camera.yfov = yfov;
   camera.znear = 0.1;
   camera.zfar = 50.0;
-  camera.worldFromCamera = glm::inverse(glm::lookAt(eye, center, glm::dvec3(0, 1, 0)));
+  camera.worldFromCamera = glm::inverse(glm::lookAt(eye, center, up));
   return camera;
 }
+
+namespace {
 
 Material shiny(double shininess, glm::dvec3 color = {0.9, 0.6, 0.3}) {
   Material material;
@@ -52,7 +53,8 @@ TestScene coarseSphere() {
 }
 
 TestScene stretchedGrid() {
-  TestScene test{"stretched-grid", {}, lookingAt({0.3, 3.0, 2.0}, {0, 0, 0}, 0.9), 160, 120};
+  TestScene test{
+      "stretched-grid", {}, lookingAt({0.3, 3.0, 2.0}, {0, 0, 0}, {0, 1, 0}, 0.9), 160, 120};
   test.scene.meshes.push_back(grid(2.0, 4));
   test.scene.materials.push_back(shiny(20.0));
   test.scene.draws.push_back(

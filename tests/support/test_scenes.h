@@ -11,6 +11,9 @@
 
 namespace illum::test {
 
+// A perspective camera at `eye` looking at `center`, field `yfov` (radians), near 0.1, far 50.
+Camera lookingAt(glm::dvec3 eye, glm::dvec3 center, glm::dvec3 up = {0, 1, 0}, double yfov = 0.8);
+
 struct TestScene {
   std::string name;
   Scene scene;
