@@ -85,13 +85,19 @@ Expected<const Renderer::CompiledProgram*> Renderer::program(const ProgramVarian
   auto linked =
       gl::Program::link(std::string(nameOf(variant.model)), source->vertex, source->fragment);
   if (!linked) {
-    // The driver's log, its locations rewritten to "lighting.glsl:52(10)": the message says
-    // which file, so no subject is needed.
+    // The driver's first error, its location rewritten to "lighting.glsl:52(10)", then the
+    // program and stage it broke and how many errors follow: one line, first error first.
     Error error = linked.error();
     const std::string stage(programInfo(variant.model).entryStem);
     const bool vertexStage = error.subject.size() > 5 &&
                              error.subject.compare(error.subject.size() - 5, 5, ".vert") == 0;
-    error.message = describeCompileLog(error.message, stage + (vertexStage ? ".vert" : ".frag"));
+    const std::string log =
+        describeCompileLog(error.message, stage + (vertexStage ? ".vert" : ".frag"));
+    const std::size_t end = log.find('\n');
+    const long more = std::count(log.begin(), log.end(), '\n');
+    error.message = log.substr(0, end) + " (the " + std::string(nameOf(variant.model)) +
+                    " program's " + (vertexStage ? "vertex" : "fragment") + " stage" +
+                    (more ? "; " + std::to_string(more) + " more" : std::string()) + ")";
     error.subject.clear();
     return error;
   }

@@ -25,6 +25,18 @@ void drawCaption(ImDrawList* draw, const PaneRect& pane, const std::string& capt
   draw->AddText(font, size, text, IM_COL32(255, 255, 255, 255), caption.c_str());
 }
 
+void drawBanner(ImDrawList* draw, const PaneRect& picture, const std::string& text) {
+  ImFont* font = ImGui::GetFont();
+  const float size = 1.4f * ImGui::GetFontSize(), padding = 0.5f * ImGui::GetFontSize();
+  const float wrap = picture.width - 2.0f * padding;
+  const ImVec2 extent = font->CalcTextSizeA(size, wrap, wrap, text.c_str());
+  const float top = picture.y + picture.height - extent.y - 2.0f * padding;
+  draw->AddRectFilled({picture.x, top}, {picture.x + picture.width, picture.y + picture.height},
+                      IM_COL32(150, 20, 20, 230));
+  draw->AddText(font, size, {picture.x + padding, top + padding}, IM_COL32(255, 255, 255, 255),
+                text.c_str(), nullptr, wrap);
+}
+
 std::optional<glm::vec2> edgeMarkerPosition(const PaneRect& pane, const glm::dvec4& clip,
                                             float inset) {
   // In view: in front of the eye and inside the frustum's sides.

@@ -24,6 +24,10 @@ struct PaneRect {
 // pane's width, on a dark band so it reads over any picture.
 void drawCaption(ImDrawList* draw, const PaneRect& pane, const std::string& caption);
 
+// A red band across the bottom of `picture` holding `text`, wrapped to its width, in the
+// captions' size: for what the room must see (a shader that does not compile).
+void drawBanner(ImDrawList* draw, const PaneRect& picture, const std::string& text);
+
 // Where on the pane's edge (inset by `inset`) the arrow to a point at clip-space position
 // `clip` goes, or nothing when the point is in view. Pure, for the tests.
 std::optional<glm::vec2> edgeMarkerPosition(const PaneRect& pane, const glm::dvec4& clip,

@@ -159,6 +159,14 @@ void Viewer::drawOverlay(const std::vector<Pane>& shown) {
       drawCaption(draw, rect, caption);
   }
   if (probeMark_) drawProbeMark(draw, *probeMark_);
+  // A shader that failed to compile is said on the picture, where the room looks.
+  if (!info_.shaderError.empty() && !shown.empty()) {
+    const Viewport area = layout().scene;
+    const PaneRect picture{float(area.x) * toWindow,
+                           float(framebufferHeight_ - area.y - area.height) * toWindow,
+                           float(area.width) * toWindow, float(area.height) * toWindow};
+    drawBanner(draw, picture, info_.shaderError);
+  }
 }
 
 }  // namespace illum

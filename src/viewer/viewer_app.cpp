@@ -54,6 +54,14 @@ OrbitCamera& Viewer::orbit() {
 Status Viewer::start() {
   renderer_.emplace();
   renderer_->upload(scene_);
+  // --shader-dir is compiled before the first frame, as `illum render` does: a folder that
+  // does not compile is bad input (exit 2), not a silent fall back to the built-in shaders.
+  if (shaderDir_) {
+    auto files = loadShaderFiles(*shaderDir_);
+    if (!files) return files.error();
+    if (Status status = renderer_->reloadShaders(std::move(files.value()), scene_); !status)
+      return status;
+  }
   // Every program for the scene is built before the first frame: switching never hitches.
   for (ShadingModel model : kAllShadingModels)
     if (Status status = renderer_->prepare(scene_, model); !status) return status;
@@ -208,7 +216,7 @@ void Viewer::reloadShaders() {
     info_.status = "shaders reloaded from " + shaderDir_->string();
   } else {
     // The renderer kept the last good programs; say what is wrong and where.
-    info_.shaderError = status.error().line() + "\n(the last good programs stay in use)";
+    info_.shaderError = status.error().message + "\n(the last good programs stay in use)";
   }
   if (status)
     say(info_.status);
@@ -243,7 +251,9 @@ Status Viewer::capture(const std::filesystem::path& path) {
   if (status) {
     const Image image{framebufferWidth_, framebufferHeight_,
                       gl::readFramebufferRgba8(0, framebufferWidth_, framebufferHeight_)};
-    status = writePng(path, image, false);
+    // The window's bytes are what the screen shows, which displays them as sRGB: tagged so,
+    // slides and browsers show the shot as the room saw it.
+    status = writePng(path, image, true);
   }
   info_.status = status ? "captured " + path.string() : status.error().line();
   if (status) say(info_.status);  // a failure is the caller's to report

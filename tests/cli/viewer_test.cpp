@@ -86,6 +86,11 @@ TEST_F(Viewer, OpensAndShowsTheSceneAndThePanel) {
                            "; panel off; wait 1; screenshot " + at("bare.png") + "; quit");
   ASSERT_EQ(result.exitCode, 0) << result.output;
   const Image panel = shot("panel.png"), bare = shot("bare.png");
+  // Tagged as what the screen shows (sRGB), not as linear values (gAMA 1.0).
+  std::ifstream file(scratch_ / "bare.png", std::ios::binary);
+  const std::string bytes{std::istreambuf_iterator<char>(file), {}};
+  EXPECT_NE(bytes.find("sRGB"), std::string::npos);
+  EXPECT_EQ(bytes.find(std::string("gAMA\0\x01\x86\xa0", 8)), std::string::npos);
   ASSERT_EQ(panel.width, 320);
   ASSERT_EQ(panel.height, 180);
   // The scene: the red spheres are there (many pixels far redder than green).
@@ -207,9 +212,46 @@ TEST_F(Viewer, HotReloadKeepsTheLastGoodProgramAndRecovers) {
       << result.output;
   EXPECT_NE(result.output.find("shaders reloaded from " + this->at("good")), std::string::npos)
       << result.output;
-  EXPECT_EQ(maxDifference(shot("a.png"), shot("b.png")), 0) << "the last good program was not kept";
+  // The program, the stage and the count of further errors, on one line.
+  EXPECT_NE(result.output.find("(the gouraud program's vertex stage"), std::string::npos)
+      << result.output;
+  // Above the error's banner the picture is the last good program's; the banner is red.
+  const Image before = shot("a.png"), broken = shot("b.png");
+  ASSERT_EQ(before.width, broken.width);
+  const auto rows = [](const Image& image, int from, int to) {
+    return std::vector<unsigned char>(image.rgba.begin() + long(from) * image.width * 4,
+                                      image.rgba.begin() + long(to) * image.width * 4);
+  };
+  EXPECT_EQ(rows(before, 0, 60), rows(broken, 0, 60)) << "the last good program was not kept";
+  std::size_t red = 0;
+  for (int y = broken.height - 12; y < broken.height; ++y)
+    for (int x = 0; x < broken.width; ++x) {
+      const unsigned char* p = &broken.rgba[(std::size_t(y) * broken.width + x) * 4];
+      red += p[0] > 110 && p[1] < 60 && p[2] < 60;
+    }
+  EXPECT_GT(red, std::size_t(broken.width) * 12 / 2) << "no banner on the picture";
   EXPECT_LE(maxDifference(shot("c.png"), headless("blinn")), 1)
       << "the fixed shaders were not used";
+}
+
+TEST_F(Viewer, AShaderFolderThatDoesNotCompileIsBadInputAtStart) {
+  std::filesystem::create_directories(scratch_ / "broken");
+  for (const auto& entry : std::filesystem::directory_iterator(test::sourceDir() / "shaders"))
+    std::filesystem::copy_file(entry.path(), scratch_ / "broken" / entry.path().filename());
+  std::string vertex = test::fileBytes(scratch_ / "broken" / "per_vertex.vert");
+  const std::string main = "void main() {";
+  ASSERT_NE(vertex.find(main), std::string::npos);
+  vertex.replace(vertex.find(main), main.size(), "void main() { undeclaredName;");
+  writeText(scratch_ / "broken" / "per_vertex.vert", vertex);
+  const auto result = view("wait 2; quit", {"--shader-dir", this->at("broken")});
+  EXPECT_EQ(result.exitCode, 2) << result.output;
+  std::smatch line;
+  ASSERT_TRUE(std::regex_search(
+      result.output, line,
+      std::regex(
+          R"(illum: error: per_vertex\.vert:\d+\(\d+\): error: `undeclaredName' undeclared \(the gouraud program's vertex stage(; \d+ more)?\)\n)")))
+      << result.output;
+  EXPECT_EQ(result.output.find("window:"), std::string::npos) << "it drew a frame first";
 }
 
 TEST_F(Viewer, SaveThenLoadRoundTripsLightsAndMaterials) {
