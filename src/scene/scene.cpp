@@ -24,6 +24,19 @@ Bounds worldBounds(const Scene& scene) {
   return bounds;
 }
 
+Light addedLight(const Scene& scene) {
+  const Bounds bounds = worldBounds(scene);
+  const glm::dvec3 center = bounds.empty() ? glm::dvec3(0.0) : bounds.center();
+  const double size = bounds.empty() ? 1.0 : glm::length(bounds.max - bounds.min);
+  const std::size_t k = scene.lights.size();
+  const double angle = double(k) * 2.39996322972865332;  // the golden angle, radians
+  static const glm::dvec3 kColours[] = {
+      {1.0, 1.0, 1.0}, {1.0, 0.75, 0.5}, {0.5, 0.75, 1.0}, {0.7, 1.0, 0.6}, {1.0, 0.6, 0.9}};
+  return {"light " + std::to_string(k),
+          center + size * glm::dvec3(0.6 * std::sin(angle), 0.8, 0.6 * std::cos(angle)),
+          kColours[k % 5], 0.5};
+}
+
 std::optional<std::string> shadingRangeFault(const Scene& scene) {
   const auto number = [](double x) {
     char text[32];

@@ -100,6 +100,11 @@ std::optional<std::string> shadingRangeFault(const Scene& scene);
 
 Bounds worldBounds(const Scene& scene);
 
+// The light the viewer adds next: above the middle of the scene, each one a golden angle round
+// from the one before, in a colour of its own and at half intensity, so that added lights
+// neither stack on one spot nor burn the picture out.
+Light addedLight(const Scene& scene);
+
 // The camera frame 0 uses: the scene's own, or one that frames its bounding box.
 Camera sceneCamera(const Scene& scene);
 

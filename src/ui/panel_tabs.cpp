@@ -22,13 +22,7 @@ bool lightsTab(ViewerSettings& settings, Scene& scene) {
   if (scene.lights.size() < kMaxLights) {
     sameLineIfFits(ImGui::CalcTextSize("add").x + 2.0f * ImGui::GetStyle().FramePadding.x);
     if (button("add")) {
-      const Bounds bounds = worldBounds(scene);
-      const glm::dvec3 center = bounds.empty() ? glm::dvec3(0.0) : bounds.center();
-      const double size = bounds.empty() ? 1.0 : glm::length(bounds.max - bounds.min);
-      scene.lights.push_back({"light " + std::to_string(scene.lights.size()),
-                              center + glm::dvec3(0.0, size, 0.6 * size),
-                              {1, 1, 1},
-                              1.0});
+      scene.lights.push_back(addedLight(scene));
       settings.lights.emplace_back();
     }
   }

@@ -42,6 +42,10 @@ const VerbRow kVerbs[] = {
     {"record", Action::Verb::Record, "record [FILE]|stop  start an MP4 (ffmpeg), or stop it"},
     {"auto", Action::Verb::Auto, "auto [E]        the cheapest program within error E"},
     {"orbit-lights", Action::Verb::OrbitLights, "orbit-lights    every light orbits the scene"},
+    {"light", Action::Verb::Light,
+     "light I position X Y Z|colour R G B|intensity V|on|off  edit light I (from 0)"},
+    {"camera", Action::Verb::Camera,
+     "camera orbit YAW PITCH|zoom STEPS|pan DX DY|reset  degrees; steps of 10%; view heights"},
     {"report", Action::Verb::Report,
      "report          RSS, GL objects, frame rate, pass times, picture area to stderr"},
     {"quit", Action::Verb::Quit, "quit            close the window"},
@@ -197,6 +201,55 @@ std::optional<std::string> parseOne(const std::vector<std::string>& words, Actio
       action.name = first;
       action.hasValue = arguments == 1;
       return std::nullopt;
+    case Action::Verb::Light: {
+      // Each word and how many numbers follow it.
+      static const std::map<std::string, std::size_t> kWords = {
+          {"position", 3}, {"colour", 3}, {"color", 3}, {"intensity", 1}, {"on", 0}, {"off", 0}};
+      if (arguments < 2) return std::string("expected ") + row->usage;
+      const auto index = wholeNumber(first, 0, int(kMaxLights) - 1);
+      if (!index)
+        return "expected a light's number from 0 to " + std::to_string(kMaxLights - 1) + ", got '" +
+               first + "'";
+      action.count = *index;
+      action.name = lowered(words[2]);
+      if (action.name == "color") action.name = "colour";
+      const auto word = kWords.find(action.name);
+      if (word == kWords.end())
+        return "unknown light setting '" + words[2] +
+               "' (expected position, colour, intensity, on or off)";
+      if (arguments != 2 + word->second)
+        return action.name + " takes " + std::to_string(word->second) + " number(s)";
+      for (std::size_t i = 3; i < words.size(); ++i) {
+        const auto value = finiteNumber(words[i]);
+        // The loader's ranges, so that what the viewer saves loads again.
+        const double most = action.name == "position" ? kMaxCoordinate : kMaxShadingValue;
+        if (!value || std::abs(*value) > most || (action.name != "position" && *value < 0.0))
+          return action.name +
+                 (action.name == "position" ? " takes numbers within 1e18"
+                                            : " takes numbers from 0 to 1e30") +
+                 ", got '" + words[i] + "'";
+        action.numbers.push_back(*value);
+      }
+      return std::nullopt;
+    }
+    case Action::Verb::Camera: {
+      static const std::map<std::string, std::size_t> kWords = {
+          {"orbit", 2}, {"zoom", 1}, {"pan", 2}, {"reset", 0}};
+      if (arguments < 1) return std::string("expected ") + row->usage;
+      action.name = lowered(first);
+      const auto word = kWords.find(action.name);
+      if (word == kWords.end())
+        return "unknown camera move '" + first + "' (expected orbit, zoom, pan or reset)";
+      if (arguments != 1 + word->second)
+        return action.name + " takes " + std::to_string(word->second) + " number(s)";
+      for (std::size_t i = 2; i < words.size(); ++i) {
+        const auto value = finiteNumber(words[i]);
+        if (!value || std::abs(*value) > 1e6)
+          return "expected a number within 1e6, got '" + words[i] + "'";
+        action.numbers.push_back(*value);
+      }
+      return std::nullopt;
+    }
     case Action::Verb::AddLight:
     case Action::Verb::OrbitLights:
     case Action::Verb::Report:
@@ -210,13 +263,20 @@ std::optional<std::string> parseOne(const std::vector<std::string>& words, Actio
 
 const std::vector<std::string>& settableNames() {
   static const std::vector<std::string> names = {
-      "k_ambient",          "k_diffuse", "k_specular", "shininess", "ambient",
+      "k_ambient",
+      "k_diffuse",
+      "k_specular",
+      "shininess",
+      "ambient",
       "normalize",           // 1: the lobe times f(n), 0: the unnormalized model
       "exact-blinn-factor",  // 1: Blinn's exact factor (10e), 0: (n+8)/(8 pi)
       "specular-times-nl",   // 1: S times N.L (4b), 0: S as (4)
       "incidence",           // the lobe plot's angle of incidence, degrees
       "log-scale",           // the lobe plot's radial axis: 1 logarithmic, 0 linear
       "ui-scale",            // the presentation scale, 0.5 to 3
+      "mesh",                // the built-in scene's tessellation, times 0.3 to 4
+      "heat",                // the difference view's top, in levels of 255 (2.55 to 255)
+      "keep-within",         // 1: editing k_d or k_s keeps k_d + k_s <= 1
       "pane-times",          // 1: each pane's caption shows its frame time
       "pane-errors",         // 1: ... and its RMSE against per-pixel Phong
   };
@@ -259,6 +319,7 @@ std::string actionsHelpText() {
   for (const VerbRow& row : kVerbs) text += std::string("    ") + row.usage + "\n";
   text +=
       "    set also takes normalize, exact-blinn-factor, specular-times-nl (0 or 1),\n"
+      "    mesh (0.3..4, the built-in scene), heat (2.55..255 levels), keep-within (0 or 1),\n"
       "    incidence (degrees), log-scale (0 or 1), ui-scale (0.5..3),\n"
       "      pane-times and pane-errors (0 or 1: the captions' frame time, RMSE vs Phong)\n";
   return text;

@@ -31,6 +31,8 @@ struct Action {
     Auto,         // auto [E]: the cheapest program within E
     OrbitLights,  // orbit-lights
     Report,       // report: RSS and GL object count to stderr
+    Light,        // light I position X Y Z | colour R G B | intensity V | on | off
+    Camera,       // camera orbit YAW PITCH | zoom STEPS | pan DX DY | reset
     Quit,
   };
   Verb verb = Verb::Quit;
@@ -39,6 +41,7 @@ struct Action {
   int y = 0;                        // Probe: y; Resize: height
   std::string name;                 // Set: the setting; Panel, Tab: the word; files and folders
   double value = 0.0;               // Set, Auto
+  std::vector<double> numbers;      // Light, Camera: the numbers after the word
   bool hasValue = false;            // Auto, and the optional words of the others
   int position = 0;                 // 1-based, for messages
   std::string text;                 // as written, for messages

@@ -45,14 +45,45 @@ Status Viewer::runActions(std::optional<CaptureRequest>& captureNow) {
         if (action.name == "ui-scale") settings_.uiScale = float(std::clamp(value, 0.5, 3.0));
         if (action.name == "pane-times") settings_.paneTimes = value != 0.0;
         if (action.name == "pane-errors") settings_.paneErrors = value != 0.0;
+        if (action.name == "keep-within") settings_.keepConstraint = value != 0.0;
+        if (action.name == "heat")
+          settings_.differenceScale = float(std::clamp(value, 2.55, 255.0) / 255.0);
+        if (action.name == "mesh" && options_.builtInScene) {
+          settings_.tessellation = float(std::clamp(value, 0.3, 4.0));
+          retessellate();
+        }
         break;
       }
       case Action::Verb::AddLight:
         if (scene_.lights.size() < kMaxLights) {
-          scene_.lights.push_back({"added", {0.0, 1.5, 3.0}, {0.3, 0.6, 1.0}, 1.0});
+          scene_.lights.push_back(addedLight(scene_));
           settings_.lights.emplace_back();
         }
         break;
+      case Action::Verb::Light: {
+        if (std::size_t(action.count) >= scene_.lights.size())
+          return Error{ErrorKind::BadOption, "--actions",
+                       "action " + std::to_string(action.position) + " ('" + action.text +
+                           "'): no light " + std::to_string(action.count) + " (the scene has " +
+                           std::to_string(scene_.lights.size()) + ")"};
+        Light& light = scene_.lights[std::size_t(action.count)];
+        const auto& v = action.numbers;
+        if (action.name == "position") light.positionWorld = {v[0], v[1], v[2]};
+        if (action.name == "colour") light.color = {v[0], v[1], v[2]};
+        if (action.name == "intensity") light.intensity = v[0];
+        if (action.name == "on" || action.name == "off")
+          settings_.lights[std::size_t(action.count)].enabled = action.name == "on";
+        break;
+      }
+      case Action::Verb::Camera: {
+        const auto& v = action.numbers;
+        constexpr double kRadians = 3.14159265358979323846 / 180.0;
+        if (action.name == "orbit") orbit().orbit(v[0] * kRadians, v[1] * kRadians);
+        if (action.name == "zoom") orbit().zoom(v[0]);
+        if (action.name == "pan") orbit().pan(v[0], v[1]);
+        if (action.name == "reset") orbit_.reset();
+        break;
+      }
       case Action::Verb::Panel:
         settings_.panel = action.name == "on"    ? PanelMode::Docked
                           : action.name == "bar" ? PanelMode::Bar

@@ -2,6 +2,7 @@
 // The real viewer window under Xvfb, driven by scripted input that goes through the same
 // key handler as the keyboard (--actions). scripts/test provides the display.
 #include "lighting/shading_model.h"
+#include "scene/default_scene.h"
 #include "scene/gltf_loader.h"
 #include "test_support.h"
 
@@ -254,6 +255,29 @@ TEST_F(Viewer, AShaderFolderThatDoesNotCompileIsBadInputAtStart) {
   EXPECT_EQ(result.output.find("window:"), std::string::npos) << "it drew a frame first";
 }
 
+TEST_F(Viewer, LightsAndTheCameraMoveFromAScript) {
+  const auto result = view("panel off; key L; screenshot " + at("a.png") +
+                           "; light 0 off; light 1 off; screenshot " + at("dark.png") +
+                           "; light 0 on; light 0 colour 0 0 1; screenshot " + at("blue.png") +
+                           "; camera orbit 40 0; screenshot " + at("turned.png") +
+                           "; camera reset; light 0 colour 1 1 1; light 1 on; screenshot " +
+                           at("back.png") + "; light 5 on; quit");
+  EXPECT_EQ(result.exitCode, 2) << result.output;
+  EXPECT_NE(result.output.find("illum: error: --actions: action 16 ('light 5 on'): no light 5 "
+                               "(the scene has 2)"),
+            std::string::npos)
+      << result.output;
+  const Image lit = shot("a.png");
+  EXPECT_LT(brightening(lit, shot("dark.png")), 0) << "switching the lights off";
+  const Image blue = shot("blue.png");
+  long long redLost = 0;
+  for (std::size_t i = 0; i < lit.rgba.size(); i += 4)
+    redLost += int(lit.rgba[i]) - int(blue.rgba[i]);
+  EXPECT_GT(redLost, 0) << "a blue light 0 should light less red";
+  EXPECT_GT(maxDifference(lit, shot("turned.png")), 40) << "the camera did not orbit";
+  EXPECT_EQ(maxDifference(lit, shot("back.png")), 0) << "reset and white again";
+}
+
 TEST_F(Viewer, SaveThenLoadRoundTripsLightsAndMaterials) {
   const auto file = scratch_ / "saved.gltf";
   const auto result =
@@ -272,8 +296,10 @@ TEST_F(Viewer, SaveThenLoadRoundTripsLightsAndMaterials) {
   EXPECT_EQ(scene->lights[0].positionWorld, glm::dvec3(-3.0, 5.0, 4.0));
   EXPECT_EQ(scene->lights[1].color, glm::dvec3(1.0, 0.7, 0.4));
   EXPECT_EQ(scene->lights[1].intensity, 0.6);
-  EXPECT_EQ(scene->lights[2].positionWorld, glm::dvec3(0.0, 1.5, 3.0));
-  EXPECT_EQ(scene->lights[2].color, glm::dvec3(0.3, 0.6, 1.0));
+  const Light added = addedLight(defaultScene());  // the third light, placed for the scene
+  EXPECT_EQ(scene->lights[2].positionWorld, added.positionWorld);
+  EXPECT_EQ(scene->lights[2].color, added.color);
+  EXPECT_EQ(scene->lights[2].intensity, added.intensity);
   // And it renders headless with the same look.
   const auto render = test::runIllum(
       {"render", file.string(), "--model", "phong", "--size", "64x36", "--out", at("out")});

@@ -2,6 +2,8 @@
 // --actions without a window: parsed whole, every mistake named with its position, and the
 // key table behind the key handler, the help and the README.
 #include "viewer/actions.h"
+
+#include "scene/default_scene.h"
 #include "test_support.h"
 #include "viewer/keys.h"
 
@@ -67,8 +69,7 @@ TEST(Actions, EveryMistakeIsABadOptionNamingItsPosition) {
   EXPECT_EQ(errorOf("key 1; dance"),
             "illum: error: --actions: action 2 ('dance'): unknown action (expected key, wait, set, "
             "add-light, panel, tab, probe, resize, reload, save, screenshot, record, auto, "
-            "orbit-lights, "
-            "report, quit)");
+            "orbit-lights, light, camera, report, quit)");
   EXPECT_NE(errorOf("wait 1; key Q").find("action 2 ('key Q'): unknown key 'Q' (expected 1,"),
             std::string::npos);
   EXPECT_TRUE(parseActions("wait 1000000")) << "the largest wait the help promises";
@@ -101,11 +102,58 @@ TEST(Actions, EveryMistakeIsABadOptionNamingItsPosition) {
   EXPECT_EQ(junk.find('\x19'), std::string::npos);
 }
 
+TEST(Actions, LightsAndTheCameraAreScriptable) {
+  auto actions = parseActions(
+      "light 0 position 1 2.5 -3; light 1 color 1 0.5 0; light 2 intensity 0.3; light 0 off;"
+      "camera orbit 30 -10; camera zoom 2; camera pan 0.1 0; camera reset;"
+      "set mesh 2; set heat 64; set keep-within 1");
+  ASSERT_TRUE(actions) << actions.error().line();
+  ASSERT_EQ(actions->size(), 11u);
+  EXPECT_EQ((*actions)[0].verb, Action::Verb::Light);
+  EXPECT_EQ((*actions)[0].name, "position");
+  EXPECT_EQ((*actions)[0].numbers, (std::vector<double>{1, 2.5, -3}));
+  EXPECT_EQ((*actions)[1].name, "colour");  // either spelling
+  EXPECT_EQ((*actions)[1].count, 1);
+  EXPECT_EQ((*actions)[3].name, "off");
+  EXPECT_EQ((*actions)[4].verb, Action::Verb::Camera);
+  EXPECT_EQ((*actions)[4].numbers, (std::vector<double>{30, -10}));
+  EXPECT_EQ((*actions)[7].name, "reset");
+  EXPECT_EQ((*actions)[8].name, "mesh");
+  EXPECT_NE(errorOf("light 0 position 1 2").find("position takes 3 number(s)"), std::string::npos);
+  EXPECT_NE(errorOf("light 16 on").find("expected a light's number from 0 to 15, got '16'"),
+            std::string::npos);
+  EXPECT_NE(errorOf("light 0 colour -1 0 0").find("colour takes numbers from 0 to 1e30"),
+            std::string::npos);
+  EXPECT_NE(errorOf("light 0 position 1e19 0 0").find("within 1e18"), std::string::npos);
+  EXPECT_NE(errorOf("light 0 spin").find("unknown light setting 'spin'"), std::string::npos);
+  EXPECT_NE(errorOf("camera spin 3").find("unknown camera move 'spin'"), std::string::npos);
+  EXPECT_NE(errorOf("camera zoom").find("zoom takes 1 number(s)"), std::string::npos);
+}
+
+// Added lights neither stack on one spot nor share a colour with the one before.
+TEST(Actions, AddedLightsAreEachInAPlaceOfTheirOwn) {
+  Scene scene = defaultScene();
+  scene.lights.clear();
+  const Bounds bounds = worldBounds(scene);
+  const double size = glm::length(bounds.max - bounds.min);
+  for (int k = 0; k < 6; ++k) scene.lights.push_back(addedLight(scene));
+  for (std::size_t i = 0; i < scene.lights.size(); ++i) {
+    EXPECT_GT(scene.lights[i].positionWorld.y, bounds.max.y) << i << " is not above the scene";
+    for (std::size_t j = 0; j < i; ++j)
+      EXPECT_GT(glm::length(scene.lights[i].positionWorld - scene.lights[j].positionWorld),
+                0.2 * size)
+          << i << " and " << j;
+    if (i > 0) {
+      EXPECT_NE(scene.lights[i].color, scene.lights[i - 1].color) << i;
+    }
+  }
+}
+
 TEST(Actions, TheHelpListsEveryActionAndEveryKey) {
   const std::string help = actionsHelpText() + keyHelpText();
-  for (const char* verb :
-       {"key NAME", "wait N", "set NAME", "add-light", "panel on", "tab NAME", "probe X Y",
-        "reload", "save", "screenshot", "record", "auto", "orbit-lights", "report", "quit"})
+  for (const char* verb : {"key NAME", "wait N", "set NAME", "add-light", "panel on", "tab NAME",
+                           "probe X Y", "reload", "save", "screenshot", "record", "auto",
+                           "orbit-lights", "light I", "camera", "report", "quit"})
     EXPECT_NE(help.find(verb), std::string::npos) << verb;
   for (const KeyBinding& binding : keyBindings())
     EXPECT_NE(help.find("  " + binding.name + " "), std::string::npos) << binding.name;
