@@ -2,8 +2,33 @@
 #include "ui/settings.h"
 
 #include <algorithm>
+#include <cstdio>
+#include <string>
+#include <vector>
 
 namespace illum {
+
+std::string paneState(const Scene& scene, const ViewerSettings& settings, ShadingModel model) {
+  std::vector<std::string> parts;
+  if (!scene.materials.empty()) {
+    const auto& c = scene
+                        .materials[std::size_t(
+                            std::clamp(settings.material, 0, int(scene.materials.size()) - 1))]
+                        .constants;
+    const bool quadrupled = settings.matchPhong && programInfo(model).lobe == lighting::Lobe::Blinn;
+    if (quadrupled) {
+      char exponent[64];
+      std::snprintf(exponent, sizeof exponent, "n = %g (4n)", 4.0 * c.shininess);
+      parts.emplace_back(exponent);
+    }
+    if (!c.normalized) parts.emplace_back("not normalized");
+  }
+  static const char* const kTerms[] = {"", "ambient only", "diffuse only", "specular only"};
+  if (settings.term != Term::All) parts.emplace_back(kTerms[int(settings.term)]);
+  std::string state;
+  for (const std::string& part : parts) state += (state.empty() ? "" : ", ") + part;
+  return state;
+}
 
 Scene sceneToDraw(const Scene& scene, const ViewerSettings& settings, ShadingModel model) {
   Scene drawn;  // without meshes: the renderer draws the uploaded ones

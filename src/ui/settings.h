@@ -66,6 +66,11 @@ inline constexpr std::array<ShadingModel, 3> kSideBySideModels = {
 // renderer draws those it uploaded.
 Scene sceneToDraw(const Scene& scene, const ViewerSettings& settings, ShadingModel model);
 
+// What a pane of `model` shows beyond the program's name, as its caption says it: the
+// exponent the edited material is drawn with ("n = 256 (4n)" under "match Phong"), "not
+// normalized", and the one term shown. Empty when all of it is the default.
+std::string paneState(const Scene& scene, const ViewerSettings& settings, ShadingModel model);
+
 // Keeps k_d + k_s <= 1 by lowering the constant that was not just edited.
 void keepWithinConstraint(lighting::MaterialConstants& constants, bool diffuseEdited);
 

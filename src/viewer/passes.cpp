@@ -136,6 +136,8 @@ void Viewer::drawOverlay(const std::vector<Pane>& shown) {
                         float(framebufferHeight_ - v.y - v.height) * toWindow,
                         float(v.width) * toWindow, float(v.height) * toWindow};
     std::string caption(programInfo(shown[p].model).label);
+    const std::string state = paneState(scene_, settings_, shown[p].model);
+    if (!state.empty()) caption += ", " + state;
     if (settings_.layout == Layout::Difference) caption += " - per-pixel Phong";
     if (settings_.paneTimes && paneMilliseconds_[p] > 0.0) {
       char ms[32];
@@ -153,9 +155,10 @@ void Viewer::drawOverlay(const std::vector<Pane>& shown) {
         drawOffscreenLightMarker(draw, rect, clip, scene_.lights[j].positionWorld,
                                  glm::clamp(scene_.lights[j].color, 0.0, 1.0), int(j));
     }
-    // Over the markers, so it stays legible. One program needs no caption (the panel or the
-    // bar names it), and its frame stays comparable pixel for pixel with `illum render`'s.
-    if (settings_.layout != Layout::Single || !paneErrors_.empty())
+    // Over the markers, so it stays legible. One program in its default state needs no caption
+    // (the panel or the bar names it), and its frame stays comparable pixel for pixel with
+    // `illum render`'s; a state the picture would not show (4n, one term) is captioned.
+    if (settings_.layout != Layout::Single || !paneErrors_.empty() || !state.empty())
       drawCaption(draw, rect, caption);
   }
   if (probeMark_) drawProbeMark(draw, *probeMark_);

@@ -278,6 +278,25 @@ TEST_F(Viewer, LightsAndTheCameraMoveFromAScript) {
   EXPECT_EQ(maxDifference(lit, shot("back.png")), 0) << "reset and white again";
 }
 
+// One program in its default state has no caption; under "match Phong" it says so, since
+// the slider still shows n.
+TEST_F(Viewer, AStateThePictureWouldHideIsCaptioned) {
+  const auto result = view("panel off; key L; key 3; screenshot " + at("plain.png") +
+                           "; key M; wait 2; screenshot " + at("matched.png") + "; quit");
+  ASSERT_EQ(result.exitCode, 0) << result.output;
+  const auto whiteInTheCorner = [](const Image& image) {
+    std::size_t white = 0;
+    for (int y = 0; y < image.height / 5; ++y)
+      for (int x = 0; x < image.width / 2; ++x) {
+        const unsigned char* p = &image.rgba[(std::size_t(y) * image.width + x) * 4];
+        white += p[0] > 180 && p[1] > 180 && p[2] > 180;  // small text is antialiased
+      }
+    return white;
+  };
+  EXPECT_EQ(whiteInTheCorner(shot("plain.png")), 0u);
+  EXPECT_GT(whiteInTheCorner(shot("matched.png")), 40u) << "no caption after M";
+}
+
 TEST_F(Viewer, SaveThenLoadRoundTripsLightsAndMaterials) {
   const auto file = scratch_ / "saved.gltf";
   const auto result =

@@ -37,6 +37,23 @@ TEST(ViewerSettings, MatchPhongQuadruplesOnlyTheBlinnExponent) {
   EXPECT_EQ(sceneToDraw(scene, settings, ShadingModel::Phong).materials[1].constants.shininess, n);
 }
 
+// The caption says what the picture alone would not: the exponent Blinn really uses under
+// "match Phong", a missing normalization, the one term shown.
+TEST(ViewerSettings, ThePanesStateIsWhatTheDefaultsAreNot) {
+  Scene scene = defaultScene();
+  ViewerSettings settings;
+  settings.material = 1;  // shiny, n = 64
+  EXPECT_EQ(paneState(scene, settings, ShadingModel::Blinn), "");
+  settings.matchPhong = true;
+  EXPECT_EQ(paneState(scene, settings, ShadingModel::Blinn), "n = 256 (4n)");
+  EXPECT_EQ(paneState(scene, settings, ShadingModel::Phong), "");
+  settings.term = Term::Specular;
+  scene.materials[1].constants.normalized = false;
+  EXPECT_EQ(paneState(scene, settings, ShadingModel::GouraudBlinn),
+            "n = 256 (4n), not normalized, specular only");
+  EXPECT_EQ(paneState(scene, settings, ShadingModel::Gouraud), "not normalized, specular only");
+}
+
 TEST(ViewerSettings, DisabledLightsAreNotDrawnAndMeshesStayOnTheGpu) {
   const Scene scene = defaultScene();
   ViewerSettings settings;
