@@ -8,7 +8,7 @@
 
 namespace illum {
 
-void drawCaption(ImDrawList* draw, const PaneRect& pane, const std::string& caption) {
+float drawCaption(ImDrawList* draw, const PaneRect& pane, const std::string& caption) {
   ImFont* font = ImGui::GetFont();
   const float base = ImGui::GetFontSize();
   const float measured = ImGui::CalcTextSize(caption.c_str()).x / base;  // per unit of size
@@ -23,6 +23,7 @@ void drawCaption(ImDrawList* draw, const PaneRect& pane, const std::string& capt
                       {text.x + measured * size + padding, text.y + size + padding},
                       IM_COL32(0, 0, 0, 170));
   draw->AddText(font, size, text, IM_COL32(255, 255, 255, 255), caption.c_str());
+  return size + 2.0f * padding;
 }
 
 void drawBanner(ImDrawList* draw, const PaneRect& picture, const std::string& text) {

@@ -149,17 +149,21 @@ void Viewer::drawOverlay(const std::vector<Pane>& shown) {
       std::snprintf(rmse, sizeof rmse, "  RMSE %.2f", paneErrors_[p]);
       caption += rmse;
     }
+    // One program in its default state needs no caption (the panel or the bar names it), and
+    // its frame stays comparable pixel for pixel with `illum render`'s; a state the picture
+    // would not show (4n, one term) is captioned. The light markers stay below the caption.
+    PaneRect markerRect = rect;
+    if (settings_.layout != Layout::Single || !paneErrors_.empty() || !state.empty()) {
+      const float band = drawCaption(draw, rect, caption);
+      markerRect.y += band;
+      markerRect.height = std::max(markerRect.height - band, 1.0f);
+    }
     if (settings_.showMarkers && settings_.layout != Layout::Difference) {
       const glm::dmat4 clip = clipFromView(view, double(v.width) / v.height) * viewFromWorld(view);
       for (std::size_t j = 0; j < scene_.lights.size(); ++j)
-        drawOffscreenLightMarker(draw, rect, clip, scene_.lights[j].positionWorld,
+        drawOffscreenLightMarker(draw, markerRect, clip, scene_.lights[j].positionWorld,
                                  glm::clamp(scene_.lights[j].color, 0.0, 1.0), int(j));
     }
-    // Over the markers, so it stays legible. One program in its default state needs no caption
-    // (the panel or the bar names it), and its frame stays comparable pixel for pixel with
-    // `illum render`'s; a state the picture would not show (4n, one term) is captioned.
-    if (settings_.layout != Layout::Single || !paneErrors_.empty() || !state.empty())
-      drawCaption(draw, rect, caption);
   }
   if (probeMark_) drawProbeMark(draw, *probeMark_);
   // A shader that failed to compile is said on the picture, where the room looks.
