@@ -240,6 +240,75 @@ TEST_F(Lesson, CaptionsCanCarryEachPanesErrorAgainstPhong) {
   EXPECT_GT(std::stod(errors[3]), 0.1) << "Blinn";
 }
 
+// README.md's "A worked lesson", step by step as its script says it, at 1280x720 with the panel
+// docked: each step does what the lesson says it shows.
+TEST_F(Lesson, TheReadmesLessonRunsAsWritten) {
+  const auto result =
+      view("1280x720",
+           // 1. Gouraud; S S: the three-way split; S S again: Gouraud alone.
+           "key 1; wait 2; screenshot " + at("first.png") + "; key S; key S; wait 2; screenshot " +
+               at("split.png") + "; key S; key S; wait 2; screenshot " + at("alone.png") +
+               // 2. The probe where Phong's highlight sits on the coarse sphere; then mesh up.
+               "; tab probe; probe 664 323; set mesh 3; wait 2; probe 664 323"
+               // 3. Phong, the fine sphere's highlight, the lobe tab, M, the incidence slider.
+               "; key 2; probe 1037 327; tab lobe; key M; set incidence 40; wait 2; screenshot " +
+               at("lobe.png") +
+               // 4. 1, then D: Gouraud against per-pixel Phong.
+               "; key M; key 1; key D; wait 2; screenshot " + at("heat.png") + "; report; quit");
+  ASSERT_EQ(result.exitCode, 0) << result.output;
+  std::smatch picture;
+  ASSERT_TRUE(
+      std::regex_search(result.output, picture, std::regex(R"(picture (\d+),(\d+) (\d+)x(\d+))")));
+  const int x0 = std::stoi(picture[1]), width = std::stoi(picture[3]);
+  const auto captionPixels = [](const Image& image, int from, int to) {
+    std::size_t white = 0;
+    for (int y = 0; y < 60; ++y)
+      for (int x = from; x < to; ++x)
+        white += pixel(image, x, y)[0] > 200 && pixel(image, x, y)[1] > 200 &&
+                 pixel(image, x, y)[2] > 200;
+    return white;
+  };
+  // Step 1: three captioned panes, then one program again, uncaptioned.
+  const Image first = shot("first.png"), split = shot("split.png"), alone = shot("alone.png");
+  EXPECT_GT(captionPixels(split, x0, x0 + width), 300u) << "no split after S S";
+  std::size_t differ = 0;
+  for (int y = 0; y < 720; ++y)
+    for (int x = x0; x < x0 + width; ++x) differ += pixel(first, x, y)[0] != pixel(alone, x, y)[0];
+  EXPECT_EQ(differ, 0u) << "the picture after S S S S is not Gouraud alone again";
+  // Step 2: Gouraud's value at the probed pixel rises once the mesh is finer.
+  const std::vector<std::string> lines = probeLines(result.output);
+  std::vector<int> reds;
+  for (const std::string& line : lines) {
+    std::smatch bytes;
+    if (std::regex_search(line, bytes, std::regex(R"(after the clamp \(0..255\) (\d+) )")))
+      reds.push_back(std::stoi(bytes[1]));
+  }
+  ASSERT_EQ(reds.size(), 3u) << result.output;
+  EXPECT_LT(reds[0], 200) << "Gouraud kept the highlight on the coarse sphere";
+  EXPECT_GT(reds[1], reds[0] + 40) << "the highlight did not return with the mesh";
+  // Step 3: the third probe is Phong on the fine sphere's highlight, light 0 near the mirror.
+  std::vector<std::string> phong;
+  int probes = 0;
+  for (const std::string& line : lines) {
+    probes += line.rfind("pixel ", 0) == 0;
+    if (probes == 3) phong.push_back(line);
+  }
+  ASSERT_FALSE(phong.empty()) << result.output;
+  EXPECT_NE(phong[0].find(", phong"), std::string::npos) << phong[0];
+  std::smatch mirror;
+  for (const std::string& line : phong)
+    if (std::regex_search(line, mirror, std::regex(R"(^light 0: N\.L [\d.]+ R\.V ([\d.]+))")))
+      break;
+  ASSERT_FALSE(mirror.empty());
+  EXPECT_GT(std::stod(mirror[1]), 0.95) << "not the highlight";
+  // Step 4: the heat map of Gouraud against Phong is not black.
+  const Image heat = shot("heat.png");
+  std::size_t hot = 0;
+  for (int y = 0; y < 720; ++y)
+    for (int x = x0; x < x0 + width; ++x) hot += pixel(heat, x, y)[0] > 60;
+  EXPECT_GT(hot, 500u) << "D after 1 showed no difference";
+}
+
 TEST_F(Lesson, TheLobePlotDrawsBothLobesInThePanel) {
   const auto result = view(
       "1280x720", "tab lobe; set incidence 30; wait 2; screenshot " + at("lobe.png") + "; quit");
