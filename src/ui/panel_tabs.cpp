@@ -96,7 +96,9 @@ void lobeTab(ViewerSettings& settings, const Scene& scene, const PanelInfo& info
   drawLobePlot(input);
   const float labelRoom = ImGui::CalcTextSize("incidence").x + ImGui::GetStyle().ItemInnerSpacing.x;
   ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x - labelRoom);
-  ImGui::SliderFloat("incidence", &settings.incidenceDegrees, 0.0f, 89.0f, "%.1f deg");
+  // Tilting the slider takes the plot off the probe, which would set it back each frame.
+  if (ImGui::SliderFloat("incidence", &settings.incidenceDegrees, 0.0f, 89.0f, "%.1f deg"))
+    settings.lobeFromProbe = false;
   noteItem("incidence");
   checkbox("log scale", settings.lobeLogScale);
   sameLineIfFits(ImGui::GetFrameHeight() + ImGui::CalcTextSize("from the probe").x + 8.0f);

@@ -43,7 +43,7 @@ struct ViewerSettings {
   bool probeArmed = false;            // the next left click probes (P)
   // The lobe plot: the angle of incidence in degrees, taken from the probe when it has one.
   float incidenceDegrees = 45.0f;
-  bool lobeFromProbe = true;
+  bool lobeFromProbe = false;  // set by a probe, cleared by the incidence slider
   bool lobeLogScale = false;
   bool showMarkers = true;
   bool keepConstraint = false;  // hold k_d + k_s <= 1 while editing

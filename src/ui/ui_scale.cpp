@@ -4,6 +4,7 @@
 #include <imgui.h>
 
 #include <algorithm>
+#include <filesystem>
 
 namespace illum {
 
@@ -14,12 +15,19 @@ float automaticUiScale(float windowWidth, float windowHeight, float contentScale
   return std::clamp(1.5f * window * contentScale * presentationScale, 0.75f, 6.0f);
 }
 
+const char* const kPanelFont = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
+
 void applyUiScale(float scale) {
   ImGuiIO& io = ImGui::GetIO();
   io.Fonts->Clear();
+  // A real outline font rasterized at the size shown: ImGui's built-in bitmap font, scaled up,
+  // draws strokes one or two pixels wide that the back of a room cannot read.
   ImFontConfig font;
   font.SizePixels = 13.0f * scale;
-  io.Fonts->AddFontDefault(&font);
+  font.OversampleH = 2;
+  if (!std::filesystem::exists(kPanelFont) ||
+      !io.Fonts->AddFontFromFileTTF(kPanelFont, font.SizePixels, &font))
+    io.Fonts->AddFontDefault(&font);
   io.Fonts->Build();
   ImGuiStyle style;  // the defaults, scaled afresh each time (ScaleAllSizes compounds)
   ImGui::StyleColorsDark(&style);

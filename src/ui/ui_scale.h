@@ -13,6 +13,10 @@ namespace illum {
 float automaticUiScale(float windowWidth, float windowHeight, float contentScale,
                        float presentationScale);
 
+// Debian's DejaVu Sans (fonts-dejavu-core), the panel's and the captions' font; without it,
+// ImGui's built-in one.
+extern const char* const kPanelFont;
+
 // Rebuilds ImGui's font atlas at 13 * scale pixels and sets the style's sizes to the
 // defaults times scale. Needs an ImGui context; the caller re-uploads the atlas.
 void applyUiScale(float scale);

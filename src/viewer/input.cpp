@@ -100,6 +100,7 @@ void Viewer::probeAt(double windowX, double windowY) {
     std::printf("illum: probe: %s\n", line.c_str());
   std::fflush(stdout);
   settings_.probeArmed = false;
+  settings_.lobeFromProbe = true;  // the lobe plot follows the new probe
   probeMark_ = glm::vec2(float(windowX), float(windowY));
 }
 

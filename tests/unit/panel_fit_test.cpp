@@ -105,6 +105,19 @@ TEST_P(PanelFit, NoLabelIsClippedInAnyTabOrTheBar) {
   expectAllFit(draw(), true, "the bar");
 }
 
+// The back row reads it: DejaVu Sans rasterized at its size (not ImGui's bitmap font scaled),
+// at least a 45th of the window's height at the default scale.
+TEST_P(PanelFit, TheTextIsARealFontAtLeastAFortyFifthOfTheWindowTall) {
+  ImGui::NewFrame();
+  const ImFont* font = ImGui::GetFont();
+  ASSERT_NE(font, nullptr);
+  ASSERT_NE(font->ConfigData, nullptr);
+  EXPECT_NE(std::string(font->ConfigData->Name).find("DejaVuSans.ttf"), std::string::npos)
+      << font->ConfigData->Name << ": fonts-dejavu-core is in scripts/setup's run set";
+  EXPECT_GE(ImGui::GetFontSize(), float(GetParam().height) / 45.0f);
+  ImGui::EndFrame();
+}
+
 TEST_P(PanelFit, ThePanelLeavesTheSceneMostOfTheWindow) {
   const Size size = GetParam();
   const WindowLayout layout =
