@@ -105,6 +105,23 @@ TEST_P(PanelFit, NoLabelIsClippedInAnyTabOrTheBar) {
   expectAllFit(draw(), true, "the bar");
 }
 
+// A lecturer's larger text (--ui-scale 1.5) scrolls the panel and cuts no label short, in any
+// tab. At 2 some still are (the longest program's name, the probe's table): issue 20.
+TEST_P(PanelFit, LargerTextCutsNoLabelInAnyTab) {
+  info_.probe =
+      reference::probePixel(scene_, sceneCamera(scene_), ShadingModel::Gouraud, 640, 360, 320, 170);
+  for (float presentation : {1.25f, 1.5f}) {
+    const Size size = GetParam();
+    applyUiScale(automaticUiScale(float(size.width), float(size.height), 1.0f, presentation));
+    for (PanelTab tab : {PanelTab::Scene, PanelTab::Lights, PanelTab::Lobe, PanelTab::Probe,
+                         PanelTab::Frame}) {
+      settings_.selectTab = tab;
+      expectAllFit(draw(), false,
+                   "scale " + std::to_string(presentation) + ", tab " + std::to_string(int(tab)));
+    }
+  }
+}
+
 // The back row reads it: DejaVu Sans rasterized at its size (not ImGui's bitmap font scaled),
 // at least a 45th of the window's height at the default scale.
 TEST_P(PanelFit, TheTextIsARealFontAtLeastAFortyFifthOfTheWindowTall) {
