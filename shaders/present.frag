@@ -9,6 +9,8 @@ uniform sampler2D reference;    // per-pixel Phong, for the difference view
 uniform bool showDifference;
 uniform float differenceScale;  // the difference at the top of the heat scale
 uniform bool markNonFinite;
+uniform float exposure;  // the frame times this before the clamp
+uniform bool markOverOne;  // a channel above 1 (cut by the clamp) in cyan
 
 layout(location = 0) out vec4 fragColor;
 
@@ -24,9 +26,14 @@ void main() {
     fragColor = vec4(1.0, 0.0, 1.0, 1.0);
     return;
   }
+  color *= exposure;
+  if (markOverOne && max(color.r, max(color.g, color.b)) > 1.0) {
+    fragColor = vec4(0.0, 1.0, 1.0, 1.0);
+    return;
+  }
   color = clamp(color, 0.0, 1.0);
   if (showDifference) {
-    vec3 difference = abs(color - clamp(texture(reference, uv).rgb, 0.0, 1.0));
+    vec3 difference = abs(color - clamp(exposure * texture(reference, uv).rgb, 0.0, 1.0));
     float largest = max(difference.r, max(difference.g, difference.b));
     color = heat(largest / differenceScale);
   }

@@ -20,6 +20,8 @@ Presenter::Presenter(gl::Program program, gl::VertexArray vertexArray)
   showDifference_ = program_.uniform("showDifference");
   differenceScale_ = program_.uniform("differenceScale");
   markNonFinite_ = program_.uniform("markNonFinite");
+  exposure_ = program_.uniform("exposure");
+  markOverOne_ = program_.uniform("markOverOne");
 }
 
 void Presenter::present(GLuint frame, GLuint reference, const Viewport& viewport,
@@ -36,6 +38,8 @@ void Presenter::present(GLuint frame, GLuint reference, const Viewport& viewport
   glUniform1i(showDifference_, options.showDifference ? 1 : 0);
   glUniform1f(differenceScale_, options.differenceScale);
   glUniform1i(markNonFinite_, options.markNonFinite ? 1 : 0);
+  glUniform1f(exposure_, options.exposure);
+  glUniform1i(markOverOne_, options.markOverOne ? 1 : 0);
   glBindVertexArray(vertexArray_.id());
   glDrawArrays(GL_TRIANGLES, 0, 3);
   glBindVertexArray(0);

@@ -16,6 +16,8 @@ struct PresentOptions {
   bool showDifference = false;    // |frame - reference| as a heat map
   float differenceScale = 0.25f;  // the difference shown at the top of the scale
   bool markNonFinite = false;
+  float exposure = 1.0f;     // the frame times this before the clamp (the difference view too)
+  bool markOverOne = false;  // a channel above 1, which the clamp would cut, in cyan
 };
 
 class Presenter {
@@ -30,7 +32,8 @@ class Presenter {
   Presenter(gl::Program program, gl::VertexArray vertexArray);
   gl::Program program_;
   gl::VertexArray vertexArray_;  // core profile draws need one, even without attributes
-  GLint frame_, reference_, showDifference_, differenceScale_, markNonFinite_;
+  GLint frame_, reference_, showDifference_, differenceScale_, markNonFinite_, exposure_,
+      markOverOne_;
 };
 
 }  // namespace illum

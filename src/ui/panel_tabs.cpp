@@ -184,11 +184,18 @@ void frameTab(ViewerSettings& settings, const PanelInfo& info, PanelRequests& re
   ImGui::TextWrapped("%s", info.renderer.c_str());
   checkbox("frame time in captions", settings.paneTimes);
   checkbox("error vs Phong in captions", settings.paneErrors);
-  const float labelRoom = ImGui::CalcTextSize("text size").x + ImGui::GetStyle().ItemInnerSpacing.x;
+  const float labelRoom =
+      std::max(ImGui::CalcTextSize("text size").x, ImGui::CalcTextSize("exposure").x) +
+      ImGui::GetStyle().ItemInnerSpacing.x;
   ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x - labelRoom);
   requests.uiScaleChanged =
       ImGui::SliderFloat("text size", &settings.uiScale, 0.5f, 3.0f, "x %.2f");
   noteItem("text size");
+  // Values above 1: the normalized highlight is far above white, which the clamp hides.
+  ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x - labelRoom);
+  ImGui::SliderFloat("exposure", &settings.exposureStops, -8.0f, 8.0f, "%+.1f stops");
+  noteItem("exposure");
+  checkbox("above 1 in cyan", settings.markOverOne);
   requests.capture = button("capture (F12)");
   sameLineIfFits(ImGui::CalcTextSize("record (V)").x + 2.0f * ImGui::GetStyle().FramePadding.x);
   requests.record = button(info.recording ? "stop (V)" : "record (V)");

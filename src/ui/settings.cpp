@@ -25,6 +25,12 @@ std::string paneState(const Scene& scene, const ViewerSettings& settings, Shadin
   }
   static const char* const kTerms[] = {"", "ambient only", "diffuse only", "specular only"};
   if (settings.term != Term::All) parts.emplace_back(kTerms[int(settings.term)]);
+  if (settings.exposureStops != 0.0f) {
+    char exposure[48];
+    std::snprintf(exposure, sizeof exposure, "exposure %+g stops", double(settings.exposureStops));
+    parts.emplace_back(exposure);
+  }
+  if (settings.markOverOne) parts.emplace_back("cyan: above 1");
   std::string state;
   for (const std::string& part : parts) state += (state.empty() ? "" : ", ") + part;
   return state;

@@ -49,9 +49,11 @@ struct ViewerSettings {
   bool keepConstraint = false;  // hold k_d + k_s <= 1 while editing
   bool matchPhong = false;      // Blinn programs use 4n (f_B(4n) = f_P(n))
   float differenceScale = 0.25f;
-  int material = 0;           // the one the sliders edit
-  float tessellation = 1.0f;  // built-in scene only: multiplies every sphere's segments
-  float autoError = 0.01f;    // the bound of the "auto" choice, as for --max-error
+  float exposureStops = 0.0f;  // the picture times 2^stops before the clamp, -8 to 8
+  bool markOverOne = false;    // values the clamp cuts (a channel above 1) in cyan
+  int material = 0;            // the one the sliders edit
+  float tessellation = 1.0f;   // built-in scene only: multiplies every sphere's segments
+  float autoError = 0.01f;     // the bound of the "auto" choice, as for --max-error
   std::vector<LightState> lights;
   std::string savePath = "illum-scene.gltf";
 };

@@ -277,6 +277,8 @@ const std::vector<std::string>& settableNames() {
       "mesh",                // the built-in scene's tessellation, times 0.3 to 4
       "heat",                // the difference view's top, in levels of 255 (2.55 to 255)
       "keep-within",         // 1: editing k_d or k_s keeps k_d + k_s <= 1
+      "exposure",            // stops, -8 to 8: the picture times 2^stops before the clamp
+      "over-one",            // 1: what the clamp cuts (a channel above 1) in cyan
       "pane-times",          // 1: each pane's caption shows its frame time
       "pane-errors",         // 1: ... and its RMSE against per-pixel Phong
   };
@@ -320,6 +322,7 @@ std::string actionsHelpText() {
   text +=
       "    set also takes normalize, exact-blinn-factor, specular-times-nl (0 or 1),\n"
       "    mesh (0.3..4, the built-in scene), heat (2.55..255 levels), keep-within (0 or 1),\n"
+      "    exposure (stops, -8..8), over-one (0 or 1: values the clamp cuts in cyan),\n"
       "    incidence (degrees), log-scale (0 or 1), ui-scale (0.5..3),\n"
       "      pane-times and pane-errors (0 or 1: the captions' frame time, RMSE vs Phong)\n";
   return text;

@@ -118,6 +118,8 @@ Status Viewer::drawScene(const std::vector<Pane>& shown) {
   present.showDifference = settings_.layout == Layout::Difference;
   present.differenceScale = settings_.differenceScale;
   present.markNonFinite = settings_.markNonFinite;
+  present.exposure = std::exp2(settings_.exposureStops);
+  present.markOverOne = settings_.markOverOne;
   // Texel for pixel over the whole window: the panel's strip holds the background, and the
   // panel is drawn over it, never over the scene.
   presenter_->present(frame_->colorTexture(), reference_->colorTexture(),

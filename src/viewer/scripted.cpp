@@ -46,6 +46,9 @@ Status Viewer::runActions(std::optional<CaptureRequest>& captureNow) {
         if (action.name == "pane-times") settings_.paneTimes = value != 0.0;
         if (action.name == "pane-errors") settings_.paneErrors = value != 0.0;
         if (action.name == "keep-within") settings_.keepConstraint = value != 0.0;
+        if (action.name == "exposure")
+          settings_.exposureStops = float(std::clamp(value, -8.0, 8.0));
+        if (action.name == "over-one") settings_.markOverOne = value != 0.0;
         if (action.name == "heat")
           settings_.differenceScale = float(std::clamp(value, 2.55, 255.0) / 255.0);
         if (action.name == "mesh" && options_.builtInScene) {

@@ -297,6 +297,23 @@ TEST_F(Viewer, AStateThePictureWouldHideIsCaptioned) {
   EXPECT_GT(whiteInTheCorner(shot("matched.png")), 40u) << "no caption after M";
 }
 
+// Values above 1 (the normalized highlight is about 3): exposure brings them into view, and
+// the false colour shows what the clamp cuts.
+TEST_F(Viewer, ExposureAndTheFalseColourShowWhatTheClampCuts) {
+  const auto result =
+      view("panel off; key L; key 2; screenshot " + at("plain.png") +
+           "; set exposure -2; wait 2; screenshot " + at("darker.png") +
+           "; set exposure 0; set over-one 1; wait 2; screenshot " + at("over.png") + "; quit");
+  ASSERT_EQ(result.exitCode, 0) << result.output;
+  EXPECT_LT(brightening(shot("plain.png"), shot("darker.png")), 0);
+  const Image over = shot("over.png");
+  std::size_t cyan = 0;
+  for (std::size_t i = 0; i < over.rgba.size(); i += 4)
+    cyan += over.rgba[i] == 0 && over.rgba[i + 1] == 255 && over.rgba[i + 2] == 255;
+  EXPECT_GT(cyan, 10u) << "the highlights are above 1 and should be cyan";
+  EXPECT_LT(cyan, over.rgba.size() / 4 / 10) << "only the highlights are above 1";
+}
+
 TEST_F(Viewer, SaveThenLoadRoundTripsLightsAndMaterials) {
   const auto file = scratch_ / "saved.gltf";
   const auto result =

@@ -52,6 +52,10 @@ TEST(ViewerSettings, ThePanesStateIsWhatTheDefaultsAreNot) {
   EXPECT_EQ(paneState(scene, settings, ShadingModel::GouraudBlinn),
             "n = 256 (4n), not normalized, specular only");
   EXPECT_EQ(paneState(scene, settings, ShadingModel::Gouraud), "not normalized, specular only");
+  settings = ViewerSettings();
+  settings.exposureStops = -1.5f;
+  settings.markOverOne = true;
+  EXPECT_EQ(paneState(scene, settings, ShadingModel::Phong), "exposure -1.5 stops, cyan: above 1");
 }
 
 TEST(ViewerSettings, DisabledLightsAreNotDrawnAndMeshesStayOnTheGpu) {
