@@ -97,7 +97,9 @@ Expected<const Renderer::CompiledProgram*> Renderer::program(const ProgramVarian
     const long more = std::count(log.begin(), log.end(), '\n');
     error.message = log.substr(0, end) + " (the " + std::string(nameOf(variant.model)) +
                     " program's " + (vertexStage ? "vertex" : "fragment") + " stage" +
-                    (more ? "; " + std::to_string(more) + " more" : std::string()) + ")";
+                    (more ? "; " + std::to_string(more) + " more error" + (more > 1 ? "s" : "")
+                          : std::string()) +
+                    ")";
     error.subject.clear();
     return error;
   }

@@ -13,10 +13,12 @@ float drawCaption(ImDrawList* draw, const PaneRect& pane, const std::string& cap
   const float base = ImGui::GetFontSize();
   const float measured = ImGui::CalcTextSize(caption.c_str()).x / base;  // per unit of size
   const float padding = 0.4f * base;
-  // As large as 1.8 times the panel's font, smaller where the pane is narrow: a caption never
-  // runs into the next pane.
-  const float size =
-      std::min(1.8f * base, (pane.width - 4.0f * padding) / std::max(measured, 1e-3f));
+  // As large as 1.8 times the panel's font in a pane of 20 lines of it or more, down to the
+  // font itself in a shorter one (the three-way split's rows), where a large caption would
+  // hide the scene; smaller still where the pane is narrow, so it never runs into the next.
+  const float tall = std::clamp(pane.height / (20.0f * base), 0.0f, 1.0f);
+  const float size = std::min((1.0f + 0.8f * tall) * base,
+                              (pane.width - 4.0f * padding) / std::max(measured, 1e-3f));
   // At the top left: the panes frame their content centred, so a corner hides least of it.
   const ImVec2 text(pane.x + 2.0f * padding, pane.y + padding);
   draw->AddRectFilled({text.x - padding, pane.y},
@@ -61,7 +63,19 @@ void drawOffscreenLightMarker(ImDrawList* draw, const PaneRect& pane,
   const float size = ImGui::GetFontSize();
   const glm::dvec4 clip = clipFromWorld * glm::dvec4(positionWorld, 1.0);
   const auto at = edgeMarkerPosition(pane, clip, 1.2f * size);
-  if (!at) return;
+  const std::string label = "light " + std::to_string(index);
+  const ImU32 fill = IM_COL32(int(255 * color.r), int(255 * color.g), int(255 * color.b), 255);
+  if (!at) {
+    // In view: the scene draws the light's disc; its name goes beside it.
+    const glm::vec2 onScreen(float(pane.x + (0.5 + 0.5 * clip.x / clip.w) * pane.width),
+                             float(pane.y + (0.5 - 0.5 * clip.y / clip.w) * pane.height));
+    const glm::vec2 text = onScreen + glm::vec2(0.8f * size, -1.4f * size);
+    const ImVec2 textSize = ImGui::CalcTextSize(label.c_str());
+    draw->AddRectFilled({text.x - 3, text.y - 1},
+                        {text.x + textSize.x + 3, text.y + textSize.y + 1}, IM_COL32(0, 0, 0, 170));
+    draw->AddText({text.x, text.y}, fill, label.c_str());
+    return;
+  }
   const glm::vec2 center(pane.x + 0.5f * pane.width, pane.y + 0.5f * pane.height);
   glm::vec2 direction = *at - center;
   const float length = std::max(std::hypot(direction.x, direction.y), 1e-3f);
@@ -69,11 +83,9 @@ void drawOffscreenLightMarker(ImDrawList* draw, const PaneRect& pane,
   const glm::vec2 side(-direction.y, direction.x);
   const glm::vec2 tip = *at + direction * (0.9f * size);
   const glm::vec2 left = *at + side * (0.6f * size), right = *at - side * (0.6f * size);
-  const ImU32 fill = IM_COL32(int(255 * color.r), int(255 * color.g), int(255 * color.b), 255);
   draw->AddTriangleFilled({tip.x, tip.y}, {left.x, left.y}, {right.x, right.y}, fill);
   draw->AddTriangle({tip.x, tip.y}, {left.x, left.y}, {right.x, right.y}, IM_COL32(0, 0, 0, 255),
                     2.0f);
-  const std::string label = "light " + std::to_string(index);
   const ImVec2 textSize = ImGui::CalcTextSize(label.c_str());
   const glm::vec2 text =
       *at - direction * (1.2f * size) - glm::vec2(0.5f * textSize.x, 0.5f * textSize.y);

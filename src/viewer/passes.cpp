@@ -106,7 +106,7 @@ Status Viewer::drawScene(const std::vector<Pane>& shown) {
     if (settings_.wireframe)
       if (Status s = renderer_->drawWireframe(scene_, view, pane.viewport, {0.9f, 0.9f, 0.9f}); !s)
         return s;
-    if (settings_.showMarkers && settings_.layout != Layout::Difference)
+    if (settings_.showMarkers && settings_.layout == Layout::Single)
       if (Status s = renderer_->drawMarkers(markerPositions, markerColors, markerRadius, view,
                                             pane.viewport);
           !s)
@@ -160,7 +160,9 @@ void Viewer::drawOverlay(const std::vector<Pane>& shown) {
       markerRect.y += band;
       markerRect.height = std::max(markerRect.height - band, 1.0f);
     }
-    if (settings_.showMarkers && settings_.layout != Layout::Difference) {
+    // Markers and names only where one program fills the window: in a comparison the panes
+    // frame their content edge to edge, and an arrow at the edge would sit on the scene.
+    if (settings_.showMarkers && settings_.layout == Layout::Single) {
       const glm::dmat4 clip = clipFromView(view, double(v.width) / v.height) * viewFromWorld(view);
       for (std::size_t j = 0; j < scene_.lights.size(); ++j)
         drawOffscreenLightMarker(draw, markerRect, clip, scene_.lights[j].positionWorld,

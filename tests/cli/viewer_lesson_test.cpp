@@ -227,8 +227,7 @@ TEST_F(Lesson, TheComparisonViewsFillThePicture) {
 
 TEST_F(Lesson, CaptionsCanCarryEachPanesErrorAgainstPhong) {
   const auto result =
-      // With the light markers (one falls inside the framed panes) and the wireframe on: they
-      // are drawn over the picture, and are no program's error.
+      // With the wireframe on: it is drawn over the picture, and is no program's error.
       view("640x360", "panel off; key W; key S; key S; set pane-errors 1; wait 2; report; quit");
   ASSERT_EQ(result.exitCode, 0) << result.output;
   std::smatch errors;

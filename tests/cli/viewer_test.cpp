@@ -250,7 +250,7 @@ TEST_F(Viewer, AShaderFolderThatDoesNotCompileIsBadInputAtStart) {
   ASSERT_TRUE(std::regex_search(
       result.output, line,
       std::regex(
-          R"(illum: error: per_vertex\.vert:\d+\(\d+\): error: `undeclaredName' undeclared \(the gouraud program's vertex stage(; \d+ more)?\)\n)")))
+          R"(illum: error: per_vertex\.vert:\d+\(\d+\): error: `undeclaredName' undeclared \(the gouraud program's vertex stage(; \d+ more errors?)?\)\n)")))
       << result.output;
   EXPECT_EQ(result.output.find("window:"), std::string::npos) << "it drew a frame first";
 }
