@@ -276,6 +276,12 @@ std::vector<OptionRow> renderRows() {
          line.render.video = text;
          return success();
        }},
+      {"--fps", "N",
+       "with `--video`, its frame rate, 1 to 120: `--frames 240 --fps 30` is an 8-second orbit",
+       "30",
+       [](CommandLine& line, const std::string& text) {
+         return store(wholeNumber("--fps", text, 1, 120), [&](int fps) { line.render.fps = fps; });
+       }},
       {"--timings", "",
        "after the run, a line per phase on stderr: start-up, context, scene load, compile, draw, "
        "readback, encode, write, check, total",

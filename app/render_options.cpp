@@ -14,6 +14,8 @@ Status checkCiRenderOptions(RenderJob& job) {
     return badOption("--srgb", "EXR frames are linear floats; drop --srgb (or use --format png16)");
   if (job.maxError && job.models.size() != kAllShadingModels.size())
     return badOption("--max-error", "picks the program itself; drop --model");
+  if (job.fps != 30 && !job.video)
+    return badOption("--fps", "is the --video's frame rate; give --video FILE.mp4 too");
   if (job.video) {
     // One MP4 holds one scene's frames; a batch would write each scene over the last.
     std::error_code ec;

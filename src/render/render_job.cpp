@@ -96,7 +96,7 @@ Status SceneRenderer::render(const Scene& scene, const std::vector<ShadingModel>
   // is made, so a missing ffmpeg leaves nothing behind.
   std::optional<VideoWriter> video;
   if (job.video) {
-    auto opened = VideoWriter::open(*job.video, job.width, job.height, stopRequested);
+    auto opened = VideoWriter::open(*job.video, job.width, job.height, stopRequested, job.fps);
     if (!opened) return opened.error();
     video.emplace(std::move(opened.value()));
   }

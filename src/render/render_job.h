@@ -71,6 +71,7 @@ struct RenderJob {
   bool timings = false;  // --timings: a line per phase on stderr
   // --video FILE.mp4: the frames go into one H.264 MP4 (through ffmpeg) instead of PNGs.
   std::optional<std::filesystem::path> video;
+  int fps = 30;  // --fps: the video's frame rate, so that --frames / --fps is its length
 };
 
 // DIR/<model>-<frame, 4 digits>.png (or .exr)

@@ -385,13 +385,22 @@ TEST_F(Lesson, RecordingWritesAnMp4OrSaysFfmpegIsMissing) {
       at("orbit.mp4") + "'");
   EXPECT_EQ(probe.exitCode, 0) << probe.output;
   EXPECT_EQ(probe.output.rfind("h264,", 0), 0u) << probe.output;
-  const auto render = test::runIllum({"render", "--model", "phong", "--size", "96x54", "--frames",
-                                      "6", "--video", at("render.mp4"), "--out", at("out")});
+  const auto render =
+      test::runIllum({"render", "--model", "phong", "--size", "96x54", "--frames", "6", "--fps",
+                      "12", "--video", at("render.mp4"), "--out", at("out")});
   EXPECT_EQ(render.exitCode, 0) << render.output;
+  // Six frames at 12 a second: half a second.
   const auto frames = test::runCommand(
-      "ffprobe -v error -count_frames -show_entries stream=nb_read_frames -of csv=p=0 '" +
+      "ffprobe -v error -count_frames -show_entries stream=nb_read_frames,r_frame_rate -of "
+      "csv=p=0 '" +
       at("render.mp4") + "'");
-  EXPECT_EQ(frames.output, "6\n") << frames.output;
+  EXPECT_EQ(frames.output, "12/1,6\n") << frames.output;
+  const auto alone = test::runIllum({"render", "--fps", "12", "--out", at("no-video")});
+  EXPECT_EQ(alone.exitCode, 2);
+  EXPECT_NE(alone.output.find("illum: error: --fps: is the --video's frame rate; give --video "
+                              "FILE.mp4 too"),
+            std::string::npos)
+      << alone.output;
 }
 
 }  // namespace

@@ -124,6 +124,9 @@ TEST(OptionTable, EveryRowIsWhatTheParserAccepts) {
       if (command.command == CommandLine::Command::Render && option.name != "--check" &&
           findOption(command, option.name)->meaning.find("with `--check`") != std::string::npos)
         arguments.insert(arguments.end(), {"--check", "."});
+      if (option.name != "--video" &&
+          findOption(command, option.name)->meaning.find("with `--video`") != std::string::npos)
+        arguments.insert(arguments.end(), {"--video", "x.mp4"});
       const auto parsed = parseCommandLine(arguments);
       EXPECT_TRUE(parsed) << ::testing::PrintToString(arguments) << ": "
                           << (parsed ? "" : parsed.error().line());
