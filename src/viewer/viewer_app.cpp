@@ -274,7 +274,10 @@ Status Viewer::toggleRecording(std::optional<std::filesystem::path> path) {
         path ? *path
              : std::filesystem::path("illum-recording-" + std::to_string(recordings_++) + ".mp4");
     Status allowed = options_.inputs.checkWrite(file, "record");
-    auto opened = allowed ? VideoWriter::open(file, framebufferWidth_, framebufferHeight_)
+    // The picture beside the panel, captions included, and not the panel: a slide shows the
+    // scene, and the panel's frame rate would change the video's every frame.
+    recordArea_ = layout().scene;
+    auto opened = allowed ? VideoWriter::open(file, recordArea_.width, recordArea_.height)
                           : Expected<VideoWriter>(allowed.error());
     if (opened) video_.emplace(std::move(opened.value()));
     if (!opened) result = opened.error();
@@ -286,8 +289,23 @@ Status Viewer::toggleRecording(std::optional<std::filesystem::path> path) {
 }
 
 void Viewer::recordFrame() {
-  const Status status =
-      video_->write(gl::readFramebufferRgba8(0, framebufferWidth_, framebufferHeight_));
+  const Viewport& area = recordArea_;
+  Status status = success();
+  if (area.x + area.width > framebufferWidth_ || area.y + area.height > framebufferHeight_) {
+    status = Error{ErrorKind::OutputFailed, video_->path().string(),
+                   "the window shrank below the recorded picture; the recording stops"};
+  } else {
+    const std::vector<std::uint8_t> window =
+        gl::readFramebufferRgba8(0, framebufferWidth_, framebufferHeight_);
+    std::vector<std::uint8_t> picture;
+    picture.reserve(std::size_t(area.width) * std::size_t(area.height) * 4);
+    const int top = framebufferHeight_ - area.y - area.height;  // rows count from the top
+    for (int y = top; y < top + area.height; ++y) {
+      const auto row = window.begin() + (long(y) * framebufferWidth_ + area.x) * 4;
+      picture.insert(picture.end(), row, row + long(area.width) * 4);
+    }
+    status = video_->write(picture);
+  }
   if (!status) {
     info_.status = status.error().line();
     sayError(status.error());

@@ -99,6 +99,7 @@ class Viewer {
   bool quit_ = false;
   int captures_ = 0, recordings_ = 0;
   std::optional<VideoWriter> video_;
+  Viewport recordArea_;  // the picture when the recording started, in framebuffer pixels
   // The sizes of this frame: the window in screen units, the framebuffer in pixels.
   int windowWidth_ = 0, windowHeight_ = 0, framebufferWidth_ = 0, framebufferHeight_ = 0;
   float appliedUiScale_ = 0.0f;

@@ -375,16 +375,24 @@ TEST_F(Lesson, RecordingWritesAnMp4OrSaysFfmpegIsMissing) {
   EXPECT_FALSE(std::filesystem::exists(scratch_ / "none-out"));
   if (test::runCommand("command -v ffmpeg").exitCode != 0)
     GTEST_SKIP() << "ffmpeg is not installed (scripts/setup --tests installs it)";
-  const auto recorded =
-      view("160x90", "orbit-lights; record " + at("orbit.mp4") + "; wait 12; record stop; quit");
+  const auto recorded = view("320x180", "orbit-lights; record " + at("orbit.mp4") +
+                                            "; wait 12; record stop; report; quit");
   ASSERT_EQ(recorded.exitCode, 0) << recorded.output;
   EXPECT_NE(recorded.output.find("recorded "), std::string::npos) << recorded.output;
   const auto probe = test::runCommand(
       "ffprobe -v error -select_streams v:0 -count_frames -show_entries "
-      "stream=codec_name,nb_read_frames -of csv=p=0 '" +
+      "stream=codec_name,width,height,nb_read_frames -of csv=p=0 '" +
       at("orbit.mp4") + "'");
   EXPECT_EQ(probe.exitCode, 0) << probe.output;
   EXPECT_EQ(probe.output.rfind("h264,", 0), 0u) << probe.output;
+  // The picture only, not the docked panel (an odd side padded to even for H.264).
+  std::smatch picture;
+  ASSERT_TRUE(
+      std::regex_search(recorded.output, picture, std::regex(R"(picture \d+,\d+ (\d+)x(\d+))")));
+  const int width = std::stoi(picture[1]);
+  EXPECT_LT(width, 320);
+  EXPECT_EQ(probe.output.rfind("h264," + std::to_string((width + 1) / 2 * 2) + ",180,", 0), 0u)
+      << probe.output;
   const auto render =
       test::runIllum({"render", "--model", "phong", "--size", "96x54", "--frames", "6", "--fps",
                       "12", "--video", at("render.mp4"), "--out", at("out")});

@@ -113,8 +113,8 @@ TEST_P(PanelFit, LargerTextCutsNoLabelInAnyTab) {
   for (float presentation : {1.25f, 1.5f}) {
     const Size size = GetParam();
     applyUiScale(automaticUiScale(float(size.width), float(size.height), 1.0f, presentation));
-    for (PanelTab tab : {PanelTab::Scene, PanelTab::Lights, PanelTab::Lobe, PanelTab::Probe,
-                         PanelTab::Frame}) {
+    for (PanelTab tab :
+         {PanelTab::Scene, PanelTab::Lights, PanelTab::Lobe, PanelTab::Probe, PanelTab::Frame}) {
       settings_.selectTab = tab;
       expectAllFit(draw(), false,
                    "scale " + std::to_string(presentation) + ", tab " + std::to_string(int(tab)));
