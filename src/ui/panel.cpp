@@ -31,22 +31,10 @@ bool combo(const char* label, int& value, const char* const* items, int count) {
   return changed;
 }
 
-void heatLegend(float scale) {
-  ImDrawList* draw = ImGui::GetWindowDrawList();
-  const ImVec2 origin = ImGui::GetCursorScreenPos();
+void heatLegend() {
   const float width = ImGui::GetContentRegionAvail().x, height = ImGui::GetFrameHeight();
-  for (int i = 0; i < 3; ++i) {
-    const auto color = [](float t) {
-      const glm::vec3 c = heatColor(t);
-      return ImGui::ColorConvertFloat4ToU32({c.r, c.g, c.b, 1.0f});
-    };
-    const float a = float(i) / 3.0f, b = float(i + 1) / 3.0f;
-    draw->AddRectFilledMultiColor({origin.x + a * width, origin.y},
-                                  {origin.x + b * width, origin.y + height}, color(a), color(b),
-                                  color(b), color(a));
-  }
+  drawHeatBar(ImGui::GetWindowDrawList(), ImGui::GetCursorScreenPos(), width, height);
   ImGui::Dummy({width, height});
-  (void)scale;  // the slider above prints it
 }
 
 void programButtons(ViewerSettings& settings) {
@@ -141,7 +129,7 @@ void sceneTab(ViewerSettings& settings, Scene& scene, const PanelInfo& info,
                            ImGuiSliderFlags_Logarithmic))
       settings.differenceScale = levels / 255.0f;
     noteItem("heat");
-    heatLegend(settings.differenceScale);
+    heatLegend();
   }
   checkbox("wireframe (W)", settings.wireframe);
   sameLineIfFits(ImGui::GetFrameHeight() + ImGui::CalcTextSize("lights (L)").x + 8.0f);
@@ -208,6 +196,19 @@ void sameLineIfFits(float width) {
   const ImGuiStyle& style = ImGui::GetStyle();
   const float right = ImGui::GetWindowPos().x + ImGui::GetWindowContentRegionMax().x;
   if (ImGui::GetItemRectMax().x + style.ItemSpacing.x + width <= right) ImGui::SameLine();
+}
+
+void drawHeatBar(ImDrawList* draw, ImVec2 origin, float width, float height) {
+  for (int i = 0; i < 3; ++i) {
+    const auto color = [](float t) {
+      const glm::vec3 c = heatColor(t);
+      return ImGui::ColorConvertFloat4ToU32({c.r, c.g, c.b, 1.0f});
+    };
+    const float a = float(i) / 3.0f, b = float(i + 1) / 3.0f;
+    draw->AddRectFilledMultiColor({origin.x + a * width, origin.y},
+                                  {origin.x + b * width, origin.y + height}, color(a), color(b),
+                                  color(b), color(a));
+  }
 }
 
 glm::vec3 heatColor(float t) {

@@ -4,6 +4,8 @@
 #include "reference/probe.h"
 #include "ui/settings.h"
 
+#include <imgui.h>
+
 #include <optional>
 #include <string>
 #include <vector>
@@ -58,5 +60,7 @@ void sameLineIfFits(float width);
 
 // The heat map's colour for t in 0..1, the same ramp as shaders/present.frag.
 glm::vec3 heatColor(float t);
+// That ramp, 0 at the left, as a bar of width x height from origin (screen pixels).
+void drawHeatBar(ImDrawList* draw, ImVec2 origin, float width, float height);
 
 }  // namespace illum

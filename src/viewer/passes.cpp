@@ -140,7 +140,9 @@ void Viewer::drawOverlay(const std::vector<Pane>& shown) {
     std::string caption(programInfo(shown[p].model).label);
     const std::string state = paneState(scene_, settings_, shown[p].model);
     if (!state.empty()) caption += ", " + state;
-    if (settings_.layout == Layout::Difference) caption += " - per-pixel Phong";
+    if (settings_.layout == Layout::Difference)
+      caption += shown[p].model == ShadingModel::Phong ? " - itself: black, nothing differs"
+                                                       : " - per-pixel Phong";
     if (settings_.paneTimes && paneMilliseconds_[p] > 0.0) {
       char ms[32];
       std::snprintf(ms, sizeof ms, "  %.1f ms", paneMilliseconds_[p]);
@@ -170,6 +172,23 @@ void Viewer::drawOverlay(const std::vector<Pane>& shown) {
     }
   }
   if (probeMark_) drawProbeMark(draw, *probeMark_);
+  // The difference view's scale on the picture too, where the room reads the heat map.
+  if (settings_.layout == Layout::Difference && !shown.empty()) {
+    const Viewport& v = shown.front().viewport;
+    const float size = ImGui::GetFontSize(), pad = 0.5f * size;
+    const float width = 0.35f * float(v.width) * toWindow, height = 0.8f * size;
+    const ImVec2 origin(float(v.x + v.width) * toWindow - width - 2.0f * pad,
+                        float(framebufferHeight_ - v.y) * toWindow - height - 2.5f * size);
+    char top[48];
+    std::snprintf(top, sizeof top, "%.0f levels", double(settings_.differenceScale * 255.0f));
+    draw->AddRectFilled({origin.x - pad, origin.y - pad},
+                        {origin.x + width + pad, origin.y + height + 1.6f * size},
+                        IM_COL32(0, 0, 0, 170));
+    drawHeatBar(draw, origin, width, height);
+    draw->AddText({origin.x, origin.y + height + 0.2f * size}, IM_COL32(255, 255, 255, 255), "0");
+    draw->AddText({origin.x + width - ImGui::CalcTextSize(top).x, origin.y + height + 0.2f * size},
+                  IM_COL32(255, 255, 255, 255), top);
+  }
   // A shader that failed to compile is said on the picture, where the room looks.
   if (!info_.shaderError.empty() && !shown.empty()) {
     const Viewport area = layout().scene;

@@ -314,6 +314,23 @@ TEST_F(Viewer, ExposureAndTheFalseColourShowWhatTheClampCuts) {
   EXPECT_LT(cyan, over.rgba.size() / 4 / 10) << "only the highlights are above 1";
 }
 
+// The difference view carries its scale on the picture: the heat ramp, bottom right.
+TEST_F(Viewer, TheDifferenceViewShowsItsScaleOnThePicture) {
+  const auto result =
+      // White at 255 levels: the picture itself stays dark red, the legend spans to white.
+      view("panel off; key 1; key D; set heat 255; wait 2; screenshot " + at("heat.png") +
+           "; quit");
+  ASSERT_EQ(result.exitCode, 0) << result.output;
+  const Image heat = shot("heat.png");
+  std::size_t yellow = 0;
+  for (int y = heat.height * 3 / 4; y < heat.height; ++y)
+    for (int x = heat.width / 2; x < heat.width; ++x) {
+      const unsigned char* p = &heat.rgba[(std::size_t(y) * heat.width + x) * 4];
+      yellow += p[0] > 230 && p[1] > 180 && p[2] < 120;  // the ramp's yellow third
+    }
+  EXPECT_GT(yellow, 20u) << "no heat legend at the picture's bottom right";
+}
+
 TEST_F(Viewer, SaveThenLoadRoundTripsLightsAndMaterials) {
   const auto file = scratch_ / "saved.gltf";
   const auto result =
