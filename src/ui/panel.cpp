@@ -41,7 +41,11 @@ void programButtons(ViewerSettings& settings) {
   int model = int(settings.model);
   const ImGuiStyle& style = ImGui::GetStyle();
   for (std::size_t i = 0; i < kPrograms.size(); ++i) {
-    const std::string label = std::to_string(i + 1) + " " + std::string(kPrograms[i].label);
+    std::string label = std::to_string(i + 1) + " " + std::string(kPrograms[i].label);
+    // Larger text than the panel has room for: the program's short name, not a cut label.
+    if (ImGui::GetFrameHeight() + style.ItemInnerSpacing.x + ImGui::CalcTextSize(label.c_str()).x >
+        ImGui::GetContentRegionAvail().x)
+      label = std::to_string(i + 1) + " " + std::string(kPrograms[i].name);
     if (i > 0)
       sameLineIfFits(ImGui::GetFrameHeight() + style.ItemInnerSpacing.x +
                      ImGui::CalcTextSize(label.c_str()).x);
@@ -232,7 +236,8 @@ PanelRequests drawPanel(ViewerSettings& settings, Scene& scene, const PanelInfo&
   }
   const std::string title = "illum   " + info.frameRate + "###illum";
   ImGui::Begin(title.c_str(), nullptr, fixed);
-  if (ImGui::BeginTabBar("tabs")) {
+  // Scrolled, not shortened, when larger text leaves no room: "sce..." names no tab.
+  if (ImGui::BeginTabBar("tabs", ImGuiTabBarFlags_FittingPolicyScroll)) {
     for (int tab = 0; tab < 5; ++tab) {
       const bool select = settings.selectTab && int(*settings.selectTab) == tab;
       if (!ImGui::BeginTabItem(kTabLabels[tab], nullptr,
