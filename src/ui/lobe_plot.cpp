@@ -88,7 +88,9 @@ void drawLobePlot(const LobePlotInput& input) {
   draw->AddText(at(input.incidenceRadians, 1.06), white, "R");
   if (input.viewRadians) {
     draw->AddLine(origin, at(*input.viewRadians, 1.0), IM_COL32(120, 255, 120, 255), thick);
-    draw->AddText(at(*input.viewRadians, 1.06), IM_COL32(120, 255, 120, 255), "V");
+    // Beside R rather than on it when the probe sits on the highlight (V close to R).
+    const bool nearR = std::abs(*input.viewRadians - input.incidenceRadians) < 0.15;
+    draw->AddText(at(*input.viewRadians, nearR ? 1.2 : 1.06), IM_COL32(120, 255, 120, 255), "V");
   }
   for (const auto* curve : {&phong, &blinn}) {
     std::vector<ImVec2> points;
