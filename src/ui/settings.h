@@ -29,6 +29,11 @@ struct LightState {
   double orbitSpeed = 0.6;  // radians per second, about the scene's vertical axis
 };
 
+// The side-by-side view is the lecture notes' Figure 1, left to right. The grid shows every
+// program, in kPrograms' order.
+inline constexpr std::array<ShadingModel, 3> kSideBySideModels = {
+    ShadingModel::Gouraud, ShadingModel::Phong, ShadingModel::Blinn};
+
 struct ViewerSettings {
   ShadingModel model = ShadingModel::Phong;
   Layout layout = Layout::Single;
@@ -55,13 +60,10 @@ struct ViewerSettings {
   float tessellation = 1.0f;   // built-in scene only: multiplies every sphere's segments
   float autoError = 0.01f;     // the bound of the "auto" choice, as for --max-error
   std::vector<LightState> lights;
+  // What the three-way split shows, left to right (or top to bottom); `pane I program NAME`.
+  std::array<ShadingModel, 3> sideBySide = kSideBySideModels;
   std::string savePath = "illum-scene.gltf";
 };
-
-// The side-by-side view is the lecture notes' Figure 1, left to right. The grid shows every
-// program, in kPrograms' order.
-inline constexpr std::array<ShadingModel, 3> kSideBySideModels = {
-    ShadingModel::Gouraud, ShadingModel::Phong, ShadingModel::Blinn};
 
 // The scene as the programs should draw it under these settings: disabled lights removed,
 // one term isolated, the Blinn exponent matched to Phong's. The copy has no meshes; the

@@ -46,6 +46,8 @@ const VerbRow kVerbs[] = {
      "light I position X Y Z|colour R G B|intensity V|on|off  edit light I (from 0)"},
     {"camera", Action::Verb::Camera,
      "camera orbit YAW PITCH|zoom STEPS|pan DX DY|reset  degrees; steps of 10%; view heights"},
+    {"pane", Action::Verb::Pane,
+     "pane I program NAME  the three-way split's pane I (0 to 2) shows program NAME"},
     {"report", Action::Verb::Report,
      "report          RSS, GL objects, frame rate, pass times, picture area to stderr"},
     {"quit", Action::Verb::Quit, "quit            close the window"},
@@ -248,6 +250,21 @@ std::optional<std::string> parseOne(const std::vector<std::string>& words, Actio
           return "expected a number within 1e6, got '" + words[i] + "'";
         action.numbers.push_back(*value);
       }
+      return std::nullopt;
+    }
+    case Action::Verb::Pane: {
+      if (auto bad = expect(3, 3)) return bad;
+      const auto index = wholeNumber(first, 0, 2);
+      if (!index) return "expected a pane from 0 to 2, got '" + first + "'";
+      if (lowered(words[2]) != "program") return std::string("expected ") + row->usage;
+      const auto model = shadingModelNamed(lowered(words[3]));
+      if (!model) {
+        std::vector<std::string> names;
+        for (const ProgramInfo& program : kPrograms) names.emplace_back(program.name);
+        return "unknown program '" + words[3] + "' (expected " + joined(names) + ")";
+      }
+      action.count = *index;
+      action.model = *model;
       return std::nullopt;
     }
     case Action::Verb::AddLight:

@@ -6,6 +6,7 @@
 #pragma once
 
 #include "core/error.h"
+#include "lighting/shading_model.h"
 #include "viewer/keys.h"
 
 #include <string>
@@ -33,19 +34,21 @@ struct Action {
     Report,       // report: RSS and GL object count to stderr
     Light,        // light I position X Y Z | colour R G B | intensity V | on | off
     Camera,       // camera orbit YAW PITCH | zoom STEPS | pan DX DY | reset
+    Pane,         // pane I program NAME: the three-way split's pane I (from 0)
     Quit,
   };
   Verb verb = Verb::Quit;
-  const KeyBinding* key = nullptr;  // Key
-  int count = 0;                    // Wait: frames; Probe: x; Resize: width
-  int y = 0;                        // Probe: y; Resize: height
-  std::string name;                 // Set: the setting; Panel, Tab: the word; files and folders
-  double value = 0.0;               // Set, Auto
-  std::vector<double> numbers;      // Light, Camera: the numbers after the word
-  bool hasValue = false;            // Auto, and the optional words of the others
-  int position = 0;                 // 1-based, for messages
-  std::string text;                 // as written, for messages
-  bool interactive = false;         // pushed by a key or the panel, not by --actions
+  const KeyBinding* key = nullptr;           // Key
+  ShadingModel model = ShadingModel::Phong;  // Pane
+  int count = 0;                             // Wait: frames; Probe: x; Resize: width
+  int y = 0;                                 // Probe: y; Resize: height
+  std::string name;             // Set: the setting; Panel, Tab: the word; files and folders
+  double value = 0.0;           // Set, Auto
+  std::vector<double> numbers;  // Light, Camera: the numbers after the word
+  bool hasValue = false;        // Auto, and the optional words of the others
+  int position = 0;             // 1-based, for messages
+  std::string text;             // as written, for messages
+  bool interactive = false;     // pushed by a key or the panel, not by --actions
 };
 
 // What `set` accepts, in the help's order.

@@ -72,7 +72,7 @@ int columnsFor(int count, const Viewport& area, double contentAspect) {
 }  // namespace
 
 std::vector<Pane> panesFor(Layout layout, ShadingModel current, const Viewport& area,
-                           double contentAspect) {
+                           double contentAspect, const std::array<ShadingModel, 3>& sideBySide) {
   std::vector<Pane> panes;
   const auto arrange = [&](const std::vector<ShadingModel>& models) {
     const int count = int(models.size());
@@ -95,7 +95,7 @@ std::vector<Pane> panesFor(Layout layout, ShadingModel current, const Viewport& 
           {current == ShadingModel::Phong ? ShadingModel::Gouraud : current, ShadingModel::Phong});
       break;
     case Layout::SideBySide:
-      arrange(std::vector<ShadingModel>(kSideBySideModels.begin(), kSideBySideModels.end()));
+      arrange(std::vector<ShadingModel>(sideBySide.begin(), sideBySide.end()));
       break;
     case Layout::Grid: {
       std::vector<ShadingModel> all;

@@ -50,7 +50,8 @@ std::vector<glm::dvec3> contentCorners(const Scene& scene);
 // largest; together the panes tile the area, pixel for pixel (a short last row is centred,
 // its cells as wide as the others).
 std::vector<Pane> panesFor(Layout layout, ShadingModel current, const Viewport& area,
-                           double contentAspect = 16.0 / 9.0);
+                           double contentAspect = 16.0 / 9.0,
+                           const std::array<ShadingModel, 3>& sideBySide = kSideBySideModels);
 inline std::vector<Pane> panesFor(Layout layout, ShadingModel current, int width, int height) {
   return panesFor(layout, current, Viewport{0, 0, width, height});
 }

@@ -78,6 +78,9 @@ Status Viewer::runActions(std::optional<CaptureRequest>& captureNow) {
           settings_.lights[std::size_t(action.count)].enabled = action.name == "on";
         break;
       }
+      case Action::Verb::Pane:
+        settings_.sideBySide[std::size_t(action.count)] = action.model;
+        break;
       case Action::Verb::Camera: {
         const auto& v = action.numbers;
         constexpr double kRadians = 3.14159265358979323846 / 180.0;

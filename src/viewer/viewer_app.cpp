@@ -108,7 +108,8 @@ WindowLayout Viewer::layout() const {
 }
 
 std::vector<Pane> Viewer::panes() const {
-  return panesFor(settings_.layout, settings_.model, layout().scene, framing_.aspect());
+  return panesFor(settings_.layout, settings_.model, layout().scene, framing_.aspect(),
+                  settings_.sideBySide);
 }
 
 Camera Viewer::paneView(const Viewport& pane) const {

@@ -308,6 +308,24 @@ TEST_F(Lesson, TheReadmesLessonRunsAsWritten) {
   EXPECT_GT(hot, 500u) << "D after 1 showed no difference";
 }
 
+// Which program each pane of the split shows is a lecturer's choice: Blinn in the first pane
+// measures as Blinn does in the third.
+TEST_F(Lesson, EachPaneOfTheSplitShowsTheProgramItWasGiven) {
+  const auto result = view("640x360",
+                           "panel off; key S; key S; pane 0 program blinn; set pane-errors 1; "
+                           "wait 2; report; quit");
+  ASSERT_EQ(result.exitCode, 0) << result.output;
+  std::smatch errors;
+  ASSERT_TRUE(std::regex_search(result.output, errors,
+                                std::regex(R"(pane RMSE vs Phong ([\d.]+) ([\d.]+) ([\d.]+))")))
+      << result.output;
+  // Within 0.1%: the rows' heights differ by a pixel where the window does not divide by 3.
+  EXPECT_NEAR(std::stod(errors[1]), std::stod(errors[3]), 1e-3 * std::stod(errors[3]))
+      << "pane 0 and pane 2 both show Blinn";
+  EXPECT_GT(std::stod(errors[1]), 1.0) << "Blinn differs from Phong";
+  EXPECT_EQ(std::stod(errors[2]), 0.0) << "pane 1 is Phong";
+}
+
 TEST_F(Lesson, TheLobePlotDrawsBothLobesInThePanel) {
   const auto result = view(
       "1280x720", "tab lobe; set incidence 30; wait 2; screenshot " + at("lobe.png") + "; quit");

@@ -69,7 +69,7 @@ TEST(Actions, EveryMistakeIsABadOptionNamingItsPosition) {
   EXPECT_EQ(errorOf("key 1; dance"),
             "illum: error: --actions: action 2 ('dance'): unknown action (expected key, wait, set, "
             "add-light, panel, tab, probe, resize, reload, save, screenshot, record, auto, "
-            "orbit-lights, light, camera, report, quit)");
+            "orbit-lights, light, camera, pane, report, quit)");
   EXPECT_NE(errorOf("wait 1; key Q").find("action 2 ('key Q'): unknown key 'Q' (expected 1,"),
             std::string::npos);
   EXPECT_TRUE(parseActions("wait 1000000")) << "the largest wait the help promises";
@@ -128,6 +128,14 @@ TEST(Actions, LightsAndTheCameraAreScriptable) {
   EXPECT_NE(errorOf("light 0 spin").find("unknown light setting 'spin'"), std::string::npos);
   EXPECT_NE(errorOf("camera spin 3").find("unknown camera move 'spin'"), std::string::npos);
   EXPECT_NE(errorOf("camera zoom").find("zoom takes 1 number(s)"), std::string::npos);
+  auto pane = parseActions("pane 2 program gouraud-blinn");
+  ASSERT_TRUE(pane) << pane.error().line();
+  EXPECT_EQ((*pane)[0].count, 2);
+  EXPECT_EQ((*pane)[0].model, ShadingModel::GouraudBlinn);
+  EXPECT_NE(errorOf("pane 3 program phong").find("expected a pane from 0 to 2, got '3'"),
+            std::string::npos);
+  EXPECT_NE(errorOf("pane 0 program toon").find("unknown program 'toon' (expected gouraud,"),
+            std::string::npos);
 }
 
 // Added lights neither stack on one spot nor share a colour with the one before.
