@@ -86,14 +86,15 @@ void RenderTarget::bind() const {
   glViewport(0, 0, width_, height_);
 }
 
-std::vector<std::uint8_t> readFramebufferRgba8(GLuint framebuffer, int width, int height) {
+std::vector<std::uint8_t> readFramebufferRgba8(GLuint framebuffer, int width, int height, int x,
+                                               int y) {
   std::vector<std::uint8_t> pixels(std::size_t(width) * height * 4);
   glBindFramebuffer(GL_READ_FRAMEBUFFER, framebuffer);
   glReadBuffer(framebuffer == 0 ? GL_BACK : GL_COLOR_ATTACHMENT0);
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
   // RGBA / UNSIGNED_BYTE is the layout llvmpipe copies out fastest (BGRA and RGB are 2-4x
   // slower), and it is what the PNG encoder takes.
-  glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, pixels.data());
+  glReadPixels(x, y, width, height, GL_RGBA, GL_UNSIGNED_BYTE, pixels.data());
   flipRows(pixels, std::size_t(width) * 4, height);
   return pixels;
 }

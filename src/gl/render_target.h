@@ -43,8 +43,9 @@ class RenderTarget {
   ColorFormat format_ = ColorFormat::Rgba8;
 };
 
-// Reads the colour buffer of a framebuffer (0: the window's back buffer) as RGBA bytes,
-// row 0 at the top.
-std::vector<std::uint8_t> readFramebufferRgba8(GLuint framebuffer, int width, int height);
+// Reads width x height of the colour buffer of a framebuffer (0: the window's back buffer),
+// from (x, y) counted from the bottom left, as RGBA bytes, row 0 at the top.
+std::vector<std::uint8_t> readFramebufferRgba8(GLuint framebuffer, int width, int height, int x = 0,
+                                               int y = 0);
 
 }  // namespace illum::gl

@@ -90,6 +90,37 @@ std::string joined(const List& words) {
   return out;
 }
 
+// What follows a sub-command's word: how many numbers, and the range each must lie in.
+struct WordArguments {
+  std::size_t count = 0;
+  double least = 0.0, most = 0.0;
+  const char* range = "";  // the range, as a message says it
+};
+
+// words[at], one of `choices` ("color" read as "colour"), into action.name, and the numbers
+// after it into action.numbers; the message on failure.
+std::optional<std::string> wordAndNumbers(const std::vector<std::string>& words, std::size_t at,
+                                          const std::map<std::string, WordArguments>& choices,
+                                          const std::string& what, Action& action) {
+  action.name = lowered(words[at]);
+  if (action.name == "color") action.name = "colour";
+  const auto word = choices.find(action.name);
+  if (word == choices.end()) {
+    std::vector<std::string> names;
+    for (const auto& choice : choices) names.push_back(choice.first);
+    return "unknown " + what + " '" + words[at] + "' (expected " + joined(names) + ")";
+  }
+  if (words.size() != at + 1 + word->second.count)
+    return action.name + " takes " + std::to_string(word->second.count) + " number(s)";
+  for (std::size_t i = at + 1; i < words.size(); ++i) {
+    const auto value = finiteNumber(words[i]);
+    if (!value || *value < word->second.least || *value > word->second.most)
+      return action.name + " takes numbers " + word->second.range + ", got '" + words[i] + "'";
+    action.numbers.push_back(*value);
+  }
+  return std::nullopt;
+}
+
 // One action's words into `action`; the message without the position on failure.
 std::optional<std::string> parseOne(const std::vector<std::string>& words, Action& action) {
   const std::string verb = lowered(words[0]);
@@ -204,53 +235,29 @@ std::optional<std::string> parseOne(const std::vector<std::string>& words, Actio
       action.hasValue = arguments == 1;
       return std::nullopt;
     case Action::Verb::Light: {
-      // Each word and how many numbers follow it.
-      static const std::map<std::string, std::size_t> kWords = {
-          {"position", 3}, {"colour", 3}, {"color", 3}, {"intensity", 1}, {"on", 0}, {"off", 0}};
       if (arguments < 2) return std::string("expected ") + row->usage;
       const auto index = wholeNumber(first, 0, int(kMaxLights) - 1);
       if (!index)
         return "expected a light's number from 0 to " + std::to_string(kMaxLights - 1) + ", got '" +
                first + "'";
       action.count = *index;
-      action.name = lowered(words[2]);
-      if (action.name == "color") action.name = "colour";
-      const auto word = kWords.find(action.name);
-      if (word == kWords.end())
-        return "unknown light setting '" + words[2] +
-               "' (expected position, colour, intensity, on or off)";
-      if (arguments != 2 + word->second)
-        return action.name + " takes " + std::to_string(word->second) + " number(s)";
-      for (std::size_t i = 3; i < words.size(); ++i) {
-        const auto value = finiteNumber(words[i]);
-        // The loader's ranges, so that what the viewer saves loads again.
-        const double most = action.name == "position" ? kMaxCoordinate : kMaxShadingValue;
-        if (!value || std::abs(*value) > most || (action.name != "position" && *value < 0.0))
-          return action.name +
-                 (action.name == "position" ? " takes numbers within 1e18"
-                                            : " takes numbers from 0 to 1e30") +
-                 ", got '" + words[i] + "'";
-        action.numbers.push_back(*value);
-      }
-      return std::nullopt;
+      // The loader's ranges, so that what the viewer saves loads again.
+      static const std::map<std::string, WordArguments> kWords = {
+          {"position", {3, -kMaxCoordinate, kMaxCoordinate, "within 1e18"}},
+          {"colour", {3, 0.0, kMaxShadingValue, "from 0 to 1e30"}},
+          {"intensity", {1, 0.0, kMaxShadingValue, "from 0 to 1e30"}},
+          {"on", {}},
+          {"off", {}}};
+      return wordAndNumbers(words, 2, kWords, "light setting", action);
     }
     case Action::Verb::Camera: {
-      static const std::map<std::string, std::size_t> kWords = {
-          {"orbit", 2}, {"zoom", 1}, {"pan", 2}, {"reset", 0}};
       if (arguments < 1) return std::string("expected ") + row->usage;
-      action.name = lowered(first);
-      const auto word = kWords.find(action.name);
-      if (word == kWords.end())
-        return "unknown camera move '" + first + "' (expected orbit, zoom, pan or reset)";
-      if (arguments != 1 + word->second)
-        return action.name + " takes " + std::to_string(word->second) + " number(s)";
-      for (std::size_t i = 2; i < words.size(); ++i) {
-        const auto value = finiteNumber(words[i]);
-        if (!value || std::abs(*value) > 1e6)
-          return "expected a number within 1e6, got '" + words[i] + "'";
-        action.numbers.push_back(*value);
-      }
-      return std::nullopt;
+      static const std::map<std::string, WordArguments> kWords = {
+          {"orbit", {2, -1e6, 1e6, "within 1e6"}},
+          {"zoom", {1, -1e6, 1e6, "within 1e6"}},
+          {"pan", {2, -1e6, 1e6, "within 1e6"}},
+          {"reset", {}}};
+      return wordAndNumbers(words, 1, kWords, "camera move", action);
     }
     case Action::Verb::Pane: {
       if (auto bad = expect(3, 3)) return bad;

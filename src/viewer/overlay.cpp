@@ -57,9 +57,8 @@ std::optional<glm::vec2> edgeMarkerPosition(const PaneRect& pane, const glm::dve
                    float(pane.y + 0.5 * pane.height + py * scale));
 }
 
-void drawOffscreenLightMarker(ImDrawList* draw, const PaneRect& pane,
-                              const glm::dmat4& clipFromWorld, const glm::dvec3& positionWorld,
-                              const glm::dvec3& color, int index) {
+void drawLightMarker(ImDrawList* draw, const PaneRect& pane, const glm::dmat4& clipFromWorld,
+                     const glm::dvec3& positionWorld, const glm::dvec3& color, int index) {
   const float size = ImGui::GetFontSize();
   const glm::dvec4 clip = clipFromWorld * glm::dvec4(positionWorld, 1.0);
   const auto at = edgeMarkerPosition(pane, clip, 1.2f * size);

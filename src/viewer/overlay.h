@@ -33,10 +33,10 @@ void drawBanner(ImDrawList* draw, const PaneRect& picture, const std::string& te
 std::optional<glm::vec2> edgeMarkerPosition(const PaneRect& pane, const glm::dvec4& clip,
                                             float inset);
 
-// An arrow at the edge pointing at the light, labelled with its index, if it is out of view.
-void drawOffscreenLightMarker(ImDrawList* draw, const PaneRect& pane,
-                              const glm::dmat4& clipFromWorld, const glm::dvec3& positionWorld,
-                              const glm::dvec3& color, int index);
+// A light's name beside it when it is in view (the scene draws its disc), or an arrow at the
+// edge pointing at it, labelled with its index, when it is out of view.
+void drawLightMarker(ImDrawList* draw, const PaneRect& pane, const glm::dmat4& clipFromWorld,
+                     const glm::dvec3& positionWorld, const glm::dvec3& color, int index);
 
 // A ring around the probed pixel, so the room sees which point the numbers are for.
 void drawProbeMark(ImDrawList* draw, glm::vec2 at);

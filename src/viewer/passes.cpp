@@ -167,8 +167,8 @@ void Viewer::drawOverlay(const std::vector<Pane>& shown) {
     if (settings_.showMarkers && settings_.layout == Layout::Single) {
       const glm::dmat4 clip = clipFromView(view, double(v.width) / v.height) * viewFromWorld(view);
       for (std::size_t j = 0; j < scene_.lights.size(); ++j)
-        drawOffscreenLightMarker(draw, markerRect, clip, scene_.lights[j].positionWorld,
-                                 glm::clamp(scene_.lights[j].color, 0.0, 1.0), int(j));
+        drawLightMarker(draw, markerRect, clip, scene_.lights[j].positionWorld,
+                        glm::clamp(scene_.lights[j].color, 0.0, 1.0), int(j));
     }
   }
   if (probeMark_) drawProbeMark(draw, *probeMark_);

@@ -296,16 +296,7 @@ void Viewer::recordFrame() {
     status = Error{ErrorKind::OutputFailed, video_->path().string(),
                    "the window shrank below the recorded picture; the recording stops"};
   } else {
-    const std::vector<std::uint8_t> window =
-        gl::readFramebufferRgba8(0, framebufferWidth_, framebufferHeight_);
-    std::vector<std::uint8_t> picture;
-    picture.reserve(std::size_t(area.width) * std::size_t(area.height) * 4);
-    const int top = framebufferHeight_ - area.y - area.height;  // rows count from the top
-    for (int y = top; y < top + area.height; ++y) {
-      const auto row = window.begin() + (long(y) * framebufferWidth_ + area.x) * 4;
-      picture.insert(picture.end(), row, row + long(area.width) * 4);
-    }
-    status = video_->write(picture);
+    status = video_->write(gl::readFramebufferRgba8(0, area.width, area.height, area.x, area.y));
   }
   if (!status) {
     info_.status = status.error().line();
