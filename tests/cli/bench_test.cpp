@@ -141,6 +141,9 @@ TEST_F(Bench, TheSweptHighlightShowsWhatOnePositionHides) {
     EXPECT_GE(number(row, "lost_levels_worst"), 0.0);
     if (row.at("program") == "phong") {
       EXPECT_GT(worst, 0.99) << row.at("segments") << ", n " << row.at("shininess");
+    } else if (number(row, "segments") == 64.0 && number(row, "shininess") == 128.0) {
+      EXPECT_NEAR(mean, 0.52, 0.03);  // README.md: 52% on average, 12% at worst
+      EXPECT_NEAR(worst, 0.12, 0.03);
     } else if (number(row, "segments") == 64.0 && number(row, "shininess") == 512.0) {
       EXPECT_NEAR(number(row, "highlight_kept"), 0.38, 0.03);
       EXPECT_LT(worst, 0.01);

@@ -165,6 +165,14 @@ TEST(Lighting, BlinnsFactorIsTheUsualApproximation) {
   EXPECT_NEAR(blinnNormalization(8.0) / exact(8.0), 1.075, 0.0005);
   EXPECT_NEAR(blinnNormalization(32.0) / exact(32.0), 1.046, 0.0005);
   EXPECT_NEAR(blinnNormalization(128.0) / exact(128.0), 1.014, 0.0005);
+  // docs/model.md: the gap is 0 at n = 0 and largest, 7.5%, near n = 9.
+  EXPECT_NEAR(blinnNormalization(0.0) / exact(0.0), 1.0, 1e-12);
+  double worstN = 0.0, worst = 0.0;
+  for (double n = 0.0; n <= 64.0; n += 0.05)
+    if (blinnNormalization(n) / exact(n) > worst)
+      worst = blinnNormalization(n) / exact(n), worstN = n;
+  EXPECT_NEAR(worstN, 9.0, 0.5);
+  EXPECT_NEAR(worst, 1.075, 0.001);
   EXPECT_LT(blinnNormalization(512.0) / exact(512.0), blinnNormalization(32.0) / exact(32.0));
   for (double n : {1.0, 8.0, 64.0, 512.0})
     EXPECT_NEAR(blinnNormalization(4.0 * n), phongNormalization(n), 1e-12) << n;
