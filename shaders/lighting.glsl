@@ -15,7 +15,8 @@
 //
 // Space: every position and direction handed to these functions is in one space whose origin
 // is the eye, view space in illum (the camera at the origin, looking down -Z). Units: colours
-// and intensities are linear RGB, no distance falloff anywhere (the model has none).
+// and intensities are linear RGB, no distance falloff (the lecture notes' model has none)
+// except through illumIlluminateShaped(), which lights as glTF's KHR_lights_punctual does.
 // Results are linear and unclamped: clamp once when storing them, and encode with
 // illumLinearToSrgb() if the target expects sRGB.
 // Each function's comment states the equation it implements. The numbers (1)..(13) are
@@ -68,6 +69,25 @@ struct IllumPointLight {
   highp vec3 position;   // in the shaded point's space (view space: the eye at the origin)
   highp vec3 intensity;  // I_in = colour * intensity, linear RGB, no falloff with distance
 };
+
+// The values of IllumLightShape.type.
+const int ILLUM_LIGHT_POINT = 0;
+const int ILLUM_LIGHT_SPOT = 1;
+const int ILLUM_LIGHT_DIRECTIONAL = 2;
+
+// What a light is beyond a point, for illumIlluminateShaped(): glTF's KHR_lights_punctual
+// lights and their falloff. All zero is the lecture notes' light, a point with no falloff.
+struct IllumLightShape {
+  highp int type;          // ILLUM_LIGHT_POINT, _SPOT or _DIRECTIONAL
+  bool inverseSquare;      // true: (14) intensity / d^2 times the window (15), false: none
+  highp vec3 direction;    // spot, directional: where the light points, unit, the same space
+  highp float range;       // > 0: the window (15) ends at this distance, 0: no window
+  highp float coneScale;   // spot (16): 1 / max(cos(inner) - cos(outer), 0.001)
+  highp float coneOffset;  // spot (16): -cos(outer) * coneScale
+};
+
+// Below this squared distance an inverse-square light stops brightening (as in three.js).
+const highp float ILLUM_MIN_FALLOFF_DISTANCE2 = 0.01;
 
 // (2) Ambient: I_a k_a C
 highp vec3 illumAmbientTerm(highp vec3 ambientIntensity, highp float kAmbient,
@@ -165,6 +185,45 @@ highp vec3 illumShadingNormal(highp vec3 normal, highp vec3 V) {
   return illumSafeNormalize(normal, V);
 }
 
+// (14)-(16) The share of a light's intensity that reaches positionView: 1 for a point light
+// without falloff, (14) 1 / max(d^2, 0.01) times the range window
+// (15) clamp(1 - (d / range)^4, 0, 1) with glTF's falloff, times the cone
+// (16) clamp(cos(angle) * coneScale + coneOffset, 0, 1)^2 for a spot, as KHR_lights_punctual
+// recommends. Sets L to the unit vector towards the light (-direction for a directional one).
+highp float illumLightAttenuation(IllumLightShape shape, highp vec3 lightPosition,
+                                  highp vec3 positionView, highp vec3 N, out highp vec3 L) {
+  if (shape.type == ILLUM_LIGHT_DIRECTIONAL) {
+    L = -shape.direction;
+    return 1.0;
+  }
+  highp vec3 toLight = lightPosition - positionView;
+  // A light exactly on the point has no direction: treat it as straight above.
+  L = illumSafeNormalize(toLight, N);
+  highp float attenuation = 1.0;
+  if (shape.inverseSquare) {
+    highp float distance2 = dot(toLight, toLight);
+    attenuation = 1.0 / max(distance2, ILLUM_MIN_FALLOFF_DISTANCE2);
+    if (shape.range > 0.0) {
+      highp float ratio2 = distance2 / (shape.range * shape.range);
+      attenuation *= clamp(1.0 - ratio2 * ratio2, 0.0, 1.0);
+    }
+  }
+  if (shape.type == ILLUM_LIGHT_SPOT) {
+    highp float cone = clamp(dot(shape.direction, -L) * shape.coneScale + shape.coneOffset, 0.0,
+                             1.0);
+    attenuation *= cone * cone;
+  }
+  return attenuation;
+}
+
+// One light's term of (1): I_in (k_d C max(N.L, 0) + k_s S), L the unit vector to the light.
+highp vec3 illumLightTerm(IllumMaterial material, highp vec3 intensity, highp vec3 L,
+                          highp vec3 N, highp vec3 V, int lobe) {
+  highp float S = illumSpecularTerm(N, L, V, material.shininess, material.normalized, lobe);
+  return intensity *
+         (illumDiffuseTerm(dot(N, L), material.kDiffuse, material.baseColor) + material.kSpecular * S);
+}
+
 // (1) The sum over the first ILLUM_LIGHT_COUNT lights, with the eye at the origin, N and
 // V = illumViewDirection(positionView) of unit length, positionView in view space:
 //   I_out = I_a k_a C + sum_j I_in_j (k_d C max(N.L_j, 0) + k_s S_j)
@@ -177,10 +236,25 @@ highp vec3 illumIlluminate(IllumMaterial material, highp vec3 ambientIntensity,
   for (int j = 0; j < ILLUM_LIGHT_COUNT; ++j) {
     // A light exactly on the point has no direction: treat it as straight above.
     highp vec3 L = illumSafeNormalize(lights[j].position - positionView, N);
-    highp float NoL = dot(N, L);
-    highp float S = illumSpecularTerm(N, L, V, material.shininess, material.normalized, lobe);
-    result += lights[j].intensity *
-              (illumDiffuseTerm(NoL, material.kDiffuse, material.baseColor) + material.kSpecular * S);
+    result += illumLightTerm(material, lights[j].intensity, L, N, V, lobe);
+  }
+  return result;
+}
+
+// (1) with each I_in_j times illumLightAttenuation() of shapes[j]: glTF's point lights with
+// their falloff, spots and directional lights. With every shape all zero it is illumIlluminate().
+highp vec3 illumIlluminateShaped(IllumMaterial material, highp vec3 ambientIntensity,
+                                 IllumPointLight lights[ILLUM_LIGHT_ARRAY_SIZE],
+                                 IllumLightShape shapes[ILLUM_LIGHT_ARRAY_SIZE], highp vec3 N,
+                                 highp vec3 V, highp vec3 positionView, int lobe) {
+  highp vec3 result = illumAmbientTerm(ambientIntensity, material.kAmbient, material.baseColor);
+  for (int j = 0; j < ILLUM_LIGHT_COUNT; ++j) {
+    highp vec3 L;
+    highp float attenuation =
+        illumLightAttenuation(shapes[j], lights[j].position, positionView, N, L);
+    // Outside the range or the cone nothing arrives: skipped, never 0 times a huge term.
+    if (attenuation > 0.0)
+      result += attenuation * illumLightTerm(material, lights[j].intensity, L, N, V, lobe);
   }
   return result;
 }

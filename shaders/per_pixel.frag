@@ -10,7 +10,12 @@ void main() {
   vec3 V = illumViewDirection(illumPositionView);
   vec3 N = ILLUM_UNIT_NORMAL ? illumShadingNormal(illumNormalView, V) : illumNormalView;
   if (ILLUM_DOUBLE_SIDED && !gl_FrontFacing) N = -N;
+#if ILLUM_SHAPED_LIGHTS
+  vec3 color = illumIlluminateShaped(illumMaterial, illumAmbientIntensity, illumLights,
+                                     illumLightShapes, N, V, illumPositionView, ILLUM_LOBE);
+#else
   vec3 color = illumIlluminate(illumMaterial, illumAmbientIntensity, illumLights, N, V,
                                illumPositionView, ILLUM_LOBE);
+#endif
   illumFragColor = illumEncodeOutput(color);
 }

@@ -5,15 +5,21 @@
 
 // Its inputs, uniforms and output are declared before it, for each target, from one
 // description of the program's interface in illum.
+vec3 illumLit(vec3 N, vec3 V, vec3 positionView) {
+#if ILLUM_SHAPED_LIGHTS
+  return illumIlluminateShaped(illumMaterial, illumAmbientIntensity, illumLights, illumLightShapes,
+                               N, V, positionView, ILLUM_LOBE);
+#else
+  return illumIlluminate(illumMaterial, illumAmbientIntensity, illumLights, N, V, positionView,
+                         ILLUM_LOBE);
+#endif
+}
+
 void main() {
   vec3 positionView = (illumViewFromLocal * vec4(illumPosition, 1.0)).xyz;
   vec3 V = illumViewDirection(positionView);
   vec3 N = illumShadingNormal(illumNormalViewFromLocal * illumNormal, V);
-  illumColorFront = illumIlluminate(illumMaterial, illumAmbientIntensity, illumLights, N, V,
-                                    positionView, ILLUM_LOBE);
-  illumColorBack = ILLUM_DOUBLE_SIDED
-      ? illumIlluminate(illumMaterial, illumAmbientIntensity, illumLights, -N, V, positionView,
-                        ILLUM_LOBE)
-      : illumColorFront;
+  illumColorFront = illumLit(N, V, positionView);
+  illumColorBack = ILLUM_DOUBLE_SIDED ? illumLit(-N, V, positionView) : illumColorFront;
   gl_Position = illumClipFromLocal * vec4(illumPosition, 1.0);
 }

@@ -46,7 +46,9 @@ int main(int argc, char** argv) {
   fprintf(out, "  \"extensionsUsed\": [\"KHR_lights_punctual\"],\n  \"scene\": 0,\n");
   fprintf(out, "  \"scenes\": [{\"nodes\": [0, 1");
   for (int j = 0; j < lights; ++j) fprintf(out, ", %d", 2 + j);
-  fprintf(out, "], \"extras\": {\"illum\": {\"ambient\": [%.9g, %.9g, %.9g]}}}],\n",
+  /* The lecture notes' lights, which the hosts implement: no falloff with distance. */
+  fprintf(out, "], \"extras\": {\"illum\": {\"ambient\": [%.9g, %.9g, %.9g], "
+               "\"lights\": \"lecture\"}}}],\n",
           kAmbientIntensity[0], kAmbientIntensity[1], kAmbientIntensity[2]);
   fprintf(out, "  \"nodes\": [\n    {\"mesh\": 0, \"scale\": [%.9g, %.9g, %.9g]},\n",
           kSphereScale[0], kSphereScale[1], kSphereScale[2]);

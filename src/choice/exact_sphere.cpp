@@ -15,9 +15,7 @@ ExactFrame exactSphere(double radius, const lighting::MaterialConstants& materia
   const glm::dmat4 view = viewFromWorld(camera);
   const glm::dmat4 unproject = glm::inverse(clipFromView(camera, double(width) / height));
   const dvec3 center(view * glm::dvec4(0.0, 0.0, 0.0, 1.0));  // view space
-  std::vector<lighting::PointLight> lights;
-  for (const Light& light : lightsAndAmbient.lights)
-    lights.push_back({dvec3(view * glm::dvec4(light.positionWorld, 1.0)), light.radiance()});
+  const LightsInView lights = lightsInView(lightsAndAmbient, view);
 
   ExactFrame frame;
   frame.width = width;
@@ -46,8 +44,9 @@ ExactFrame exactSphere(double radius, const lighting::MaterialConstants& materia
       const dvec3 N = glm::normalize(point - center);
       const std::size_t i = std::size_t(y) * width + x;
       frame.covered[i] = true;
-      frame.color[i] = lighting::illuminate(material, lightsAndAmbient.ambient, lights, N,
-                                            lighting::viewDirection(point), point, lobe);
+      frame.color[i] =
+          lighting::illuminateShaped(material, lightsAndAmbient.ambient, lights.lights,
+                                     lights.shapes, N, lighting::viewDirection(point), point, lobe);
       frame.interior[i] = radius - std::sqrt(miss2) > 1.5 * pixel;
     }
   }

@@ -85,6 +85,40 @@ dvec3 shadingNormal(dvec3 normal, dvec3 V) {
   return safeNormalize(normal, V);
 }
 
+double lightAttenuation(const LightShape& shape, dvec3 lightPosition, dvec3 positionView, dvec3 N,
+                        dvec3& L) {
+  if (shape.type == LightType::Directional) {
+    L = -shape.direction;
+    return 1.0;
+  }
+  const dvec3 toLight = lightPosition - positionView;
+  // A light exactly on the point has no direction; treat it as straight above (F10).
+  L = safeNormalize(toLight, N);
+  double attenuation = 1.0;
+  if (shape.inverseSquare) {
+    const double distance2 = glm::dot(toLight, toLight);
+    attenuation = 1.0 / std::max(distance2, kMinFalloffDistance2);
+    if (shape.range > 0.0) {
+      const double ratio2 = distance2 / (shape.range * shape.range);
+      attenuation *= std::clamp(1.0 - ratio2 * ratio2, 0.0, 1.0);
+    }
+  }
+  if (shape.type == LightType::Spot) {
+    const double cone =
+        std::clamp(glm::dot(shape.direction, -L) * shape.coneScale + shape.coneOffset, 0.0, 1.0);
+    attenuation *= cone * cone;
+  }
+  return attenuation;
+}
+
+dvec3 lightTerm(const MaterialConstants& material, dvec3 intensity, dvec3 L, dvec3 N, dvec3 V,
+                Lobe lobe) {
+  const double S =
+      specularTerm(N, L, V, material.shininess, material.normalized, lobe, material.form);
+  return intensity * (diffuseTerm(glm::dot(N, L), material.kDiffuse, material.baseColor) +
+                      material.kSpecular * S);
+}
+
 dvec3 illuminate(const MaterialConstants& material, dvec3 ambientIntensity,
                  const std::vector<PointLight>& lights, dvec3 N, dvec3 V, dvec3 positionView,
                  Lobe lobe) {
@@ -92,11 +126,21 @@ dvec3 illuminate(const MaterialConstants& material, dvec3 ambientIntensity,
   for (const PointLight& light : lights) {
     // A light exactly on the point has no direction; treat it as straight above (F10).
     const dvec3 L = safeNormalize(light.position - positionView, N);
-    const double NoL = glm::dot(N, L);
-    result += light.intensity *
-              (diffuseTerm(NoL, material.kDiffuse, material.baseColor) +
-               material.kSpecular * specularTerm(N, L, V, material.shininess, material.normalized,
-                                                 lobe, material.form));
+    result += lightTerm(material, light.intensity, L, N, V, lobe);
+  }
+  return result;
+}
+
+dvec3 illuminateShaped(const MaterialConstants& material, dvec3 ambientIntensity,
+                       const std::vector<PointLight>& lights, const std::vector<LightShape>& shapes,
+                       dvec3 N, dvec3 V, dvec3 positionView, Lobe lobe) {
+  dvec3 result = ambientTerm(ambientIntensity, material.kAmbient, material.baseColor);
+  for (std::size_t j = 0; j < lights.size(); ++j) {
+    dvec3 L;
+    const double attenuation = lightAttenuation(shapes[j], lights[j].position, positionView, N, L);
+    // Outside the range or the cone nothing arrives: skipped, never 0 times a huge term.
+    if (attenuation > 0.0)
+      result += attenuation * lightTerm(material, lights[j].intensity, L, N, V, lobe);
   }
   return result;
 }

@@ -48,11 +48,28 @@ struct MaterialConstants {
   ModelForm form;
 };
 
+// What a light is beyond a point: glTF's KHR_lights_punctual shapes, and the falloff glTF
+// gives them. The defaults are the lecture notes' light: a point that loses nothing with
+// distance. lighting.glsl's IllumLightShape holds the same members in the same order.
+enum class LightType { Point = 0, Spot = 1, Directional = 2 };
+struct LightShape {
+  LightType type = LightType::Point;
+  bool inverseSquare = false;       // (14) I / d^2 times the range window (15); false: none
+  dvec3 direction{0.0, 0.0, -1.0};  // spot and directional: where the light points, unit
+  double range = 0.0;               // > 0: the window (15) ends there; 0: no window
+  double coneScale = 0.0;           // spot (16): 1 / max(cos(inner) - cos(outer), 0.001)
+  double coneOffset = 0.0;          // spot (16): -cos(outer) coneScale
+};
+
 // A point light in the space the shading happens in (view space in illum).
 struct PointLight {
   dvec3 position{0.0};
-  dvec3 intensity{1.0};  // I_in = color * intensity
+  dvec3 intensity{1.0};  // I_in = color * intensity, before a shape's attenuation
 };
+
+// Below this squared distance an inverse-square light stops brightening (three.js's floor):
+// a surface through the light stays finite.
+inline constexpr double kMinFalloffDistance2 = 0.01;
 
 // (2) I_a k_a C
 dvec3 ambientTerm(dvec3 ambientIntensity, double kAmbient, dvec3 baseColor);
@@ -83,10 +100,24 @@ dvec3 safeNormalize(dvec3 v, dvec3 fallback);
 dvec3 viewDirection(dvec3 positionView);
 // The unit normal to shade with; a normal with no direction faces the eye (N = V).
 dvec3 shadingNormal(dvec3 normal, dvec3 V);
+// (14)-(16) The share of a light's intensity that reaches positionView: 1 for the lecture
+// notes' point light, (14) 1 / max(d^2, 0.01) times the range window (15) with glTF's falloff,
+// times the cone (16) for a spot. L is set to the unit vector towards the light (a point on the
+// light itself: N; a directional light: -direction).
+double lightAttenuation(const LightShape& shape, dvec3 lightPosition, dvec3 positionView, dvec3 N,
+                        dvec3& L);
+// One light's term of (1): I_in (k_d C max(N.L, 0) + k_s S), L the unit vector to the light.
+dvec3 lightTerm(const MaterialConstants& material, dvec3 intensity, dvec3 L, dvec3 N, dvec3 V,
+                Lobe lobe);
 // (1) I_out = I_a k_a C + sum_j I_in_j (k_d C max(N.L_j, 0) + k_s S_j), at positionView with
 // the eye at the origin. N and V = viewDirection(positionView) must be unit length.
 dvec3 illuminate(const MaterialConstants& material, dvec3 ambientIntensity,
                  const std::vector<PointLight>& lights, dvec3 N, dvec3 V, dvec3 positionView,
                  Lobe lobe);
+// (1) with each I_in_j times lightAttenuation() of shapes[j] (one shape per light): glTF's
+// lights. With default shapes it is illuminate().
+dvec3 illuminateShaped(const MaterialConstants& material, dvec3 ambientIntensity,
+                       const std::vector<PointLight>& lights, const std::vector<LightShape>& shapes,
+                       dvec3 N, dvec3 V, dvec3 positionView, Lobe lobe);
 
 }  // namespace illum::lighting

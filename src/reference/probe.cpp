@@ -43,10 +43,12 @@ Probe probePixel(const Scene& scene, const Camera& camera, ShadingModel model, i
                   : interpolated;
     if (!hit.front) probe.N = -probe.N;
     probe.ambient = lighting::ambientTerm(scene.ambient, material.kAmbient, material.baseColor);
-    for (const lighting::PointLight& light : space.lights) {
+    for (std::size_t j = 0; j < space.lights.size(); ++j) {
+      const lighting::PointLight& light = space.lights[j];
       ProbeLight terms;
       const dvec3& N = probe.N;
-      terms.L = lighting::safeNormalize(light.position - probe.position, N);
+      terms.arriving =
+          lighting::lightAttenuation(space.shapes[j], light.position, probe.position, N, terms.L);
       terms.NoL = glm::dot(N, terms.L);
       terms.R = 2.0 * terms.NoL * N - terms.L;
       terms.RoV = glm::dot(terms.R, probe.V);
@@ -55,15 +57,16 @@ Probe probePixel(const Scene& scene, const Camera& camera, ShadingModel model, i
         terms.H = glm::normalize(halfway);
         terms.NoH = glm::dot(N, terms.H);
       }
+      const dvec3 intensity = terms.arriving * light.intensity;
       terms.diffuse =
-          light.intensity * lighting::diffuseTerm(terms.NoL, material.kDiffuse, material.baseColor);
-      terms.specular = light.intensity * material.kSpecular *
+          intensity * lighting::diffuseTerm(terms.NoL, material.kDiffuse, material.baseColor);
+      terms.specular = intensity * material.kSpecular *
                        lighting::specularTerm(N, terms.L, probe.V, material.shininess,
                                               material.normalized, program.lobe, material.form);
       probe.lights.push_back(terms);
     }
-    probe.perPixel = lighting::illuminate(material, scene.ambient, space.lights, probe.N, probe.V,
-                                          probe.position, program.lobe);
+    probe.perPixel = lighting::illuminateShaped(material, scene.ambient, space.lights, space.shapes,
+                                                probe.N, probe.V, probe.position, program.lobe);
     probe.perVertex = isPerVertex(model);
     if (probe.perVertex) {
       const std::vector<dvec3>& colors = hit.front ? draw.colorsFront : draw.colorsBack;
@@ -105,6 +108,8 @@ std::vector<std::string> probeLines(const Probe& probe) {
       const std::string tag = "light " + std::to_string(j) + ": ";
       lines.push_back(tag + v3("L", l.L) + " " + v3("R", l.R) + " " + v3("H", l.H));
       add("light %zu: N.L %.4f R.V %.4f N.H %.4f", j, l.NoL, l.RoV, l.NoH);
+      if (l.arriving != 1.0)
+        add("light %zu: arriving %.6g of I_in (falloff, range, cone)", j, l.arriving);
       lines.push_back(tag + v3("diffuse", l.diffuse) + " " + v3("specular", l.specular));
     }
     lines.push_back(v3(probe.perVertex ? "per pixel here (what the vertices approximate)" : "sum",

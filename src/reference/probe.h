@@ -16,6 +16,7 @@ namespace illum::reference {
 struct ProbeLight {
   glm::dvec3 L{0.0}, R{0.0}, H{0.0};  // unit vectors to the light, mirrored, halfway (H: 0 if none)
   double NoL = 0.0, RoV = 0.0, NoH = 0.0;
+  double arriving = 1.0;     // the share of I_in that reaches the point, (14)-(16)
   glm::dvec3 diffuse{0.0};   // I_in k_d C max(N.L, 0)
   glm::dvec3 specular{0.0};  // I_in k_s S
 };

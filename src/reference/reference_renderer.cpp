@@ -47,8 +47,9 @@ ViewSpace toViewSpace(const Scene& scene, const Camera& camera, ShadingModel mod
   out.perspective = camera.projection == Camera::Projection::Perspective;
   out.width = width;
   out.height = height;
-  for (const Light& light : scene.lights)
-    out.lights.push_back({dvec3(view * glm::dvec4(light.positionWorld, 1.0)), light.radiance()});
+  LightsInView lights = lightsInView(scene, view);
+  out.lights = std::move(lights.lights);
+  out.shapes = std::move(lights.shapes);
 
   for (const Draw& draw : scene.draws) {
     const Mesh& mesh = scene.meshes[draw.mesh];
@@ -63,10 +64,10 @@ ViewSpace toViewSpace(const Scene& scene, const Camera& camera, ShadingModel mod
       drawn.positions.push_back(position);
       drawn.normals.push_back(N);
       if (isPerVertex(model)) {
-        drawn.colorsFront.push_back(lighting::illuminate(material.constants, scene.ambient,
-                                                         out.lights, N, V, position, lobe));
-        drawn.colorsBack.push_back(lighting::illuminate(material.constants, scene.ambient,
-                                                        out.lights, -N, V, position, lobe));
+        drawn.colorsFront.push_back(lighting::illuminateShaped(
+            material.constants, scene.ambient, out.lights, out.shapes, N, V, position, lobe));
+        drawn.colorsBack.push_back(lighting::illuminateShaped(
+            material.constants, scene.ambient, out.lights, out.shapes, -N, V, position, lobe));
       }
     }
     out.draws.push_back(std::move(drawn));
@@ -171,8 +172,8 @@ Frame render(const Scene& scene, const Camera& camera, ShadingModel model, int w
       dvec3 N = program.unitNormal ? lighting::shadingNormal(interpolated, V) : interpolated;
       if (!hit.front) N = -N;
       const Material& material = scene.materials[scene.draws[hit.draw].material];
-      frame.color[i] = lighting::illuminate(material.constants, scene.ambient, space.lights, N, V,
-                                            position, lobe);
+      frame.color[i] = lighting::illuminateShaped(material.constants, scene.ambient, space.lights,
+                                                  space.shapes, N, V, position, lobe);
     }
   }
   return frame;

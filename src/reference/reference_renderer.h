@@ -41,6 +41,7 @@ struct ViewSpaceDraw {
 struct ViewSpace {
   std::vector<ViewSpaceDraw> draws;
   std::vector<lighting::PointLight> lights;
+  std::vector<lighting::LightShape> shapes;  // one per light
   glm::dmat4 projection{1.0}, unproject{1.0};
   bool perspective = true;
   int width = 0, height = 0;

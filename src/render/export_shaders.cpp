@@ -50,8 +50,10 @@ std::string_view readmeSection(GlslTarget target) {
 // What a host must set for one stage of a program, in the target's names: one item a line.
 std::vector<std::string> inputsToSet(GlslTarget target, Evaluation evaluation, bool fragment,
                                      int lights) {
-  const std::string lighting = "illumMaterial, illumAmbientIntensity, illumLights[0.." +
-                               std::to_string(lights - 1) + "] (positions in view space)";
+  const std::string range = "[0.." + std::to_string(lights - 1) + "]";
+  const std::string lighting = "illumMaterial, illumAmbientIntensity, illumLights" + range +
+                               " (positions in view space), and with ILLUM_SHAPED_LIGHTS 1 " +
+                               "illumLightShapes" + range + " (glTF's lights)";
   const bool lightsHere = (evaluation == Evaluation::PerVertex) != fragment;
   if (target == GlslTarget::Vulkan) {
     // Gouraud's fragment stage reads only the vertex stage's outputs: no block there.

@@ -22,6 +22,10 @@ struct Renderer::CompiledProgram {
   GLint clipFromLocal, viewFromLocal, normalViewFromLocal, ambientIntensity;
   GLint baseColor, kAmbient, kDiffuse, kSpecular, shininess, normalized, lightCount;
   std::vector<GLint> lightPosition, lightIntensity;
+  struct ShapeUniforms {
+    GLint type, inverseSquare, direction, range, coneScale, coneOffset;
+  };
+  std::vector<ShapeUniforms> lightShape;  // -1 each where the program has no shapes
 
   explicit CompiledProgram(gl::Program linked, int lightSlots) : program(std::move(linked)) {
     clipFromLocal = program.uniform("illumClipFromLocal");
@@ -39,6 +43,10 @@ struct Renderer::CompiledProgram {
       const std::string light = "illumLights[" + std::to_string(j) + "].";
       lightPosition.push_back(program.uniform((light + "position").c_str()));
       lightIntensity.push_back(program.uniform((light + "intensity").c_str()));
+      const std::string shape = "illumLightShapes[" + std::to_string(j) + "].";
+      const auto member = [&](const char* name) { return program.uniform((shape + name).c_str()); };
+      lightShape.push_back({member("type"), member("inverseSquare"), member("direction"),
+                            member("range"), member("coneScale"), member("coneOffset")});
     }
   }
 };
@@ -112,16 +120,21 @@ Expected<const Renderer::CompiledProgram*> Renderer::program(const ProgramVarian
 
 namespace {
 
-ProgramVariant variantOf(const Material& material, ShadingModel model, int lightCount,
-                         bool uniformLightLoop) {
-  return {model, lightCount, material.doubleSided, material.constants.form, uniformLightLoop};
+ProgramVariant variantOf(const Scene& scene, const Material& material, ShadingModel model,
+                         int lightCount, bool uniformLightLoop) {
+  return {model,
+          lightCount,
+          material.doubleSided,
+          material.constants.form,
+          hasShapedLights(scene),
+          uniformLightLoop};
 }
 
 std::set<ProgramVariant> variantsFor(const Scene& scene, ShadingModel model) {
   std::set<ProgramVariant> variants;
   for (const Draw& draw : scene.draws)
     variants.insert(
-        variantOf(scene.materials[draw.material], model, int(scene.lights.size()), false));
+        variantOf(scene, scene.materials[draw.material], model, int(scene.lights.size()), false));
   return variants;
 }
 
@@ -205,17 +218,14 @@ Status Renderer::draw(const Scene& scene, const Camera& camera, ShadingModel mod
 
   beginScenePass(scene, viewport, true);
 
-  std::vector<glm::vec3> lightPositions, lightIntensities;
-  for (const Light& light : scene.lights) {
-    lightPositions.emplace_back(view * glm::dvec4(light.positionWorld, 1.0));
-    lightIntensities.emplace_back(light.radiance());
-  }
+  const LightsInView inView = lightsInView(scene, view);
+  const std::vector<lighting::PointLight>& lights = inView.lights;
 
   for (const Draw& draw : scene.draws) {
     const Material& material = scene.materials[draw.material];
-    auto compiled = program(
-        variantOf(material, model, uniformLightLoop_ ? int(kMaxLights) : int(scene.lights.size()),
-                  uniformLightLoop_));
+    auto compiled = program(variantOf(
+        scene, material, model, uniformLightLoop_ ? int(kMaxLights) : int(scene.lights.size()),
+        uniformLightLoop_));
     if (!compiled) return compiled.error();
     const CompiledProgram& p = **compiled;
     glUseProgram(p.program.id());
@@ -238,10 +248,20 @@ Status Renderer::draw(const Scene& scene, const Camera& camera, ShadingModel mod
     glUniform1f(p.kSpecular, float(c.kSpecular));
     glUniform1f(p.shininess, float(c.shininess));
     glUniform1i(p.normalized, c.normalized ? 1 : 0);
-    if (p.lightCount >= 0) glUniform1i(p.lightCount, GLint(lightPositions.size()));
-    for (std::size_t j = 0; j < lightPositions.size(); ++j) {
-      glUniform3fv(p.lightPosition[j], 1, glm::value_ptr(lightPositions[j]));
-      glUniform3fv(p.lightIntensity[j], 1, glm::value_ptr(lightIntensities[j]));
+    if (p.lightCount >= 0) glUniform1i(p.lightCount, GLint(lights.size()));
+    for (std::size_t j = 0; j < lights.size(); ++j) {
+      const glm::vec3 position(lights[j].position), intensity(lights[j].intensity);
+      glUniform3fv(p.lightPosition[j], 1, glm::value_ptr(position));
+      glUniform3fv(p.lightIntensity[j], 1, glm::value_ptr(intensity));
+      const lighting::LightShape& shape = inView.shapes[j];
+      const CompiledProgram::ShapeUniforms& u = p.lightShape[j];
+      const glm::vec3 direction(shape.direction);
+      glUniform1i(u.type, GLint(shape.type));
+      glUniform1i(u.inverseSquare, shape.inverseSquare ? 1 : 0);
+      glUniform3fv(u.direction, 1, glm::value_ptr(direction));
+      glUniform1f(u.range, float(shape.range));
+      glUniform1f(u.coneScale, float(shape.coneScale));
+      glUniform1f(u.coneOffset, float(shape.coneOffset));
     }
 
     if (material.doubleSided)

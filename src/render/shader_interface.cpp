@@ -23,6 +23,13 @@ const std::map<std::string, std::vector<std::pair<std::string, std::string>>>& s
         {"float", "shininess"},
         {"bool", "normalized"}}},
       {"IllumPointLight", {{"vec3", "position"}, {"vec3", "intensity"}}},
+      {"IllumLightShape",
+       {{"int", "type"},
+        {"bool", "inverseSquare"},
+        {"vec3", "direction"},
+        {"float", "range"},
+        {"float", "coneScale"},
+        {"float", "coneOffset"}}},
   };
   return table;
 }
@@ -50,6 +57,8 @@ std::vector<InterfaceVariable> lightingUniforms(bool inVertex) {
        !inVertex},
       {Kind::Uniform, "IllumPointLight", "illumLights", true, "positions in view space", inVertex,
        !inVertex},
+      {Kind::Uniform, "IllumLightShape", "illumLightShapes", true,
+       "directions in view space, all zero: no falloff", inVertex, !inVertex, true},
   };
 }
 
@@ -143,7 +152,7 @@ BlockLayout buildLayout() {
   std::size_t offset = 0;
   // The block holds every uniform of either program, in the order of the per-vertex interface.
   for (const InterfaceVariable& variable : programInterface(Evaluation::PerVertex)) {
-    if (variable.kind != Kind::Uniform) continue;
+    if (variable.kind != Kind::Uniform || variable.shapedOnly) continue;
     const auto [size, alignment] = sizeAndAlignment(variable.type);
     offset = roundUp(offset, alignment);
     const std::string name = variable.name + (variable.lightArray ? "[0]" : "");
@@ -259,7 +268,14 @@ std::string interfaceDeclarations(Evaluation evaluation, bool fragment, GlslTarg
                     variable.comment);
         break;
       case Kind::Uniform:
-        if (target != GlslTarget::Vulkan)
+        if (target == GlslTarget::Vulkan && variable.shapedOnly)
+          out +=
+              "#if ILLUM_SHAPED_LIGHTS\n#error \"illum: the Vulkan target's uniform block has no "
+              "light shapes: ILLUM_SHAPED_LIGHTS must be 0\"\n#endif\n";
+        else if (variable.shapedOnly)
+          out += "#if ILLUM_SHAPED_LIGHTS\n" +
+                 line("uniform " + declaration(variable) + ";", variable.comment) + "#endif\n";
+        else if (target != GlslTarget::Vulkan)
           out += line("uniform " + declaration(variable) + ";", variable.comment);
         break;
       case Kind::Varying: {
@@ -280,7 +296,7 @@ std::string interfaceDeclarations(Evaluation evaluation, bool fragment, GlslTarg
   if (target == GlslTarget::Vulkan && anyUniform) {
     out += offsetsComment() + "layout(std140, set = 0, binding = 0) uniform IllumUniforms {\n";
     for (const InterfaceVariable& variable : programInterface(Evaluation::PerVertex))
-      if (variable.kind == Kind::Uniform)
+      if (variable.kind == Kind::Uniform && !variable.shapedOnly)
         out += line("  " + declaration(variable) + ";",
                     variable.name == "illumClipFromLocal"
                         ? "P * V * M, P in Vulkan's clip space (depth 0..1)"
@@ -307,11 +323,12 @@ std::string uniformBlockHeader() {
          "#ifdef __cplusplus\n#define ILLUM_STATIC_ASSERT static_assert\n#else\n"
          "#define ILLUM_STATIC_ASSERT _Static_assert\n#endif\n\n";
   for (const auto& [name, members] : structs())
-    out << "typedef struct {\n"
-        << cMembers(members, "  ", sizeAndAlignment(name).first) << "} " << name << "Std140;\n\n";
+    if (name != "IllumLightShape")  // not in the block
+      out << "typedef struct {\n"
+          << cMembers(members, "  ", sizeAndAlignment(name).first) << "} " << name << "Std140;\n\n";
   std::vector<std::pair<std::string, std::string>> block;
   for (const InterfaceVariable& variable : programInterface(Evaluation::PerVertex))
-    if (variable.kind == Kind::Uniform)
+    if (variable.kind == Kind::Uniform && !variable.shapedOnly)
       block.push_back({variable.type, cName(variable.name) +
                                           (variable.lightArray ? "[ILLUM_LIGHT_ARRAY_SIZE]" : "")});
   out << "typedef struct {\n" << cMembers(block, "  ") << "} IllumUniforms;\n\n";

@@ -24,6 +24,9 @@ struct InterfaceVariable {
   std::string comment;
   bool inVertex = false;    // a uniform's stages; a varying is the vertex stage's out
   bool inFragment = false;  // and the fragment stage's in
+  // Declared only where ILLUM_SHAPED_LIGHTS is 1 (glTF's lights), and never in the Vulkan
+  // target's block.
+  bool shapedOnly = false;
 };
 
 // The interface of the per-vertex or the per-pixel programs.

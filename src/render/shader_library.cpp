@@ -70,6 +70,8 @@ std::string variantConstants(const ProgramVariant& variant, bool fragment) {
                          "Blinn's factor: 0 (n+8)/(8 pi), 1 the exact one (10e)");
     out += guardedDefine("ILLUM_SPECULAR_TIMES_NOL", variant.form.specularTimesNoL ? "1" : "0",
                          "0: S as (4), 1: S times N.L (4b)");
+    out += guardedDefine("ILLUM_SHAPED_LIGHTS", variant.shapedLights ? "1" : "0",
+                         "1: glTF's lights, illumLightShapes (falloff, spot, directional)");
   }
   if (lit && info.evaluation == Evaluation::PerPixel)
     out += guardedDefine("ILLUM_UNIT_NORMAL", info.unitNormal ? "true" : "false",
@@ -101,9 +103,9 @@ std::string outputEncoding(GlslTarget target) {
 
 bool ProgramVariant::operator<(const ProgramVariant& other) const {
   return std::tie(model, lightCount, doubleSided, form.exactBlinnFactor, form.specularTimesNoL,
-                  uniformLightLoop) < std::tie(other.model, other.lightCount, other.doubleSided,
-                                               other.form.exactBlinnFactor,
-                                               other.form.specularTimesNoL, other.uniformLightLoop);
+                  shapedLights, uniformLightLoop) <
+         std::tie(other.model, other.lightCount, other.doubleSided, other.form.exactBlinnFactor,
+                  other.form.specularTimesNoL, other.shapedLights, other.uniformLightLoop);
 }
 
 Expected<std::vector<ShaderFile>> loadShaderFiles(const std::filesystem::path& folder) {

@@ -36,6 +36,9 @@ struct ProgramVariant {
   int lightCount = 1;  // 0..kMaxLights
   bool doubleSided = false;
   lighting::ModelForm form = {};
+  // glTF's lights: illumIlluminateShaped() with illumLightShapes (falloff, spots, directional).
+  // False for the lecture notes' point lights, which need neither.
+  bool shapedLights = false;
   // The alternative the light count replaces: arrays of kMaxLights and a loop bounded by the
   // uniform illumLightCount. Kept only so the benchmark can show what compiling the count saves.
   bool uniformLightLoop = false;

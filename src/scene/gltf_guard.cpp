@@ -96,6 +96,10 @@ const std::array kRules = {
     Rule{"extensions.KHR_lights_punctual.lights[].color", Kind::NumberArray, 0, HUGE_VAL, 3},
     Rule{"extensions.KHR_lights_punctual.lights[].intensity", Kind::Number, 0},
     Rule{"extensions.KHR_lights_punctual.lights[].range", Kind::Number, 0},
+    Rule{"extensions.KHR_lights_punctual.lights[].spot.innerConeAngle", Kind::Number, 0,
+         1.5707963267948966},
+    Rule{"extensions.KHR_lights_punctual.lights[].spot.outerConeAngle", Kind::Number, 0,
+         1.5707963267948966},
     // illum's own extras. A null is refused, not read as "absent": it is no default. The
     // reader refuses negative values (a BadValue, not a schema fault).
     Rule{"materials[].extras.illum", Kind::Object},
@@ -109,6 +113,7 @@ const std::array kRules = {
     Rule{"materials[].extras.illum.specular_form", Kind::String},
     Rule{"scenes[].extras.illum", Kind::Object},
     Rule{"scenes[].extras.illum.ambient", Kind::Colour, -HUGE_VAL, kMaxShadingValue},
+    Rule{"scenes[].extras.illum.lights", Kind::String},
 };
 
 // Extensions whose absence from illum would change what a file means. KHR_lights_punctual is

@@ -93,6 +93,31 @@ Status numberField(const Value& object, const char* key, const std::string& wher
   return success();
 }
 
+// A material without extras.illum gets the lecture model's constants from glTF's
+// pbrMetallicRoughness (docs/model.md, section 7): the diffuse share as the Lambert term glTF
+// means, the exponent from the roughness (Beckmann's alpha = roughness^2, n = 2 / alpha^2 - 2),
+// a white specular weight from the metalness (F0: 0.04 for a dielectric, C's luminance for a
+// metal), and the normalized Blinn lobe times N.L (4b), the form of a BRDF.
+void deriveFromPbr(const tinygltf::Material& source, Material& material) {
+  const auto& pbr = source.pbrMetallicRoughness;
+  const double metallic = std::clamp(pbr.metallicFactor, 0.0, 1.0);
+  const double roughness = std::clamp(pbr.roughnessFactor, 0.0, 1.0);
+  const double alpha = roughness * roughness;
+  lighting::MaterialConstants& c = material.constants;
+  c.kDiffuse = (1.0 - metallic) / lighting::kPi;
+  const double luminance = glm::dot(c.baseColor, glm::dvec3(0.2126, 0.7152, 0.0722));
+  c.kSpecular = 0.04 * (1.0 - metallic) + luminance * metallic;
+  c.shininess = alpha > 0.0 ? std::clamp(2.0 / (alpha * alpha) - 2.0, 0.0, kMaxPbrShininess)
+                            : kMaxPbrShininess;
+  c.normalized = true;
+  c.form.specularTimesNoL = true;
+  material.reference = lighting::Lobe::Blinn;
+  char line[96];
+  std::snprintf(line, sizeof line, "from glTF PBR: roughness %.2f, metallic %.2f", roughness,
+                metallic);
+  material.derivation = line;
+}
+
 Status Reader::readMaterials() {
   for (std::size_t i = 0; i < model_.materials.size(); ++i) {
     const tinygltf::Material& source = model_.materials[i];
@@ -102,6 +127,7 @@ Status Reader::readMaterials() {
     material.doubleSided = source.doubleSided;
     const auto& factor = source.pbrMetallicRoughness.baseColorFactor;
     if (factor.size() >= 3) material.constants.baseColor = {factor[0], factor[1], factor[2]};
+    if (!source.extras.Has("illum")) deriveFromPbr(source, material);
     if (source.extras.Has("illum")) {
       const Value& illum = source.extras.Get("illum");
       const std::string illumWhere = where + ".extras.illum";
@@ -393,24 +419,43 @@ Status Reader::readLight(int nodeIndex, const glm::dmat4& world) {
     return Error{ErrorKind::BadScene, "",
                  where + ": light " + std::to_string(index) + " does not exist"};
   const tinygltf::Light& source = model_.lights[index];
-  if (source.type != "point") {
-    note("light-" + source.type,
-         element("lights", index) + ": " + source.type + " lights are not in the model; skipped");
-    return success();
+  const std::string lightWhere = element("lights", index);
+  Light light;
+  if (source.type == "spot") {
+    light.type = lighting::LightType::Spot;
+    light.innerConeAngle = source.spot.innerConeAngle;
+    light.outerConeAngle = source.spot.outerConeAngle;
+    if (!(light.innerConeAngle < light.outerConeAngle))
+      return Error{ErrorKind::BadScene, "",
+                   lightWhere + ".spot: innerConeAngle must be less than outerConeAngle"};
+  } else if (source.type == "directional") {
+    light.type = lighting::LightType::Directional;
+  } else if (source.type != "point") {
+    return Error{ErrorKind::BadScene, "",
+                 lightWhere + ".type: expected \"point\", \"spot\" or \"directional\", got \"" +
+                     source.type + "\""};
   }
   if (scene_.lights.size() == kMaxLights) {
-    note("too-many-lights", element("lights", index) + ": more than " + std::to_string(kMaxLights) +
-                                " point lights; skipped");
+    note("too-many-lights",
+         lightWhere + ": more than " + std::to_string(kMaxLights) + " lights; skipped");
     return success();
   }
-  Light light;
   light.name = source.name;
   light.positionWorld = glm::dvec3(world[3]);
+  // The light points down its node's -Z; scale does not change a direction.
+  const glm::dvec3 direction = -glm::dvec3(world[2]);
+  if (light.type != lighting::LightType::Point) {
+    if (!(glm::length(direction) > 0.0))
+      return Error{ErrorKind::BadScene, "",
+                   where + ": the node's transform is singular, so the light has no direction"};
+    light.directionWorld = glm::normalize(direction);
+  }
+  if (source.range > 0.0 && light.type != lighting::LightType::Directional)
+    light.range = source.range;
   if (source.color.size() == 3) light.color = {source.color[0], source.color[1], source.color[2]};
   light.intensity = source.intensity;
   if (light.intensity < 0.0 || glm::any(glm::lessThan(light.color, glm::dvec3(0.0))))
-    return Error{ErrorKind::BadValue, "",
-                 element("lights", index) + ": negative color or intensity"};
+    return Error{ErrorKind::BadValue, "", lightWhere + ": negative color or intensity"};
   scene_.lights.push_back(light);
   return success();
 }
@@ -449,6 +494,24 @@ Status Reader::readCamera(int cameraIndex, const glm::dmat4& world) {
   return success();
 }
 
+// scenes[].extras.illum.lights: how the lights fall off. A file that does not say is lit as
+// KHR_lights_punctual says, since it was not written for the lecture notes.
+Status readLightFalloff(const Model& model, int sceneIndex, LightFalloff& falloff) {
+  falloff = LightFalloff::Gltf;
+  if (sceneIndex < 0) return success();
+  const Value& extras = model.scenes[sceneIndex].extras;
+  if (!extras.Has("illum") || !extras.Get("illum").Has("lights")) return success();
+  const Value& value = extras.Get("illum").Get("lights");
+  const std::string name = value.IsString() ? value.Get<std::string>() : "";
+  if (name != "lecture" && name != "gltf")
+    return Error{ErrorKind::BadScene, "",
+                 element("scenes", sceneIndex) +
+                     ".extras.illum.lights: expected \"lecture\" or \"gltf\", got \"" + name +
+                     "\""};
+  falloff = name == "lecture" ? LightFalloff::Lecture : LightFalloff::Gltf;
+  return success();
+}
+
 Status readAmbient(const Model& model, int sceneIndex, glm::dvec3& ambient) {
   if (sceneIndex < 0) return success();
   const Value& extras = model.scenes[sceneIndex].extras;
@@ -477,6 +540,8 @@ Status Reader::read() {
                  "scene " + std::to_string(sceneIndex) + " does not exist"};
   if (sceneIndex < 0 && !model_.scenes.empty()) sceneIndex = 0;
   if (Status status = readAmbient(model_, sceneIndex, scene_.ambient); !status) return status;
+  if (Status status = readLightFalloff(model_, sceneIndex, scene_.lightFalloff); !status)
+    return status;
 
   std::vector<int> roots;
   if (sceneIndex >= 0) {
@@ -492,16 +557,11 @@ Status Reader::read() {
   if (Status status = readNodes(roots); !status) return status;
   if (!model_.textures.empty())
     note("textures", "textures are ignored: the model uses baseColorFactor only");
-  for (const tinygltf::Material& material : model_.materials) {
-    const auto& pbr = material.pbrMetallicRoughness;
-    const bool defaultPbr = pbr.metallicFactor == 1.0 && pbr.roughnessFactor == 1.0 &&
-                            material.emissiveFactor == std::vector<double>{0.0, 0.0, 0.0};
-    // illum's own files set metallicFactor 0 for other viewers; that is no news either.
-    if (!defaultPbr && !material.extras.Has("illum")) {
-      note("pbr", "PBR parameters other than baseColorFactor are ignored");
+  for (const tinygltf::Material& material : model_.materials)
+    if (material.emissiveFactor != std::vector<double>{0.0, 0.0, 0.0}) {
+      note("emissive", "emissiveFactor is not in the model; ignored");
       break;
     }
-  }
   if (!model_.animations.empty())
     note("animations", "animations are ignored: frames are still poses");
   if (!model_.skins.empty())

@@ -3,6 +3,7 @@
 
 #include "core/atomic_file.h"
 
+#include <glm/gtc/quaternion.hpp>
 #include <glm/gtc/type_ptr.hpp>
 
 #include <cstdio>
@@ -189,11 +190,25 @@ std::string gltfText(const Scene& scene, const std::string& generator) {
     const Light& light = scene.lights[j];
     std::string entry = "{";
     if (!light.name.empty()) entry += R"("name": )" + quoted(light.name) + ", ";
-    lights.push_back(entry + R"("type": "point", "color": )" + vector3(light.color) +
-                     R"(, "intensity": )" + number(light.intensity) + "}");
-    nodes.push_back(R"({"translation": )" + vector3(light.positionWorld) +
-                    R"(, "extensions": {"KHR_lights_punctual": {"light": )" + std::to_string(j) +
-                    "}}}");
+    const char* type = light.type == lighting::LightType::Spot          ? "spot"
+                       : light.type == lighting::LightType::Directional ? "directional"
+                                                                        : "point";
+    entry += R"("type": ")" + std::string(type) + R"(", "color": )" + vector3(light.color) +
+             R"(, "intensity": )" + number(light.intensity);
+    if (light.range) entry += R"(, "range": )" + number(*light.range);
+    if (light.type == lighting::LightType::Spot)
+      entry += R"(, "spot": {"innerConeAngle": )" + number(light.innerConeAngle) +
+               R"(, "outerConeAngle": )" + number(light.outerConeAngle) + "}";
+    lights.push_back(entry + "}");
+    std::string node = R"({"translation": )" + vector3(light.positionWorld);
+    if (light.type != lighting::LightType::Point) {
+      // A rotation that turns the node's -Z onto the light's direction.
+      const glm::dquat rotation(glm::dvec3(0.0, 0.0, -1.0), light.directionWorld);
+      const double xyzw[4] = {rotation.x, rotation.y, rotation.z, rotation.w};
+      node += R"(, "rotation": )" + numbers(xyzw, 4);
+    }
+    nodes.push_back(node + R"(, "extensions": {"KHR_lights_punctual": {"light": )" +
+                    std::to_string(j) + "}}}");
   }
   if (scene.camera)
     nodes.push_back(R"({"camera": 0, "matrix": )" + matrixJson(scene.camera->worldFromCamera) +
@@ -208,7 +223,8 @@ std::string gltfText(const Scene& scene, const std::string& generator) {
   out << "{\n  \"asset\": {\"version\": \"2.0\", \"generator\": " << quoted(generator) << "},\n";
   if (!lights.empty()) out << "  \"extensionsUsed\": [\"KHR_lights_punctual\"],\n";
   out << "  \"scene\": 0,\n  \"scenes\": [{\"nodes\": [" << rootList
-      << "], \"extras\": {\"illum\": {\"ambient\": " << vector3(scene.ambient) << "}}}],\n";
+      << "], \"extras\": {\"illum\": {\"ambient\": " << vector3(scene.ambient) << ", \"lights\": \""
+      << (scene.lightFalloff == LightFalloff::Gltf ? "gltf" : "lecture") << "\"}}}],\n";
   out << "  \"nodes\": [" << joined(nodes, "    ") << "\n  ],\n";
   if (!meshes.empty()) out << "  \"meshes\": [" << joined(meshes, "    ") << "\n  ],\n";
   if (!materials.empty()) out << "  \"materials\": [" << joined(materials, "    ") << "\n  ],\n";

@@ -24,6 +24,33 @@ Bounds worldBounds(const Scene& scene) {
   return bounds;
 }
 
+LightsInView lightsInView(const Scene& scene, const glm::dmat4& view) {
+  LightsInView out;
+  for (const Light& light : scene.lights) {
+    lighting::LightShape shape;
+    shape.type = light.type;
+    shape.inverseSquare = scene.lightFalloff == LightFalloff::Gltf;
+    shape.direction = glm::normalize(glm::dvec3(view * glm::dvec4(light.directionWorld, 0.0)));
+    shape.range = light.range.value_or(0.0);
+    if (light.type == lighting::LightType::Spot) {
+      const double inner = std::cos(light.innerConeAngle), outer = std::cos(light.outerConeAngle);
+      shape.coneScale = 1.0 / std::max(inner - outer, 0.001);
+      shape.coneOffset = -outer * shape.coneScale;
+    }
+    out.lights.push_back(
+        {glm::dvec3(view * glm::dvec4(light.positionWorld, 1.0)), light.radiance()});
+    out.shapes.push_back(shape);
+  }
+  return out;
+}
+
+bool hasShapedLights(const Scene& scene) {
+  if (scene.lights.empty()) return false;
+  return scene.lightFalloff == LightFalloff::Gltf ||
+         std::any_of(scene.lights.begin(), scene.lights.end(),
+                     [](const Light& light) { return light.type != lighting::LightType::Point; });
+}
+
 Light addedLight(const Scene& scene) {
   const Bounds bounds = worldBounds(scene);
   const glm::dvec3 center = bounds.empty() ? glm::dvec3(0.0) : bounds.center();
@@ -32,9 +59,13 @@ Light addedLight(const Scene& scene) {
   const double angle = double(k) * 2.39996322972865332;  // the golden angle, radians
   static const glm::dvec3 kColours[] = {
       {1.0, 1.0, 1.0}, {1.0, 0.75, 0.5}, {0.5, 0.75, 1.0}, {0.7, 1.0, 0.6}, {1.0, 0.6, 0.9}};
-  return {"light " + std::to_string(k),
-          center + size * glm::dvec3(0.6 * std::sin(angle), 0.8, 0.6 * std::cos(angle)),
-          kColours[k % 5], 0.5};
+  Light light;
+  light.name = "light " + std::to_string(k);
+  light.positionWorld =
+      center + size * glm::dvec3(0.6 * std::sin(angle), 0.8, 0.6 * std::cos(angle));
+  light.color = kColours[k % 5];
+  light.intensity = 0.5;
+  return light;
 }
 
 std::optional<std::string> shadingRangeFault(const Scene& scene) {
@@ -59,7 +90,10 @@ std::optional<std::string> shadingRangeFault(const Scene& scene) {
     if (!(radiance <= kMaxRadiance))
       return where + ": colour times intensity is " + number(radiance) + ", beyond " +
              number(kMaxRadiance);
-    lightSum += radiance;
+    // Under glTF's falloff a surface 0.1 from the light gets 1 / 0.01 of its intensity.
+    lightSum +=
+        radiance *
+        (scene.lightFalloff == LightFalloff::Gltf ? 1.0 / lighting::kMinFalloffDistance2 : 1.0);
   }
   if (const Bounds bounds = worldBounds(scene);
       !bounds.empty() && !(std::max(farthest(bounds.min), farthest(bounds.max)) <= kMaxCoordinate))

@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace illum {
@@ -32,6 +33,9 @@ struct Material {
   // The model the material means, evaluated per pixel: what --max-error measures a program
   // against (extras.illum.reference). None: either lobe is right, so a lobe swap is free.
   std::optional<lighting::Lobe> reference = lighting::Lobe::Phong;
+  // Where the constants came from when the file did not give them (no extras.illum): glTF's
+  // pbrMetallicRoughness, mapped as docs/model.md, section 7, says. Empty otherwise.
+  std::string derivation{};
 };
 
 // One mesh placed in the world with one material (a glTF primitive under a node).
@@ -42,12 +46,28 @@ struct Draw {
 };
 
 struct Light {
+  Light() = default;
+  // The lecture notes' light: a point and its I_in.
+  Light(std::string lightName, glm::dvec3 position, glm::dvec3 rgb, double scale)
+      : name(std::move(lightName)), positionWorld(position), color(rgb), intensity(scale) {}
+
   std::string name;
   glm::dvec3 positionWorld{0.0};
   glm::dvec3 color{1.0};
-  double intensity = 1.0;
+  double intensity = 1.0;  // under glTF's falloff: candela (point, spot) or lux (directional)
+  lighting::LightType type = lighting::LightType::Point;
+  glm::dvec3 directionWorld{0.0, 0.0, -1.0};    // spot, directional: the node's -Z, unit
+  std::optional<double> range;                  // point, spot: where glTF's window (15) ends
+  double innerConeAngle = 0.0;                  // spot, radians: full intensity inside
+  double outerConeAngle = lighting::kPi / 4.0;  // spot, radians: nothing outside
 
   glm::dvec3 radiance() const { return color * intensity; }  // I_in of the model
+};
+
+// How a scene's lights reach a surface (scenes[].extras.illum.lights).
+enum class LightFalloff {
+  Lecture,  // the lecture notes: no falloff, I_in = colour times intensity
+  Gltf,     // KHR_lights_punctual: inverse square (14) with the range window (15)
 };
 
 struct Camera {
@@ -75,6 +95,8 @@ struct Scene {
   std::vector<Material> materials;
   std::vector<Draw> draws;
   std::vector<Light> lights;
+  // Lecture for scenes made in illum; a glTF file that does not say gets Gltf.
+  LightFalloff lightFalloff = LightFalloff::Lecture;
   std::optional<Camera> camera;
   glm::dvec3 ambient{1.0};  // I_a; with the default k_a = 0.1 a dim grey
   glm::dvec3 background{0.08, 0.08, 0.1};
@@ -87,6 +109,9 @@ inline constexpr std::size_t kMaxLights = 16;
 // The shaders compute in float (largest 3.4e38). The largest material constant, shininess,
 // ambient or light intensity a scene may hold; far beyond any real scene.
 inline constexpr double kMaxShadingValue = 1e30;
+// The sharpest lobe a glTF roughness maps to (roughness below about 0.12): a sharper one would
+// be a highlight no pixel resolves.
+inline constexpr double kMaxPbrShininess = 10000.0;
 // The largest coordinate (a vertex in the world, a light, the camera): the shaders square
 // distances, and 1e18 squared is still 1e36.
 inline constexpr double kMaxCoordinate = 1e18;
@@ -99,6 +124,17 @@ inline constexpr double kMaxRadiance = 1e37;
 std::optional<std::string> shadingRangeFault(const Scene& scene);
 
 Bounds worldBounds(const Scene& scene);
+
+// The scene's lights in the space of `view` (view space), each with the shape and falloff the
+// lighting functions take: what every renderer and the CPU reference hand to the model.
+struct LightsInView {
+  std::vector<lighting::PointLight> lights;
+  std::vector<lighting::LightShape> shapes;  // one per light
+};
+LightsInView lightsInView(const Scene& scene, const glm::dmat4& view);
+// Whether any light needs more than the lecture notes' point light: glTF's falloff, a spot or
+// a directional light. The programs then light with illumIlluminateShaped().
+bool hasShapedLights(const Scene& scene);
 
 // The light the viewer adds next: above the middle of the scene, each one a golden angle round
 // from the one before, in a colour of its own and at half intensity, so that added lights

@@ -70,6 +70,11 @@ void materialControls(ViewerSettings& settings, Scene& scene) {
     }
     noteItem("material");
   }
+  const Material& material = scene.materials[std::size_t(settings.material)];
+  if (!material.derivation.empty()) {
+    text("%s", material.derivation.c_str());  // what the sliders started from
+    noteItem(material.derivation.c_str());
+  }
   lighting::MaterialConstants& c = scene.materials[std::size_t(settings.material)].constants;
   sliderDouble("k_ambient", c.kAmbient, 0.0f, 1.0f);
   const bool diffuseEdited = sliderDouble("k_diffuse", c.kDiffuse, 0.0f, 1.0f);

@@ -18,7 +18,11 @@ bool lightsTab(ViewerSettings& settings, Scene& scene) {
   ImGui::PushItemWidth(ImGui::GetContentRegionAvail().x - ImGui::CalcTextSize("intensity").x -
                        ImGui::GetStyle().ItemInnerSpacing.x);
   colorEdit("I_a", scene.ambient);
-  text("%zu of %zu point lights", scene.lights.size(), kMaxLights);
+  // glTF's falloff (14)-(15) against the lecture notes' lights, which lose nothing with distance.
+  bool gltfFalloff = scene.lightFalloff == LightFalloff::Gltf;
+  if (checkbox("falloff 1/d^2 (glTF)", gltfFalloff))
+    scene.lightFalloff = gltfFalloff ? LightFalloff::Gltf : LightFalloff::Lecture;
+  text("%zu of %zu lights", scene.lights.size(), kMaxLights);
   if (scene.lights.size() < kMaxLights) {
     sameLineIfFits(ImGui::CalcTextSize("add").x + 2.0f * ImGui::GetStyle().FramePadding.x);
     if (button("add")) {
@@ -33,8 +37,11 @@ bool lightsTab(ViewerSettings& settings, Scene& scene) {
     LightState& state = settings.lights[j];
     ImGui::Checkbox("##on", &state.enabled);
     ImGui::SameLine();
-    if (ImGui::TreeNodeEx("light", ImGuiTreeNodeFlags_DefaultOpen, "%zu: %s", j,
-                          light.name.c_str())) {
+    const char* type = light.type == lighting::LightType::Spot          ? " (spot)"
+                       : light.type == lighting::LightType::Directional ? " (sun)"
+                                                                        : "";
+    if (ImGui::TreeNodeEx("light", ImGuiTreeNodeFlags_DefaultOpen, "%zu: %s%s", j,
+                          light.name.c_str(), type)) {
       // Inside the tree's indent: the widths again, from what is left.
       ImGui::PushItemWidth(ImGui::GetContentRegionAvail().x - ImGui::CalcTextSize("intensity").x -
                            ImGui::GetStyle().ItemInnerSpacing.x);

@@ -295,6 +295,7 @@ const std::vector<std::string>& settableNames() {
       "normalize",           // 1: the lobe times f(n), 0: the unnormalized model
       "exact-blinn-factor",  // 1: Blinn's exact factor (10e), 0: (n+8)/(8 pi)
       "specular-times-nl",   // 1: S times N.L (4b), 0: S as (4)
+      "light-falloff",       // 1: glTF's, 1 / d^2 and the range, 0: the lecture notes' none
       "incidence",           // the lobe plot's angle of incidence, degrees
       "log-scale",           // the lobe plot's radial axis: 1 logarithmic, 0 linear
       "ui-scale",            // the presentation scale, 0.5 to 3
@@ -345,6 +346,7 @@ std::string actionsHelpText() {
   for (const VerbRow& row : kVerbs) text += std::string("    ") + row.usage + "\n";
   text +=
       "    set also takes normalize, exact-blinn-factor, specular-times-nl (0 or 1),\n"
+      "    light-falloff (0 or 1: glTF's 1/d^2 and range, or the lecture notes' none),\n"
       "    mesh (0.3..4, the built-in scene), heat (2.55..255 levels), keep-within (0 or 1),\n"
       "    exposure (stops, -8..8), over-one (0 or 1: values the clamp cuts in cyan),\n"
       "    incidence (degrees), log-scale (0 or 1), ui-scale (0.5..3),\n"

@@ -37,6 +37,8 @@ Status Viewer::runActions(std::optional<CaptureRequest>& captureNow) {
         if (action.name == "normalize") c.normalized = value != 0.0;
         if (action.name == "exact-blinn-factor") c.form.exactBlinnFactor = value != 0.0;
         if (action.name == "specular-times-nl") c.form.specularTimesNoL = value != 0.0;
+        if (action.name == "light-falloff")
+          scene_.lightFalloff = value != 0.0 ? LightFalloff::Gltf : LightFalloff::Lecture;
         if (action.name == "incidence") {
           settings_.incidenceDegrees = float(std::clamp(value, 0.0, 89.0));
           settings_.lobeFromProbe = false;

@@ -12,6 +12,8 @@
 #include <glm/geometric.hpp>
 #include <glm/gtc/type_ptr.hpp>
 
+#include <array>
+#include <cmath>
 #include <functional>
 #include <set>
 #include <sstream>
@@ -77,6 +79,33 @@ std::vector<Twin> twins(const L::ModelForm& form = {}) {
     return std::vector<L::PointLight>{{dvec3(in.b) * 3.0, dvec3(1.0)},
                                       {dvec3(-2, 1, 2), dvec3(0.5, 0.4, 0.3)}};
   };
+  // glTF's shapes, as the GLSL side builds them below: a point with falloff and a range of 4,
+  // a spot (cones 0.3 and 0.6 rad) pointing between the light and the normal, a directional
+  // light shining along -V. Ranges, cones and the floor of (14) all bite somewhere in inputs().
+  const double coneScale = 1.0 / (std::cos(0.3) - std::cos(0.6)),
+               coneOffset = -std::cos(0.6) * coneScale;
+  const std::string shapes =
+      "float coneScale = 1.0 / (cos(0.3) - cos(0.6)), coneOffset = -cos(0.6) * coneScale;\n"
+      "IllumLightShape point = IllumLightShape(ILLUM_LIGHT_POINT, true, vec3(0, 0, -1), 4.0, "
+      "0.0, 0.0);\n"
+      "IllumLightShape spot = IllumLightShape(ILLUM_LIGHT_SPOT, true, normalize(-b.xyz - 0.6 * "
+      "a.xyz + vec3(0, 0, 1e-3)), 0.0, coneScale, coneOffset);\n"
+      "IllumLightShape sun = IllumLightShape(ILLUM_LIGHT_DIRECTIONAL, false, -c.xyz, 0.0, 0.0, "
+      "0.0);\n"
+      "vec3 p = vec3(0.2, -0.1, -2.0);\n";
+  const auto shapesFor = [=](const Input& in) {
+    L::LightShape point, spot, sun;
+    point.inverseSquare = true;
+    point.range = 4.0;
+    spot.type = L::LightType::Spot;
+    spot.inverseSquare = true;
+    spot.direction = glm::normalize(-dvec3(in.b) - 0.6 * dvec3(in.a) + dvec3(0, 0, 1e-3));
+    spot.coneScale = coneScale;
+    spot.coneOffset = coneOffset;
+    sun.type = L::LightType::Directional;
+    sun.direction = -dvec3(in.c);
+    return std::array<L::LightShape, 3>{point, spot, sun};
+  };
   return {
       {"illumAmbientTerm", "result.xyz = illumAmbientTerm(a.xyz, d.x * 0.01, c.xyz);",
        [=](const Input& in) { return v3(L::ambientTerm(in.a, in.d.x * 0.01, in.c)); }},
@@ -129,6 +158,46 @@ std::vector<Twin> twins(const L::ModelForm& form = {}) {
          const dvec3 V = L::viewDirection(p);
          return v3(L::illuminate(materialFor(in, form), dvec3(1.0), lights(in),
                                  L::shadingNormal(in.a, V), V, p, lobe(in)));
+       }},
+      {"illumLightAttenuation",
+       shapes +
+           "vec3 L;\n"
+           "result.x = illumLightAttenuation(point, p + b.xyz * d.x * 0.05, p, a.xyz, L);\n"
+           "result.y = illumLightAttenuation(spot, p + b.xyz * 2.0, p, a.xyz, L);\n"
+           "result.z = dot(L, vec3(0.3, 0.5, 0.7));\n"
+           "result.w = illumLightAttenuation(sun, p, p, a.xyz, L) + dot(L, vec3(0.3, 0.5, 0.7));",
+       [=](const Input& in) {
+         const auto [point, spot, sun] = shapesFor(in);
+         const dvec3 p(0.2, -0.1, -2.0), weights(0.3, 0.5, 0.7);
+         dvec3 L;
+         dvec4 out;
+         out.x = L::lightAttenuation(point, p + dvec3(in.b) * in.d.x * 0.05, p, in.a, L);
+         out.y = L::lightAttenuation(spot, p + dvec3(in.b) * 2.0, p, in.a, L);
+         out.z = glm::dot(L, weights);
+         out.w = L::lightAttenuation(sun, p, p, in.a, L);
+         out.w += glm::dot(L, weights);
+         return out;
+       }},
+      {"illumLightTerm",
+       scene +
+           "result.xyz = illumLightTerm(m, vec3(0.9, 0.8, 0.7), b.xyz, a.xyz, c.xyz, int(d.y));",
+       [=](const Input& in) {
+         return v3(
+             L::lightTerm(materialFor(in, form), dvec3(0.9, 0.8, 0.7), in.b, in.a, in.c, lobe(in)));
+       }},
+      {"illumIlluminateShaped",
+       scene + shapes +
+           "IllumLightShape shapes[ILLUM_LIGHT_ARRAY_SIZE] = "
+           "IllumLightShape[ILLUM_LIGHT_ARRAY_SIZE](spot, sun);\n"
+           "result.xyz = illumIlluminateShaped(m, vec3(1.0), lights, shapes, "
+           "illumShadingNormal(a.xyz, illumViewDirection(p)), illumViewDirection(p), p, "
+           "int(d.y));",
+       [=](const Input& in) {
+         const auto [point, spot, sun] = shapesFor(in);
+         const dvec3 p(0.2, -0.1, -2.0);
+         const dvec3 V = L::viewDirection(p);
+         return v3(L::illuminateShaped(materialFor(in, form), dvec3(1.0), lights(in), {spot, sun},
+                                       L::shadingNormal(in.a, V), V, p, lobe(in)));
        }},
   };
 }
@@ -248,7 +317,8 @@ TEST(GlslTwinsOnTheGl, AnAlteredFunctionIsReportedByNameAndInput) {
   for (const std::string& line : lines) {
     const std::string name = line.substr(0, line.find(' '));
     EXPECT_TRUE(name == "illumPhongNormalization" || name == "illumSpecularLobe" ||
-                name == "illumSpecularTerm" || name == "illumIlluminate")
+                name == "illumSpecularTerm" || name == "illumLightTerm" ||
+                name == "illumIlluminate" || name == "illumIlluminateShaped")
         << line;
   }
   EXPECT_EQ(lines.front().rfind("illumPhongNormalization at input 0 (", 0), 0u) << lines.front();

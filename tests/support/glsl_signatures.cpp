@@ -165,6 +165,9 @@ std::vector<std::string> twinDifferences(const std::string& glsl, const std::str
       {"bool", "bool"},
       {"int", "Lobe"},  // a lobe is an ILLUM_LOBE_* int in GLSL, enum class Lobe in C++
       {"out float", "double&"},
+      {"out vec3", "dvec3&"},
+      {"IllumLightShape", "const LightShape&"},
+      {"IllumLightShape[]", "const std::vector<LightShape>&"},
       {"IllumMaterial", "const MaterialConstants&"},
       {"IllumPointLight[]", "const std::vector<PointLight>&"}};
   const auto cppType = [](const std::string& glslType) {

@@ -91,9 +91,33 @@ TestScene defaultFrame() {
   return test;
 }
 
+TestScene gltfLights() {
+  TestScene test{"gltf-lights", {}, lookingAt({0.0, 2.6, 3.2}, {0, 0, -0.2}), 160, 120};
+  test.scene.lightFalloff = LightFalloff::Gltf;
+  test.scene.meshes.push_back(grid(4.0, 16));
+  test.scene.meshes.push_back(uvSphere(0.5, 24, 12));
+  test.scene.materials.push_back(shiny(24.0, {0.8, 0.8, 0.75}));
+  test.scene.materials.push_back(shiny(60.0, {0.3, 0.5, 0.9}));
+  test.scene.draws.push_back({0, 0, glm::dmat4(1.0)});
+  test.scene.draws.push_back({1, 1, glm::translate(glm::dmat4(1.0), glm::dvec3(0.8, 0.5, -0.6))});
+  // A point whose range ends on the floor, a spot whose cone edge crosses it, and a sun.
+  Light point("point", {-1.0, 0.8, 0.2}, {1.0, 0.85, 0.7}, 1.2);
+  point.range = 1.6;
+  Light spot("spot", {0.6, 2.0, 0.8}, {0.6, 0.8, 1.0}, 4.0);
+  spot.type = lighting::LightType::Spot;
+  spot.directionWorld = glm::normalize(glm::dvec3(-0.2, -1.0, -0.5));
+  spot.innerConeAngle = 0.25;
+  spot.outerConeAngle = 0.5;
+  Light sun("sun", {0.0, 0.0, 0.0}, {1.0, 1.0, 0.9}, 0.35);
+  sun.type = lighting::LightType::Directional;
+  sun.directionWorld = glm::normalize(glm::dvec3(0.5, -1.0, -0.3));
+  test.scene.lights = {point, spot, sun};
+  return test;
+}
+
 std::vector<TestScene> exactScenes() {
-  return {flatGrid(),       coarseSphere(),     stretchedGrid(),
-          backFacingQuad(), orthographicGrid(), defaultFrame()};
+  return {flatGrid(),         coarseSphere(), stretchedGrid(), backFacingQuad(),
+          orthographicGrid(), defaultFrame(), gltfLights()};
 }
 
 }  // namespace illum::test

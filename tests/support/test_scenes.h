@@ -36,6 +36,8 @@ TestScene orthographicGrid();
 // The embedded default scene.
 TestScene defaultFrame();
 
+// glTF's lights with their falloff: a point with a range, a spot and a directional light.
+TestScene gltfLights();
 std::vector<TestScene> exactScenes();
 
 }  // namespace illum::test

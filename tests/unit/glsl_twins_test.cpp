@@ -34,7 +34,11 @@ const std::map<std::string, double> kCppConstants = {
     {"ILLUM_MIN_DIRECTION_LENGTH2", lighting::kMinDirectionLength2},
     {"ILLUM_MIN_HALFWAY_LENGTH2", lighting::kMinHalfwayLength2},
     {"ILLUM_LOBE_PHONG", double(lighting::Lobe::Phong)},
-    {"ILLUM_LOBE_BLINN", double(lighting::Lobe::Blinn)}};
+    {"ILLUM_LOBE_BLINN", double(lighting::Lobe::Blinn)},
+    {"ILLUM_LIGHT_POINT", double(lighting::LightType::Point)},
+    {"ILLUM_LIGHT_SPOT", double(lighting::LightType::Spot)},
+    {"ILLUM_LIGHT_DIRECTIONAL", double(lighting::LightType::Directional)},
+    {"ILLUM_MIN_FALLOFF_DISTANCE2", lighting::kMinFalloffDistance2}};
 
 std::string replacedOnce(std::string text, const std::string& from, const std::string& to) {
   const auto at = text.find(from);
@@ -49,8 +53,8 @@ TEST(GlslTwins, EveryConstantAndFunctionHasItsCppTwin) {
   const std::string header = cppHeader();
   ASSERT_FALSE(header.empty());
   // The reader sees the whole library: a parser that found nothing would agree with anything.
-  EXPECT_EQ(test::readSignatures(glsl, 0).size(), 14u);
-  EXPECT_EQ(test::readSignatures(header, 1).size(), 14u);
+  EXPECT_EQ(test::readSignatures(glsl, 0).size(), 17u);
+  EXPECT_EQ(test::readSignatures(header, 1).size(), 17u);
   EXPECT_EQ(test::readGlslConstants(glsl).size(), kCppConstants.size());
   EXPECT_EQ(test::twinDifferences(glsl, header, kCppConstants), std::vector<std::string>{});
 }

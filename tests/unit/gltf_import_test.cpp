@@ -356,6 +356,18 @@ TEST(GltfWriter, RoundTripsEveryValueExactly) {
   scene.materials[0].constants.form = {true, false};
   scene.materials[1].constants.form = {false, true};
   scene.lights[1].intensity = 0.1 + 0.2;
+  scene.lights[1].range = 7.5;
+  scene.lightFalloff = LightFalloff::Gltf;
+  Light spot("spot", {1, 2, 3}, {1, 1, 1}, 2.0);
+  spot.type = lighting::LightType::Spot;
+  spot.directionWorld = glm::normalize(glm::dvec3(0.3, -1.0, 0.2));
+  spot.innerConeAngle = 0.1;
+  spot.outerConeAngle = 0.7;
+  Light sun("sun", {0, 0, 0}, {1, 0.9, 0.8}, 3.0);
+  sun.type = lighting::LightType::Directional;
+  sun.directionWorld = {0.0, 0.0, 1.0};  // opposite the node's -Z: the rotation's hard case
+  scene.lights.push_back(spot);
+  scene.lights.push_back(sun);
   ASSERT_TRUE(writeGltfScene(scratch / "s.gltf", scene, "test"));
   auto loaded = loadGltfScene(scratch / "s.gltf");
   ASSERT_TRUE(loaded) << loaded.error().line();
@@ -381,7 +393,15 @@ TEST(GltfWriter, RoundTripsEveryValueExactly) {
     EXPECT_EQ(loaded->lights[j].positionWorld, scene.lights[j].positionWorld);
     EXPECT_EQ(loaded->lights[j].color, scene.lights[j].color);
     EXPECT_EQ(loaded->lights[j].intensity, scene.lights[j].intensity);
+    EXPECT_EQ(loaded->lights[j].type, scene.lights[j].type);
+    EXPECT_EQ(loaded->lights[j].range, scene.lights[j].range);
+    EXPECT_EQ(loaded->lights[j].innerConeAngle, scene.lights[j].innerConeAngle);
+    EXPECT_EQ(loaded->lights[j].outerConeAngle, scene.lights[j].outerConeAngle);
+    EXPECT_NEAR(glm::distance(loaded->lights[j].directionWorld, scene.lights[j].directionWorld),
+                0.0, 1e-12)
+        << scene.lights[j].name;
   }
+  EXPECT_EQ(loaded->lightFalloff, LightFalloff::Gltf);
   ASSERT_EQ(loaded->draws.size(), scene.draws.size());
   for (std::size_t d = 0; d < scene.draws.size(); ++d) {
     EXPECT_EQ(loaded->draws[d].worldFromLocal, scene.draws[d].worldFromLocal);

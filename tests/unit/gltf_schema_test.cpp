@@ -90,16 +90,50 @@ TEST_F(GltfSchema, ReadsATriangleWithDefaults) {
   EXPECT_EQ(mesh.positions.size(), 3u);
   EXPECT_EQ(mesh.indices, (std::vector<std::uint32_t>{0, 1, 2}));
   EXPECT_EQ(mesh.normals[1], glm::vec3(0, 0, 1));
-  const lighting::MaterialConstants defaults;
+  // No extras.illum: glTF's default material, metallic 1 and roughness 1, a rough white metal.
   const lighting::MaterialConstants& c = scene->materials[0].constants;
-  EXPECT_EQ(c.kAmbient, defaults.kAmbient);
-  EXPECT_EQ(c.kDiffuse, defaults.kDiffuse);
-  EXPECT_EQ(c.kSpecular, defaults.kSpecular);
-  EXPECT_EQ(c.shininess, defaults.shininess);
+  EXPECT_EQ(c.kAmbient, lighting::MaterialConstants().kAmbient);
+  EXPECT_EQ(c.kDiffuse, 0.0);
+  EXPECT_NEAR(c.kSpecular, 1.0, 1e-12);
+  EXPECT_EQ(c.shininess, 0.0);
   EXPECT_TRUE(c.normalized);
+  EXPECT_TRUE(c.form.specularTimesNoL);
+  EXPECT_EQ(scene->materials[0].derivation, "from glTF PBR: roughness 1.00, metallic 1.00");
   EXPECT_EQ(scene->ambient, glm::dvec3(1.0));
   EXPECT_FALSE(scene->camera);
   EXPECT_TRUE(scene->warnings.empty());
+}
+
+// docs/model.md, section 7: the mapping from pbrMetallicRoughness, for each of its cases.
+TEST_F(GltfSchema, MaterialsWithoutExtrasAreDerivedFromTheirPbrParameters) {
+  const auto derived = [&](const std::string& pbr) {
+    Parts parts;
+    parts.material = R"({"pbrMetallicRoughness": )" + pbr + "}";
+    auto scene = load(gltf(parts));
+    EXPECT_TRUE(scene) << scene.error().line();
+    return scene ? scene->materials[0] : Material{};
+  };
+  const Material plastic = derived(R"({"metallicFactor": 0, "roughnessFactor": 0.5})");
+  EXPECT_NEAR(plastic.constants.kDiffuse, 1.0 / lighting::kPi, 1e-12);  // Lambert: C / pi
+  EXPECT_NEAR(plastic.constants.kSpecular, 0.04, 1e-12);                // a dielectric's F0
+  EXPECT_NEAR(plastic.constants.shininess, 30.0, 1e-9);  // alpha = 0.25, n = 2 / alpha^2 - 2
+  EXPECT_EQ(plastic.reference, lighting::Lobe::Blinn);
+  EXPECT_EQ(plastic.derivation, "from glTF PBR: roughness 0.50, metallic 0.00");
+  const Material gold = derived(
+      R"({"baseColorFactor": [1, 0.8, 0.3, 1], "metallicFactor": 1, "roughnessFactor": 0.3})");
+  EXPECT_EQ(gold.constants.kDiffuse, 0.0);
+  EXPECT_NEAR(gold.constants.kSpecular, 0.2126 + 0.7152 * 0.8 + 0.0722 * 0.3, 1e-12);
+  EXPECT_NEAR(gold.constants.shininess, 2.0 / (0.09 * 0.09) - 2.0, 1e-9);
+  EXPECT_EQ(derived(R"({"roughnessFactor": 0})").constants.shininess, kMaxPbrShininess);
+  // A material with extras.illum keeps exactly what it says.
+  Parts parts;
+  parts.material =
+      R"({"pbrMetallicRoughness": {"roughnessFactor": 0.1}, "extras": {"illum": {"shininess": 7}}})";
+  auto scene = load(gltf(parts));
+  ASSERT_TRUE(scene) << scene.error().line();
+  EXPECT_EQ(scene->materials[0].constants.shininess, 7.0);
+  EXPECT_EQ(scene->materials[0].constants.kDiffuse, lighting::MaterialConstants().kDiffuse);
+  EXPECT_TRUE(scene->materials[0].derivation.empty());
 }
 
 TEST_F(GltfSchema, ReadsExtrasIllumAndBaseColor) {
@@ -215,30 +249,87 @@ TEST_F(GltfSchema, MatrixIsColumnMajor) {
   EXPECT_EQ(glm::dvec3(scene->draws[0].worldFromLocal[3]), glm::dvec3(4, 5, 6));
 }
 
-TEST_F(GltfSchema, PointLightsAndCamerasComeFromTheirNodes) {
+TEST_F(GltfSchema, PunctualLightsAndCamerasComeFromTheirNodes) {
   Parts parts;
-  parts.extraNodes = R"(, {"children": [2, 3, 4]},
+  // Node 3 turns its -Z to world -Y: a spot pointing straight down.
+  parts.extraNodes = R"(, {"children": [2, 3, 4, 5]},
     {"translation": [0, 4, 0], "extensions": {"KHR_lights_punctual": {"light": 0}}},
-    {"extensions": {"KHR_lights_punctual": {"light": 1}}},
-    {"translation": [0, 0, 5], "camera": 0})";
+    {"translation": [1, 2, 3], "rotation": [-0.7071067811865476, 0, 0, 0.7071067811865476],
+     "extensions": {"KHR_lights_punctual": {"light": 1}}},
+    {"translation": [0, 0, 5], "camera": 0},
+    {"extensions": {"KHR_lights_punctual": {"light": 2}}})";
   parts.top = R"(, "extensionsUsed": ["KHR_lights_punctual"],
     "extensions": {"KHR_lights_punctual": {"lights": [
       {"type": "point", "color": [1, 0.5, 0.25], "intensity": 3, "range": 2},
-      {"type": "spot", "spot": {}}]}},
+      {"type": "spot", "spot": {"innerConeAngle": 0.2}},
+      {"type": "directional", "intensity": 2, "range": 7}]}},
     "cameras": [{"type": "perspective",
                  "perspective": {"yfov": 0.5, "znear": 0.1, "zfar": 100, "aspectRatio": 1}}])";
   auto scene = load(gltf(parts));
   ASSERT_TRUE(scene) << scene.error().line();
-  ASSERT_EQ(scene->lights.size(), 1u);
-  EXPECT_EQ(scene->lights[0].positionWorld, glm::dvec3(0, 4, 0));
-  EXPECT_EQ(scene->lights[0].radiance(), glm::dvec3(3, 1.5, 0.75));
-  ASSERT_EQ(scene->warnings.size(), 1u);
-  EXPECT_NE(scene->warnings[0].find("spot lights are not in the model; skipped"),
-            std::string::npos);
+  // A file that does not say how its lights fall off is lit as KHR_lights_punctual says.
+  EXPECT_EQ(scene->lightFalloff, LightFalloff::Gltf);
+  ASSERT_EQ(scene->lights.size(), 3u);
+  const Light &point = scene->lights[0], &spot = scene->lights[1], &sun = scene->lights[2];
+  EXPECT_EQ(point.type, lighting::LightType::Point);
+  EXPECT_EQ(point.positionWorld, glm::dvec3(0, 4, 0));
+  EXPECT_EQ(point.radiance(), glm::dvec3(3, 1.5, 0.75));
+  EXPECT_EQ(point.range, 2.0);
+  EXPECT_EQ(spot.type, lighting::LightType::Spot);
+  EXPECT_EQ(spot.positionWorld, glm::dvec3(1, 2, 3));
+  EXPECT_NEAR(glm::distance(spot.directionWorld, glm::dvec3(0, -1, 0)), 0.0, 1e-12);
+  EXPECT_EQ(spot.innerConeAngle, 0.2);
+  EXPECT_NEAR(spot.outerConeAngle, lighting::kPi / 4.0, 1e-9);  // the extension's default
+  EXPECT_FALSE(spot.range);
+  EXPECT_EQ(sun.type, lighting::LightType::Directional);
+  EXPECT_EQ(sun.directionWorld, glm::dvec3(0, 0, -1));
+  EXPECT_FALSE(sun.range) << "a directional light has no range";
+  EXPECT_TRUE(scene->warnings.empty()) << scene->warnings[0];
   ASSERT_TRUE(scene->camera);
   EXPECT_EQ(scene->camera->yfov, 0.5);
   EXPECT_EQ(*scene->camera->zfar, 100.0);
   EXPECT_EQ(glm::dvec3(scene->camera->worldFromCamera[3]), glm::dvec3(0, 0, 5));
+}
+
+TEST_F(GltfSchema, TheSceneSaysHowItsLightsFallOff) {
+  for (auto [value, expected] :
+       {std::pair{"lecture", LightFalloff::Lecture}, {"gltf", LightFalloff::Gltf}}) {
+    Parts parts;
+    parts.sceneExtras = std::string(R"(, "extras": {"illum": {"lights": ")") + value + R"("}})";
+    auto scene = load(gltf(parts));
+    ASSERT_TRUE(scene) << scene.error().line();
+    EXPECT_EQ(scene->lightFalloff, expected) << value;
+  }
+  Parts parts;
+  parts.sceneExtras = R"(, "extras": {"illum": {"lights": "physical"}})";
+  auto refused = load(gltf(parts));
+  ASSERT_FALSE(refused);
+  EXPECT_EQ(refused.error().message,
+            "scenes[0].extras.illum.lights: expected \"lecture\" or "
+            "\"gltf\", got \"physical\"");
+}
+
+TEST_F(GltfSchema, BrokenLightsAreRefusedWithTheElementNamed) {
+  const auto refusal = [&](const std::string& light, const std::string& nodeExtra = "") {
+    Parts parts;
+    parts.extraNodes =
+        R"(, {)" + nodeExtra + R"("extensions": {"KHR_lights_punctual": {"light": 0}}})";
+    parts.top = R"(, "extensionsUsed": ["KHR_lights_punctual"],
+      "extensions": {"KHR_lights_punctual": {"lights": [)" +
+                light + "]}}";
+    auto scene = load(gltf(parts));
+    return scene ? std::string("accepted") : scene.error().message;
+  };
+  EXPECT_EQ(refusal(R"({"type": "spot", "spot": {"innerConeAngle": 0.5, "outerConeAngle": 0.5}})"),
+            "lights[0].spot: innerConeAngle must be less than outerConeAngle");
+  EXPECT_EQ(refusal(R"({"type": "area"})"),
+            "lights[0].type: expected \"point\", \"spot\" or "
+            "\"directional\", got \"area\"");
+  EXPECT_EQ(refusal(R"({"type": "directional"})", R"("scale": [1, 1, 0], )"),
+            "nodes[1].extensions.KHR_lights_punctual: the node's transform "
+            "is singular, so the light has no direction");
+  EXPECT_NE(refusal(R"({"type": "spot", "spot": {"outerConeAngle": 2}})").find("outerConeAngle"),
+            std::string::npos);
 }
 
 TEST_F(GltfSchema, OrthographicCamera) {

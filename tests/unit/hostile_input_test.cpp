@@ -135,9 +135,9 @@ TEST(HostileScenes, TenThousandLightsGiveOneWarningForTheSkippedOnes) {
   EXPECT_EQ(scene->lights.size(), kMaxLights);
   std::size_t aboutLights = 0;
   for (const std::string& warning : scene->warnings)
-    if (warning.find("point lights; skipped") != std::string::npos) {
+    if (warning.find("lights; skipped") != std::string::npos) {
       ++aboutLights;
-      EXPECT_EQ(warning, "lights[16]: more than 16 point lights; skipped (and 9983 more like it)");
+      EXPECT_EQ(warning, "lights[16]: more than 16 lights; skipped (and 9983 more like it)");
     }
   EXPECT_EQ(aboutLights, 1u);
 }

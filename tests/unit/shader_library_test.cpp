@@ -31,7 +31,8 @@ TEST(ShaderLibrary, ProgramsDifferInWhereAndWhichLobe) {
   EXPECT_EQ(gouraud->vertex.rfind("#version 330 core\n", 0), 0u);
   EXPECT_TRUE(contains(gouraud->vertex, "#define ILLUM_LIGHT_COUNT 3  //"));
   EXPECT_TRUE(contains(gouraud->vertex, "#define ILLUM_LOBE 0  //"));
-  EXPECT_TRUE(contains(gouraud->vertex, "illumColorFront = illumIlluminate("));
+  EXPECT_TRUE(contains(gouraud->vertex, "illumColorFront = illumLit("));
+  EXPECT_TRUE(contains(gouraud->vertex, "#define ILLUM_SHAPED_LIGHTS 0  //"));
   EXPECT_TRUE(contains(blinn->fragment, "#define ILLUM_LIGHT_COUNT 0  //"));
   const std::string prefix = blinn->fragment.substr(0, blinn->fragment.find("// SPDX"));
   EXPECT_FALSE(contains(prefix, "ILLUM_LIGHT_ARRAY_SIZE"))
