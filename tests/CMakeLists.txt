@@ -147,6 +147,24 @@ test \$rc -eq 1")
 set_tests_properties(example_compare_rejects_another_program PROPERTIES
                      ENVIRONMENT "${ILLUM_EXAMPLE_ENVIRONMENT}" LABELS examples)
 
+# glTF's lights against three.js's own implementation of them (docs/model.md, section 7):
+# the same files, diffuse only, in illum and in three (MeshLambertMaterial). Each threshold
+# is about three times what is measured here, and far below what a light that ignored its
+# falloff, range or cone would give. The point and the sun match but for a few edge pixels;
+# three squares the range window (mean 3.6 levels against 11 with the range ignored) and
+# blends the spot's cones with smoothstep (3% of the pixels, the penumbra ring, against 58%).
+foreach(case "point:--mean:0.5:--bad-share:0.002" "directional:--mean:0.5:--bad-share:0.002"
+             "point-range:--mean:5:--p99:20" "spot:--mean:1.5:--bad-share:0.06")
+  string(REPLACE ":" ";" case "${case}")
+  list(GET case 0 scene)
+  list(SUBLIST case 1 -1 thresholds)
+  add_test(NAME three_gltf_${scene}
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/examples/compare_three.sh
+                   ${CMAKE_CURRENT_SOURCE_DIR}/data/three/${scene}.gltf ${thresholds})
+  set_tests_properties(three_gltf_${scene} PROPERTIES ENVIRONMENT "${ILLUM_EXAMPLE_ENVIRONMENT}"
+                       TIMEOUT 240 LABELS examples)
+endforeach()
+
 # The README's advice for goldens checked on another renderer holds on the lecture scenes
 # (camera jitter and Mesa's softpipe within it, a 10% exponent change outside it).
 add_test(NAME cross_renderer_advice
