@@ -152,7 +152,7 @@ set_tests_properties(example_compare_rejects_another_program PROPERTIES
 # is about three times what is measured here, and far below what a light that ignored its
 # falloff, range or cone would give. The point and the sun match but for a few edge pixels;
 # three squares the range window (mean 3.6 levels against 11 with the range ignored) and
-# blends the spot's cones with smoothstep (3% of the pixels, the penumbra ring, against 58%).
+# blends the spot's cones with smoothstep (3% of the pixels, the penumbra ring, against 49%).
 foreach(case "point:--mean:0.5:--bad-share:0.002" "directional:--mean:0.5:--bad-share:0.002"
              "point-range:--mean:5:--p99:20" "spot:--mean:1.5:--bad-share:0.06")
   string(REPLACE ":" ";" case "${case}")
