@@ -24,6 +24,7 @@ endif()
 find_package(nlohmann_json 3.10 REQUIRED)
 pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)
 pkg_check_modules(LIBDEFLATE REQUIRED IMPORTED_TARGET libdeflate)
+pkg_check_modules(LIBJPEG REQUIRED IMPORTED_TARGET libjpeg)  # glTF base colour textures
 find_package(PNG REQUIRED)  # reading frames for `illum compare`
 find_package(Threads REQUIRED)
 pkg_check_modules(GLFW REQUIRED IMPORTED_TARGET glfw3)

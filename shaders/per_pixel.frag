@@ -10,11 +10,16 @@ void main() {
   vec3 V = illumViewDirection(illumPositionView);
   vec3 N = ILLUM_UNIT_NORMAL ? illumShadingNormal(illumNormalView, V) : illumNormalView;
   if (ILLUM_DOUBLE_SIDED && !gl_FrontFacing) N = -N;
+  IllumMaterial material = illumMaterial;
+#if ILLUM_BASE_COLOR_INPUTS
+  // glTF's base colour: the factor times COLOR_0 times the texture, here at the pixel.
+  material.baseColor *= illumVertexColor.rgb * texture(illumBaseColorMap, illumUv).rgb;
+#endif
 #if ILLUM_SHAPED_LIGHTS
-  vec3 color = illumIlluminateShaped(illumMaterial, illumAmbientIntensity, illumLights,
+  vec3 color = illumIlluminateShaped(material, illumAmbientIntensity, illumLights,
                                      illumLightShapes, N, V, illumPositionView, ILLUM_LOBE);
 #else
-  vec3 color = illumIlluminate(illumMaterial, illumAmbientIntensity, illumLights, N, V,
+  vec3 color = illumIlluminate(material, illumAmbientIntensity, illumLights, N, V,
                                illumPositionView, ILLUM_LOBE);
 #endif
   illumFragColor = illumEncodeOutput(color);

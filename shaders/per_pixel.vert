@@ -8,5 +8,9 @@ void main() {
   illumPositionView = (illumViewFromLocal * vec4(illumPosition, 1.0)).xyz;
   illumNormalView = illumShadingNormal(illumNormalViewFromLocal * illumNormal,
                                        illumViewDirection(illumPositionView));
+#if ILLUM_BASE_COLOR_INPUTS
+  illumVertexColor = illumColor;
+  illumUv = illumTexCoord;
+#endif
   gl_Position = illumClipFromLocal * vec4(illumPosition, 1.0);
 }

@@ -4,6 +4,11 @@
 // Its inputs, uniforms and output are declared before it, for each target, from one
 // description of the program's interface in illum.
 void main() {
-  vec3 color = (ILLUM_DOUBLE_SIDED && !gl_FrontFacing) ? illumColorBack : illumColorFront;
+  bool back = ILLUM_DOUBLE_SIDED && !gl_FrontFacing;
+  vec3 color = back ? illumColorBack : illumColorFront;
+#if ILLUM_BASE_COLOR_INPUTS
+  color = color * texture(illumBaseColorMap, illumUv).rgb +
+          (back ? illumSpecularBack : illumSpecularFront);
+#endif
   illumFragColor = illumEncodeOutput(color);
 }

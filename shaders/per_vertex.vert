@@ -5,12 +5,12 @@
 
 // Its inputs, uniforms and output are declared before it, for each target, from one
 // description of the program's interface in illum.
-vec3 illumLit(vec3 N, vec3 V, vec3 positionView) {
+vec3 illumLit(IllumMaterial material, vec3 N, vec3 V, vec3 positionView) {
 #if ILLUM_SHAPED_LIGHTS
-  return illumIlluminateShaped(illumMaterial, illumAmbientIntensity, illumLights, illumLightShapes,
-                               N, V, positionView, ILLUM_LOBE);
+  return illumIlluminateShaped(material, illumAmbientIntensity, illumLights, illumLightShapes, N,
+                               V, positionView, ILLUM_LOBE);
 #else
-  return illumIlluminate(illumMaterial, illumAmbientIntensity, illumLights, N, V, positionView,
+  return illumIlluminate(material, illumAmbientIntensity, illumLights, N, V, positionView,
                          ILLUM_LOBE);
 #endif
 }
@@ -19,7 +19,27 @@ void main() {
   vec3 positionView = (illumViewFromLocal * vec4(illumPosition, 1.0)).xyz;
   vec3 V = illumViewDirection(positionView);
   vec3 N = illumShadingNormal(illumNormalViewFromLocal * illumNormal, V);
-  illumColorFront = illumLit(N, V, positionView);
-  illumColorBack = ILLUM_DOUBLE_SIDED ? illumLit(-N, V, positionView) : illumColorFront;
+#if ILLUM_BASE_COLOR_INPUTS
+  // A texture has no value at a vertex. Ambient and diffuse are C times what arrives, so they
+  // are lit here with C = factor times COLOR_0 and tinted by the texture per pixel; the
+  // highlight has no C, so it is lit apart and added untinted (glTF's order, and the
+  // fixed-function pipeline's separate specular colour).
+  IllumMaterial tinted = illumMaterial;
+  tinted.baseColor *= illumColor.rgb;
+  tinted.kSpecular = 0.0;
+  IllumMaterial shine = illumMaterial;
+  shine.kAmbient = 0.0;
+  shine.kDiffuse = 0.0;
+  illumColorFront = illumLit(tinted, N, V, positionView);
+  illumColorBack = ILLUM_DOUBLE_SIDED ? illumLit(tinted, -N, V, positionView) : illumColorFront;
+  illumSpecularFront = illumLit(shine, N, V, positionView);
+  illumSpecularBack =
+      ILLUM_DOUBLE_SIDED ? illumLit(shine, -N, V, positionView) : illumSpecularFront;
+  illumUv = illumTexCoord;
+#else
+  illumColorFront = illumLit(illumMaterial, N, V, positionView);
+  illumColorBack =
+      ILLUM_DOUBLE_SIDED ? illumLit(illumMaterial, -N, V, positionView) : illumColorFront;
+#endif
   gl_Position = illumClipFromLocal * vec4(illumPosition, 1.0);
 }

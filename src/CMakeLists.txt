@@ -17,6 +17,7 @@ target_link_libraries(illum_core PRIVATE illum_warnings)
 add_library(illum_image STATIC
   image/png.cpp
   image/png_reader.cpp
+  image/jpeg_reader.cpp
   image/colormap.cpp
   image/label.cpp
   image/flip.cpp
@@ -25,7 +26,8 @@ add_library(illum_image STATIC
   image/compare_report.cpp
   image/exr.cpp)
 target_link_libraries(illum_image PUBLIC illum_core
-                      PRIVATE PNG::PNG PkgConfig::LIBDEFLATE Threads::Threads illum_warnings)
+                      PRIVATE PNG::PNG PkgConfig::LIBDEFLATE PkgConfig::LIBJPEG Threads::Threads
+                              illum_warnings)
 if(OpenEXR_FOUND)
   # Public: the tests read EXR back with OpenEXR's reader and skip without it.
   target_compile_definitions(illum_image PUBLIC ILLUM_HAVE_OPENEXR)
@@ -53,10 +55,10 @@ if(ILLUM_FUZZ)
   # The parser itself, instrumented, instead of Debian's prebuilt library.
   target_sources(illum_scene PRIVATE ${PROJECT_SOURCE_DIR}/tests/fuzz/tinygltf_implementation.cpp)
   target_compile_definitions(illum_scene PRIVATE TINYGLTF_NO_STB_IMAGE TINYGLTF_NO_STB_IMAGE_WRITE)
-  target_link_libraries(illum_scene PUBLIC illum_lighting PRIVATE nlohmann_json::nlohmann_json
+  target_link_libraries(illum_scene PUBLIC illum_lighting PRIVATE illum_image nlohmann_json::nlohmann_json
                         illum_warnings)
 else()
-  target_link_libraries(illum_scene PUBLIC illum_lighting PRIVATE TinyGLTF::TinyGLTF
+  target_link_libraries(illum_scene PUBLIC illum_lighting PRIVATE illum_image TinyGLTF::TinyGLTF
                         nlohmann_json::nlohmann_json illum_warnings)
 endif()
 

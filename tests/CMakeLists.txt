@@ -30,6 +30,7 @@ add_executable(unit_tests
   unit/option_table_test.cpp
   unit/gltf_schema_test.cpp
   unit/gltf_import_test.cpp
+  unit/gltf_texture_test.cpp
   unit/hostile_input_test.cpp
   unit/layers_test.cpp
   unit/png_test.cpp
@@ -48,7 +49,7 @@ add_executable(unit_tests
   support/glsl_signatures.cpp
   unit/ci_render_test.cpp)
 target_link_libraries(unit_tests PRIVATE illum_cli illum_reference illum_test_support
-                      GTest::gtest_main PkgConfig::IMGUI illum_warnings)
+                      GTest::gtest_main PkgConfig::IMGUI PkgConfig::LIBJPEG illum_warnings)
 gtest_discover_tests(unit_tests DISCOVERY_TIMEOUT 30)
 
 add_executable(gl_tests
@@ -147,14 +148,18 @@ test \$rc -eq 1")
 set_tests_properties(example_compare_rejects_another_program PROPERTIES
                      ENVIRONMENT "${ILLUM_EXAMPLE_ENVIRONMENT}" LABELS examples)
 
-# glTF's lights against three.js's own implementation of them (docs/model.md, section 7):
-# the same files, diffuse only, in illum and in three (MeshLambertMaterial). Each threshold
+# glTF's lights and base colour against three.js's own implementation of them (docs/model.md,
+# section 7): the same files, diffuse only, in illum and in three (MeshLambertMaterial); the
+# textured one has a mipmapped base colour texture on the floor and COLOR_0 on the ball. Each threshold
 # is about three times what is measured here, and far below what a light that ignored its
 # falloff, range or cone would give. The point and the sun match but for a few edge pixels;
 # three squares the range window (mean 3.6 levels against 11 with the range ignored) and
 # blends the spot's cones with smoothstep (3% of the pixels, the penumbra ring, against 49%).
 foreach(case "point:--mean:0.5:--bad-share:0.002" "directional:--mean:0.5:--bad-share:0.002"
-             "point-range:--mean:5:--p99:20" "spot:--mean:1.5:--bad-share:0.06")
+             "point-range:--mean:5:--p99:20" "spot:--mean:1.5:--bad-share:0.06"
+             "textured:--mean:0.5:--bad-share:0.002"
+             "BoxTextured-lit:--mean:0.5:--bad-share:0.005"
+             "BoxVertexColors-lit:--mean:0.5:--bad-share:0.002")
   string(REPLACE ":" ";" case "${case}")
   list(GET case 0 scene)
   list(SUBLIST case 1 -1 thresholds)

@@ -74,6 +74,8 @@
   X(PFNGLTEXIMAGE2DPROC, glTexImage2D)                           \
   X(PFNGLTEXPARAMETERIPROC, glTexParameteri)                     \
   X(PFNGLACTIVETEXTUREPROC, glActiveTexture)                     \
+  X(PFNGLGENERATEMIPMAPPROC, glGenerateMipmap)                   \
+  X(PFNGLVERTEXATTRIB4FPROC, glVertexAttrib4f)                   \
   X(PFNGLFRAMEBUFFERTEXTURE2DPROC, glFramebufferTexture2D)       \
   X(PFNGLDRAWARRAYSPROC, glDrawArrays)                           \
   X(PFNGLPOLYGONMODEPROC, glPolygonMode)                         \

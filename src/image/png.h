@@ -50,4 +50,13 @@ constexpr int kMaxPngSide = 16384;
 // Error (FileNotFound or FileUnreadable) names the file and what libpng found wrong.
 Expected<Image> readPng(const std::filesystem::path& path);
 
+// The same from bytes in memory (a glTF image), at most maxPixels pixels, checked before the
+// image is allocated. The Error (BadScene, no subject) says what is wrong.
+Expected<Image> decodePngBytes(const unsigned char* bytes, std::size_t size, std::size_t maxPixels);
+
+// A baseline or progressive JPEG from bytes in memory, as 8-bit RGBA (alpha 255), at most
+// maxPixels pixels, checked before anything is allocated. libjpeg-turbo decodes it.
+Expected<Image> decodeJpegBytes(const unsigned char* bytes, std::size_t size,
+                                std::size_t maxPixels);
+
 }  // namespace illum

@@ -11,6 +11,7 @@
 
 #include <cerrno>
 #include <csetjmp>
+#include <cstdint>
 #include <cstdio>
 #include <cstring>
 #include <memory>
@@ -44,7 +45,22 @@ void onWarning(png_structp png, png_const_charp message) {
 // libpng reports errors by longjmp back to the setjmp below. Nothing with a destructor lives
 // in this frame (the image and the row pointers belong to the caller), so the jump skips
 // none; a C++ exception never crosses libpng.
-bool decode(std::FILE* file, ReadState& state, Image& image, std::vector<png_bytep>& rows) {
+struct MemorySource {
+  const unsigned char* bytes;
+  std::size_t size, at;
+};
+
+void readFromMemory(png_structp png, png_bytep out, png_size_t count) {
+  auto* source = static_cast<MemorySource*>(png_get_io_ptr(png));
+  if (count > source->size - source->at) png_error(png, "file ends inside the image");
+  std::memcpy(out, source->bytes + source->at, count);
+  source->at += count;
+}
+
+// From file, or from memory where file is null; maxPixels caps width times height before the
+// image is allocated.
+bool decode(std::FILE* file, MemorySource* memory, std::size_t maxPixels, ReadState& state,
+            Image& image, std::vector<png_bytep>& rows) {
   png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, &state, onError, onWarning);
   if (png == nullptr) {
     std::snprintf(state.message, sizeof state.message, "out of memory");
@@ -62,7 +78,10 @@ bool decode(std::FILE* file, ReadState& state, Image& image, std::vector<png_byt
     png_destroy_read_struct(&png, &info, nullptr);
     return false;
   }
-  png_init_io(png, file);
+  if (file != nullptr)
+    png_init_io(png, file);
+  else
+    png_set_read_fn(png, memory, readFromMemory);
   png_set_sig_bytes(png, 8);  // the caller has checked the signature
   png_set_user_limits(png, kMaxPngSide, kMaxPngSide);
   png_read_info(png, info);
@@ -79,6 +98,12 @@ bool decode(std::FILE* file, ReadState& state, Image& image, std::vector<png_byt
   const png_uint_32 height = png_get_image_height(png, info);
   if (png_get_rowbytes(png, info) != std::size_t(width) * 4) {
     std::snprintf(state.message, sizeof state.message, "unsupported pixel layout");
+    png_destroy_read_struct(&png, &info, nullptr);
+    return false;
+  }
+  if (std::size_t(width) * height > maxPixels) {
+    std::snprintf(state.message, sizeof state.message,
+                  "%ux%u pixels, more than the %zu texels left", width, height, maxPixels);
     png_destroy_read_struct(&png, &info, nullptr);
     return false;
   }
@@ -130,7 +155,7 @@ Expected<Image> readPng(const std::filesystem::path& path) {
   ReadState state;
   Image image;
   std::vector<png_bytep> rows;
-  if (!decode(file.get(), state, image, rows)) {
+  if (!decode(file.get(), nullptr, SIZE_MAX, state, image, rows)) {
     std::string cause = state.message;
     if (state.outOfMemory)
       return Error{ErrorKind::OutOfMemory, path.string(),
@@ -141,6 +166,26 @@ Expected<Image> readPng(const std::filesystem::path& path) {
     else if (!warning.empty() && cause == "Invalid IHDR data")
       cause += " (" + warning + ")";
     return Error{ErrorKind::FileUnreadable, path.string(), "corrupt PNG: " + cause};
+  }
+  return image;
+}
+
+Expected<Image> decodePngBytes(const unsigned char* bytes, std::size_t size,
+                               std::size_t maxPixels) {
+  if (size < 8 || png_sig_cmp(bytes, 0, 8) != 0)
+    return Error{ErrorKind::BadScene, "", "not a PNG file"};
+  MemorySource memory{bytes, size, 8};
+  ReadState state;
+  Image image;
+  std::vector<png_bytep> rows;
+  if (!decode(nullptr, &memory, maxPixels, state, image, rows)) {
+    if (state.outOfMemory)
+      return Error{ErrorKind::OutOfMemory, "", std::string("ran out of memory decoding a PNG")};
+    std::string cause = state.message;
+    if (std::string(state.lastWarning).find("exceeds user limit") != std::string::npos)
+      cause = "larger than " + std::to_string(kMaxPngSide) + " pixels on a side";
+    const bool tooLarge = cause.find("texels left") != std::string::npos;
+    return Error{ErrorKind::BadScene, "", (tooLarge ? "" : "corrupt PNG: ") + cause};
   }
   return image;
 }

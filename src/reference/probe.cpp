@@ -24,8 +24,9 @@ Probe probePixel(const Scene& scene, const Camera& camera, ShadingModel model, i
     probe.front = hit.front;
     const ViewSpaceDraw& draw = space.draws[std::size_t(hit.draw)];
     const Mesh& mesh = scene.meshes[scene.draws[std::size_t(hit.draw)].mesh];
-    const lighting::MaterialConstants& material =
+    lighting::MaterialConstants material =
         scene.materials[scene.draws[std::size_t(hit.draw)].material].constants;
+    material.baseColor = baseColorAt(scene, space, hit);  // glTF's COLOR_0 and texture
     const std::uint32_t* corner = &mesh.indices[3 * hit.triangle];
     const double weights[3] = {1.0 - hit.u - hit.v, hit.u, hit.v};
     // The same expression as render()'s, term for term, so the sums round alike.

@@ -56,6 +56,7 @@ ViewSpace toViewSpace(const Scene& scene, const Camera& camera, ShadingModel mod
     const Material& material = scene.materials[draw.material];
     const glm::dmat4 viewFromLocal = view * draw.worldFromLocal;
     const glm::dmat3 normalMatrix = glm::transpose(glm::inverse(glm::dmat3(viewFromLocal)));
+    const bool inputs = hasBaseColorInputs(scene, draw);
     ViewSpaceDraw drawn;
     for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
       const dvec3 position(viewFromLocal * glm::dvec4(dvec3(mesh.positions[i]), 1.0));
@@ -63,11 +64,30 @@ ViewSpace toViewSpace(const Scene& scene, const Camera& camera, ShadingModel mod
       const dvec3 N = lighting::shadingNormal(normalMatrix * dvec3(mesh.normals[i]), V);
       drawn.positions.push_back(position);
       drawn.normals.push_back(N);
-      if (isPerVertex(model)) {
-        drawn.colorsFront.push_back(lighting::illuminateShaped(
-            material.constants, scene.ambient, out.lights, out.shapes, N, V, position, lobe));
-        drawn.colorsBack.push_back(lighting::illuminateShaped(
-            material.constants, scene.ambient, out.lights, out.shapes, -N, V, position, lobe));
+      const auto lit = [&](const lighting::MaterialConstants& constants, dvec3 normal) {
+        return lighting::illuminateShaped(constants, scene.ambient, out.lights, out.shapes, normal,
+                                          V, position, lobe);
+      };
+      if (inputs) {
+        drawn.vertexColors.push_back(mesh.colors.empty() ? dvec3(1.0)
+                                                         : dvec3(glm::dvec4(mesh.colors[i])));
+        drawn.texCoords.push_back(
+            mesh.texCoords.empty() ? dvec3(0.0) : dvec3(glm::dvec2(mesh.texCoords[i]), 0.0));
+      }
+      if (isPerVertex(model) && inputs) {
+        // As per_vertex.vert: ambient and diffuse with C = factor times COLOR_0, tinted by the
+        // texture per pixel; the highlight apart.
+        lighting::MaterialConstants tinted = material.constants, shine = material.constants;
+        tinted.baseColor *= drawn.vertexColors.back();
+        tinted.kSpecular = 0.0;
+        shine.kAmbient = shine.kDiffuse = 0.0;
+        drawn.colorsFront.push_back(lit(tinted, N));
+        drawn.colorsBack.push_back(lit(tinted, -N));
+        drawn.specularFront.push_back(lit(shine, N));
+        drawn.specularBack.push_back(lit(shine, -N));
+      } else if (isPerVertex(model)) {
+        drawn.colorsFront.push_back(lit(material.constants, N));
+        drawn.colorsBack.push_back(lit(material.constants, -N));
       }
     }
     out.draws.push_back(std::move(drawn));
@@ -164,6 +184,15 @@ Frame render(const Scene& scene, const Camera& camera, ShadingModel model, int w
     frame.draw[i] = hit.draw;
     if (isPerVertex(model)) {
       frame.color[i] = interpolate(hit.front ? draw.colorsFront : draw.colorsBack);
+      if (!draw.specularFront.empty()) {
+        const Material& material = scene.materials[scene.draws[hit.draw].material];
+        const dvec3 texel = material.baseColorTexture
+                                ? sampleTexture(scene.textures[*material.baseColorTexture],
+                                                glm::dvec2(interpolate(draw.texCoords)))
+                                : dvec3(1.0);
+        frame.color[i] = frame.color[i] * texel +
+                         interpolate(hit.front ? draw.specularFront : draw.specularBack);
+      }
     } else {
       const dvec3 position = interpolate(draw.positions);
       const dvec3 V = lighting::viewDirection(position);
@@ -171,12 +200,36 @@ Frame render(const Scene& scene, const Camera& camera, ShadingModel model, int w
       const dvec3 interpolated = interpolate(draw.normals);
       dvec3 N = program.unitNormal ? lighting::shadingNormal(interpolated, V) : interpolated;
       if (!hit.front) N = -N;
-      const Material& material = scene.materials[scene.draws[hit.draw].material];
-      frame.color[i] = lighting::illuminateShaped(material.constants, scene.ambient, space.lights,
+      lighting::MaterialConstants constants =
+          scene.materials[scene.draws[hit.draw].material].constants;
+      constants.baseColor = baseColorAt(scene, space, hit);
+      frame.color[i] = lighting::illuminateShaped(constants, scene.ambient, space.lights,
                                                   space.shapes, N, V, position, lobe);
     }
   }
   return frame;
+}
+
+bool hasBaseColorInputs(const Scene& scene, const Draw& draw) {
+  return scene.materials[draw.material].baseColorTexture.has_value() ||
+         !scene.meshes[draw.mesh].colors.empty();
+}
+
+dvec3 baseColorAt(const Scene& scene, const ViewSpace& space, const Hit& hit) {
+  const Draw& sceneDraw = scene.draws[std::size_t(hit.draw)];
+  const Material& material = scene.materials[sceneDraw.material];
+  const ViewSpaceDraw& draw = space.draws[std::size_t(hit.draw)];
+  if (draw.vertexColors.empty()) return material.constants.baseColor;
+  const std::uint32_t* corner = &scene.meshes[sceneDraw.mesh].indices[3 * hit.triangle];
+  const double w0 = 1.0 - hit.u - hit.v;
+  const auto interpolate = [&](const std::vector<dvec3>& values) {
+    return w0 * values[corner[0]] + hit.u * values[corner[1]] + hit.v * values[corner[2]];
+  };
+  dvec3 color = material.constants.baseColor * interpolate(draw.vertexColors);
+  if (material.baseColorTexture)
+    color *= sampleTexture(scene.textures[*material.baseColorTexture],
+                           glm::dvec2(interpolate(draw.texCoords)));
+  return color;
 }
 
 std::vector<bool> interiorPixels(const Frame& frame) {

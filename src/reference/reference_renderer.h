@@ -36,6 +36,11 @@ struct ViewSpaceDraw {
   std::vector<glm::dvec3> normals;      // unit, as the vertex stage leaves them
   std::vector<glm::dvec3> colorsFront;  // per-vertex lighting (Gouraud)
   std::vector<glm::dvec3> colorsBack;   // the same lit with -N (double-sided)
+  // glTF's base colour inputs, when the draw has them (ILLUM_BASE_COLOR_INPUTS): COLOR_0's RGB
+  // and the texture coordinates (z 0) per vertex, and for Gouraud the colours above lit
+  // without the highlight, which these hold.
+  std::vector<glm::dvec3> vertexColors, texCoords;
+  std::vector<glm::dvec3> specularFront, specularBack;
 };
 
 struct ViewSpace {
@@ -64,6 +69,13 @@ std::vector<Hit> castRays(const Scene& scene, const ViewSpace& space, int left, 
                           int bottom);
 
 Frame render(const Scene& scene, const Camera& camera, ShadingModel model, int width, int height);
+
+// Whether a draw's base colour has glTF's inputs: COLOR_0 or a texture (the programs'
+// ILLUM_BASE_COLOR_INPUTS).
+bool hasBaseColorInputs(const Scene& scene, const Draw& draw);
+
+// The base colour C at a hit, per pixel: the factor times COLOR_0 times the texture.
+glm::dvec3 baseColorAt(const Scene& scene, const ViewSpace& space, const Hit& hit);
 
 // True where a pixel and its eight neighbours all see the same draw. Pixels on a silhouette
 // or an occlusion edge depend on coverage rules and sub-pixel snapping, not on the lighting

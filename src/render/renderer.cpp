@@ -20,7 +20,7 @@ namespace illum {
 struct Renderer::CompiledProgram {
   gl::Program program;
   GLint clipFromLocal, viewFromLocal, normalViewFromLocal, ambientIntensity;
-  GLint baseColor, kAmbient, kDiffuse, kSpecular, shininess, normalized, lightCount;
+  GLint baseColor, kAmbient, kDiffuse, kSpecular, shininess, normalized, lightCount, baseColorMap;
   std::vector<GLint> lightPosition, lightIntensity;
   struct ShapeUniforms {
     GLint type, inverseSquare, direction, range, coneScale, coneOffset;
@@ -38,7 +38,8 @@ struct Renderer::CompiledProgram {
     kSpecular = program.uniform("illumMaterial.kSpecular");
     shininess = program.uniform("illumMaterial.shininess");
     normalized = program.uniform("illumMaterial.normalized");
-    lightCount = program.uniform("illumLightCount");  // only in a uniform-loop variant
+    lightCount = program.uniform("illumLightCount");      // only in a uniform-loop variant
+    baseColorMap = program.uniform("illumBaseColorMap");  // only with ILLUM_BASE_COLOR_INPUTS
     for (int j = 0; j < lightSlots; ++j) {
       const std::string light = "illumLights[" + std::to_string(j) + "].";
       lightPosition.push_back(program.uniform((light + "position").c_str()));
@@ -74,6 +75,24 @@ Renderer::GpuMesh Renderer::uploadMesh(const Mesh& mesh) {
   };
   attribute(0, gpu.positions, mesh.positions);
   attribute(1, gpu.normals, mesh.normals);
+  // A mesh without COLOR_0 or texture coordinates reads the attributes' current values,
+  // white and (0, 0): disabled arrays.
+  if (!mesh.colors.empty()) {
+    gpu.colors = gl::Buffer::create();
+    glBindBuffer(GL_ARRAY_BUFFER, gpu.colors.id());
+    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(mesh.colors.size() * sizeof(glm::vec4)),
+                 mesh.colors.data(), GL_STATIC_DRAW);
+    glEnableVertexAttribArray(2);
+    glVertexAttribPointer(2, 4, GL_FLOAT, GL_FALSE, sizeof(glm::vec4), nullptr);
+  }
+  if (!mesh.texCoords.empty()) {
+    gpu.texCoords = gl::Buffer::create();
+    glBindBuffer(GL_ARRAY_BUFFER, gpu.texCoords.id());
+    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(mesh.texCoords.size() * sizeof(glm::vec2)),
+                 mesh.texCoords.data(), GL_STATIC_DRAW);
+    glEnableVertexAttribArray(3);
+    glVertexAttribPointer(3, 2, GL_FLOAT, GL_FALSE, sizeof(glm::vec2), nullptr);
+  }
   glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, gpu.indices.id());
   glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(mesh.indices.size() * sizeof(std::uint32_t)),
                mesh.indices.data(), GL_STATIC_DRAW);
@@ -81,9 +100,46 @@ Renderer::GpuMesh Renderer::uploadMesh(const Mesh& mesh) {
   return gpu;
 }
 
+namespace {
+
+bool usesMipmaps(int minFilter) {
+  return minFilter >= GL_NEAREST_MIPMAP_NEAREST && minFilter <= GL_LINEAR_MIPMAP_LINEAR;
+}
+
+}  // namespace
+
 void Renderer::upload(const Scene& scene) {
   meshes_.clear();
-  for (const Mesh& mesh : scene.meshes) meshes_.push_back(uploadMesh(mesh));
+  meshColors_.clear();
+  for (const Mesh& mesh : scene.meshes) {
+    meshes_.push_back(uploadMesh(mesh));
+    meshColors_.push_back(!mesh.colors.empty());
+  }
+  textures_.clear();
+  glActiveTexture(GL_TEXTURE0);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  for (const Texture& texture : scene.textures) {
+    gl::Texture& gpu = textures_.emplace_back(gl::Texture::create());
+    glBindTexture(GL_TEXTURE_2D, gpu.id());
+    // sRGB texels, decoded by the GL before it filters, as glTF's base colour asks.
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_SRGB8_ALPHA8, texture.width, texture.height, 0, GL_RGBA,
+                 GL_UNSIGNED_BYTE, texture.rgba.data());
+    if (usesMipmaps(texture.minFilter)) glGenerateMipmap(GL_TEXTURE_2D);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, texture.minFilter);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, texture.magFilter);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, texture.wrapS);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, texture.wrapT);
+  }
+  if (!white_.id()) {
+    white_ = gl::Texture::create();
+    glBindTexture(GL_TEXTURE_2D, white_.id());
+    const std::uint8_t texel[4] = {255, 255, 255, 255};
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_SRGB8_ALPHA8, 1, 1, 0, GL_RGBA, GL_UNSIGNED_BYTE, texel);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  }
+  glBindTexture(GL_TEXTURE_2D, 0);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
 }
 
 Expected<const Renderer::CompiledProgram*> Renderer::program(const ProgramVariant& variant) {
@@ -120,28 +176,34 @@ Expected<const Renderer::CompiledProgram*> Renderer::program(const ProgramVarian
 
 namespace {
 
-ProgramVariant variantOf(const Scene& scene, const Material& material, ShadingModel model,
-                         int lightCount, bool uniformLightLoop) {
+// meshColors: which uploaded meshes have COLOR_0 (draw() and prepare() may get scenes without
+// their mesh lists: the meshes are those uploaded).
+ProgramVariant variantOf(const Scene& scene, const Draw& draw, ShadingModel model, int lightCount,
+                         bool uniformLightLoop, const std::vector<bool>& meshColors) {
+  const Material& material = scene.materials[draw.material];
+  const bool baseColorInputs = material.baseColorTexture.has_value() ||
+                               (draw.mesh < meshColors.size() && meshColors[draw.mesh]);
   return {model,
           lightCount,
           material.doubleSided,
           material.constants.form,
           hasShapedLights(scene),
+          baseColorInputs,
           uniformLightLoop};
 }
 
-std::set<ProgramVariant> variantsFor(const Scene& scene, ShadingModel model) {
+std::set<ProgramVariant> variantsFor(const Scene& scene, ShadingModel model,
+                                     const std::vector<bool>& meshColors) {
   std::set<ProgramVariant> variants;
   for (const Draw& draw : scene.draws)
-    variants.insert(
-        variantOf(scene, scene.materials[draw.material], model, int(scene.lights.size()), false));
+    variants.insert(variantOf(scene, draw, model, int(scene.lights.size()), false, meshColors));
   return variants;
 }
 
 }  // namespace
 
 Status Renderer::prepare(const Scene& scene, ShadingModel model) {
-  for (const ProgramVariant& variant : variantsFor(scene, model))
+  for (const ProgramVariant& variant : variantsFor(scene, model, meshColors_))
     if (auto compiled = program(variant); !compiled) return compiled.error();
   return success();
 }
@@ -221,11 +283,14 @@ Status Renderer::draw(const Scene& scene, const Camera& camera, ShadingModel mod
   const LightsInView inView = lightsInView(scene, view);
   const std::vector<lighting::PointLight>& lights = inView.lights;
 
+  // What a mesh without COLOR_0 reads from its disabled array: white, not the GL's default
+  // (0, 0, 0, 1).
+  glVertexAttrib4f(2, 1.0f, 1.0f, 1.0f, 1.0f);
   for (const Draw& draw : scene.draws) {
     const Material& material = scene.materials[draw.material];
     auto compiled = program(variantOf(
-        scene, material, model, uniformLightLoop_ ? int(kMaxLights) : int(scene.lights.size()),
-        uniformLightLoop_));
+        scene, draw, model, uniformLightLoop_ ? int(kMaxLights) : int(scene.lights.size()),
+        uniformLightLoop_, meshColors_));
     if (!compiled) return compiled.error();
     const CompiledProgram& p = **compiled;
     glUseProgram(p.program.id());
@@ -264,6 +329,14 @@ Status Renderer::draw(const Scene& scene, const Camera& camera, ShadingModel mod
       glUniform1f(u.coneOffset, float(shape.coneOffset));
     }
 
+    if (p.baseColorMap >= 0) {
+      glUniform1i(p.baseColorMap, 0);
+      glActiveTexture(GL_TEXTURE0);
+      glBindTexture(GL_TEXTURE_2D,
+                    material.baseColorTexture && *material.baseColorTexture < textures_.size()
+                        ? textures_[*material.baseColorTexture].id()
+                        : white_.id());
+    }
     if (material.doubleSided)
       glDisable(GL_CULL_FACE);
     else

@@ -32,7 +32,7 @@ class Renderer {
   Renderer(Renderer&&) noexcept;
   Renderer& operator=(Renderer&&) noexcept;
 
-  // Uploads the scene's meshes, replacing any uploaded before.
+  // Uploads the scene's meshes and textures, replacing any uploaded before.
   void upload(const Scene& scene);
 
   // Compiles every program variant the uploaded scene needs for `model`, so the first frame
@@ -72,6 +72,7 @@ class Renderer {
     gl::Buffer positions;
     gl::Buffer normals;
     gl::Buffer indices;
+    gl::Buffer colors, texCoords;  // empty names where the mesh has none
     GLsizei indexCount = 0;
   };
 
@@ -89,6 +90,11 @@ class Renderer {
   std::vector<ShaderFile> shaders_;
   std::map<ProgramVariant, std::unique_ptr<CompiledProgram>> programs_;
   std::vector<GpuMesh> meshes_;
+  std::vector<bool> meshColors_;  // which of them have COLOR_0
+  // The scene's base colour textures, sRGB with mipmaps and their samplers, and a white texel
+  // for draws that have COLOR_0 but no texture.
+  std::vector<gl::Texture> textures_;
+  gl::Texture white_;
   std::unique_ptr<FlatProgram> flat_;
   bool uniformLightLoop_ = false;
   std::optional<GpuMesh> marker_;

@@ -4,12 +4,16 @@
 #include <algorithm>
 #include <cctype>
 #include <map>
+#include <set>
 #include <sstream>
 
 namespace illum {
 namespace {
 
 using Kind = InterfaceVariable::Kind;
+
+const std::string kShapedLights = "ILLUM_SHAPED_LIGHTS";
+const std::string kBaseColorInputs = "ILLUM_BASE_COLOR_INPUTS";
 
 // The structs of lighting.glsl, member by member (ShaderInterface.StructsMatchTheLibrary holds
 // the two to each other).
@@ -40,6 +44,11 @@ std::vector<InterfaceVariable> commonVertexInputs() {
        true, false},
       {Kind::Attribute, "vec3", "illumNormal", false, "vertex normal, local space, any length",
        true, false},
+      {Kind::Attribute, "vec4", "illumColor", false, "COLOR_0, linear RGBA (white without one)",
+       true, false, kBaseColorInputs},
+      {Kind::Attribute, "vec2", "illumTexCoord", false,
+       "the base colour texture's coordinates, (0, 0) at the image's top left", true, false,
+       kBaseColorInputs},
       {Kind::Uniform, "mat4", "illumClipFromLocal", false, "P * V * M: local space to clip space",
        true, false},
       {Kind::Uniform, "mat4", "illumViewFromLocal", false,
@@ -58,7 +67,7 @@ std::vector<InterfaceVariable> lightingUniforms(bool inVertex) {
       {Kind::Uniform, "IllumPointLight", "illumLights", true, "positions in view space", inVertex,
        !inVertex},
       {Kind::Uniform, "IllumLightShape", "illumLightShapes", true,
-       "directions in view space, all zero: no falloff", inVertex, !inVertex, true},
+       "directions in view space, all zero: no falloff", inVertex, !inVertex, kShapedLights},
   };
 }
 
@@ -66,17 +75,30 @@ std::vector<InterfaceVariable> build(Evaluation evaluation) {
   std::vector<InterfaceVariable> variables = commonVertexInputs();
   const bool perVertex = evaluation == Evaluation::PerVertex;
   for (InterfaceVariable& uniform : lightingUniforms(perVertex)) variables.push_back(uniform);
+  // The base colour texture is sampled per pixel in every program.
+  variables.push_back({Kind::Uniform, "sampler2D", "illumBaseColorMap", false,
+                       "sRGB, times C (white where the material has none)", false, true,
+                       kBaseColorInputs});
   if (perVertex) {
     variables.push_back({Kind::Varying, "vec3", "illumColorFront", false,
                          "linear and unclamped, so clamping happens once, at output", true, true});
     variables.push_back({Kind::Varying, "vec3", "illumColorBack", false,
                          "lit with -N, for the back faces of double-sided materials", true, true});
+    variables.push_back({Kind::Varying, "vec3", "illumSpecularFront", false,
+                         "the specular part, which the texture does not tint", true, true,
+                         kBaseColorInputs});
+    variables.push_back({Kind::Varying, "vec3", "illumSpecularBack", false,
+                         "the same for the back faces", true, true, kBaseColorInputs});
   } else {
     variables.push_back(
         {Kind::Varying, "vec3", "illumPositionView", false, "view space", true, true});
     variables.push_back({Kind::Varying, "vec3", "illumNormalView", false,
                          "view space: unit length at the vertices, shorter between", true, true});
+    variables.push_back({Kind::Varying, "vec4", "illumVertexColor", false, "COLOR_0", true, true,
+                         kBaseColorInputs});
   }
+  variables.push_back({Kind::Varying, "vec2", "illumUv", false, "the texture's coordinates", true,
+                       true, kBaseColorInputs});
   variables.push_back({Kind::Output, "vec4", "illumFragColor", false,
                        "linear, or as ILLUM_OUTPUT_SRGB or ILLUM_OUTPUT_FUNCTION says", false,
                        true});
@@ -152,7 +174,7 @@ BlockLayout buildLayout() {
   std::size_t offset = 0;
   // The block holds every uniform of either program, in the order of the per-vertex interface.
   for (const InterfaceVariable& variable : programInterface(Evaluation::PerVertex)) {
-    if (variable.kind != Kind::Uniform || variable.shapedOnly) continue;
+    if (variable.kind != Kind::Uniform || !variable.condition.empty()) continue;
     const auto [size, alignment] = sizeAndAlignment(variable.type);
     offset = roundUp(offset, alignment);
     const std::string name = variable.name + (variable.lightArray ? "[0]" : "");
@@ -252,51 +274,57 @@ std::string interfaceDeclarations(Evaluation evaluation, bool fragment, GlslTarg
   bool threeBlock = false;
   int location = 0;
   bool anyUniform = false;
+  std::set<std::string> refused;  // each switch a target lacks is refused once
   for (const InterfaceVariable& variable : variables) {
     const bool here = fragment ? variable.inFragment : variable.inVertex;
     if (!here) continue;
+    if (!variable.condition.empty() &&
+        (target == GlslTarget::Vulkan || target == GlslTarget::Three)) {
+      if (refused.insert(variable.condition).second)
+        out += "#if " + variable.condition + "\n#error \"illum: the " +
+               (target == GlslTarget::Vulkan ? "Vulkan" : "three.js") + " target has no " +
+               variable.condition + ": define it 0\"\n#endif\n";
+      continue;
+    }
     anyUniform |= variable.kind == Kind::Uniform;
     if (target == GlslTarget::Three && !fragment && threeSupplies(variable)) {
       if (!threeBlock) out += kThreeVertexInterface;
       threeBlock = true;
       continue;
     }
+    std::string declared;
     switch (variable.kind) {
       case Kind::Attribute:
-        out += line("layout(location = " + std::to_string(&variable - &variables[0]) + ") in " +
-                        declaration(variable) + ";",
-                    variable.comment);
+        declared = line("layout(location = " + std::to_string(&variable - &variables[0]) + ") in " +
+                            declaration(variable) + ";",
+                        variable.comment);
         break;
       case Kind::Uniform:
-        if (target == GlslTarget::Vulkan && variable.shapedOnly)
-          out +=
-              "#if ILLUM_SHAPED_LIGHTS\n#error \"illum: the Vulkan target's uniform block has no "
-              "light shapes: ILLUM_SHAPED_LIGHTS must be 0\"\n#endif\n";
-        else if (variable.shapedOnly)
-          out += "#if ILLUM_SHAPED_LIGHTS\n" +
-                 line("uniform " + declaration(variable) + ";", variable.comment) + "#endif\n";
-        else if (target != GlslTarget::Vulkan)
-          out += line("uniform " + declaration(variable) + ";", variable.comment);
+        if (target != GlslTarget::Vulkan)
+          declared = line("uniform " + declaration(variable) + ";", variable.comment);
         break;
       case Kind::Varying: {
         // One list for both stages, so an output and the input it feeds share a location.
         const std::string layout = target == GlslTarget::Vulkan
                                        ? "layout(location = " + std::to_string(location) + ") "
                                        : "";
-        out += line(layout + (fragment ? "in " : "out ") + declaration(variable) + ";",
-                    variable.comment);
+        declared = line(layout + (fragment ? "in " : "out ") + declaration(variable) + ";",
+                        variable.comment);
         ++location;
         break;
       }
       case Kind::Output:
-        out += line("layout(location = 0) out " + declaration(variable) + ";", variable.comment);
+        declared =
+            line("layout(location = 0) out " + declaration(variable) + ";", variable.comment);
         break;
     }
+    out += variable.condition.empty() ? declared
+                                      : "#if " + variable.condition + "\n" + declared + "#endif\n";
   }
   if (target == GlslTarget::Vulkan && anyUniform) {
     out += offsetsComment() + "layout(std140, set = 0, binding = 0) uniform IllumUniforms {\n";
     for (const InterfaceVariable& variable : programInterface(Evaluation::PerVertex))
-      if (variable.kind == Kind::Uniform && !variable.shapedOnly)
+      if (variable.kind == Kind::Uniform && variable.condition.empty())
         out += line("  " + declaration(variable) + ";",
                     variable.name == "illumClipFromLocal"
                         ? "P * V * M, P in Vulkan's clip space (depth 0..1)"
@@ -328,7 +356,7 @@ std::string uniformBlockHeader() {
           << cMembers(members, "  ", sizeAndAlignment(name).first) << "} " << name << "Std140;\n\n";
   std::vector<std::pair<std::string, std::string>> block;
   for (const InterfaceVariable& variable : programInterface(Evaluation::PerVertex))
-    if (variable.kind == Kind::Uniform && !variable.shapedOnly)
+    if (variable.kind == Kind::Uniform && variable.condition.empty())
       block.push_back({variable.type, cName(variable.name) +
                                           (variable.lightArray ? "[ILLUM_LIGHT_ARRAY_SIZE]" : "")});
   out << "typedef struct {\n" << cMembers(block, "  ") << "} IllumUniforms;\n\n";

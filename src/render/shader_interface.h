@@ -24,9 +24,10 @@ struct InterfaceVariable {
   std::string comment;
   bool inVertex = false;    // a uniform's stages; a varying is the vertex stage's out
   bool inFragment = false;  // and the fragment stage's in
-  // Declared only where ILLUM_SHAPED_LIGHTS is 1 (glTF's lights), and never in the Vulkan
-  // target's block.
-  bool shapedOnly = false;
+  // Declared only where this switch is 1 (ILLUM_SHAPED_LIGHTS: glTF's lights,
+  // ILLUM_BASE_COLOR_INPUTS: COLOR_0 and the base colour texture); empty: always. The Vulkan
+  // and three.js targets have none of these.
+  std::string condition = {};
 };
 
 // The interface of the per-vertex or the per-pixel programs.

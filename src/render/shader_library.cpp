@@ -76,6 +76,8 @@ std::string variantConstants(const ProgramVariant& variant, bool fragment) {
   if (lit && info.evaluation == Evaluation::PerPixel)
     out += guardedDefine("ILLUM_UNIT_NORMAL", info.unitNormal ? "true" : "false",
                          "renormalize the interpolated normal");
+  out += guardedDefine("ILLUM_BASE_COLOR_INPUTS", variant.baseColorInputs ? "1" : "0",
+                       "1: C times COLOR_0 and illumBaseColorMap (glTF's base colour)");
   // Gouraud lights both sides at the vertices and picks one per fragment: set it alike in both.
   if (lit || info.evaluation == Evaluation::PerVertex)
     out += guardedDefine("ILLUM_DOUBLE_SIDED", variant.doubleSided ? "true" : "false",
@@ -103,9 +105,10 @@ std::string outputEncoding(GlslTarget target) {
 
 bool ProgramVariant::operator<(const ProgramVariant& other) const {
   return std::tie(model, lightCount, doubleSided, form.exactBlinnFactor, form.specularTimesNoL,
-                  shapedLights, uniformLightLoop) <
+                  shapedLights, baseColorInputs, uniformLightLoop) <
          std::tie(other.model, other.lightCount, other.doubleSided, other.form.exactBlinnFactor,
-                  other.form.specularTimesNoL, other.shapedLights, other.uniformLightLoop);
+                  other.form.specularTimesNoL, other.shapedLights, other.baseColorInputs,
+                  other.uniformLightLoop);
 }
 
 Expected<std::vector<ShaderFile>> loadShaderFiles(const std::filesystem::path& folder) {

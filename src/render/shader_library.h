@@ -39,6 +39,9 @@ struct ProgramVariant {
   // glTF's lights: illumIlluminateShaped() with illumLightShapes (falloff, spots, directional).
   // False for the lecture notes' point lights, which need neither.
   bool shapedLights = false;
+  // glTF's base colour inputs: COLOR_0 and the base colour texture times C. False where a
+  // draw has neither.
+  bool baseColorInputs = false;
   // The alternative the light count replaces: arrays of kMaxLights and a loop bounded by the
   // uniform illumLightCount. Kept only so the benchmark can show what compiling the count saves.
   bool uniformLightLoop = false;

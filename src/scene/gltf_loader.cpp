@@ -15,7 +15,7 @@
 namespace illum {
 namespace {
 
-// External files (buffers; images are never decoded) are read only from inside the model's
+// External files (buffers and images) are read only from inside the model's
 // folder: tinygltf's defaults would expand "~" and environment variables and follow any path.
 struct ExternalFiles {
   std::filesystem::path folder;  // canonical
@@ -79,9 +79,13 @@ bool refuseWrite(std::string* error, const std::string&, const std::vector<unsig
   return false;
 }
 
-// tinygltf would decode images with stb; illum never uses them, so they are not decoded.
-bool skipImage(tinygltf::Image*, const int, std::string*, std::string*, int, int,
-               const unsigned char*, int, void*) {
+// tinygltf would decode every image with stb. Its bytes are kept instead, and the reader
+// decodes only the base colour textures, within its budget, with libpng and libjpeg. An image in
+// a bufferView is not touched here: tinygltf hands it over before checking the view's range,
+// and the reader reads it itself.
+bool keepImageBytes(tinygltf::Image* image, const int, std::string*, std::string*, int, int,
+                    const unsigned char* bytes, int size, void*) {
+  if (image->bufferView < 0 && size > 0) image->image.assign(bytes, bytes + size);
   return true;
 }
 
@@ -138,7 +142,7 @@ Expected<Scene> parseGltfScene(const std::string& bytes, const std::filesystem::
   }
   externalFiles.bytesLeft -= size;
   tinygltf::TinyGLTF loader;
-  loader.SetImageLoader(skipImage, nullptr);
+  loader.SetImageLoader(keepImageBytes, nullptr);
   loader.SetFsCallbacks(
       {externalFileExists, keepPath, readExternalFile, refuseWrite, &externalFiles});
   tinygltf::Model model;

@@ -6,6 +6,7 @@
 
 #include "scene/gltf_loader.h"
 
+#include "image/png.h"
 #include "scene/gltf_accessors.h"
 
 #include <tiny_gltf.h>
@@ -17,6 +18,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <map>
 #include <tuple>
 
 namespace illum {
@@ -67,6 +69,9 @@ class Reader {
   Status readNormals(const tinygltf::Primitive& primitive, const std::string& where, Mesh& mesh);
   Status readLight(int nodeIndex, const glm::dmat4& world);
   Status readCamera(int cameraIndex, const glm::dmat4& world);
+  Status readTexture(int textureIndex, const std::string& where, std::size_t& out);
+  Status readBaseColorInputs(const tinygltf::Primitive& primitive, std::size_t material,
+                             const std::string& where, Mesh& mesh);
   std::size_t defaultMaterial();
   void note(const std::string& kind, const std::string& text) { notes_.add(kind, text); }
 
@@ -79,7 +84,163 @@ class Reader {
   // accessor must not multiply past them.
   std::size_t vertexTotal_ = 0;
   std::size_t indexTotal_ = 0;
+  std::size_t texelTotal_ = 0;
+  std::map<int, std::size_t> textureOf_;  // glTF texture index to scene.textures
+  std::vector<int> texCoordOf_;           // per material: the TEXCOORD_n its texture reads, or -1
 };
+
+bool isFilter(int value, bool minifying) {
+  return value == -1 || value == 0x2600 || value == 0x2601 ||
+         (minifying && value >= 0x2700 && value <= 0x2703);
+}
+
+bool isWrap(int value) {
+  return value == 0x812F || value == 0x8370 || value == 0x2901;  // clamp, mirrored, repeat
+}
+
+// A glTF texture: its image decoded (PNG or JPEG, the two glTF allows) within the scene's
+// texel budget, and its sampler's filters and wrap modes, each checked.
+Status Reader::readTexture(int textureIndex, const std::string& where, std::size_t& out) {
+  if (const auto found = textureOf_.find(textureIndex); found != textureOf_.end()) {
+    out = found->second;
+    return success();
+  }
+  if (textureIndex < 0 || std::size_t(textureIndex) >= model_.textures.size())
+    return Error{ErrorKind::BadScene, "",
+                 where + ": texture " + std::to_string(textureIndex) + " does not exist"};
+  const tinygltf::Texture& texture = model_.textures[textureIndex];
+  const std::string textureName = element("textures", textureIndex);
+  if (texture.source < 0 || std::size_t(texture.source) >= model_.images.size())
+    return Error{ErrorKind::BadScene, "",
+                 textureName + ": its source image " + std::to_string(texture.source) +
+                     (texture.source < 0 ? " is missing" : " does not exist")};
+  if (scene_.textures.size() == kMaxTextures)
+    return Error{ErrorKind::BadScene, "",
+                 textureName + ": the scene exceeds illum's limit of " +
+                     std::to_string(kMaxTextures) + " base colour textures"};
+  Texture result;
+  if (texture.sampler >= 0) {
+    if (std::size_t(texture.sampler) >= model_.samplers.size())
+      return Error{
+          ErrorKind::BadScene, "",
+          textureName + ": sampler " + std::to_string(texture.sampler) + " does not exist"};
+    const tinygltf::Sampler& sampler = model_.samplers[texture.sampler];
+    const std::string samplerName = element("samplers", texture.sampler);
+    for (auto [value, key, ok] :
+         {std::tuple{sampler.magFilter, "magFilter", isFilter(sampler.magFilter, false)},
+          {sampler.minFilter, "minFilter", isFilter(sampler.minFilter, true)},
+          {sampler.wrapS, "wrapS", isWrap(sampler.wrapS)},
+          {sampler.wrapT, "wrapT", isWrap(sampler.wrapT)}})
+      if (!ok)
+        return Error{
+            ErrorKind::BadScene, "",
+            samplerName + "." + key + ": " + std::to_string(value) + " is not a value glTF allows"};
+    if (sampler.magFilter != -1) result.magFilter = sampler.magFilter;
+    if (sampler.minFilter != -1) result.minFilter = sampler.minFilter;
+    result.wrapS = sampler.wrapS;
+    result.wrapT = sampler.wrapT;
+  }
+  const tinygltf::Image& image = model_.images[texture.source];
+  const std::string imageName = element("images", texture.source);
+  result.name = image.name.empty() ? imageName : imageName + " ('" + image.name + "')";
+  // The loader keeps each image's bytes undecoded; an image in a bufferView is read here,
+  // with the view's range checked against its buffer.
+  const unsigned char* bytes = image.image.data();
+  std::size_t size = image.image.size();
+  if (image.bufferView >= 0) {
+    if (std::size_t(image.bufferView) >= model_.bufferViews.size())
+      return Error{
+          ErrorKind::BadScene, "",
+          imageName + ": bufferView " + std::to_string(image.bufferView) + " does not exist"};
+    const tinygltf::BufferView& view = model_.bufferViews[image.bufferView];
+    if (view.buffer < 0 || std::size_t(view.buffer) >= model_.buffers.size() ||
+        view.byteOffset > model_.buffers[view.buffer].data.size() ||
+        view.byteLength > model_.buffers[view.buffer].data.size() - view.byteOffset)
+      return Error{
+          ErrorKind::BadScene, "",
+          imageName + ": " + element("bufferViews", image.bufferView) + " lies outside its buffer"};
+    bytes = model_.buffers[view.buffer].data.data() + view.byteOffset;
+    size = view.byteLength;
+  }
+  if (size == 0)
+    return Error{ErrorKind::BadScene, "",
+                 imageName + ": no image data" +
+                     (image.uri.empty() ? std::string() : " ('" + image.uri + "' was not read)")};
+  const std::size_t budget = kMaxTexels - texelTotal_;
+  const bool png = size >= 8 && std::memcmp(bytes, "\x89PNG\r\n\x1a\n", 8) == 0;
+  const bool jpeg = size >= 3 && bytes[0] == 0xff && bytes[1] == 0xd8 && bytes[2] == 0xff;
+  if (!png && !jpeg)
+    return Error{ErrorKind::BadScene, "",
+                 imageName + ": neither a PNG nor a JPEG (glTF allows only these)"};
+  auto decoded = png ? decodePngBytes(bytes, size, budget) : decodeJpegBytes(bytes, size, budget);
+  if (!decoded) {
+    Error error = decoded.error();
+    error.message = imageName + ": " + error.message +
+                    (error.message.find("texels left") != std::string::npos
+                         ? " of illum's budget of " + std::to_string(kMaxTexels) + " per scene"
+                         : "");
+    return error;
+  }
+  texelTotal_ += std::size_t(decoded->width) * decoded->height;
+  result.width = decoded->width;
+  result.height = decoded->height;
+  result.rgba = std::move(decoded->rgba);
+  if (texture.extensions.count("KHR_texture_basisu") ||
+      texture.extensions.count("EXT_texture_webp"))
+    note("texture-extension", textureName +
+                                  ": its extension's image is not read; the PNG or "
+                                  "JPEG source is used");
+  scene_.textures.push_back(std::move(result));
+  out = textureOf_[textureIndex] = scene_.textures.size() - 1;
+  return success();
+}
+
+// COLOR_0, and the texture coordinates the material's base colour texture reads.
+Status Reader::readBaseColorInputs(const tinygltf::Primitive& primitive, std::size_t material,
+                                   const std::string& where, Mesh& mesh) {
+  const std::size_t count = mesh.positions.size();
+  if (const auto color = primitive.attributes.find("COLOR_0");
+      color != primitive.attributes.end()) {
+    const tinygltf::Accessor* accessor =
+        color->second >= 0 && std::size_t(color->second) < model_.accessors.size()
+            ? &model_.accessors[color->second]
+            : nullptr;
+    const int components = accessor && accessor->type == TINYGLTF_TYPE_VEC3 ? 3 : 4;
+    std::vector<float> values;
+    if (Status status = accessors_.readFloats(color->second, components, values); !status)
+      return status;
+    if (values.size() != components * count)
+      return Error{ErrorKind::BadScene, "", where + ": COLOR_0 and POSITION counts differ"};
+    for (float v : values)
+      if (!(v >= 0.0f && v <= 1.0f))
+        return Error{ErrorKind::BadScene, "",
+                     element("accessors", color->second) +
+                         ": a COLOR_0 value is outside 0..1 (an integer colour must be "
+                         "normalized)"};
+    mesh.colors.resize(count, glm::vec4(1.0f));
+    for (std::size_t v = 0; v < count; ++v)
+      for (int c = 0; c < components; ++c) mesh.colors[v][c] = values[components * v + c];
+  }
+  const int set = material < texCoordOf_.size() ? texCoordOf_[material] : -1;
+  if (set < 0) return success();
+  const std::string name = "TEXCOORD_" + std::to_string(set);
+  const auto texCoord = primitive.attributes.find(name);
+  if (texCoord == primitive.attributes.end())
+    return Error{ErrorKind::BadScene, "",
+                 where + ": its material's baseColorTexture reads " + name +
+                     ", which the primitive does not have"};
+  std::vector<float> values;
+  if (Status status = accessors_.readFloats(texCoord->second, 2, values); !status) return status;
+  if (values.size() != 2 * count)
+    return Error{ErrorKind::BadScene, "", where + ": " + name + " and POSITION counts differ"};
+  for (float v : values)
+    if (!std::isfinite(v))
+      return Error{ErrorKind::BadScene, "",
+                   element("accessors", texCoord->second) + ": a texture coordinate is not finite"};
+  mesh.texCoords.resize(count);
+  for (std::size_t v = 0; v < count; ++v) mesh.texCoords[v] = {values[2 * v], values[2 * v + 1]};
+  return success();
+}
 
 // Reads `key` of an extras.illum object as a number.
 Status numberField(const Value& object, const char* key, const std::string& where, double& out) {
@@ -128,6 +289,27 @@ Status Reader::readMaterials() {
     const auto& factor = source.pbrMetallicRoughness.baseColorFactor;
     if (factor.size() >= 3) material.constants.baseColor = {factor[0], factor[1], factor[2]};
     if (!source.extras.Has("illum")) deriveFromPbr(source, material);
+    texCoordOf_.push_back(-1);
+    if (const auto& info = source.pbrMetallicRoughness.baseColorTexture; info.index >= 0) {
+      std::size_t texture = 0;
+      if (Status status =
+              readTexture(info.index, where + ".pbrMetallicRoughness.baseColorTexture", texture);
+          !status)
+        return status;
+      material.baseColorTexture = texture;
+      texCoordOf_.back() = info.texCoord;
+      if (info.extensions.count("KHR_texture_transform"))
+        note("texture-transform", where +
+                                      ": KHR_texture_transform is not applied (illum reads "
+                                      "texture coordinates as they are)");
+    }
+    for (const auto* other : {&source.normalTexture.index, &source.occlusionTexture.index,
+                              &source.emissiveTexture.index,
+                              &source.pbrMetallicRoughness.metallicRoughnessTexture.index})
+      if (*other >= 0)
+        note("other-textures",
+             "normal, occlusion, emissive and metallic-roughness textures are not in the model; "
+             "ignored");
     if (source.extras.Has("illum")) {
       const Value& illum = source.extras.Get("illum");
       const std::string illumWhere = where + ".extras.illum";
@@ -404,6 +586,7 @@ Status Reader::readPrimitive(int meshIndex, int primitiveIndex, const glm::dmat4
     return Error{ErrorKind::BadScene, "",
                  where + ": material " + std::to_string(primitive.material) + " does not exist"};
   }
+  if (Status status = readBaseColorInputs(primitive, material, where, mesh); !status) return status;
   scene_.meshes.push_back(std::move(mesh));
   scene_.draws.push_back({scene_.meshes.size() - 1, material, world});
   return success();
@@ -555,8 +738,6 @@ Status Reader::read() {
       if (!isChild[i]) roots.push_back(int(i));
   }
   if (Status status = readNodes(roots); !status) return status;
-  if (!model_.textures.empty())
-    note("textures", "textures are ignored: the model uses baseColorFactor only");
   for (const tinygltf::Material& material : model_.materials)
     if (material.emissiveFactor != std::vector<double>{0.0, 0.0, 0.0}) {
       note("emissive", "emissiveFactor is not in the model; ignored");

@@ -2,6 +2,7 @@
 #include "scene/gltf_writer.h"
 
 #include "core/atomic_file.h"
+#include "image/png.h"
 
 #include <glm/gtc/quaternion.hpp>
 #include <glm/gtc/type_ptr.hpp>
@@ -85,6 +86,16 @@ class BufferBuilder {
     return int(accessors_.size()) - 1;
   }
 
+  // COLOR_0 (VEC4) or TEXCOORD_0 (VEC2): components floats per element.
+  int addFloats(const float* values, std::size_t count, int components) {
+    accessors_.push_back(
+        R"({"bufferView": )" +
+        std::to_string(addView(values, count * components * sizeof(float), 34962)) +
+        R"(, "componentType": 5126, "count": )" + std::to_string(count) + R"(, "type": ")" +
+        (components == 4 ? "VEC4" : "VEC2") + "\"}");
+    return int(accessors_.size()) - 1;
+  }
+
   int addIndices(const std::vector<std::uint32_t>& indices) {
     accessors_.push_back(R"({"bufferView": )" +
                          std::to_string(addView(indices.data(), indices.size() * 4, 34963)) +
@@ -125,7 +136,10 @@ std::string materialJson(const Material& material) {
   std::string out = "{";
   if (!material.name.empty()) out += R"("name": )" + quoted(material.name) + ", ";
   out += R"("pbrMetallicRoughness": {"baseColorFactor": )" + numbers(color, 4) +
-         R"(, "metallicFactor": 0}, )";
+         R"(, "metallicFactor": 0)";
+  if (material.baseColorTexture)
+    out += R"(, "baseColorTexture": {"index": )" + std::to_string(*material.baseColorTexture) + "}";
+  out += "}, ";
   if (material.doubleSided) out += R"("doubleSided": true, )";
   out += R"("extras": {"illum": {"k_ambient": )" + number(c.kAmbient) + R"(, "k_diffuse": )" +
          number(c.kDiffuse) + R"(, "k_specular": )" + number(c.kSpecular) + R"(, "shininess": )" +
@@ -163,22 +177,28 @@ std::string matrixJson(const glm::dmat4& matrix) {
 std::string gltfText(const Scene& scene, const std::string& generator) {
   BufferBuilder buffer;
   std::vector<std::string> meshes, nodes, materials, lights;
-  std::vector<int> meshAccessors;  // per scene mesh: position, normal, index accessor
+  std::vector<std::string> meshAttributes;  // per scene mesh: its attributes and indices
   for (const Mesh& mesh : scene.meshes) {
-    meshAccessors.push_back(buffer.addVec3(mesh.positions, true));
-    meshAccessors.push_back(buffer.addVec3(mesh.normals, false));
-    meshAccessors.push_back(buffer.addIndices(mesh.indices));
+    // One statement per accessor: the order of a +'s operands is unspecified.
+    std::string attributes =
+        R"({"attributes": {"POSITION": )" + std::to_string(buffer.addVec3(mesh.positions, true));
+    attributes += R"(, "NORMAL": )" + std::to_string(buffer.addVec3(mesh.normals, false));
+    if (!mesh.colors.empty())
+      attributes += R"(, "COLOR_0": )" +
+                    std::to_string(buffer.addFloats(&mesh.colors[0].x, mesh.colors.size(), 4));
+    if (!mesh.texCoords.empty())
+      attributes += R"(, "TEXCOORD_0": )" + std::to_string(buffer.addFloats(
+                                                &mesh.texCoords[0].x, mesh.texCoords.size(), 2));
+    attributes += R"(}, "indices": )" + std::to_string(buffer.addIndices(mesh.indices));
+    meshAttributes.push_back(attributes);
   }
   // A glTF primitive carries its material, so each (mesh, material) pair is one glTF mesh.
   std::map<std::pair<std::size_t, std::size_t>, int> meshFor;
   for (const Draw& draw : scene.draws) {
     auto [entry, added] = meshFor.try_emplace({draw.mesh, draw.material}, int(meshes.size()));
     if (added) {
-      const int* a = &meshAccessors[3 * draw.mesh];
-      meshes.push_back(R"({"primitives": [{"attributes": {"POSITION": )" + std::to_string(a[0]) +
-                       R"(, "NORMAL": )" + std::to_string(a[1]) + R"(}, "indices": )" +
-                       std::to_string(a[2]) + R"(, "material": )" + std::to_string(draw.material) +
-                       "}]}");
+      meshes.push_back(R"({"primitives": [)" + meshAttributes[draw.mesh] + R"(, "material": )" +
+                       std::to_string(draw.material) + "}]}");
     }
     std::string node = R"({"mesh": )" + std::to_string(entry->second);
     if (draw.worldFromLocal != glm::dmat4(1.0))
@@ -229,6 +249,25 @@ std::string gltfText(const Scene& scene, const std::string& generator) {
   if (!meshes.empty()) out << "  \"meshes\": [" << joined(meshes, "    ") << "\n  ],\n";
   if (!materials.empty()) out << "  \"materials\": [" << joined(materials, "    ") << "\n  ],\n";
   if (scene.camera) out << "  \"cameras\": [" << cameraJson(*scene.camera) << "],\n";
+  if (!scene.textures.empty()) {
+    // Each texture is its own image, as a PNG of its sRGB texels, and its own sampler.
+    std::vector<std::string> textures, images, samplers;
+    for (std::size_t t = 0; t < scene.textures.size(); ++t) {
+      const Texture& texture = scene.textures[t];
+      textures.push_back(R"({"sampler": )" + std::to_string(t) + R"(, "source": )" +
+                         std::to_string(t) + "}");
+      images.push_back(R"({"uri": "data:image/png;base64,)" +
+                       base64(encodePng({texture.width, texture.height, texture.rgba}, true)) +
+                       "\"}");
+      samplers.push_back(R"({"magFilter": )" + std::to_string(texture.magFilter) +
+                         R"(, "minFilter": )" + std::to_string(texture.minFilter) +
+                         R"(, "wrapS": )" + std::to_string(texture.wrapS) + R"(, "wrapT": )" +
+                         std::to_string(texture.wrapT) + "}");
+    }
+    out << "  \"textures\": [" << joined(textures, "    ") << "\n  ],\n";
+    out << "  \"images\": [" << joined(images, "    ") << "\n  ],\n";
+    out << "  \"samplers\": [" << joined(samplers, "    ") << "\n  ],\n";
+  }
   if (!lights.empty())
     out << "  \"extensions\": {\"KHR_lights_punctual\": {\"lights\": [" << joined(lights, "    ")
         << "\n  ]}},\n";

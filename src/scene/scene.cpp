@@ -44,6 +44,40 @@ LightsInView lightsInView(const Scene& scene, const glm::dmat4& view) {
   return out;
 }
 
+namespace {
+
+double srgbDecoded(std::uint8_t byte) {
+  const double c = byte / 255.0;
+  return c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4);
+}
+
+// A texel index of a row or column of `size` texels, wrapped as glTF's sampler says.
+int wrapped(int index, int size, int mode) {
+  if (mode == 0x812F) return std::clamp(index, 0, size - 1);  // CLAMP_TO_EDGE
+  const int period = mode == 0x8370 ? 2 * size : size;        // MIRRORED_REPEAT: two copies
+  int m = index % period;
+  if (m < 0) m += period;
+  return m < size ? m : period - 1 - m;
+}
+
+}  // namespace
+
+glm::dvec3 sampleTexture(const Texture& texture, glm::dvec2 uv) {
+  const auto texel = [&](int i, int j) {
+    const std::uint8_t* p =
+        &texture.rgba[4 * (std::size_t(wrapped(j, texture.height, texture.wrapT)) * texture.width +
+                           std::size_t(wrapped(i, texture.width, texture.wrapS)))];
+    return glm::dvec3(srgbDecoded(p[0]), srgbDecoded(p[1]), srgbDecoded(p[2]));
+  };
+  const double x = uv.x * texture.width, y = uv.y * texture.height;
+  if (texture.magFilter == 0x2600) return texel(int(std::floor(x)), int(std::floor(y)));  // NEAREST
+  const double fx = x - 0.5, fy = y - 0.5;
+  const int i = int(std::floor(fx)), j = int(std::floor(fy));
+  const double a = fx - i, b = fy - j;
+  return (1.0 - a) * (1.0 - b) * texel(i, j) + a * (1.0 - b) * texel(i + 1, j) +
+         (1.0 - a) * b * texel(i, j + 1) + a * b * texel(i + 1, j + 1);
+}
+
 bool hasShapedLights(const Scene& scene) {
   if (scene.lights.empty()) return false;
   return scene.lightFalloff == LightFalloff::Gltf ||

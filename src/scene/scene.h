@@ -22,8 +22,22 @@ struct Mesh {
   std::vector<glm::vec3> positions;
   std::vector<glm::vec3> normals;
   std::vector<std::uint32_t> indices;  // three per triangle
+  std::vector<glm::vec4> colors;       // glTF's COLOR_0, linear RGBA; empty: none (white)
+  std::vector<glm::vec2> texCoords;    // the set the material's baseColorTexture reads
 
   std::size_t triangleCount() const { return indices.size() / 3; }
+};
+
+// A base colour texture and its glTF sampler. The texels are the image's, sRGB-encoded RGBA8,
+// row 0 the image's top (glTF's texture coordinate (0, 0) is the top left corner).
+struct Texture {
+  std::string name;  // "images[2]", or the image's name
+  int width = 0, height = 0;
+  std::vector<std::uint8_t> rgba;
+  // OpenGL's enumerants, as glTF stores them.
+  int magFilter = 0x2601;              // LINEAR
+  int minFilter = 0x2703;              // LINEAR_MIPMAP_LINEAR
+  int wrapS = 0x2901, wrapT = 0x2901;  // REPEAT
 };
 
 struct Material {
@@ -36,6 +50,8 @@ struct Material {
   // Where the constants came from when the file did not give them (no extras.illum): glTF's
   // pbrMetallicRoughness, mapped as docs/model.md, section 7, says. Empty otherwise.
   std::string derivation{};
+  // C = baseColor times this texture (scene.textures) times COLOR_0: glTF's base colour.
+  std::optional<std::size_t> baseColorTexture{};
 };
 
 // One mesh placed in the world with one material (a glTF primitive under a node).
@@ -94,6 +110,7 @@ struct Scene {
   std::vector<Mesh> meshes;
   std::vector<Material> materials;
   std::vector<Draw> draws;
+  std::vector<Texture> textures;
   std::vector<Light> lights;
   // Lecture for scenes made in illum; a glTF file that does not say gets Gltf.
   LightFalloff lightFalloff = LightFalloff::Lecture;
@@ -105,6 +122,12 @@ struct Scene {
 };
 
 inline constexpr std::size_t kMaxLights = 16;
+
+// Base colour textures: at most this many per scene, and this many texels (width times height)
+// in all, checked on each image's header before it is decoded: 32 Mi texels are 128 MiB of
+// RGBA, a third more on the GPU with the mipmaps.
+inline constexpr std::size_t kMaxTextures = 64;
+inline constexpr std::size_t kMaxTexels = std::size_t(32) << 20;
 
 // The shaders compute in float (largest 3.4e38). The largest material constant, shininess,
 // ambient or light intensity a scene may hold; far beyond any real scene.
@@ -124,6 +147,12 @@ inline constexpr double kMaxRadiance = 1e37;
 std::optional<std::string> shadingRangeFault(const Scene& scene);
 
 Bounds worldBounds(const Scene& scene);
+
+// The CPU reference's texture lookup, in linear RGB: level 0 with the sampler's magnification
+// filter (nearest, or bilinear between sRGB-decoded texels, as the GL filters sRGB textures)
+// and its wrap modes. Exact where the texture is magnified; where a program minifies it, the
+// GL's mipmaps average texels this lookup does not.
+glm::dvec3 sampleTexture(const Texture& texture, glm::dvec2 uv);
 
 // The scene's lights in the space of `view` (view space), each with the shape and falloff the
 // lighting functions take: what every renderer and the CPU reference hand to the model.

@@ -227,7 +227,9 @@ TEST_P(Defines, EveryDefineIsGuardedListedAndOverridable) {
       {"ILLUM_OUTPUT_FUNCTION", "vec4"},  // vec4(vec4(c, 1.0)) is an encoding too
       {"ILLUM_BLINN_FACTOR_EXACT", "1"},
       {"ILLUM_SPECULAR_TIMES_NOL", "1"},
-      {"ILLUM_SHAPED_LIGHTS", target == "vulkan" ? "0" : "1"}};  // Vulkan's block has no shapes
+      // The Vulkan and three.js targets have neither (their #error says so).
+      {"ILLUM_SHAPED_LIGHTS", target == "vulkan" || target == "three" ? "0" : "1"},
+      {"ILLUM_BASE_COLOR_INPUTS", target == "vulkan" || target == "three" ? "0" : "1"}};
   for (const auto& [path, text] : exportedFiles(target, scratch / "out", part)) {
     const bool fragment = path.extension() == ".frag";
     std::set<std::string> guarded;

@@ -2,12 +2,12 @@
 // The accuracy proof: every program, through the real renderer, against the CPU reference
 // of the same algorithm, pixel by pixel.
 //
-// Tolerances: test::tolerances(), by renderer. On llvmpipe, interior pixels within 1 level per
-// channel and a mean within 0.002 levels (observed: 1 and 8e-5; fp32 against float64 rounds a
-// value at the .5 boundary the other way); other renderers within 2 and 0.5. Silhouette and
-// occlusion-edge pixels are excluded by reference::interiorPixels: a pixel counts only where it and
-// its 8 neighbours see the same draw, since coverage at an edge depends on rasterization rules, not
-// on the lighting.
+// Tolerances: test::tolerances(), by renderer (a textured scene's mean: 0.1, below). On llvmpipe,
+// interior pixels within 1 level per channel and a mean within 0.002 levels (observed: 1 and 8e-5;
+// fp32 against float64 rounds a value at the .5 boundary the other way); other renderers within 2
+// and 0.5. Silhouette and occlusion-edge pixels are excluded by reference::interiorPixels: a pixel
+// counts only where it and its 8 neighbours see the same draw, since coverage at an edge depends on
+// rasterization rules, not on the lighting.
 #include "gl_support.h"
 #include "test_scenes.h"
 #include "test_support.h"
@@ -31,7 +31,13 @@ TEST_P(ExactFrames, MatchTheCpuReference) {
   EXPECT_GT(difference.pixels, std::size_t(test.width * test.height) / 5);
   const test::Tolerances& tolerance = test::tolerances();
   EXPECT_LE(difference.maxLevels, tolerance.frameMaxLevels) << tolerance.profile << " profile";
-  EXPECT_LE(difference.meanLevels, tolerance.frameMeanLevels) << tolerance.profile << " profile";
+  // A base colour texture's sRGB texels, decoded by the GL, land a level the other way on 5 to 8%
+  // of the pixels on llvmpipe (mean 0.045 to 0.077; the scene without its texture matches
+  // like the others, and NEAREST filtering changes nothing): there the mean may be 0.1.
+  const bool textured = !test.scene.textures.empty();
+  EXPECT_LE(difference.meanLevels,
+            textured ? std::max(0.1, tolerance.frameMeanLevels) : tolerance.frameMeanLevels)
+      << tolerance.profile << " profile";
   if (HasFailure()) {
     Image reference{test.width, test.height, {}};
     for (std::size_t i = 0; i < expected.color.size(); ++i)

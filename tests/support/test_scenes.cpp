@@ -115,9 +115,39 @@ TestScene gltfLights() {
   return test;
 }
 
+TestScene baseColorInputs() {
+  TestScene test{"base-colour-inputs", {}, lookingAt({0.0, 2.8, 3.0}, {0, 0, -0.2}), 160, 120};
+  // A 4x4 texture, repeated twice across a floor 4 wide: every texel covers many pixels, so
+  // the GL magnifies it everywhere and the CPU reference's level-0 lookup is exact.
+  Texture texture;
+  texture.name = "checker";
+  texture.width = texture.height = 4;
+  for (int j = 0; j < 4; ++j)
+    for (int i = 0; i < 4; ++i) {
+      const bool dark = (i + j) % 2 == 1;
+      const std::uint8_t value = dark ? 60 : 230;
+      texture.rgba.insert(texture.rgba.end(),
+                          {value, std::uint8_t(dark ? 90 : 200), std::uint8_t(40 * i + 30), 255});
+    }
+  test.scene.textures.push_back(texture);
+  Mesh floor = grid(4.0, 8);
+  for (const glm::vec3& p : floor.positions)
+    floor.texCoords.push_back({(p.x + 2.0f) / 2.0f, (p.z + 2.0f) / 2.0f});
+  Mesh ball = uvSphere(0.6, 24, 12);
+  for (const glm::vec3& n : ball.normals) ball.colors.push_back(glm::vec4(0.5f + 0.5f * n, 1.0f));
+  test.scene.meshes = {floor, ball};
+  Material floorMaterial = shiny(24.0, {1.0, 1.0, 1.0});
+  floorMaterial.baseColorTexture = 0;
+  test.scene.materials = {floorMaterial, shiny(40.0, {0.9, 0.9, 0.9})};
+  test.scene.draws.push_back({0, 0, glm::dmat4(1.0)});
+  test.scene.draws.push_back({1, 1, glm::translate(glm::dmat4(1.0), glm::dvec3(0.6, 0.6, -0.4))});
+  test.scene.lights.push_back({"key", {-1.0, 2.0, 1.5}, {1, 1, 1}, 1.0});
+  return test;
+}
+
 std::vector<TestScene> exactScenes() {
   return {flatGrid(),         coarseSphere(), stretchedGrid(), backFacingQuad(),
-          orthographicGrid(), defaultFrame(), gltfLights()};
+          orthographicGrid(), defaultFrame(), gltfLights(),    baseColorInputs()};
 }
 
 }  // namespace illum::test

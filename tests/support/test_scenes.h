@@ -38,6 +38,8 @@ TestScene defaultFrame();
 
 // glTF's lights with their falloff: a point with a range, a spot and a directional light.
 TestScene gltfLights();
+// glTF's base colour inputs: a floor under a magnified base colour texture, a ball with COLOR_0.
+TestScene baseColorInputs();
 std::vector<TestScene> exactScenes();
 
 }  // namespace illum::test

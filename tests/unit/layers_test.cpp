@@ -20,7 +20,7 @@ using Layers = std::map<std::string, std::set<std::string>>;
 const Layers kMayUse = {
     {"core", {}},
     {"lighting", {"core"}},
-    {"scene", {"core", "lighting"}},
+    {"scene", {"core", "lighting", "image"}},
     {"reference", {"lighting", "scene"}},
     {"image", {"core"}},
     {"gl", {"core"}},

@@ -152,7 +152,9 @@ TEST(ShaderInterface, VaryingsMatchAcrossStages) {
     const std::string vertex = interfaceDeclarations(evaluation, false, GlslTarget::Vulkan);
     const std::string fragment = interfaceDeclarations(evaluation, true, GlslTarget::Vulkan);
     for (const InterfaceVariable& variable : programInterface(evaluation)) {
-      if (variable.kind != InterfaceVariable::Kind::Varying) continue;
+      // The switched varyings are not in the Vulkan target (its #error refuses the switch).
+      if (variable.kind != InterfaceVariable::Kind::Varying || !variable.condition.empty())
+        continue;
       const std::size_t out = vertex.find(") out vec3 " + variable.name + ";");
       const std::size_t in = fragment.find(") in vec3 " + variable.name + ";");
       ASSERT_NE(out, std::string::npos) << variable.name;
