@@ -21,7 +21,7 @@ void main() {
   vec3 N = illumShadingNormal(illumNormalViewFromLocal * illumNormal, V);
 #if ILLUM_BASE_COLOR_INPUTS
   // A texture has no value at a vertex. Ambient and diffuse are C times what arrives, so they
-  // are lit here with C = factor times COLOR_0 and tinted by the texture per pixel; the
+  // are lit here with C = factor times COLOR_0 and tinted by the texture per pixel, and the
   // highlight has no C, so it is lit apart and added untinted (glTF's order, and the
   // fixed-function pipeline's separate specular colour).
   IllumMaterial tinted = illumMaterial;

@@ -66,7 +66,18 @@ std::vector<std::string> inputsToSet(GlslTarget target, Evaluation evaluation, b
           "(vec3, local space)");
     return items;
   }
-  if (fragment) return {lightsHere ? lighting : "nothing (it reads the vertex stage's outputs)"};
+  // glTF's base colour inputs, switched off unless the host defines ILLUM_BASE_COLOR_INPUTS 1.
+  const std::string baseColor =
+      fragment ? "with ILLUM_BASE_COLOR_INPUTS 1 illumBaseColorMap (an sRGB texture)"
+               : "with ILLUM_BASE_COLOR_INPUTS 1 attributes at location 2 illumColor (COLOR_0, "
+                 "vec4) and 3 illumTexCoord (vec2)";
+  if (fragment) {
+    if (target == GlslTarget::Three)
+      return {lightsHere ? lighting : "nothing (it reads the vertex stage's outputs)"};
+    return {lightsHere ? lighting
+                       : "nothing but the texture below (it reads the vertex stage's outputs)",
+            baseColor};
+  }
   std::vector<std::string> items;
   if (target == GlslTarget::Three) {
     items.push_back(
@@ -79,6 +90,7 @@ std::vector<std::string> inputsToSet(GlslTarget target, Evaluation evaluation, b
         "space)");
   }
   if (lightsHere) items.push_back(lighting);
+  if (target != GlslTarget::Three) items.push_back(baseColor);
   return items;
 }
 

@@ -228,5 +228,16 @@ TEST_F(GltfTextures, SamplersAndCoordinateSetsAreChecked) {
             "materials[0].pbrMetallicRoughness.baseColorTexture: texture 3 does not exist");
 }
 
+TEST_F(GltfTextures, ColoursOutsideZeroToOneAreRefused) {
+  // The writer's accessors: POSITION, NORMAL, COLOR_0, TEXCOORD_0, then the indices.
+  Scene scene = texturedScene();
+  scene.meshes[0].colors[2].g = 1.5f;
+  ASSERT_TRUE(writeGltfScene(scratch_ / "bright.gltf", scene, "test"));
+  auto loaded = loadGltfScene(scratch_ / "bright.gltf");
+  ASSERT_FALSE(loaded);
+  EXPECT_EQ(loaded.error().message,
+            "accessors[2]: a COLOR_0 value is outside 0..1 (an integer colour must be normalized)");
+}
+
 }  // namespace
 }  // namespace illum
