@@ -184,7 +184,8 @@ Expected<Image> decodePngBytes(const unsigned char* bytes, std::size_t size,
     std::string cause = state.message;
     if (std::string(state.lastWarning).find("exceeds user limit") != std::string::npos)
       cause = "larger than " + std::to_string(kMaxPngSide) + " pixels on a side";
-    const bool tooLarge = cause.find("texels left") != std::string::npos;
+    const bool tooLarge = cause.find("texels left") != std::string::npos ||
+                          cause.find("pixels on a side") != std::string::npos;
     return Error{ErrorKind::BadScene, "", (tooLarge ? "" : "corrupt PNG: ") + cause};
   }
   return image;

@@ -35,7 +35,18 @@ Error badGlb(std::string message) {
 
 // What one core property must be. Paths use "[]" for every element of an array and "*" for
 // every member of an object; extras and unknown extensions are never walked.
-enum class Kind { Index, Integer, Number, Bool, String, NumberArray, Object, Array, Colour };
+enum class Kind {
+  Index,
+  Integer,
+  Number,
+  PositiveNumber,
+  Bool,
+  String,
+  NumberArray,
+  Object,
+  Array,
+  Colour
+};
 struct Rule {
   const char* path;
   Kind kind;
@@ -85,6 +96,20 @@ const std::array kRules = {
     Rule{"buffers[].uri", Kind::String},
     Rule{"materials[].doubleSided", Kind::Bool},
     Rule{"materials[].pbrMetallicRoughness.baseColorFactor", Kind::NumberArray, 0, 1, 4},
+    Rule{"materials[].pbrMetallicRoughness.metallicFactor", Kind::Number, 0, 1},
+    Rule{"materials[].pbrMetallicRoughness.roughnessFactor", Kind::Number, 0, 1},
+    Rule{"materials[].pbrMetallicRoughness.baseColorTexture", Kind::Object},
+    Rule{"materials[].pbrMetallicRoughness.baseColorTexture.index", Kind::Index},
+    Rule{"materials[].pbrMetallicRoughness.baseColorTexture.texCoord", Kind::Index},
+    Rule{"textures[].source", Kind::Index},
+    Rule{"textures[].sampler", Kind::Index},
+    Rule{"samplers[].magFilter", Kind::Integer},
+    Rule{"samplers[].minFilter", Kind::Integer},
+    Rule{"samplers[].wrapS", Kind::Integer},
+    Rule{"samplers[].wrapT", Kind::Integer},
+    Rule{"images[].uri", Kind::String},
+    Rule{"images[].bufferView", Kind::Index},
+    Rule{"images[].mimeType", Kind::String},
     Rule{"cameras[].type", Kind::String},
     Rule{"cameras[].perspective.yfov", Kind::Number},
     Rule{"cameras[].perspective.znear", Kind::Number},
@@ -95,7 +120,9 @@ const std::array kRules = {
     Rule{"extensions.KHR_lights_punctual.lights[].type", Kind::String},
     Rule{"extensions.KHR_lights_punctual.lights[].color", Kind::NumberArray, 0, HUGE_VAL, 3},
     Rule{"extensions.KHR_lights_punctual.lights[].intensity", Kind::Number, 0},
-    Rule{"extensions.KHR_lights_punctual.lights[].range", Kind::Number, 0},
+    // glTF: range > 0 (tinygltf reads an absent one as 0).
+    Rule{"extensions.KHR_lights_punctual.lights[].range", Kind::PositiveNumber},
+    Rule{"extensions.KHR_lights_punctual.lights[].spot", Kind::Object},
     Rule{"extensions.KHR_lights_punctual.lights[].spot.innerConeAngle", Kind::Number, 0,
          1.5707963267948966},
     Rule{"extensions.KHR_lights_punctual.lights[].spot.outerConeAngle", Kind::Number, 0,
@@ -129,6 +156,8 @@ const char* kindName(Kind kind) {
       return "an integer";
     case Kind::Number:
       return "a number";
+    case Kind::PositiveNumber:
+      return "a number > 0";
     case Kind::Bool:
       return "true or false";
     case Kind::String:
@@ -195,6 +224,9 @@ std::optional<std::string> checkValue(const Json& value, const Rule& rule,
     case Kind::Number:
       if (!value.is_number() || !inRange(value.get<double>()))
         return wrong(std::string(kindName(rule.kind)) + rangeText(rule));
+      return std::nullopt;
+    case Kind::PositiveNumber:
+      if (!value.is_number() || !(value.get<double>() > 0.0)) return wrong(kindName(rule.kind));
       return std::nullopt;
     case Kind::Bool:
       if (!value.is_boolean()) return wrong(kindName(rule.kind));

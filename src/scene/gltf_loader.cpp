@@ -24,6 +24,9 @@ struct ExternalFiles {
   std::map<std::string, std::string> uriNames;
   std::uintmax_t bytesLeft = kMaxSceneFileBytes;
   std::vector<std::filesystem::path> read;
+  // Why each refused file was refused: tinygltf only warns when an image's file cannot be read,
+  // and the reader's error then says why.
+  std::map<std::string, std::string> refusals;
 };
 
 // tinygltf asks for baseDir + "/" + its own decoding of the URI; this is the file RFC 3986
@@ -57,9 +60,11 @@ bool readExternalFile(std::vector<unsigned char>* out, std::string* error, const
   const auto relative = resolved.lexically_relative(files.folder);
   if (ec || relative.empty() || *relative.begin() == "..") {
     *error = "'" + path + "' is outside the model's folder (absolute, '..' or a symbolic link)";
+    files.refusals[name] = "it is outside the model's folder (absolute, '..' or a symbolic link)";
     return false;
   }
   auto bytes = readRegularFile(resolved, files.bytesLeft, ErrorKind::BadScene);
+  if (!bytes) files.refusals[name] = bytes.error().message;
   if (!bytes) {
     *error = "'" + path + "' " +
              (bytes.error().kind == ErrorKind::BadScene
@@ -175,8 +180,18 @@ Expected<Scene> parseGltfScene(const std::string& bytes, const std::filesystem::
                  "asset.version is '" + model.asset.version + "', illum reads glTF 2.x"};
 
   Scene scene;
-  if (Status read = readGltfModel(model, scene); !read)
-    return Error{read.error().kind, name, read.error().message};
+  if (Status read = readGltfModel(model, scene); !read) {
+    std::string message = read.error().message;
+    // "images[0]: no image data ('../x.png' was not read)": say why it was not.
+    if (message.find("was not read)") != std::string::npos) {
+      std::string why = "no such file";  // tinygltf asks only for files that exist
+      for (const auto& [file, reason] : externalFiles.refusals)
+        if (message.find(std::filesystem::path(file).filename().string()) != std::string::npos)
+          why = reason;
+      message += ": " + why;
+    }
+    return Error{read.error().kind, name, message};
+  }
   scene.externalFiles = std::move(externalFiles.read);
   return scene;
 }

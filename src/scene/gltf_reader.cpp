@@ -205,6 +205,9 @@ Status Reader::readBaseColorInputs(const tinygltf::Primitive& primitive, std::si
         color->second >= 0 && std::size_t(color->second) < model_.accessors.size()
             ? &model_.accessors[color->second]
             : nullptr;
+    if (accessor && accessor->type != TINYGLTF_TYPE_VEC3 && accessor->type != TINYGLTF_TYPE_VEC4)
+      return Error{ErrorKind::BadScene, "",
+                   element("accessors", color->second) + ": COLOR_0 must be VEC3 or VEC4"};
     const int components = accessor && accessor->type == TINYGLTF_TYPE_VEC3 ? 3 : 4;
     std::vector<float> values;
     if (Status status = accessors_.readFloats(color->second, components, values); !status)

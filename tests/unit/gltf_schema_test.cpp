@@ -330,6 +330,9 @@ TEST_F(GltfSchema, BrokenLightsAreRefusedWithTheElementNamed) {
             "is singular, so the light has no direction");
   EXPECT_NE(refusal(R"({"type": "spot", "spot": {"outerConeAngle": 2}})").find("outerConeAngle"),
             std::string::npos);
+  // glTF: range > 0. tinygltf reads an absent range as 0, so a written 0 must be caught first.
+  EXPECT_EQ(refusal(R"({"type": "point", "range": 0})"),
+            "extensions.KHR_lights_punctual.lights[0].range: expected a number > 0, got 0");
 }
 
 TEST_F(GltfSchema, OrthographicCamera) {

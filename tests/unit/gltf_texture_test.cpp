@@ -228,6 +228,39 @@ TEST_F(GltfTextures, SamplersAndCoordinateSetsAreChecked) {
             "materials[0].pbrMetallicRoughness.baseColorTexture: texture 3 does not exist");
 }
 
+// Found by an outside tester: each of these was accepted, and the texture silently dropped or
+// read from another set.
+TEST_F(GltfTextures, TexturePropertiesOfTheWrongTypeAreRefused) {
+  const auto with = [&](const std::string& from, const std::string& to) {
+    const std::string text = std::regex_replace(text_, std::regex(from), to);
+    EXPECT_NE(text, text_) << from;
+    return refusal(text);
+  };
+  const std::string info = R"re("baseColorTexture": \{"index": 0\})re";
+  EXPECT_EQ(with(info, R"("baseColorTexture": {"index": 0, "texCoord": -1})"),
+            "materials[0].pbrMetallicRoughness.baseColorTexture.texCoord: expected an index (an "
+            "integer from 0 to 2147483647), got -1");
+  EXPECT_EQ(with(info, R"("baseColorTexture": {"index": 0, "texCoord": 1.5})"),
+            "materials[0].pbrMetallicRoughness.baseColorTexture.texCoord: expected an index (an "
+            "integer from 0 to 2147483647), got 1.5");
+  EXPECT_EQ(with(info, R"("baseColorTexture": {"index": -1})"),
+            "materials[0].pbrMetallicRoughness.baseColorTexture.index: expected an index (an "
+            "integer from 0 to 2147483647), got -1");
+  EXPECT_EQ(with(info, R"("baseColorTexture": "x")"),
+            "materials[0].pbrMetallicRoughness.baseColorTexture: expected an object, got a string");
+  EXPECT_EQ(with(R"("magFilter": 9728)", R"("magFilter": "nearest")"),
+            "samplers[0].magFilter: expected an integer, got a string");
+}
+
+TEST_F(GltfTextures, AnImageOutsideTheFolderSaysWhyItWasNotRead) {
+  test::ScratchDir outside;
+  writeBytes(outside / "elsewhere.png", encodePng({2, 2, smallTexture().rgba}, true));
+  const std::string message = refusal(withImageUri(text_, (outside / "elsewhere.png").string()));
+  EXPECT_EQ(message.rfind("images[0]: no image data ('", 0), 0u) << message;
+  EXPECT_NE(message.find("was not read): it is outside the model's folder"), std::string::npos)
+      << message;
+}
+
 TEST_F(GltfTextures, ColoursOutsideZeroToOneAreRefused) {
   // The writer's accessors: POSITION, NORMAL, COLOR_0, TEXCOORD_0, then the indices.
   Scene scene = texturedScene();
