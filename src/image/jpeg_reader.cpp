@@ -50,11 +50,23 @@ bool decode(const unsigned char* bytes, std::size_t size, std::size_t maxPixels,
     jpeg_destroy_decompress(&info);
     return false;
   }
+  if (info.image_width > JDIMENSION(kMaxPngSide) || info.image_height > JDIMENSION(kMaxPngSide)) {
+    std::snprintf(state.message, sizeof state.message, "larger than %d pixels on a side",
+                  kMaxPngSide);
+    tooLarge = true;
+    jpeg_destroy_decompress(&info);
+    return false;
+  }
   info.out_color_space = JCS_EXT_RGBA;  // grey and CMYK-free files expand to RGBA
   jpeg_start_decompress(&info);
   image.width = int(info.output_width);
   image.height = int(info.output_height);
-  image.rgba.resize(std::size_t(image.width) * image.height * 4);
+  try {
+    image.rgba.resize(std::size_t(image.width) * image.height * 4);
+  } catch (const std::bad_alloc&) {
+    jpeg_destroy_decompress(&info);  // its pools may hold a progressive file's coefficients
+    throw;
+  }
   while (info.output_scanline < info.output_height) {
     JSAMPROW row = image.rgba.data() + std::size_t(info.output_scanline) * image.width * 4;
     jpeg_read_scanlines(&info, &row, 1);

@@ -74,6 +74,13 @@ Probe probePixel(const Scene& scene, const Camera& camera, ShadingModel model, i
       for (int i = 0; i < 3; ++i)
         probe.vertices[std::size_t(i)] = {corner[i], weights[i], colors[corner[i]]};
       probe.value = interpolate(colors);
+      if (!draw.specularFront.empty()) {  // as render(): the texture, then the highlight
+        const Material& source = scene.materials[scene.draws[std::size_t(hit.draw)].material];
+        if (source.baseColorTexture)
+          probe.value *= sampleTexture(scene.textures[*source.baseColorTexture],
+                                       glm::dvec2(interpolate(draw.texCoords)));
+        probe.value += interpolate(hit.front ? draw.specularFront : draw.specularBack);
+      }
     } else {
       probe.value = probe.perPixel;
     }

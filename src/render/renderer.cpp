@@ -13,6 +13,7 @@
 #include <cmath>
 #include <set>
 #include <string>
+#include <type_traits>
 
 namespace illum {
 
@@ -60,39 +61,25 @@ Renderer& Renderer::operator=(Renderer&&) noexcept = default;
 Renderer::GpuMesh Renderer::uploadMesh(const Mesh& mesh) {
   GpuMesh gpu;
   gpu.vertexArray = gl::VertexArray::create();
-  gpu.positions = gl::Buffer::create();
-  gpu.normals = gl::Buffer::create();
   gpu.indices = gl::Buffer::create();
   gpu.indexCount = GLsizei(mesh.indices.size());
   glBindVertexArray(gpu.vertexArray.id());
-  const auto attribute = [](GLuint location, const gl::Buffer& buffer,
-                            const std::vector<glm::vec3>& data) {
+  // A float vector per vertex at `location`. An empty one leaves the array disabled: the
+  // attribute then reads its current value (COLOR_0: white, set in draw()).
+  const auto attribute = [](GLuint location, gl::Buffer& buffer, const auto& data) {
+    using Vector = typename std::decay_t<decltype(data)>::value_type;
+    if (data.empty()) return;
+    buffer = gl::Buffer::create();
     glBindBuffer(GL_ARRAY_BUFFER, buffer.id());
-    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(data.size() * sizeof(glm::vec3)), data.data(),
+    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(data.size() * sizeof(Vector)), data.data(),
                  GL_STATIC_DRAW);
     glEnableVertexAttribArray(location);
-    glVertexAttribPointer(location, 3, GL_FLOAT, GL_FALSE, sizeof(glm::vec3), nullptr);
+    glVertexAttribPointer(location, Vector::length(), GL_FLOAT, GL_FALSE, sizeof(Vector), nullptr);
   };
   attribute(0, gpu.positions, mesh.positions);
   attribute(1, gpu.normals, mesh.normals);
-  // A mesh without COLOR_0 or texture coordinates reads the attributes' current values,
-  // white and (0, 0): disabled arrays.
-  if (!mesh.colors.empty()) {
-    gpu.colors = gl::Buffer::create();
-    glBindBuffer(GL_ARRAY_BUFFER, gpu.colors.id());
-    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(mesh.colors.size() * sizeof(glm::vec4)),
-                 mesh.colors.data(), GL_STATIC_DRAW);
-    glEnableVertexAttribArray(2);
-    glVertexAttribPointer(2, 4, GL_FLOAT, GL_FALSE, sizeof(glm::vec4), nullptr);
-  }
-  if (!mesh.texCoords.empty()) {
-    gpu.texCoords = gl::Buffer::create();
-    glBindBuffer(GL_ARRAY_BUFFER, gpu.texCoords.id());
-    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(mesh.texCoords.size() * sizeof(glm::vec2)),
-                 mesh.texCoords.data(), GL_STATIC_DRAW);
-    glEnableVertexAttribArray(3);
-    glVertexAttribPointer(3, 2, GL_FLOAT, GL_FALSE, sizeof(glm::vec2), nullptr);
-  }
+  attribute(2, gpu.colors, mesh.colors);
+  attribute(3, gpu.texCoords, mesh.texCoords);
   glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, gpu.indices.id());
   glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(mesh.indices.size() * sizeof(std::uint32_t)),
                mesh.indices.data(), GL_STATIC_DRAW);

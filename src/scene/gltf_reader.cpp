@@ -636,8 +636,10 @@ Status Reader::readLight(int nodeIndex, const glm::dmat4& world) {
                    where + ": the node's transform is singular, so the light has no direction"};
     light.directionWorld = glm::normalize(direction);
   }
+  // Below 1e-18 a range's square leaves float's normal numbers, and the GPU would read it as
+  // no range at all; at 1e-18 the light is as dark everywhere as the file asks.
   if (source.range > 0.0 && light.type != lighting::LightType::Directional)
-    light.range = source.range;
+    light.range = std::max(source.range, 1e-18);
   if (source.color.size() == 3) light.color = {source.color[0], source.color[1], source.color[2]};
   light.intensity = source.intensity;
   if (light.intensity < 0.0 || glm::any(glm::lessThan(light.color, glm::dvec3(0.0))))
@@ -681,12 +683,16 @@ Status Reader::readCamera(int cameraIndex, const glm::dmat4& world) {
 }
 
 // scenes[].extras.illum.lights: how the lights fall off. A file that does not say is lit as
-// KHR_lights_punctual says, since it was not written for the lecture notes.
+// KHR_lights_punctual says, since it was not written for the lecture notes; but a scene with
+// extras.illum and no "lights" was written for illum (every saved scene before the key
+// existed), so it keeps the lecture notes' lights.
 Status readLightFalloff(const Model& model, int sceneIndex, LightFalloff& falloff) {
   falloff = LightFalloff::Gltf;
   if (sceneIndex < 0) return success();
   const Value& extras = model.scenes[sceneIndex].extras;
-  if (!extras.Has("illum") || !extras.Get("illum").Has("lights")) return success();
+  if (!extras.Has("illum")) return success();
+  falloff = LightFalloff::Lecture;
+  if (!extras.Get("illum").Has("lights")) return success();
   const Value& value = extras.Get("illum").Get("lights");
   const std::string name = value.IsString() ? value.Get<std::string>() : "";
   if (name != "lecture" && name != "gltf")

@@ -223,7 +223,13 @@ std::string gltfText(const Scene& scene, const std::string& generator) {
     std::string node = R"({"translation": )" + vector3(light.positionWorld);
     if (light.type != lighting::LightType::Point) {
       // A rotation that turns the node's -Z onto the light's direction.
-      const glm::dquat rotation(glm::dvec3(0.0, 0.0, -1.0), light.directionWorld);
+      // (1 + u.v, u x v) normalized, u = -Z: exact however close v is to +Z, where GLM's
+      // two-vector constructor snaps to a half turn.
+      const glm::dvec3 from(0.0, 0.0, -1.0), to = light.directionWorld;
+      const double real = 1.0 + glm::dot(from, to);
+      const glm::dquat rotation = real > 0.0
+                                      ? glm::normalize(glm::dquat(real, glm::cross(from, to)))
+                                      : glm::dquat(0.0, 1.0, 0.0, 0.0);  // +Z: a half turn about X
       const double xyzw[4] = {rotation.x, rotation.y, rotation.z, rotation.w};
       node += R"(, "rotation": )" + numbers(xyzw, 4);
     }

@@ -51,28 +51,30 @@ double srgbDecoded(std::uint8_t byte) {
   return c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4);
 }
 
-// A texel index of a row or column of `size` texels, wrapped as glTF's sampler says.
-int wrapped(int index, int size, int mode) {
-  if (mode == 0x812F) return std::clamp(index, 0, size - 1);  // CLAMP_TO_EDGE
-  const int period = mode == 0x8370 ? 2 * size : size;        // MIRRORED_REPEAT: two copies
-  int m = index % period;
-  if (m < 0) m += period;
-  return m < size ? m : period - 1 - m;
+// A texel index of a row or column of `size` texels, wrapped as glTF's sampler says. In double
+// until it is in range: a coordinate of 1e7 on a wide texture is past int.
+int wrapped(double index, int size, int mode) {
+  if (mode == 0x812F) return int(std::clamp(index, 0.0, size - 1.0));  // CLAMP_TO_EDGE
+  const double period = mode == 0x8370 ? 2.0 * size : size;            // MIRRORED_REPEAT: 2 copies
+  double m = std::fmod(index, period);
+  if (m < 0.0) m += period;
+  const int i = int(m);
+  return i < size ? i : int(period) - 1 - i;
 }
 
 }  // namespace
 
 glm::dvec3 sampleTexture(const Texture& texture, glm::dvec2 uv) {
-  const auto texel = [&](int i, int j) {
+  const auto texel = [&](double i, double j) {
     const std::uint8_t* p =
         &texture.rgba[4 * (std::size_t(wrapped(j, texture.height, texture.wrapT)) * texture.width +
                            std::size_t(wrapped(i, texture.width, texture.wrapS)))];
     return glm::dvec3(srgbDecoded(p[0]), srgbDecoded(p[1]), srgbDecoded(p[2]));
   };
   const double x = uv.x * texture.width, y = uv.y * texture.height;
-  if (texture.magFilter == 0x2600) return texel(int(std::floor(x)), int(std::floor(y)));  // NEAREST
+  if (texture.magFilter == 0x2600) return texel(std::floor(x), std::floor(y));  // NEAREST
   const double fx = x - 0.5, fy = y - 0.5;
-  const int i = int(std::floor(fx)), j = int(std::floor(fy));
+  const double i = std::floor(fx), j = std::floor(fy);
   const double a = fx - i, b = fy - j;
   return (1.0 - a) * (1.0 - b) * texel(i, j) + a * (1.0 - b) * texel(i + 1, j) +
          (1.0 - a) * b * texel(i, j + 1) + a * b * texel(i + 1, j + 1);

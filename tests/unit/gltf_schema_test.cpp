@@ -300,6 +300,12 @@ TEST_F(GltfSchema, TheSceneSaysHowItsLightsFallOff) {
     ASSERT_TRUE(scene) << scene.error().line();
     EXPECT_EQ(scene->lightFalloff, expected) << value;
   }
+  // A scene with extras.illum but no "lights" was saved by illum before the key existed.
+  Parts older;
+  older.sceneExtras = R"(, "extras": {"illum": {"ambient": 0.5}})";
+  auto saved = load(gltf(older));
+  ASSERT_TRUE(saved) << saved.error().line();
+  EXPECT_EQ(saved->lightFalloff, LightFalloff::Lecture);
   Parts parts;
   parts.sceneExtras = R"(, "extras": {"illum": {"lights": "physical"}})";
   auto refused = load(gltf(parts));
