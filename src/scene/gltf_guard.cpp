@@ -463,6 +463,42 @@ std::string jsonTextFault(std::string_view json, int maxDepth) {
   return {};
 }
 
+// Members glTF requires of lights and images, which tinygltf would otherwise report in its own
+// words, naming no element ("Spot light description not found.").
+std::optional<std::string> requiredMembersFault(const Json& document) {
+  const auto each = [&](const Json* list, const std::string& where,
+                        auto check) -> std::optional<std::string> {
+    if (list == nullptr || !list->is_array()) return std::nullopt;
+    for (std::size_t i = 0; i < list->size(); ++i)
+      if ((*list)[i].is_object())
+        if (auto fault = check((*list)[i])) return where + "[" + std::to_string(i) + "]: " + *fault;
+    return std::nullopt;
+  };
+  const Json* lights = nullptr;
+  if (const auto extensions = document.find("extensions");
+      extensions != document.end() && extensions->is_object())
+    if (const auto punctual = extensions->find("KHR_lights_punctual");
+        punctual != extensions->end() && punctual->is_object())
+      if (const auto list = punctual->find("lights"); list != punctual->end()) lights = &*list;
+  if (auto fault = each(lights, "extensions.KHR_lights_punctual.lights",
+                        [](const Json& light) -> std::optional<std::string> {
+                          if (!light.contains("type")) return "has no type";
+                          if (light["type"] == "spot" && !light.contains("spot"))
+                            return "a spot light needs its spot object";
+                          return std::nullopt;
+                        }))
+    return fault;
+  const auto images = document.find("images");
+  return each(images == document.end() ? nullptr : &*images, "images",
+              [](const Json& image) -> std::optional<std::string> {
+                if (image.contains("uri") == image.contains("bufferView"))
+                  return "needs either a uri or a bufferView";
+                if (image.contains("bufferView") && !image.contains("mimeType"))
+                  return "an image in a bufferView needs its mimeType";
+                return std::nullopt;
+              });
+}
+
 Status checkGltfBytes(std::string_view bytes, const std::string& name,
                       std::vector<std::string>* fileUris) {
   std::string_view json = bytes;
@@ -496,6 +532,7 @@ Status checkGltfBytes(std::string_view bytes, const std::string& name,
     if (auto fault = checkPath(document, kSegments[r], 0, kRules[r], ""))
       return Error{ErrorKind::BadScene, name, *fault};
   if (auto fault = accessorBoundsFault(document)) return Error{ErrorKind::BadScene, name, *fault};
+  if (auto fault = requiredMembersFault(document)) return Error{ErrorKind::BadScene, name, *fault};
   for (const char* kind : {"buffers", "images"}) {
     const auto list = document.find(kind);
     if (list == document.end() || !list->is_array()) continue;

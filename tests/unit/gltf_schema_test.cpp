@@ -336,6 +336,11 @@ TEST_F(GltfSchema, BrokenLightsAreRefusedWithTheElementNamed) {
             "is singular, so the light has no direction");
   EXPECT_NE(refusal(R"({"type": "spot", "spot": {"outerConeAngle": 2}})").find("outerConeAngle"),
             std::string::npos);
+  // Members glTF requires, named as the rest are (tinygltf's own words name no light).
+  EXPECT_EQ(refusal(R"({"type": "spot"})"),
+            "extensions.KHR_lights_punctual.lights[0]: a spot light needs its spot object");
+  EXPECT_EQ(refusal(R"({"intensity": 2})"),
+            "extensions.KHR_lights_punctual.lights[0]: has no type");
   // glTF: range > 0. tinygltf reads an absent range as 0, so a written 0 must be caught first.
   EXPECT_EQ(refusal(R"({"type": "point", "range": 0})"),
             "extensions.KHR_lights_punctual.lights[0].range: expected a number > 0, got 0");

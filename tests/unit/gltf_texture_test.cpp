@@ -252,6 +252,14 @@ TEST_F(GltfTextures, TexturePropertiesOfTheWrongTypeAreRefused) {
             "samplers[0].magFilter: expected an integer, got a string");
 }
 
+TEST_F(GltfTextures, AnImageNeedsAUriOrABufferViewAndItsMimeType) {
+  const auto image = std::regex(R"re(\{"uri": "data:image/png;base64,[^"]*"\})re");
+  EXPECT_EQ(refusal(std::regex_replace(text_, image, "{}")),
+            "images[0]: needs either a uri or a bufferView");
+  EXPECT_EQ(refusal(std::regex_replace(text_, image, R"({"bufferView": 0})")),
+            "images[0]: an image in a bufferView needs its mimeType");
+}
+
 TEST_F(GltfTextures, AnImageOutsideTheFolderSaysWhyItWasNotRead) {
   test::ScratchDir outside;
   writeBytes(outside / "elsewhere.png", encodePng({2, 2, smallTexture().rgba}, true));
