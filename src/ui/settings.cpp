@@ -37,12 +37,13 @@ std::string paneState(const Scene& scene, const ViewerSettings& settings, Shadin
 }
 
 Scene sceneToDraw(const Scene& scene, const ViewerSettings& settings, ShadingModel model) {
-  Scene drawn;  // without meshes: the renderer draws the uploaded ones
+  Scene drawn;  // without meshes and textures: the renderer draws the uploaded ones
   drawn.materials = scene.materials;
   drawn.draws = scene.draws;
   drawn.camera = scene.camera;
   drawn.ambient = scene.ambient;
   drawn.background = scene.background;
+  drawn.lightFalloff = scene.lightFalloff;
   for (std::size_t j = 0; j < scene.lights.size(); ++j)
     if (j >= settings.lights.size() || settings.lights[j].enabled)
       drawn.lights.push_back(scene.lights[j]);

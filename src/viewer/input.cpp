@@ -92,6 +92,7 @@ void Viewer::probeAt(double windowX, double windowY) {
   const int fromTop = pane.viewport.height - 1 - paneY;
   Scene drawn = sceneToDraw(scene_, settings_, pane.model);
   drawn.meshes = scene_.meshes;
+  drawn.textures = scene_.textures;
   const Camera view = paneView(pane.viewport);
   info_.probe = reference::probePixel(drawn, view, pane.model, pane.viewport.width,
                                       pane.viewport.height, paneX, fromTop);

@@ -24,6 +24,16 @@ TEST(ViewerSettings, TermViewsIsolateOneTerm) {
   EXPECT_EQ(diffuse.kDiffuse, scene.materials[1].constants.kDiffuse);
 }
 
+// Found by looking at the viewer: a glTF scene's spot drew without its falloff, since the
+// scene the panes draw did not carry it.
+TEST(ViewerSettings, TheDrawnSceneKeepsHowItsLightsFallOff) {
+  Scene scene = defaultScene();
+  for (LightFalloff falloff : {LightFalloff::Gltf, LightFalloff::Lecture}) {
+    scene.lightFalloff = falloff;
+    EXPECT_EQ(sceneToDraw(scene, ViewerSettings(), ShadingModel::Phong).lightFalloff, falloff);
+  }
+}
+
 TEST(ViewerSettings, MatchPhongQuadruplesOnlyTheBlinnExponent) {
   const Scene scene = defaultScene();
   ViewerSettings settings;
