@@ -282,6 +282,19 @@ std::vector<OptionRow> renderRows() {
        [](CommandLine& line, const std::string& text) {
          return store(wholeNumber("--fps", text, 1, 120), [&](int fps) { line.render.fps = fps; });
        }},
+      {"--seconds", "S",
+       "with `--video`, its length in seconds, 0.1 to 3600, instead of `--frames`: the orbit "
+       "then has S times the frame rate frames",
+       "",
+       [](CommandLine& line, const std::string& text) {
+         char* end = nullptr;
+         const double seconds = std::strtod(text.c_str(), &end);
+         if (text.empty() || *end != '\0' || !(seconds >= 0.1 && seconds <= 3600.0))
+           return Status(badOption(
+               "--seconds", "expected a number of seconds from 0.1 to 3600, got '" + text + "'"));
+         line.render.seconds = seconds;
+         return success();
+       }},
       {"--timings", "",
        "after the run, a line per phase on stderr: start-up, context, scene load, compile, draw, "
        "readback, encode, write, check, total",

@@ -5,6 +5,9 @@
 
 #include "image/exr.h"
 
+#include <algorithm>
+#include <cmath>
+
 namespace illum {
 Status checkCiRenderOptions(RenderJob& job) {
   if (job.format == FrameFormat::Exr && !exrSupported())
@@ -16,6 +19,16 @@ Status checkCiRenderOptions(RenderJob& job) {
     return badOption("--max-error", "picks the program itself; drop --model");
   if (job.fps != 30 && !job.video)
     return badOption("--fps", "is the --video's frame rate; give --video FILE.mp4 too");
+  if (job.seconds) {
+    if (!job.video)
+      return badOption("--seconds", "is the --video's length; give --video FILE.mp4 too");
+    if (job.frames != 1)
+      return badOption("--seconds", "sets the number of frames; give --frames or --seconds");
+    job.frames = std::max(1, int(std::lround(*job.seconds * job.fps)));
+    if (job.frames > kMaxFrames)
+      return badOption("--seconds",
+                       "at this --fps makes more than " + std::to_string(kMaxFrames) + " frames");
+  }
   if (job.video) {
     // One MP4 holds one scene's frames; a batch would write each scene over the last.
     std::error_code ec;

@@ -72,6 +72,7 @@ struct RenderJob {
   // --video FILE.mp4: the frames go into one H.264 MP4 (through ffmpeg) instead of PNGs.
   std::optional<std::filesystem::path> video;
   int fps = 30;  // --fps: the video's frame rate, so that --frames / --fps is its length
+  std::optional<double> seconds;  // --seconds: the video's length; frames = seconds times fps
 };
 
 // DIR/<model>-<frame, 4 digits>.png (or .exr)

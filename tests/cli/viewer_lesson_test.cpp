@@ -421,6 +421,29 @@ TEST_F(Lesson, RecordingWritesAnMp4OrSaysFfmpegIsMissing) {
       "csv=p=0 '" +
       at("render.mp4") + "'");
   EXPECT_EQ(frames.output, "12/1,6\n") << frames.output;
+  // --seconds: the same half second as a length.
+  const auto timed =
+      test::runIllum({"render", "--model", "phong", "--size", "96x54", "--seconds", "0.5", "--fps",
+                      "12", "--video", at("timed.mp4"), "--out", at("out")});
+  EXPECT_EQ(timed.exitCode, 0) << timed.output;
+  EXPECT_EQ(test::runCommand("ffprobe -v error -count_frames -show_entries "
+                             "stream=nb_read_frames,r_frame_rate -of csv=p=0 '" +
+                             at("timed.mp4") + "'")
+                .output,
+            "12/1,6\n");
+  const auto both = test::runIllum(
+      {"render", "--frames", "6", "--seconds", "1", "--video", at("both.mp4"), "--out", at("out")});
+  EXPECT_EQ(both.exitCode, 2);
+  EXPECT_NE(both.output.find("illum: error: --seconds: sets the number of frames; give --frames "
+                             "or --seconds"),
+            std::string::npos)
+      << both.output;
+  const auto noVideo = test::runIllum({"render", "--seconds", "2", "--out", at("no-video")});
+  EXPECT_EQ(noVideo.exitCode, 2);
+  EXPECT_NE(noVideo.output.find("illum: error: --seconds: is the --video's length; give --video "
+                                "FILE.mp4 too"),
+            std::string::npos)
+      << noVideo.output;
   const auto alone = test::runIllum({"render", "--fps", "12", "--out", at("no-video")});
   EXPECT_EQ(alone.exitCode, 2);
   EXPECT_NE(alone.output.find("illum: error: --fps: is the --video's frame rate; give --video "
