@@ -96,7 +96,8 @@ Status SceneRenderer::render(const Scene& scene, const std::vector<ShadingModel>
   // is made, so a missing ffmpeg leaves nothing behind.
   std::optional<VideoWriter> video;
   if (job.video) {
-    auto opened = VideoWriter::open(*job.video, job.width, job.height, stopRequested, job.fps);
+    auto opened =
+        VideoWriter::open(*job.video, job.width, job.height, stopRequested, job.fps, job.srgb);
     if (!opened) return opened.error();
     video.emplace(std::move(opened.value()));
   }

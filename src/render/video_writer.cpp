@@ -92,7 +92,7 @@ std::optional<std::string> mp4Fault(const fs::path& path) {
 }
 
 Expected<VideoWriter> VideoWriter::open(const fs::path& path, int width, int height,
-                                        std::function<bool()> stopRequested, int fps) {
+                                        std::function<bool()> stopRequested, int fps, bool srgb) {
   const auto ffmpeg = findFfmpeg();
   if (!ffmpeg)
     return videoError(path,
@@ -126,33 +126,15 @@ Expected<VideoWriter> VideoWriter::open(const fs::path& path, int width, int hei
   std::signal(SIGPIPE, SIG_IGN);
   const std::string size = std::to_string(width) + "x" + std::to_string(height);
   // H.264 in 4:2:0 needs even sides: an odd one is padded by a row or column.
-  std::vector<std::string> words = {ffmpeg->string(),
-                                    "-nostdin",
-                                    "-hide_banner",
-                                    "-loglevel",
-                                    "error",
-                                    "-y",
-                                    "-f",
-                                    "rawvideo",
-                                    "-pix_fmt",
-                                    "rgba",
-                                    "-s",
-                                    size,
-                                    "-r",
-                                    std::to_string(fps),
-                                    "-i",
-                                    "pipe:0",
-                                    "-vf",
-                                    "pad=ceil(iw/2)*2:ceil(ih/2)*2",
-                                    "-c:v",
-                                    "libx264",
-                                    "-pix_fmt",
-                                    "yuv420p",
-                                    "-movflags",
-                                    "+faststart",
-                                    "-f",
-                                    "mp4",
-                                    "file:" + temporary};
+  std::vector<std::string> words = {
+      ffmpeg->string(), "-nostdin", "-hide_banner", "-loglevel", "error", "-y", "-f", "rawvideo",
+      "-pix_fmt", "rgba", "-s", size, "-r", std::to_string(fps), "-i", "pipe:0", "-vf",
+      "pad=ceil(iw/2)*2:ceil(ih/2)*2", "-c:v", "libx264", "-pix_fmt", "yuv420p",
+      // swscale's RGB to YUV is BT.601's matrix: tagged as such,
+      // with BT.709 primaries (sRGB's) and the frames' transfer.
+      "-colorspace", "smpte170m", "-color_primaries", "bt709", "-color_trc",
+      srgb ? "iec61966-2-1" : "linear", "-movflags", "+faststart", "-f", "mp4",
+      "file:" + temporary};
   std::vector<char*> argv;
   for (std::string& word : words) argv.push_back(word.data());
   argv.push_back(nullptr);

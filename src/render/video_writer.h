@@ -36,9 +36,11 @@ class VideoWriter {
  public:
   // Starts ffmpeg on width x height frames at `fps`. stopRequested is polled while ffmpeg is
   // slow to take a frame or to finish: a signal stops a stalled encoder, and so does a stall
-  // of kStallSeconds.
+  // of kStallSeconds. The MP4 is tagged with the frames' transfer: sRGB (the viewer's window,
+  // `render --srgb`) or linear (`render` without it), so a player shows them as meant.
   static Expected<VideoWriter> open(const std::filesystem::path& path, int width, int height,
-                                    std::function<bool()> stopRequested = nullptr, int fps = 30);
+                                    std::function<bool()> stopRequested = nullptr, int fps = 30,
+                                    bool srgb = true);
   static constexpr int kStallSeconds = 60;
 
   VideoWriter(VideoWriter&& other) noexcept;

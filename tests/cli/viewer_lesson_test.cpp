@@ -421,6 +421,17 @@ TEST_F(Lesson, RecordingWritesAnMp4OrSaysFfmpegIsMissing) {
       "csv=p=0 '" +
       at("render.mp4") + "'");
   EXPECT_EQ(frames.output, "12/1,6\n") << frames.output;
+  // Tagged with the frames' transfer: linear here (no --srgb), sRGB for the viewer's recording.
+  EXPECT_EQ(test::runCommand("ffprobe -v error -show_entries stream=color_transfer,color_primaries "
+                             "-of csv=p=0 '" +
+                             at("render.mp4") + "'")
+                .output,
+            "linear,bt709\n");
+  EXPECT_EQ(test::runCommand("ffprobe -v error -show_entries stream=color_transfer,color_primaries "
+                             "-of csv=p=0 '" +
+                             at("orbit.mp4") + "'")
+                .output,
+            "iec61966-2-1,bt709\n");
   // --seconds: the same half second as a length.
   const auto timed =
       test::runIllum({"render", "--model", "phong", "--size", "96x54", "--seconds", "0.5", "--fps",
