@@ -287,13 +287,9 @@ std::vector<OptionRow> renderRows() {
        "then has S times the frame rate frames",
        "",
        [](CommandLine& line, const std::string& text) {
-         char* end = nullptr;
-         const double seconds = std::strtod(text.c_str(), &end);
-         if (text.empty() || *end != '\0' || !(seconds >= 0.1 && seconds <= 3600.0))
-           return Status(badOption(
-               "--seconds", "expected a number of seconds from 0.1 to 3600, got '" + text + "'"));
-         line.render.seconds = seconds;
-         return success();
+         return store(
+             number("--seconds", text, 0.1, 3600.0, "a number of seconds from 0.1 to 3600"),
+             [&](double seconds) { line.render.seconds = seconds; });
        }},
       {"--timings", "",
        "after the run, a line per phase on stderr: start-up, context, scene load, compile, draw, "

@@ -73,14 +73,7 @@ Probe probePixel(const Scene& scene, const Camera& camera, ShadingModel model, i
       const std::vector<dvec3>& colors = hit.front ? draw.colorsFront : draw.colorsBack;
       for (int i = 0; i < 3; ++i)
         probe.vertices[std::size_t(i)] = {corner[i], weights[i], colors[corner[i]]};
-      probe.value = interpolate(colors);
-      if (!draw.specularFront.empty()) {  // as render(): the texture, then the highlight
-        const Material& source = scene.materials[scene.draws[std::size_t(hit.draw)].material];
-        if (source.baseColorTexture)
-          probe.value *= sampleTexture(scene.textures[*source.baseColorTexture],
-                                       glm::dvec2(interpolate(draw.texCoords)));
-        probe.value += interpolate(hit.front ? draw.specularFront : draw.specularBack);
-      }
+      probe.value = perVertexColorAt(scene, space, hit);
     } else {
       probe.value = probe.perPixel;
     }

@@ -183,16 +183,7 @@ Frame render(const Scene& scene, const Camera& camera, ShadingModel model, int w
     };
     frame.draw[i] = hit.draw;
     if (isPerVertex(model)) {
-      frame.color[i] = interpolate(hit.front ? draw.colorsFront : draw.colorsBack);
-      if (!draw.specularFront.empty()) {
-        const Material& material = scene.materials[scene.draws[hit.draw].material];
-        const dvec3 texel = material.baseColorTexture
-                                ? sampleTexture(scene.textures[*material.baseColorTexture],
-                                                glm::dvec2(interpolate(draw.texCoords)))
-                                : dvec3(1.0);
-        frame.color[i] = frame.color[i] * texel +
-                         interpolate(hit.front ? draw.specularFront : draw.specularBack);
-      }
+      frame.color[i] = perVertexColorAt(scene, space, hit);
     } else {
       const dvec3 position = interpolate(draw.positions);
       const dvec3 V = lighting::viewDirection(position);
@@ -213,6 +204,23 @@ Frame render(const Scene& scene, const Camera& camera, ShadingModel model, int w
 bool hasBaseColorInputs(const Scene& scene, const Draw& draw) {
   return scene.materials[draw.material].baseColorTexture.has_value() ||
          !scene.meshes[draw.mesh].colors.empty();
+}
+
+dvec3 perVertexColorAt(const Scene& scene, const ViewSpace& space, const Hit& hit) {
+  const Draw& sceneDraw = scene.draws[std::size_t(hit.draw)];
+  const ViewSpaceDraw& draw = space.draws[std::size_t(hit.draw)];
+  const std::uint32_t* corner = &scene.meshes[sceneDraw.mesh].indices[3 * hit.triangle];
+  const double w0 = 1.0 - hit.u - hit.v;
+  const auto interpolate = [&](const std::vector<dvec3>& values) {
+    return w0 * values[corner[0]] + hit.u * values[corner[1]] + hit.v * values[corner[2]];
+  };
+  dvec3 color = interpolate(hit.front ? draw.colorsFront : draw.colorsBack);
+  if (draw.specularFront.empty()) return color;
+  const Material& material = scene.materials[sceneDraw.material];
+  if (material.baseColorTexture)
+    color *= sampleTexture(scene.textures[*material.baseColorTexture],
+                           glm::dvec2(interpolate(draw.texCoords)));
+  return color + interpolate(hit.front ? draw.specularFront : draw.specularBack);
 }
 
 dvec3 baseColorAt(const Scene& scene, const ViewSpace& space, const Hit& hit) {

@@ -77,6 +77,10 @@ bool hasBaseColorInputs(const Scene& scene, const Draw& draw);
 // The base colour C at a hit, per pixel: the factor times COLOR_0 times the texture.
 glm::dvec3 baseColorAt(const Scene& scene, const ViewSpace& space, const Hit& hit);
 
+// A per-vertex program's value at a hit: the interpolated colour and, where the draw has
+// glTF's base colour inputs, times the texture plus the interpolated highlight (per_vertex.frag).
+glm::dvec3 perVertexColorAt(const Scene& scene, const ViewSpace& space, const Hit& hit);
+
 // True where a pixel and its eight neighbours all see the same draw. Pixels on a silhouette
 // or an occlusion edge depend on coverage rules and sub-pixel snapping, not on the lighting
 // model, so comparisons leave them out; the frame border counts as an edge.

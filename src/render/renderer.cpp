@@ -305,8 +305,9 @@ Status Renderer::draw(const Scene& scene, const Camera& camera, ShadingModel mod
       const glm::vec3 position(lights[j].position), intensity(lights[j].intensity);
       glUniform3fv(p.lightPosition[j], 1, glm::value_ptr(position));
       glUniform3fv(p.lightIntensity[j], 1, glm::value_ptr(intensity));
-      const lighting::LightShape& shape = inView.shapes[j];
       const CompiledProgram::ShapeUniforms& u = p.lightShape[j];
+      if (u.type < 0) continue;  // a lecture program: no shapes to set
+      const lighting::LightShape& shape = inView.shapes[j];
       const glm::vec3 direction(shape.direction);
       glUniform1i(u.type, GLint(shape.type));
       glUniform1i(u.inverseSquare, shape.inverseSquare ? 1 : 0);

@@ -422,39 +422,31 @@ TEST_F(Lesson, RecordingWritesAnMp4OrSaysFfmpegIsMissing) {
       at("render.mp4") + "'");
   EXPECT_EQ(frames.output, "12/1,6\n") << frames.output;
   // Tagged with the frames' transfer: linear here (no --srgb), sRGB for the viewer's recording.
-  EXPECT_EQ(test::runCommand("ffprobe -v error -show_entries stream=color_transfer,color_primaries "
-                             "-of csv=p=0 '" +
-                             at("render.mp4") + "'")
-                .output,
-            "linear,bt709\n");
-  EXPECT_EQ(test::runCommand("ffprobe -v error -show_entries stream=color_transfer,color_primaries "
-                             "-of csv=p=0 '" +
-                             at("orbit.mp4") + "'")
-                .output,
-            "iec61966-2-1,bt709\n");
+  const auto stream = [&](const std::string& file, const std::string& entries) {
+    return test::runCommand("ffprobe -v error -count_frames -show_entries stream=" + entries +
+                            " -of csv=p=0 '" + at(file) + "'")
+        .output;
+  };
+  EXPECT_EQ(stream("render.mp4", "color_transfer,color_primaries"), "linear,bt709\n");
+  EXPECT_EQ(stream("orbit.mp4", "color_transfer,color_primaries"), "iec61966-2-1,bt709\n");
   // --seconds: the same half second as a length.
   const auto timed =
       test::runIllum({"render", "--model", "phong", "--size", "96x54", "--seconds", "0.5", "--fps",
                       "12", "--video", at("timed.mp4"), "--out", at("out")});
   EXPECT_EQ(timed.exitCode, 0) << timed.output;
-  EXPECT_EQ(test::runCommand("ffprobe -v error -count_frames -show_entries "
-                             "stream=nb_read_frames,r_frame_rate -of csv=p=0 '" +
-                             at("timed.mp4") + "'")
-                .output,
-            "12/1,6\n");
-  const auto both = test::runIllum(
-      {"render", "--frames", "6", "--seconds", "1", "--video", at("both.mp4"), "--out", at("out")});
-  EXPECT_EQ(both.exitCode, 2);
-  EXPECT_NE(both.output.find("illum: error: --seconds: sets the number of frames; give --frames "
-                             "or --seconds"),
-            std::string::npos)
-      << both.output;
-  const auto noVideo = test::runIllum({"render", "--seconds", "2", "--out", at("no-video")});
-  EXPECT_EQ(noVideo.exitCode, 2);
-  EXPECT_NE(noVideo.output.find("illum: error: --seconds: is the --video's length; give --video "
-                                "FILE.mp4 too"),
-            std::string::npos)
-      << noVideo.output;
+  EXPECT_EQ(stream("timed.mp4", "nb_read_frames,r_frame_rate"), "12/1,6\n");
+  const auto refuses = [&](const std::vector<std::string>& arguments, const std::string& line) {
+    const auto result = test::runIllum(arguments);
+    EXPECT_EQ(result.exitCode, 2) << result.output;
+    EXPECT_NE(result.output.find("illum: error: " + line), std::string::npos) << result.output;
+  };
+  refuses(
+      {"render", "--frames", "6", "--seconds", "1", "--video", at("both.mp4"), "--out", at("out")},
+      "--seconds: sets the number of frames; give --frames or --seconds");
+  refuses({"render", "--seconds", "2", "--out", at("no-video")},
+          "--seconds: is the --video's length; give --video FILE.mp4 too");
+  refuses({"render", "--seconds", "0.01", "--video", at("short.mp4")},
+          "--seconds: expected a number of seconds from 0.1 to 3600, got '0.01'");
   const auto alone = test::runIllum({"render", "--fps", "12", "--out", at("no-video")});
   EXPECT_EQ(alone.exitCode, 2);
   EXPECT_NE(alone.output.find("illum: error: --fps: is the --video's frame rate; give --video "
