@@ -2,6 +2,7 @@
 #include "ui/lobe_plot.h"
 
 #include "ui/label_fit.h"
+#include "ui/panel.h"
 
 #include <imgui.h>
 
@@ -105,12 +106,10 @@ void drawLobePlot(const LobePlotInput& input) {
   char line[128];
   std::snprintf(line, sizeof line, "Phong n=%.0f: peak %.3g, %.1f deg", input.shininess, phong.peak,
                 phong.halfWidth * degrees);
-  ImGui::TextColored(ImColor(phongColor), "%s", line);
-  noteItem(line);
+  wrappedText(line, ImGui::ColorConvertU32ToFloat4(phongColor));
   std::snprintf(line, sizeof line, "Blinn n=%.0f: peak %.3g, %.1f deg", blinnN, blinn.peak,
                 blinn.halfWidth * degrees);
-  ImGui::TextColored(ImColor(blinnColor), "%s", line);
-  noteItem(line);
+  wrappedText(line, ImGui::ColorConvertU32ToFloat4(blinnColor));
   ImGui::TextWrapped(
       "S in the plane of incidence, %s scale; widths at half the peak.%s Blinn's lobe with n is "
       "wider than Phong's: N.H turns half as fast as R.V near the mirror direction, so 4n "

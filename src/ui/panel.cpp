@@ -7,6 +7,7 @@
 #include "ui/label_fit.h"
 
 #include <imgui.h>
+#include <imgui_internal.h>  // FindRenderedTextEnd: where a label's "##" id begins
 
 #include <algorithm>
 #include <cstdarg>
@@ -22,12 +23,24 @@ const char* const kTermLabels[] = {"all terms", "ambient only", "diffuse only", 
 const char* const kTabLabels[] = {"scene", "lights", "lobe", "probe", "frame"};
 
 bool combo(const char* label, int& value, const char* const* items, int count) {
-  const bool changed = ImGui::Combo(label, &value, items, count);
   const ImGuiStyle& style = ImGui::GetStyle();
   // The preview sits between the frame's padding and the arrow button.
-  const float room = ImGui::CalcItemWidth() - ImGui::GetFrameHeight() - 2.0f * style.FramePadding.x;
+  const float chrome = ImGui::GetFrameHeight() + 2.0f * style.FramePadding.x;
+  float longest = 0.0f;
+  for (int i = 0; i < count; ++i) longest = std::max(longest, ImGui::CalcTextSize(items[i]).x);
+  // Larger text than the line has room for: the label above, the box the panel's width.
+  const bool labelAbove = ImGui::CalcItemWidth() < longest + chrome;
+  std::string id = label;
+  if (labelAbove) {
+    text("%s", label);
+    ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x);
+    id = "##" + id;
+  }
+  const float room =
+      (labelAbove ? ImGui::GetContentRegionAvail().x : ImGui::CalcItemWidth()) - chrome;
+  const bool changed = ImGui::Combo(id.c_str(), &value, items, count);
   noteText(items[value], ImGui::CalcTextSize(items[value]).x, room);
-  noteItem(label);
+  noteItem(id.c_str());
   return changed;
 }
 
@@ -71,10 +84,7 @@ void materialControls(ViewerSettings& settings, Scene& scene) {
     noteItem("material");
   }
   const Material& material = scene.materials[std::size_t(settings.material)];
-  if (!material.derivation.empty()) {
-    text("%s", material.derivation.c_str());  // what the sliders started from
-    noteItem(material.derivation.c_str());
-  }
+  if (!material.derivation.empty()) text("%s", material.derivation.c_str());  // the sliders' start
   lighting::MaterialConstants& c = scene.materials[std::size_t(settings.material)].constants;
   sliderDouble("k_ambient", c.kAmbient, 0.0f, 1.0f);
   const bool diffuseEdited = sliderDouble("k_diffuse", c.kDiffuse, 0.0f, 1.0f);
@@ -114,8 +124,7 @@ void materialControls(ViewerSettings& settings, Scene& scene) {
       std::snprintf(over, sizeof over, "k_d + k_s = %.2f: more out than in", sum);
     else
       std::snprintf(over, sizeof over, "k_a = %.2f: more out than in", c.kAmbient);
-    ImGui::TextColored({1.0f, 0.45f, 0.3f, 1.0f}, "%s", over);
-    noteItem(over);
+    wrappedText(over, ImVec4(1.0f, 0.45f, 0.3f, 1.0f));
   }
   checkbox("keep within k_d + k_s <= 1", settings.keepConstraint);
 }
@@ -155,7 +164,7 @@ void sceneTab(ViewerSettings& settings, Scene& scene, const PanelInfo& info,
 
 void bar(ViewerSettings& settings, const PanelInfo& info) {
   const std::string line = "illum  " + std::string(programInfo(settings.model).label) + "   " +
-                           info.frameRate + "   H: panel";
+                           (settings.showTimings ? info.frameRate + "   " : "") + "H: panel";
   ImGui::TextUnformatted(line.c_str());
   noteItem(line.c_str());
 }
@@ -180,8 +189,21 @@ bool colorEdit(const char* label, glm::dvec3& color) {
 }
 
 bool checkbox(const char* label, bool& value) {
-  const bool changed = ImGui::Checkbox(label, &value);
-  noteItem(label, ImGui::GetFrameHeight() + ImGui::GetStyle().ItemInnerSpacing.x);
+  const float box = ImGui::GetFrameHeight() + ImGui::GetStyle().ItemInnerSpacing.x;
+  const char* end = ImGui::FindRenderedTextEnd(label);
+  if (box + ImGui::CalcTextSize(label, end).x <= ImGui::GetContentRegionAvail().x) {
+    const bool changed = ImGui::Checkbox(label, &value);
+    noteItem(label, box);
+    return changed;
+  }
+  // Larger text than the line has room for: the box, and beside it its label wrapped, which
+  // a click toggles as it would the label of a check box.
+  ImGui::PushID(label);
+  bool changed = ImGui::Checkbox("##box", &value);
+  ImGui::PopID();
+  ImGui::SameLine(0.0f, ImGui::GetStyle().ItemInnerSpacing.x);
+  text("%s", std::string(label, end).c_str());
+  if (ImGui::IsItemClicked()) value = !value, changed = true;
   return changed;
 }
 
@@ -197,8 +219,18 @@ void text(const char* format, ...) {
   va_start(arguments, format);
   std::vsnprintf(line, sizeof line, format, arguments);
   va_end(arguments);
+  wrappedText(line);
+}
+
+void wrappedText(const char* line, std::optional<ImVec4> color) {
+  const float room = ImGui::GetContentRegionAvail().x;
+  if (color) ImGui::PushStyleColor(ImGuiCol_Text, *color);
+  ImGui::PushTextWrapPos(0.0f);
   ImGui::TextUnformatted(line);
-  noteItem(line);
+  ImGui::PopTextWrapPos();
+  if (color) ImGui::PopStyleColor();
+  // A word longer than the line is still cut, and noted so.
+  noteText(line, ImGui::CalcTextSize(line, nullptr, false, room).x, room);
 }
 
 void sameLineIfFits(float width) {
@@ -239,7 +271,8 @@ PanelRequests drawPanel(ViewerSettings& settings, Scene& scene, const PanelInfo&
     ImGui::End();
     return requests;
   }
-  const std::string title = "illum   " + info.frameRate + "###illum";
+  const std::string title =
+      "illum   " + (settings.showTimings ? info.frameRate : std::string()) + "###illum";
   ImGui::Begin(title.c_str(), nullptr, fixed);
   // Scrolled, not shortened, when larger text leaves no room: "sce..." names no tab.
   if (ImGui::BeginTabBar("tabs", ImGuiTabBarFlags_FittingPolicyScroll)) {

@@ -55,6 +55,8 @@ bool colorEdit(const char* label, glm::dvec3& color);
 bool checkbox(const char* label, bool& value);
 bool button(const char* label);
 void text(const char* format, ...);
+// Text wrapped at the panel's edge, in `color` if given.
+void wrappedText(const char* line, std::optional<ImVec4> color = std::nullopt);
 // Puts the next item of `width` on this line if it fits, else on the next.
 void sameLineIfFits(float width);
 

@@ -130,7 +130,8 @@ std::string compact(const glm::dvec3& v) {
 
 void cell(const std::string& value) {
   ImGui::TableNextColumn();
-  text("%s", value.c_str());
+  ImGui::TextUnformatted(value.c_str());
+  noteItem(value.c_str());
 }
 
 }  // namespace
@@ -151,8 +152,13 @@ void probeTab(ViewerSettings& settings, const PanelInfo& info) {
   }
   text("N %s", compact(probe.N).c_str());
   text("V %s", compact(probe.V).c_str());
-  // One column per light (the first three); the full numbers are on stdout.
-  const int lights = int(std::min<std::size_t>(probe.lights.size(), 3));
+  // One column per light, the first three or as many as the panel's width holds; the full
+  // numbers are on stdout.
+  const ImGuiStyle& style = ImGui::GetStyle();
+  const float column = ImGui::CalcTextSize("-.00 -.00 -.00").x + 2.0f * style.CellPadding.x;
+  const float names = ImGui::CalcTextSize("specular").x + 2.0f * style.CellPadding.x;
+  const int room = std::max(1, int((ImGui::GetContentRegionAvail().x - names) / column));
+  const int lights = std::min({int(probe.lights.size()), 3, room});
   if (lights > 0 && ImGui::BeginTable("terms", lights + 1, ImGuiTableFlags_SizingFixedFit)) {
     ImGui::TableSetupColumn("");
     for (int j = 0; j < lights; ++j)
@@ -174,6 +180,10 @@ void probeTab(ViewerSettings& settings, const PanelInfo& info) {
     row("specular", [](const Terms& l) { return compact(l.specular); });
     ImGui::EndTable();
   }
+  if (int(probe.lights.size()) == lights + 1)
+    text("light %d: on stdout", lights);
+  else if (int(probe.lights.size()) > lights)
+    text("lights %d to %zu: on stdout", lights, probe.lights.size() - 1);
   text("ambient     %s", compact(probe.ambient).c_str());
   text("%s %s", probe.perVertex ? "per pixel  " : "sum        ", compact(probe.perPixel).c_str());
   if (probe.perVertex) {
@@ -186,9 +196,12 @@ void probeTab(ViewerSettings& settings, const PanelInfo& info) {
 }
 
 void frameTab(ViewerSettings& settings, const PanelInfo& info, PanelRequests& requests) {
-  ImGui::TextWrapped("%s", info.frameRate.c_str());
-  ImGui::TextWrapped("%s", info.frameTime.c_str());
-  ImGui::TextWrapped("%s", info.renderer.c_str());
+  checkbox("timings", settings.showTimings);
+  if (settings.showTimings) {
+    wrappedText(info.frameRate.c_str());
+    wrappedText(info.frameTime.c_str());
+  }
+  wrappedText(info.renderer.c_str());
   checkbox("frame time in captions", settings.paneTimes);
   checkbox("error vs Phong in captions", settings.paneErrors);
   const float labelRoom =

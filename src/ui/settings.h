@@ -45,7 +45,10 @@ struct ViewerSettings {
   float uiScale = 1.0f;               // the presentation scale, times the automatic one
   bool paneTimes = false;             // each pane's caption shows its frame time
   bool paneErrors = false;            // ... and its RMSE against per-pixel Phong
-  bool probeArmed = false;            // the next left click probes (P)
+  // The live frame rate and pass times in the panel; off, a screenshot of the same state is
+  // the same bytes each time (the docs' pictures).
+  bool showTimings = true;
+  bool probeArmed = false;  // the next left click probes (P)
   // The lobe plot: the angle of incidence in degrees, taken from the probe when it has one.
   float incidenceDegrees = 45.0f;
   bool lobeFromProbe = false;  // set by a probe, cleared by the incidence slider

@@ -105,19 +105,28 @@ TEST_P(PanelFit, NoLabelIsClippedInAnyTabOrTheBar) {
   expectAllFit(draw(), true, "the bar");
 }
 
-// A lecturer's larger text (--ui-scale 1.5) scrolls the panel and cuts no label short, in any
-// tab. At 2 some still are (the longest program's name, the probe's table): issue 20.
+// A lecturer's larger text (--ui-scale 1.25 to 2) scrolls the panel and cuts no label short,
+// in any tab or view: lines wrap, a long check box's label wraps beside its box, a combo too
+// narrow for its longest item takes the panel's width under its label, and the probe's table
+// keeps the lights' columns that fit.
 TEST_P(PanelFit, LargerTextCutsNoLabelInAnyTab) {
   info_.probe =
       reference::probePixel(scene_, sceneCamera(scene_), ShadingModel::Gouraud, 640, 360, 320, 170);
-  for (float presentation : {1.25f, 1.5f}) {
+  scene_.materials.back().constants.kAmbient = 1.5;  // the longest warning
+  scene_.materials.back().constants.kDiffuse = 0.9;
+  for (float presentation : {1.25f, 1.5f, 1.75f, 2.0f}) {
     const Size size = GetParam();
     applyUiScale(automaticUiScale(float(size.width), float(size.height), 1.0f, presentation));
-    for (PanelTab tab :
-         {PanelTab::Scene, PanelTab::Lights, PanelTab::Lobe, PanelTab::Probe, PanelTab::Frame}) {
+    const std::string scale = "scale " + std::to_string(presentation);
+    for (int layout = 0; layout < 5; ++layout) {
+      settings_.layout = Layout(layout);
+      settings_.selectTab = PanelTab::Scene;
+      expectAllFit(draw(), false, scale + ", view " + std::to_string(layout));
+    }
+    settings_.layout = Layout::Single;
+    for (PanelTab tab : {PanelTab::Lights, PanelTab::Lobe, PanelTab::Probe, PanelTab::Frame}) {
       settings_.selectTab = tab;
-      expectAllFit(draw(), false,
-                   "scale " + std::to_string(presentation) + ", tab " + std::to_string(int(tab)));
+      expectAllFit(draw(), false, scale + ", tab " + std::to_string(int(tab)));
     }
   }
 }
