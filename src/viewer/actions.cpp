@@ -306,6 +306,7 @@ const std::vector<std::string>& settableNames() {
       "over-one",            // 1: what the clamp cuts (a channel above 1) in cyan
       "pane-times",          // 1: each pane's caption shows its frame time
       "pane-errors",         // 1: ... and its RMSE against per-pixel Phong
+      "timings",             // 0: no live frame rate or pass times in the panel
   };
   return names;
 }
@@ -350,7 +351,8 @@ std::string actionsHelpText() {
       "    mesh (0.3..4, the built-in scene), heat (2.55..255 levels), keep-within (0 or 1),\n"
       "    exposure (stops, -8..8), over-one (0 or 1: values the clamp cuts in cyan),\n"
       "    incidence (degrees), log-scale (0 or 1), ui-scale (0.5..3),\n"
-      "      pane-times and pane-errors (0 or 1: the captions' frame time, RMSE vs Phong)\n";
+      "      pane-times and pane-errors (0 or 1: the captions' frame time, RMSE vs Phong),\n"
+      "      timings (0 or 1: the panel's live frame rate and pass times)\n";
   return text;
 }
 

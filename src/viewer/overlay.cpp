@@ -8,7 +8,8 @@
 
 namespace illum {
 
-float drawCaption(ImDrawList* draw, const PaneRect& pane, const std::string& caption) {
+float drawCaption(ImDrawList* draw, const PaneRect& pane, const std::string& caption,
+                  float roomLeft) {
   ImFont* font = ImGui::GetFont();
   const float base = ImGui::GetFontSize();
   const float measured = ImGui::CalcTextSize(caption.c_str()).x / base;  // per unit of size
@@ -17,8 +18,18 @@ float drawCaption(ImDrawList* draw, const PaneRect& pane, const std::string& cap
   // font itself in a shorter one (the three-way split's rows), where a large caption would
   // hide the scene; smaller still where the pane is narrow, so it never runs into the next.
   const float tall = std::clamp(pane.height / (20.0f * base), 0.0f, 1.0f);
-  const float size = std::min((1.0f + 0.8f * tall) * base,
-                              (pane.width - 4.0f * padding) / std::max(measured, 1e-3f));
+  const float largest = (1.0f + 0.8f * tall) * base;
+  if (roomLeft >= 8.0f * largest) {
+    const float wrap = roomLeft - 3.0f * padding;
+    const ImVec2 extent = font->CalcTextSizeA(largest, wrap, wrap, caption.c_str());
+    const ImVec2 text(pane.x - padding - extent.x, pane.y + padding);
+    draw->AddRectFilled({text.x - padding, pane.y}, {pane.x, text.y + extent.y + padding},
+                        IM_COL32(0, 0, 0, 170));
+    draw->AddText(font, largest, text, IM_COL32(255, 255, 255, 255), caption.c_str(), nullptr,
+                  wrap);
+    return 0.0f;
+  }
+  const float size = std::min(largest, (pane.width - 4.0f * padding) / std::max(measured, 1e-3f));
   // At the top left: the panes frame their content centred, so a corner hides least of it.
   const ImVec2 text(pane.x + 2.0f * padding, pane.y + padding);
   draw->AddRectFilled({text.x - padding, pane.y},

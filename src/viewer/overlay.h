@@ -21,8 +21,11 @@ struct PaneRect {
 };
 
 // The caption at the pane's top left, as large as 1.8 times the panel's font when it fits the
-// pane's width, on a dark band so it reads over any picture. Returns the band's height.
-float drawCaption(ImDrawList* draw, const PaneRect& pane, const std::string& caption);
+// pane's width, on a dark band so it reads over any picture. Returns the band's height. Where
+// the picture leaves `roomLeft` empty beside the pane (a short last row, centred), wide enough
+// for a few words, the caption goes there instead, wrapped, off the scene; it returns 0.
+float drawCaption(ImDrawList* draw, const PaneRect& pane, const std::string& caption,
+                  float roomLeft = 0.0f);
 
 // A red band across the bottom of `picture` holding `text`, wrapped to its width, in the
 // captions' size: for what the room must see (a shader that does not compile).

@@ -158,7 +158,13 @@ void Viewer::drawOverlay(const std::vector<Pane>& shown) {
     // would not show (4n, one term) is captioned. The light markers stay below the caption.
     PaneRect markerRect = rect;
     if (settings_.layout != Layout::Single || !paneErrors_.empty() || !state.empty()) {
-      const float band = drawCaption(draw, rect, caption);
+      // The empty picture left of the pane, up to the next pane in its row or the area's edge.
+      int emptyFrom = layout().scene.x;
+      for (const Pane& other : shown)
+        if (other.viewport.x + other.viewport.width <= v.x && other.viewport.y < v.y + v.height &&
+            v.y < other.viewport.y + other.viewport.height)
+          emptyFrom = std::max(emptyFrom, other.viewport.x + other.viewport.width);
+      const float band = drawCaption(draw, rect, caption, float(v.x - emptyFrom) * toWindow);
       markerRect.y += band;
       markerRect.height = std::max(markerRect.height - band, 1.0f);
     }

@@ -47,6 +47,7 @@ Status Viewer::runActions(std::optional<CaptureRequest>& captureNow) {
         if (action.name == "ui-scale") settings_.uiScale = float(std::clamp(value, 0.5, 3.0));
         if (action.name == "pane-times") settings_.paneTimes = value != 0.0;
         if (action.name == "pane-errors") settings_.paneErrors = value != 0.0;
+        if (action.name == "timings") settings_.showTimings = value != 0.0;
         if (action.name == "keep-within") settings_.keepConstraint = value != 0.0;
         if (action.name == "exposure")
           settings_.exposureStops = float(std::clamp(value, -8.0, 8.0));

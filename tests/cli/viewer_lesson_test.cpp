@@ -161,12 +161,14 @@ TEST_F(Lesson, TheThreeWaySplitShowsThreeWholeIdenticalViews) {
     }
   EXPECT_GT(double(agree) / double(total), 0.995);
   EXPECT_GT(objects, total / 20) << "the scene is missing";
-  // Each pane is labelled: a caption's white text on its dark band at the pane's top.
+  // Each pane is labelled: a caption's white text on its dark band at the pane's top, or
+  // beside it in the empty picture left of a short last row.
   for (const Pane& pane : panes) {
     std::size_t white = 0;
     const int top = 720 - pane.viewport.y - pane.viewport.height;
+    const int left = &pane == &panes.back() ? std::max(0, pane.viewport.x - 200) : pane.viewport.x;
     for (int y = top; y < top + 60; ++y)
-      for (int x = pane.viewport.x; x < pane.viewport.x + pane.viewport.width; ++x)
+      for (int x = left; x < pane.viewport.x + pane.viewport.width; ++x)
         white += pixel(three, x, y)[0] > 240 && pixel(three, x, y)[1] > 240;
     EXPECT_GT(white, 60u) << nameOf(pane.model) << " has no caption";
   }
@@ -182,6 +184,21 @@ TEST_F(Lesson, TheThreeWaySplitShowsThreeWholeIdenticalViews) {
     EXPECT_GT(drawn, std::size_t(pane.viewport.width * pane.viewport.height) / 4 / 10)
         << nameOf(pane.model);
   }
+  // The short last row's caption sits in the empty picture left of its pane, off the scene:
+  // white text there, and the pane's own top left corner is bare background.
+  const Pane last =
+      panesFor(Layout::Grid, ShadingModel::Phong, {0, 0, 1280, 720}, builtInContentAspect()).back();
+  ASSERT_GT(last.viewport.x, 200) << "the last row is no longer centred";
+  const int top = 720 - last.viewport.y - last.viewport.height;
+  std::size_t white = 0, covered = 0;
+  for (int y = top; y < top + 60; ++y) {
+    for (int x = last.viewport.x - 200; x < last.viewport.x; ++x)
+      white += pixel(grid, x, y)[0] > 240 && pixel(grid, x, y)[1] > 240;
+    for (int x = last.viewport.x; x < last.viewport.x + 100; ++x)
+      covered += !isBackground(pixel(grid, x, y));
+  }
+  EXPECT_GT(white, 60u) << "no caption beside the last pane";
+  EXPECT_EQ(covered, 0u) << "a caption on the last pane's scene";
 }
 
 // Issue 20's measure: the share of the picture (the window beside the docked panel) that
@@ -237,6 +254,21 @@ TEST_F(Lesson, CaptionsCanCarryEachPanesErrorAgainstPhong) {
   EXPECT_GT(std::stod(errors[1]), 0.5) << "Gouraud";
   EXPECT_EQ(std::stod(errors[2]), 0.0) << "Phong against itself";
   EXPECT_GT(std::stod(errors[3]), 0.1) << "Blinn";
+}
+
+// The docs' screenshots come out the same bytes each time: with the timings off, nothing live
+// is left in the picture (the panel's title would show the frame rate, which changes each
+// frame).
+TEST_F(Lesson, WithTheTimingsOffTheSameStateIsTheSameBytes) {
+  const auto result = view("640x360", "set timings 0; key 1; wait 4; screenshot " + at("a.png") +
+                                          "; wait 6; screenshot " + at("b.png") + "; quit");
+  ASSERT_EQ(result.exitCode, 0) << result.output;
+  EXPECT_TRUE(test::fileBytes(scratch_ / "a.png") == test::fileBytes(scratch_ / "b.png"));
+  const auto timed = view("640x360", "key 1; wait 4; screenshot " + at("c.png") +
+                                         "; wait 6; screenshot " + at("d.png") + "; quit");
+  ASSERT_EQ(timed.exitCode, 0) << timed.output;
+  // The frame rate in the title bar, which is what "timings 0" takes out.
+  EXPECT_FALSE(test::fileBytes(scratch_ / "c.png") == test::fileBytes(scratch_ / "d.png"));
 }
 
 // README.md's "A worked lesson", step by step as its script says it, at 1280x720 with the panel
