@@ -267,7 +267,8 @@ std::vector<OptionRow> renderRows() {
        }},
       {"--video", "FILE.mp4",
        "write the frames as one H.264 MP4 instead of PNGs, through the `ffmpeg` program (exit 3 "
-       "naming it when it is not installed)",
+       "naming it when it is not installed); with more than one program, each program's orbit "
+       "is captioned with its name",
        "",
        [](CommandLine& line, const std::string& text) {
          if (std::filesystem::path(text).extension() != ".mp4")

@@ -6,6 +6,7 @@
 #include "core/atomic_file.h"
 #include "core/process_stats.h"
 #include "image/exr.h"
+#include "image/label.h"
 #include "image/png.h"
 
 #include <algorithm>
@@ -26,6 +27,18 @@ Image16 toImage16(const std::vector<float>& rgba, int width, int height, bool sr
     image.rgba[i] = std::uint16_t(std::lround(65535.0 * value));
   }
   return image;
+}
+
+// A video of several programs says which one each segment shows: the program's name on a
+// dark band at the top left, a twentieth of the frame tall or more.
+void captionFrame(Image& frame, std::string_view name) {
+  const int scale = std::max(1, frame.height / 160), pad = 2 * scale;
+  const int right = std::min(frame.width, labelWidth(name, scale) + 3 * pad);
+  const int bottom = std::min(frame.height, kLabelHeight * scale + 2 * pad);
+  for (int y = 0; y < bottom; ++y)
+    for (int x = 0; x < right; ++x)
+      for (int c = 0; c < 3; ++c) frame.rgba[4 * (std::size_t(y) * frame.width + x) + c] /= 4;
+  drawLabel(frame, 2 * pad, pad, name, {255, 255, 255}, scale);
 }
 
 }  // namespace
@@ -136,7 +149,9 @@ Status SceneRenderer::render(const Scene& scene, const std::vector<ShadingModel>
           !status)
         return status;
       if (video) {
-        if (Status status = video->write(target_.readRgba8()); !status) return status;
+        Image shown{job.width, job.height, target_.readRgba8()};
+        if (models.size() > 1) captionFrame(shown, programInfo(model).name);
+        if (Status status = video->write(shown.rgba); !status) return status;
         ++written;
         continue;
       }
