@@ -2,8 +2,6 @@
 // Shows the unclamped frame the programs drew: clamped once, as a PNG would store it, or
 // the difference from per-pixel Phong as a heat map, non-finite pixels painted magenta.
 
-in vec2 uv;
-
 uniform sampler2D frame;
 uniform sampler2D reference;    // per-pixel Phong, for the difference view
 uniform bool showDifference;
@@ -20,6 +18,8 @@ vec3 heat(float t) {
 }
 
 void main() {
+  // Texel for pixel, whatever the viewport: one pane can be presented over the window's frame.
+  vec2 uv = gl_FragCoord.xy / vec2(textureSize(frame, 0));
   vec3 color = texture(frame, uv).rgb;
   // An 8-bit framebuffer would store NaN as 0 and Inf as 1 (docs/stability.md F15): look first.
   if (markNonFinite && (any(isnan(color)) || any(isinf(color)))) {

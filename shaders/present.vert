@@ -1,10 +1,7 @@
 // SPDX-License-Identifier: MIT
 // The viewer's last pass: one triangle that covers the viewport, no vertex buffer needed.
 
-out vec2 uv;
-
 void main() {
   vec2 corner = vec2(float((gl_VertexID << 1) & 2), float(gl_VertexID & 2));
-  uv = corner;
   gl_Position = vec4(2.0 * corner - 1.0, 0.0, 1.0);
 }

@@ -26,12 +26,15 @@ constexpr double kLogDecades = 4.0;  // the log scale shows four decades below t
 }  // namespace
 
 LobeCurve lobeCurve(lighting::Lobe lobe, double shininess, bool normalized, double incidenceRadians,
-                    int samples) {
+                    int samples, LobeCut cut) {
   LobeCurve curve;
-  const dvec3 N(0.0, 1.0, 0.0), L = inPlane(-incidenceRadians);
+  const dvec3 N(0.0, 1.0, 0.0), L = inPlane(-incidenceRadians), R = inPlane(incidenceRadians);
+  const dvec3 across(0.0, 0.0, 1.0);  // N x L's direction, whatever the incidence
   for (int i = 0; i < samples; ++i) {
     const double angle = -0.5 * kPi + kPi * i / (samples - 1);
-    const double S = lighting::specularTerm(N, L, inPlane(angle), shininess, normalized, lobe);
+    const dvec3 V =
+        cut == LobeCut::InPlane ? inPlane(angle) : std::cos(angle) * R + std::sin(angle) * across;
+    const double S = lighting::specularTerm(N, L, V, shininess, normalized, lobe);
     curve.angles.push_back(angle);
     curve.values.push_back(S);
     if (S > curve.peak) curve.peak = S, curve.peakAngle = angle;
@@ -49,49 +52,127 @@ LobeCurve lobeCurve(lighting::Lobe lobe, double shininess, bool normalized, doub
   return curve;
 }
 
-void drawLobePlot(const LobePlotInput& input) {
-  const double blinnN = input.matchPhong ? 4.0 * input.shininess : input.shininess;
-  const LobeCurve phong =
-      lobeCurve(lighting::Lobe::Phong, input.shininess, input.normalized, input.incidenceRadians);
-  const LobeCurve blinn =
-      lobeCurve(lighting::Lobe::Blinn, blinnN, input.normalized, input.incidenceRadians);
-  const double peak = std::max({phong.peak, blinn.peak, 1e-300});
-  const auto radius = [&](double S) {
-    if (!input.logScale) return S / peak;
-    if (S <= 0.0) return 0.0;
-    return std::max(0.0, 1.0 + std::log10(S / peak) / kLogDecades);
-  };
+double lobeRadius(double S, double top, bool logScale) {
+  if (!logScale) return std::clamp(S / top, 0.0, 1.0);
+  if (S <= 0.0) return 0.0;
+  return std::clamp(1.0 + std::log10(S / top) / kLogDecades, 0.0, 1.0);
+}
 
+std::vector<double> lobeRingValues(double top, bool logScale) {
+  std::vector<double> values;
+  for (double ring : {0.25, 0.5, 0.75, 1.0})
+    values.push_back(logScale ? top * std::pow(10.0, (ring - 1.0) * kLogDecades) : ring * top);
+  return values;
+}
+
+namespace {
+
+// Labels placed one after another, each moved right of any it would cover: N, L, R and V
+// meet at normal incidence or on a highlight.
+class Labels {
+ public:
+  explicit Labels(ImDrawList* draw) : draw_(draw) {}
+  void add(ImVec2 at, ImU32 color, const char* text) {
+    const ImVec2 size = ImGui::CalcTextSize(text);
+    for (bool moved = true; moved;) {
+      moved = false;
+      for (const ImVec4& r : placed_)
+        if (at.x < r.z && r.x < at.x + size.x && at.y < r.w && r.y < at.y + size.y)
+          at.x = r.z + 2.0f, moved = true;
+    }
+    placed_.push_back({at.x, at.y, at.x + size.x, at.y + size.y});
+    draw_->AddText(at, color, text);
+  }
+
+ private:
+  ImDrawList* draw_;
+  std::vector<ImVec4> placed_;
+};
+
+}  // namespace
+
+void drawLobePlot(const LobePlotInput& input, float height, bool explain) {
+  const double blinnN = input.matchPhong ? 4.0 * input.shininess : input.shininess;
+  const LobeCurve phong = lobeCurve(lighting::Lobe::Phong, input.shininess, input.normalized,
+                                    input.incidenceRadians, 721, input.cut);
+  const LobeCurve blinn = lobeCurve(lighting::Lobe::Blinn, blinnN, input.normalized,
+                                    input.incidenceRadians, 721, input.cut);
+  const double top = input.fixedTop ? std::max(*input.fixedTop, 1e-300)
+                                    : std::max({phong.peak, blinn.peak, 1e-300});
+  const auto radius = [&](double S) { return lobeRadius(S, top, input.logScale); };
+
+  const double degrees = 180.0 / kPi;
+  char figures[2][160];
+  for (const auto* curve : {&phong, &blinn}) {
+    const bool isPhong = curve == &phong;
+    std::snprintf(figures[isPhong ? 0 : 1], sizeof figures[0], "%s n=%.0f: peak %.3g, %.1f deg%s",
+                  isPhong ? "Phong" : "Blinn", isPhong ? input.shininess : blinnN, curve->peak,
+                  curve->halfWidth * degrees,
+                  curve->peak > top * 1.000001 ? ", past the scale" : "");
+  }
   ImDrawList* draw = ImGui::GetWindowDrawList();
+  const float font = ImGui::GetFontSize(), line = ImGui::GetTextLineHeightWithSpacing();
   const float width = ImGui::GetContentRegionAvail().x;
-  const float plotRadius = 0.5f * width - ImGui::GetFontSize();
+  const float figuresWidth =
+      std::max(ImGui::CalcTextSize(figures[0]).x, ImGui::CalcTextSize(figures[1]).x);
+  // Room above for the labels past the outer ring, below for the rings' values; the figures
+  // go under the plot, or beside it where the room is wide and low (a pane of the picture).
+  const float besideRadius =
+      std::min(0.5f * (width - figuresWidth) - 2.0f * font, height - 2.6f * font);
+  const float underRadius = std::min(0.5f * width - font, height - 2.6f * font - 2.0f * line);
+  const bool beside = besideRadius > underRadius;
+  const float plotRadius = std::max(beside ? besideRadius : underRadius, 2.0f * font);
   const ImVec2 corner = ImGui::GetCursorScreenPos();
-  const ImVec2 origin(corner.x + 0.5f * width, corner.y + plotRadius + ImGui::GetFontSize());
+  const ImVec2 origin(corner.x + (beside ? plotRadius + font : 0.5f * width),
+                      corner.y + plotRadius + 1.3f * font);
   const auto at = [&](double angle, double r) {
     return ImVec2(origin.x + float(r * std::sin(angle)) * plotRadius,
                   origin.y - float(r * std::cos(angle)) * plotRadius);
   };
+  const auto labelAt = [&](double angle, double r) {  // centred on the point
+    const ImVec2 p = at(angle, r);
+    return ImVec2(p.x - 0.3f * font, p.y - 0.5f * font);
+  };
   const ImU32 grey = IM_COL32(110, 110, 110, 255), white = IM_COL32(235, 235, 235, 255);
   const ImU32 phongColor = IM_COL32(255, 150, 60, 255), blinnColor = IM_COL32(80, 200, 255, 255);
-  const float thick = std::max(2.0f, ImGui::GetFontSize() / 8.0f);
-  // The surface, the scale's rings, the normal, the light and its mirror direction.
-  draw->AddLine({origin.x - plotRadius, origin.y}, {origin.x + plotRadius, origin.y}, white, thick);
+  const ImU32 lightColor = IM_COL32(255, 230, 90, 255), viewColor = IM_COL32(120, 255, 120, 255);
+  const float thick = std::max(2.0f, font / 8.0f);
+  const bool inPlaneCut = input.cut == LobeCut::InPlane;
+  // The surface (in the plane) or the line at right angles to R (across it), and the rings.
+  draw->AddLine({origin.x - plotRadius, origin.y}, {origin.x + plotRadius, origin.y},
+                inPlaneCut ? white : grey, inPlaneCut ? thick : 1.0f);
   for (double ring : {0.25, 0.5, 0.75, 1.0})
     draw->PathArcTo(origin, float(ring) * plotRadius, float(kPi), float(2.0 * kPi), 48),
         draw->PathStroke(grey, 0, 1.0f);
+  // Each ring's value under the axis, right of the centre, where no curve reaches: the outer
+  // ring's first, then inwards as long as they stay apart.
+  float freeTo = 1e9f;
+  const std::vector<double> rings = lobeRingValues(top, input.logScale);
+  for (std::size_t i = rings.size(); i-- > 0;) {
+    char value[24];
+    std::snprintf(value, sizeof value, "%.3g", rings[i]);
+    const float textWidth = ImGui::CalcTextSize(value).x;
+    const float x = origin.x + float(0.25 * double(i + 1)) * plotRadius - 0.5f * textWidth;
+    if (x + textWidth > freeTo || x < origin.x) continue;
+    draw->AddText({x, origin.y + 0.15f * font}, grey, value);
+    freeTo = x - 0.5f * font;
+  }
+  Labels labels(draw);
   draw->AddLine(origin, at(0.0, 1.0), grey, 1.0f);
-  draw->AddText(at(0.0, 1.04), white, "N");
-  draw->AddLine(origin, at(-input.incidenceRadians, 1.0), IM_COL32(255, 230, 90, 255), thick);
-  draw->AddText(at(-input.incidenceRadians, 1.06), IM_COL32(255, 230, 90, 255), "L");
-  for (int dash = 0; dash < 10; dash += 2)  // the mirror direction R, dashed
-    draw->AddLine(at(input.incidenceRadians, dash / 10.0),
-                  at(input.incidenceRadians, (dash + 1) / 10.0), white, thick);
-  draw->AddText(at(input.incidenceRadians, 1.06), white, "R");
+  if (inPlaneCut) {
+    labels.add(labelAt(0.0, 1.12), white, "N");
+    draw->AddLine(origin, at(-input.incidenceRadians, 1.0), lightColor, thick);
+    labels.add(labelAt(-input.incidenceRadians, 1.12), lightColor, "L");
+    for (int dash = 0; dash < 10; dash += 2)  // the mirror direction R, dashed
+      draw->AddLine(at(input.incidenceRadians, dash / 10.0),
+                    at(input.incidenceRadians, (dash + 1) / 10.0), white, thick);
+    labels.add(labelAt(input.incidenceRadians, 1.12), white, "R");
+  } else {
+    labels.add(labelAt(0.0, 1.12), white, "R");
+  }
   if (input.viewRadians) {
-    draw->AddLine(origin, at(*input.viewRadians, 1.0), IM_COL32(120, 255, 120, 255), thick);
-    // Beside R rather than on it when the probe sits on the highlight (V close to R).
-    const bool nearR = std::abs(*input.viewRadians - input.incidenceRadians) < 0.15;
-    draw->AddText(at(*input.viewRadians, nearR ? 1.2 : 1.06), IM_COL32(120, 255, 120, 255), "V");
+    draw->AddLine(origin, at(*input.viewRadians, 1.0), viewColor, thick);
+    labels.add(labelAt(*input.viewRadians, 1.12), viewColor, "V");
   }
   for (const auto* curve : {&phong, &blinn}) {
     std::vector<ImVec2> points;
@@ -100,22 +181,25 @@ void drawLobePlot(const LobePlotInput& input) {
     draw->AddPolyline(points.data(), int(points.size()), curve == &phong ? phongColor : blinnColor,
                       0, thick);
   }
-  ImGui::Dummy({width, plotRadius + 2.0f * ImGui::GetFontSize()});
-
-  const double degrees = 180.0 / kPi;
-  char line[128];
-  std::snprintf(line, sizeof line, "Phong n=%.0f: peak %.3g, %.1f deg", input.shininess, phong.peak,
-                phong.halfWidth * degrees);
-  wrappedText(line, ImGui::ColorConvertU32ToFloat4(phongColor));
-  std::snprintf(line, sizeof line, "Blinn n=%.0f: peak %.3g, %.1f deg", blinnN, blinn.peak,
-                blinn.halfWidth * degrees);
-  wrappedText(line, ImGui::ColorConvertU32ToFloat4(blinnColor));
+  if (beside) {
+    ImGui::Dummy({2.0f * (plotRadius + font), plotRadius + 2.6f * font});
+    ImGui::SameLine();
+    ImGui::BeginGroup();
+    ImGui::Dummy({1.0f, 0.5f * (plotRadius + 2.6f * font) - line});  // centred on the plot
+  } else {
+    ImGui::Dummy({width, plotRadius + 2.6f * font});
+  }
+  wrappedText(figures[0], ImGui::ColorConvertU32ToFloat4(phongColor));
+  wrappedText(figures[1], ImGui::ColorConvertU32ToFloat4(blinnColor));
+  if (beside) ImGui::EndGroup();
+  if (!explain) return;
   ImGui::TextWrapped(
-      "S in the plane of incidence, %s scale; widths at half the peak.%s Blinn's lobe with n is "
-      "wider than Phong's: N.H turns half as fast as R.V near the mirror direction, so 4n "
-      "matches it there.",
-      input.logScale ? "log (4 decades)" : "linear",
-      input.viewRadians ? " V: the probed pixel's, projected into the plane." : "");
+      "S %s, %s scale%s; widths at half the peak.%s Blinn's lobe with n is wider than Phong's: "
+      "N.H turns half as fast as R.V near the mirror direction, so 4n matches it in the plane. "
+      "Across it, Blinn's width also changes with the angle between L and V, and 4n drifts.",
+      inPlaneCut ? "in the plane of incidence" : "across it, in the plane of R and N x L",
+      input.logScale ? "log (4 decades)" : "linear", input.fixedTop ? ", fixed" : "",
+      input.viewRadians ? " V: the probed pixel's, projected into the cut." : "");
 }
 
 }  // namespace illum

@@ -17,8 +17,9 @@
 namespace illum {
 namespace {
 
-const char* const kLayoutLabels[] = {"one program", "this | Phong", "Gouraud | Phong | Blinn",
-                                     "all programs", "difference from Phong"};
+const char* const kLayoutLabels[kLayoutCount] = {
+    "one program",           "this | Phong",          "Gouraud | Phong | Blinn", "all programs",
+    "difference from Phong", "this | its difference", "this | lobe plot"};
 const char* const kTermLabels[] = {"all terms", "ambient only", "diffuse only", "specular only"};
 const char* const kTabLabels[] = {"scene", "lights", "lobe", "probe", "frame"};
 
@@ -136,11 +137,11 @@ void sceneTab(ViewerSettings& settings, Scene& scene, const PanelInfo& info,
       ImGui::CalcTextSize("k_specular").x + ImGui::GetStyle().ItemInnerSpacing.x;
   ImGui::PushItemWidth(ImGui::GetContentRegionAvail().x - labelRoom);
   int layout = int(settings.layout), term = int(settings.term);
-  combo("view", layout, kLayoutLabels, 5);
+  combo("view", layout, kLayoutLabels, kLayoutCount);
   combo("terms", term, kTermLabels, 4);
   settings.layout = Layout(layout);
   settings.term = Term(term);
-  if (settings.layout == Layout::Difference) {
+  if (settings.layout == Layout::Difference || settings.layout == Layout::WithDifference) {
     // The value shown is the top of the scale in levels of 255.
     float levels = settings.differenceScale * 255.0f;
     if (ImGui::SliderFloat("heat", &levels, 2.55f, 255.0f, "white at %.0f levels",

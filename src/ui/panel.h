@@ -2,6 +2,7 @@
 #pragma once
 
 #include "reference/probe.h"
+#include "ui/lobe_plot.h"
 #include "ui/settings.h"
 
 #include <imgui.h>
@@ -46,6 +47,12 @@ PanelRequests drawPanel(ViewerSettings& settings, Scene& scene, const PanelInfo&
 // The tabs other than the first (panel_tabs.cpp).
 bool lightsTab(ViewerSettings& settings, Scene& scene);
 void lobeTab(ViewerSettings& settings, const Scene& scene, const PanelInfo& info);
+// The lobe plot's input from the settings, the edited material and the probe, which it
+// follows while lobeFromProbe is set (and then sets the incidence). The panel's tab and the
+// viewer's lobe pane both draw it.
+LobePlotInput lobePlotInput(ViewerSettings& settings, const Scene& scene, const PanelInfo& info);
+// The probe the plot can follow: one that hit the scene under at least one light.
+const reference::Probe* probeForLobe(const PanelInfo& info);
 void probeTab(ViewerSettings& settings, const PanelInfo& info);
 void frameTab(ViewerSettings& settings, const PanelInfo& info, PanelRequests& requests);
 

@@ -73,7 +73,7 @@ bool lightsTab(ViewerSettings& settings, Scene& scene) {
   return removed >= 0;
 }
 
-void lobeTab(ViewerSettings& settings, const Scene& scene, const PanelInfo& info) {
+LobePlotInput lobePlotInput(ViewerSettings& settings, const Scene& scene, const PanelInfo& info) {
   LobePlotInput input;
   if (!scene.materials.empty()) {
     const auto& c = scene
@@ -85,31 +85,62 @@ void lobeTab(ViewerSettings& settings, const Scene& scene, const PanelInfo& info
   }
   input.matchPhong = settings.matchPhong;
   input.logScale = settings.lobeLogScale;
-  const reference::Probe* probe =
-      info.probe && info.probe->hit && !info.probe->lights.empty() ? &*info.probe : nullptr;
+  input.cut = settings.lobeAcross ? LobeCut::Across : LobeCut::InPlane;
+  if (settings.lobeFixedScale) input.fixedTop = double(settings.lobeTop);
+  const reference::Probe* probe = probeForLobe(info);
   if (probe && settings.lobeFromProbe) {
-    // The probed point's plane of incidence (N and its first light's L), V projected into it.
+    // The probed point's plane of incidence (N and its first light's L), V projected into the
+    // cut: into that plane, or into the one through R at right angles to it.
     const auto& light = probe->lights.front();
     const double incidence = std::acos(std::clamp(light.NoL, -1.0, 1.0));
     settings.incidenceDegrees = float(incidence * 180.0 / lighting::kPi);
     const glm::dvec3 N = glm::normalize(probe->N);
-    const glm::dvec3 across = light.L - light.NoL * N;  // L's part along the surface
-    if (glm::dot(across, across) > 1e-12) {
-      const glm::dvec3 toward = -glm::normalize(across);  // the mirror side
-      input.viewRadians = std::atan2(glm::dot(probe->V, toward), glm::dot(probe->V, N));
+    const glm::dvec3 along = light.L - light.NoL * N;  // L's part along the surface
+    if (glm::dot(along, along) > 1e-12) {
+      const glm::dvec3 mirrorSide = -glm::normalize(along);
+      const glm::dvec3 R = 2.0 * light.NoL * N - light.L;
+      const glm::dvec3 across = glm::normalize(glm::cross(N, light.L));
+      input.viewRadians = settings.lobeAcross
+                              ? std::atan2(glm::dot(probe->V, across), glm::dot(probe->V, R))
+                              : std::atan2(glm::dot(probe->V, mirrorSide), glm::dot(probe->V, N));
     }
   }
   input.incidenceRadians = double(settings.incidenceDegrees) * lighting::kPi / 180.0;
-  drawLobePlot(input);
-  const float labelRoom = ImGui::CalcTextSize("incidence").x + ImGui::GetStyle().ItemInnerSpacing.x;
+  return input;
+}
+
+const reference::Probe* probeForLobe(const PanelInfo& info) {
+  return info.probe && info.probe->hit && !info.probe->lights.empty() ? &*info.probe : nullptr;
+}
+
+void lobeTab(ViewerSettings& settings, const Scene& scene, const PanelInfo& info) {
+  const LobePlotInput input = lobePlotInput(settings, scene, info);
+  if (settings.layout == Layout::WithLobe)
+    wrappedText("The plot is beside the picture (view: this | lobe plot).");
+  else
+    drawLobePlot(input);
+  const float labelRoom =
+      ImGui::CalcTextSize("outer ring").x + ImGui::GetStyle().ItemInnerSpacing.x;
   ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x - labelRoom);
   // Tilting the slider takes the plot off the probe, which would set it back each frame.
   if (ImGui::SliderFloat("incidence", &settings.incidenceDegrees, 0.0f, 89.0f, "%.1f deg"))
     settings.lobeFromProbe = false;
   noteItem("incidence");
   checkbox("log scale", settings.lobeLogScale);
-  sameLineIfFits(ImGui::GetFrameHeight() + ImGui::CalcTextSize("from the probe").x + 8.0f);
+  sameLineIfFits(ImGui::GetFrameHeight() + ImGui::CalcTextSize("across the plane").x + 8.0f);
+  checkbox("across the plane", settings.lobeAcross);
+  checkbox("fixed scale", settings.lobeFixedScale);
+  if (settings.lobeFixedScale) {
+    ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x - labelRoom);
+    ImGui::SliderFloat("outer ring", &settings.lobeTop, 0.1f, 1000.0f, "%.3g",
+                       ImGuiSliderFlags_Logarithmic);
+    noteItem("outer ring");
+  }
+  // Only a probe gives the plot a point to follow.
+  if (!probeForLobe(info)) settings.lobeFromProbe = false;
+  ImGui::BeginDisabled(!probeForLobe(info));
   checkbox("from the probe", settings.lobeFromProbe);
+  ImGui::EndDisabled();
 }
 
 namespace {

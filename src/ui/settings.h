@@ -14,8 +14,10 @@
 namespace illum {
 
 // Pair: the current program beside per-pixel Phong (Gouraud beside it when Phong is current).
-// Grid: every program.
-enum class Layout { Single, Pair, SideBySide, Grid, Difference };
+// Grid: every program. WithDifference: the current program beside its difference from Phong.
+// WithLobe: the current program beside the lobe plot, drawn large.
+enum class Layout { Single, Pair, SideBySide, Grid, Difference, WithDifference, WithLobe };
+inline constexpr int kLayoutCount = 7;
 enum class Term { All, Ambient, Diffuse, Specular };
 // Docked at the left, beside the scene; a one-line bar across the top; or hidden. The scene
 // is drawn in what the panel leaves, never under it.
@@ -53,6 +55,9 @@ struct ViewerSettings {
   float incidenceDegrees = 45.0f;
   bool lobeFromProbe = false;  // set by a probe, cleared by the incidence slider
   bool lobeLogScale = false;
+  bool lobeAcross = false;      // the cut across the plane of incidence, through R
+  bool lobeFixedScale = false;  // the outer ring stays at lobeTop rather than the higher peak
+  float lobeTop = 20.0f;
   bool showMarkers = true;
   bool keepConstraint = false;  // hold k_d + k_s <= 1 while editing
   bool matchPhong = false;      // Blinn programs use 4n (f_B(4n) = f_P(n))

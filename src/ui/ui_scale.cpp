@@ -25,9 +25,11 @@ void applyUiScale(float scale) {
   ImFontConfig font;
   font.SizePixels = 13.0f * scale;
   font.OversampleH = 2;
-  if (!std::filesystem::exists(kPanelFont) ||
-      !io.Fonts->AddFontFromFileTTF(kPanelFont, font.SizePixels, &font))
+  const bool dejaVu = std::filesystem::exists(kPanelFont);
+  if (!dejaVu || !io.Fonts->AddFontFromFileTTF(kPanelFont, font.SizePixels, &font))
     io.Fonts->AddFontDefault(&font);
+  // The captions' size rasterized too, not the panel's glyphs stretched.
+  if (dejaVu) io.Fonts->AddFontFromFileTTF(kPanelFont, kCaptionScale * font.SizePixels, &font);
   io.Fonts->Build();
   ImGuiStyle style;  // the defaults, scaled afresh each time (ScaleAllSizes compounds)
   ImGui::StyleColorsDark(&style);
@@ -46,6 +48,11 @@ float nextFontSize() {
 }
 
 }  // namespace
+
+ImFont* captionFont() {
+  const ImFontAtlas* atlas = ImGui::GetIO().Fonts;
+  return atlas->Fonts.Size > 1 ? atlas->Fonts[1] : ImGui::GetFont();
+}
 
 float dockedPanelWidth() {
   return 23.0f * nextFontSize();

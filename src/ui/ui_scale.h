@@ -5,6 +5,8 @@
 // viewer uploads the rebuilt font atlas itself.
 #pragma once
 
+struct ImFont;
+
 namespace illum {
 
 // 1.5 at 1280x720 (ImGui's 13 px font at 19.5 px), growing with the window's smaller
@@ -17,9 +19,14 @@ float automaticUiScale(float windowWidth, float windowHeight, float contentScale
 // ImGui's built-in one.
 extern const char* const kPanelFont;
 
-// Rebuilds ImGui's font atlas at 13 * scale pixels and sets the style's sizes to the
-// defaults times scale. Needs an ImGui context; the caller re-uploads the atlas.
+// Rebuilds ImGui's font atlas at 13 * scale pixels (and the captions' font at kCaptionScale
+// times that) and sets the style's sizes to the defaults times scale. Needs an ImGui context;
+// the caller re-uploads the atlas.
 void applyUiScale(float scale);
+
+// The captions on the picture are this many times the panel's text, in a font of their own.
+inline constexpr float kCaptionScale = 1.8f;
+ImFont* captionFont();
 
 // The docked panel's width in ImGui units for the current font.
 float dockedPanelWidth();

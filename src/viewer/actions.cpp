@@ -298,6 +298,9 @@ const std::vector<std::string>& settableNames() {
       "light-falloff",       // 1: glTF's, 1 / d^2 and the range, 0: the lecture notes' none
       "incidence",           // the lobe plot's angle of incidence, degrees
       "log-scale",           // the lobe plot's radial axis: 1 logarithmic, 0 linear
+      "across",              // 1: the lobe plot cuts across the plane of incidence, through R
+      "fixed-scale",         // 1: the lobe plot's outer ring stays at outer-ring's value
+      "outer-ring",          // the fixed scale's outer ring, 0.1 to 1000
       "ui-scale",            // the presentation scale, 0.5 to 3
       "mesh",                // the built-in scene's tessellation, times 0.3 to 4
       "heat",                // the difference view's top, in levels of 255 (2.55 to 255)
@@ -351,6 +354,8 @@ std::string actionsHelpText() {
       "    mesh (0.3..4, the built-in scene), heat (2.55..255 levels), keep-within (0 or 1),\n"
       "    exposure (stops, -8..8), over-one (0 or 1: values the clamp cuts in cyan),\n"
       "    incidence (degrees), log-scale (0 or 1), ui-scale (0.5..3),\n"
+      "      across (0 or 1: the lobe plot's cut through R, across the plane of incidence),\n"
+      "      fixed-scale (0 or 1) and outer-ring (0.1..1000: the lobe plot's fixed scale),\n"
       "      pane-times and pane-errors (0 or 1: the captions' frame time, RMSE vs Phong),\n"
       "      timings (0 or 1: the panel's live frame rate and pass times)\n";
   return text;

@@ -26,9 +26,14 @@ void Viewer::onKey(KeyChord chord) {
                                                                   : Layout::Single;
       break;
     case KeyCommand::Difference:
-      settings_.layout =
-          settings_.layout == Layout::Difference ? Layout::Single : Layout::Difference;
+    case KeyCommand::WithDifference:
+    case KeyCommand::WithLobe: {
+      const Layout toggled = binding->command == KeyCommand::Difference ? Layout::Difference
+                             : binding->command == KeyCommand::WithLobe ? Layout::WithLobe
+                                                                        : Layout::WithDifference;
+      settings_.layout = settings_.layout == toggled ? Layout::Single : toggled;
       break;
+    }
     case KeyCommand::CycleTerm:
       settings_.term = Term((int(settings_.term) + 1) % 4);
       break;
@@ -85,7 +90,7 @@ void Viewer::probeAt(double windowX, double windowY) {
   const int x = int(std::floor(windowX * toPixels)), y = int(std::floor(windowY * toPixels));
   const std::vector<Pane> shown = panes();
   const int index = paneAt(shown, framebufferHeight_, x, y);
-  if (index < 0) return;
+  if (index < 0 || shown[std::size_t(index)].shows == PaneShows::LobePlot) return;
   const Pane& pane = shown[std::size_t(index)];
   const int paneX = x - pane.viewport.x;
   const int paneY = (framebufferHeight_ - 1 - y) - pane.viewport.y;  // from the bottom

@@ -46,6 +46,9 @@ const std::vector<KeyBinding>& keyBindings() {
         "views: one program -> this program | Phong -> Gouraud | Phong | Blinn -> all programs");
     row("D", GLFW_KEY_D, 0, KeyCommand::Difference,
         "difference from per-pixel Phong, as a heat map (toggle)");
+    row("E", GLFW_KEY_E, 0, KeyCommand::WithDifference,
+        "this program beside its error: its difference from per-pixel Phong (toggle)");
+    row("B", GLFW_KEY_B, 0, KeyCommand::WithLobe, "this program beside the lobe plot (toggle)");
     row("T", GLFW_KEY_T, 0, KeyCommand::CycleTerm, "terms: all -> ambient -> diffuse -> specular");
     row("W", GLFW_KEY_W, 0, KeyCommand::Wireframe, "wireframe overlay");
     row("N", GLFW_KEY_N, 0, KeyCommand::MarkNonFinite, "paint NaN and Inf pixels magenta");

@@ -13,10 +13,12 @@
 namespace illum {
 
 enum class KeyCommand {
-  Program,      // binding.program: the program of that row of kPrograms
-  CycleLayout,  // one program -> this | Phong -> Gouraud | Phong | Blinn -> all programs
-  Difference,   // the heat map of |program - per-pixel Phong|
-  CycleTerm,    // all -> ambient -> diffuse -> specular
+  Program,         // binding.program: the program of that row of kPrograms
+  CycleLayout,     // one program -> this | Phong -> Gouraud | Phong | Blinn -> all programs
+  Difference,      // the heat map of |program - per-pixel Phong|
+  WithDifference,  // the program beside that heat map
+  WithLobe,        // the program beside the lobe plot
+  CycleTerm,       // all -> ambient -> diffuse -> specular
   Wireframe,
   MarkNonFinite,
   MatchPhong,

@@ -1,18 +1,22 @@
 // SPDX-License-Identifier: MIT
 #include "viewer/overlay.h"
 
+#include "ui/ui_scale.h"
+
 #include <imgui.h>
 
 #include <algorithm>
+#include <cfloat>
 #include <cmath>
 
 namespace illum {
 
 float drawCaption(ImDrawList* draw, const PaneRect& pane, const std::string& caption,
                   float roomLeft) {
-  ImFont* font = ImGui::GetFont();
+  ImFont* font = captionFont();
   const float base = ImGui::GetFontSize();
-  const float measured = ImGui::CalcTextSize(caption.c_str()).x / base;  // per unit of size
+  const float measured =  // per unit of size
+      font->CalcTextSizeA(font->FontSize, FLT_MAX, 0.0f, caption.c_str()).x / font->FontSize;
   const float padding = 0.4f * base;
   // As large as 1.8 times the panel's font in a pane of 20 lines of it or more, down to the
   // font itself in a shorter one (the three-way split's rows), where a large caption would
@@ -40,7 +44,7 @@ float drawCaption(ImDrawList* draw, const PaneRect& pane, const std::string& cap
 }
 
 void drawBanner(ImDrawList* draw, const PaneRect& picture, const std::string& text) {
-  ImFont* font = ImGui::GetFont();
+  ImFont* font = captionFont();
   const float size = 1.4f * ImGui::GetFontSize(), padding = 0.5f * ImGui::GetFontSize();
   const float wrap = picture.width - 2.0f * padding;
   const ImVec2 extent = font->CalcTextSizeA(size, wrap, wrap, text.c_str());

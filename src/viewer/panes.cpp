@@ -87,8 +87,19 @@ std::vector<Pane> panesFor(Layout layout, ShadingModel current, const Viewport& 
   };
   switch (layout) {
     case Layout::Single:
-    case Layout::Difference:
       panes.push_back({current, area});
+      break;
+    case Layout::Difference:
+      panes.push_back({current, area, PaneShows::Difference});
+      break;
+    case Layout::WithDifference:
+      arrange({current, current});
+      panes.back().shows = PaneShows::Difference;
+      break;
+    case Layout::WithLobe:
+      // The plot is about twice as wide as tall, as the scene is: the same arrangement.
+      arrange({current, current});
+      panes.back().shows = PaneShows::LobePlot;
       break;
     case Layout::Pair:
       arrange(

@@ -11,9 +11,14 @@
 
 namespace illum {
 
+// What a pane shows: its program's picture, that picture's difference from per-pixel Phong
+// as a heat map, or the lobe plot (drawn by the overlay; the scene pass leaves it empty).
+enum class PaneShows { Picture, Difference, LobePlot };
+
 struct Pane {
   ShadingModel model;
   Viewport viewport;  // framebuffer pixels from the bottom left
+  PaneShows shows = PaneShows::Picture;
 };
 
 // The window split between the panel and the scene, which never overlap.

@@ -4,7 +4,7 @@
 // the present pass, and the overlay ImGui draws over the picture: each pane's caption and
 // the light markers at the edge for lights out of view.
 #include "gl/gl.h"
-#include "viewer/overlay.h"
+#include "ui/ui_scale.h"
 #include "viewer/viewer_app.h"
 
 #include <imgui.h>
@@ -48,6 +48,7 @@ Status Viewer::drawScene(const std::vector<Pane>& shown) {
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     for (std::size_t p = 0; p < shown.size(); ++p) {
       const Pane& pane = shown[p];
+      if (pane.shows == PaneShows::LobePlot) continue;
       const auto started = std::chrono::steady_clock::now();
       const ShadingModel model = reference ? ShadingModel::Phong : pane.model;
       const Camera view = paneView(pane.viewport);
@@ -69,9 +70,11 @@ Status Viewer::drawScene(const std::vector<Pane>& shown) {
   glBeginQuery(GL_TIME_ELAPSED, timer_->id());
   Status status = drawPanes(*frame_, false);
   // The reference, per-pixel Phong in every pane, for the heat map or the captions' error.
-  const bool measure = settings_.paneErrors && settings_.layout != Layout::Difference;
-  if (status && (settings_.layout == Layout::Difference || measure))
-    status = drawPanes(*reference_, true);
+  const bool anyDifference = std::any_of(shown.begin(), shown.end(), [](const Pane& pane) {
+    return pane.shows == PaneShows::Difference;
+  });
+  const bool measure = settings_.paneErrors && !anyDifference;
+  if (status && (anyDifference || measure)) status = drawPanes(*reference_, true);
   glEndQuery(GL_TIME_ELAPSED);
   glFinish();
   sceneMilliseconds_ =
@@ -102,6 +105,7 @@ Status Viewer::drawScene(const std::vector<Pane>& shown) {
   // error, and a marker inside a pane would count as one.
   frame_->bind();
   for (const Pane& pane : shown) {
+    if (pane.shows == PaneShows::LobePlot) continue;
     const Camera view = paneView(pane.viewport);
     if (settings_.wireframe)
       if (Status s = renderer_->drawWireframe(scene_, view, pane.viewport, {0.9f, 0.9f, 0.9f}); !s)
@@ -115,7 +119,6 @@ Status Viewer::drawScene(const std::vector<Pane>& shown) {
 
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   PresentOptions present;
-  present.showDifference = settings_.layout == Layout::Difference;
   present.differenceScale = settings_.differenceScale;
   present.markNonFinite = settings_.markNonFinite;
   present.exposure = std::exp2(settings_.exposureStops);
@@ -124,7 +127,32 @@ Status Viewer::drawScene(const std::vector<Pane>& shown) {
   // panel is drawn over it, never over the scene.
   presenter_->present(frame_->colorTexture(), reference_->colorTexture(),
                       {0, 0, framebufferWidth_, framebufferHeight_}, present);
+  present.showDifference = true;
+  for (const Pane& pane : shown)
+    if (pane.shows == PaneShows::Difference)
+      presenter_->present(frame_->colorTexture(), reference_->colorTexture(), pane.viewport,
+                          present);
   return success();
+}
+
+void Viewer::drawLobePane(const PaneRect& pane) {
+  const LobePlotInput input = lobePlotInput(settings_, scene_, info_);
+  std::string caption = input.cut == LobeCut::InPlane
+                            ? "S in the plane of incidence"
+                            : "S across the plane of incidence, through R";
+  char incidence[48];
+  std::snprintf(incidence, sizeof incidence, ", L at %.0f deg from N", settings_.incidenceDegrees);
+  caption += incidence;
+  const float band = drawCaption(ImGui::GetBackgroundDrawList(), pane, caption);
+  ImGui::SetNextWindowPos({pane.x, pane.y + band}, ImGuiCond_Always);
+  ImGui::SetNextWindowSize({pane.width, std::max(pane.height - band, 1.0f)}, ImGuiCond_Always);
+  // Drawn on the picture, taking no clicks: the pane is the room's, the panel the controls.
+  ImGui::Begin("lobe plot", nullptr,
+               ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoInputs |
+                   ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoBackground |
+                   ImGuiWindowFlags_NoFocusOnAppearing | ImGuiWindowFlags_NoBringToFrontOnFocus);
+  drawLobePlot(input, ImGui::GetContentRegionAvail().y, false);
+  ImGui::End();
 }
 
 void Viewer::drawOverlay(const std::vector<Pane>& shown) {
@@ -137,10 +165,14 @@ void Viewer::drawOverlay(const std::vector<Pane>& shown) {
     const PaneRect rect{float(v.x) * toWindow,
                         float(framebufferHeight_ - v.y - v.height) * toWindow,
                         float(v.width) * toWindow, float(v.height) * toWindow};
+    if (shown[p].shows == PaneShows::LobePlot) {
+      drawLobePane(rect);
+      continue;
+    }
     std::string caption(programInfo(shown[p].model).label);
     const std::string state = paneState(scene_, settings_, shown[p].model);
     if (!state.empty()) caption += ", " + state;
-    if (settings_.layout == Layout::Difference)
+    if (shown[p].shows == PaneShows::Difference)
       caption += shown[p].model == ShadingModel::Phong ? " - itself: black, nothing differs"
                                                        : " - per-pixel Phong";
     if (settings_.paneTimes && paneMilliseconds_[p] > 0.0) {
@@ -179,8 +211,11 @@ void Viewer::drawOverlay(const std::vector<Pane>& shown) {
   }
   if (probeMark_) drawProbeMark(draw, *probeMark_);
   // The difference view's scale on the picture too, where the room reads the heat map.
-  if (settings_.layout == Layout::Difference && !shown.empty()) {
-    const Viewport& v = shown.front().viewport;
+  const auto heatPane = std::find_if(shown.begin(), shown.end(), [](const Pane& pane) {
+    return pane.shows == PaneShows::Difference;
+  });
+  if (heatPane != shown.end()) {
+    const Viewport& v = heatPane->viewport;
     const float size = ImGui::GetFontSize(), pad = 0.5f * size;
     const float width = 0.35f * float(v.width) * toWindow, height = 0.8f * size;
     const ImVec2 origin(float(v.x + v.width) * toWindow - width - 2.0f * pad,

@@ -44,6 +44,9 @@ Status Viewer::runActions(std::optional<CaptureRequest>& captureNow) {
           settings_.lobeFromProbe = false;
         }
         if (action.name == "log-scale") settings_.lobeLogScale = value != 0.0;
+        if (action.name == "across") settings_.lobeAcross = value != 0.0;
+        if (action.name == "fixed-scale") settings_.lobeFixedScale = value != 0.0;
+        if (action.name == "outer-ring") settings_.lobeTop = float(std::clamp(value, 0.1, 1000.0));
         if (action.name == "ui-scale") settings_.uiScale = float(std::clamp(value, 0.5, 3.0));
         if (action.name == "pane-times") settings_.paneTimes = value != 0.0;
         if (action.name == "pane-errors") settings_.paneErrors = value != 0.0;

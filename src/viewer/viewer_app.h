@@ -13,6 +13,7 @@
 #include "render/video_writer.h"
 #include "ui/panel.h"
 #include "viewer/orbit_camera.h"
+#include "viewer/overlay.h"
 #include "viewer/panes.h"
 #include "viewer/viewer.h"
 
@@ -52,6 +53,8 @@ class Viewer {
   Status drawFrame();
   Status drawScene(const std::vector<Pane>& panes);
   void drawOverlay(const std::vector<Pane>& panes);
+  // The lobe plot filling a pane (window units), captioned by its cut.
+  void drawLobePane(const PaneRect& pane);
   void drawPanel();
   // A screenshot asked for this frame: written after it is drawn. `interactive`: from a key
   // or the panel, whose failure the status line shows; a script's failure ends the run.

@@ -340,6 +340,62 @@ TEST_F(Lesson, TheReadmesLessonRunsAsWritten) {
   EXPECT_GT(hot, 500u) << "D after 1 showed no difference";
 }
 
+// E: the program beside its own heat map against per-pixel Phong; B: beside the lobe plot,
+// drawn as large as its pane allows, here cut across the plane of incidence.
+TEST_F(Lesson, AProgramStandsBesideItsDifferenceOrTheLobePlot) {
+  const auto result =
+      view("1280x720", "panel off; key 1; key E; wait 2; screenshot " + at("error.png") +
+                           "; key 2; key B; set across 1; wait 2; screenshot " + at("lobe.png") +
+                           "; quit");
+  ASSERT_EQ(result.exitCode, 0) << result.output;
+  const auto panes = [](Layout layout, ShadingModel model) {
+    return panesFor(layout, model, {0, 0, 1280, 720}, builtInContentAspect());
+  };
+  // The share of a pane's pixels (below its caption) on the heat ramp: black, red, yellow,
+  // white, each channel full before the next starts.
+  const auto onRamp = [](const Image& image, const Pane& pane) {
+    std::size_t on = 0, total = 0;
+    const int top = 720 - pane.viewport.y - pane.viewport.height;
+    for (int y = top + 60; y < top + pane.viewport.height - 90; ++y)
+      for (int x = pane.viewport.x; x < pane.viewport.x + pane.viewport.width; ++x, ++total) {
+        const unsigned char* p = pixel(image, x, y);
+        on += (p[0] >= 250 || (p[1] <= 4 && p[2] <= 4)) && (p[1] >= 250 || p[2] <= 4);
+      }
+    return double(on) / double(total);
+  };
+  const Image error = shot("error.png");
+  const std::vector<Pane> beside = panes(Layout::WithDifference, ShadingModel::Gouraud);
+  ASSERT_EQ(beside.size(), 2u);
+  EXPECT_LT(onRamp(error, beside[0]), 0.8) << "the first pane is not the picture";
+  EXPECT_GT(onRamp(error, beside[1]), 0.99) << "the second pane is not the heat map";
+  std::size_t hot = 0;
+  const int top = 720 - beside[1].viewport.y - beside[1].viewport.height;
+  for (int y = top; y < top + beside[1].viewport.height; ++y)
+    for (int x = beside[1].viewport.x; x < beside[1].viewport.x + beside[1].viewport.width; ++x)
+      hot += pixel(error, x, y)[0] > 60;
+  EXPECT_GT(hot, 500u) << "Gouraud's difference from Phong is black";
+
+  const Image lobe = shot("lobe.png");
+  const std::vector<Pane> plot = panes(Layout::WithLobe, ShadingModel::Phong);
+  ASSERT_EQ(plot.size(), 2u);
+  ASSERT_EQ(plot[1].shows, PaneShows::LobePlot);
+  std::size_t phong = 0, blinn = 0, scene = 0;
+  const int plotTop = 720 - plot[1].viewport.y - plot[1].viewport.height;
+  for (int y = plotTop; y < plotTop + plot[1].viewport.height; ++y)
+    for (int x = plot[1].viewport.x; x < plot[1].viewport.x + plot[1].viewport.width; ++x) {
+      const unsigned char* p = pixel(lobe, x, y);
+      const auto near = [p](int r, int g, int b) {
+        return std::abs(p[0] - r) < 30 && std::abs(p[1] - g) < 30 && std::abs(p[2] - b) < 30;
+      };
+      phong += near(255, 150, 60);
+      blinn += near(80, 200, 255);
+      scene += near(150, 40, 30);  // a sphere's red
+    }
+  EXPECT_GT(phong, 200u) << "no Phong curve in the plot's pane";
+  EXPECT_GT(blinn, 200u) << "no Blinn curve in the plot's pane";
+  EXPECT_EQ(scene, 0u) << "the scene drawn under the plot";
+}
+
 // Which program each pane of the split shows is a lecturer's choice: Blinn in the first pane
 // measures as Blinn does in the third.
 TEST_F(Lesson, EachPaneOfTheSplitShowsTheProgramItWasGiven) {
@@ -460,6 +516,33 @@ TEST_F(Lesson, RecordingWritesAnMp4OrSaysFfmpegIsMissing) {
         .output;
   };
   EXPECT_EQ(stream("render.mp4", "color_transfer,color_primaries"), "linear,bt709\n");
+  // Every program in one video: each segment is captioned with its program's name, top left
+  // (a one-program video, as render.mp4, is not). Measured as the caption's extent: the
+  // rightmost near-white pixel in the band, in a frame of the first and of the last program.
+  ASSERT_EQ(test::runIllum({"render", "--size", "320x180", "--frames", "2", "--video",
+                            at("all.mp4"), "--out", at("out")})
+                .exitCode,
+            0);
+  const auto captionExtent = [&](const std::string& video, int frame) {
+    const std::string png = at(video + "-" + std::to_string(frame) + ".png");
+    const auto extracted =
+        test::runCommand("ffmpeg -v error -i '" + at(video) + "' -vf 'select=eq(n\\," +
+                         std::to_string(frame) + ")' -frames:v 1 '" + png + "'");
+    EXPECT_EQ(extracted.exitCode, 0) << extracted.output;
+    const auto image = test::readPng(png);
+    if (!image) return -2;
+    int extent = -1;
+    for (int y = 0; y < std::max(12, image->height / 14); ++y)
+      for (int x = 0; x < image->width / 2; ++x)
+        if (pixel(*image, x, y)[0] > 200 && pixel(*image, x, y)[1] > 200 &&
+            pixel(*image, x, y)[2] > 200)
+          extent = std::max(extent, x);
+    return extent;
+  };
+  const int gouraud = captionExtent("all.mp4", 0), last = captionExtent("all.mp4", 9);
+  EXPECT_GT(gouraud, 20) << "the first segment has no caption";
+  EXPECT_GT(last, gouraud + 40) << "'phong-unnormalized' is not wider than 'gouraud'";
+  EXPECT_EQ(captionExtent("render.mp4", 0), -1) << "a one-program video was captioned";
   EXPECT_EQ(stream("orbit.mp4", "color_transfer,color_primaries"), "iec61966-2-1,bt709\n");
   // --seconds: the same half second as a length.
   const auto timed =

@@ -79,7 +79,7 @@ class PanelFit : public ::testing::TestWithParam<Size> {
 };
 
 TEST_P(PanelFit, TheMainTabFitsWithoutScrollingInEveryView) {
-  for (int layout = 0; layout < 5; ++layout) {
+  for (int layout = 0; layout < kLayoutCount; ++layout) {
     settings_.layout = Layout(layout);
     settings_.selectTab = PanelTab::Scene;
     expectAllFit(draw(), true, "view " + std::to_string(layout));
@@ -118,11 +118,12 @@ TEST_P(PanelFit, LargerTextCutsNoLabelInAnyTab) {
     const Size size = GetParam();
     applyUiScale(automaticUiScale(float(size.width), float(size.height), 1.0f, presentation));
     const std::string scale = "scale " + std::to_string(presentation);
-    for (int layout = 0; layout < 5; ++layout) {
+    for (int layout = 0; layout < kLayoutCount; ++layout) {
       settings_.layout = Layout(layout);
       settings_.selectTab = PanelTab::Scene;
       expectAllFit(draw(), false, scale + ", view " + std::to_string(layout));
     }
+    settings_.lobeFixedScale = true;  // its slider too
     settings_.layout = Layout::Single;
     for (PanelTab tab : {PanelTab::Lights, PanelTab::Lobe, PanelTab::Probe, PanelTab::Frame}) {
       settings_.selectTab = tab;

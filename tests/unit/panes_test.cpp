@@ -51,7 +51,7 @@ TEST(Panes, FourMakeTwoByTwoAndFiveThreeOverTwoCentred) {
 
 TEST(Panes, EveryLayoutTilesTheSceneAreaPixelForPixel) {
   const Viewport area{449, 0, 831, 720};  // beside the docked panel at 1280x720
-  for (int layout = 0; layout < 5; ++layout) {
+  for (int layout = 0; layout < kLayoutCount; ++layout) {
     const std::vector<Pane> panes = panesFor(Layout(layout), ShadingModel::Gouraud, area);
     long covered = 0;
     for (std::size_t i = 0; i < panes.size(); ++i) {
@@ -95,6 +95,24 @@ TEST(Panes, ANarrowPaneWidensItsFieldToKeepTheWholeView) {
   const Camera narrow = paneCamera(camera, 16.0 / 27.0);  // a third of 16:9
   EXPECT_NEAR(std::tan(0.5 * narrow.yfov) * 16.0 / 27.0, std::tan(0.35) * 16.0 / 9.0, 1e-12)
       << "the horizontal field changed";
+}
+
+// "this | its difference" and "this | lobe plot": the current program in the first pane, and
+// beside it the same program's heat map, or the plot.
+TEST(Panes, AProgramStandsBesideItsDifferenceOrTheLobePlot) {
+  const Viewport area{449, 0, 831, 720};
+  for (Layout layout : {Layout::WithDifference, Layout::WithLobe}) {
+    const std::vector<Pane> panes = panesFor(layout, ShadingModel::Gouraud, area, 16.0 / 9.0);
+    ASSERT_EQ(panes.size(), 2u);
+    EXPECT_EQ(panes[0].model, ShadingModel::Gouraud);
+    EXPECT_EQ(panes[0].shows, PaneShows::Picture);
+    EXPECT_EQ(panes[1].model, ShadingModel::Gouraud);
+    EXPECT_EQ(panes[1].shows,
+              layout == Layout::WithLobe ? PaneShows::LobePlot : PaneShows::Difference);
+    EXPECT_EQ(panes[0].viewport.width, 831) << "a 16:9 scene in 831x720 goes in rows";
+  }
+  EXPECT_EQ(panesFor(Layout::Difference, ShadingModel::Blinn, area).front().shows,
+            PaneShows::Difference);
 }
 
 TEST(Panes, AClickFindsItsPane) {

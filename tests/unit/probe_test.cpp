@@ -71,6 +71,48 @@ TEST(LobePlot, BothLobesPeakInTheMirrorDirectionAndBlinnIsWider) {
   EXPECT_NEAR(matched.peak / phong.peak, 1.0, 1e-9);
 }
 
+// Across the plane of incidence (through R, at right angles to it) Phong's lobe is as wide as in
+// it, being round about R; Blinn's with 4n matches it there only at normal incidence, and
+// drifts as L and V part: what the in-plane cut cannot show.
+TEST(LobePlot, AcrossThePlaneTheFourNRuleDriftsWithIncidence) {
+  const double step = lighting::kPi / 720.0;
+  for (double incidence : {0.0, 0.5, 1.0}) {
+    const LobeCurve phong =
+        lobeCurve(lighting::Lobe::Phong, 32.0, true, incidence, 721, LobeCut::Across);
+    const LobeCurve inPlane = lobeCurve(lighting::Lobe::Phong, 32.0, true, incidence);
+    EXPECT_NEAR(phong.halfWidth, inPlane.halfWidth, 2.0 * step) << incidence;
+    EXPECT_NEAR(phong.peakAngle, 0.0, step) << "across, the peak is at R";
+  }
+  const auto drift = [](double incidence) {
+    const LobeCurve phong =
+        lobeCurve(lighting::Lobe::Phong, 32.0, true, incidence, 721, LobeCut::Across);
+    const LobeCurve blinn =
+        lobeCurve(lighting::Lobe::Blinn, 128.0, true, incidence, 721, LobeCut::Across);
+    return blinn.halfWidth / phong.halfWidth - 1.0;
+  };
+  EXPECT_NEAR(drift(0.0), 0.0, 0.02);
+  // Across, N.H turns as cos(psi / 2) slower: Blinn's lobe narrows as the incidence grows.
+  EXPECT_LT(drift(0.5), -0.05);
+  EXPECT_LT(drift(1.0), drift(0.5) - 0.05);
+}
+
+// The fixed scale keeps the outer ring where it is, so a sharper (normalized, higher) lobe
+// reaches further out; the default scale puts each peak on the outer ring.
+TEST(LobePlot, AFixedScaleShowsTheSharperLobeBrighter) {
+  const double dull = lobeCurve(lighting::Lobe::Phong, 8.0, true, 0.5).peak;
+  const double sharp = lobeCurve(lighting::Lobe::Phong, 512.0, true, 0.5).peak;
+  EXPECT_DOUBLE_EQ(lobeRadius(dull, dull, false), 1.0);
+  EXPECT_DOUBLE_EQ(lobeRadius(sharp, sharp, false), 1.0);
+  EXPECT_LT(lobeRadius(dull, 100.0, false), 0.05);
+  EXPECT_GT(lobeRadius(sharp, 100.0, false), 0.8);
+  EXPECT_GT(lobeRadius(sharp, 100.0, true), lobeRadius(dull, 100.0, true) + 0.4);
+  EXPECT_DOUBLE_EQ(lobeRadius(1e6, 100.0, false), 1.0) << "past the scale: on the outer ring";
+  const std::vector<double> linear = lobeRingValues(20.0, false), log = lobeRingValues(20.0, true);
+  EXPECT_EQ(linear, (std::vector<double>{5.0, 10.0, 15.0, 20.0}));
+  ASSERT_EQ(log.size(), 4u);
+  for (int i = 0; i < 4; ++i) EXPECT_NEAR(log[std::size_t(i)], 20.0 * std::pow(10.0, i - 3), 1e-12);
+}
+
 TEST(Overlay, ALightOutOfViewGetsAMarkerOnTheEdgeTowardsIt) {
   const PaneRect pane{100.0f, 0.0f, 400.0f, 300.0f};
   EXPECT_FALSE(edgeMarkerPosition(pane, {0.2, 0.3, 0.5, 1.0}, 10.0f)) << "in view";
