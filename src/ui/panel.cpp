@@ -261,8 +261,10 @@ PanelRequests drawPanel(ViewerSettings& settings, Scene& scene, const PanelInfo&
                         float y, float width, float height) {
   PanelRequests requests;
   if (settings.panel == PanelMode::Hidden) return requests;
-  ImGui::SetNextWindowPos({x, y}, ImGuiCond_Always);
-  ImGui::SetNextWindowSize({width, height}, ImGuiCond_Always);
+  if (settings.panel != PanelMode::Floating) {
+    ImGui::SetNextWindowPos({x, y}, ImGuiCond_Always);
+    ImGui::SetNextWindowSize({width, height}, ImGuiCond_Always);
+  }
   const ImGuiWindowFlags fixed = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize |
                                  ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoSavedSettings;
   if (settings.panel == PanelMode::Bar) {
@@ -272,9 +274,18 @@ PanelRequests drawPanel(ViewerSettings& settings, Scene& scene, const PanelInfo&
     ImGui::End();
     return requests;
   }
-  const std::string title =
-      "illum   " + (settings.showTimings ? info.frameRate : std::string()) + "###illum";
-  ImGui::Begin(title.c_str(), nullptr, fixed);
+  if (settings.panel == PanelMode::Floating) {
+    // The lecturer's to move, resize and unfold; placed afresh, folded to its title bar, each
+    // time it is floated, so the picture starts whole.
+    ImGui::SetNextWindowPos({x, y}, ImGuiCond_Appearing);
+    ImGui::SetNextWindowSize({width, height}, ImGuiCond_Appearing);
+    ImGui::SetNextWindowCollapsed(true, ImGuiCond_Appearing);
+  }
+  const bool floating = settings.panel == PanelMode::Floating;
+  const std::string title = std::string("illum   ") +
+                            (settings.showTimings ? info.frameRate : std::string()) +
+                            (floating ? "   F5: dock###illum floating" : "###illum");
+  ImGui::Begin(title.c_str(), nullptr, floating ? ImGuiWindowFlags_NoSavedSettings : fixed);
   // Scrolled, not shortened, when larger text leaves no room: "sce..." names no tab.
   if (ImGui::BeginTabBar("tabs", ImGuiTabBarFlags_FittingPolicyScroll)) {
     for (int tab = 0; tab < 5; ++tab) {

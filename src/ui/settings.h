@@ -20,8 +20,9 @@ enum class Layout { Single, Pair, SideBySide, Grid, Difference, WithDifference, 
 inline constexpr int kLayoutCount = 7;
 enum class Term { All, Ambient, Diffuse, Specular };
 // Docked at the left, beside the scene; a one-line bar across the top; or hidden. The scene
-// is drawn in what the panel leaves, never under it.
-enum class PanelMode { Docked, Bar, Hidden };
+// is drawn in what the panel leaves, never under it. Floating is the presentation mode: the
+// picture fills the window, captioned, and the panel floats over it, movable and collapsible.
+enum class PanelMode { Docked, Bar, Hidden, Floating };
 // The panel's tabs; the first holds the main controls and fits 1280x720 without scrolling.
 enum class PanelTab { Scene, Lights, Lobe, Probe, Frame };
 

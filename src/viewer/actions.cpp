@@ -29,7 +29,8 @@ const VerbRow kVerbs[] = {
      "panel names them: k_a k_d k_s n"},
     {"add-light", Action::Verb::AddLight, "add-light       add a point light"},
     {"panel", Action::Verb::Panel,
-     "panel on|bar|off  dock the panel, collapse it to a bar, hide it"},
+     "panel on|bar|off|float  dock the panel, collapse it to a bar, hide it, or present: the "
+     "picture fills the window, the panel floats over it"},
     {"tab", Action::Verb::Tab, "tab NAME        show a panel tab: scene lights lobe probe frame"},
     {"probe", Action::Verb::Probe,
      "probe X Y       probe the window's pixel X, Y (from the top left)"},
@@ -184,8 +185,9 @@ std::optional<std::string> parseOne(const std::vector<std::string>& words, Actio
     case Action::Verb::Panel:
       if (auto bad = expect(1, 1)) return bad;
       action.name = lowered(first);
-      if (action.name != "on" && action.name != "bar" && action.name != "off")
-        return "expected on, bar or off, got '" + first + "'";
+      if (action.name != "on" && action.name != "bar" && action.name != "off" &&
+          action.name != "float")
+        return "expected on, bar, off or float, got '" + first + "'";
       return std::nullopt;
     case Action::Verb::Tab: {
       if (auto bad = expect(1, 1)) return bad;

@@ -54,6 +54,10 @@ void Viewer::onKey(KeyChord chord) {
                         : settings_.panel == PanelMode::Bar  ? PanelMode::Hidden
                                                              : PanelMode::Docked;
       break;
+    case KeyCommand::Present:
+      settings_.panel =
+          settings_.panel == PanelMode::Floating ? PanelMode::Docked : PanelMode::Floating;
+      break;
     case KeyCommand::Probe:
       settings_.probeArmed = true;
       break;

@@ -56,6 +56,9 @@ const std::vector<KeyBinding>& keyBindings() {
     row("L", GLFW_KEY_L, 0, KeyCommand::Markers,
         "light markers (arrows at the edge for lights out of view)");
     row("H", GLFW_KEY_H, 0, KeyCommand::Panel, "panel: docked -> a thin bar -> hidden");
+    row("F5", GLFW_KEY_F5, 0, KeyCommand::Present,
+        "present: the picture fills the window, captioned, the panel floats over it (again: "
+        "docked)");
     row("P", GLFW_KEY_P, 0, KeyCommand::Probe,
         "probe: the next left click shows that pixel's numbers");
     row("F", GLFW_KEY_F, 0, KeyCommand::Frame, "frame the scene's bounding box tightly");

@@ -23,7 +23,8 @@ enum class KeyCommand {
   MarkNonFinite,
   MatchPhong,
   Markers,
-  Panel,  // docked panel -> collapsed bar -> hidden
+  Panel,    // docked panel -> collapsed bar -> hidden
+  Present,  // the presentation mode (the panel floating), or back to docked
   Frame,
   ResetCamera,
   Probe,   // the next left click probes a pixel

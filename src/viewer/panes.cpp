@@ -21,6 +21,12 @@ WindowLayout windowLayout(PanelMode mode, float windowWidth, float windowHeight,
     const int taken =
         std::min(framebufferWidth - 1, int(std::lround(layout.panelWidth * toPixelsX)));
     layout.scene = {taken, 0, framebufferWidth - taken, framebufferHeight};
+  } else if (mode == PanelMode::Floating) {
+    // Where the panel first appears: the top right, clear of the captions at the top left.
+    layout.panelWidth = std::floor(std::min(panelWidth, 0.45f * windowWidth));
+    layout.panelHeight = std::floor(0.96f * windowHeight);
+    layout.panelX = windowWidth - layout.panelWidth - 0.02f * windowHeight;
+    layout.panelY = 0.02f * windowHeight;
   } else if (mode == PanelMode::Bar) {
     layout.panelWidth = windowWidth;
     layout.panelHeight = std::floor(std::min(barHeight, 0.25f * windowHeight));

@@ -30,7 +30,8 @@ struct WindowLayout {
 };
 
 // The panel is `panelWidth` wide at the left (at most 45% of the window), or a bar
-// `barHeight` tall across the top, or hidden. Window and framebuffer sizes differ on
+// `barHeight` tall across the top, or hidden, or floating over the whole picture (the
+// rectangle is where it first appears). Window and framebuffer sizes differ on
 // high-density screens; the scene's pixels are the framebuffer's.
 WindowLayout windowLayout(PanelMode mode, float windowWidth, float windowHeight,
                           int framebufferWidth, int framebufferHeight, float panelWidth,

@@ -189,7 +189,9 @@ void Viewer::drawOverlay(const std::vector<Pane>& shown) {
     // its frame stays comparable pixel for pixel with `illum render`'s; a state the picture
     // would not show (4n, one term) is captioned. The light markers stay below the caption.
     PaneRect markerRect = rect;
-    if (settings_.layout != Layout::Single || !paneErrors_.empty() || !state.empty()) {
+    // Presenting, the picture names its program: no panel or bar is there to.
+    if (settings_.layout != Layout::Single || !paneErrors_.empty() || !state.empty() ||
+        settings_.panel == PanelMode::Floating) {
       // The empty picture left of the pane, up to the next pane in its row or the area's edge.
       int emptyFrom = layout().scene.x;
       for (const Pane& other : shown)

@@ -97,9 +97,10 @@ Status Viewer::runActions(std::optional<CaptureRequest>& captureNow) {
         break;
       }
       case Action::Verb::Panel:
-        settings_.panel = action.name == "on"    ? PanelMode::Docked
-                          : action.name == "bar" ? PanelMode::Bar
-                                                 : PanelMode::Hidden;
+        settings_.panel = action.name == "on"      ? PanelMode::Docked
+                          : action.name == "bar"   ? PanelMode::Bar
+                          : action.name == "float" ? PanelMode::Floating
+                                                   : PanelMode::Hidden;
         break;
       case Action::Verb::Tab: {
         const auto& names = panelTabNames();

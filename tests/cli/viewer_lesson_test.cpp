@@ -396,6 +396,42 @@ TEST_F(Lesson, AProgramStandsBesideItsDifferenceOrTheLobePlot) {
   EXPECT_EQ(scene, 0u) << "the scene drawn under the plot";
 }
 
+// F5, the presentation mode: the picture is the whole window, the frame `illum render` draws
+// below the captions and markers, with the program's caption at the top left and the panel
+// folded to its title bar at the top right; F5 again docks it.
+TEST_F(Lesson, PresentingFillsTheWindowWithTheCaptionedPicture) {
+  const auto result = view("1280x720", "key L; key 1; key F5; wait 2; report; screenshot " +
+                                           at("present.png") + "; key F5; wait 2; report; quit");
+  ASSERT_EQ(result.exitCode, 0) << result.output;
+  std::vector<std::string> pictures;
+  const std::regex picture(R"(picture (\d+,\d+ \d+x\d+))");
+  for (auto it = std::sregex_iterator(result.output.begin(), result.output.end(), picture);
+       it != std::sregex_iterator(); ++it)
+    pictures.push_back((*it)[1]);
+  ASSERT_EQ(pictures.size(), 2u) << result.output;
+  EXPECT_EQ(pictures[0], "0,0 1280x720");
+  EXPECT_NE(pictures[1], "0,0 1280x720") << "F5 again did not dock the panel";
+  const Image shown = shot("present.png");
+  ASSERT_TRUE(test::runIllum({"render", "--model", "gouraud", "--size", "1280x720", "--out",
+                              at("headless")})
+                  .exitCode == 0);
+  const auto rendered = test::readPng(scratch_ / "headless" / "gouraud-0000.png");
+  ASSERT_TRUE(rendered);
+  std::size_t differ = 0, caption = 0, bar = 0;
+  for (int y = 0; y < 720; ++y)
+    for (int x = 0; x < 1280; ++x) {
+      const unsigned char *a = pixel(shown, x, y), *b = pixel(*rendered, x, y);
+      const bool same = std::abs(a[0] - b[0]) <= 1 && std::abs(a[1] - b[1]) <= 1 &&
+                        std::abs(a[2] - b[2]) <= 1;
+      if (y >= 60) differ += !same;
+      if (y < 60 && x < 300) caption += a[0] > 240 && a[1] > 240 && a[2] > 240;
+      if (y < 60 && x >= 800) bar += !same;
+    }
+  EXPECT_EQ(differ, 0u) << "below the captions, the picture is not illum render's frame";
+  EXPECT_GT(caption, 100u) << "the program is not named on the picture";
+  EXPECT_GT(bar, 2000u) << "no folded panel at the top right";
+}
+
 // Which program each pane of the split shows is a lecturer's choice: Blinn in the first pane
 // measures as Blinn does in the third.
 TEST_F(Lesson, EachPaneOfTheSplitShowsTheProgramItWasGiven) {

@@ -90,7 +90,7 @@ TEST(Actions, EveryMistakeIsABadOptionNamingItsPosition) {
   EXPECT_NE(errorOf("probe 1").find("action 1 ('probe 1'): expected probe X Y"), std::string::npos);
   EXPECT_NE(errorOf("probe -1 2").find("expected two whole numbers"), std::string::npos);
   EXPECT_NE(errorOf("quit now").find("expected quit"), std::string::npos);
-  EXPECT_NE(errorOf("panel sideways").find("expected on, bar or off"), std::string::npos);
+  EXPECT_NE(errorOf("panel sideways").find("expected on, bar, off or float"), std::string::npos);
   EXPECT_NE(errorOf("tab nowhere").find("unknown tab 'nowhere'"), std::string::npos);
   EXPECT_NE(errorOf("auto 2").find("expected a fraction in (0, 1]"), std::string::npos);
   EXPECT_NE(errorOf("resize 12x9").find("expected WxH with each side from 64"), std::string::npos);

@@ -51,6 +51,8 @@ class PanelFit : public ::testing::TestWithParam<Size> {
           windowLayout(settings_.panel, float(size.width), float(size.height), size.width,
                        size.height, dockedPanelWidth(), panelBarHeight());
       const std::optional<PanelTab> tab = settings_.selectTab;
+      // Presenting, the panel appears folded: the tests unfold it, as a click on its arrow would.
+      if (frame > 0) ImGui::SetWindowCollapsed("###illum floating", false);
       drawPanel(settings_, scene_, info_, layout.panelX, layout.panelY, layout.panelWidth,
                 layout.panelHeight);
       settings_.selectTab = tab;  // held until the notes are taken
@@ -103,6 +105,11 @@ TEST_P(PanelFit, NoLabelIsClippedInAnyTabOrTheBar) {
   }
   settings_.panel = PanelMode::Bar;
   expectAllFit(draw(), true, "the bar");
+  settings_.panel = PanelMode::Floating;  // presenting, unfolded
+  for (PanelTab tab : {PanelTab::Scene, PanelTab::Lights, PanelTab::Lobe, PanelTab::Probe}) {
+    settings_.selectTab = tab;
+    expectAllFit(draw(), false, "floating, tab " + std::to_string(int(tab)));
+  }
 }
 
 // A lecturer's larger text (--ui-scale 1.25 to 2) scrolls the panel and cuts no label short,
