@@ -25,7 +25,7 @@ extern const char* const kPanelFont;
 void applyUiScale(float scale);
 
 // The captions on the picture are this many times the panel's text, in a font of their own.
-inline constexpr float kCaptionScale = 1.8f;
+inline constexpr float kCaptionScale = 1.5f;
 ImFont* captionFont();
 
 // The docked panel's width in ImGui units for the current font.

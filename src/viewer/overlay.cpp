@@ -13,34 +13,32 @@ namespace illum {
 
 float drawCaption(ImDrawList* draw, const PaneRect& pane, const std::string& caption,
                   float roomLeft) {
+  // One size for every caption, in every view: the font rasterized at it. A caption wider than
+  // its room wraps onto more lines rather than shrinking.
   ImFont* font = captionFont();
-  const float base = ImGui::GetFontSize();
-  const float measured =  // per unit of size
-      font->CalcTextSizeA(font->FontSize, FLT_MAX, 0.0f, caption.c_str()).x / font->FontSize;
-  const float padding = 0.4f * base;
-  // As large as 1.8 times the panel's font in a pane of 20 lines of it or more, down to the
-  // font itself in a shorter one (the three-way split's rows), where a large caption would
-  // hide the scene; smaller still where the pane is narrow, so it never runs into the next.
-  const float tall = std::clamp(pane.height / (20.0f * base), 0.0f, 1.0f);
-  const float largest = (1.0f + 0.8f * tall) * base;
-  if (roomLeft >= 8.0f * largest) {
-    const float wrap = roomLeft - 3.0f * padding;
-    const ImVec2 extent = font->CalcTextSizeA(largest, wrap, wrap, caption.c_str());
-    const ImVec2 text(pane.x - padding - extent.x, pane.y + padding);
-    draw->AddRectFilled({text.x - padding, pane.y}, {pane.x, text.y + extent.y + padding},
-                        IM_COL32(0, 0, 0, 170));
-    draw->AddText(font, largest, text, IM_COL32(255, 255, 255, 255), caption.c_str(), nullptr,
-                  wrap);
-    return 0.0f;
+  const float size = font->FontSize, padding = 0.4f * ImGui::GetFontSize();
+  // Beside the pane where the room there holds the caption's longest word, so it wraps
+  // cleanly, and a few letters more.
+  float longestWord = 0.0f;
+  for (std::size_t start = 0; start < caption.size();) {
+    const std::size_t end = std::min(caption.find(' ', start), caption.size());
+    longestWord = std::max(
+        longestWord,
+        font->CalcTextSizeA(size, FLT_MAX, 0.0f, &caption[start], caption.c_str() + end).x);
+    start = end + 1;
   }
-  const float size = std::min(largest, (pane.width - 4.0f * padding) / std::max(measured, 1e-3f));
+  const bool beside = roomLeft - 4.0f * padding >= std::max(longestWord, 4.0f * size);
+  const float wrap = std::max((beside ? roomLeft : pane.width) - 4.0f * padding, size);
+  const ImVec2 extent = font->CalcTextSizeA(size, FLT_MAX, wrap, caption.c_str());
   // At the top left: the panes frame their content centred, so a corner hides least of it.
-  const ImVec2 text(pane.x + 2.0f * padding, pane.y + padding);
+  // Beside the pane, against its left edge.
+  const ImVec2 text(beside ? pane.x - 2.0f * padding - extent.x : pane.x + 2.0f * padding,
+                    pane.y + padding);
   draw->AddRectFilled({text.x - padding, pane.y},
-                      {text.x + measured * size + padding, text.y + size + padding},
+                      {text.x + extent.x + padding, text.y + extent.y + padding},
                       IM_COL32(0, 0, 0, 170));
-  draw->AddText(font, size, text, IM_COL32(255, 255, 255, 255), caption.c_str());
-  return size + 2.0f * padding;
+  draw->AddText(font, size, text, IM_COL32(255, 255, 255, 255), caption.c_str(), nullptr, wrap);
+  return beside ? 0.0f : extent.y + 2.0f * padding;
 }
 
 void drawBanner(ImDrawList* draw, const PaneRect& picture, const std::string& text) {

@@ -20,10 +20,11 @@ struct PaneRect {
   float x = 0.0f, y = 0.0f, width = 0.0f, height = 0.0f;
 };
 
-// The caption at the pane's top left, as large as 1.8 times the panel's font when it fits the
-// pane's width, on a dark band so it reads over any picture. Returns the band's height. Where
-// the picture leaves `roomLeft` empty beside the pane (a short last row, centred), wide enough
-// for a few words, the caption goes there instead, wrapped, off the scene; it returns 0.
+// The caption at the pane's top left, in the captions' font (kCaptionScale times the panel's)
+// and wrapped to the pane's width, on a dark band so it reads over any picture. Returns the
+// band's height. Where the picture leaves `roomLeft` empty beside the pane (a short last row,
+// centred), wide enough for the caption's longest word, the caption goes there instead, off
+// the scene, and it returns 0.
 float drawCaption(ImDrawList* draw, const PaneRect& pane, const std::string& caption,
                   float roomLeft = 0.0f);
 

@@ -412,8 +412,8 @@ TEST_F(Lesson, PresentingFillsTheWindowWithTheCaptionedPicture) {
   EXPECT_EQ(pictures[0], "0,0 1280x720");
   EXPECT_NE(pictures[1], "0,0 1280x720") << "F5 again did not dock the panel";
   const Image shown = shot("present.png");
-  ASSERT_TRUE(test::runIllum({"render", "--model", "gouraud", "--size", "1280x720", "--out",
-                              at("headless")})
+  ASSERT_TRUE(test::runIllum(
+                  {"render", "--model", "gouraud", "--size", "1280x720", "--out", at("headless")})
                   .exitCode == 0);
   const auto rendered = test::readPng(scratch_ / "headless" / "gouraud-0000.png");
   ASSERT_TRUE(rendered);
@@ -421,8 +421,8 @@ TEST_F(Lesson, PresentingFillsTheWindowWithTheCaptionedPicture) {
   for (int y = 0; y < 720; ++y)
     for (int x = 0; x < 1280; ++x) {
       const unsigned char *a = pixel(shown, x, y), *b = pixel(*rendered, x, y);
-      const bool same = std::abs(a[0] - b[0]) <= 1 && std::abs(a[1] - b[1]) <= 1 &&
-                        std::abs(a[2] - b[2]) <= 1;
+      const bool same =
+          std::abs(a[0] - b[0]) <= 1 && std::abs(a[1] - b[1]) <= 1 && std::abs(a[2] - b[2]) <= 1;
       if (y >= 60) differ += !same;
       if (y < 60 && x < 300) caption += a[0] > 240 && a[1] > 240 && a[2] > 240;
       if (y < 60 && x >= 800) bar += !same;

@@ -9,6 +9,7 @@
 #include "ui/label_fit.h"
 #include "ui/panel.h"
 #include "ui/ui_scale.h"
+#include "viewer/overlay.h"
 #include "viewer/panes.h"
 
 #include <gtest/gtest.h>
@@ -149,6 +150,28 @@ TEST_P(PanelFit, TheTextIsARealFontAtLeastAFortyFifthOfTheWindowTall) {
   EXPECT_NE(std::string(font->ConfigData->Name).find("DejaVuSans.ttf"), std::string::npos)
       << font->ConfigData->Name << ": fonts-dejavu-core is in scripts/setup's run set";
   EXPECT_GE(ImGui::GetFontSize(), float(GetParam().height) / 45.0f);
+  ImGui::EndFrame();
+}
+
+// One caption size in every view, in a font rasterized at that size: a short pane's caption is
+// as tall as a full window's, and a caption too wide for its pane wraps instead of shrinking.
+TEST_P(PanelFit, EveryCaptionIsOneSizeAndWrapsRatherThanShrinks) {
+  ImGui::NewFrame();
+  const ImFont* font = captionFont();
+  EXPECT_NEAR(font->FontSize, kCaptionScale * ImGui::GetFontSize(), 0.01f);
+  ASSERT_NE(font->ConfigData, nullptr);
+  EXPECT_FLOAT_EQ(font->ConfigData->SizePixels, font->FontSize) << "a scaled font";
+  ImDrawList* draw = ImGui::GetBackgroundDrawList();
+  const float height = float(GetParam().height);
+  const float full = drawCaption(draw, {0, 0, height * 16 / 9, height}, "Gouraud");
+  EXPECT_FLOAT_EQ(drawCaption(draw, {0, 0, height * 8 / 9, height / 3}, "Gouraud"), full);
+  EXPECT_GE(
+      drawCaption(draw, {0, 0, 6 * font->FontSize, height / 3}, "Phong, normal not renormalized"),
+      full + 1.9f * font->FontSize)
+      << "not wrapped onto three lines or more";
+  EXPECT_EQ(drawCaption(draw, {400, 0, 600, height / 3}, "Phong, normal not renormalized", 400),
+            0.0f)
+      << "not beside a pane with room to its left";
   ImGui::EndFrame();
 }
 
