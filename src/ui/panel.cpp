@@ -69,6 +69,35 @@ void programButtons(ViewerSettings& settings) {
   settings.model = kPrograms[std::size_t(model)].model;
 }
 
+// Which program each pane of the three-way split shows (as `pane I program NAME`), on one line:
+// the pane, then its program, by label where the line holds the longest, else by name.
+void splitPanes(ViewerSettings& settings) {
+  static const char* const kPanes[] = {"pane 0", "pane 1", "pane 2"};
+  const ImGuiStyle& style = ImGui::GetStyle();
+  const float chrome = ImGui::GetFrameHeight() + 2.0f * style.FramePadding.x;
+  const float paneWidth = ImGui::CalcTextSize(kPanes[0]).x + chrome;
+  ImGui::SetNextItemWidth(paneWidth);
+  ImGui::Combo("##pane", &settings.splitPane, kPanes, 3);
+  noteText(kPanes[settings.splitPane], ImGui::CalcTextSize(kPanes[0]).x, paneWidth - chrome);
+  ImGui::SameLine();
+  const float width = ImGui::GetContentRegionAvail().x;
+  std::vector<const char*> labels, names;
+  float longest = 0.0f;
+  int chosen = 0;
+  for (std::size_t i = 0; i < kPrograms.size(); ++i) {
+    labels.push_back(kPrograms[i].label.data());
+    names.push_back(kPrograms[i].name.data());
+    longest = std::max(longest, ImGui::CalcTextSize(labels.back()).x);
+    if (kPrograms[i].model == settings.sideBySide[std::size_t(settings.splitPane)]) chosen = int(i);
+  }
+  const std::vector<const char*>& shown = longest + chrome <= width ? labels : names;
+  ImGui::SetNextItemWidth(width);
+  if (ImGui::Combo("##pane program", &chosen, shown.data(), int(shown.size())))
+    settings.sideBySide[std::size_t(settings.splitPane)] = kPrograms[std::size_t(chosen)].model;
+  noteText(shown[std::size_t(chosen)], ImGui::CalcTextSize(shown[std::size_t(chosen)]).x,
+           width - chrome);
+}
+
 void materialControls(ViewerSettings& settings, Scene& scene) {
   if (scene.materials.empty()) return;
   settings.material = std::clamp(settings.material, 0, int(scene.materials.size()) - 1);
@@ -141,6 +170,7 @@ void sceneTab(ViewerSettings& settings, Scene& scene, const PanelInfo& info,
   combo("terms", term, kTermLabels, 4);
   settings.layout = Layout(layout);
   settings.term = Term(term);
+  if (settings.layout == Layout::SideBySide) splitPanes(settings);
   if (settings.layout == Layout::Difference || settings.layout == Layout::WithDifference) {
     // The value shown is the top of the scale in levels of 255.
     float levels = settings.differenceScale * 255.0f;

@@ -71,6 +71,25 @@ void Viewer::onKey(KeyChord chord) {
     case KeyCommand::ResetCamera:
       orbit_.reset();
       break;
+    case KeyCommand::OrbitLeft:
+    case KeyCommand::OrbitRight:
+    case KeyCommand::OrbitUp:
+    case KeyCommand::OrbitDown: {
+      // As the mouse would drag the scene: left turns it to the left, up tips the eye up.
+      constexpr double kStep = 15.0 * 3.14159265358979323846 / 180.0;
+      const KeyCommand c = binding->command;
+      orbit().orbit(c == KeyCommand::OrbitLeft    ? kStep
+                    : c == KeyCommand::OrbitRight ? -kStep
+                                                  : 0.0,
+                    c == KeyCommand::OrbitUp     ? kStep
+                    : c == KeyCommand::OrbitDown ? -kStep
+                                                 : 0.0);
+      break;
+    }
+    case KeyCommand::ZoomIn:
+    case KeyCommand::ZoomOut:
+      orbit().zoom(binding->command == KeyCommand::ZoomIn ? 1.0 : -1.0);
+      break;
     case KeyCommand::Record:
       if (Status status = toggleRecording(std::nullopt); !status)  // the panel says so too
         sayError(status.error());

@@ -63,6 +63,16 @@ const std::vector<KeyBinding>& keyBindings() {
         "probe: the next left click shows that pixel's numbers");
     row("F", GLFW_KEY_F, 0, KeyCommand::Frame, "frame the scene's bounding box tightly");
     row("R", GLFW_KEY_R, 0, KeyCommand::ResetCamera, "reset to the scene's camera");
+    row("Left", GLFW_KEY_LEFT, 0, KeyCommand::OrbitLeft,
+        "the scene turns 15 degrees left (camera orbit 15 0)");
+    row("Right", GLFW_KEY_RIGHT, 0, KeyCommand::OrbitRight,
+        "the scene turns 15 degrees right (camera orbit -15 0)");
+    row("Up", GLFW_KEY_UP, 0, KeyCommand::OrbitUp, "the eye rises 15 degrees (camera orbit 0 15)");
+    row("Down", GLFW_KEY_DOWN, 0, KeyCommand::OrbitDown,
+        "the eye sinks 15 degrees (camera orbit 0 -15)");
+    row("=", GLFW_KEY_EQUAL, 0, KeyCommand::ZoomIn,
+        "zoom in a step, as the wheel does (camera zoom 1)");
+    row("-", GLFW_KEY_MINUS, 0, KeyCommand::ZoomOut, "zoom out a step (camera zoom -1)");
     row("V", GLFW_KEY_V, 0, KeyCommand::Record,
         "record the window to illum-recording-N.mp4, again to stop (needs ffmpeg)");
     row("F12", GLFW_KEY_F12, 0, KeyCommand::Capture, "capture the window to illum-capture-N.png");

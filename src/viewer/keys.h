@@ -27,6 +27,12 @@ enum class KeyCommand {
   Present,  // the presentation mode (the panel floating), or back to docked
   Frame,
   ResetCamera,
+  OrbitLeft,  // the camera about the scene, by 15 degrees
+  OrbitRight,
+  OrbitUp,
+  OrbitDown,
+  ZoomIn,  // by one step of the wheel
+  ZoomOut,
   Probe,   // the next left click probes a pixel
   Record,  // start or stop an MP4 recording
   Capture,

@@ -53,6 +53,17 @@ void drawBanner(ImDrawList* draw, const PaneRect& picture, const std::string& te
                 text.c_str(), nullptr, wrap);
 }
 
+glm::vec2 TakenRects::place(glm::vec2 at, glm::vec2 size, glm::vec2 step) {
+  const auto covers = [&](glm::vec2 p) {
+    for (const glm::vec4& r : rects)
+      if (p.x < r.z && r.x < p.x + size.x && p.y < r.w && r.y < p.y + size.y) return true;
+    return false;
+  };
+  for (int tries = 0; tries < 64 && covers(at); ++tries) at += step;
+  rects.push_back({at.x, at.y, at.x + size.x, at.y + size.y});
+  return at;
+}
+
 std::optional<glm::vec2> edgeMarkerPosition(const PaneRect& pane, const glm::dvec4& clip,
                                             float inset) {
   // In view: in front of the eye and inside the frustum's sides.
@@ -71,7 +82,8 @@ std::optional<glm::vec2> edgeMarkerPosition(const PaneRect& pane, const glm::dve
 }
 
 void drawLightMarker(ImDrawList* draw, const PaneRect& pane, const glm::dmat4& clipFromWorld,
-                     const glm::dvec3& positionWorld, const glm::dvec3& color, int index) {
+                     const glm::dvec3& positionWorld, const glm::dvec3& color, int index,
+                     TakenRects& taken) {
   const float size = ImGui::GetFontSize();
   const glm::dvec4 clip = clipFromWorld * glm::dvec4(positionWorld, 1.0);
   const auto at = edgeMarkerPosition(pane, clip, 1.2f * size);
@@ -81,8 +93,9 @@ void drawLightMarker(ImDrawList* draw, const PaneRect& pane, const glm::dmat4& c
     // In view: the scene draws the light's disc; its name goes beside it.
     const glm::vec2 onScreen(float(pane.x + (0.5 + 0.5 * clip.x / clip.w) * pane.width),
                              float(pane.y + (0.5 - 0.5 * clip.y / clip.w) * pane.height));
-    const glm::vec2 text = onScreen + glm::vec2(0.8f * size, -1.4f * size);
     const ImVec2 textSize = ImGui::CalcTextSize(label.c_str());
+    const glm::vec2 text = taken.place(onScreen + glm::vec2(0.8f * size, -1.4f * size),
+                                       {textSize.x + 6, textSize.y + 2}, {0.0f, textSize.y + 2});
     draw->AddRectFilled({text.x - 3, text.y - 1},
                         {text.x + textSize.x + 3, text.y + textSize.y + 1}, IM_COL32(0, 0, 0, 170));
     draw->AddText({text.x, text.y}, fill, label.c_str());
@@ -99,8 +112,13 @@ void drawLightMarker(ImDrawList* draw, const PaneRect& pane, const glm::dmat4& c
   draw->AddTriangle({tip.x, tip.y}, {left.x, left.y}, {right.x, right.y}, IM_COL32(0, 0, 0, 255),
                     2.0f);
   const ImVec2 textSize = ImGui::CalcTextSize(label.c_str());
+  // Along the edge, away from a label already there: down a side, or across the top or bottom.
+  const glm::vec2 along = std::abs(direction.x) > std::abs(direction.y)
+                              ? glm::vec2(0.0f, textSize.y + 2)
+                              : glm::vec2(textSize.x + 8, 0.0f);
   const glm::vec2 text =
-      *at - direction * (1.2f * size) - glm::vec2(0.5f * textSize.x, 0.5f * textSize.y);
+      taken.place(*at - direction * (1.2f * size) - glm::vec2(0.5f * textSize.x, 0.5f * textSize.y),
+                  {textSize.x + 6, textSize.y + 2}, along);
   draw->AddRectFilled({text.x - 3, text.y - 1}, {text.x + textSize.x + 3, text.y + textSize.y + 1},
                       IM_COL32(0, 0, 0, 170));
   draw->AddText({text.x, text.y}, fill, label.c_str());

@@ -7,9 +7,11 @@
 #include <glm/mat4x4.hpp>
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
 
 #include <optional>
 #include <string>
+#include <vector>
 
 struct ImDrawList;
 
@@ -32,6 +34,14 @@ float drawCaption(ImDrawList* draw, const PaneRect& pane, const std::string& cap
 // captions' size: for what the room must see (a shader that does not compile).
 void drawBanner(ImDrawList* draw, const PaneRect& picture, const std::string& text);
 
+// Rectangles already drawn on (x0, y0, x1, y1). `place` returns where a label of `size`, wanted
+// at `at`, goes: there, or moved by whole steps of `step` until it covers none of them; the
+// spot is then taken too. Pure, for the tests.
+struct TakenRects {
+  std::vector<glm::vec4> rects;
+  glm::vec2 place(glm::vec2 at, glm::vec2 size, glm::vec2 step);
+};
+
 // Where on the pane's edge (inset by `inset`) the arrow to a point at clip-space position
 // `clip` goes, or nothing when the point is in view. Pure, for the tests.
 std::optional<glm::vec2> edgeMarkerPosition(const PaneRect& pane, const glm::dvec4& clip,
@@ -39,8 +49,10 @@ std::optional<glm::vec2> edgeMarkerPosition(const PaneRect& pane, const glm::dve
 
 // A light's name beside it when it is in view (the scene draws its disc), or an arrow at the
 // edge pointing at it, labelled with its index, when it is out of view.
+// Its label keeps clear of what `taken` holds (the caption, the other lights' labels).
 void drawLightMarker(ImDrawList* draw, const PaneRect& pane, const glm::dmat4& clipFromWorld,
-                     const glm::dvec3& positionWorld, const glm::dvec3& color, int index);
+                     const glm::dvec3& positionWorld, const glm::dvec3& color, int index,
+                     TakenRects& taken);
 
 // A ring around the probed pixel, so the room sees which point the numbers are for.
 void drawProbeMark(ImDrawList* draw, glm::vec2 at);

@@ -189,6 +189,7 @@ void Viewer::drawOverlay(const std::vector<Pane>& shown) {
     // its frame stays comparable pixel for pixel with `illum render`'s; a state the picture
     // would not show (4n, one term) is captioned. The light markers stay below the caption.
     PaneRect markerRect = rect;
+    TakenRects taken;
     // Presenting, the picture names its program: no panel or bar is there to.
     if (settings_.layout != Layout::Single || !paneErrors_.empty() || !state.empty() ||
         settings_.panel == PanelMode::Floating) {
@@ -201,6 +202,7 @@ void Viewer::drawOverlay(const std::vector<Pane>& shown) {
       const float band = drawCaption(draw, rect, caption, float(v.x - emptyFrom) * toWindow);
       markerRect.y += band;
       markerRect.height = std::max(markerRect.height - band, 1.0f);
+      taken.rects.push_back({rect.x, rect.y, rect.x + rect.width, rect.y + band});
     }
     // Markers and names only where one program fills the window: in a comparison the panes
     // frame their content edge to edge, and an arrow at the edge would sit on the scene.
@@ -208,7 +210,7 @@ void Viewer::drawOverlay(const std::vector<Pane>& shown) {
       const glm::dmat4 clip = clipFromView(view, double(v.width) / v.height) * viewFromWorld(view);
       for (std::size_t j = 0; j < scene_.lights.size(); ++j)
         drawLightMarker(draw, markerRect, clip, scene_.lights[j].positionWorld,
-                        glm::clamp(scene_.lights[j].color, 0.0, 1.0), int(j));
+                        glm::clamp(scene_.lights[j].color, 0.0, 1.0), int(j), taken);
     }
   }
   if (probeMark_) drawProbeMark(draw, *probeMark_);

@@ -278,6 +278,28 @@ TEST_F(Viewer, LightsAndTheCameraMoveFromAScript) {
   EXPECT_EQ(maxDifference(lit, shot("back.png")), 0) << "reset and white again";
 }
 
+// The arrow keys orbit and = and - zoom exactly as `camera orbit` and `camera zoom` do.
+TEST_F(Viewer, TheCameraKeysMoveItAsTheCameraActionsDo) {
+  const std::vector<std::pair<std::string, std::string>> pairs = {
+      {"key left", "camera orbit 15 0"}, {"key right", "camera orbit -15 0"},
+      {"key up", "camera orbit 0 15"},   {"key down", "camera orbit 0 -15"},
+      {"key =", "camera zoom 1"},        {"key -", "camera zoom -1"}};
+  std::string actions = "panel off; key L; screenshot " + at("still.png");
+  for (std::size_t i = 0; i < pairs.size(); ++i)
+    actions += "; camera reset; " + pairs[i].first + "; screenshot " +
+               at(std::to_string(i) + "k.png") + "; camera reset; " + pairs[i].second +
+               "; screenshot " + at(std::to_string(i) + "a.png");
+  const auto result = view(actions + "; quit");
+  ASSERT_EQ(result.exitCode, 0) << result.output;
+  const Image still = shot("still.png");
+  for (std::size_t i = 0; i < pairs.size(); ++i) {
+    const Image byKey = shot(std::to_string(i) + "k.png");
+    EXPECT_GT(maxDifference(still, byKey), 20) << pairs[i].first << " moved nothing";
+    EXPECT_EQ(maxDifference(byKey, shot(std::to_string(i) + "a.png")), 0)
+        << pairs[i].first << " is not " << pairs[i].second;
+  }
+}
+
 // One program in its default state has no caption; under "match Phong" it says so, since
 // the slider still shows n.
 TEST_F(Viewer, AStateThePictureWouldHideIsCaptioned) {

@@ -95,6 +95,22 @@ TEST_P(PanelFit, TheMainTabFitsWithoutScrollingInEveryView) {
   expectAllFit(draw(), true, "k_d + k_s > 1 and k_a > 1");
 }
 
+// The three-way split's panes each show the program the panel says, the one `pane I program`
+// or the panel's pane controls set.
+TEST_P(PanelFit, TheSplitsPaneControlsShowEachPanesProgram) {
+  settings_.layout = Layout::SideBySide;
+  settings_.sideBySide[1] = ShadingModel::PhongUnnormalized;
+  settings_.splitPane = 1;
+  settings_.selectTab = PanelTab::Scene;
+  const std::vector<LabelFit> notes = draw();
+  const auto shown = [&](const std::string& label) {
+    return std::any_of(notes.begin(), notes.end(),
+                       [&](const LabelFit& fit) { return fit.label == label; });
+  };
+  EXPECT_TRUE(shown("pane 1"));
+  EXPECT_TRUE(shown(std::string(programInfo(ShadingModel::PhongUnnormalized).label)));
+}
+
 TEST_P(PanelFit, NoLabelIsClippedInAnyTabOrTheBar) {
   info_.probe =
       reference::probePixel(scene_, sceneCamera(scene_), ShadingModel::Gouraud, 640, 360, 320, 170);

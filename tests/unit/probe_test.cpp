@@ -113,6 +113,20 @@ TEST(LobePlot, AFixedScaleShowsTheSharperLobeBrighter) {
   for (int i = 0; i < 4; ++i) EXPECT_NEAR(log[std::size_t(i)], 20.0 * std::pow(10.0, i - 3), 1e-12);
 }
 
+// Light labels keep clear of the caption's band and of each other: two lights at one spot get
+// two labels, one under the other.
+TEST(Overlay, LabelsKeepClearOfTheCaptionAndOfEachOther) {
+  TakenRects taken;
+  taken.rects.push_back({0.0f, 0.0f, 400.0f, 50.0f});  // a caption's band
+  const glm::vec2 size(60.0f, 20.0f), down(0.0f, 22.0f);
+  const glm::vec2 first = taken.place({100.0f, 40.0f}, size, down);
+  EXPECT_GE(first.y, 50.0f) << "on the caption";
+  const glm::vec2 second = taken.place({100.0f, 40.0f}, size, down);
+  EXPECT_GE(second.y, first.y + size.y) << "on the first label";
+  EXPECT_EQ(taken.place({300.0f, 200.0f}, size, down), glm::vec2(300.0f, 200.0f))
+      << "moved where nothing was";
+}
+
 TEST(Overlay, ALightOutOfViewGetsAMarkerOnTheEdgeTowardsIt) {
   const PaneRect pane{100.0f, 0.0f, 400.0f, 300.0f};
   EXPECT_FALSE(edgeMarkerPosition(pane, {0.2, 0.3, 0.5, 1.0}, 10.0f)) << "in view";
