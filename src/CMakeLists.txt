@@ -149,6 +149,9 @@ add_library(illum_viewer STATIC
   viewer/input.cpp
   viewer/scripted.cpp
   viewer/passes.cpp
+  viewer/frame_renderer.cpp
+  viewer/recorder.cpp
+  viewer/view_model.cpp
   viewer/overlay.cpp
   viewer/window.cpp
   viewer/orbit_camera.cpp

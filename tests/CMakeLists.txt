@@ -41,6 +41,7 @@ add_executable(unit_tests
   unit/model_choice_test.cpp
   unit/settings_test.cpp
   unit/panes_test.cpp
+  unit/view_model_test.cpp
   unit/chart_test.cpp
   unit/actions_test.cpp
   unit/panel_fit_test.cpp

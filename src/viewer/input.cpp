@@ -17,13 +17,13 @@ void Viewer::onKey(KeyChord chord) {
   if (!binding) return;
   switch (binding->command) {
     case KeyCommand::Program:
-      settings_.model = kPrograms[std::size_t(binding->program)].model;
+      model_.settings.model = kPrograms[std::size_t(binding->program)].model;
       break;
     case KeyCommand::CycleLayout:
-      settings_.layout = settings_.layout == Layout::Single       ? Layout::Pair
-                         : settings_.layout == Layout::Pair       ? Layout::SideBySide
-                         : settings_.layout == Layout::SideBySide ? Layout::Grid
-                                                                  : Layout::Single;
+      model_.settings.layout = model_.settings.layout == Layout::Single       ? Layout::Pair
+                               : model_.settings.layout == Layout::Pair       ? Layout::SideBySide
+                               : model_.settings.layout == Layout::SideBySide ? Layout::Grid
+                                                                              : Layout::Single;
       break;
     case KeyCommand::Difference:
     case KeyCommand::WithDifference:
@@ -31,45 +31,45 @@ void Viewer::onKey(KeyChord chord) {
       const Layout toggled = binding->command == KeyCommand::Difference ? Layout::Difference
                              : binding->command == KeyCommand::WithLobe ? Layout::WithLobe
                                                                         : Layout::WithDifference;
-      settings_.layout = settings_.layout == toggled ? Layout::Single : toggled;
+      model_.settings.layout = model_.settings.layout == toggled ? Layout::Single : toggled;
       break;
     }
     case KeyCommand::CycleTerm:
-      settings_.term = Term((int(settings_.term) + 1) % 4);
+      model_.settings.term = Term((int(model_.settings.term) + 1) % 4);
       break;
     case KeyCommand::Wireframe:
-      settings_.wireframe = !settings_.wireframe;
+      model_.settings.wireframe = !model_.settings.wireframe;
       break;
     case KeyCommand::MarkNonFinite:
-      settings_.markNonFinite = !settings_.markNonFinite;
+      model_.settings.markNonFinite = !model_.settings.markNonFinite;
       break;
     case KeyCommand::MatchPhong:
-      settings_.matchPhong = !settings_.matchPhong;
+      model_.settings.matchPhong = !model_.settings.matchPhong;
       break;
     case KeyCommand::Markers:
-      settings_.showMarkers = !settings_.showMarkers;
+      model_.settings.showMarkers = !model_.settings.showMarkers;
       break;
     case KeyCommand::Panel:
-      settings_.panel = settings_.panel == PanelMode::Docked ? PanelMode::Bar
-                        : settings_.panel == PanelMode::Bar  ? PanelMode::Hidden
-                                                             : PanelMode::Docked;
+      model_.settings.panel = model_.settings.panel == PanelMode::Docked ? PanelMode::Bar
+                              : model_.settings.panel == PanelMode::Bar  ? PanelMode::Hidden
+                                                                         : PanelMode::Docked;
       break;
     case KeyCommand::Present:
-      settings_.panel =
-          settings_.panel == PanelMode::Floating ? PanelMode::Docked : PanelMode::Floating;
+      model_.settings.panel =
+          model_.settings.panel == PanelMode::Floating ? PanelMode::Docked : PanelMode::Floating;
       break;
     case KeyCommand::Probe:
-      settings_.probeArmed = true;
+      model_.settings.probeArmed = true;
       break;
     case KeyCommand::Frame: {
       const Viewport area = panes().front().viewport;
       // A narrow pane widens its field to keep the horizontal one (paneCamera): frame for that.
-      orbit().frame(bounds_,
-                    std::max(kDesignAspect, double(area.width) / std::max(area.height, 1)));
+      model_.orbit().frame(model_.bounds,
+                           std::max(kDesignAspect, double(area.width) / std::max(area.height, 1)));
       break;
     }
     case KeyCommand::ResetCamera:
-      orbit_.reset();
+      model_.orbitCamera.reset();
       break;
     case KeyCommand::OrbitLeft:
     case KeyCommand::OrbitRight:
@@ -78,17 +78,17 @@ void Viewer::onKey(KeyChord chord) {
       // As the mouse would drag the scene: left turns it to the left, up tips the eye up.
       constexpr double kStep = 15.0 * 3.14159265358979323846 / 180.0;
       const KeyCommand c = binding->command;
-      orbit().orbit(c == KeyCommand::OrbitLeft    ? kStep
-                    : c == KeyCommand::OrbitRight ? -kStep
-                                                  : 0.0,
-                    c == KeyCommand::OrbitUp     ? kStep
-                    : c == KeyCommand::OrbitDown ? -kStep
-                                                 : 0.0);
+      model_.orbit().orbit(c == KeyCommand::OrbitLeft    ? kStep
+                           : c == KeyCommand::OrbitRight ? -kStep
+                                                         : 0.0,
+                           c == KeyCommand::OrbitUp     ? kStep
+                           : c == KeyCommand::OrbitDown ? -kStep
+                                                        : 0.0);
       break;
     }
     case KeyCommand::ZoomIn:
     case KeyCommand::ZoomOut:
-      orbit().zoom(binding->command == KeyCommand::ZoomIn ? 1.0 : -1.0);
+      model_.orbit().zoom(binding->command == KeyCommand::ZoomIn ? 1.0 : -1.0);
       break;
     case KeyCommand::Record:
       if (Status status = toggleRecording(std::nullopt); !status)  // the panel says so too
@@ -118,18 +118,18 @@ void Viewer::probeAt(double windowX, double windowY) {
   const int paneX = x - pane.viewport.x;
   const int paneY = (framebufferHeight_ - 1 - y) - pane.viewport.y;  // from the bottom
   const int fromTop = pane.viewport.height - 1 - paneY;
-  Scene drawn = sceneToDraw(scene_, settings_, pane.model);
-  drawn.meshes = scene_.meshes;
-  drawn.textures = scene_.textures;
-  const Camera view = paneView(pane.viewport);
+  Scene drawn = sceneToDraw(model_.scene, model_.settings, pane.model);
+  drawn.meshes = model_.scene.meshes;
+  drawn.textures = model_.scene.textures;
+  const Camera view = model_.paneView(pane.viewport);
   info_.probe = reference::probePixel(drawn, view, pane.model, pane.viewport.width,
                                       pane.viewport.height, paneX, fromTop);
   // On stdout, so scripts and tests read the same numbers the panel shows.
   for (const std::string& line : reference::probeLines(*info_.probe))
     std::printf("illum: probe: %s\n", line.c_str());
   std::fflush(stdout);
-  settings_.probeArmed = false;
-  settings_.lobeFromProbe = true;  // the lobe plot follows the new probe
+  model_.settings.probeArmed = false;
+  model_.settings.lobeFromProbe = true;  // the lobe plot follows the new probe
   probeMark_ = glm::vec2(float(windowX), float(windowY));
 }
 
@@ -138,11 +138,11 @@ int Viewer::lightUnderCursor(double x, double y) const {
   if (shown.size() != 1 || windowWidth_ <= 0) return -1;
   const Viewport& area = shown.front().viewport;
   const double toWindow = double(windowWidth_) / framebufferWidth_;
-  const Camera view = paneView(area);
+  const Camera view = model_.paneView(area);
   const glm::dmat4 clip =
       clipFromView(view, double(area.width) / area.height) * viewFromWorld(view);
-  for (std::size_t j = 0; j < scene_.lights.size(); ++j) {
-    const glm::dvec4 p = clip * glm::dvec4(scene_.lights[j].positionWorld, 1.0);
+  for (std::size_t j = 0; j < model_.scene.lights.size(); ++j) {
+    const glm::dvec4 p = clip * glm::dvec4(model_.scene.lights[j].positionWorld, 1.0);
     if (p.w <= 0.0) continue;
     const double sx = (area.x + (p.x / p.w * 0.5 + 0.5) * area.width) * toWindow;
     const double sy =
@@ -158,10 +158,10 @@ void Viewer::onMouseButton(int button, int action) {
     return;
   }
   glfwGetCursorPos(window_, &cursorX_, &cursorY_);
-  if (button == GLFW_MOUSE_BUTTON_LEFT && settings_.probeArmed) {
+  if (button == GLFW_MOUSE_BUTTON_LEFT && model_.settings.probeArmed) {
     probeAt(cursorX_, cursorY_);
   } else if (button == GLFW_MOUSE_BUTTON_LEFT) {
-    dragLight_ = settings_.showMarkers ? lightUnderCursor(cursorX_, cursorY_) : -1;
+    dragLight_ = model_.settings.showMarkers ? lightUnderCursor(cursorX_, cursorY_) : -1;
     drag_ = dragLight_ >= 0 ? Drag::Light : Drag::Orbit;
   } else {
     drag_ = Drag::Pan;
@@ -177,15 +177,15 @@ void Viewer::onCursor(double x, double y) {
     case Drag::None:
       break;
     case Drag::Orbit:
-      orbit().orbit(-3.0 * dx, 3.0 * dy);
+      model_.orbit().orbit(-3.0 * dx, 3.0 * dy);
       break;
     case Drag::Pan:
-      orbit().pan(dx, -dy);
+      model_.orbit().pan(dx, -dy);
       break;
     case Drag::Light: {
       // In the plane through the light parallel to the image, as far as the cursor moved.
-      const Camera view = camera();
-      Light& light = scene_.lights[std::size_t(dragLight_)];
+      const Camera view = model_.camera();
+      Light& light = model_.scene.lights[std::size_t(dragLight_)];
       const glm::dvec3 eye(view.worldFromCamera[3]);
       const glm::dvec3 right(view.worldFromCamera[0]), up(view.worldFromCamera[1]),
           back(view.worldFromCamera[2]);
@@ -200,7 +200,7 @@ void Viewer::onCursor(double x, double y) {
 }
 
 void Viewer::onScroll(double dy) {
-  orbit().zoom(dy);
+  model_.orbit().zoom(dy);
 }
 
 }  // namespace illum

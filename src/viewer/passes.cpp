@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: MIT
 //
-// The scene passes (each pane the whole scene with its own aspect, into an RGBA32F target),
-// the present pass, and the overlay ImGui draws over the picture: each pane's caption and
-// the light markers at the edge for lights out of view.
+// Each pane's camera for the frame renderer, and the overlay ImGui draws over the picture:
+// each pane's caption, the lobe plot's pane, the light markers, the heat legend and the
+// shader error banner.
 #include "gl/gl.h"
 #include "ui/ui_scale.h"
 #include "viewer/viewer_app.h"
@@ -16,132 +16,24 @@
 namespace illum {
 
 Status Viewer::drawScene(const std::vector<Pane>& shown) {
-  for (auto* target : {&frame_, &reference_}) {
-    if (!*target || (*target)->width() != framebufferWidth_ ||
-        (*target)->height() != framebufferHeight_) {
-      auto created =
-          gl::RenderTarget::create(framebufferWidth_, framebufferHeight_, gl::ColorFormat::Rgba32F);
-      if (!created) return created.error();
-      target->emplace(std::move(created.value()));
-    }
-  }
-  std::vector<glm::dvec3> markerPositions;
-  std::vector<glm::vec3> markerColors;
-  for (std::size_t j = 0; j < scene_.lights.size(); ++j) {
-    markerPositions.push_back(scene_.lights[j].positionWorld);
-    markerColors.emplace_back(settings_.lights[j].enabled
-                                  ? glm::clamp(scene_.lights[j].color, 0.0, 1.0)
-                                  : glm::dvec3(0.25));
-  }
+  std::vector<Camera> cameras;
+  for (const Pane& pane : shown) cameras.push_back(model_.paneView(pane.viewport));
   const double markerRadius =
-      bounds_.empty() ? 0.05 : 0.012 * glm::length(bounds_.max - bounds_.min);
-  const bool timePanes = settings_.paneTimes;
-  paneMilliseconds_.assign(shown.size(), 0.0);
-
-  const auto drawPanes = [&](const gl::RenderTarget& target, bool reference) -> Status {
-    target.bind();
-    // The whole target is cleared first: the panel's strip and the grid's spare cells stay
-    // the background, not a stale frame.
-    glViewport(0, 0, framebufferWidth_, framebufferHeight_);
-    glClearColor(float(scene_.background.r), float(scene_.background.g), float(scene_.background.b),
-                 1.0f);
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    for (std::size_t p = 0; p < shown.size(); ++p) {
-      const Pane& pane = shown[p];
-      if (pane.shows == PaneShows::LobePlot) continue;
-      const auto started = std::chrono::steady_clock::now();
-      const ShadingModel model = reference ? ShadingModel::Phong : pane.model;
-      const Camera view = paneView(pane.viewport);
-      if (Status s =
-              renderer_->draw(sceneToDraw(scene_, settings_, model), view, model, pane.viewport);
-          !s)
-        return s;
-      if (timePanes && !reference) {
-        glFinish();  // only when asked: it stalls the pipeline once per pane
-        paneMilliseconds_[p] =
-            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started)
-                .count();
-      }
-    }
-    return success();
-  };
-
-  const auto started = std::chrono::steady_clock::now();
-  glBeginQuery(GL_TIME_ELAPSED, timer_->id());
-  Status status = drawPanes(*frame_, false);
-  // The reference, per-pixel Phong in every pane, for the heat map or the captions' error.
-  const bool anyDifference = std::any_of(shown.begin(), shown.end(), [](const Pane& pane) {
-    return pane.shows == PaneShows::Difference;
-  });
-  const bool measure = settings_.paneErrors && !anyDifference;
-  if (status && (anyDifference || measure)) status = drawPanes(*reference_, true);
-  glEndQuery(GL_TIME_ELAPSED);
-  glFinish();
-  sceneMilliseconds_ =
-      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started).count();
-  GLuint64 nanoseconds = 0;
-  glGetQueryObjectui64v(timer_->id(), GL_QUERY_RESULT, &nanoseconds);
-  gpuMilliseconds_ = double(nanoseconds) * 1e-6;
-  char timing[200];
-  // Mesa 22.3's llvmpipe answers about 0 for any pass: a timer that reads under a tenth of
-  // the wall clock is not believed.
-  if (gpuMilliseconds_ > 0.1 * sceneMilliseconds_)
-    std::snprintf(timing, sizeof timing, "scene pass %.2f ms GPU (timer query), %.2f ms wall",
-                  gpuMilliseconds_, sceneMilliseconds_);
-  else
-    std::snprintf(timing, sizeof timing,
-                  "scene pass %.2f ms wall; the GL timer query reads %.3f ms, not believed",
-                  sceneMilliseconds_, gpuMilliseconds_);
-  info_.frameTime = timing;
-  if (!status) return status;
-  paneErrors_.clear();
-  if (measure) {  // a readback of both targets: only when asked
-    const std::vector<float> drawn = frame_->readRgba32F(), phong = reference_->readRgba32F();
-    for (const Pane& pane : shown)
-      paneErrors_.push_back(
-          paneRmseLevels(drawn, phong, framebufferWidth_, framebufferHeight_, pane.viewport));
-  }
-  // The wireframe and the light markers go over the measured frame: they are no program's
-  // error, and a marker inside a pane would count as one.
-  frame_->bind();
-  for (const Pane& pane : shown) {
-    if (pane.shows == PaneShows::LobePlot) continue;
-    const Camera view = paneView(pane.viewport);
-    if (settings_.wireframe)
-      if (Status s = renderer_->drawWireframe(scene_, view, pane.viewport, {0.9f, 0.9f, 0.9f}); !s)
-        return s;
-    if (settings_.showMarkers && settings_.layout == Layout::Single)
-      if (Status s = renderer_->drawMarkers(markerPositions, markerColors, markerRadius, view,
-                                            pane.viewport);
-          !s)
-        return s;
-  }
-
-  glBindFramebuffer(GL_FRAMEBUFFER, 0);
-  PresentOptions present;
-  present.differenceScale = settings_.differenceScale;
-  present.markNonFinite = settings_.markNonFinite;
-  present.exposure = std::exp2(settings_.exposureStops);
-  present.markOverOne = settings_.markOverOne;
-  // Texel for pixel over the whole window: the panel's strip holds the background, and the
-  // panel is drawn over it, never over the scene.
-  presenter_->present(frame_->colorTexture(), reference_->colorTexture(),
-                      {0, 0, framebufferWidth_, framebufferHeight_}, present);
-  present.showDifference = true;
-  for (const Pane& pane : shown)
-    if (pane.shows == PaneShows::Difference)
-      presenter_->present(frame_->colorTexture(), reference_->colorTexture(), pane.viewport,
-                          present);
-  return success();
+      model_.bounds.empty() ? 0.05 : 0.012 * glm::length(model_.bounds.max - model_.bounds.min);
+  const Status status = frames_->draw({model_.scene, model_.settings, shown, cameras,
+                                       framebufferWidth_, framebufferHeight_, markerRadius});
+  info_.frameTime = frames_->timing();
+  return status;
 }
 
 void Viewer::drawLobePane(const PaneRect& pane) {
-  const LobePlotInput input = lobePlotInput(settings_, scene_, info_);
+  const LobePlotInput input = lobePlotInput(model_.settings, model_.scene, info_);
   std::string caption = input.cut == LobeCut::InPlane
                             ? "S in the plane of incidence"
                             : "S across the plane of incidence, through R";
   char incidence[48];
-  std::snprintf(incidence, sizeof incidence, ", L at %.0f deg from N", settings_.incidenceDegrees);
+  std::snprintf(incidence, sizeof incidence, ", L at %.0f deg from N",
+                model_.settings.incidenceDegrees);
   caption += incidence;
   const float band = drawCaption(ImGui::GetBackgroundDrawList(), pane, caption);
   ImGui::SetNextWindowPos({pane.x, pane.y + band}, ImGuiCond_Always);
@@ -161,7 +53,7 @@ void Viewer::drawOverlay(const std::vector<Pane>& shown) {
       framebufferWidth_ > 0 ? float(windowWidth_) / float(framebufferWidth_) : 1.0f;
   for (std::size_t p = 0; p < shown.size(); ++p) {
     const Viewport& v = shown[p].viewport;
-    const Camera view = paneView(v);
+    const Camera view = model_.paneView(v);
     const PaneRect rect{float(v.x) * toWindow,
                         float(framebufferHeight_ - v.y - v.height) * toWindow,
                         float(v.width) * toWindow, float(v.height) * toWindow};
@@ -170,19 +62,20 @@ void Viewer::drawOverlay(const std::vector<Pane>& shown) {
       continue;
     }
     std::string caption(programInfo(shown[p].model).label);
-    const std::string state = paneState(scene_, settings_, shown[p].model);
+    const std::string state = paneState(model_.scene, model_.settings, shown[p].model);
     if (!state.empty()) caption += ", " + state;
     if (shown[p].shows == PaneShows::Difference)
       caption += shown[p].model == ShadingModel::Phong ? " - itself: black, nothing differs"
                                                        : " - per-pixel Phong";
-    if (settings_.paneTimes && paneMilliseconds_[p] > 0.0) {
+    const std::vector<double>& paneMilliseconds = frames_->paneMilliseconds();
+    if (model_.settings.paneTimes && p < paneMilliseconds.size() && paneMilliseconds[p] > 0.0) {
       char ms[32];
-      std::snprintf(ms, sizeof ms, "  %.1f ms", paneMilliseconds_[p]);
+      std::snprintf(ms, sizeof ms, "  %.1f ms", paneMilliseconds[p]);
       caption += ms;
     }
-    if (p < paneErrors_.size()) {
+    if (p < frames_->paneErrors().size()) {
       char rmse[48];
-      std::snprintf(rmse, sizeof rmse, "  RMSE %.2f", paneErrors_[p]);
+      std::snprintf(rmse, sizeof rmse, "  RMSE %.2f", frames_->paneErrors()[p]);
       caption += rmse;
     }
     // One program in its default state needs no caption (the panel or the bar names it), and
@@ -191,8 +84,8 @@ void Viewer::drawOverlay(const std::vector<Pane>& shown) {
     PaneRect markerRect = rect;
     TakenRects taken;
     // Presenting, the picture names its program: no panel or bar is there to.
-    if (settings_.layout != Layout::Single || !paneErrors_.empty() || !state.empty() ||
-        settings_.panel == PanelMode::Floating) {
+    if (model_.settings.layout != Layout::Single || !frames_->paneErrors().empty() ||
+        !state.empty() || model_.settings.panel == PanelMode::Floating) {
       // The empty picture left of the pane, up to the next pane in its row or the area's edge.
       int emptyFrom = layout().scene.x;
       for (const Pane& other : shown)
@@ -206,11 +99,11 @@ void Viewer::drawOverlay(const std::vector<Pane>& shown) {
     }
     // Markers and names only where one program fills the window: in a comparison the panes
     // frame their content edge to edge, and an arrow at the edge would sit on the scene.
-    if (settings_.showMarkers && settings_.layout == Layout::Single) {
+    if (model_.settings.showMarkers && model_.settings.layout == Layout::Single) {
       const glm::dmat4 clip = clipFromView(view, double(v.width) / v.height) * viewFromWorld(view);
-      for (std::size_t j = 0; j < scene_.lights.size(); ++j)
-        drawLightMarker(draw, markerRect, clip, scene_.lights[j].positionWorld,
-                        glm::clamp(scene_.lights[j].color, 0.0, 1.0), int(j), taken);
+      for (std::size_t j = 0; j < model_.scene.lights.size(); ++j)
+        drawLightMarker(draw, markerRect, clip, model_.scene.lights[j].positionWorld,
+                        glm::clamp(model_.scene.lights[j].color, 0.0, 1.0), int(j), taken);
     }
   }
   if (probeMark_) drawProbeMark(draw, *probeMark_);
@@ -225,7 +118,7 @@ void Viewer::drawOverlay(const std::vector<Pane>& shown) {
     const ImVec2 origin(float(v.x + v.width) * toWindow - width - 2.0f * pad,
                         float(framebufferHeight_ - v.y) * toWindow - height - 2.5f * size);
     char top[48];
-    std::snprintf(top, sizeof top, "%.0f levels", double(settings_.differenceScale * 255.0f));
+    std::snprintf(top, sizeof top, "%.0f levels", double(model_.settings.differenceScale * 255.0f));
     draw->AddRectFilled({origin.x - pad, origin.y - pad},
                         {origin.x + width + pad, origin.y + height + 1.6f * size},
                         IM_COL32(0, 0, 0, 170));

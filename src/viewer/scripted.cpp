@@ -27,84 +27,85 @@ Status Viewer::runActions(std::optional<CaptureRequest>& captureNow) {
         return success();
       case Action::Verb::Set: {
         lighting::MaterialConstants& c =
-            scene_.materials[std::size_t(settings_.material)].constants;
+            model_.scene.materials[std::size_t(model_.settings.material)].constants;
         const double value = action.value;
         if (action.name == "k_ambient") c.kAmbient = value;
         if (action.name == "k_diffuse") c.kDiffuse = value;
         if (action.name == "k_specular") c.kSpecular = value;
         if (action.name == "shininess") c.shininess = value;
-        if (action.name == "ambient") scene_.ambient = glm::dvec3(value);
+        if (action.name == "ambient") model_.scene.ambient = glm::dvec3(value);
         if (action.name == "normalize") c.normalized = value != 0.0;
         if (action.name == "exact-blinn-factor") c.form.exactBlinnFactor = value != 0.0;
         if (action.name == "specular-times-nl") c.form.specularTimesNoL = value != 0.0;
         if (action.name == "light-falloff")
-          scene_.lightFalloff = value != 0.0 ? LightFalloff::Gltf : LightFalloff::Lecture;
+          model_.scene.lightFalloff = value != 0.0 ? LightFalloff::Gltf : LightFalloff::Lecture;
         if (action.name == "incidence") {
-          settings_.incidenceDegrees = float(std::clamp(value, 0.0, 89.0));
-          settings_.lobeFromProbe = false;
+          model_.settings.incidenceDegrees = float(std::clamp(value, 0.0, 89.0));
+          model_.settings.lobeFromProbe = false;
         }
-        if (action.name == "log-scale") settings_.lobeLogScale = value != 0.0;
-        if (action.name == "across") settings_.lobeAcross = value != 0.0;
-        if (action.name == "fixed-scale") settings_.lobeFixedScale = value != 0.0;
-        if (action.name == "outer-ring") settings_.lobeTop = float(std::clamp(value, 0.1, 1000.0));
-        if (action.name == "ui-scale") settings_.uiScale = float(std::clamp(value, 0.5, 3.0));
-        if (action.name == "pane-times") settings_.paneTimes = value != 0.0;
-        if (action.name == "pane-errors") settings_.paneErrors = value != 0.0;
-        if (action.name == "timings") settings_.showTimings = value != 0.0;
-        if (action.name == "keep-within") settings_.keepConstraint = value != 0.0;
+        if (action.name == "log-scale") model_.settings.lobeLogScale = value != 0.0;
+        if (action.name == "across") model_.settings.lobeAcross = value != 0.0;
+        if (action.name == "fixed-scale") model_.settings.lobeFixedScale = value != 0.0;
+        if (action.name == "outer-ring")
+          model_.settings.lobeTop = float(std::clamp(value, 0.1, 1000.0));
+        if (action.name == "ui-scale") model_.settings.uiScale = float(std::clamp(value, 0.5, 3.0));
+        if (action.name == "pane-times") model_.settings.paneTimes = value != 0.0;
+        if (action.name == "pane-errors") model_.settings.paneErrors = value != 0.0;
+        if (action.name == "timings") model_.settings.showTimings = value != 0.0;
+        if (action.name == "keep-within") model_.settings.keepConstraint = value != 0.0;
         if (action.name == "exposure")
-          settings_.exposureStops = float(std::clamp(value, -8.0, 8.0));
-        if (action.name == "over-one") settings_.markOverOne = value != 0.0;
+          model_.settings.exposureStops = float(std::clamp(value, -8.0, 8.0));
+        if (action.name == "over-one") model_.settings.markOverOne = value != 0.0;
         if (action.name == "heat")
-          settings_.differenceScale = float(std::clamp(value, 2.55, 255.0) / 255.0);
+          model_.settings.differenceScale = float(std::clamp(value, 2.55, 255.0) / 255.0);
         if (action.name == "mesh" && options_.builtInScene) {
-          settings_.tessellation = float(std::clamp(value, 0.3, 4.0));
+          model_.settings.tessellation = float(std::clamp(value, 0.3, 4.0));
           retessellate();
         }
         break;
       }
       case Action::Verb::AddLight:
-        if (scene_.lights.size() < kMaxLights) {
-          scene_.lights.push_back(addedLight(scene_));
-          settings_.lights.emplace_back();
+        if (model_.scene.lights.size() < kMaxLights) {
+          model_.scene.lights.push_back(addedLight(model_.scene));
+          model_.settings.lights.emplace_back();
         }
         break;
       case Action::Verb::Light: {
-        if (std::size_t(action.count) >= scene_.lights.size())
+        if (std::size_t(action.count) >= model_.scene.lights.size())
           return Error{ErrorKind::BadOption, "--actions",
                        "action " + std::to_string(action.position) + " ('" + action.text +
                            "'): no light " + std::to_string(action.count) + " (the scene has " +
-                           std::to_string(scene_.lights.size()) + ")"};
-        Light& light = scene_.lights[std::size_t(action.count)];
+                           std::to_string(model_.scene.lights.size()) + ")"};
+        Light& light = model_.scene.lights[std::size_t(action.count)];
         const auto& v = action.numbers;
         if (action.name == "position") light.positionWorld = {v[0], v[1], v[2]};
         if (action.name == "colour") light.color = {v[0], v[1], v[2]};
         if (action.name == "intensity") light.intensity = v[0];
         if (action.name == "on" || action.name == "off")
-          settings_.lights[std::size_t(action.count)].enabled = action.name == "on";
+          model_.settings.lights[std::size_t(action.count)].enabled = action.name == "on";
         break;
       }
       case Action::Verb::Pane:
-        settings_.sideBySide[std::size_t(action.count)] = action.model;
+        model_.settings.sideBySide[std::size_t(action.count)] = action.model;
         break;
       case Action::Verb::Camera: {
         const auto& v = action.numbers;
         constexpr double kRadians = 3.14159265358979323846 / 180.0;
-        if (action.name == "orbit") orbit().orbit(v[0] * kRadians, v[1] * kRadians);
-        if (action.name == "zoom") orbit().zoom(v[0]);
-        if (action.name == "pan") orbit().pan(v[0], v[1]);
-        if (action.name == "reset") orbit_.reset();
+        if (action.name == "orbit") model_.orbit().orbit(v[0] * kRadians, v[1] * kRadians);
+        if (action.name == "zoom") model_.orbit().zoom(v[0]);
+        if (action.name == "pan") model_.orbit().pan(v[0], v[1]);
+        if (action.name == "reset") model_.orbitCamera.reset();
         break;
       }
       case Action::Verb::Panel:
-        settings_.panel = action.name == "on"      ? PanelMode::Docked
-                          : action.name == "bar"   ? PanelMode::Bar
-                          : action.name == "float" ? PanelMode::Floating
-                                                   : PanelMode::Hidden;
+        model_.settings.panel = action.name == "on"      ? PanelMode::Docked
+                                : action.name == "bar"   ? PanelMode::Bar
+                                : action.name == "float" ? PanelMode::Floating
+                                                         : PanelMode::Hidden;
         break;
       case Action::Verb::Tab: {
         const auto& names = panelTabNames();
-        settings_.selectTab =
+        model_.settings.selectTab =
             PanelTab(std::find(names.begin(), names.end(), action.name) - names.begin());
         // The tab switches in the next frame's panel; let it be drawn before what follows.
         waitFrames_ = 1;
@@ -122,20 +123,20 @@ Status Viewer::runActions(std::optional<CaptureRequest>& captureNow) {
         reloadShaders();
         break;
       case Action::Verb::Save:
-        if (Status status = save(action.hasValue ? action.name : settings_.savePath); !status)
+        if (Status status = save(action.hasValue ? action.name : model_.settings.savePath); !status)
           return status;
         break;
       case Action::Verb::Screenshot:
         captureNow = CaptureRequest{
-            action.hasValue ? action.name : "illum-capture-" + std::to_string(captures_++) + ".png",
+            action.hasValue ? std::filesystem::path(action.name) : recorder_.nextCaptureName(),
             action.interactive};
         return success();
       case Action::Verb::Record:
         // A script that records and cannot fails with the reason: its video is the point.
         if (action.name == "stop") {
-          if (video_)
+          if (recorder_.recording())
             if (Status status = toggleRecording(std::nullopt); !status) return status;
-        } else if (!video_) {
+        } else if (!recorder_.recording()) {
           if (Status status = toggleRecording(
                   action.hasValue ? std::optional<std::filesystem::path>(action.name)
                                   : std::nullopt);
@@ -144,15 +145,15 @@ Status Viewer::runActions(std::optional<CaptureRequest>& captureNow) {
         }
         break;
       case Action::Verb::Auto:
-        if (action.hasValue) settings_.autoError = float(action.value);
+        if (action.hasValue) model_.settings.autoError = float(action.value);
         autoPick();
         break;
       case Action::Verb::OrbitLights:
-        for (LightState& light : settings_.lights) light.orbiting = true;
+        for (LightState& light : model_.settings.lights) light.orbiting = true;
         break;
       case Action::Verb::Report: {
         std::string errors;
-        for (double rmse : paneErrors_) errors += " " + std::to_string(rmse);
+        for (double rmse : frames_->paneErrors()) errors += " " + std::to_string(rmse);
         const Viewport picture = layout().scene;
         std::fprintf(stderr,
                      "illum: frame %d: RSS %zu KiB, GL objects %ld, %s a frame; %s; picture %d,%d "

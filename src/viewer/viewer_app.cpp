@@ -35,40 +35,17 @@ std::filesystem::file_time_type newestChange(const std::filesystem::path& folder
 }  // namespace
 
 Viewer::Viewer(GLFWwindow* window, Scene scene, const ViewerOptions& options)
-    : window_(window), scene_(std::move(scene)), options_(options) {
-  settings_.panel = options.showPanel ? PanelMode::Docked : PanelMode::Hidden;
-  settings_.uiScale = options.uiScale;
-  settings_.lights.resize(scene_.lights.size());
-  // The last material is the interesting one in the built-in scene (the floor comes first).
-  settings_.material = std::max(0, int(scene_.materials.size()) - 1);
+    : window_(window), model_(std::move(scene)), options_(options) {
+  model_.settings.panel = options.showPanel ? PanelMode::Docked : PanelMode::Hidden;
+  model_.settings.uiScale = options.uiScale;
   shaderDir_ = options.shaderDir;
   if (shaderDir_) shaderStamp_ = newestChange(*shaderDir_);
   actions_.assign(options.actions.begin(), options.actions.end());
 }
 
-OrbitCamera& Viewer::orbit() {
-  if (!orbit_) orbit_.emplace(sceneView_, center());
-  return *orbit_;
-}
-
 Status Viewer::start() {
-  renderer_.emplace();
-  renderer_->upload(scene_);
-  // --shader-dir is compiled before the first frame, as `illum render` does: a folder that
-  // does not compile is bad input (exit 2), not a silent fall back to the built-in shaders.
-  if (shaderDir_) {
-    auto files = loadShaderFiles(*shaderDir_);
-    if (!files) return files.error();
-    if (Status status = renderer_->reloadShaders(std::move(files.value()), scene_); !status)
-      return status;
-  }
-  // Every program for the scene is built before the first frame: switching never hitches.
-  for (ShadingModel model : kAllShadingModels)
-    if (Status status = renderer_->prepare(scene_, model); !status) return status;
-  auto presenter = Presenter::create(embeddedShaderFiles());
-  if (!presenter) return presenter.error();
-  presenter_.emplace(std::move(presenter.value()));
-  timer_ = gl::Query::create();
+  frames_.emplace();
+  if (Status status = frames_->start(model_.scene, shaderDir_); !status) return status;
   info_.renderer = gl::rendererDescription();
   info_.canTessellate = options_.builtInScene;
   say("window: " + info_.renderer);
@@ -91,7 +68,7 @@ void Viewer::updateUiScale() {
   const float framebufferScale = float(framebufferHeight_) / float(std::max(windowHeight_, 1));
   const float scale =
       automaticUiScale(float(windowWidth_), float(windowHeight_),
-                       contentY / std::max(framebufferScale, 1e-3f), settings_.uiScale);
+                       contentY / std::max(framebufferScale, 1e-3f), model_.settings.uiScale);
   if (std::abs(scale - appliedUiScale_) < 0.01f) return;
   const bool uploaded = appliedUiScale_ > 0.0f;  // the first upload is the backend's own
   appliedUiScale_ = scale;
@@ -103,29 +80,23 @@ void Viewer::updateUiScale() {
 }
 
 WindowLayout Viewer::layout() const {
-  return windowLayout(settings_.panel, float(windowWidth_), float(windowHeight_), framebufferWidth_,
-                      framebufferHeight_, dockedPanelWidth(), panelBarHeight());
+  return windowLayout(model_.settings.panel, float(windowWidth_), float(windowHeight_),
+                      framebufferWidth_, framebufferHeight_, dockedPanelWidth(), panelBarHeight());
 }
 
 std::vector<Pane> Viewer::panes() const {
-  return panesFor(settings_.layout, settings_.model, layout().scene, framing_.aspect(),
-                  settings_.sideBySide);
-}
-
-Camera Viewer::paneView(const Viewport& pane) const {
-  const bool oneProgram =
-      settings_.layout == Layout::Single || settings_.layout == Layout::Difference;
-  return paneCamera(camera(), double(pane.width) / std::max(pane.height, 1),
-                    oneProgram ? Framing() : framing_);
+  return panesFor(model_.settings.layout, model_.settings.model, layout().scene,
+                  model_.framing.aspect(), model_.settings.sideBySide);
 }
 
 void Viewer::drawPanel() {
   const WindowLayout place = layout();
-  const PanelRequests requests = illum::drawPanel(
-      settings_, scene_, info_, place.panelX, place.panelY, place.panelWidth, place.panelHeight);
+  const PanelRequests requests =
+      illum::drawPanel(model_.settings, model_.scene, info_, place.panelX, place.panelY,
+                       place.panelWidth, place.panelHeight);
   if (requests.reloadShaders) reloadShaders();
   if (requests.save)
-    if (Status status = save(settings_.savePath); !status) sayError(status.error());
+    if (Status status = save(model_.settings.savePath); !status) sayError(status.error());
   if (requests.capture) {
     Action screenshot;
     screenshot.verb = Action::Verb::Screenshot;
@@ -134,7 +105,7 @@ void Viewer::drawPanel() {
   }
   if (requests.record)
     if (Status status = toggleRecording(std::nullopt); !status) sayError(status.error());
-  if (requests.resetCamera) orbit_.reset();
+  if (requests.resetCamera) model_.orbitCamera.reset();
   if (requests.tessellationChanged) retessellate();
   if (requests.autoPick) autoPick();
 }
@@ -171,7 +142,7 @@ Status Viewer::run() {
     std::optional<CaptureRequest> captureNow;
     if (Status status = runActions(captureNow); !status) return status;
     const auto now = std::chrono::steady_clock::now();
-    animateLights(std::chrono::duration<double>(now - last).count());
+    model_.animateLights(std::chrono::duration<double>(now - last).count());
     last = now;
     if (shaderDir_ && frameCount_ % 30 == 0 && newestChange(*shaderDir_) != shaderStamp_)
       reloadShaders();
@@ -182,7 +153,7 @@ Status Viewer::run() {
         if (!captureNow->interactive) return status;
         sayError(status.error());
       }
-    if (video_) recordFrame();
+    if (recorder_.recording()) recordFrame();
     if (options_.exitAfterFrames > 0 && frameCount_ >= options_.exitAfterFrames) {
       if (options_.screenshot)
         if (Status status = capture(*options_.screenshot); !status) return status;
@@ -199,7 +170,8 @@ Status Viewer::run() {
                   1000.0 / std::max(frameMilliseconds_, 1e-3), frameMilliseconds_);
     info_.frameRate = rate;
   }
-  if (video_) return toggleRecording(std::nullopt);  // a video that fails to finish is an error
+  // A video that fails to finish is an error.
+  if (recorder_.recording()) return toggleRecording(std::nullopt);
   return success();
 }
 
@@ -211,7 +183,8 @@ void Viewer::reloadShaders() {
   shaderStamp_ = newestChange(*shaderDir_);
   auto files = loadShaderFiles(*shaderDir_);
   const Status status =
-      files ? renderer_->reloadShaders(std::move(files.value()), scene_) : Status(files.error());
+      files ? frames_->renderer().reloadShaders(std::move(files.value()), model_.scene)
+            : Status(files.error());
   if (status) {
     info_.shaderError.clear();
     info_.status = "shaders reloaded from " + shaderDir_->string();
@@ -226,11 +199,11 @@ void Viewer::reloadShaders() {
 }
 
 Status Viewer::save(const std::filesystem::path& path) {
-  Scene saved = scene_;
-  saved.camera = camera();
+  Scene saved = model_.scene;
+  saved.camera = model_.camera();
   saved.lights.clear();
-  for (std::size_t j = 0; j < scene_.lights.size(); ++j)
-    if (settings_.lights[j].enabled) saved.lights.push_back(scene_.lights[j]);
+  for (std::size_t j = 0; j < model_.scene.lights.size(); ++j)
+    if (model_.settings.lights[j].enabled) saved.lights.push_back(model_.scene.lights[j]);
   const std::string text = gltfText(saved, "illum viewer");
   Status status = options_.inputs.checkWrite(path, "save");
   if (status) {
@@ -248,14 +221,7 @@ Status Viewer::save(const std::filesystem::path& path) {
 }
 
 Status Viewer::capture(const std::filesystem::path& path) {
-  Status status = options_.inputs.checkWrite(path, "screenshot");
-  if (status) {
-    const Image image{framebufferWidth_, framebufferHeight_,
-                      gl::readFramebufferRgba8(0, framebufferWidth_, framebufferHeight_)};
-    // The window's bytes are what the screen shows, which displays them as sRGB: tagged so,
-    // slides and browsers show the shot as the room saw it.
-    status = writePng(path, image, true);
-  }
+  const Status status = recorder_.capture(path, framebufferWidth_, framebufferHeight_);
   info_.status = status ? "captured " + path.string() : status.error().line();
   if (status) say(info_.status);  // a failure is the caller's to report
   return status;
@@ -263,82 +229,49 @@ Status Viewer::capture(const std::filesystem::path& path) {
 
 Status Viewer::toggleRecording(std::optional<std::filesystem::path> path) {
   Status result = success();
-  if (video_) {
-    const Status status = video_->finish();
-    info_.status = status ? "recorded " + std::to_string(video_->frames()) + " frames to " +
-                                video_->path().string()
-                          : status.error().line();
-    video_.reset();
-    if (!status) result = status.error();
+  if (recorder_.recording()) {
+    auto said = recorder_.stop();
+    info_.status = said ? *said : said.error().line();
+    if (!said) result = said.error();
   } else {
-    const std::filesystem::path file =
-        path ? *path
-             : std::filesystem::path("illum-recording-" + std::to_string(recordings_++) + ".mp4");
-    Status allowed = options_.inputs.checkWrite(file, "record");
     // The picture beside the panel, captions included, and not the panel: a slide shows the
     // scene, and the panel's frame rate would change the video's every frame.
-    recordArea_ = layout().scene;
-    auto opened = allowed ? VideoWriter::open(file, recordArea_.width, recordArea_.height)
-                          : Expected<VideoWriter>(allowed.error());
-    if (opened) video_.emplace(std::move(opened.value()));
-    if (!opened) result = opened.error();
-    info_.status = opened ? "recording " + file.string() + " (V stops)" : opened.error().line();
+    auto file = recorder_.start(path, layout().scene);
+    info_.status = file ? "recording " + file->string() + " (V stops)" : file.error().line();
+    if (!file) result = file.error();
   }
-  info_.recording = video_.has_value();
+  info_.recording = recorder_.recording();
   if (result) say(info_.status);  // an error is the caller's to report
   return result;
 }
 
 void Viewer::recordFrame() {
-  const Viewport& area = recordArea_;
-  Status status = success();
-  if (area.x + area.width > framebufferWidth_ || area.y + area.height > framebufferHeight_) {
-    status = Error{ErrorKind::OutputFailed, video_->path().string(),
-                   "the window shrank below the recorded picture; the recording stops"};
-  } else {
-    status = video_->write(gl::readFramebufferRgba8(0, area.width, area.height, area.x, area.y));
-  }
-  if (!status) {
+  if (Status status = recorder_.recordFrame(framebufferWidth_, framebufferHeight_); !status) {
     info_.status = status.error().line();
     sayError(status.error());
-    video_.reset();
     info_.recording = false;
   }
 }
 
-void Viewer::animateLights(double seconds) {
-  const glm::dvec3 pivot = center();
-  for (std::size_t j = 0; j < scene_.lights.size(); ++j) {
-    if (!settings_.lights[j].orbiting) continue;
-    const glm::dmat4 turn = glm::rotate(glm::dmat4(1.0), settings_.lights[j].orbitSpeed * seconds,
-                                        glm::dvec3(0.0, 1.0, 0.0));
-    glm::dvec3& p = scene_.lights[j].positionWorld;
-    p = pivot + glm::dvec3(turn * glm::dvec4(p - pivot, 0.0));
-  }
-}
-
 void Viewer::retessellate() {
-  const Scene rebuilt = defaultScene(settings_.tessellation);
-  scene_.meshes = rebuilt.meshes;
-  bounds_ = worldBounds(scene_);
-  framing_ = framingOf(sceneView_, contentCorners(scene_));
-  renderer_->upload(scene_);
+  model_.replaceMeshes(defaultScene(model_.settings.tessellation).meshes);
+  frames_->renderer().upload(model_.scene);
 }
 
 void Viewer::autoPick() {
   std::string said;
   const Viewport area = layout().scene;
-  auto picked = choice::pickForScene(scene_, options_.builtInScene, settings_.autoError, area.width,
-                                     area.height, true, choice::defaultCalibrationCache(),
-                                     [&said](const std::string& line) { said = line; });
+  auto picked = choice::pickForScene(
+      model_.scene, options_.builtInScene, model_.settings.autoError, area.width, area.height, true,
+      choice::defaultCalibrationCache(), [&said](const std::string& line) { said = line; });
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   if (!picked) {
     info_.status = picked.error().line();
     return;
   }
-  settings_.model = picked->model;
+  model_.settings.model = picked->model;
   if (options_.builtInScene) {
-    settings_.tessellation = float(picked->tessellation);
+    model_.settings.tessellation = float(picked->tessellation);
     retessellate();
   }
   info_.status = said;

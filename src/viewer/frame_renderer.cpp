@@ -1,0 +1,158 @@
+// SPDX-License-Identifier: MIT
+#include "viewer/frame_renderer.h"
+
+#include "gl/gl.h"
+#include "render/shader_library.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+
+namespace illum {
+
+Status FrameRenderer::start(const Scene& scene,
+                            const std::optional<std::filesystem::path>& shaderDir) {
+  renderer_.emplace();
+  renderer_->upload(scene);
+  // --shader-dir is compiled before the first frame, as `illum render` does: a folder that
+  // does not compile is bad input (exit 2), not a silent fall back to the built-in shaders.
+  if (shaderDir) {
+    auto files = loadShaderFiles(*shaderDir);
+    if (!files) return files.error();
+    if (Status status = renderer_->reloadShaders(std::move(files.value()), scene); !status)
+      return status;
+  }
+  // Every program for the scene is built before the first frame: switching never hitches.
+  for (ShadingModel model : kAllShadingModels)
+    if (Status status = renderer_->prepare(scene, model); !status) return status;
+  auto presenter = Presenter::create(embeddedShaderFiles());
+  if (!presenter) return presenter.error();
+  presenter_.emplace(std::move(presenter.value()));
+  timer_ = gl::Query::create();
+  return success();
+}
+
+Status FrameRenderer::ensureTargets(int width, int height) {
+  for (auto* target : {&frame_, &reference_}) {
+    if (*target && (*target)->width() == width && (*target)->height() == height) continue;
+    auto created = gl::RenderTarget::create(width, height, gl::ColorFormat::Rgba32F);
+    if (!created) return created.error();
+    target->emplace(std::move(created.value()));
+  }
+  return success();
+}
+
+Status FrameRenderer::draw(const Frame& f) {
+  if (Status status = ensureTargets(f.width, f.height); !status) return status;
+  const Scene& scene = f.scene;
+  const ViewerSettings& settings = f.settings;
+  std::vector<glm::dvec3> markerPositions;
+  std::vector<glm::vec3> markerColors;
+  for (std::size_t j = 0; j < scene.lights.size(); ++j) {
+    markerPositions.push_back(scene.lights[j].positionWorld);
+    markerColors.emplace_back(settings.lights[j].enabled
+                                  ? glm::clamp(scene.lights[j].color, 0.0, 1.0)
+                                  : glm::dvec3(0.25));
+  }
+  paneMilliseconds_.assign(f.panes.size(), 0.0);
+
+  const auto drawPanes = [&](const gl::RenderTarget& target, bool reference) -> Status {
+    target.bind();
+    // The whole target is cleared first: the panel's strip and the grid's spare cells stay
+    // the background, not a stale frame.
+    glViewport(0, 0, f.width, f.height);
+    glClearColor(float(scene.background.r), float(scene.background.g), float(scene.background.b),
+                 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    for (std::size_t p = 0; p < f.panes.size(); ++p) {
+      const Pane& pane = f.panes[p];
+      if (pane.shows == PaneShows::LobePlot) continue;
+      const auto started = std::chrono::steady_clock::now();
+      const ShadingModel model = reference ? ShadingModel::Phong : pane.model;
+      if (Status s = renderer_->draw(sceneToDraw(scene, settings, model), f.cameras[p], model,
+                                     pane.viewport);
+          !s)
+        return s;
+      if (settings.paneTimes && !reference) {
+        glFinish();  // only when asked: it stalls the pipeline once per pane
+        paneMilliseconds_[p] =
+            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started)
+                .count();
+      }
+    }
+    return success();
+  };
+
+  const auto started = std::chrono::steady_clock::now();
+  glBeginQuery(GL_TIME_ELAPSED, timer_->id());
+  Status status = drawPanes(*frame_, false);
+  // The reference, per-pixel Phong in every pane, for the heat map or the captions' error.
+  const bool anyDifference = std::any_of(f.panes.begin(), f.panes.end(), [](const Pane& pane) {
+    return pane.shows == PaneShows::Difference;
+  });
+  const bool measure = settings.paneErrors && !anyDifference;
+  if (status && (anyDifference || measure)) status = drawPanes(*reference_, true);
+  glEndQuery(GL_TIME_ELAPSED);
+  glFinish();
+  const double wall =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started).count();
+  GLuint64 nanoseconds = 0;
+  glGetQueryObjectui64v(timer_->id(), GL_QUERY_RESULT, &nanoseconds);
+  const double gpu = double(nanoseconds) * 1e-6;
+  char timing[200];
+  // Mesa 22.3's llvmpipe answers about 0 for any pass: a timer that reads under a tenth of
+  // the wall clock is not believed.
+  if (gpu > 0.1 * wall)
+    std::snprintf(timing, sizeof timing, "scene pass %.2f ms GPU (timer query), %.2f ms wall", gpu,
+                  wall);
+  else
+    std::snprintf(timing, sizeof timing,
+                  "scene pass %.2f ms wall; the GL timer query reads %.3f ms, not believed", wall,
+                  gpu);
+  timing_ = timing;
+  if (!status) return status;
+  paneErrors_.clear();
+  if (measure) {  // a readback of both targets: only when asked
+    const std::vector<float> drawn = frame_->readRgba32F(), phong = reference_->readRgba32F();
+    for (const Pane& pane : f.panes)
+      paneErrors_.push_back(paneRmseLevels(drawn, phong, f.width, f.height, pane.viewport));
+  }
+  // The wireframe and the light markers go over the measured frame: they are no program's
+  // error, and a marker inside a pane would count as one.
+  frame_->bind();
+  for (std::size_t p = 0; p < f.panes.size(); ++p) {
+    const Pane& pane = f.panes[p];
+    if (pane.shows == PaneShows::LobePlot) continue;
+    if (settings.wireframe)
+      if (Status s =
+              renderer_->drawWireframe(scene, f.cameras[p], pane.viewport, {0.9f, 0.9f, 0.9f});
+          !s)
+        return s;
+    if (settings.showMarkers && settings.layout == Layout::Single)
+      if (Status s = renderer_->drawMarkers(markerPositions, markerColors, f.markerRadius,
+                                            f.cameras[p], pane.viewport);
+          !s)
+        return s;
+  }
+
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  PresentOptions present;
+  present.differenceScale = settings.differenceScale;
+  present.markNonFinite = settings.markNonFinite;
+  present.exposure = std::exp2(settings.exposureStops);
+  present.markOverOne = settings.markOverOne;
+  // Texel for pixel over the whole window: the panel's strip holds the background, and the
+  // panel is drawn over it, never over the scene. A difference pane is presented again over
+  // its own viewport, as the heat map.
+  presenter_->present(frame_->colorTexture(), reference_->colorTexture(), {0, 0, f.width, f.height},
+                      present);
+  present.showDifference = true;
+  for (const Pane& pane : f.panes)
+    if (pane.shows == PaneShows::Difference)
+      presenter_->present(frame_->colorTexture(), reference_->colorTexture(), pane.viewport,
+                          present);
+  return success();
+}
+
+}  // namespace illum
