@@ -111,6 +111,24 @@ TEST_P(PanelFit, TheSplitsPaneControlsShowEachPanesProgram) {
   EXPECT_TRUE(shown(std::string(programInfo(ShadingModel::PhongUnnormalized).label)));
 }
 
+// The energy line names what is over 1: k_a alone is as much "more out than in" as the sum.
+TEST_P(PanelFit, TheEnergyLineNamesWhatIsOverOne) {
+  lighting::MaterialConstants& c = scene_.materials.back().constants;
+  const auto says = [&](const std::string& line) {
+    settings_.selectTab = PanelTab::Scene;
+    const std::vector<LabelFit> notes = draw();
+    return std::any_of(notes.begin(), notes.end(),
+                       [&](const LabelFit& fit) { return fit.label == line; });
+  };
+  EXPECT_TRUE(says("k_d + k_s = 0.90 <= 1, k_a <= 1"));
+  c.kAmbient = 1.5;
+  EXPECT_TRUE(says("k_a = 1.50: more out than in"));
+  c.kDiffuse = 0.8;
+  EXPECT_TRUE(says("k_d + k_s = 1.10, k_a = 1.50 > 1"));
+  c.kAmbient = 0.2;
+  EXPECT_TRUE(says("k_d + k_s = 1.10: more out than in"));
+}
+
 TEST_P(PanelFit, NoLabelIsClippedInAnyTabOrTheBar) {
   info_.probe =
       reference::probePixel(scene_, sceneCamera(scene_), ShadingModel::Gouraud, 640, 360, 320, 170);
