@@ -193,13 +193,16 @@ void drawLobePlot(const LobePlotInput& input, float height, bool explain) {
   wrappedText(figures[1], ImGui::ColorConvertU32ToFloat4(blinnColor));
   if (beside) ImGui::EndGroup();
   if (!explain) return;
-  ImGui::TextWrapped(
+  char paragraph[512];
+  std::snprintf(
+      paragraph, sizeof paragraph,
       "S %s, %s scale%s; widths at half the peak.%s Blinn's lobe with n is wider than Phong's: "
       "N.H turns half as fast as R.V near the mirror direction, so 4n matches it in the plane. "
-      "Across it, Blinn's width also changes with the angle between L and V, and 4n drifts.",
-      inPlaneCut ? "in the plane of incidence" : "across it, in the plane of R and N x L",
+      "Across the plane, Blinn's width also changes with the angle between L and V, and 4n drifts.",
+      inPlaneCut ? "in the plane of incidence" : "across the plane of incidence, through R",
       input.logScale ? "log (4 decades)" : "linear", input.fixedTop ? ", fixed" : "",
       input.viewRadians ? " V: the probed pixel's, projected into the cut." : "");
+  wrappedText(paragraph);
 }
 
 }  // namespace illum

@@ -10,6 +10,7 @@
 #include <imgui_internal.h>  // FindRenderedTextEnd: where a label's "##" id begins
 
 #include <algorithm>
+#include <cfloat>
 #include <cstdarg>
 #include <cstdio>
 #include <string>
@@ -253,15 +254,46 @@ void text(const char* format, ...) {
   wrappedText(line);
 }
 
+WrappedWords wrapWords(const ImFont* font, float size, std::string_view text, float width) {
+  WrappedWords out;
+  const auto measure = [&](std::string_view s) {
+    return font->CalcTextSizeA(size, FLT_MAX, 0.0f, s.data(), s.data() + s.size()).x;
+  };
+  std::string line;
+  const auto flush = [&] {
+    out.text += (out.text.empty() ? "" : "\n") + line;
+    line.clear();
+  };
+  for (std::size_t start = 0; start <= text.size();) {
+    const std::size_t end = std::min(text.find_first_of(" \n", start), text.size());
+    std::string_view word = text.substr(start, end - start);
+    out.longestWord = std::max(out.longestWord, measure(word));
+    if (!line.empty() && measure(line + " " + std::string(word)) > width) flush();
+    // A word longer than the whole line (a path) is cut where it must be.
+    while (line.empty() && word.size() > 1 && measure(word) > width) {
+      std::size_t fits = 1;
+      while (fits < word.size() && measure(word.substr(0, fits + 1)) <= width) ++fits;
+      line = std::string(word.substr(0, fits));
+      flush();
+      word.remove_prefix(fits);
+    }
+    line += (line.empty() ? "" : " ") + std::string(word);
+    if (end < text.size() && text[end] == '\n') flush();
+    start = end + 1;
+  }
+  flush();
+  return out;
+}
+
 void wrappedText(const char* line, std::optional<ImVec4> color) {
   const float room = ImGui::GetContentRegionAvail().x;
+  // Between words only: ImGui's own wrapping also breaks after '.' and ',', as in "7." "50".
+  const WrappedWords wrapped = wrapWords(ImGui::GetFont(), ImGui::GetFontSize(), line, room);
   if (color) ImGui::PushStyleColor(ImGuiCol_Text, *color);
-  ImGui::PushTextWrapPos(0.0f);
-  ImGui::TextUnformatted(line);
-  ImGui::PopTextWrapPos();
+  ImGui::TextUnformatted(wrapped.text.c_str());
   if (color) ImGui::PopStyleColor();
-  // A word longer than the line is still cut, and noted so.
-  noteText(line, ImGui::CalcTextSize(line, nullptr, false, room).x, room);
+  // A word longer than the line is cut, and noted so.
+  noteText(line, std::max(wrapped.longestWord, ImGui::GetItemRectSize().x), room);
 }
 
 void sameLineIfFits(float width) {
@@ -290,8 +322,10 @@ glm::vec3 heatColor(float t) {
 PanelRequests drawPanel(ViewerSettings& settings, Scene& scene, const PanelInfo& info, float x,
                         float y, float width, float height) {
   PanelRequests requests;
+  const bool floating = settings.panel == PanelMode::Floating;
+  if (!floating) settings.floatingFolded.reset();  // floated again, it starts folded again
   if (settings.panel == PanelMode::Hidden) return requests;
-  if (settings.panel != PanelMode::Floating) {
+  if (!floating) {
     ImGui::SetNextWindowPos({x, y}, ImGuiCond_Always);
     ImGui::SetNextWindowSize({width, height}, ImGuiCond_Always);
   }
@@ -304,18 +338,33 @@ PanelRequests drawPanel(ViewerSettings& settings, Scene& scene, const PanelInfo&
     ImGui::End();
     return requests;
   }
-  if (settings.panel == PanelMode::Floating) {
-    // The lecturer's to move, resize and unfold; placed afresh, folded to its title bar, each
-    // time it is floated, so the picture starts whole.
-    ImGui::SetNextWindowPos({x, y}, ImGuiCond_Appearing);
-    ImGui::SetNextWindowSize({width, height}, ImGuiCond_Appearing);
-    ImGui::SetNextWindowCollapsed(true, ImGuiCond_Appearing);
+  // Presenting, the title is short: folded, the panel is only as wide as it, at the top right,
+  // clear of the panes' captions at their top left.
+  const char* const floatingTitle = "illum   F5: dock";
+  const ImGuiStyle& style = ImGui::GetStyle();
+  const float foldedWidth = ImGui::CalcTextSize(floatingTitle).x + ImGui::GetFrameHeight() +
+                            2.0f * style.FramePadding.x + 2.0f * style.WindowPadding.x;
+  if (floating && !settings.floatingFolded) {
+    // The lecturer's to move, resize and unfold; placed afresh, folded, each time it is
+    // floated, so the picture starts whole.
+    ImGui::SetNextWindowPos({x + width - foldedWidth, y}, ImGuiCond_Always);
+    ImGui::SetNextWindowSize({foldedWidth, height}, ImGuiCond_Always);
+    ImGui::SetNextWindowCollapsed(true, ImGuiCond_Always);
+    settings.floatingFolded = true;
   }
-  const bool floating = settings.panel == PanelMode::Floating;
-  const std::string title = std::string("illum   ") +
-                            (settings.showTimings ? info.frameRate : std::string()) +
-                            (floating ? "   F5: dock###illum floating" : "###illum");
+  const std::string title =
+      floating ? std::string(floatingTitle) + "###illum floating"
+               : "illum   " + (settings.showTimings ? info.frameRate : std::string()) + "###illum";
   ImGui::Begin(title.c_str(), nullptr, floating ? ImGuiWindowFlags_NoSavedSettings : fixed);
+  if (floating && ImGui::IsWindowCollapsed() != *settings.floatingFolded) {
+    // Unfolded to the panel's size or folded to the title's, keeping its right edge.
+    const bool folded = ImGui::IsWindowCollapsed();
+    const float right = ImGui::GetWindowPos().x + ImGui::GetWindowWidth();
+    const float newWidth = folded ? foldedWidth : width;
+    ImGui::SetWindowSize({newWidth, folded ? ImGui::GetWindowHeight() : height});
+    ImGui::SetWindowPos({std::max(0.0f, right - newWidth), ImGui::GetWindowPos().y});
+    settings.floatingFolded = folded;
+  }
   // Scrolled, not shortened, when larger text leaves no room: "sce..." names no tab.
   if (ImGui::BeginTabBar("tabs", ImGuiTabBarFlags_FittingPolicyScroll)) {
     for (int tab = 0; tab < 5; ++tab) {

@@ -9,6 +9,7 @@
 
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace illum {
@@ -64,6 +65,13 @@ bool button(const char* label);
 void text(const char* format, ...);
 // Text wrapped at the panel's edge, in `color` if given.
 void wrappedText(const char* line, std::optional<ImVec4> color = std::nullopt);
+// `text` broken into lines at spaces, none wider than `width` at `size` (a single word wider
+// than that is cut where it must be), and the widest word.
+struct WrappedWords {
+  std::string text;
+  float longestWord = 0.0f;
+};
+WrappedWords wrapWords(const ImFont* font, float size, std::string_view text, float width);
 // Puts the next item of `width` on this line if it fits, else on the next.
 void sameLineIfFits(float width);
 

@@ -170,7 +170,7 @@ void cell(const std::string& value) {
 void probeTab(ViewerSettings& settings, const PanelInfo& info) {
   checkbox("probe on click (P)", settings.probeArmed);
   if (!info.probe) {
-    ImGui::TextWrapped(
+    wrappedText(
         "Press P, then click a pixel of the picture: its N, L, V, R, H, the terms "
         "and the value, as the CPU reference computes them.");
     return;
@@ -232,7 +232,10 @@ void frameTab(ViewerSettings& settings, const PanelInfo& info, PanelRequests& re
     wrappedText(info.frameRate.c_str());
     wrappedText(info.frameTime.c_str());
   }
-  wrappedText(info.renderer.c_str());
+  // The GL's own words: a long one is the driver's, cut where it must be.
+  ImGui::TextUnformatted(wrapWords(ImGui::GetFont(), ImGui::GetFontSize(), info.renderer,
+                                   ImGui::GetContentRegionAvail().x)
+                             .text.c_str());
   checkbox("frame time in captions", settings.paneTimes);
   checkbox("error vs Phong in captions", settings.paneErrors);
   const float labelRoom =
@@ -262,11 +265,15 @@ void frameTab(ViewerSettings& settings, const PanelInfo& info, PanelRequests& re
   ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x);
   if (ImGui::InputText("##save", path, sizeof path)) settings.savePath = path;
   requests.save = button("save scene");
+  // Paths and compiler lines: cut where they must be, not noted.
+  const float room = ImGui::GetContentRegionAvail().x;
   if (!info.shaderError.empty())
-    ImGui::PushTextWrapPos(0.0f),
-        ImGui::TextColored({1.0f, 0.4f, 0.3f, 1.0f}, "%s", info.shaderError.c_str()),
-        ImGui::PopTextWrapPos();
-  if (!info.status.empty()) ImGui::TextWrapped("%s", info.status.c_str());
+    ImGui::TextColored(
+        {1.0f, 0.4f, 0.3f, 1.0f}, "%s",
+        wrapWords(ImGui::GetFont(), ImGui::GetFontSize(), info.shaderError, room).text.c_str());
+  if (!info.status.empty())
+    ImGui::TextUnformatted(
+        wrapWords(ImGui::GetFont(), ImGui::GetFontSize(), info.status, room).text.c_str());
 }
 
 }  // namespace illum

@@ -44,10 +44,11 @@ struct ViewerSettings {
   bool wireframe = false;
   bool markNonFinite = false;
   PanelMode panel = PanelMode::Docked;
-  std::optional<PanelTab> selectTab;  // set to switch tabs; the panel clears it
-  float uiScale = 1.0f;               // the presentation scale, times the automatic one
-  bool paneTimes = false;             // each pane's caption shows its frame time
-  bool paneErrors = false;            // ... and its RMSE against per-pixel Phong
+  std::optional<bool> floatingFolded;  // presenting: whether the floating panel is folded
+  std::optional<PanelTab> selectTab;   // set to switch tabs; the panel clears it
+  float uiScale = 1.0f;                // the presentation scale, times the automatic one
+  bool paneTimes = false;              // each pane's caption shows its frame time
+  bool paneErrors = false;             // ... and its RMSE against per-pixel Phong
   // The live frame rate and pass times in the panel; off, a screenshot of the same state is
   // the same bytes each time (the docs' pictures).
   bool showTimings = true;

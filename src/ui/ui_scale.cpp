@@ -17,19 +17,26 @@ float automaticUiScale(float windowWidth, float windowHeight, float contentScale
 
 const char* const kPanelFont = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
 
-void applyUiScale(float scale) {
+float captionPixels(float scale, float windowHeight) {
+  return std::min(kCaptionScale * 13.0f * scale, windowHeight / 24.0f);
+}
+
+void applyUiScale(float scale, float captionSize) {
   ImGuiIO& io = ImGui::GetIO();
   io.Fonts->Clear();
   // A real outline font rasterized at the size shown: ImGui's built-in bitmap font, scaled up,
   // draws strokes one or two pixels wide that the back of a room cannot read.
   ImFontConfig font;
-  font.SizePixels = 13.0f * scale;
   font.OversampleH = 2;
-  const bool dejaVu = std::filesystem::exists(kPanelFont);
-  if (!dejaVu || !io.Fonts->AddFontFromFileTTF(kPanelFont, font.SizePixels, &font))
-    io.Fonts->AddFontDefault(&font);
+  const auto add = [&](float size) {
+    font.SizePixels = size;
+    if (!std::filesystem::exists(kPanelFont) ||
+        !io.Fonts->AddFontFromFileTTF(kPanelFont, font.SizePixels, &font))
+      io.Fonts->AddFontDefault(&font);
+  };
+  add(13.0f * scale);
   // The captions' size rasterized too, not the panel's glyphs stretched.
-  if (dejaVu) io.Fonts->AddFontFromFileTTF(kPanelFont, kCaptionScale * font.SizePixels, &font);
+  add(captionSize > 0.0f ? captionSize : kCaptionScale * 13.0f * scale);
   io.Fonts->Build();
   ImGuiStyle style;  // the defaults, scaled afresh each time (ScaleAllSizes compounds)
   ImGui::StyleColorsDark(&style);

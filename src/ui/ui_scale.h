@@ -19,13 +19,16 @@ float automaticUiScale(float windowWidth, float windowHeight, float contentScale
 // ImGui's built-in one.
 extern const char* const kPanelFont;
 
-// Rebuilds ImGui's font atlas at 13 * scale pixels (and the captions' font at kCaptionScale
-// times that) and sets the style's sizes to the defaults times scale. Needs an ImGui context;
-// the caller re-uploads the atlas.
-void applyUiScale(float scale);
-
-// The captions on the picture are this many times the panel's text, in a font of their own.
+// The captions on the picture are this many times the panel's text, in a font of their own,
+// but never taller than a 24th of the window: a larger presentation scale grows the panel,
+// not the captions over the scene.
 inline constexpr float kCaptionScale = 1.5f;
+float captionPixels(float scale, float windowHeight);
+
+// Rebuilds ImGui's font atlas at 13 * scale pixels (and the captions' font at captionSize, or
+// kCaptionScale times the panel's) and sets the style's sizes to the defaults times scale.
+// Needs an ImGui context; the caller re-uploads the atlas.
+void applyUiScale(float scale, float captionSize = 0.0f);
 ImFont* captionFont();
 
 // The docked panel's width in ImGui units for the current font.

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <map>
 #include <optional>
@@ -178,6 +179,23 @@ std::optional<std::string> parseOne(const std::vector<std::string>& words, Actio
                               action.name == "ambient";
       if (sceneValue && !(*value >= 0.0 && *value <= kMaxShadingValue))
         return action.name + " must be from 0 to 1e30, as in a scene file; got '" + words[2] + "'";
+      // The viewer's own settings: a switch is 0 or 1, a slider takes its slider's range.
+      struct Range {
+        double min, max;
+      };
+      static const std::map<std::string, Range> kRanges = {
+          {"incidence", {0.0, 89.0}}, {"ui-scale", {0.5, 3.0}},  {"mesh", {0.3, 4.0}},
+          {"heat", {2.55, 255.0}},    {"exposure", {-8.0, 8.0}}, {"outer-ring", {0.1, 1000.0}}};
+      if (const auto range = kRanges.find(action.name); range != kRanges.end()) {
+        if (!(*value >= range->second.min && *value <= range->second.max)) {
+          char expected[96];
+          std::snprintf(expected, sizeof expected, "%s takes %g to %g, got '", action.name.c_str(),
+                        range->second.min, range->second.max);
+          return expected + words[2] + "'";
+        }
+      } else if (!sceneValue && *value != 0.0 && *value != 1.0) {
+        return action.name + " is a switch: 0 or 1, got '" + words[2] + "'";
+      }
       action.value = *value;
       action.hasValue = true;
       return std::nullopt;

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "viewer/overlay.h"
 
+#include "ui/panel.h"
 #include "ui/ui_scale.h"
 
 #include <imgui.h>
@@ -14,43 +15,38 @@ namespace illum {
 float drawCaption(ImDrawList* draw, const PaneRect& pane, const std::string& caption,
                   float roomLeft) {
   // One size for every caption, in every view: the font rasterized at it. A caption wider than
-  // its room wraps onto more lines rather than shrinking.
+  // its room wraps onto more lines, between words, rather than shrinking.
   ImFont* font = captionFont();
   const float size = font->FontSize, padding = 0.4f * ImGui::GetFontSize();
-  // Beside the pane where the room there holds the caption's longest word, so it wraps
-  // cleanly, and a few letters more.
-  float longestWord = 0.0f;
-  for (std::size_t start = 0; start < caption.size();) {
-    const std::size_t end = std::min(caption.find(' ', start), caption.size());
-    longestWord = std::max(
-        longestWord,
-        font->CalcTextSizeA(size, FLT_MAX, 0.0f, &caption[start], caption.c_str() + end).x);
-    start = end + 1;
-  }
-  const bool beside = roomLeft - 4.0f * padding >= std::max(longestWord, 4.0f * size);
-  const float wrap = std::max((beside ? roomLeft : pane.width) - 4.0f * padding, size);
-  const ImVec2 extent = font->CalcTextSizeA(size, FLT_MAX, wrap, caption.c_str());
+  // Beside the pane where the room there holds the caption's longest word and a few letters.
+  const float besideWidth = roomLeft - 4.0f * padding;
+  const WrappedWords besideText = wrapWords(font, size, caption, besideWidth);
+  const bool beside = besideWidth >= std::max(besideText.longestWord, 4.0f * size);
+  const std::string text =
+      beside ? besideText.text
+             : wrapWords(font, size, caption, std::max(pane.width - 4.0f * padding, size)).text;
+  const ImVec2 extent = font->CalcTextSizeA(size, FLT_MAX, 0.0f, text.c_str());
   // At the top left: the panes frame their content centred, so a corner hides least of it.
   // Beside the pane, against its left edge.
-  const ImVec2 text(beside ? pane.x - 2.0f * padding - extent.x : pane.x + 2.0f * padding,
-                    pane.y + padding);
-  draw->AddRectFilled({text.x - padding, pane.y},
-                      {text.x + extent.x + padding, text.y + extent.y + padding},
+  const ImVec2 at(beside ? pane.x - 2.0f * padding - extent.x : pane.x + 2.0f * padding,
+                  pane.y + padding);
+  draw->AddRectFilled({at.x - padding, pane.y},
+                      {at.x + extent.x + padding, at.y + extent.y + padding},
                       IM_COL32(0, 0, 0, 170));
-  draw->AddText(font, size, text, IM_COL32(255, 255, 255, 255), caption.c_str(), nullptr, wrap);
+  draw->AddText(font, size, at, IM_COL32(255, 255, 255, 255), text.c_str());
   return beside ? 0.0f : extent.y + 2.0f * padding;
 }
 
 void drawBanner(ImDrawList* draw, const PaneRect& picture, const std::string& text) {
   ImFont* font = captionFont();
-  const float size = 1.4f * ImGui::GetFontSize(), padding = 0.5f * ImGui::GetFontSize();
-  const float wrap = picture.width - 2.0f * padding;
-  const ImVec2 extent = font->CalcTextSizeA(size, wrap, wrap, text.c_str());
+  const float size = font->FontSize, padding = 0.5f * ImGui::GetFontSize();
+  const std::string lines = wrapWords(font, size, text, picture.width - 2.0f * padding).text;
+  const ImVec2 extent = font->CalcTextSizeA(size, FLT_MAX, 0.0f, lines.c_str());
   const float top = picture.y + picture.height - extent.y - 2.0f * padding;
   draw->AddRectFilled({picture.x, top}, {picture.x + picture.width, picture.y + picture.height},
                       IM_COL32(150, 20, 20, 230));
   draw->AddText(font, size, {picture.x + padding, top + padding}, IM_COL32(255, 255, 255, 255),
-                text.c_str(), nullptr, wrap);
+                lines.c_str());
 }
 
 glm::vec2 TakenRects::place(glm::vec2 at, glm::vec2 size, glm::vec2 step) {

@@ -112,6 +112,11 @@ Status Viewer::runActions(std::optional<CaptureRequest>& captureNow) {
         return success();
       }
       case Action::Verb::Probe:
+        if (action.count >= windowWidth_ || action.y >= windowHeight_)
+          return Error{ErrorKind::BadOption, "--actions",
+                       "action " + std::to_string(action.position) + " ('" + action.text +
+                           "'): outside the " + std::to_string(windowWidth_) + "x" +
+                           std::to_string(windowHeight_) + " window"};
         probeAt(action.count, action.y);
         break;
       case Action::Verb::Resize:

@@ -72,7 +72,7 @@ void Viewer::updateUiScale() {
   if (std::abs(scale - appliedUiScale_) < 0.01f) return;
   const bool uploaded = appliedUiScale_ > 0.0f;  // the first upload is the backend's own
   appliedUiScale_ = scale;
-  applyUiScale(scale);
+  applyUiScale(scale, captionPixels(scale, float(windowHeight_)));
   if (uploaded) {
     ImGui_ImplOpenGL3_DestroyFontsTexture();
     ImGui_ImplOpenGL3_CreateFontsTexture();
@@ -90,6 +90,9 @@ std::vector<Pane> Viewer::panes() const {
 }
 
 void Viewer::drawPanel() {
+  // Presenting, the panel floats over the picture a recording takes: while V records, it is
+  // left out, as the docked panel is (V stops).
+  if (recorder_.recording() && model_.settings.panel == PanelMode::Floating) return;
   const WindowLayout place = layout();
   const PanelRequests requests =
       illum::drawPanel(model_.settings, model_.scene, info_, place.panelX, place.panelY,

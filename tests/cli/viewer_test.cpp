@@ -278,6 +278,16 @@ TEST_F(Viewer, LightsAndTheCameraMoveFromAScript) {
   EXPECT_EQ(maxDifference(lit, shot("back.png")), 0) << "reset and white again";
 }
 
+// A probe is of a pixel of the window: one outside it is the script's mistake, not nothing.
+TEST_F(Viewer, AProbeOutsideTheWindowIsBadInput) {
+  const auto result = view("probe 10000 10; quit");
+  EXPECT_EQ(result.exitCode, 2) << result.output;
+  EXPECT_NE(result.output.find("illum: error: --actions: action 1 ('probe 10000 10'): outside "
+                               "the 320x180 window"),
+            std::string::npos)
+      << result.output;
+}
+
 // The arrow keys orbit and = and - zoom exactly as `camera orbit` and `camera zoom` do.
 TEST_F(Viewer, TheCameraKeysMoveItAsTheCameraActionsDo) {
   const std::vector<std::pair<std::string, std::string>> pairs = {

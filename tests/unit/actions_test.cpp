@@ -87,6 +87,17 @@ TEST(Actions, EveryMistakeIsABadOptionNamingItsPosition) {
             std::string::npos);
   EXPECT_NE(errorOf("set shininess 1e31").find("shininess must be from 0 to 1e30"),
             std::string::npos);
+  // The viewer's settings take their slider's range, and a switch 0 or 1: none is clamped.
+  EXPECT_EQ(errorOf("set mesh 10"),
+            "illum: error: --actions: action 1 ('set mesh 10'): mesh takes 0.3 to 4, got '10'");
+  EXPECT_NE(errorOf("set heat 1000").find("heat takes 2.55 to 255"), std::string::npos);
+  EXPECT_NE(errorOf("set exposure 20").find("exposure takes -8 to 8"), std::string::npos);
+  EXPECT_NE(errorOf("set incidence 200").find("incidence takes 0 to 89"), std::string::npos);
+  EXPECT_NE(errorOf("set outer-ring 0").find("outer-ring takes 0.1 to 1000"), std::string::npos);
+  EXPECT_NE(errorOf("set ui-scale 5").find("ui-scale takes 0.5 to 3"), std::string::npos);
+  EXPECT_NE(errorOf("set normalize 2").find("normalize is a switch: 0 or 1, got '2'"),
+            std::string::npos);
+  EXPECT_TRUE(parseActions("set across 1; set mesh 0.3; set heat 255; set exposure -8"));
   EXPECT_NE(errorOf("probe 1").find("action 1 ('probe 1'): expected probe X Y"), std::string::npos);
   EXPECT_NE(errorOf("probe -1 2").find("expected two whole numbers"), std::string::npos);
   EXPECT_NE(errorOf("quit now").find("expected quit"), std::string::npos);

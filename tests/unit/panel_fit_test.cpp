@@ -13,7 +13,10 @@
 #include "viewer/panes.h"
 
 #include <gtest/gtest.h>
+
 #include <imgui.h>
+#include <algorithm>
+#include <cfloat>
 
 namespace illum {
 namespace {
@@ -29,7 +32,8 @@ class PanelFit : public ::testing::TestWithParam<Size> {
     ImGui::GetIO().IniFilename = nullptr;
     const Size size = GetParam();
     ImGui::GetIO().DisplaySize = {float(size.width), float(size.height)};
-    applyUiScale(automaticUiScale(float(size.width), float(size.height), 1.0f, 1.0f));
+    const float scale = automaticUiScale(float(size.width), float(size.height), 1.0f, 1.0f);
+    applyUiScale(scale, captionPixels(scale, float(size.height)));
     settings_.lights.resize(scene_.lights.size());
     settings_.material = int(scene_.materials.size()) - 1;
     info_.canTessellate = true;
@@ -158,7 +162,9 @@ TEST_P(PanelFit, LargerTextCutsNoLabelInAnyTab) {
   scene_.materials.back().constants.kDiffuse = 0.9;
   for (float presentation : {1.25f, 1.5f, 1.75f, 2.0f}) {
     const Size size = GetParam();
-    applyUiScale(automaticUiScale(float(size.width), float(size.height), 1.0f, presentation));
+    const float scaled =
+        automaticUiScale(float(size.width), float(size.height), 1.0f, presentation);
+    applyUiScale(scaled, captionPixels(scaled, float(size.height)));
     const std::string scale = "scale " + std::to_string(presentation);
     for (int layout = 0; layout < kLayoutCount; ++layout) {
       settings_.layout = Layout(layout);
@@ -192,7 +198,8 @@ TEST_P(PanelFit, TheTextIsARealFontAtLeastAFortyFifthOfTheWindowTall) {
 TEST_P(PanelFit, EveryCaptionIsOneSizeAndWrapsRatherThanShrinks) {
   ImGui::NewFrame();
   const ImFont* font = captionFont();
-  EXPECT_NEAR(font->FontSize, kCaptionScale * ImGui::GetFontSize(), 0.01f);
+  EXPECT_NEAR(font->FontSize, kCaptionScale * ImGui::GetFontSize(), 0.01f)
+      << "at the default scale";
   ASSERT_NE(font->ConfigData, nullptr);
   EXPECT_FLOAT_EQ(font->ConfigData->SizePixels, font->FontSize) << "a scaled font";
   ImDrawList* draw = ImGui::GetBackgroundDrawList();
@@ -206,6 +213,33 @@ TEST_P(PanelFit, EveryCaptionIsOneSizeAndWrapsRatherThanShrinks) {
   EXPECT_EQ(drawCaption(draw, {400, 0, 600, height / 3}, "Phong, normal not renormalized", 400),
             0.0f)
       << "not beside a pane with room to its left";
+  ImGui::EndFrame();
+  // A lecturer's larger text grows the panel, not the captions over the scene.
+  const float panelText = ImGui::GetFontSize();
+  const float doubled = 2.0f * automaticUiScale(height * 16 / 9, height, 1.0f, 1.0f);
+  applyUiScale(doubled, captionPixels(doubled, height));
+  ImGui::NewFrame();
+  EXPECT_FLOAT_EQ(ImGui::GetFontSize(), 2.0f * panelText);
+  EXPECT_FLOAT_EQ(captionFont()->FontSize, height / 24.0f);
+  ImGui::EndFrame();
+}
+
+// Wrapping breaks lines between words only, never after a "." inside a number as ImGui's own
+// does, and cuts a word only when it alone is wider than the line.
+TEST_P(PanelFit, LinesWrapBetweenWords) {
+  ImGui::NewFrame();
+  const ImFont* font = ImGui::GetFont();
+  const float size = ImGui::GetFontSize();
+  const float width = font->CalcTextSizeA(size, FLT_MAX, 0.0f, "Blinn 3.6 ms RMSE").x + 1.0f;
+  const WrappedWords wrapped = wrapWords(font, size, "Blinn 3.6 ms RMSE 7.50", width);
+  EXPECT_EQ(wrapped.text, "Blinn 3.6 ms RMSE\n7.50");
+  const std::string path = "/a/very/long/path/without/any/spaces/in/it.png";
+  const WrappedWords cut = wrapWords(font, size, path, 4.0f * size);
+  EXPECT_GT(std::count(cut.text.begin(), cut.text.end(), '\n'), 0);
+  std::string rejoined = cut.text;
+  rejoined.erase(std::remove(rejoined.begin(), rejoined.end(), '\n'), rejoined.end());
+  EXPECT_EQ(rejoined, path) << "nothing lost";
+  EXPECT_GT(cut.longestWord, 4.0f * size) << "the cut word is reported, for the fit notes";
   ImGui::EndFrame();
 }
 
