@@ -129,11 +129,14 @@ void drawLobePlot(const LobePlotInput& input, float height, bool explain) {
     return ImVec2(origin.x + float(r * std::sin(angle)) * plotRadius,
                   origin.y - float(r * std::cos(angle)) * plotRadius);
   };
-  const auto labelAt = [&](double angle, double r) {  // centred on the point
-    const ImVec2 p = at(angle, r);
-    return ImVec2(p.x - 0.3f * font, p.y - 0.5f * font);
+  // A letter past the outer ring along its direction, within the room reserved above it.
+  const auto labelAt = [&](double angle) {
+    const ImVec2 p = at(angle, 1.0);
+    return ImVec2(p.x + 0.7f * font * float(std::sin(angle)) - 0.3f * font,
+                  p.y - 0.7f * font * float(std::cos(angle)) - 0.5f * font);
   };
   const ImU32 grey = IM_COL32(110, 110, 110, 255), white = IM_COL32(235, 235, 235, 255);
+  const ImU32 ringText = IM_COL32(200, 200, 200, 255);
   const ImU32 phongColor = IM_COL32(255, 150, 60, 255), blinnColor = IM_COL32(80, 200, 255, 255);
   const ImU32 lightColor = IM_COL32(255, 230, 90, 255), viewColor = IM_COL32(120, 255, 120, 255);
   const float thick = std::max(2.0f, font / 8.0f);
@@ -145,7 +148,7 @@ void drawLobePlot(const LobePlotInput& input, float height, bool explain) {
     draw->PathArcTo(origin, float(ring) * plotRadius, float(kPi), float(2.0 * kPi), 48),
         draw->PathStroke(grey, 0, 1.0f);
   // Each ring's value under the axis, right of the centre, where no curve reaches: the outer
-  // ring's first, then inwards as long as they stay apart.
+  // ring's first, then each inner one that keeps a letter's room from the last drawn.
   float freeTo = 1e9f;
   const std::vector<double> rings = lobeRingValues(top, input.logScale);
   for (std::size_t i = rings.size(); i-- > 0;) {
@@ -154,25 +157,25 @@ void drawLobePlot(const LobePlotInput& input, float height, bool explain) {
     const float textWidth = ImGui::CalcTextSize(value).x;
     const float x = origin.x + float(0.25 * double(i + 1)) * plotRadius - 0.5f * textWidth;
     if (x + textWidth > freeTo || x < origin.x) continue;
-    draw->AddText({x, origin.y + 0.15f * font}, grey, value);
-    freeTo = x - 0.5f * font;
+    draw->AddText({x, origin.y + 0.15f * font}, ringText, value);
+    freeTo = x - font;
   }
   Labels labels(draw);
   draw->AddLine(origin, at(0.0, 1.0), grey, 1.0f);
   if (inPlaneCut) {
-    labels.add(labelAt(0.0, 1.12), white, "N");
+    labels.add(labelAt(0.0), white, "N");
     draw->AddLine(origin, at(-input.incidenceRadians, 1.0), lightColor, thick);
-    labels.add(labelAt(-input.incidenceRadians, 1.12), lightColor, "L");
+    labels.add(labelAt(-input.incidenceRadians), lightColor, "L");
     for (int dash = 0; dash < 10; dash += 2)  // the mirror direction R, dashed
       draw->AddLine(at(input.incidenceRadians, dash / 10.0),
                     at(input.incidenceRadians, (dash + 1) / 10.0), white, thick);
-    labels.add(labelAt(input.incidenceRadians, 1.12), white, "R");
+    labels.add(labelAt(input.incidenceRadians), white, "R");
   } else {
-    labels.add(labelAt(0.0, 1.12), white, "R");
+    labels.add(labelAt(0.0), white, "R");
   }
   if (input.viewRadians) {
     draw->AddLine(origin, at(*input.viewRadians, 1.0), viewColor, thick);
-    labels.add(labelAt(*input.viewRadians, 1.12), viewColor, "V");
+    labels.add(labelAt(*input.viewRadians), viewColor, "V");
   }
   for (const auto* curve : {&phong, &blinn}) {
     std::vector<ImVec2> points;

@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <cfloat>
+#include <cmath>
 #include <cstdarg>
 #include <cstdio>
 #include <string>
@@ -24,10 +25,13 @@ const char* const kLayoutLabels[kLayoutCount] = {
 const char* const kTermLabels[] = {"all terms", "ambient only", "diffuse only", "specular only"};
 const char* const kTabLabels[] = {"scene", "lights", "lobe", "probe", "frame"};
 
+// A combo's width less its preview's room: the frame's padding and the arrow button.
+float comboChrome() {
+  return ImGui::GetFrameHeight() + 2.0f * ImGui::GetStyle().FramePadding.x;
+}
+
 bool combo(const char* label, int& value, const char* const* items, int count) {
-  const ImGuiStyle& style = ImGui::GetStyle();
-  // The preview sits between the frame's padding and the arrow button.
-  const float chrome = ImGui::GetFrameHeight() + 2.0f * style.FramePadding.x;
+  const float chrome = comboChrome();
   float longest = 0.0f;
   for (int i = 0; i < count; ++i) longest = std::max(longest, ImGui::CalcTextSize(items[i]).x);
   // Larger text than the line has room for: the label above, the box the panel's width.
@@ -74,12 +78,11 @@ void programButtons(ViewerSettings& settings) {
 // the pane, then its program, by label where the line holds the longest, else by name.
 void splitPanes(ViewerSettings& settings) {
   static const char* const kPanes[] = {"pane 0", "pane 1", "pane 2"};
-  const ImGuiStyle& style = ImGui::GetStyle();
-  const float chrome = ImGui::GetFrameHeight() + 2.0f * style.FramePadding.x;
-  const float paneWidth = ImGui::CalcTextSize(kPanes[0]).x + chrome;
-  ImGui::SetNextItemWidth(paneWidth);
+  const float chrome = comboChrome();
+  ImGui::SetNextItemWidth(std::ceil(ImGui::CalcTextSize(kPanes[0]).x + chrome) + 1.0f);
   ImGui::Combo("##pane", &settings.splitPane, kPanes, 3);
-  noteText(kPanes[settings.splitPane], ImGui::CalcTextSize(kPanes[0]).x, paneWidth - chrome);
+  noteText(kPanes[settings.splitPane], ImGui::CalcTextSize(kPanes[settings.splitPane]).x,
+           ImGui::GetItemRectSize().x - chrome);
   ImGui::SameLine();
   const float width = ImGui::GetContentRegionAvail().x;
   std::vector<const char*> labels, names;

@@ -49,9 +49,10 @@ PanelRequests drawPanel(ViewerSettings& settings, Scene& scene, const PanelInfo&
 bool lightsTab(ViewerSettings& settings, Scene& scene);
 void lobeTab(ViewerSettings& settings, const Scene& scene, const PanelInfo& info);
 // The lobe plot's input from the settings, the edited material and the probe, which it
-// follows while lobeFromProbe is set (and then sets the incidence). The panel's tab and the
-// viewer's lobe pane both draw it.
-LobePlotInput lobePlotInput(ViewerSettings& settings, const Scene& scene, const PanelInfo& info);
+// follows while lobeFromProbe is set: it then writes the probe's incidence into settings. The
+// panel's tab and the viewer's lobe pane both draw it.
+LobePlotInput lobePlotFollowingProbe(ViewerSettings& settings, const Scene& scene,
+                                     const PanelInfo& info);
 // The probe the plot can follow: one that hit the scene under at least one light.
 const reference::Probe* probeForLobe(const PanelInfo& info);
 void probeTab(ViewerSettings& settings, const PanelInfo& info);

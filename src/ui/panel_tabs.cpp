@@ -73,7 +73,8 @@ bool lightsTab(ViewerSettings& settings, Scene& scene) {
   return removed >= 0;
 }
 
-LobePlotInput lobePlotInput(ViewerSettings& settings, const Scene& scene, const PanelInfo& info) {
+LobePlotInput lobePlotFollowingProbe(ViewerSettings& settings, const Scene& scene,
+                                     const PanelInfo& info) {
   LobePlotInput input;
   if (!scene.materials.empty()) {
     const auto& c = scene
@@ -100,9 +101,12 @@ LobePlotInput lobePlotInput(ViewerSettings& settings, const Scene& scene, const 
       const glm::dvec3 mirrorSide = -glm::normalize(along);
       const glm::dvec3 R = 2.0 * light.NoL * N - light.L;
       const glm::dvec3 across = glm::normalize(glm::cross(N, light.L));
-      input.viewRadians = settings.lobeAcross
-                              ? std::atan2(glm::dot(probe->V, across), glm::dot(probe->V, R))
-                              : std::atan2(glm::dot(probe->V, mirrorSide), glm::dot(probe->V, N));
+      // Across, a V more than 90 degrees from R (steep incidence, V towards the light) is off
+      // the half disc the plot draws: no V then.
+      if (!settings.lobeAcross)
+        input.viewRadians = std::atan2(glm::dot(probe->V, mirrorSide), glm::dot(probe->V, N));
+      else if (glm::dot(probe->V, R) > 0.0)
+        input.viewRadians = std::atan2(glm::dot(probe->V, across), glm::dot(probe->V, R));
     }
   }
   input.incidenceRadians = double(settings.incidenceDegrees) * lighting::kPi / 180.0;
@@ -114,7 +118,7 @@ const reference::Probe* probeForLobe(const PanelInfo& info) {
 }
 
 void lobeTab(ViewerSettings& settings, const Scene& scene, const PanelInfo& info) {
-  const LobePlotInput input = lobePlotInput(settings, scene, info);
+  const LobePlotInput input = lobePlotFollowingProbe(settings, scene, info);
   if (settings.layout == Layout::WithLobe)
     wrappedText("The plot is beside the picture (view: this | lobe plot).");
   else

@@ -18,6 +18,7 @@ namespace illum {
 // WithLobe: the current program beside the lobe plot, drawn large.
 enum class Layout { Single, Pair, SideBySide, Grid, Difference, WithDifference, WithLobe };
 inline constexpr int kLayoutCount = 7;
+static_assert(kLayoutCount == int(Layout::WithLobe) + 1, "a layout the panel's list would miss");
 enum class Term { All, Ambient, Diffuse, Specular };
 // Docked at the left, beside the scene; a one-line bar across the top; or hidden. The scene
 // is drawn in what the panel leaves, never under it. Floating is the presentation mode: the

@@ -18,7 +18,7 @@ float automaticUiScale(float windowWidth, float windowHeight, float contentScale
 const char* const kPanelFont = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
 
 float captionPixels(float scale, float windowHeight) {
-  return std::min(kCaptionScale * 13.0f * scale, windowHeight / 24.0f);
+  return std::min(kCaptionScale * 13.0f * scale, std::max(windowHeight / 24.0f, 14.0f));
 }
 
 void applyUiScale(float scale, float captionSize) {

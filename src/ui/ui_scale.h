@@ -20,8 +20,8 @@ float automaticUiScale(float windowWidth, float windowHeight, float contentScale
 extern const char* const kPanelFont;
 
 // The captions on the picture are this many times the panel's text, in a font of their own,
-// but never taller than a 24th of the window: a larger presentation scale grows the panel,
-// not the captions over the scene.
+// but never taller than a 24th of the window (or 14 pixels, in a small one): a larger
+// presentation scale grows the panel, not the captions over the scene.
 inline constexpr float kCaptionScale = 1.5f;
 float captionPixels(float scale, float windowHeight);
 

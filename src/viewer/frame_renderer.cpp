@@ -88,11 +88,8 @@ Status FrameRenderer::draw(const Frame& f) {
   glBeginQuery(GL_TIME_ELAPSED, timer_->id());
   Status status = drawPanes(*frame_, false);
   // The reference, per-pixel Phong in every pane, for the heat map or the captions' error.
-  const bool anyDifference = std::any_of(f.panes.begin(), f.panes.end(), [](const Pane& pane) {
-    return pane.shows == PaneShows::Difference;
-  });
-  const bool measure = settings.paneErrors && !anyDifference;
-  if (status && (anyDifference || measure)) status = drawPanes(*reference_, true);
+  const bool measure = settings.paneErrors;
+  if (status && (differencePane(f.panes) || measure)) status = drawPanes(*reference_, true);
   glEndQuery(GL_TIME_ELAPSED);
   glFinish();
   const double wall =
@@ -115,8 +112,10 @@ Status FrameRenderer::draw(const Frame& f) {
   paneErrors_.clear();
   if (measure) {  // a readback of both targets: only when asked
     const std::vector<float> drawn = frame_->readRgba32F(), phong = reference_->readRgba32F();
-    for (const Pane& pane : f.panes)
-      paneErrors_.push_back(paneRmseLevels(drawn, phong, f.width, f.height, pane.viewport));
+    for (const Pane& pane : f.panes)  // the plot's pane has no picture to measure: NaN
+      paneErrors_.push_back(pane.shows == PaneShows::LobePlot
+                                ? std::nan("")
+                                : paneRmseLevels(drawn, phong, f.width, f.height, pane.viewport));
   }
   // The wireframe and the light markers go over the measured frame: they are no program's
   // error, and a marker inside a pane would count as one.
@@ -124,7 +123,8 @@ Status FrameRenderer::draw(const Frame& f) {
   for (std::size_t p = 0; p < f.panes.size(); ++p) {
     const Pane& pane = f.panes[p];
     if (pane.shows == PaneShows::LobePlot) continue;
-    if (settings.wireframe)
+    // Not over a heat map, where the wires would read as error.
+    if (settings.wireframe && pane.shows != PaneShows::Difference)
       if (Status s =
               renderer_->drawWireframe(scene, f.cameras[p], pane.viewport, {0.9f, 0.9f, 0.9f});
           !s)

@@ -76,7 +76,7 @@ void Viewer::onKey(KeyChord chord) {
     case KeyCommand::OrbitUp:
     case KeyCommand::OrbitDown: {
       // As the mouse would drag the scene: left turns it to the left, up tips the eye up.
-      constexpr double kStep = 15.0 * 3.14159265358979323846 / 180.0;
+      constexpr double kStep = 15.0 * lighting::kPi / 180.0;
       const KeyCommand c = binding->command;
       model_.orbit().orbit(c == KeyCommand::OrbitLeft    ? kStep
                            : c == KeyCommand::OrbitRight ? -kStep
@@ -130,7 +130,19 @@ void Viewer::probeAt(double windowX, double windowY) {
   std::fflush(stdout);
   model_.settings.probeArmed = false;
   model_.settings.lobeFromProbe = true;  // the lobe plot follows the new probe
-  probeMark_ = glm::vec2(float(windowX), float(windowY));
+  probeMark_ = ProbeMark{glm::vec2(float(windowX), float(windowY)),
+                         model_.settings.layout,
+                         model_.settings.panel,
+                         windowWidth_,
+                         windowHeight_,
+                         model_.camera().worldFromCamera};
+}
+
+bool Viewer::probeMarkShown() const {
+  return probeMark_ && probeMark_->layout == model_.settings.layout &&
+         probeMark_->panel == model_.settings.panel && probeMark_->width == windowWidth_ &&
+         probeMark_->height == windowHeight_ &&
+         probeMark_->camera == model_.camera().worldFromCamera;
 }
 
 int Viewer::lightUnderCursor(double x, double y) const {

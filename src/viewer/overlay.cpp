@@ -78,23 +78,35 @@ std::optional<glm::vec2> edgeMarkerPosition(const PaneRect& pane, const glm::dve
 }
 
 void drawLightMarker(ImDrawList* draw, const PaneRect& pane, const glm::dmat4& clipFromWorld,
-                     const glm::dvec3& positionWorld, const glm::dvec3& color, int index,
-                     TakenRects& taken) {
+                     const Light& light, bool enabled, int index, TakenRects& taken) {
   const float size = ImGui::GetFontSize();
-  const glm::dvec4 clip = clipFromWorld * glm::dvec4(positionWorld, 1.0);
+  const glm::dvec4 clip = clipFromWorld * glm::dvec4(light.positionWorld, 1.0);
   const auto at = edgeMarkerPosition(pane, clip, 1.2f * size);
-  const std::string label = "light " + std::to_string(index);
+  const std::string label = "light " + std::to_string(index) + (enabled ? "" : " (off)");
+  const glm::dvec3 color = enabled ? glm::clamp(light.color, 0.0, 1.0) : glm::dvec3(0.25);
   const ImU32 fill = IM_COL32(int(255 * color.r), int(255 * color.g), int(255 * color.b), 255);
+  // White on a dark band, whatever the light's colour (a blue one would not read on the dark
+  // background), after a square of that colour; kept inside the pane and clear of the others.
+  const ImVec2 textSize = ImGui::CalcTextSize(label.c_str());
+  const float swatch = 0.7f * textSize.y, pad = 3.0f;
+  const glm::vec2 box(swatch + 2.0f * pad + textSize.x + pad, textSize.y + 2.0f * pad);
+  const auto drawLabel = [&](glm::vec2 wanted, glm::vec2 step) {
+    wanted = glm::clamp(wanted, glm::vec2(pane.x, pane.y),
+                        glm::vec2(pane.x + pane.width - box.x, pane.y + pane.height - box.y));
+    const glm::vec2 corner = taken.place(wanted, box, step);
+    draw->AddRectFilled({corner.x, corner.y}, {corner.x + box.x, corner.y + box.y},
+                        IM_COL32(0, 0, 0, 190));
+    const float swatchY = corner.y + 0.5f * (box.y - swatch);
+    draw->AddRectFilled({corner.x + pad, swatchY}, {corner.x + pad + swatch, swatchY + swatch},
+                        fill);
+    draw->AddText({corner.x + 2.0f * pad + swatch, corner.y + pad}, IM_COL32(255, 255, 255, 255),
+                  label.c_str());
+  };
   if (!at) {
     // In view: the scene draws the light's disc; its name goes beside it.
     const glm::vec2 onScreen(float(pane.x + (0.5 + 0.5 * clip.x / clip.w) * pane.width),
                              float(pane.y + (0.5 - 0.5 * clip.y / clip.w) * pane.height));
-    const ImVec2 textSize = ImGui::CalcTextSize(label.c_str());
-    const glm::vec2 text = taken.place(onScreen + glm::vec2(0.8f * size, -1.4f * size),
-                                       {textSize.x + 6, textSize.y + 2}, {0.0f, textSize.y + 2});
-    draw->AddRectFilled({text.x - 3, text.y - 1},
-                        {text.x + textSize.x + 3, text.y + textSize.y + 1}, IM_COL32(0, 0, 0, 170));
-    draw->AddText({text.x, text.y}, fill, label.c_str());
+    drawLabel(onScreen + glm::vec2(0.8f * size, -1.4f * size), {0.0f, box.y + 2.0f});
     return;
   }
   const glm::vec2 center(pane.x + 0.5f * pane.width, pane.y + 0.5f * pane.height);
@@ -107,17 +119,14 @@ void drawLightMarker(ImDrawList* draw, const PaneRect& pane, const glm::dmat4& c
   draw->AddTriangleFilled({tip.x, tip.y}, {left.x, left.y}, {right.x, right.y}, fill);
   draw->AddTriangle({tip.x, tip.y}, {left.x, left.y}, {right.x, right.y}, IM_COL32(0, 0, 0, 255),
                     2.0f);
-  const ImVec2 textSize = ImGui::CalcTextSize(label.c_str());
-  // Along the edge, away from a label already there: down a side, or across the top or bottom.
-  const glm::vec2 along = std::abs(direction.x) > std::abs(direction.y)
-                              ? glm::vec2(0.0f, textSize.y + 2)
-                              : glm::vec2(textSize.x + 8, 0.0f);
-  const glm::vec2 text =
-      taken.place(*at - direction * (1.2f * size) - glm::vec2(0.5f * textSize.x, 0.5f * textSize.y),
-                  {textSize.x + 6, textSize.y + 2}, along);
-  draw->AddRectFilled({text.x - 3, text.y - 1}, {text.x + textSize.x + 3, text.y + textSize.y + 1},
-                      IM_COL32(0, 0, 0, 170));
-  draw->AddText({text.x, text.y}, fill, label.c_str());
+  // Inwards of the arrow's base, clear of it by half the label's extent along the direction,
+  // then along the edge away from a label already there.
+  const float clearance =
+      0.2f * size + 0.5f * (std::abs(direction.x) * box.x + std::abs(direction.y) * box.y);
+  const glm::vec2 labelCentre = *at - direction * clearance;
+  drawLabel(labelCentre - 0.5f * box, std::abs(direction.x) > std::abs(direction.y)
+                                          ? glm::vec2(0.0f, box.y + 2.0f)
+                                          : glm::vec2(box.x + 8.0f, 0.0f));
 }
 
 void drawProbeMark(ImDrawList* draw, glm::vec2 at) {

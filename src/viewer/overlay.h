@@ -4,6 +4,8 @@
 // light out of view. Only draw-list calls: no GL, no state.
 #pragma once
 
+#include "scene/scene.h"
+
 #include <glm/mat4x4.hpp>
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
@@ -48,11 +50,11 @@ std::optional<glm::vec2> edgeMarkerPosition(const PaneRect& pane, const glm::dve
                                             float inset);
 
 // A light's name beside it when it is in view (the scene draws its disc), or an arrow at the
-// edge pointing at it, labelled with its index, when it is out of view.
-// Its label keeps clear of what `taken` holds (the caption, the other lights' labels).
+// edge pointing at it, labelled with its index, when it is out of view; "(off)" and grey when
+// it is switched off. The label keeps clear of what `taken` holds (the caption, the other
+// lights' labels) and inside the pane.
 void drawLightMarker(ImDrawList* draw, const PaneRect& pane, const glm::dmat4& clipFromWorld,
-                     const glm::dvec3& positionWorld, const glm::dvec3& color, int index,
-                     TakenRects& taken);
+                     const Light& light, bool enabled, int index, TakenRects& taken);
 
 // A ring around the probed pixel, so the room sees which point the numbers are for.
 void drawProbeMark(ImDrawList* draw, glm::vec2 at);

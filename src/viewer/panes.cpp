@@ -77,6 +77,12 @@ int columnsFor(int count, const Viewport& area, double contentAspect) {
 
 }  // namespace
 
+const Pane* differencePane(const std::vector<Pane>& panes) {
+  for (const Pane& pane : panes)
+    if (pane.shows == PaneShows::Difference) return &pane;
+  return nullptr;
+}
+
 std::vector<Pane> panesFor(Layout layout, ShadingModel current, const Viewport& area,
                            double contentAspect, const std::array<ShadingModel, 3>& sideBySide) {
   std::vector<Pane> panes;

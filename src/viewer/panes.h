@@ -21,7 +21,8 @@ struct Pane {
   PaneShows shows = PaneShows::Picture;
 };
 
-// The window split between the panel and the scene, which never overlap.
+// The window split between the panel and the scene, which never overlap but when presenting
+// (the panel floats over the whole picture).
 struct WindowLayout {
   // The panel's rectangle in ImGui's units (window coordinates from the top left); empty
   // when hidden.
@@ -50,6 +51,9 @@ Framing framingOf(const Camera& camera, const std::vector<glm::dvec3>& contentPo
 
 // The corners of each draw's box in world space: what framingOf needs, found once per scene.
 std::vector<glm::dvec3> contentCorners(const Scene& scene);
+
+// The first pane that shows a difference heat map, or null.
+const Pane* differencePane(const std::vector<Pane>& panes);
 
 // The panes of `layout` inside `area`, the current program being `current`. A layout of more
 // than one pane takes the arrangement (columns by rows) that shows content of `contentAspect`

@@ -3,14 +3,13 @@
 // Each pane's camera for the frame renderer, and the overlay ImGui draws over the picture:
 // each pane's caption, the lobe plot's pane, the light markers, the heat legend and the
 // shader error banner.
-#include "gl/gl.h"
 #include "ui/ui_scale.h"
 #include "viewer/viewer_app.h"
 
 #include <imgui.h>
 
 #include <algorithm>
-#include <chrono>
+#include <cmath>
 #include <cstdio>
 
 namespace illum {
@@ -20,21 +19,25 @@ Status Viewer::drawScene(const std::vector<Pane>& shown) {
   for (const Pane& pane : shown) cameras.push_back(model_.paneView(pane.viewport));
   const double markerRadius =
       model_.bounds.empty() ? 0.05 : 0.012 * glm::length(model_.bounds.max - model_.bounds.min);
-  const Status status = frames_->draw({model_.scene, model_.settings, shown, cameras,
-                                       framebufferWidth_, framebufferHeight_, markerRadius});
-  info_.frameTime = frames_->timing();
+  const Status status = frameRenderer_->draw({model_.scene, model_.settings, shown, cameras,
+                                              framebufferWidth_, framebufferHeight_, markerRadius});
+  info_.frameTime = frameRenderer_->timing();
   return status;
 }
 
 void Viewer::drawLobePane(const PaneRect& pane) {
-  const LobePlotInput input = lobePlotInput(model_.settings, model_.scene, info_);
+  const LobePlotInput input = lobePlotFollowingProbe(model_.settings, model_.scene, info_);
   std::string caption = input.cut == LobeCut::InPlane
                             ? "S in the plane of incidence"
                             : "S across the plane of incidence, through R";
-  char incidence[48];
-  std::snprintf(incidence, sizeof incidence, ", L at %.0f deg from N",
-                model_.settings.incidenceDegrees);
-  caption += incidence;
+  char said[128];
+  std::snprintf(said, sizeof said, ", L at %.0f deg from N; %s scale",
+                model_.settings.incidenceDegrees, input.logScale ? "log" : "linear");
+  caption += said;
+  if (input.fixedTop) {
+    std::snprintf(said, sizeof said, ", fixed at %.3g", *input.fixedTop);
+    caption += said;
+  }
   const float band = drawCaption(ImGui::GetBackgroundDrawList(), pane, caption);
   ImGui::SetNextWindowPos({pane.x, pane.y + band}, ImGuiCond_Always);
   ImGui::SetNextWindowSize({pane.width, std::max(pane.height - band, 1.0f)}, ImGuiCond_Always);
@@ -43,7 +46,12 @@ void Viewer::drawLobePane(const PaneRect& pane) {
                ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoInputs |
                    ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoBackground |
                    ImGuiWindowFlags_NoFocusOnAppearing | ImGuiWindowFlags_NoBringToFrontOnFocus);
+  // The panel's font, or the captions' where a larger presentation scale made it the larger:
+  // the plot should grow with the pane, not with the panel's text.
+  const bool smaller = captionFont()->FontSize < ImGui::GetFontSize();
+  if (smaller) ImGui::PushFont(captionFont());
   drawLobePlot(input, ImGui::GetContentRegionAvail().y, false);
+  if (smaller) ImGui::PopFont();
   ImGui::End();
 }
 
@@ -67,15 +75,15 @@ void Viewer::drawOverlay(const std::vector<Pane>& shown) {
     if (shown[p].shows == PaneShows::Difference)
       caption += shown[p].model == ShadingModel::Phong ? " - itself: black, nothing differs"
                                                        : " - per-pixel Phong";
-    const std::vector<double>& paneMilliseconds = frames_->paneMilliseconds();
+    const std::vector<double>& paneMilliseconds = frameRenderer_->paneMilliseconds();
     if (model_.settings.paneTimes && p < paneMilliseconds.size() && paneMilliseconds[p] > 0.0) {
       char ms[32];
       std::snprintf(ms, sizeof ms, "  %.1f ms", paneMilliseconds[p]);
       caption += ms;
     }
-    if (p < frames_->paneErrors().size()) {
+    if (p < frameRenderer_->paneErrors().size() && !std::isnan(frameRenderer_->paneErrors()[p])) {
       char rmse[48];
-      std::snprintf(rmse, sizeof rmse, "  RMSE %.2f", frames_->paneErrors()[p]);
+      std::snprintf(rmse, sizeof rmse, "  RMSE %.2f", frameRenderer_->paneErrors()[p]);
       caption += rmse;
     }
     // One program in its default state needs no caption (the panel or the bar names it), and
@@ -84,7 +92,7 @@ void Viewer::drawOverlay(const std::vector<Pane>& shown) {
     PaneRect markerRect = rect;
     TakenRects taken;
     // Presenting, the picture names its program: no panel or bar is there to.
-    if (model_.settings.layout != Layout::Single || !frames_->paneErrors().empty() ||
+    if (model_.settings.layout != Layout::Single || !frameRenderer_->paneErrors().empty() ||
         !state.empty() || model_.settings.panel == PanelMode::Floating) {
       // The empty picture left of the pane, up to the next pane in its row or the area's edge.
       int emptyFrom = layout().scene.x;
@@ -102,21 +110,23 @@ void Viewer::drawOverlay(const std::vector<Pane>& shown) {
     if (model_.settings.showMarkers && model_.settings.layout == Layout::Single) {
       const glm::dmat4 clip = clipFromView(view, double(v.width) / v.height) * viewFromWorld(view);
       for (std::size_t j = 0; j < model_.scene.lights.size(); ++j)
-        drawLightMarker(draw, markerRect, clip, model_.scene.lights[j].positionWorld,
-                        glm::clamp(model_.scene.lights[j].color, 0.0, 1.0), int(j), taken);
+        drawLightMarker(draw, markerRect, clip, model_.scene.lights[j],
+                        model_.settings.lights[j].enabled, int(j), taken);
     }
   }
-  if (probeMark_) drawProbeMark(draw, *probeMark_);
+  if (probeMarkShown()) drawProbeMark(draw, probeMark_->at);
   // The difference view's scale on the picture too, where the room reads the heat map.
-  const auto heatPane = std::find_if(shown.begin(), shown.end(), [](const Pane& pane) {
-    return pane.shows == PaneShows::Difference;
-  });
-  if (heatPane != shown.end()) {
+  if (const Pane* heatPane = differencePane(shown)) {
     const Viewport& v = heatPane->viewport;
     const float size = ImGui::GetFontSize(), pad = 0.5f * size;
     const float width = 0.35f * float(v.width) * toWindow, height = 0.8f * size;
-    const ImVec2 origin(float(v.x + v.width) * toWindow - width - 2.0f * pad,
-                        float(framebufferHeight_ - v.y) * toWindow - height - 2.5f * size);
+    // At the pane's top right, over what is usually background: the bottom holds the floor,
+    // whose error a lesson points at. Below the presenting panel's folded bar, if it is there.
+    const float paneTop = float(framebufferHeight_ - v.y - v.height) * toWindow;
+    const bool underBar = model_.settings.panel == PanelMode::Floating && paneTop < 1.0f;
+    const ImVec2 origin(
+        float(v.x + v.width) * toWindow - width - 2.0f * pad,
+        paneTop + 2.0f * pad + (underBar ? layout().panelY + ImGui::GetFrameHeight() : 0.0f));
     char top[48];
     std::snprintf(top, sizeof top, "%.0f levels", double(model_.settings.differenceScale * 255.0f));
     draw->AddRectFilled({origin.x - pad, origin.y - pad},

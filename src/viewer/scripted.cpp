@@ -6,6 +6,7 @@
 #include "viewer/viewer_app.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 namespace illum {
@@ -90,7 +91,7 @@ Status Viewer::runActions(std::optional<CaptureRequest>& captureNow) {
         break;
       case Action::Verb::Camera: {
         const auto& v = action.numbers;
-        constexpr double kRadians = 3.14159265358979323846 / 180.0;
+        constexpr double kRadians = lighting::kPi / 180.0;
         if (action.name == "orbit") model_.orbit().orbit(v[0] * kRadians, v[1] * kRadians);
         if (action.name == "zoom") model_.orbit().zoom(v[0]);
         if (action.name == "pan") model_.orbit().pan(v[0], v[1]);
@@ -158,7 +159,8 @@ Status Viewer::runActions(std::optional<CaptureRequest>& captureNow) {
         break;
       case Action::Verb::Report: {
         std::string errors;
-        for (double rmse : frames_->paneErrors()) errors += " " + std::to_string(rmse);
+        for (double rmse : frameRenderer_->paneErrors())
+          if (!std::isnan(rmse)) errors += " " + std::to_string(rmse);
         const Viewport picture = layout().scene;
         std::fprintf(stderr,
                      "illum: frame %d: RSS %zu KiB, GL objects %ld, %s a frame; %s; picture %d,%d "

@@ -6,7 +6,6 @@
 #include "choice/model_choice.h"
 #include "core/atomic_file.h"
 #include "gl/gl.h"
-#include "image/png.h"
 #include "scene/default_scene.h"
 #include "scene/gltf_loader.h"
 #include "scene/gltf_writer.h"
@@ -15,8 +14,6 @@
 #include <imgui.h>
 #include <imgui_impl_glfw.h>
 #include <imgui_impl_opengl3.h>
-
-#include <glm/gtc/matrix_transform.hpp>
 
 #include <algorithm>
 #include <cstdio>
@@ -44,8 +41,8 @@ Viewer::Viewer(GLFWwindow* window, Scene scene, const ViewerOptions& options)
 }
 
 Status Viewer::start() {
-  frames_.emplace();
-  if (Status status = frames_->start(model_.scene, shaderDir_); !status) return status;
+  frameRenderer_.emplace();
+  if (Status status = frameRenderer_->start(model_.scene, shaderDir_); !status) return status;
   info_.renderer = gl::rendererDescription();
   info_.canTessellate = options_.builtInScene;
   say("window: " + info_.renderer);
@@ -186,7 +183,7 @@ void Viewer::reloadShaders() {
   shaderStamp_ = newestChange(*shaderDir_);
   auto files = loadShaderFiles(*shaderDir_);
   const Status status =
-      files ? frames_->renderer().reloadShaders(std::move(files.value()), model_.scene)
+      files ? frameRenderer_->renderer().reloadShaders(std::move(files.value()), model_.scene)
             : Status(files.error());
   if (status) {
     info_.shaderError.clear();
@@ -258,7 +255,7 @@ void Viewer::recordFrame() {
 
 void Viewer::retessellate() {
   model_.replaceMeshes(defaultScene(model_.settings.tessellation).meshes);
-  frames_->renderer().upload(model_.scene);
+  frameRenderer_->renderer().upload(model_.scene);
 }
 
 void Viewer::autoPick() {

@@ -77,7 +77,7 @@ class Viewer {
   ViewModel model_;
   ViewerOptions options_;
   PanelInfo info_;
-  std::optional<FrameRenderer> frames_;
+  std::optional<FrameRenderer> frameRenderer_;
   Recorder recorder_{options_.inputs};
   std::optional<std::filesystem::path> shaderDir_;
   std::filesystem::file_time_type shaderStamp_{};
@@ -92,8 +92,18 @@ class Viewer {
   enum class Drag { None, Orbit, Pan, Light } drag_ = Drag::None;
   int dragLight_ = -1;
   double cursorX_ = 0.0, cursorY_ = 0.0;
-  std::optional<glm::vec2> probeMark_;  // the probed pixel, in window units, marked on screen
-  // The whole frame by wall clock, swap included (the scene pass is frames_'s to time).
+  // The probed pixel, in window units, marked on screen while the picture under it is the one
+  // probed: the same layout, panel, window size and camera.
+  struct ProbeMark {
+    glm::vec2 at;
+    Layout layout;
+    PanelMode panel;
+    int width, height;
+    glm::dmat4 camera;
+  };
+  std::optional<ProbeMark> probeMark_;
+  bool probeMarkShown() const;
+  // The whole frame by wall clock, swap included (the scene pass is frameRenderer_'s to time).
   double frameMilliseconds_ = 0.0;
   std::chrono::steady_clock::time_point lastFrame_{};
 };

@@ -95,6 +95,31 @@ TEST_F(Lesson, TheDockedPanelLeavesThePictureUncoveredAndTheProbeReadsIt) {
   EXPECT_GT(blue, 2000u);
 }
 
+// The probe's ring marks the pixel probed only while the picture under it is the one probed:
+// another view, or a camera moved, takes it away.
+TEST_F(Lesson, TheProbesMarkStaysOnlyOnThePictureItProbed) {
+  const auto result =
+      view("640x360", "panel off; key L; key 1; probe 300 170; wait 1; screenshot " + at("a.png") +
+                          "; key S; wait 1; screenshot " + at("b.png") +
+                          "; key S; key S; key S; "
+                          "key left; wait 1; screenshot " +
+                          at("c.png") + "; quit");
+  ASSERT_EQ(result.exitCode, 0) << result.output;
+  const auto ring = [&](const std::string& name) {
+    const Image image = shot(name);
+    std::size_t green = 0;
+    for (int y = 140; y < 200; ++y)
+      for (int x = 270; x < 330; ++x) {
+        const unsigned char* p = pixel(image, x, y);
+        green += p[0] > 100 && p[0] < 140 && p[1] > 240 && p[2] > 100 && p[2] < 140;
+      }
+    return green;
+  };
+  EXPECT_GT(ring("a.png"), 30u) << "no mark on the probed pixel";
+  EXPECT_EQ(ring("b.png"), 0u) << "the mark stayed on another view";
+  EXPECT_EQ(ring("c.png"), 0u) << "the mark stayed after the camera moved";
+}
+
 TEST_F(Lesson, AResizedWindowLaysItselfOutAgain) {
   const auto result = view("1280x720", "wait 2; resize 1920x1080; probe 1500 500; screenshot " +
                                            at("big.png") + "; quit");
@@ -374,12 +399,26 @@ TEST_F(Lesson, AProgramStandsBesideItsDifferenceOrTheLobePlot) {
     for (int x = beside[1].viewport.x; x < beside[1].viewport.x + beside[1].viewport.width; ++x)
       hot += pixel(error, x, y)[0] > 60;
   EXPECT_GT(hot, 500u) << "Gouraud's difference from Phong is black";
+  // The heat map is of this pane's own pixels: where the picture beside it shows background,
+  // so does the heat map (black: background less background), pixel for pixel.
+  ASSERT_EQ(beside[0].viewport.width, beside[1].viewport.width);
+  std::size_t background = 0, misplaced = 0;
+  const int top0 = 720 - beside[0].viewport.y - beside[0].viewport.height;
+  for (int y = 60; y < beside[0].viewport.height - 90; ++y)
+    for (int x = 0; x < beside[0].viewport.width; ++x)
+      if (isBackground(pixel(error, beside[0].viewport.x + x, top0 + y))) {
+        ++background;
+        const unsigned char* heat = pixel(error, beside[1].viewport.x + x, top + y);
+        misplaced += heat[0] > 8 || heat[1] > 8 || heat[2] > 8;
+      }
+  EXPECT_GT(background, 10000u);
+  EXPECT_LT(misplaced, background / 200) << "the heat map is not of its own pane's pixels";
 
   const Image lobe = shot("lobe.png");
   const std::vector<Pane> plot = panes(Layout::WithLobe, ShadingModel::Phong);
   ASSERT_EQ(plot.size(), 2u);
   ASSERT_EQ(plot[1].shows, PaneShows::LobePlot);
-  std::size_t phong = 0, blinn = 0, scene = 0;
+  std::size_t phong = 0, blinn = 0, scene = 0, light = 0;
   const int plotTop = 720 - plot[1].viewport.y - plot[1].viewport.height;
   for (int y = plotTop; y < plotTop + plot[1].viewport.height; ++y)
     for (int x = plot[1].viewport.x; x < plot[1].viewport.x + plot[1].viewport.width; ++x) {
@@ -389,11 +428,13 @@ TEST_F(Lesson, AProgramStandsBesideItsDifferenceOrTheLobePlot) {
       };
       phong += near(255, 150, 60);
       blinn += near(80, 200, 255);
-      scene += near(150, 40, 30);  // a sphere's red
+      scene += near(150, 40, 30);   // a sphere's red
+      light += near(255, 230, 90);  // L, drawn in the plane of incidence only
     }
   EXPECT_GT(phong, 200u) << "no Phong curve in the plot's pane";
   EXPECT_GT(blinn, 200u) << "no Blinn curve in the plot's pane";
   EXPECT_EQ(scene, 0u) << "the scene drawn under the plot";
+  EXPECT_LT(light, 20u) << "L drawn: the plot is not cut across the plane of incidence";
 }
 
 // F5, the presentation mode: the picture is the whole window, the frame `illum render` draws
@@ -473,16 +514,17 @@ TEST_F(Lesson, LightsOutOfViewGetEdgeMarkersAndFFramesTightly) {
                           "; key F; wait 1; screenshot " + at("framed.png") + "; report; quit");
   ASSERT_EQ(result.exitCode, 0) << result.output;
   const Image markers = shot("markers.png"), none = shot("none.png"), framed = shot("framed.png");
-  // Both default lights are out of view: their arrows are near the frame's edge.
+  // Both default lights are out of view: their arrows and labels are near the frame's edge,
+  // none in its middle third.
   std::size_t nearEdge = 0, inside = 0;
   for (int y = 0; y < 180; ++y)
     for (int x = 0; x < 320; ++x) {
       const bool differs = std::memcmp(pixel(markers, x, y), pixel(none, x, y), 3) != 0;
-      const bool edge = x < 45 || x >= 275 || y < 45 || y >= 135;
+      const bool edge = x < 107 || x >= 213 || y < 60 || y >= 120;
       (edge ? nearEdge : inside) += differs;
     }
   EXPECT_GT(nearEdge, 40u);
-  EXPECT_LT(inside, nearEdge / 4);
+  EXPECT_EQ(inside, 0u);
   // F: the bounding box fills the view: what is drawn spans nearly its width or its height.
   int left = 320, right = -1, top = 180, bottom = -1;
   for (int y = 0; y < 180; ++y)

@@ -355,12 +355,12 @@ TEST_F(Viewer, TheDifferenceViewShowsItsScaleOnThePicture) {
   ASSERT_EQ(result.exitCode, 0) << result.output;
   const Image heat = shot("heat.png");
   std::size_t yellow = 0;
-  for (int y = heat.height * 3 / 4; y < heat.height; ++y)
+  for (int y = 0; y < heat.height / 4; ++y)
     for (int x = heat.width / 2; x < heat.width; ++x) {
       const unsigned char* p = &heat.rgba[(std::size_t(y) * heat.width + x) * 4];
       yellow += p[0] > 230 && p[1] > 180 && p[2] < 120;  // the ramp's yellow third
     }
-  EXPECT_GT(yellow, 20u) << "no heat legend at the picture's bottom right";
+  EXPECT_GT(yellow, 20u) << "no heat legend at the picture's top right";
 }
 
 TEST_F(Viewer, SaveThenLoadRoundTripsLightsAndMaterials) {

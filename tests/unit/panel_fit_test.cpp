@@ -113,6 +113,50 @@ TEST_P(PanelFit, TheSplitsPaneControlsShowEachPanesProgram) {
   };
   EXPECT_TRUE(shown("pane 1"));
   EXPECT_TRUE(shown(std::string(programInfo(ShadingModel::PhongUnnormalized).label)));
+  // Larger text: the program's short name where its label no longer fits the line.
+  const Size size = GetParam();
+  const float doubled = automaticUiScale(float(size.width), float(size.height), 1.0f, 2.0f);
+  applyUiScale(doubled, captionPixels(doubled, float(size.height)));
+  settings_.selectTab = PanelTab::Scene;
+  const std::vector<LabelFit> larger = draw();
+  EXPECT_TRUE(std::any_of(larger.begin(), larger.end(),
+                          [](const LabelFit& fit) { return fit.label == "phong-unnormalized"; }));
+}
+
+// The plot follows a probe: the incidence from its N and L, its V projected into the cut, in
+// the plane from N (the mirror side positive) and across it from R (towards N x L positive).
+TEST(LobePlotProbe, VIsProjectedIntoEitherCut) {
+  const double degrees = lighting::kPi / 180.0, incidence = 40.0 * degrees;
+  const glm::dvec3 N(0.0, 0.0, 1.0), L(-std::sin(incidence), 0.0, std::cos(incidence));
+  const glm::dvec3 R(std::sin(incidence), 0.0, std::cos(incidence));
+  const glm::dvec3 across = glm::normalize(glm::cross(N, L));
+  PanelInfo info;
+  info.probe.emplace();
+  info.probe->hit = true;
+  info.probe->N = N;
+  info.probe->lights.push_back({L, R, glm::normalize(L + R), std::cos(incidence)});
+  ViewerSettings settings;
+  settings.lobeFromProbe = true;
+  const Scene scene = defaultScene();
+  // 10 degrees past R in the plane: 50 from N.
+  info.probe->V = glm::dvec3(std::sin(50.0 * degrees), 0.0, std::cos(50.0 * degrees));
+  LobePlotInput input = lobePlotFollowingProbe(settings, scene, info);
+  EXPECT_NEAR(settings.incidenceDegrees, 40.0, 1e-4);
+  ASSERT_TRUE(input.viewRadians);
+  EXPECT_NEAR(*input.viewRadians, 50.0 * degrees, 1e-9);
+  // 10 degrees from R towards N x L: +10 across.
+  settings.lobeAcross = true;
+  info.probe->V = std::cos(10.0 * degrees) * R + std::sin(10.0 * degrees) * across;
+  input = lobePlotFollowingProbe(settings, scene, info);
+  ASSERT_TRUE(input.viewRadians);
+  EXPECT_NEAR(*input.viewRadians, 10.0 * degrees, 1e-9);
+  EXPECT_EQ(input.cut, LobeCut::Across);
+  // More than 90 degrees from R: off the half disc, so no V.
+  info.probe->V = glm::normalize(-R + 0.1 * N);
+  EXPECT_FALSE(lobePlotFollowingProbe(settings, scene, info).viewRadians);
+  settings.lobeFromProbe = false;  // the slider took it off the probe
+  settings.incidenceDegrees = 20.0f;
+  EXPECT_NEAR(lobePlotFollowingProbe(settings, scene, info).incidenceRadians, 20.0 * degrees, 1e-6);
 }
 
 // The energy line names what is over 1: k_a alone is as much "more out than in" as the sum.

@@ -115,6 +115,18 @@ TEST(Panes, AProgramStandsBesideItsDifferenceOrTheLobePlot) {
             PaneShows::Difference);
 }
 
+// Presenting: the picture is the whole window, and the panel first appears at its top right.
+TEST(Panes, PresentingGivesTheWholeWindowToThePicture) {
+  const WindowLayout floating =
+      windowLayout(PanelMode::Floating, 1280, 720, 2560, 1440, 449.4f, 40);
+  EXPECT_EQ(floating.scene.x, 0);
+  EXPECT_EQ(floating.scene.y, 0);
+  EXPECT_EQ(floating.scene.width, 2560);
+  EXPECT_EQ(floating.scene.height, 1440);
+  EXPECT_NEAR(floating.panelX + floating.panelWidth, 1280.0f, 0.03f * 720.0f);
+  EXPECT_LT(floating.panelY, 0.05f * 720.0f);
+}
+
 TEST(Panes, AClickFindsItsPane) {
   const std::vector<Pane> panes = panesFor(Layout::Pair, ShadingModel::Blinn, {100, 0, 200, 50});
   EXPECT_EQ(paneAt(panes, 50, 150, 10), 0);

@@ -91,7 +91,8 @@ TEST(LobePlot, AcrossThePlaneTheFourNRuleDriftsWithIncidence) {
     return blinn.halfWidth / phong.halfWidth - 1.0;
   };
   EXPECT_NEAR(drift(0.0), 0.0, 0.02);
-  // Across, N.H turns as cos(psi / 2) slower: Blinn's lobe narrows as the incidence grows.
+  // Across, H leaves N 1 / cos(incidence) faster than in the plane: Blinn's lobe narrows as
+  // the incidence grows.
   EXPECT_LT(drift(0.5), -0.05);
   EXPECT_LT(drift(1.0), drift(0.5) - 0.05);
 }
