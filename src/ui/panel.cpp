@@ -263,24 +263,27 @@ WrappedWords wrapWords(const ImFont* font, float size, std::string_view text, fl
     return font->CalcTextSizeA(size, FLT_MAX, 0.0f, s.data(), s.data() + s.size()).x;
   };
   std::string line;
+  bool started = false;  // a word is on the line, even an empty one: spaces that indent count
   const auto flush = [&] {
     out.text += (out.text.empty() ? "" : "\n") + line;
     line.clear();
+    started = false;
   };
   for (std::size_t start = 0; start <= text.size();) {
     const std::size_t end = std::min(text.find_first_of(" \n", start), text.size());
     std::string_view word = text.substr(start, end - start);
     out.longestWord = std::max(out.longestWord, measure(word));
-    if (!line.empty() && measure(line + " " + std::string(word)) > width) flush();
+    if (started && measure(line + " " + std::string(word)) > width) flush();
     // A word longer than the whole line (a path) is cut where it must be.
-    while (line.empty() && word.size() > 1 && measure(word) > width) {
+    while (!started && word.size() > 1 && measure(word) > width) {
       std::size_t fits = 1;
       while (fits < word.size() && measure(word.substr(0, fits + 1)) <= width) ++fits;
       line = std::string(word.substr(0, fits));
       flush();
       word.remove_prefix(fits);
     }
-    line += (line.empty() ? "" : " ") + std::string(word);
+    line += (started ? " " : "") + std::string(word);
+    started = true;
     if (end < text.size() && text[end] == '\n') flush();
     start = end + 1;
   }

@@ -277,6 +277,7 @@ TEST_P(PanelFit, LinesWrapBetweenWords) {
   const float width = font->CalcTextSizeA(size, FLT_MAX, 0.0f, "Blinn 3.6 ms RMSE").x + 1.0f;
   const WrappedWords wrapped = wrapWords(font, size, "Blinn 3.6 ms RMSE 7.50", width);
   EXPECT_EQ(wrapped.text, "Blinn 3.6 ms RMSE\n7.50");
+  EXPECT_EQ(wrapWords(font, size, "  .31 x .69", 1e6f).text, "  .31 x .69") << "an indent kept";
   const std::string path = "/a/very/long/path/without/any/spaces/in/it.png";
   const WrappedWords cut = wrapWords(font, size, path, 4.0f * size);
   EXPECT_GT(std::count(cut.text.begin(), cut.text.end(), '\n'), 0);
