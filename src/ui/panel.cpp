@@ -371,6 +371,10 @@ PanelRequests drawPanel(ViewerSettings& settings, Scene& scene, const PanelInfo&
     ImGui::SetWindowPos({std::max(0.0f, right - newWidth), ImGui::GetWindowPos().y});
     settings.floatingFolded = folded;
   }
+  if (floating && ImGui::IsWindowCollapsed()) {
+    const ImVec2 at = ImGui::GetWindowPos(), size = ImGui::GetWindowSize();
+    requests.foldedBar = ImVec4(at.x, at.y, at.x + size.x, at.y + size.y);
+  }
   // Scrolled, not shortened, when larger text leaves no room: "sce..." names no tab.
   if (ImGui::BeginTabBar("tabs", ImGuiTabBarFlags_FittingPolicyScroll)) {
     for (int tab = 0; tab < 5; ++tab) {

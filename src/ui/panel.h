@@ -37,6 +37,9 @@ struct PanelRequests {
   bool tessellationChanged = false;
   bool autoPick = false;  // the cheapest program (and tessellation) within settings.autoError
   bool uiScaleChanged = false;
+  // Presenting, the folded panel's title bar (x0, y0, x1, y1, window units): what the
+  // captions under it move below.
+  std::optional<ImVec4> foldedBar;
 };
 
 // Draws the panel in the rectangle the layout gives it (ImGui units from the top left):

@@ -17,11 +17,8 @@ float automaticUiScale(float windowWidth, float windowHeight, float contentScale
 
 const char* const kPanelFont = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
 
-float captionPixels(float scale, float windowHeight) {
-  return std::min(kCaptionScale * 13.0f * scale, std::max(windowHeight / 24.0f, 14.0f));
-}
-
-void applyUiScale(float scale, float captionSize) {
+void applyUiScale(float scale, float pictureScale) {
+  if (pictureScale <= 0.0f) pictureScale = scale;
   ImGuiIO& io = ImGui::GetIO();
   io.Fonts->Clear();
   // A real outline font rasterized at the size shown: ImGui's built-in bitmap font, scaled up,
@@ -35,8 +32,9 @@ void applyUiScale(float scale, float captionSize) {
       io.Fonts->AddFontDefault(&font);
   };
   add(13.0f * scale);
-  // The captions' size rasterized too, not the panel's glyphs stretched.
-  add(captionSize > 0.0f ? captionSize : kCaptionScale * 13.0f * scale);
+  // The picture's sizes rasterized too, not the panel's glyphs stretched.
+  add(kCaptionScale * 13.0f * pictureScale);
+  add(13.0f * pictureScale);
   io.Fonts->Build();
   ImGuiStyle style;  // the defaults, scaled afresh each time (ScaleAllSizes compounds)
   ImGui::StyleColorsDark(&style);
@@ -59,6 +57,11 @@ float nextFontSize() {
 ImFont* captionFont() {
   const ImFontAtlas* atlas = ImGui::GetIO().Fonts;
   return atlas->Fonts.Size > 1 ? atlas->Fonts[1] : ImGui::GetFont();
+}
+
+ImFont* pictureFont() {
+  const ImFontAtlas* atlas = ImGui::GetIO().Fonts;
+  return atlas->Fonts.Size > 2 ? atlas->Fonts[2] : ImGui::GetFont();
 }
 
 float dockedPanelWidth() {

@@ -19,17 +19,19 @@ float automaticUiScale(float windowWidth, float windowHeight, float contentScale
 // ImGui's built-in one.
 extern const char* const kPanelFont;
 
-// The captions on the picture are this many times the panel's text, in a font of their own,
-// but never taller than a 24th of the window (or 14 pixels, in a small one): a larger
-// presentation scale grows the panel, not the captions over the scene.
-inline constexpr float kCaptionScale = 1.5f;
-float captionPixels(float scale, float windowHeight);
+// Rebuilds ImGui's font atlas and sets the style's sizes to the defaults times scale. Needs an
+// ImGui context; the caller re-uploads the atlas. The panel's font is 13 * scale pixels; the
+// text on the picture (captions, light labels, the heat legend, the lobe plot's pane) follows
+// pictureScale instead, the window's automatic scale without the lecturer's presentation
+// factor: a larger --ui-scale grows the panel, not the text over the scene. Without it, the
+// picture follows scale too.
+void applyUiScale(float scale, float pictureScale = 0.0f);
 
-// Rebuilds ImGui's font atlas at 13 * scale pixels (and the captions' font at captionSize, or
-// kCaptionScale times the panel's) and sets the style's sizes to the defaults times scale.
-// Needs an ImGui context; the caller re-uploads the atlas.
-void applyUiScale(float scale, float captionSize = 0.0f);
+// The captions are this many times the picture's text, in a font of their own.
+inline constexpr float kCaptionScale = 1.5f;
 ImFont* captionFont();
+// The picture's other text.
+ImFont* pictureFont();
 
 // The docked panel's width in ImGui units for the current font.
 float dockedPanelWidth();

@@ -9,6 +9,7 @@
 #include <imgui.h>
 
 #include <algorithm>
+#include <cfloat>
 #include <cmath>
 #include <cstdio>
 
@@ -46,16 +47,13 @@ void Viewer::drawLobePane(const PaneRect& pane) {
                ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoInputs |
                    ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoBackground |
                    ImGuiWindowFlags_NoFocusOnAppearing | ImGuiWindowFlags_NoBringToFrontOnFocus);
-  // The panel's font, or the captions' where a larger presentation scale made it the larger:
-  // the plot should grow with the pane, not with the panel's text.
-  const bool smaller = captionFont()->FontSize < ImGui::GetFontSize();
-  if (smaller) ImGui::PushFont(captionFont());
   drawLobePlot(input, ImGui::GetContentRegionAvail().y, false);
-  if (smaller) ImGui::PopFont();
   ImGui::End();
 }
 
 void Viewer::drawOverlay(const std::vector<Pane>& shown) {
+  // In the picture's font, which follows the window and not the panel's presentation scale.
+  ImGui::PushFont(pictureFont());
   ImDrawList* draw = ImGui::GetBackgroundDrawList();
   const float toWindow =
       framebufferWidth_ > 0 ? float(windowWidth_) / float(framebufferWidth_) : 1.0f;
@@ -100,10 +98,22 @@ void Viewer::drawOverlay(const std::vector<Pane>& shown) {
         if (other.viewport.x + other.viewport.width <= v.x && other.viewport.y < v.y + v.height &&
             v.y < other.viewport.y + other.viewport.height)
           emptyFrom = std::max(emptyFrom, other.viewport.x + other.viewport.width);
-      const float band = drawCaption(draw, rect, caption, float(v.x - emptyFrom) * toWindow);
-      markerRect.y += band;
-      markerRect.height = std::max(markerRect.height - band, 1.0f);
-      taken.rects.push_back({rect.x, rect.y, rect.x + rect.width, rect.y + band});
+      // Below the presenting panel's folded bar where that would cover the caption.
+      PaneRect under = rect;
+      const ImFont* font = captionFont();
+      const float captionRight =
+          rect.x + std::min(rect.width,
+                            font->CalcTextSizeA(font->FontSize, FLT_MAX, 0.0f, caption.c_str()).x +
+                                2.0f * font->FontSize);
+      if (foldedBar_ && foldedBar_->x < captionRight && rect.x < foldedBar_->z &&
+          foldedBar_->y < rect.y + 2.0f * font->FontSize && rect.y < foldedBar_->w) {
+        under.y = foldedBar_->w + 2.0f;
+        under.height = std::max(rect.y + rect.height - under.y, 1.0f);
+      }
+      const float band = drawCaption(draw, under, caption, float(v.x - emptyFrom) * toWindow);
+      markerRect.y = under.y + band;
+      markerRect.height = std::max(rect.y + rect.height - markerRect.y, 1.0f);
+      taken.rects.push_back({rect.x, rect.y, rect.x + rect.width, under.y + band});
     }
     // Markers and names only where one program fills the window: in a comparison the panes
     // frame their content edge to edge, and an arrow at the edge would sit on the scene.
@@ -145,6 +155,7 @@ void Viewer::drawOverlay(const std::vector<Pane>& shown) {
                            float(area.width) * toWindow, float(area.height) * toWindow};
     drawBanner(draw, picture, info_.shaderError);
   }
+  ImGui::PopFont();
 }
 
 }  // namespace illum

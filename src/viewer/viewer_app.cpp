@@ -63,13 +63,16 @@ void Viewer::updateUiScale() {
   // GLFW's content scale is in pixels per screen unit; where the framebuffer is already that
   // much denser than the window (macOS, Wayland), ImGui's units need none of it.
   const float framebufferScale = float(framebufferHeight_) / float(std::max(windowHeight_, 1));
+  const float content = contentY / std::max(framebufferScale, 1e-3f);
   const float scale =
-      automaticUiScale(float(windowWidth_), float(windowHeight_),
-                       contentY / std::max(framebufferScale, 1e-3f), model_.settings.uiScale);
-  if (std::abs(scale - appliedUiScale_) < 0.01f) return;
+      automaticUiScale(float(windowWidth_), float(windowHeight_), content, model_.settings.uiScale);
+  const float picture = automaticUiScale(float(windowWidth_), float(windowHeight_), content, 1.0f);
+  if (std::abs(scale - appliedUiScale_) < 0.01f && std::abs(picture - appliedPictureScale_) < 0.01f)
+    return;
   const bool uploaded = appliedUiScale_ > 0.0f;  // the first upload is the backend's own
   appliedUiScale_ = scale;
-  applyUiScale(scale, captionPixels(scale, float(windowHeight_)));
+  appliedPictureScale_ = picture;
+  applyUiScale(scale, picture);
   if (uploaded) {
     ImGui_ImplOpenGL3_DestroyFontsTexture();
     ImGui_ImplOpenGL3_CreateFontsTexture();
@@ -87,6 +90,7 @@ std::vector<Pane> Viewer::panes() const {
 }
 
 void Viewer::drawPanel() {
+  foldedBar_.reset();
   // Presenting, the panel floats over the picture a recording takes: while V records, it is
   // left out, as the docked panel is (V stops).
   if (recorder_.recording() && model_.settings.panel == PanelMode::Floating) return;
@@ -94,6 +98,7 @@ void Viewer::drawPanel() {
   const PanelRequests requests =
       illum::drawPanel(model_.settings, model_.scene, info_, place.panelX, place.panelY,
                        place.panelWidth, place.panelHeight);
+  foldedBar_ = requests.foldedBar;
   if (requests.reloadShaders) reloadShaders();
   if (requests.save)
     if (Status status = save(model_.settings.savePath); !status) sayError(status.error());

@@ -87,7 +87,7 @@ class Viewer {
   bool quit_ = false;
   // The sizes of this frame: the window in screen units, the framebuffer in pixels.
   int windowWidth_ = 0, windowHeight_ = 0, framebufferWidth_ = 0, framebufferHeight_ = 0;
-  float appliedUiScale_ = 0.0f;
+  float appliedUiScale_ = 0.0f, appliedPictureScale_ = 0.0f;
   // Mouse: which button drags what.
   enum class Drag { None, Orbit, Pan, Light } drag_ = Drag::None;
   int dragLight_ = -1;
@@ -102,6 +102,7 @@ class Viewer {
     glm::dmat4 camera;
   };
   std::optional<ProbeMark> probeMark_;
+  std::optional<ImVec4> foldedBar_;  // presenting: the folded panel, which captions move below
   bool probeMarkShown() const;
   // The whole frame by wall clock, swap included (the scene pass is frameRenderer_'s to time).
   double frameMilliseconds_ = 0.0;

@@ -32,8 +32,7 @@ class PanelFit : public ::testing::TestWithParam<Size> {
     ImGui::GetIO().IniFilename = nullptr;
     const Size size = GetParam();
     ImGui::GetIO().DisplaySize = {float(size.width), float(size.height)};
-    const float scale = automaticUiScale(float(size.width), float(size.height), 1.0f, 1.0f);
-    applyUiScale(scale, captionPixels(scale, float(size.height)));
+    applyUiScale(automaticUiScale(float(size.width), float(size.height), 1.0f, 1.0f));
     settings_.lights.resize(scene_.lights.size());
     settings_.material = int(scene_.materials.size()) - 1;
     info_.canTessellate = true;
@@ -116,7 +115,7 @@ TEST_P(PanelFit, TheSplitsPaneControlsShowEachPanesProgram) {
   // Larger text: the program's short name where its label no longer fits the line.
   const Size size = GetParam();
   const float doubled = automaticUiScale(float(size.width), float(size.height), 1.0f, 2.0f);
-  applyUiScale(doubled, captionPixels(doubled, float(size.height)));
+  applyUiScale(doubled, automaticUiScale(float(size.width), float(size.height), 1.0f, 1.0f));
   settings_.selectTab = PanelTab::Scene;
   const std::vector<LabelFit> larger = draw();
   EXPECT_TRUE(std::any_of(larger.begin(), larger.end(),
@@ -206,9 +205,8 @@ TEST_P(PanelFit, LargerTextCutsNoLabelInAnyTab) {
   scene_.materials.back().constants.kDiffuse = 0.9;
   for (float presentation : {1.25f, 1.5f, 1.75f, 2.0f}) {
     const Size size = GetParam();
-    const float scaled =
-        automaticUiScale(float(size.width), float(size.height), 1.0f, presentation);
-    applyUiScale(scaled, captionPixels(scaled, float(size.height)));
+    applyUiScale(automaticUiScale(float(size.width), float(size.height), 1.0f, presentation),
+                 automaticUiScale(float(size.width), float(size.height), 1.0f, 1.0f));
     const std::string scale = "scale " + std::to_string(presentation);
     for (int layout = 0; layout < kLayoutCount; ++layout) {
       settings_.layout = Layout(layout);
@@ -258,13 +256,14 @@ TEST_P(PanelFit, EveryCaptionIsOneSizeAndWrapsRatherThanShrinks) {
             0.0f)
       << "not beside a pane with room to its left";
   ImGui::EndFrame();
-  // A lecturer's larger text grows the panel, not the captions over the scene.
+  // A lecturer's larger text grows the panel, not the text over the scene.
   const float panelText = ImGui::GetFontSize();
-  const float doubled = 2.0f * automaticUiScale(height * 16 / 9, height, 1.0f, 1.0f);
-  applyUiScale(doubled, captionPixels(doubled, height));
+  const float automatic = automaticUiScale(height * 16 / 9, height, 1.0f, 1.0f);
+  applyUiScale(2.0f * automatic, automatic);
   ImGui::NewFrame();
   EXPECT_FLOAT_EQ(ImGui::GetFontSize(), 2.0f * panelText);
-  EXPECT_FLOAT_EQ(captionFont()->FontSize, height / 24.0f);
+  EXPECT_FLOAT_EQ(captionFont()->FontSize, kCaptionScale * panelText);
+  EXPECT_FLOAT_EQ(pictureFont()->FontSize, panelText);
   ImGui::EndFrame();
 }
 
