@@ -76,9 +76,11 @@ class Labels {
     const ImVec2 size = ImGui::CalcTextSize(text);
     for (bool moved = true; moved;) {
       moved = false;
+      // A third of a letter apart at least: "NV" touching reads as one word.
+      const float gap = 0.3f * ImGui::GetFontSize();
       for (const ImVec4& r : placed_)
-        if (at.x < r.z && r.x < at.x + size.x && at.y < r.w && r.y < at.y + size.y)
-          at.x = r.z + 2.0f, moved = true;
+        if (at.x < r.z + gap && r.x < at.x + size.x + gap && at.y < r.w && r.y < at.y + size.y)
+          at.x = r.z + gap, moved = true;
     }
     placed_.push_back({at.x, at.y, at.x + size.x, at.y + size.y});
     draw_->AddText(at, color, text);
@@ -105,9 +107,9 @@ void drawLobePlot(const LobePlotInput& input, float height, bool explain) {
   char figures[2][160];
   for (const auto* curve : {&phong, &blinn}) {
     const bool isPhong = curve == &phong;
-    std::snprintf(figures[isPhong ? 0 : 1], sizeof figures[0], "%s n=%.0f: peak %.3g, %.1f deg%s",
-                  isPhong ? "Phong" : "Blinn", isPhong ? input.shininess : blinnN, curve->peak,
-                  curve->halfWidth * degrees,
+    std::snprintf(figures[isPhong ? 0 : 1], sizeof figures[0],
+                  "%s n=%.0f: peak\u00a0%.3g, %.1f\u00a0deg%s", isPhong ? "Phong" : "Blinn",
+                  isPhong ? input.shininess : blinnN, curve->peak, curve->halfWidth * degrees,
                   curve->peak > top * 1.000001 ? ", past the scale" : "");
   }
   ImDrawList* draw = ImGui::GetWindowDrawList();

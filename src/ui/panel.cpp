@@ -5,6 +5,7 @@
 #include "ui/panel.h"
 
 #include "ui/label_fit.h"
+#include "ui/ui_scale.h"
 
 #include <imgui.h>
 #include <imgui_internal.h>  // FindRenderedTextEnd: where a label's "##" id begins
@@ -130,7 +131,7 @@ void materialControls(ViewerSettings& settings, Scene& scene) {
   ImGui::PushItemWidth(ImGui::CalcItemWidth() - zeroButton - style.ItemSpacing.x);
   sliderDouble("n", c.shininess, 0.0f, 10000.0f, ImGuiSliderFlags_Logarithmic);
   ImGui::PopItemWidth();
-  ImGui::SameLine();
+  sameLineIfFits(zeroButton);
   if (button("n = 0")) c.shininess = 0.0;
   // The model's switches share lines where they fit: the scene tab must fit 1280x720
   // unscrolled. docs/model.md names the factors each one picks.
@@ -178,19 +179,17 @@ void sceneTab(ViewerSettings& settings, Scene& scene, const PanelInfo& info,
   if (settings.layout == Layout::Difference || settings.layout == Layout::WithDifference) {
     // The value shown is the top of the scale in levels of 255.
     float levels = settings.differenceScale * 255.0f;
-    if (ImGui::SliderFloat("heat", &levels, 2.55f, 255.0f, "white at %.0f levels",
-                           ImGuiSliderFlags_Logarithmic))
+    if (slider("heat", levels, 2.55f, 255.0f, "white at %.0f levels", "white at 255 levels",
+               ImGuiSliderFlags_Logarithmic))
       settings.differenceScale = levels / 255.0f;
-    noteItem("heat");
     heatLegend();
   }
   checkbox("wireframe (W)", settings.wireframe);
   sameLineIfFits(ImGui::GetFrameHeight() + ImGui::CalcTextSize("lights (L)").x + 8.0f);
   checkbox("lights (L)", settings.showMarkers);
   if (info.canTessellate) {
-    requests.tessellationChanged = ImGui::SliderFloat("mesh", &settings.tessellation, 0.3f, 4.0f,
-                                                      "x %.2f", ImGuiSliderFlags_Logarithmic);
-    noteItem("mesh");
+    requests.tessellationChanged = slider("mesh", settings.tessellation, 0.3f, 4.0f, "x %.2f",
+                                          "x 4.00", ImGuiSliderFlags_Logarithmic);
   }
   ImGui::Separator();
   materialControls(settings, scene);
@@ -206,20 +205,73 @@ void bar(ViewerSettings& settings, const PanelInfo& info) {
 
 }  // namespace
 
+bool slider(const char* label, float& value, float min, float max, const char* format,
+            const char* widest, int flags) {
+  // The value is drawn inside the slider: where that is narrower than its widest text (larger
+  // text), the label goes above and the slider takes the panel's width.
+  const float needed = ImGui::CalcTextSize(widest).x + 2.0f * ImGui::GetStyle().FramePadding.x;
+  std::string id = label;
+  float width = ImGui::CalcItemWidth();
+  if (width < needed) {
+    if (id.rfind("##", 0) != 0) text("%s", label);
+    width = ImGui::GetContentRegionAvail().x;
+    ImGui::SetNextItemWidth(width);
+    if (id.rfind("##", 0) != 0) id = "##" + id;
+  }
+  const bool changed = ImGui::SliderFloat(id.c_str(), &value, min, max, format, flags);
+  noteItem(id.c_str());
+  noteText(widest, needed, width);
+  return changed;
+}
+
 bool sliderDouble(const char* label, double& value, float min, float max, int flags) {
   float proxy = float(value);
-  const bool changed = ImGui::SliderFloat(label, &proxy, min, max, "%.3f", flags);
-  noteItem(label);
+  const bool changed = slider(label, proxy, min, max, "%.3f", "10000.000", flags);
   if (changed) value = proxy;
   return changed;
 }
 
+namespace {
+
+// Three numbers side by side need room for `sample` each: where the line is narrower (larger
+// text), the label goes above and the numbers take the panel's width. Returns the id to use,
+// and notes each number's room for the no-clipping test.
+std::string placeThreeNumbers(const char* label, const char* sample, float reserved) {
+  const ImGuiStyle& style = ImGui::GetStyle();
+  const float each = ImGui::CalcTextSize(sample).x + 2.0f * style.FramePadding.x;
+  const float spacing = 2.0f * style.ItemInnerSpacing.x + reserved;
+  std::string id = label;
+  float width = ImGui::CalcItemWidth();
+  if (width < 3.0f * each + spacing) {
+    text("%s", label);
+    width = ImGui::GetContentRegionAvail().x;
+    ImGui::SetNextItemWidth(width);
+    id = "##" + id;
+  }
+  noteText(sample, each, (width - spacing) / 3.0f);
+  return id;
+}
+
+}  // namespace
+
 bool colorEdit(const char* label, glm::dvec3& color) {
   float proxy[3] = {float(color.r), float(color.g), float(color.b)};
+  // ImGui drops the "R:" prefixes itself where they do not fit; the numbers must.
+  const std::string id = placeThreeNumbers(
+      label, "0.000", ImGui::GetFrameHeight() + ImGui::GetStyle().ItemInnerSpacing.x);
   const bool changed =
-      ImGui::ColorEdit3(label, proxy, ImGuiColorEditFlags_Float | ImGuiColorEditFlags_HDR);
-  noteItem(label);
+      ImGui::ColorEdit3(id.c_str(), proxy, ImGuiColorEditFlags_Float | ImGuiColorEditFlags_HDR);
+  noteItem(id.c_str());
   if (changed) color = {proxy[0], proxy[1], proxy[2]};
+  return changed;
+}
+
+bool dragDouble3(const char* label, glm::dvec3& value, float speed) {
+  float proxy[3] = {float(value.x), float(value.y), float(value.z)};
+  const std::string id = placeThreeNumbers(label, "-00.00", 0.0f);
+  const bool changed = ImGui::DragFloat3(id.c_str(), proxy, speed, 0.0f, 0.0f, "%.2f");
+  noteItem(id.c_str());
+  if (changed) value = {proxy[0], proxy[1], proxy[2]};
   return changed;
 }
 
@@ -344,12 +396,15 @@ PanelRequests drawPanel(ViewerSettings& settings, Scene& scene, const PanelInfo&
     ImGui::End();
     return requests;
   }
-  // Presenting, the title is short: folded, the panel is only as wide as it, at the top right,
-  // clear of the panes' captions at their top left.
+  // Presenting, the title is short and, folded, in the picture's font (which a larger
+  // presentation scale leaves as it is): the folded panel is only as wide as that title, at
+  // the top right, clear of the panes' captions at their top left.
   const char* const floatingTitle = "illum   F5: dock";
   const ImGuiStyle& style = ImGui::GetStyle();
-  const float foldedWidth = ImGui::CalcTextSize(floatingTitle).x + ImGui::GetFrameHeight() +
-                            2.0f * style.FramePadding.x + 2.0f * style.WindowPadding.x;
+  const ImFont* titleFont = pictureFont();
+  const float foldedWidth =
+      titleFont->CalcTextSizeA(titleFont->FontSize, FLT_MAX, 0.0f, floatingTitle).x +
+      titleFont->FontSize + 4.0f * style.FramePadding.x + 2.0f * style.WindowPadding.x;
   if (floating && !settings.floatingFolded) {
     // The lecturer's to move, resize and unfold; placed afresh, folded, each time it is
     // floated, so the picture starts whole.
@@ -361,7 +416,10 @@ PanelRequests drawPanel(ViewerSettings& settings, Scene& scene, const PanelInfo&
   const std::string title =
       floating ? std::string(floatingTitle) + "###illum floating"
                : "illum   " + (settings.showTimings ? info.frameRate : std::string()) + "###illum";
+  const bool foldedTitle = floating && *settings.floatingFolded;
+  if (foldedTitle) ImGui::PushFont(pictureFont());
   ImGui::Begin(title.c_str(), nullptr, floating ? ImGuiWindowFlags_NoSavedSettings : fixed);
+  if (foldedTitle) ImGui::PopFont();
   if (floating && ImGui::IsWindowCollapsed() != *settings.floatingFolded) {
     // Unfolded to the panel's size or folded to the title's, keeping its right edge.
     const bool folded = ImGui::IsWindowCollapsed();

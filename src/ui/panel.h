@@ -62,8 +62,12 @@ void probeTab(ViewerSettings& settings, const PanelInfo& info);
 void frameTab(ViewerSettings& settings, const PanelInfo& info, PanelRequests& requests);
 
 // Widgets the tabs share: each notes its label for the no-clipped-label test.
+// A slider whose value, `format` at its widest `widest`, always fits inside it.
+bool slider(const char* label, float& value, float min, float max, const char* format,
+            const char* widest, int flags = 0);
 bool sliderDouble(const char* label, double& value, float min, float max, int flags = 0);
 bool colorEdit(const char* label, glm::dvec3& color);
+bool dragDouble3(const char* label, glm::dvec3& value, float speed);
 bool checkbox(const char* label, bool& value);
 bool button(const char* label);
 void text(const char* format, ...);

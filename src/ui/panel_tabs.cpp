@@ -42,14 +42,13 @@ bool lightsTab(ViewerSettings& settings, Scene& scene) {
                                                                         : "";
     if (ImGui::TreeNodeEx("light", ImGuiTreeNodeFlags_DefaultOpen, "%zu: %s%s", j,
                           light.name.c_str(), type)) {
-      // Inside the tree's indent: the widths again, from what is left.
+      // The light's controls at the panel's full width, not the tree's indent: three numbers
+      // need it with larger text.
+      ImGui::Unindent();
+      // The widths again, from the line the tree began.
       ImGui::PushItemWidth(ImGui::GetContentRegionAvail().x - ImGui::CalcTextSize("intensity").x -
                            ImGui::GetStyle().ItemInnerSpacing.x);
-      float position[3] = {float(light.positionWorld.x), float(light.positionWorld.y),
-                           float(light.positionWorld.z)};
-      if (ImGui::DragFloat3("xyz", position, 0.02f))
-        light.positionWorld = {position[0], position[1], position[2]};
-      noteItem("xyz");
+      dragDouble3("xyz", light.positionWorld, 0.02f);
       colorEdit("colour", light.color);
       sliderDouble("intensity", light.intensity, 0.0f, 5.0f);
       checkbox("orbit", state.orbiting);
@@ -61,6 +60,7 @@ bool lightsTab(ViewerSettings& settings, Scene& scene) {
       }
       if (button("remove")) removed = int(j);
       ImGui::PopItemWidth();
+      ImGui::Indent();
       ImGui::TreePop();
     }
     ImGui::PopID();
@@ -127,18 +127,16 @@ void lobeTab(ViewerSettings& settings, const Scene& scene, const PanelInfo& info
       ImGui::CalcTextSize("outer ring").x + ImGui::GetStyle().ItemInnerSpacing.x;
   ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x - labelRoom);
   // Tilting the slider takes the plot off the probe, which would set it back each frame.
-  if (ImGui::SliderFloat("incidence", &settings.incidenceDegrees, 0.0f, 89.0f, "%.1f deg"))
+  if (slider("incidence", settings.incidenceDegrees, 0.0f, 89.0f, "%.1f deg", "89.0 deg"))
     settings.lobeFromProbe = false;
-  noteItem("incidence");
   checkbox("log scale", settings.lobeLogScale);
   sameLineIfFits(ImGui::GetFrameHeight() + ImGui::CalcTextSize("across the plane").x + 8.0f);
   checkbox("across the plane", settings.lobeAcross);
   checkbox("fixed scale", settings.lobeFixedScale);
   if (settings.lobeFixedScale) {
     ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x - labelRoom);
-    ImGui::SliderFloat("outer ring", &settings.lobeTop, 0.1f, 1000.0f, "%.3g",
-                       ImGuiSliderFlags_Logarithmic);
-    noteItem("outer ring");
+    slider("outer ring", settings.lobeTop, 0.1f, 1000.0f, "%.3g", "0.123",
+           ImGuiSliderFlags_Logarithmic);
   }
   // Only a probe gives the plot a point to follow.
   if (!probeForLobe(info)) settings.lobeFromProbe = false;
@@ -246,13 +244,10 @@ void frameTab(ViewerSettings& settings, const PanelInfo& info, PanelRequests& re
       std::max(ImGui::CalcTextSize("text size").x, ImGui::CalcTextSize("exposure").x) +
       ImGui::GetStyle().ItemInnerSpacing.x;
   ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x - labelRoom);
-  requests.uiScaleChanged =
-      ImGui::SliderFloat("text size", &settings.uiScale, 0.5f, 3.0f, "x %.2f");
-  noteItem("text size");
+  requests.uiScaleChanged = slider("text size", settings.uiScale, 0.5f, 3.0f, "x %.2f", "x 3.00");
   // Values above 1: the normalized highlight is far above white, which the clamp hides.
   ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x - labelRoom);
-  ImGui::SliderFloat("exposure", &settings.exposureStops, -8.0f, 8.0f, "%+.1f stops");
-  noteItem("exposure");
+  slider("exposure", settings.exposureStops, -8.0f, 8.0f, "%+.1f stops", "-8.0 stops");
   checkbox("above 1 in cyan", settings.markOverOne);
   requests.capture = button("capture (F12)");
   sameLineIfFits(ImGui::CalcTextSize("record (V)").x + 2.0f * ImGui::GetStyle().FramePadding.x);
@@ -262,8 +257,8 @@ void frameTab(ViewerSettings& settings, const PanelInfo& info, PanelRequests& re
   requests.resetCamera = button("camera (R)");
   requests.autoPick = button("auto: cheapest within");
   ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x);
-  ImGui::SliderFloat("##error", &settings.autoError, 0.002f, 0.2f, "error %.3f",
-                     ImGuiSliderFlags_Logarithmic);
+  slider("##error", settings.autoError, 0.002f, 0.2f, "error %.3f", "error 0.200",
+         ImGuiSliderFlags_Logarithmic);
   char path[512];
   std::snprintf(path, sizeof path, "%s", settings.savePath.c_str());
   ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x);

@@ -32,7 +32,7 @@ void Viewer::drawLobePane(const PaneRect& pane) {
                             ? "S in the plane of incidence"
                             : "S across the plane of incidence, through R";
   char said[128];
-  std::snprintf(said, sizeof said, ", L at %.0f deg from N; %s scale",
+  std::snprintf(said, sizeof said, ", L at %.0f\u00a0deg from N; %s scale",
                 model_.settings.incidenceDegrees, input.logScale ? "log" : "linear");
   caption += said;
   if (input.fixedTop) {
@@ -54,6 +54,7 @@ void Viewer::drawLobePane(const PaneRect& pane) {
 void Viewer::drawOverlay(const std::vector<Pane>& shown) {
   // In the picture's font, which follows the window and not the panel's presentation scale.
   ImGui::PushFont(pictureFont());
+  float heatLegendTop = 0.0f;  // where the difference pane's caption band ends
   ImDrawList* draw = ImGui::GetBackgroundDrawList();
   const float toWindow =
       framebufferWidth_ > 0 ? float(windowWidth_) / float(framebufferWidth_) : 1.0f;
@@ -76,12 +77,12 @@ void Viewer::drawOverlay(const std::vector<Pane>& shown) {
     const std::vector<double>& paneMilliseconds = frameRenderer_->paneMilliseconds();
     if (model_.settings.paneTimes && p < paneMilliseconds.size() && paneMilliseconds[p] > 0.0) {
       char ms[32];
-      std::snprintf(ms, sizeof ms, "  %.1f ms", paneMilliseconds[p]);
+      std::snprintf(ms, sizeof ms, "  %.1f\u00a0ms", paneMilliseconds[p]);
       caption += ms;
     }
     if (p < frameRenderer_->paneErrors().size() && !std::isnan(frameRenderer_->paneErrors()[p])) {
       char rmse[48];
-      std::snprintf(rmse, sizeof rmse, "  RMSE %.2f", frameRenderer_->paneErrors()[p]);
+      std::snprintf(rmse, sizeof rmse, "  RMSE\u00a0%.2f", frameRenderer_->paneErrors()[p]);
       caption += rmse;
     }
     // One program in its default state needs no caption (the panel or the bar names it), and
@@ -89,6 +90,7 @@ void Viewer::drawOverlay(const std::vector<Pane>& shown) {
     // would not show (4n, one term) is captioned. The light markers stay below the caption.
     PaneRect markerRect = rect;
     TakenRects taken;
+    if (shown[p].shows == PaneShows::Difference) heatLegendTop = rect.y;
     // Presenting, the picture names its program: no panel or bar is there to.
     if (model_.settings.layout != Layout::Single || !frameRenderer_->paneErrors().empty() ||
         !state.empty() || model_.settings.panel == PanelMode::Floating) {
@@ -114,6 +116,7 @@ void Viewer::drawOverlay(const std::vector<Pane>& shown) {
       markerRect.y = under.y + band;
       markerRect.height = std::max(rect.y + rect.height - markerRect.y, 1.0f);
       taken.rects.push_back({rect.x, rect.y, rect.x + rect.width, under.y + band});
+      if (shown[p].shows == PaneShows::Difference) heatLegendTop = markerRect.y;
     }
     // Markers and names only where one program fills the window: in a comparison the panes
     // frame their content edge to edge, and an arrow at the edge would sit on the scene.
@@ -133,10 +136,11 @@ void Viewer::drawOverlay(const std::vector<Pane>& shown) {
     // At the pane's top right, over what is usually background: the bottom holds the floor,
     // whose error a lesson points at. Below the presenting panel's folded bar, if it is there.
     const float paneTop = float(framebufferHeight_ - v.y - v.height) * toWindow;
-    const bool underBar = model_.settings.panel == PanelMode::Floating && paneTop < 1.0f;
-    const ImVec2 origin(
-        float(v.x + v.width) * toWindow - width - 2.0f * pad,
-        paneTop + 2.0f * pad + (underBar ? layout().panelY + ImGui::GetFrameHeight() : 0.0f));
+    // Under the caption's band, which a long caption would otherwise run beneath, and under
+    // the presenting panel's folded bar.
+    const float underBar = foldedBar_ && paneTop < foldedBar_->w ? foldedBar_->w : paneTop;
+    const ImVec2 origin(float(v.x + v.width) * toWindow - width - 2.0f * pad,
+                        std::max({paneTop, heatLegendTop, underBar}) + 2.0f * pad);
     char top[48];
     std::snprintf(top, sizeof top, "%.0f levels", double(model_.settings.differenceScale * 255.0f));
     draw->AddRectFilled({origin.x - pad, origin.y - pad},
