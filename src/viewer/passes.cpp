@@ -54,7 +54,8 @@ void Viewer::drawLobePane(const PaneRect& pane) {
 void Viewer::drawOverlay(const std::vector<Pane>& shown) {
   // In the picture's font, which follows the window and not the panel's presentation scale.
   ImGui::PushFont(pictureFont());
-  float heatLegendTop = 0.0f;  // where the difference pane's caption band ends
+  // Where the difference pane's caption ends, to the right and below.
+  std::optional<ImVec2> heatCaption;
   ImDrawList* draw = ImGui::GetBackgroundDrawList();
   const float toWindow =
       framebufferWidth_ > 0 ? float(windowWidth_) / float(framebufferWidth_) : 1.0f;
@@ -90,7 +91,7 @@ void Viewer::drawOverlay(const std::vector<Pane>& shown) {
     // would not show (4n, one term) is captioned. The light markers stay below the caption.
     PaneRect markerRect = rect;
     TakenRects taken;
-    if (shown[p].shows == PaneShows::Difference) heatLegendTop = rect.y;
+
     // Presenting, the picture names its program: no panel or bar is there to.
     if (model_.settings.layout != Layout::Single || !frameRenderer_->paneErrors().empty() ||
         !state.empty() || model_.settings.panel == PanelMode::Floating) {
@@ -116,7 +117,7 @@ void Viewer::drawOverlay(const std::vector<Pane>& shown) {
       markerRect.y = under.y + band;
       markerRect.height = std::max(rect.y + rect.height - markerRect.y, 1.0f);
       taken.rects.push_back({rect.x, rect.y, rect.x + rect.width, under.y + band});
-      if (shown[p].shows == PaneShows::Difference) heatLegendTop = markerRect.y;
+      if (shown[p].shows == PaneShows::Difference) heatCaption = ImVec2(captionRight, markerRect.y);
     }
     // Markers and names only where one program fills the window: in a comparison the panes
     // frame their content edge to edge, and an arrow at the edge would sit on the scene.
@@ -136,11 +137,11 @@ void Viewer::drawOverlay(const std::vector<Pane>& shown) {
     // At the pane's top right, over what is usually background: the bottom holds the floor,
     // whose error a lesson points at. Below the presenting panel's folded bar, if it is there.
     const float paneTop = float(framebufferHeight_ - v.y - v.height) * toWindow;
-    // Under the caption's band, which a long caption would otherwise run beneath, and under
-    // the presenting panel's folded bar.
-    const float underBar = foldedBar_ && paneTop < foldedBar_->w ? foldedBar_->w : paneTop;
-    const ImVec2 origin(float(v.x + v.width) * toWindow - width - 2.0f * pad,
-                        std::max({paneTop, heatLegendTop, underBar}) + 2.0f * pad);
+    // Under a caption long enough to reach it, and under the presenting panel's folded bar.
+    const float left = float(v.x + v.width) * toWindow - width - 2.0f * pad;
+    const float underCaption = heatCaption && heatCaption->x + pad > left ? heatCaption->y : 0.0f;
+    const float underBar = foldedBar_ && paneTop < foldedBar_->w ? foldedBar_->w : 0.0f;
+    const ImVec2 origin(left, std::max({paneTop, underCaption, underBar}) + 2.0f * pad);
     char top[48];
     std::snprintf(top, sizeof top, "%.0f levels", double(model_.settings.differenceScale * 255.0f));
     draw->AddRectFilled({origin.x - pad, origin.y - pad},

@@ -404,14 +404,15 @@ TEST_F(Lesson, AProgramStandsBesideItsDifferenceOrTheLobePlot) {
   ASSERT_EQ(beside[0].viewport.width, beside[1].viewport.width);
   std::size_t background = 0, misplaced = 0;
   const int top0 = 720 - beside[0].viewport.y - beside[0].viewport.height;
+  // Left of the heat legend, which takes the pane's top right.
   for (int y = 60; y < beside[0].viewport.height - 90; ++y)
-    for (int x = 0; x < beside[0].viewport.width; ++x)
+    for (int x = 0; x < beside[0].viewport.width * 6 / 10; ++x)
       if (isBackground(pixel(error, beside[0].viewport.x + x, top0 + y))) {
         ++background;
         const unsigned char* heat = pixel(error, beside[1].viewport.x + x, top + y);
         misplaced += heat[0] > 8 || heat[1] > 8 || heat[2] > 8;
       }
-  EXPECT_GT(background, 10000u);
+  EXPECT_GT(background, 5000u);
   EXPECT_LT(misplaced, background / 200) << "the heat map is not of its own pane's pixels";
 
   const Image lobe = shot("lobe.png");
