@@ -182,6 +182,30 @@ TEST_F(Viewer, MaterialChangesAndAddedLightsAlterTheFrame) {
   EXPECT_GT(brightening(specular, light), 0);
 }
 
+// The model's switches, from a script as from the panel's check boxes: without f(n) Blinn's
+// highlight only darkens (at n = 64 the factor is about 2.9), and Blinn's exact factor (10e)
+// moves it a little.
+TEST_F(Viewer, TheModelsSwitchesChangeTheFrameTheWayTheyShould) {
+  const auto result =
+      view("panel off; key L; key 3; screenshot " + at("normalized.png") +
+           "; set normalize 0; screenshot " + at("plain.png") +
+           "; set normalize 1; set exact-blinn-factor 1; screenshot " + at("exact.png") + "; quit");
+  ASSERT_EQ(result.exitCode, 0) << result.output;
+  const Image normalized = shot("normalized.png"), plain = shot("plain.png");
+  // Below the caption "Blinn, not normalized", which the switch brings.
+  const auto below = [](Image image) {
+    image.rgba.erase(image.rgba.begin(), image.rgba.begin() + std::ptrdiff_t(image.width) * 4 * 45);
+    image.height -= 45;
+    return image;
+  };
+  const auto [brighter, darker] = brighterAndDarker(below(normalized), below(plain));
+  EXPECT_GT(darker, 50u) << "the unnormalized highlight is not dimmer";
+  EXPECT_EQ(brighter, 0u) << "dropping f(n) brightened pixels";
+  const int moved = maxDifference(normalized, shot("exact.png"));
+  EXPECT_GT(moved, 0) << "the exact factor changed nothing";
+  EXPECT_LT(moved, maxDifference(normalized, plain)) << "the exact factor is a small change";
+}
+
 void writeText(const std::filesystem::path& path, const std::string& text) {
   std::ofstream(path) << text;
 }
