@@ -413,7 +413,7 @@ TEST_F(Lesson, AProgramStandsBesideItsDifferenceOrTheLobePlot) {
         misplaced += heat[0] > 8 || heat[1] > 8 || heat[2] > 8;
       }
   EXPECT_GT(background, 5000u);
-  EXPECT_LT(misplaced, background / 200) << "the heat map is not of its own pane's pixels";
+  EXPECT_EQ(misplaced, 0u) << "the heat map is not of its own pane's pixels";
 
   const Image lobe = shot("lobe.png");
   const std::vector<Pane> plot = panes(Layout::WithLobe, ShadingModel::Phong);
@@ -435,7 +435,7 @@ TEST_F(Lesson, AProgramStandsBesideItsDifferenceOrTheLobePlot) {
   EXPECT_GT(phong, 200u) << "no Phong curve in the plot's pane";
   EXPECT_GT(blinn, 200u) << "no Blinn curve in the plot's pane";
   EXPECT_EQ(scene, 0u) << "the scene drawn under the plot";
-  EXPECT_LT(light, 20u) << "L drawn: the plot is not cut across the plane of incidence";
+  EXPECT_EQ(light, 0u) << "L drawn: the plot is not cut across the plane of incidence";
 }
 
 // F5, the presentation mode: the picture is the whole window, the frame `illum render` draws
