@@ -65,33 +65,7 @@ std::vector<double> lobeRingValues(double top, bool logScale) {
   return values;
 }
 
-namespace {
-
-// Labels placed one after another, each moved right of any it would cover: N, L, R and V
-// meet at normal incidence or on a highlight.
-class Labels {
- public:
-  explicit Labels(ImDrawList* draw) : draw_(draw) {}
-  void add(ImVec2 at, ImU32 color, const char* text) {
-    const ImVec2 size = ImGui::CalcTextSize(text);
-    for (bool moved = true; moved;) {
-      moved = false;
-      // A third of a letter apart at least: "NV" touching reads as one word.
-      const float gap = 0.3f * ImGui::GetFontSize();
-      for (const ImVec4& r : placed_)
-        if (at.x < r.z + gap && r.x < at.x + size.x + gap && at.y < r.w && r.y < at.y + size.y)
-          at.x = r.z + gap, moved = true;
-    }
-    placed_.push_back({at.x, at.y, at.x + size.x, at.y + size.y});
-    draw_->AddText(at, color, text);
-  }
-
- private:
-  ImDrawList* draw_;
-  std::vector<ImVec4> placed_;
-};
-
-}  // namespace
+namespace {}  // namespace
 
 void drawLobePlot(const LobePlotInput& input, float height, bool explain) {
   const double blinnN = input.matchPhong ? 4.0 * input.shininess : input.shininess;
@@ -162,22 +136,30 @@ void drawLobePlot(const LobePlotInput& input, float height, bool explain) {
     draw->AddText({x, origin.y + 0.15f * font}, ringText, value);
     freeTo = x - font;
   }
-  Labels labels(draw);
+  // N, L, R and V meet at normal incidence or on a highlight: each letter moves right of any
+  // already there, a third of a letter apart ("NV" touching reads as one word).
+  TakenRects letters;
+  const auto letter = [&](ImVec2 at, ImU32 color, const char* text) {
+    const ImVec2 size = ImGui::CalcTextSize(text);
+    const float gap = 0.3f * font;
+    const glm::vec2 placed = letters.place({at.x, at.y}, {size.x + gap, size.y}, {gap, 0.0f});
+    draw->AddText({placed.x, placed.y}, color, text);
+  };
   draw->AddLine(origin, at(0.0, 1.0), grey, 1.0f);
   if (inPlaneCut) {
-    labels.add(labelAt(0.0), white, "N");
+    letter(labelAt(0.0), white, "N");
     draw->AddLine(origin, at(-input.incidenceRadians, 1.0), lightColor, thick);
-    labels.add(labelAt(-input.incidenceRadians), lightColor, "L");
+    letter(labelAt(-input.incidenceRadians), lightColor, "L");
     for (int dash = 0; dash < 10; dash += 2)  // the mirror direction R, dashed
       draw->AddLine(at(input.incidenceRadians, dash / 10.0),
                     at(input.incidenceRadians, (dash + 1) / 10.0), white, thick);
-    labels.add(labelAt(input.incidenceRadians), white, "R");
+    letter(labelAt(input.incidenceRadians), white, "R");
   } else {
-    labels.add(labelAt(0.0), white, "R");
+    letter(labelAt(0.0), white, "R");
   }
   if (input.viewRadians) {
     draw->AddLine(origin, at(*input.viewRadians, 1.0), viewColor, thick);
-    labels.add(labelAt(*input.viewRadians), viewColor, "V");
+    letter(labelAt(*input.viewRadians), viewColor, "V");
   }
   for (const auto* curve : {&phong, &blinn}) {
     std::vector<ImVec2> points;

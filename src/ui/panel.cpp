@@ -26,6 +26,24 @@ const char* const kLayoutLabels[kLayoutCount] = {
 const char* const kTermLabels[] = {"all terms", "ambient only", "diffuse only", "specular only"};
 const char* const kTabLabels[] = {"scene", "lights", "lobe", "probe", "frame"};
 
+// Where the next item would be narrower than `needed` (larger text), its label goes on a line
+// above and the item takes the panel's width. Returns the id to give the item (the label, or
+// "##" and the label once it is drawn above) and the width the item gets.
+struct PlacedItem {
+  std::string id;
+  float width;
+};
+PlacedItem placeItem(const char* label, float needed) {
+  PlacedItem placed{label, ImGui::CalcItemWidth()};
+  if (placed.width >= needed) return placed;
+  const bool hidden = placed.id.rfind("##", 0) == 0;
+  if (!hidden) text("%s", label);
+  placed.width = ImGui::GetContentRegionAvail().x;
+  ImGui::SetNextItemWidth(placed.width);
+  if (!hidden) placed.id = "##" + placed.id;
+  return placed;
+}
+
 // A combo's width less its preview's room: the frame's padding and the arrow button.
 float comboChrome() {
   return ImGui::GetFrameHeight() + 2.0f * ImGui::GetStyle().FramePadding.x;
@@ -35,19 +53,10 @@ bool combo(const char* label, int& value, const char* const* items, int count) {
   const float chrome = comboChrome();
   float longest = 0.0f;
   for (int i = 0; i < count; ++i) longest = std::max(longest, ImGui::CalcTextSize(items[i]).x);
-  // Larger text than the line has room for: the label above, the box the panel's width.
-  const bool labelAbove = ImGui::CalcItemWidth() < longest + chrome;
-  std::string id = label;
-  if (labelAbove) {
-    text("%s", label);
-    ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x);
-    id = "##" + id;
-  }
-  const float room =
-      (labelAbove ? ImGui::GetContentRegionAvail().x : ImGui::CalcItemWidth()) - chrome;
-  const bool changed = ImGui::Combo(id.c_str(), &value, items, count);
-  noteText(items[value], ImGui::CalcTextSize(items[value]).x, room);
-  noteItem(id.c_str());
+  const PlacedItem placed = placeItem(label, longest + chrome);
+  const bool changed = ImGui::Combo(placed.id.c_str(), &value, items, count);
+  noteText(items[value], ImGui::CalcTextSize(items[value]).x, placed.width - chrome);
+  noteItem(placed.id.c_str());
   return changed;
 }
 
@@ -210,17 +219,10 @@ bool slider(const char* label, float& value, float min, float max, const char* f
   // The value is drawn inside the slider: where that is narrower than its widest text (larger
   // text), the label goes above and the slider takes the panel's width.
   const float needed = ImGui::CalcTextSize(widest).x + 2.0f * ImGui::GetStyle().FramePadding.x;
-  std::string id = label;
-  float width = ImGui::CalcItemWidth();
-  if (width < needed) {
-    if (id.rfind("##", 0) != 0) text("%s", label);
-    width = ImGui::GetContentRegionAvail().x;
-    ImGui::SetNextItemWidth(width);
-    if (id.rfind("##", 0) != 0) id = "##" + id;
-  }
-  const bool changed = ImGui::SliderFloat(id.c_str(), &value, min, max, format, flags);
-  noteItem(id.c_str());
-  noteText(widest, needed, width);
+  const PlacedItem placed = placeItem(label, needed);
+  const bool changed = ImGui::SliderFloat(placed.id.c_str(), &value, min, max, format, flags);
+  noteItem(placed.id.c_str());
+  noteText(widest, needed, placed.width);
   return changed;
 }
 
@@ -240,16 +242,9 @@ std::string placeThreeNumbers(const char* label, const char* sample, float reser
   const ImGuiStyle& style = ImGui::GetStyle();
   const float each = ImGui::CalcTextSize(sample).x + 2.0f * style.FramePadding.x;
   const float spacing = 2.0f * style.ItemInnerSpacing.x + reserved;
-  std::string id = label;
-  float width = ImGui::CalcItemWidth();
-  if (width < 3.0f * each + spacing) {
-    text("%s", label);
-    width = ImGui::GetContentRegionAvail().x;
-    ImGui::SetNextItemWidth(width);
-    id = "##" + id;
-  }
-  noteText(sample, each, (width - spacing) / 3.0f);
-  return id;
+  const PlacedItem placed = placeItem(label, 3.0f * each + spacing);
+  noteText(sample, each, (placed.width - spacing) / 3.0f);
+  return placed.id;
 }
 
 }  // namespace
@@ -314,18 +309,28 @@ WrappedWords wrapWords(const ImFont* font, float size, std::string_view text, fl
   const auto measure = [&](std::string_view s) {
     return font->CalcTextSizeA(size, FLT_MAX, 0.0f, s.data(), s.data() + s.size()).x;
   };
+  // Most lines fit: measured once, copied once, every frame.
+  if (text.find('\n') == std::string_view::npos) {
+    const float whole = measure(text);
+    if (whole <= width) return {std::string(text), whole};
+  }
+  // ImGui's fonts have no kerning: a line's width is the sum of its words' and spaces'.
+  const float space = measure(" ");
+  float lineWidth = 0.0f;
   std::string line;
   bool started = false;  // a word is on the line, even an empty one: spaces that indent count
   const auto flush = [&] {
     out.text += (out.text.empty() ? "" : "\n") + line;
     line.clear();
+    lineWidth = 0.0f;
     started = false;
   };
   for (std::size_t start = 0; start <= text.size();) {
     const std::size_t end = std::min(text.find_first_of(" \n", start), text.size());
     std::string_view word = text.substr(start, end - start);
-    out.longestWord = std::max(out.longestWord, measure(word));
-    if (started && measure(line + " " + std::string(word)) > width) flush();
+    float wordWidth = measure(word);
+    out.longestWord = std::max(out.longestWord, wordWidth);
+    if (started && lineWidth + space + wordWidth > width) flush();
     // A word longer than the whole line (a path) is cut where it must be.
     while (!started && word.size() > 1 && measure(word) > width) {
       std::size_t fits = 1;
@@ -333,8 +338,10 @@ WrappedWords wrapWords(const ImFont* font, float size, std::string_view text, fl
       line = std::string(word.substr(0, fits));
       flush();
       word.remove_prefix(fits);
+      wordWidth = measure(word);
     }
     line += (started ? " " : "") + std::string(word);
+    lineWidth += (started ? space : 0.0f) + wordWidth;
     started = true;
     if (end < text.size() && text[end] == '\n') flush();
     start = end + 1;
@@ -352,6 +359,17 @@ void wrappedText(const char* line, std::optional<ImVec4> color) {
   if (color) ImGui::PopStyleColor();
   // A word longer than the line is cut, and noted so.
   noteText(line, std::max(wrapped.longestWord, ImGui::GetItemRectSize().x), room);
+}
+
+glm::vec2 TakenRects::place(glm::vec2 at, glm::vec2 size, glm::vec2 step) {
+  const auto covers = [&](glm::vec2 p) {
+    for (const glm::vec4& r : rects)
+      if (p.x < r.z && r.x < p.x + size.x && p.y < r.w && r.y < p.y + size.y) return true;
+    return false;
+  };
+  for (int tries = 0; tries < 64 && covers(at); ++tries) at += step;
+  rects.push_back({at.x, at.y, at.x + size.x, at.y + size.y});
+  return at;
 }
 
 void sameLineIfFits(float width) {

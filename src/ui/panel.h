@@ -74,12 +74,20 @@ void text(const char* format, ...);
 // Text wrapped at the panel's edge, in `color` if given.
 void wrappedText(const char* line, std::optional<ImVec4> color = std::nullopt);
 // `text` broken into lines at spaces, none wider than `width` at `size` (a single word wider
-// than that is cut where it must be), and the widest word.
+// than that is cut where it must be), and the widest word (the whole text where it fits).
 struct WrappedWords {
   std::string text;
   float longestWord = 0.0f;
 };
 WrappedWords wrapWords(const ImFont* font, float size, std::string_view text, float width);
+// Rectangles already drawn on (x0, y0, x1, y1). `place` returns where a label of `size`, wanted
+// at `at`, goes: there, or moved by whole steps of `step` until it covers none of them; the
+// spot is then taken too. Pure, for the tests.
+struct TakenRects {
+  std::vector<glm::vec4> rects;
+  glm::vec2 place(glm::vec2 at, glm::vec2 size, glm::vec2 step);
+};
+
 // Puts the next item of `width` on this line if it fits, else on the next.
 void sameLineIfFits(float width);
 

@@ -142,16 +142,18 @@ Status FrameRenderer::draw(const Frame& f) {
   present.markNonFinite = settings.markNonFinite;
   present.exposure = std::exp2(settings.exposureStops);
   present.markOverOne = settings.markOverOne;
-  // Texel for pixel over the whole window: the panel's strip holds the background, and the
-  // panel is drawn over it, never over the scene. A difference pane is presented again over
-  // its own viewport, as the heat map.
-  presenter_->present(frame_->colorTexture(), reference_->colorTexture(), {0, 0, f.width, f.height},
-                      present);
-  present.showDifference = true;
-  for (const Pane& pane : f.panes)
-    if (pane.shows == PaneShows::Difference)
-      presenter_->present(frame_->colorTexture(), reference_->colorTexture(), pane.viewport,
-                          present);
+  // Each pane over its own viewport, texel for pixel, as its picture or its heat map: no pixel
+  // is presented twice. Around them (the panel's strip, the grid's spare cells, the lobe plot's
+  // pane) the background, as a pane presents it.
+  const glm::dvec3 around = glm::clamp(scene.background * double(present.exposure), 0.0, 1.0);
+  glViewport(0, 0, f.width, f.height);
+  glClearColor(float(around.r), float(around.g), float(around.b), 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT);
+  for (const Pane& pane : f.panes) {
+    if (pane.shows == PaneShows::LobePlot) continue;
+    present.showDifference = pane.shows == PaneShows::Difference;
+    presenter_->present(frame_->colorTexture(), reference_->colorTexture(), pane.viewport, present);
+  }
   return success();
 }
 

@@ -49,17 +49,6 @@ void drawBanner(ImDrawList* draw, const PaneRect& picture, const std::string& te
                 lines.c_str());
 }
 
-glm::vec2 TakenRects::place(glm::vec2 at, glm::vec2 size, glm::vec2 step) {
-  const auto covers = [&](glm::vec2 p) {
-    for (const glm::vec4& r : rects)
-      if (p.x < r.z && r.x < p.x + size.x && p.y < r.w && r.y < p.y + size.y) return true;
-    return false;
-  };
-  for (int tries = 0; tries < 64 && covers(at); ++tries) at += step;
-  rects.push_back({at.x, at.y, at.x + size.x, at.y + size.y});
-  return at;
-}
-
 std::optional<glm::vec2> edgeMarkerPosition(const PaneRect& pane, const glm::dvec4& clip,
                                             float inset) {
   // In view: in front of the eye and inside the frustum's sides.

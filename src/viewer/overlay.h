@@ -5,6 +5,7 @@
 #pragma once
 
 #include "scene/scene.h"
+#include "ui/panel.h"
 
 #include <glm/mat4x4.hpp>
 #include <glm/vec2.hpp>
@@ -35,14 +36,6 @@ float drawCaption(ImDrawList* draw, const PaneRect& pane, const std::string& cap
 // A red band across the bottom of `picture` holding `text`, wrapped to its width, in the
 // captions' size: for what the room must see (a shader that does not compile).
 void drawBanner(ImDrawList* draw, const PaneRect& picture, const std::string& text);
-
-// Rectangles already drawn on (x0, y0, x1, y1). `place` returns where a label of `size`, wanted
-// at `at`, goes: there, or moved by whole steps of `step` until it covers none of them; the
-// spot is then taken too. Pure, for the tests.
-struct TakenRects {
-  std::vector<glm::vec4> rects;
-  glm::vec2 place(glm::vec2 at, glm::vec2 size, glm::vec2 step);
-};
 
 // Where on the pane's edge (inset by `inset`) the arrow to a point at clip-space position
 // `clip` goes, or nothing when the point is in view. Pure, for the tests.
