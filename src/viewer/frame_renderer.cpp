@@ -2,6 +2,7 @@
 #include "viewer/frame_renderer.h"
 
 #include "gl/gl.h"
+#include "gl/pass_state.h"
 #include "render/shader_library.h"
 
 #include <algorithm>
@@ -146,7 +147,7 @@ Status FrameRenderer::draw(const Frame& f) {
   // is presented twice. Around them (the panel's strip, the grid's spare cells, the lobe plot's
   // pane) the background, as a pane presents it.
   const glm::dvec3 around = glm::clamp(scene.background * double(present.exposure), 0.0, 1.0);
-  glViewport(0, 0, f.width, f.height);
+  gl::PassState::over(0, 0, f.width, f.height).apply();  // unencoded, as the present pass writes
   glClearColor(float(around.r), float(around.g), float(around.b), 1.0f);
   glClear(GL_COLOR_BUFFER_BIT);
   for (const Pane& pane : f.panes) {

@@ -224,6 +224,11 @@ TEST_F(Lesson, TheThreeWaySplitShowsThreeWholeIdenticalViews) {
   }
   EXPECT_GT(white, 60u) << "no caption beside the last pane";
   EXPECT_EQ(covered, 0u) << "a caption on the last pane's scene";
+  // Beside the short last row, under its caption, the background as the panes show it.
+  std::size_t spare = 0;
+  for (int y = top + 100; y < 720; y += 3)
+    for (int x = 0; x < last.viewport.x; x += 3) spare += !isBackground(pixel(grid, x, y));
+  EXPECT_EQ(spare, 0u) << "the grid's spare cells are not the background";
 }
 
 // Issue 20's measure: the share of the picture (the window beside the docked panel) that
