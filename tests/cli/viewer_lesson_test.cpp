@@ -447,7 +447,7 @@ TEST_F(Lesson, AProgramStandsBesideItsDifferenceOrTheLobePlot) {
 // below the captions and markers, with the program's caption at the top left and the panel
 // folded to its title bar at the top right; F5 again docks it.
 TEST_F(Lesson, PresentingFillsTheWindowWithTheCaptionedPicture) {
-  const auto result = view("1280x720", "key L; key 1; key F5; wait 2; report; screenshot " +
+  const auto result = view("1280x720", "key L; key 1; panel float; wait 2; report; screenshot " +
                                            at("present.png") + "; key F5; wait 2; report; quit");
   ASSERT_EQ(result.exitCode, 0) << result.output;
   std::vector<std::string> pictures;
@@ -477,6 +477,22 @@ TEST_F(Lesson, PresentingFillsTheWindowWithTheCaptionedPicture) {
   EXPECT_EQ(differ, 0u) << "below the captions, the picture is not illum render's frame";
   EXPECT_GT(caption, 100u) << "the program is not named on the picture";
   EXPECT_GT(bar, 2000u) << "no folded panel at the top right";
+  // While a recording runs, the floating panel is left out of the picture: the window is then
+  // illum render's frame at the top right too.
+  if (test::runCommand("command -v ffmpeg").exitCode != 0)
+    GTEST_SKIP() << "ffmpeg is not installed (scripts/setup --tests installs it)";
+  const auto recording =
+      view("1280x720", "key L; key 1; key F5; record " + at("present.mp4") +
+                           "; wait 3; screenshot " + at("recording.png") + "; record stop; quit");
+  ASSERT_EQ(recording.exitCode, 0) << recording.output;
+  const Image recorded = shot("recording.png");
+  std::size_t panel = 0;
+  for (int y = 0; y < 60; ++y)
+    for (int x = 800; x < 1280; ++x) {
+      const unsigned char *a = pixel(recorded, x, y), *b = pixel(*rendered, x, y);
+      panel += std::abs(a[0] - b[0]) > 1 || std::abs(a[1] - b[1]) > 1 || std::abs(a[2] - b[2]) > 1;
+    }
+  EXPECT_EQ(panel, 0u) << "the floating panel is in the recorded picture";
 }
 
 // Which program each pane of the split shows is a lecturer's choice: Blinn in the first pane
