@@ -10,6 +10,7 @@
 #include "scene/gltf_writer.h"
 #include "scene/lecture_assets.h"
 #include "viewer/viewer.h"
+#include "viewer/viewer_reads.h"
 
 #include <algorithm>
 #include <cmath>
@@ -235,13 +236,11 @@ int run(const std::vector<std::string>& arguments, double startupSeconds) {
       // Lecturers edit the repository's shaders live; an installed binary has none to watch.
       if (!viewer.shaderDir && std::filesystem::is_directory(ILLUM_SHADER_SOURCE_DIR))
         viewer.shaderDir = ILLUM_SHADER_SOURCE_DIR;
-      if (commandLine->view.scene) viewer.inputs.read(*commandLine->view.scene, "the scene");
-      if (viewer.shaderDir)
-        for (const ShaderFile& file : embeddedShaderFiles())
-          viewer.inputs.read(*viewer.shaderDir / file.name, "a shader of --shader-dir");
-      if (viewer.screenshot)
-        if (Status status = viewer.inputs.checkWrite(*viewer.screenshot, "--screenshot"); !status)
-          return fail(status.error());
+      viewer.inputs = viewerReads(commandLine->view.scene, scene->externalFiles, viewer.shaderDir,
+                                  viewer.actions);
+      if (Status status = checkScriptedWrites(viewer.inputs, viewer.screenshot, viewer.actions);
+          !status)
+        return fail(status.error());
       if (Status status = runViewer(std::move(scene.value()), viewer); !status)
         return fail(status.error());
       return 0;

@@ -151,6 +151,7 @@ add_library(illum_viewer STATIC
   viewer/passes.cpp
   viewer/frame_renderer.cpp
   viewer/recorder.cpp
+  viewer/viewer_reads.cpp
   viewer/view_model.cpp
   viewer/overlay.cpp
   viewer/window.cpp

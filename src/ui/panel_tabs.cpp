@@ -262,7 +262,8 @@ void frameTab(ViewerSettings& settings, const PanelInfo& info, PanelRequests& re
   char path[512];
   std::snprintf(path, sizeof path, "%s", settings.savePath.c_str());
   ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x);
-  if (ImGui::InputText("##save", path, sizeof path)) settings.savePath = path;
+  if (ImGui::InputTextWithHint("##save", "illum-scene-N.gltf", path, sizeof path))
+    settings.savePath = path;
   requests.save = button("save scene");
   // Paths and compiler lines: cut where they must be, not noted.
   const float room = ImGui::GetContentRegionAvail().x;

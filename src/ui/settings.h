@@ -73,8 +73,8 @@ struct ViewerSettings {
   std::vector<LightState> lights;
   // What the three-way split shows, left to right (or top to bottom); `pane I program NAME`.
   std::array<ShadingModel, 3> sideBySide = kSideBySideModels;
-  int splitPane = 0;  // the pane whose program the panel's split controls show
-  std::string savePath = "illum-scene.gltf";
+  int splitPane = 0;     // the pane whose program the panel's split controls show
+  std::string savePath;  // empty: the first free illum-scene-N.gltf
 };
 
 // The scene as the programs should draw it under these settings: disabled lights removed,

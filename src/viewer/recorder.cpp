@@ -3,24 +3,24 @@
 
 #include "gl/render_target.h"
 #include "image/png.h"
+#include "viewer/viewer_reads.h"
 
 namespace illum {
 
 std::filesystem::path Recorder::nextCaptureName() {
-  return "illum-capture-" + std::to_string(captures_++) + ".png";
+  return nextFreeName(reads_, "illum-capture", ".png", captures_);
 }
 
 Status Recorder::capture(const std::filesystem::path& path, int width, int height) const {
-  if (Status status = inputs_.checkWrite(path, "screenshot"); !status) return status;
+  if (Status status = reads_.checkWrite(path, "screenshot"); !status) return status;
   return writePng(path, Image{width, height, gl::readFramebufferRgba8(0, width, height)}, true);
 }
 
 Expected<std::filesystem::path> Recorder::start(std::optional<std::filesystem::path> path,
                                                 const Viewport& area) {
   const std::filesystem::path file =
-      path ? *path
-           : std::filesystem::path("illum-recording-" + std::to_string(recordings_++) + ".mp4");
-  if (Status allowed = inputs_.checkWrite(file, "record"); !allowed) return allowed.error();
+      path ? *path : nextFreeName(reads_, "illum-recording", ".mp4", recordings_);
+  if (Status allowed = reads_.checkWrite(file, "record"); !allowed) return allowed.error();
   auto opened = VideoWriter::open(file, area.width, area.height);
   if (!opened) return opened.error();
   video_.emplace(std::move(opened.value()));

@@ -16,15 +16,16 @@ namespace illum {
 
 class Recorder {
  public:
-  explicit Recorder(OutputPlan inputs) : inputs_(std::move(inputs)) {}
+  // `reads`: what the viewer reads, which it outlives and which may grow.
+  explicit Recorder(const OutputPlan& reads) : reads_(reads) {}
 
-  // illum-capture-N.png, N counting up from 0 in this session.
+  // The first free illum-capture-N.png (viewer_reads.h).
   std::filesystem::path nextCaptureName();
   // The window's framebuffer (width x height) as an sRGB-tagged PNG: the screen shows its
   // bytes as sRGB, so slides and browsers show the shot as the room saw it.
   Status capture(const std::filesystem::path& path, int width, int height) const;
 
-  // Starts recording `area` of the framebuffer to `path`, or to the next
+  // Starts recording `area` of the framebuffer to `path`, or to the first free
   // illum-recording-N.mp4.
   Expected<std::filesystem::path> start(std::optional<std::filesystem::path> path,
                                         const Viewport& area);
@@ -35,7 +36,7 @@ class Recorder {
   bool recording() const { return video_.has_value(); }
 
  private:
-  OutputPlan inputs_;
+  const OutputPlan& reads_;
   int captures_ = 0, recordings_ = 0;
   std::optional<VideoWriter> video_;
   Viewport area_;  // the picture when the recording started, in framebuffer pixels

@@ -27,8 +27,8 @@ struct ViewerOptions {
   // Scripted input (--actions), parsed before the window opens (actions.h), run from the
   // first frame. Keys go through the same handler as the keyboard.
   std::vector<Action> actions;
-  // What the viewer reads (the scene file, the shaders of --shader-dir): no screenshot, save or
-  // recording may be written over them.
+  // What the viewer reads (viewer_reads.h): no screenshot, save or recording may be written
+  // over it.
   OutputPlan inputs;
 };
 
