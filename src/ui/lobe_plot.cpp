@@ -139,10 +139,11 @@ void drawLobePlot(const LobePlotInput& input, float height, bool explain) {
   // N, L, R and V meet at normal incidence or on a highlight: each letter moves right of any
   // already there, a third of a letter apart ("NV" touching reads as one word).
   TakenRects letters;
-  const auto letter = [&](ImVec2 at, ImU32 color, const char* text) {
+  const auto letter = [&](ImVec2 wanted, ImU32 color, const char* text) {
     const ImVec2 size = ImGui::CalcTextSize(text);
     const float gap = 0.3f * font;
-    const glm::vec2 placed = letters.place({at.x, at.y}, {size.x + gap, size.y}, {gap, 0.0f});
+    const glm::vec2 placed =
+        letters.place({wanted.x, wanted.y}, {size.x + gap, size.y}, {gap, 0.0f});
     draw->AddText({placed.x, placed.y}, color, text);
   };
   draw->AddLine(origin, at(0.0, 1.0), grey, 1.0f);

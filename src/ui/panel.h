@@ -21,6 +21,7 @@ struct PanelInfo {
   std::string renderer;     // GL_RENDERER and version
   std::string shaderError;  // the last reload's error, empty when fine
   std::string status;       // the last save, capture or recording
+  std::string writeError;   // a save, capture or recording just refused or failed
   bool canTessellate = false;
   bool recording = false;
   std::optional<reference::Probe> probe;  // the last probed pixel

@@ -24,7 +24,9 @@ struct VerbRow {
 const VerbRow kVerbs[] = {
     {"key", Action::Verb::Key,
      "key NAME        a key of the table below, e.g. key 2, key s, key ctrl+r"},
-    {"wait", Action::Verb::Wait, "wait N          let N frames pass"},
+    {"wait", Action::Verb::Wait,
+     "wait N|reload   let N frames pass, or wait for the shader folder's next reload (an edit "
+     "saved in it, Ctrl+R)"},
     {"set", Action::Verb::Set,
      "set NAME VALUE  NAME: k_ambient k_diffuse k_specular shininess ambient, or as the "
      "panel names them: k_a k_d k_s n"},
@@ -154,6 +156,10 @@ std::optional<std::string> parseOne(const std::vector<std::string>& words, Actio
       return std::nullopt;
     case Action::Verb::Wait: {
       if (auto bad = expect(1, 1)) return bad;
+      if (lowered(first) == "reload") {
+        action.hasValue = true;
+        return std::nullopt;
+      }
       const auto frames = wholeNumber(first, 0, 1000000);
       if (!frames)
         return "expected a whole number of frames from 0 to 1000000, got '" + first + "'";

@@ -91,8 +91,7 @@ void Viewer::onKey(KeyChord chord) {
       model_.orbit().zoom(binding->command == KeyCommand::ZoomIn ? 1.0 : -1.0);
       break;
     case KeyCommand::Record:
-      if (Status status = toggleRecording(std::nullopt); !status)  // the panel says so too
-        sayError(status.error());
+      if (Status status = toggleRecording(std::nullopt); !status) writeFailed(status.error());
       break;
     case KeyCommand::Capture: {
       Action screenshot;

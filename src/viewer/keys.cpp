@@ -74,10 +74,11 @@ const std::vector<KeyBinding>& keyBindings() {
         "zoom in a step, as the wheel does (camera zoom 1)");
     row("-", GLFW_KEY_MINUS, 0, KeyCommand::ZoomOut, "zoom out a step (camera zoom -1)");
     row("V", GLFW_KEY_V, 0, KeyCommand::Record,
-        "record the window to illum-recording-N.mp4, again to stop (needs ffmpeg)");
-    row("F12", GLFW_KEY_F12, 0, KeyCommand::Capture, "capture the window to illum-capture-N.png");
+        "record the window to the first free illum-recording-N.mp4, again to stop (needs ffmpeg)");
+    row("F12", GLFW_KEY_F12, 0, KeyCommand::Capture,
+        "capture the window to the first free illum-capture-N.png");
     row("Ctrl+R", GLFW_KEY_R, GLFW_MOD_CONTROL, KeyCommand::ReloadShaders,
-        "reload the shaders (also automatic when a file in the shader folder changes)");
+        "reload the shaders (also automatic, within a second of a change in the shader folder)");
     return rows;
   }();
   return bindings;

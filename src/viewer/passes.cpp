@@ -152,13 +152,17 @@ void Viewer::drawOverlay(const std::vector<Pane>& shown) {
     draw->AddText({origin.x + width - ImGui::CalcTextSize(top).x, origin.y + height + 0.2f * size},
                   IM_COL32(255, 255, 255, 255), top);
   }
-  // A shader that failed to compile is said on the picture, where the room looks.
-  if (!info_.shaderError.empty() && !shown.empty()) {
+  // A shader that failed to compile, and a write refused, are said on the picture, where the
+  // room looks.
+  const std::string banner = info_.shaderError +
+                             (info_.shaderError.empty() || info_.writeError.empty() ? "" : "\n") +
+                             info_.writeError;
+  if (!banner.empty() && !shown.empty()) {
     const Viewport area = layout().scene;
     const PaneRect picture{float(area.x) * toWindow,
                            float(framebufferHeight_ - area.y - area.height) * toWindow,
                            float(area.width) * toWindow, float(area.height) * toWindow};
-    drawBanner(draw, picture, info_.shaderError);
+    drawBanner(draw, picture, banner);
   }
   ImGui::PopFont();
 }

@@ -10,11 +10,23 @@
 #include <cstdio>
 
 namespace illum {
+namespace {
+
+Error scriptError(const Action& action, const std::string& what) {
+  return Error{ErrorKind::BadOption, "--actions",
+               "action " + std::to_string(action.position) + " ('" + action.text + "'): " + what};
+}
+
+}  // namespace
 
 Status Viewer::runActions(std::optional<CaptureRequest>& captureNow) {
   if (waitFrames_ > 0) {
     --waitFrames_;
     return success();
+  }
+  if (waitingForReload_) {
+    if (reloads_ == reloadsAtWait_) return success();
+    waitingForReload_ = false;
   }
   while (!actions_.empty()) {
     const Action action = actions_.front();
@@ -24,6 +36,13 @@ Status Viewer::runActions(std::optional<CaptureRequest>& captureNow) {
         onKey(action.key->chord);
         break;
       case Action::Verb::Wait:
+        if (action.hasValue) {  // wait reload
+          if (!shaderDir_)
+            return scriptError(action, "no shader folder to watch (give --shader-dir DIR)");
+          waitingForReload_ = true;
+          reloadsAtWait_ = reloads_;
+          return success();
+        }
         waitFrames_ = std::max(0, action.count - 1);
         return success();
       case Action::Verb::Set: {
@@ -66,17 +85,17 @@ Status Viewer::runActions(std::optional<CaptureRequest>& captureNow) {
         break;
       }
       case Action::Verb::AddLight:
-        if (model_.scene.lights.size() < kMaxLights) {
-          model_.scene.lights.push_back(addedLight(model_.scene));
-          model_.settings.lights.emplace_back();
-        }
+        if (model_.scene.lights.size() >= kMaxLights)
+          return scriptError(action, "the scene has " + std::to_string(kMaxLights) +
+                                         " lights, as many as the programs take");
+        model_.scene.lights.push_back(addedLight(model_.scene));
+        model_.settings.lights.emplace_back();
         break;
       case Action::Verb::Light: {
         if (std::size_t(action.count) >= model_.scene.lights.size())
-          return Error{ErrorKind::BadOption, "--actions",
-                       "action " + std::to_string(action.position) + " ('" + action.text +
-                           "'): no light " + std::to_string(action.count) + " (the scene has " +
-                           std::to_string(model_.scene.lights.size()) + ")"};
+          return scriptError(action, "no light " + std::to_string(action.count) +
+                                         " (the scene has " +
+                                         std::to_string(model_.scene.lights.size()) + ")");
         Light& light = model_.scene.lights[std::size_t(action.count)];
         const auto& v = action.numbers;
         if (action.name == "position") light.positionWorld = {v[0], v[1], v[2]};
@@ -114,10 +133,8 @@ Status Viewer::runActions(std::optional<CaptureRequest>& captureNow) {
       }
       case Action::Verb::Probe:
         if (action.count >= windowWidth_ || action.y >= windowHeight_)
-          return Error{ErrorKind::BadOption, "--actions",
-                       "action " + std::to_string(action.position) + " ('" + action.text +
-                           "'): outside the " + std::to_string(windowWidth_) + "x" +
-                           std::to_string(windowHeight_) + " window"};
+          return scriptError(action, "outside the " + std::to_string(windowWidth_) + "x" +
+                                         std::to_string(windowHeight_) + " window");
         probeAt(action.count, action.y);
         break;
       case Action::Verb::Resize:

@@ -10,6 +10,7 @@
 #include "scene/gltf_loader.h"
 #include "scene/gltf_writer.h"
 #include "ui/ui_scale.h"
+#include "viewer/viewer_reads.h"
 
 #include <imgui.h>
 #include <imgui_impl_glfw.h>
@@ -21,12 +22,12 @@
 namespace illum {
 namespace {
 
-std::filesystem::file_time_type newestChange(const std::filesystem::path& folder) {
-  std::filesystem::file_time_type newest{};
-  std::error_code ec;
-  for (const auto& entry : std::filesystem::directory_iterator(folder, ec))
-    newest = std::max(newest, entry.last_write_time(ec));
-  return newest;
+// The shader folder's text, empty while it cannot be read: what a reload would compile.
+std::vector<std::string> shaderText(const std::filesystem::path& folder) {
+  std::vector<std::string> text;
+  if (auto files = loadShaderFiles(folder))
+    for (ShaderFile& file : *files) text.push_back(std::move(file.text));
+  return text;
 }
 
 }  // namespace
@@ -36,7 +37,7 @@ Viewer::Viewer(GLFWwindow* window, Scene scene, const ViewerOptions& options)
   model_.settings.panel = options.showPanel ? PanelMode::Docked : PanelMode::Hidden;
   model_.settings.uiScale = options.uiScale;
   shaderDir_ = options.shaderDir;
-  if (shaderDir_) shaderStamp_ = newestChange(*shaderDir_);
+  if (shaderDir_) watchedShaders_ = shaderText(*shaderDir_);
   actions_.assign(options.actions.begin(), options.actions.end());
 }
 
@@ -51,6 +52,12 @@ Status Viewer::start() {
 
 void Viewer::sayError(const Error& error) {
   std::fprintf(stderr, "%s\n", displayText(error.line()).c_str());
+}
+
+void Viewer::writeFailed(const Error& error) {
+  sayError(error);
+  info_.writeError = error.line();
+  writeErrorUntil_ = std::chrono::steady_clock::now() + std::chrono::seconds(8);
 }
 
 void Viewer::say(const std::string& line) {
@@ -101,7 +108,7 @@ void Viewer::drawPanel() {
   foldedBar_ = requests.foldedBar;
   if (requests.reloadShaders) reloadShaders();
   if (requests.save)
-    if (Status status = save(model_.settings.savePath); !status) sayError(status.error());
+    if (Status status = save(model_.settings.savePath); !status) writeFailed(status.error());
   if (requests.capture) {
     Action screenshot;
     screenshot.verb = Action::Verb::Screenshot;
@@ -109,7 +116,7 @@ void Viewer::drawPanel() {
     actions_.push_front(screenshot);
   }
   if (requests.record)
-    if (Status status = toggleRecording(std::nullopt); !status) sayError(status.error());
+    if (Status status = toggleRecording(std::nullopt); !status) writeFailed(status.error());
   if (requests.resetCamera) model_.orbitCamera.reset();
   if (requests.tessellationChanged) retessellate();
   if (requests.autoPick) autoPick();
@@ -149,14 +156,14 @@ Status Viewer::run() {
     const auto now = std::chrono::steady_clock::now();
     model_.animateLights(std::chrono::duration<double>(now - last).count());
     last = now;
-    if (shaderDir_ && frameCount_ % 30 == 0 && newestChange(*shaderDir_) != shaderStamp_)
-      reloadShaders();
+    reloadShadersIfChanged(now);
+    if (now > writeErrorUntil_) info_.writeError.clear();
     if (Status status = drawFrame(); !status) return status;
     ++frameCount_;
     if (captureNow)
       if (Status status = capture(captureNow->path); !status) {
         if (!captureNow->interactive) return status;
-        sayError(status.error());
+        writeFailed(status.error());
       }
     if (recorder_.recording()) recordFrame();
     if (options_.exitAfterFrames > 0 && frameCount_ >= options_.exitAfterFrames) {
@@ -180,12 +187,22 @@ Status Viewer::run() {
   return success();
 }
 
+void Viewer::reloadShadersIfChanged(std::chrono::steady_clock::time_point now) {
+  // Reading a dozen small files four times a second costs nothing a frame shows. Their text is
+  // compared, not their times: an edit within the file system's clock tick still counts.
+  if (!shaderDir_ || now - lastShaderPoll_ < std::chrono::milliseconds(250)) return;
+  lastShaderPoll_ = now;
+  if (shaderText(*shaderDir_) != watchedShaders_) reloadShaders();
+}
+
 void Viewer::reloadShaders() {
+  ++reloads_;
   if (!shaderDir_) {
     info_.shaderError = "no shader folder to reload from (start with --shader-dir DIR)";
     return;
   }
-  shaderStamp_ = newestChange(*shaderDir_);
+  readShaderFolder(options_.inputs, *shaderDir_);
+  watchedShaders_ = shaderText(*shaderDir_);
   auto files = loadShaderFiles(*shaderDir_);
   const Status status =
       files ? frameRenderer_->renderer().reloadShaders(std::move(files.value()), model_.scene)
@@ -203,7 +220,8 @@ void Viewer::reloadShaders() {
     sayError(status.error());
 }
 
-Status Viewer::save(const std::filesystem::path& path) {
+Status Viewer::save(std::filesystem::path path) {
+  if (path.empty()) path = nextFreeName(options_.inputs, "illum-scene", ".gltf", saves_);
   Scene saved = model_.scene;
   saved.camera = model_.camera();
   saved.lights.clear();

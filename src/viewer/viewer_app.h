@@ -60,15 +60,21 @@ class Viewer {
   Status runActions(std::optional<CaptureRequest>& capture);
   void probeAt(double windowX, double windowY);
   void reloadShaders();
+  // The shader folder polled: a change of its text reloads, without a key.
+  void reloadShadersIfChanged(std::chrono::steady_clock::time_point now);
   // Each checked against what the viewer reads (options_.inputs) and shown on the status line;
   // a failure is the caller's to print or return. A scene is saved only if it would load again.
-  Status save(const std::filesystem::path& path);
+  // An empty path saves to the first free illum-scene-N.gltf.
+  Status save(std::filesystem::path path);
   Status capture(const std::filesystem::path& path);
   // Starts a recording (to path, or the next illum-recording-N.mp4) or ends the one running.
   Status toggleRecording(std::optional<std::filesystem::path> path);
   void recordFrame();
   void say(const std::string& line);
   void sayError(const Error& error);
+  // A write asked for by a key or the panel that was refused or failed: said on stderr and on
+  // the picture, where the room looks, for a few seconds.
+  void writeFailed(const Error& error);
   void retessellate();
   void autoPick();
   int lightUnderCursor(double x, double y) const;
@@ -78,9 +84,15 @@ class Viewer {
   ViewerOptions options_;
   PanelInfo info_;
   std::optional<FrameRenderer> frameRenderer_;
-  Recorder recorder_{options_.inputs};
+  Recorder recorder_{options_.inputs};  // a reference: a later reload's folder counts too
   std::optional<std::filesystem::path> shaderDir_;
-  std::filesystem::file_time_type shaderStamp_{};
+  std::vector<std::string> watchedShaders_;  // the folder's text at the last reload
+  std::chrono::steady_clock::time_point lastShaderPoll_{};
+  int reloads_ = 0;  // every reload, good or bad: `wait reload` waits for the next
+  bool waitingForReload_ = false;
+  int reloadsAtWait_ = 0;
+  int saves_ = 0;  // the next illum-scene-N.gltf to try
+  std::chrono::steady_clock::time_point writeErrorUntil_{};
   std::deque<Action> actions_;
   int waitFrames_ = 0;
   int frameCount_ = 0;

@@ -10,6 +10,8 @@
 #include <imgui_impl_opengl3.h>
 
 #include <cstdlib>
+#include <optional>
+#include <string>
 
 namespace illum {
 namespace {
@@ -43,10 +45,20 @@ Viewer* viewerOf(GLFWwindow* window) {
 }  // namespace
 
 Status runViewer(Scene scene, const ViewerOptions& options) {
-  if (!std::getenv("DISPLAY") && !std::getenv("WAYLAND_DISPLAY"))
+  const auto named = [](const char* variable) {
+    const char* value = std::getenv(variable);
+    return value && *value ? std::optional<std::string>(value) : std::nullopt;
+  };
+  const auto x11 = named("DISPLAY"), wayland = named("WAYLAND_DISPLAY");
+  constexpr const char* kHeadless = "; 'illum render' renders headless to PNG";
+  if (!x11 && !wayland)
     return Error{ErrorKind::NoBackend, "display",
-                 "no display to open a window on; 'illum render' renders headless to PNG"};
-  if (glfwInit() != GLFW_TRUE) return Error{ErrorKind::NoBackend, "display", "GLFW cannot start"};
+                 std::string("no display to open a window on") + kHeadless};
+  if (glfwInit() != GLFW_TRUE)
+    return Error{ErrorKind::NoBackend, "display",
+                 "cannot connect to the display " +
+                     (x11 ? "DISPLAY=" + *x11 : "WAYLAND_DISPLAY=" + *wayland) +
+                     " (is its server running?)" + kHeadless};
   WindowSession session;
   glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
   glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
