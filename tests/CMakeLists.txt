@@ -78,6 +78,7 @@ add_executable(cli_tests
   cli/scenes_test.cpp
   cli/viewer_test.cpp
   cli/viewer_lesson_test.cpp
+  cli/viewer_safety_test.cpp
   cli/faults_test.cpp
   cli/compare_test.cpp
   cli/hostile_environment_test.cpp

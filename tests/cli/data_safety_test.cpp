@@ -459,7 +459,8 @@ TEST_F(ViewerWrites, TheViewerNeverWritesOverItsSceneAndSavesOnlyWhatLoads) {
   const std::string scene = (scratch / "scene.gltf").string();
   const auto over = view({scene, "--actions", "save " + scene + "; quit"});
   EXPECT_EQ(over.exitCode, 2) << over.output;
-  EXPECT_TRUE(contains(over.output, "illum: error: save: '" + scene + "' is the scene"))
+  EXPECT_TRUE(contains(over.output, "illum: error: --actions: action 1 ('save " + scene + "'): '" +
+                                        scene + "' is the scene"))
       << over.output;
   const auto shot = view({scene, "--screenshot", scene});
   EXPECT_EQ(shot.exitCode, 2) << shot.output;

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cerrno>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -18,6 +19,7 @@
 #include <fcntl.h>
 #include <spawn.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <chrono>
 #include <csignal>
@@ -50,13 +52,24 @@ ScratchDir::~ScratchDir() {
   std::filesystem::remove_all(path_, ignored);
 }
 
-ProcessResult runCommand(const std::string& commandLine) {
+ProcessResult runCommand(const std::string& commandLine,
+                         const std::function<void(const std::string& line)>& onLine) {
   ProcessResult result;
   FILE* pipe = popen((commandLine + " 2>&1").c_str(), "r");
   if (pipe == nullptr) return result;
   std::array<char, 4096> buffer;
-  for (std::size_t n; (n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0;)
-    result.output.append(buffer.data(), n);
+  std::size_t told = 0;  // the output up to here went to onLine
+  // read(), not fread(): it returns what has come, so a line reaches onLine when it is written.
+  for (ssize_t n; (n = ::read(fileno(pipe), buffer.data(), buffer.size())) != 0;) {
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      break;
+    }
+    result.output.append(buffer.data(), std::size_t(n));
+    for (std::size_t end; onLine && (end = result.output.find('\n', told)) != std::string::npos;
+         told = end + 1)
+      onLine(result.output.substr(told, end - told));
+  }
   const int status = pclose(pipe);
   result.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
   return result;
@@ -159,7 +172,8 @@ class InputSnapshot {
 
 }  // namespace
 
-ProcessResult runIllum(const std::vector<std::string>& arguments, const std::string& environment) {
+ProcessResult runIllum(const std::vector<std::string>& arguments, const std::string& environment,
+                       const std::function<void(const std::string& line)>& onLine) {
   const InputSnapshot inputs(arguments);
   std::string line =
       environment + (environment.empty() ? "" : " ") + "'" + executable().string() + "'";
@@ -168,7 +182,7 @@ ProcessResult runIllum(const std::vector<std::string>& arguments, const std::str
     for (char c : argument) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
     line += " '" + quoted + "'";
   }
-  ProcessResult result = runCommand(line);
+  ProcessResult result = runCommand(line, onLine);
   inputs.expectUnchanged();
   return result;
 }

@@ -9,6 +9,7 @@
 #include "image/png.h"
 
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -38,12 +39,15 @@ struct ProcessResult {
   std::string output;  // stdout and stderr together
 };
 
-// Runs a shell command line.
-ProcessResult runCommand(const std::string& commandLine);
+// Runs a shell command line; onLine, when given, sees each line of its output as it comes, so
+// a test can act while the command runs (edit a file once the viewer says it captured one).
+ProcessResult runCommand(const std::string& commandLine,
+                         const std::function<void(const std::string& line)>& onLine = nullptr);
 // Runs illum with the arguments, each quoted for the shell; `environment` comes first as-is
 // ("LP_NUM_THREADS=1").
 ProcessResult runIllum(const std::vector<std::string>& arguments,
-                       const std::string& environment = "");
+                       const std::string& environment = "",
+                       const std::function<void(const std::string& line)>& onLine = nullptr);
 
 // Starts illum with the arguments in the background, its stderr to /dev/null, once `folder`
 // holds `entries` entries (or after 30 s) sends it `signal`, and returns its wait status.
