@@ -138,7 +138,7 @@ Expected<OutputPlan> planRenderOutputs(const RenderJob& job, const BatchPlan& ba
     for (const ShaderFile& file : embeddedShaderFiles())
       plan.read(*job.shaderDir / file.name, "a shader of --shader-dir");
   if (job.check && job.check->junit) plan.write(*job.check->junit, "--junit");
-  if (job.check && !job.check->update)
+  if (job.check && (!job.check->update || job.check->report))
     plan.write(job.check->report.value_or(job.out / kCheckReportName),
                job.check->report ? "--report" : "--check's report");
   if (job.video) {
@@ -267,6 +267,7 @@ int runRenderBatch(const RenderJob& job, const BatchHooks& hooks) {
         });
     checker.emplace(GoldenChecker::open(job, timings, hooks.log,
                                         {plan->allStems, plan->perSceneFolders, wholeFolders}));
+    checker->expectFrames(count * (job.maxError ? 1 : job.models.size()) * std::size_t(job.frames));
     if (const auto& bad = checker->manifestError()) {
       const int code = hooks.report(*bad);
       checker->recordError(kGoldenManifestName, *bad);

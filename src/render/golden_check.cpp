@@ -49,6 +49,10 @@ GoldenChecker GoldenChecker::open(const RenderJob& job, PhaseTimings& timings,
     log("warning: " + where + ": the goldens are " + (made->srgb ? "sRGB" : "linear") +
         ", this run writes " + (job.srgb ? "sRGB" : "linear") + " frames (" +
         (made->srgb ? "add --srgb" : "drop --srgb") + ")");
+  if (made->frames > 0 && made->frames != job.frames)
+    log("warning: " + where + ": the goldens are of " + std::to_string(made->frames) +
+        " frame(s) a program, this run renders " + std::to_string(job.frames) + " (give --frames " +
+        std::to_string(made->frames) + ")");
   for (const auto& [scene, thresholds] : made->scenes)
     if (std::find(checker.run_.allStems.begin(), checker.run_.allStems.end(), scene) ==
         checker.run_.allStems.end())
@@ -63,10 +67,15 @@ CompareThresholds GoldenChecker::thresholdsFor(const fs::path& sceneFolder) cons
   if (check.thresholdsOnly || !manifest_ || check.update)
     return thresholdsInEffect(check.thresholds, check.thresholdsOnly);
   CompareThresholds thresholds = overlaid(defaultThresholds(), manifest_->thresholds);
-  if (const auto scene = manifest_->scenes.find(sceneFolder.string());
-      !sceneFolder.empty() && scene != manifest_->scenes.end())
+  if (const auto scene = manifest_->scenes.find(sceneKey(sceneFolder));
+      scene != manifest_->scenes.end())
     thresholds = overlaid(thresholds, scene->second);
   return overlaid(thresholds, check.thresholds);
+}
+
+std::string GoldenChecker::sceneKey(const fs::path& sceneFolder) const {
+  if (!sceneFolder.empty()) return sceneFolder.string();
+  return run_.allStems.size() == 1 ? run_.allStems.front() : std::string();
 }
 
 void GoldenChecker::noteRenderer() {
@@ -185,8 +194,8 @@ Status GoldenChecker::compareWithGolden(const RenderedFrame& frame, const fs::pa
                                           comparison, {*reference, frame.image, "golden", "new"});
           !status)
         return status;
-    if (manifest_ && !job_.check->thresholdsOnly && manifest_->scenes.count(sceneFolder.string()))
-      scenesWithOwnThresholds_.insert(sceneFolder.string());
+    if (manifest_ && !job_.check->thresholdsOnly && manifest_->scenes.count(sceneKey(sceneFolder)))
+      scenesWithOwnThresholds_.insert(sceneKey(sceneFolder));
     result.seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     std::printf("%s\n", frameSummary(result).c_str());
@@ -198,30 +207,7 @@ Status GoldenChecker::compareWithGolden(const RenderedFrame& frame, const fs::pa
 
 Status GoldenChecker::finish() {
   return timings_.time(Phase::Check, [&]() -> Status {
-    if (job_.check->update) {
-      // What the goldens were made with; the per-scene thresholds someone wrote stay.
-      GoldenManifest made;
-      made.illumVersion = ILLUM_VERSION;
-      made.renderer = renderer_;
-      made.glVersion = glVersion_;
-      made.width = job_.width;
-      made.height = job_.height;
-      made.srgb = job_.srgb;
-      made.frames = job_.frames;
-      made.thresholds = job_.check->thresholds;  // those given to this --update, no others
-      if (manifest_) made.scenes = manifest_->scenes;
-      if (Status status = writeFileMakingFolder(job_.check->goldenDir / kGoldenManifestName,
-                                                goldenManifestJson(made));
-          !status)
-        return status;
-      if (job_.check->junit)
-        if (Status status = writeFileMakingFolder(*job_.check->junit, compareReportJunit(outcome_));
-            !status)
-          return status;
-      log_("updated " + std::to_string(updated_) + " golden(s) and " + kGoldenManifestName +
-           " in " + job_.check->goldenDir.string());
-      return success();
-    }
+    if (job_.check->update) return finishUpdate();
     outcome_.folders = true;
     findStaleGoldens();
     if (!outcome_.passed() || job_.check->report) {
@@ -248,6 +234,49 @@ Status GoldenChecker::finish() {
                                : ""));
     return success();
   });
+}
+
+Status GoldenChecker::finishUpdate() {
+  const fs::path manifestPath = job_.check->goldenDir / kGoldenManifestName;
+  // A manifest that could not be read holds someone's thresholds: it is never replaced. An
+  // update that stopped short leaves the manifest as it was, describing the goldens it made.
+  const bool whole =
+      !manifestError_ && (expectedFrames_ == 0 || updated_ == expectedFrames_) &&
+      outcome_.count([](const FrameComparison& frame) { return !frame.error.empty(); }) == 0;
+  if (whole) {
+    // What the goldens were made with; the per-scene thresholds someone wrote stay.
+    GoldenManifest made;
+    made.illumVersion = ILLUM_VERSION;
+    made.renderer = renderer_;
+    made.glVersion = glVersion_;
+    made.width = job_.width;
+    made.height = job_.height;
+    made.srgb = job_.srgb;
+    made.frames = job_.frames;
+    made.thresholds = job_.check->thresholds;  // those given to this --update, no others
+    if (manifest_) made.scenes = manifest_->scenes;
+    if (Status status = writeFileMakingFolder(manifestPath, goldenManifestJson(made)); !status)
+      return status;
+  }
+  if (job_.check->report)
+    if (Status status =
+            writeFileMakingFolder(*job_.check->report, compareReportJson(outcome_, options_));
+        !status)
+      return status;
+  if (job_.check->junit)
+    if (Status status = writeFileMakingFolder(*job_.check->junit, compareReportJunit(outcome_));
+        !status)
+      return status;
+  if (whole)
+    log_("updated " + std::to_string(updated_) + " golden(s) and " + kGoldenManifestName + " in " +
+         job_.check->goldenDir.string());
+  else
+    log_("updated " + std::to_string(updated_) + " golden(s) in " + job_.check->goldenDir.string() +
+         "; " + kGoldenManifestName + " left as it was (" +
+         (manifestError_ ? std::string("it could not be read")
+                         : "the update stopped before every golden was written") +
+         ")");
+  return success();
 }
 
 }  // namespace illum

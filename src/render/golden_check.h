@@ -57,9 +57,14 @@ class GoldenChecker {
 
   std::size_t failedFrames() const;
 
-  // Writes the JSON report into the output folder when a frame failed or errored, and the
-  // JUnit file whenever one was asked for (a CI system wants it from passing runs too), each
-  // folder created as needed; with --update, the manifest.
+  // How many goldens a whole --update of this run writes: the manifest is rewritten only
+  // after all of them were.
+  void expectFrames(std::size_t frames) { expectedFrames_ = frames; }
+
+  // Writes the JSON report into the output folder when a frame failed or errored (or when
+  // --report asked for it), and the JUnit file whenever one was asked for (a CI system wants it
+  // from passing runs too), each folder created as needed; with --update, the manifest, last,
+  // and only when the manifest read well and every golden of the run was written.
   Status finish();
 
  private:
@@ -68,7 +73,11 @@ class GoldenChecker {
   // The defaults, under the manifest's thresholds, under its scene's, under those given (or
   // those given alone, with --thresholds-only).
   CompareThresholds thresholdsFor(const std::filesystem::path& sceneFolder) const;
+  // The manifest's key for a scene's own thresholds: its folder, or, for a run of one scene
+  // file, that scene's stem (one resolution, named alone or in a folder batch).
+  std::string sceneKey(const std::filesystem::path& sceneFolder) const;
   void findStaleGoldens();
+  Status finishUpdate();
   // " (torus by the manifest's: max 20, mean 0.5)" for the scenes checked under their own.
   std::string ownThresholds() const;
 
@@ -81,6 +90,7 @@ class GoldenChecker {
   CompareOptions options_;
   CompareOutcome outcome_;
   std::size_t updated_ = 0;
+  std::size_t expectedFrames_ = 0;          // what a whole --update writes (0: unknown)
   std::optional<GoldenManifest> manifest_;  // as read from GOLDEN_DIR
   std::string renderer_, glVersion_;
   Run run_;

@@ -70,6 +70,9 @@ Expected<std::optional<GoldenManifest>> readGoldenManifest(const std::filesystem
   } catch (const Json::parse_error& error) {
     return Error{ErrorKind::BadValue, path.string(),
                  "is not valid JSON (at byte " + std::to_string(error.byte) + ")"};
+  } catch (const Json::exception&) {  // out_of_range: a number beyond double, such as 1e400
+    return Error{ErrorKind::BadValue, path.string(),
+                 "holds a number beyond the range of a double (such as 1e400)"};
   }
   if (!json.is_object())
     return Error{ErrorKind::BadValue, path.string(), "must hold one JSON object"};
