@@ -3,6 +3,7 @@
 
 #include "choice/measure.h"
 #include "core/atomic_file.h"
+#include "core/file_read.h"
 #include "gl/render_target.h"
 #include "image/flip.h"
 #include "image/png.h"
@@ -97,10 +98,38 @@ std::string cacheKey(const SceneUnderTest& under, int width, int height, bool sr
   return key;
 }
 
+// The cache's text: empty where there is no file yet, nothing where the cache cannot be used.
+// Only a regular file is read (opened without blocking): a FIFO there would block, a device
+// never end, a folder throw. Such a thing is passed over with one warning, measured afresh,
+// and not written over.
+std::optional<std::string> cacheText(const std::filesystem::path& file) {
+  constexpr std::uintmax_t kMaxCacheBytes = 16u << 20;
+  std::error_code ec;
+  if (!std::filesystem::exists(std::filesystem::symlink_status(file, ec))) return std::string();
+  auto bytes = readRegularFile(file, kMaxCacheBytes);
+  if (bytes) return std::move(bytes.value());
+  static std::vector<std::string> warned;
+  if (std::find(warned.begin(), warned.end(), file.string()) == warned.end()) {
+    warned.push_back(file.string());
+    std::fprintf(
+        stderr,
+        "illum: warning: %s; the --max-error cache is passed over: measured afresh, "
+        "nothing cached\n",
+        displayText(bytes.error().line().substr(std::string("illum: error: ").size())).c_str());
+  }
+  return std::nullopt;
+}
+
+bool sane(double value, double most) {
+  return std::isfinite(value) && value >= 0.0 && value <= most;
+}
+
 std::optional<Measurement> cached(const std::filesystem::path& file, const std::string& key,
                                   std::size_t expected) {
   Measurement measurement;
-  std::ifstream in(file);
+  const auto text = cacheText(file);
+  if (!text) return std::nullopt;
+  std::istringstream in(*text);
   for (std::string line; std::getline(in, line);) {
     std::istringstream fields(line);
     std::string rowKey, when, model;
@@ -116,6 +145,10 @@ std::optional<Measurement> cached(const std::filesystem::path& file, const std::
     if (fields >> c.tessellation >> comma >> c.work.triangles >> comma >> c.work.vertices >>
         comma >> c.work.pixels >> comma >> c.work.lights >> comma >> c.loss.rmseLevels >> comma >>
         c.loss.maxLevels >> comma >> c.loss.relative >> comma >> c.loss.pixels) {
+      // A row edited or corrupted into nonsense is measured again, not believed.
+      if (!sane(c.loss.rmseLevels, 255.0) || !sane(c.loss.maxLevels, 255.0) ||
+          !sane(c.loss.relative, 1e6) || !sane(c.tessellation, 64.0))
+        return std::nullopt;
       measurement.candidates.push_back(c);
       measurement.measuredAt = when;
     }
@@ -125,13 +158,15 @@ std::optional<Measurement> cached(const std::filesystem::path& file, const std::
   return measurement;
 }
 
-// Appended to what is there: other scenes, sizes and drivers stay cached. Best effort.
+// Added to what is there (other scenes, sizes and drivers stay cached), the whole file replaced
+// at once. Best effort. Only illum's own folder is made: a cache root that does not exist (a
+// HOME that is gone) is not created.
 void appendToCache(const std::filesystem::path& file, const std::string& rows) {
+  const auto old = cacheText(file);
+  if (!old) return;
   std::error_code ec;
-  std::filesystem::create_directories(file.parent_path(), ec);
-  std::string all;
-  if (std::ifstream old(file); old) all.assign(std::istreambuf_iterator<char>(old), {});
-  (void)writeFileAtomically(file, all + rows);
+  std::filesystem::create_directory(file.parent_path(), ec);
+  (void)writeFileAtomically(file, *old + rows);
 }
 
 std::string utcNow() {
@@ -254,8 +289,8 @@ Expected<CostModel> measureCostModel(const std::optional<std::filesystem::path>&
   std::string key = "v1 " + gl::text(GL_RENDERER) + " " + gl::text(GL_VERSION);
   for (char& c : key)
     if (c == ',') c = ';';
-  if (cacheFile) {
-    std::ifstream in(*cacheFile);
+  if (const auto text = cacheFile ? cacheText(*cacheFile) : std::nullopt) {
+    std::istringstream in(*text);
     for (std::string line; std::getline(in, line);) {
       std::istringstream fields(line);
       std::string rowKey, when;
@@ -263,8 +298,13 @@ Expected<CostModel> measureCostModel(const std::optional<std::filesystem::path>&
       std::getline(fields, when, ',');
       CostModel model;
       char comma = 0;
-      if (rowKey == key && fields >> model.perTriangle >> comma >> model.perVertexLight >> comma >>
-                               model.perPixel >> comma >> model.perPixelLight) {
+      // Milliseconds per triangle, vertex-light, pixel and pixel-light: a negative, non-finite
+      // or absurd one (a millisecond each) is measured again.
+      if (rowKey == key &&
+          fields >> model.perTriangle >> comma >> model.perVertexLight >> comma >> model.perPixel >>
+              comma >> model.perPixelLight &&
+          sane(model.perTriangle, 1.0) && sane(model.perVertexLight, 1.0) &&
+          sane(model.perPixel, 1.0) && sane(model.perPixelLight, 1.0)) {
         model.measuredAt = when;
         model.fromCache = true;
         return model;
