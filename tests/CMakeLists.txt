@@ -83,7 +83,8 @@ add_executable(cli_tests
   cli/compare_test.cpp
   cli/hostile_environment_test.cpp
   cli/batch_test.cpp
-  cli/data_safety_test.cpp)
+  cli/data_safety_test.cpp
+  cli/goldens_state_test.cpp)
 target_link_libraries(cli_tests PRIVATE illum_test_support GTest::gtest_main illum_warnings)
 add_dependencies(cli_tests illum)
 gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 600)
