@@ -3,6 +3,8 @@
 
 #include "render_options.h"
 
+#include "core/decimal.h"
+
 #include <algorithm>
 #include <charconv>
 #include <cmath>
@@ -32,11 +34,10 @@ constexpr int kMaxShards = 100000;
 // A finite number in [min, max].
 Expected<double> number(const std::string& option, const std::string& text, double min, double max,
                         const std::string& expected) {
-  char* end = nullptr;
-  const double value = std::strtod(text.c_str(), &end);
-  if (text.empty() || *end != '\0' || !std::isfinite(value) || value < min || value > max)
+  const auto value = decimalNumber(text);
+  if (!value || *value < min || *value > max)
     return badOption(option, "expected " + expected + ", got '" + text + "'");
-  return value;
+  return *value;
 }
 
 Expected<std::filesystem::path> nonEmpty(const std::string& option, const std::string& text,
@@ -255,9 +256,8 @@ std::vector<OptionRow> renderRows() {
        "each material's reference, measured on this scene",
        "",
        [](CommandLine& line, const std::string& text) {
-         char* end = nullptr;
-         const double fraction = std::strtod(text.c_str(), &end);
-         if (text.empty() || *end != '\0' || !(fraction > 0.0 && fraction <= 1.0))
+         const double fraction = decimalNumber(text).value_or(0.0);
+         if (!(fraction > 0.0 && fraction <= 1.0))
            return Status(badOption("--max-error",
                                    "expected a fraction in (0, 1], e.g. 0.01 for RMSE within "
                                    "2.55 levels and 1% unclamped error, got '" +

@@ -263,18 +263,19 @@ FrameComparison judgedFrame(std::string name, fs::path reference, fs::path test,
 Expected<FrameComparison> compareFiles(const fs::path& reference, const fs::path& test,
                                        const std::string& name, const CompareOptions& options) {
   const auto start = std::chrono::steady_clock::now();
+  // Sizes from the headers first: frames of two sizes are not decoded at all.
+  auto referenceSize = readPngSize(reference);
+  if (!referenceSize) return referenceSize.error();
+  auto testSize = readPngSize(test);
+  if (!testSize) return testSize.error();
+  if (!(*referenceSize == *testSize))
+    return Error{ErrorKind::BadValue, test.string(),
+                 "is " + testSize->text() + " but the reference " + reference.string() + " is " +
+                     referenceSize->text()};
   auto referenceImage = readPng(reference);
   if (!referenceImage) return referenceImage.error();
   auto testImage = readPng(test);
   if (!testImage) return testImage.error();
-  if (referenceImage->width != testImage->width || referenceImage->height != testImage->height) {
-    const auto size = [](const Image& image) {
-      return std::to_string(image.width) + "x" + std::to_string(image.height);
-    };
-    return Error{ErrorKind::BadValue, test.string(),
-                 "is " + size(*testImage) + " but the reference " + reference.string() + " is " +
-                     size(*referenceImage)};
-  }
   const ImageComparison comparison =
       compareImages(*referenceImage, *testImage, options.pixelsPerDegree);
   if (options.diffDir)

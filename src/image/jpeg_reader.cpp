@@ -4,6 +4,8 @@
 #include <cstdio>
 // jpeglib.h needs FILE and size_t declared first.
 #include <jpeglib.h>
+// After jpeglib.h, which it needs: the message codes.
+#include <jerror.h>
 
 #include <csetjmp>
 #include <cstring>
@@ -25,16 +27,25 @@ void onError(j_common_ptr info) {
   std::longjmp(state->jump, 1);
 }
 
-void ignoreMessage(j_common_ptr, int) {}
+// Warnings of a corrupt but readable file pass (extraneous bytes between markers are common in
+// files from cameras); data that ends before the image does is an error: libjpeg would fill
+// the rest with grey and say nothing, where a PNG cut the same way is refused.
+void onMessage(j_common_ptr info, int level) {
+  if (level >= 0 || info->err->msg_code != JWRN_JPEG_EOF) return;
+  auto* state = reinterpret_cast<ErrorState*>(info->err);
+  std::snprintf(state->message, sizeof state->message,
+                "cut short: the data ends before the image does");
+  std::longjmp(state->jump, 1);
+}
 
 // Nothing with a destructor lives in this frame: the longjmp skips none (the image and the row
 // belong to the caller).
 bool decode(const unsigned char* bytes, std::size_t size, std::size_t maxPixels, ErrorState& state,
-            Image& image, bool& tooLarge) {
+            Image& image, bool& tooLarge, bool& unsupported) {
   jpeg_decompress_struct info;
   info.err = jpeg_std_error(&state.manager);
   state.manager.error_exit = onError;
-  state.manager.emit_message = ignoreMessage;  // warnings (a corrupt but readable file) pass
+  state.manager.emit_message = onMessage;
   if (setjmp(state.jump)) {
     jpeg_destroy_decompress(&info);
     return false;
@@ -57,7 +68,15 @@ bool decode(const unsigned char* bytes, std::size_t size, std::size_t maxPixels,
     jpeg_destroy_decompress(&info);
     return false;
   }
-  info.out_color_space = JCS_EXT_RGBA;  // grey and CMYK-free files expand to RGBA
+  if (info.jpeg_color_space == JCS_CMYK || info.jpeg_color_space == JCS_YCCK) {
+    std::snprintf(state.message, sizeof state.message,
+                  "a CMYK JPEG, which illum does not decode (glTF's textures are RGB or grey: "
+                  "save it as RGB)");
+    unsupported = true;
+    jpeg_destroy_decompress(&info);
+    return false;
+  }
+  info.out_color_space = JCS_EXT_RGBA;  // grey and RGB expand to RGBA
   jpeg_start_decompress(&info);
   image.width = int(info.output_width);
   image.height = int(info.output_height);
@@ -84,11 +103,12 @@ Expected<Image> decodeJpegBytes(const unsigned char* bytes, std::size_t size,
     return Error{ErrorKind::BadScene, "", "not a JPEG file"};
   ErrorState state;
   Image image;
-  bool tooLarge = false;
+  bool tooLarge = false, unsupported = false;
   try {
-    if (!decode(bytes, size, maxPixels, state, image, tooLarge))
+    if (!decode(bytes, size, maxPixels, state, image, tooLarge, unsupported))
       return Error{ErrorKind::BadScene, "",
-                   (tooLarge ? std::string() : std::string("corrupt JPEG: ")) + state.message};
+                   (tooLarge || unsupported ? std::string() : std::string("corrupt JPEG: ")) +
+                       state.message};
   } catch (const std::bad_alloc&) {
     return Error{ErrorKind::OutOfMemory, "", "ran out of memory decoding a JPEG"};
   }

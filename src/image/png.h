@@ -50,6 +50,17 @@ constexpr int kMaxPngSide = 16384;
 // Error (FileNotFound or FileUnreadable) names the file and what libpng found wrong.
 Expected<Image> readPng(const std::filesystem::path& path);
 
+// A PNG's width and height from its header alone, so that a frame of the wrong size is refused
+// before a 16384x16384 one is decoded whole. Errors as readPng's.
+struct ImageSize {
+  int width = 0, height = 0;
+  bool operator==(const ImageSize& other) const {
+    return width == other.width && height == other.height;
+  }
+  std::string text() const { return std::to_string(width) + "x" + std::to_string(height); }
+};
+Expected<ImageSize> readPngSize(const std::filesystem::path& path);
+
 // The same from bytes in memory (a glTF image), at most maxPixels pixels, checked before the
 // image is allocated. The Error (BadScene, no subject) says what is wrong.
 Expected<Image> decodePngBytes(const unsigned char* bytes, std::size_t size, std::size_t maxPixels);

@@ -126,11 +126,11 @@ bool decode(std::FILE* file, MemorySource* memory, std::size_t maxPixels, ReadSt
   return true;
 }
 
-}  // namespace
+using File = std::unique_ptr<std::FILE, decltype(&std::fclose)>;
 
-Expected<Image> readPng(const std::filesystem::path& path) {
-  // Opened without blocking and checked on the descriptor, so a FIFO or a device is refused
-  // by name instead of blocking or reading without end.
+// The file opened without blocking and checked on the descriptor, so a FIFO or a device is
+// refused by name instead of blocking or reading without end; read past its PNG signature.
+Expected<File> openPng(const std::filesystem::path& path) {
   const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC | O_NOCTTY);
   if (fd < 0) {
     if (errno == ENOENT) return Error{ErrorKind::FileNotFound, path.string(), "no such file"};
@@ -142,7 +142,7 @@ Expected<Image> readPng(const std::filesystem::path& path) {
     ::close(fd);
     return Error{ErrorKind::FileUnreadable, path.string(), "is " + kind + ", not a PNG file"};
   }
-  std::unique_ptr<std::FILE, decltype(&std::fclose)> file(::fdopen(fd, "rb"), std::fclose);
+  File file(::fdopen(fd, "rb"), std::fclose);
   if (!file) {
     ::close(fd);
     return Error{ErrorKind::FileUnreadable, path.string(), std::strerror(errno)};
@@ -151,6 +151,36 @@ Expected<Image> readPng(const std::filesystem::path& path) {
   if (std::fread(signature, 1, sizeof signature, file.get()) != sizeof signature ||
       png_sig_cmp(signature, 0, sizeof signature) != 0)
     return Error{ErrorKind::FileUnreadable, path.string(), "not a PNG file"};
+  return file;
+}
+
+}  // namespace
+
+Expected<ImageSize> readPngSize(const std::filesystem::path& path) {
+  auto file = openPng(path);
+  if (!file) return file.error();
+  // The first chunk is IHDR: its length (13), its type, then width and height, big-endian.
+  unsigned char header[16] = {};
+  if (std::fread(header, 1, sizeof header, file->get()) != sizeof header ||
+      std::memcmp(header + 4, "IHDR", 4) != 0)
+    return Error{ErrorKind::FileUnreadable, path.string(), "corrupt PNG: no IHDR chunk first"};
+  const auto big = [&](int at) {
+    return (std::uint32_t(header[at]) << 24) | (std::uint32_t(header[at + 1]) << 16) |
+           (std::uint32_t(header[at + 2]) << 8) | std::uint32_t(header[at + 3]);
+  };
+  const std::uint32_t width = big(8), height = big(12);
+  if (width == 0 || height == 0 || width > std::uint32_t(kMaxPngSide) ||
+      height > std::uint32_t(kMaxPngSide))
+    return Error{ErrorKind::FileUnreadable, path.string(),
+                 "corrupt PNG: " + std::to_string(width) + "x" + std::to_string(height) +
+                     " is not a size from 1 to " + std::to_string(kMaxPngSide) + " on a side"};
+  return ImageSize{int(width), int(height)};
+}
+
+Expected<Image> readPng(const std::filesystem::path& path) {
+  auto opened = openPng(path);
+  if (!opened) return opened.error();
+  File file = std::move(opened.value());
 
   ReadState state;
   Image image;

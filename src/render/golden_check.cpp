@@ -176,14 +176,16 @@ Status GoldenChecker::compareWithGolden(const RenderedFrame& frame, const fs::pa
     if (!fs::exists(golden, ec))
       return Error{ErrorKind::FileNotFound, golden.string(),
                    "no golden for " + frame.path.string() + " (--update writes it)"};
+    // The size from the header first: a golden of another size is not decoded at all.
+    const ImageSize size{frame.image.width, frame.image.height};
+    auto goldenSize = readPngSize(golden);
+    if (!goldenSize) return goldenSize.error();
+    if (!(*goldenSize == size))
+      return Error{
+          ErrorKind::BadValue, golden.string(),
+          "is " + goldenSize->text() + " but " + frame.path.string() + " is " + size.text()};
     auto reference = readPng(golden);
     if (!reference) return reference.error();
-    if (reference->width != frame.image.width || reference->height != frame.image.height)
-      return Error{ErrorKind::BadValue, golden.string(),
-                   "is " + std::to_string(reference->width) + "x" +
-                       std::to_string(reference->height) + " but " + frame.path.string() + " is " +
-                       std::to_string(frame.image.width) + "x" +
-                       std::to_string(frame.image.height)};
     const ImageComparison comparison =
         compareImages(*reference, frame.image, options_.pixelsPerDegree);
     FrameComparison result =

@@ -499,6 +499,26 @@ std::optional<std::string> requiredMembersFault(const Json& document) {
               });
 }
 
+// A data URI's payload: tinygltf's decoder stops at the first byte that is not base64 and
+// keeps what came before, so "AAAA!junk" would load as a shorter buffer without a word.
+static std::string base64Fault(const std::string& uri) {
+  const std::size_t comma = uri.find(',');
+  if (comma == std::string::npos || uri.compare(comma - std::min<std::size_t>(comma, 7),
+                                                std::min<std::size_t>(comma, 7), ";base64") != 0)
+    return "";  // not base64: tinygltf refuses it by itself
+  std::size_t padding = 0;
+  for (std::size_t at = comma + 1; at < uri.size(); ++at) {
+    const unsigned char c = static_cast<unsigned char>(uri[at]);
+    const bool letter = (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') ||
+                        (c >= '0' && c <= '9') || c == '+' || c == '/';
+    if (c == '=' && ++padding <= 2) continue;
+    if (letter && padding == 0) continue;
+    return "the base64 data has a byte that is not base64 (or follows its '=' padding) at byte " +
+           std::to_string(at - comma - 1) + " of the data";
+  }
+  return "";
+}
+
 Status checkGltfBytes(std::string_view bytes, const std::string& name,
                       std::vector<std::string>* fileUris) {
   std::string_view json = bytes;
@@ -541,7 +561,12 @@ Status checkGltfBytes(std::string_view bytes, const std::string& name,
       const auto uri = (*list)[i].find("uri");
       if (uri == (*list)[i].end() || !uri->is_string()) continue;
       const std::string text = uri->get<std::string>();
-      if (text.rfind("data:", 0) == 0) continue;
+      if (text.rfind("data:", 0) == 0) {
+        if (std::string fault = base64Fault(text); !fault.empty())
+          return Error{ErrorKind::BadScene, name,
+                       std::string(kind) + "[" + std::to_string(i) + "].uri: " + fault};
+        continue;
+      }
       std::string fault;
       if (!decodeFileUri(text, fault))
         return Error{

@@ -178,6 +178,12 @@ Expected<Scene> parseGltfScene(const std::string& bytes, const std::filesystem::
   if (model.asset.version.rfind("2.", 0) != 0)
     return Error{ErrorKind::BadScene, name,
                  "asset.version is '" + model.asset.version + "', illum reads glTF 2.x"};
+  // glTF 2.0, section 3.1: a loader refuses an asset whose minVersion it does not implement.
+  if (const std::string& least = model.asset.minVersion; !least.empty() && least != "2.0")
+    return Error{ErrorKind::BadScene, name,
+                 "asset.minVersion is '" + least +
+                     "': the file needs a reader of that glTF "
+                     "version, and illum reads glTF 2.0"};
 
   Scene scene;
   if (Status read = readGltfModel(model, scene); !read) {

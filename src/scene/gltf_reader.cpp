@@ -732,6 +732,11 @@ Status Reader::read() {
                  "scene " + std::to_string(sceneIndex) + " does not exist"};
   if (sceneIndex < 0 && !model_.scenes.empty()) sceneIndex = 0;
   if (Status status = readAmbient(model_, sceneIndex, scene_.ambient); !status) return status;
+  if (sceneIndex >= 0 && model_.scenes[sceneIndex].extras.Has("illum"))
+    for (const std::string& key : model_.scenes[sceneIndex].extras.Get("illum").Keys())
+      if (key != "ambient" && key != "lights")  // a misspelt key would be ignored in silence
+        note("unknown-key",
+             element("scenes", sceneIndex) + ".extras.illum: unknown key '" + key + "', ignored");
   if (Status status = readLightFalloff(model_, sceneIndex, scene_.lightFalloff); !status)
     return status;
 

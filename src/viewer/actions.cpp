@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "viewer/actions.h"
 
+#include "core/decimal.h"
 #include "scene/scene.h"
 
 #include <algorithm>
@@ -72,10 +73,7 @@ std::string lowered(std::string text) {
 }
 
 std::optional<double> finiteNumber(const std::string& word) {
-  char* end = nullptr;
-  const double value = std::strtod(word.c_str(), &end);
-  if (word.empty() || *end != '\0' || !std::isfinite(value)) return std::nullopt;
-  return value;
+  return decimalNumber(word);
 }
 
 std::optional<int> wholeNumber(const std::string& word, int min, int max) {

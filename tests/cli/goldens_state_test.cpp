@@ -121,6 +121,18 @@ TEST_F(GoldensState, AnotherFrameCountIsWarnedAboutLikeAnotherSize) {
       << result.output;
 }
 
+TEST_F(GoldensState, AGoldenOfAnotherSizeIsRefusedFromItsHeaderWithoutDecoding) {
+  // A header claiming 16384x16384 and nothing after it: decoding it would allocate a gigabyte.
+  const unsigned char header[] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n', 0, 0, 0,
+                                  13,   'I', 'H', 'D', 'R',  0,    0,    0x40, 0, 0, 0,
+                                  0x40, 0,   8,   6,   0,    0,    0,    0,    0, 0, 0};
+  std::ofstream(scratch_ / "goldens" / "phong.png", std::ios::binary)
+      .write(reinterpret_cast<const char*>(header), sizeof header);
+  const auto result = check();
+  EXPECT_EQ(result.exitCode, 2) << result.output;
+  EXPECT_TRUE(contains(result.output, "phong.png: is 16384x16384 but ")) << result.output;
+}
+
 TEST_F(GoldensState, AnUpdateWritesTheReportItIsAskedFor) {
   const fs::path report = scratch_ / "reports" / "update.json";
   const auto result = update({"--report", report.string()});

@@ -81,6 +81,9 @@ TEST(Actions, EveryMistakeIsABadOptionNamingItsPosition) {
             "illum: error: --actions: action 1 ('set k_specular lots'): expected a number, got "
             "'lots'");
   EXPECT_NE(errorOf("set k_specular nan").find("expected a number"), std::string::npos);
+  EXPECT_NE(errorOf("set k_a 0x1").find("expected a number, got '0x1'"), std::string::npos);
+  EXPECT_TRUE(parseActions("set k_a +0.5; set k_d 1e-1")) << "decimal forms people write";
+  EXPECT_TRUE(parseActions("wait reload")) << "the wait for the shader folder's next reload";
   EXPECT_NE(errorOf("set colour 1").find("cannot set 'colour'"), std::string::npos);
   // The loader's range, so that what the viewer saves loads again.
   EXPECT_NE(errorOf("set k_diffuse -0.5").find("k_diffuse must be from 0 to 1e30"),

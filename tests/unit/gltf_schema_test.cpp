@@ -189,6 +189,17 @@ TEST_F(GltfSchema, AMisspeltKeyIsNamedNotIgnored) {
   EXPECT_EQ(scene->materials[0].reference, lighting::Lobe::Phong);
 }
 
+TEST_F(GltfSchema, AMisspeltSceneKeyIsNamedToo) {
+  Parts parts;
+  parts.sceneExtras = R"(, "extras": {"illum": {"ambiant": 0.3}})";
+  auto scene = load(gltf(parts));
+  ASSERT_TRUE(scene) << scene.error().line();
+  ASSERT_EQ(scene->warnings.size(), 1u);
+  EXPECT_NE(scene->warnings[0].find("scenes[0].extras.illum: unknown key 'ambiant', ignored"),
+            std::string::npos)
+      << scene->warnings[0];
+}
+
 TEST_F(GltfSchema, WrongTypesAndNegativeValuesAreErrors) {
   Parts parts;
   parts.material = R"({"extras": {"illum": {"shininess": "high"}}})";

@@ -66,7 +66,16 @@ std::string withImageUri(const std::string& gltf, const std::string& uri) {
                             "\"uri\": \"" + uri + "\"");
 }
 
-std::vector<std::uint8_t> encodeJpeg(int width, int height, std::uint8_t value) {
+// A JPEG of noise (so that its scan is long enough to be cut inside), or of one value.
+struct JpegKind {
+  J_COLOR_SPACE space = JCS_RGB;
+  int components = 3;
+  bool progressive = false;
+  bool noise = false;
+};
+
+std::vector<std::uint8_t> encodeJpeg(int width, int height, std::uint8_t value,
+                                     JpegKind kind = {}) {
   jpeg_compress_struct info;
   jpeg_error_mgr errors;
   info.err = jpeg_std_error(&errors);
@@ -76,13 +85,18 @@ std::vector<std::uint8_t> encodeJpeg(int width, int height, std::uint8_t value) 
   jpeg_mem_dest(&info, &out, &size);
   info.image_width = JDIMENSION(width);
   info.image_height = JDIMENSION(height);
-  info.input_components = 3;
-  info.in_color_space = JCS_RGB;
+  info.input_components = kind.components;
+  info.in_color_space = kind.space;
   jpeg_set_defaults(&info);
   jpeg_set_quality(&info, 100, TRUE);
+  if (kind.progressive) jpeg_simple_progression(&info);
   jpeg_start_compress(&info, TRUE);
-  std::vector<std::uint8_t> row(std::size_t(width) * 3, value);
+  std::vector<std::uint8_t> row(std::size_t(width) * kind.components, value);
+  std::uint32_t state = 7;
   while (info.next_scanline < info.image_height) {
+    if (kind.noise)
+      for (std::uint8_t& sample : row)
+        sample = std::uint8_t((state = state * 1664525u + 1013904223u) >> 24);
     JSAMPROW pointer = row.data();
     jpeg_write_scanlines(&info, &pointer, 1);
   }
@@ -195,6 +209,25 @@ TEST_F(GltfTextures, BrokenImagesAreRefusedWithTheImageNamed) {
       << refusal(withImageUri(text_, "cut.jpg"));
   EXPECT_EQ(refusal(withImageUri(text_, "missing.png")).rfind("images[0]: no image data", 0), 0u)
       << refusal(withImageUri(text_, "missing.png"));
+}
+
+TEST_F(GltfTextures, AJpegCutInsideItsScanIsRefusedLikeACutPng) {
+  for (const JpegKind kind : {JpegKind{JCS_RGB, 3, false, true}, JpegKind{JCS_RGB, 3, true, true},
+                              JpegKind{JCS_GRAYSCALE, 1, false, true}}) {
+    std::vector<std::uint8_t> jpeg = encodeJpeg(64, 64, 0, kind);
+    jpeg.resize(jpeg.size() * 3 / 5);
+    writeBytes(scratch_ / "cut.jpg", jpeg);
+    EXPECT_EQ(refusal(withImageUri(text_, "cut.jpg")),
+              "images[0]: corrupt JPEG: cut short: the data ends before the image does")
+        << "progressive " << kind.progressive << ", components " << kind.components;
+  }
+  writeBytes(scratch_ / "cmyk.jpg", encodeJpeg(8, 8, 100, JpegKind{JCS_CMYK, 4}));
+  EXPECT_EQ(refusal(withImageUri(text_, "cmyk.jpg"))
+                .rfind("images[0]: a CMYK JPEG, which illum "
+                       "does not decode",
+                       0),
+            0u)
+      << refusal(withImageUri(text_, "cmyk.jpg"));
 }
 
 TEST_F(GltfTextures, AnImageBeyondTheTexelBudgetIsRefusedBeforeItIsDecoded) {

@@ -67,6 +67,10 @@ TEST(Options, BadRenderOptionsNameTheOption) {
   expectBadOption({"render", "--size", "-4x4"}, "--size", "expected WxH");
   expectBadOption({"render", "--frames", "0"}, "--frames", "got '0'");
   expectBadOption({"render", "--frames", "2.5"}, "--frames", "got '2.5'");
+  // strtod reads these; a person writing a threshold does not mean them.
+  expectBadOption({"render", "--check", "g", "--max=0x10"}, "--max", "got '0x10'");
+  expectBadOption({"render", "--check", "g", "--mean", " 1"}, "--mean", "got ' 1'");
+  expectBadOption({"render", "--max-error", "0x0.1"}, "--max-error", "got '0x0.1'");
   expectBadOption({"render", "--frames"}, "--frames", "needs a value");
   expectBadOption({"render", "--srgb=yes"}, "--srgb", "takes no value");
   expectBadOption({"render", "--fast"}, "--fast", "unknown option");

@@ -1,0 +1,19 @@
+// SPDX-License-Identifier: MIT
+#include "core/decimal.h"
+
+#include <charconv>
+#include <cmath>
+
+namespace illum {
+
+std::optional<double> decimalNumber(std::string_view text) {
+  if (text.size() > 1 && text[0] == '+' && text[1] != '-' && text[1] != '+') text.remove_prefix(1);
+  double value = 0.0;
+  const char* end = text.data() + text.size();
+  const auto [at, error] = std::from_chars(text.data(), end, value, std::chars_format::general);
+  if (text.empty() || error != std::errc() || at != end || !std::isfinite(value))
+    return std::nullopt;
+  return value;
+}
+
+}  // namespace illum
