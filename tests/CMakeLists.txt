@@ -84,7 +84,8 @@ add_executable(cli_tests
   cli/hostile_environment_test.cpp
   cli/batch_test.cpp
   cli/data_safety_test.cpp
-  cli/goldens_state_test.cpp)
+  cli/goldens_state_test.cpp
+  cli/video_safety_test.cpp)
 target_link_libraries(cli_tests PRIVATE illum_test_support GTest::gtest_main illum_warnings)
 add_dependencies(cli_tests illum)
 gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 600)

@@ -215,6 +215,11 @@ Expected<BatchPlan> planBatch(const RenderJob& job) {
       return Error{ErrorKind::BadValue, path.string(),
                    "its name gives no folder of its own inside " + job.out.string() +
                        " (the part before the extension is '" + stem + "'); rename it"};
+    // Its folder would take the place of the report or of the goldens' manifest.
+    if (plan.perSceneFolders && (stem == kCheckReportName || stem == kGoldenManifestName))
+      return Error{ErrorKind::BadValue, path.string(),
+                   "its frames would go to a folder named " + stem +
+                       ", the name of illum's own file beside them; rename the scene"};
     if (const auto [it, added] = byStem.emplace(stem, path); !added)
       return Error{ErrorKind::BadValue, path.string(),
                    "has the same name as " + it->second.string() + ": both would write " +

@@ -69,23 +69,10 @@ std::string uniqueSibling(const std::string& name) {
   return name + ".partial-" + suffix;
 }
 
-// The whole file is written before it gets a name (O_TMPFILE), so even SIGKILL leaves
-// nothing behind. nullopt: the file system has no O_TMPFILE; the caller falls back.
-std::optional<Status> writeUnnamedThenLink(const std::filesystem::path& path,
-                                           std::string_view bytes) {
+// The file behind fd, written whole and still unnamed, linked under path (replacing what is
+// there). nullopt: /proc/self/fd is missing.
+std::optional<Status> linkIntoPlace(int fd, const std::filesystem::path& path) {
   const std::string name = path.string();
-  const std::filesystem::path parent = path.has_parent_path() ? path.parent_path() : ".";
-  // 0666 less the umask, as for any file the user writes.
-  const int fd = ::open(parent.c_str(), O_TMPFILE | O_WRONLY | O_CLOEXEC, 0666);
-  if (fd < 0) {
-    if (errno == EOPNOTSUPP || errno == EISDIR || errno == EINVAL) return std::nullopt;
-    return failure(name, errno);
-  }
-  struct Closer {
-    int fd;
-    ~Closer() { ::close(fd); }
-  } closer{fd};
-  if (int error = writeAll(fd, bytes)) return failure(name, error);
   char self[64];
   std::snprintf(self, sizeof self, "/proc/self/fd/%d", fd);
   if (::linkat(AT_FDCWD, self, AT_FDCWD, name.c_str(), AT_SYMLINK_FOLLOW) == 0) return success();
@@ -109,6 +96,26 @@ std::optional<Status> writeUnnamedThenLink(const std::filesystem::path& path,
     return success();
   }
   return failure(name, EEXIST);
+}
+
+// The whole file is written before it gets a name (O_TMPFILE), so even SIGKILL leaves
+// nothing behind. nullopt: the file system has no O_TMPFILE; the caller falls back.
+std::optional<Status> writeUnnamedThenLink(const std::filesystem::path& path,
+                                           std::string_view bytes) {
+  const std::string name = path.string();
+  const std::filesystem::path parent = path.has_parent_path() ? path.parent_path() : ".";
+  // 0666 less the umask, as for any file the user writes.
+  const int fd = ::open(parent.c_str(), O_TMPFILE | O_WRONLY | O_CLOEXEC, 0666);
+  if (fd < 0) {
+    if (errno == EOPNOTSUPP || errno == EISDIR || errno == EINVAL) return std::nullopt;
+    return failure(name, errno);
+  }
+  struct Closer {
+    int fd;
+    ~Closer() { ::close(fd); }
+  } closer{fd};
+  if (int error = writeAll(fd, bytes)) return failure(name, error);
+  return linkIntoPlace(fd, path);
 }
 
 // Where O_TMPFILE is refused: a named temporary beside the file, renamed into place.
@@ -140,6 +147,10 @@ Status writeNamedThenRename(const std::string& name, std::string_view bytes) {
 }
 
 }  // namespace
+
+std::optional<Status> linkUnnamedFile(int fd, const std::filesystem::path& path) {
+  return linkIntoPlace(fd, path);
+}
 
 Status writeFileMakingFolder(const std::filesystem::path& path, std::string_view bytes) {
   std::error_code ec;

@@ -33,6 +33,10 @@ Status writeFileMakingFolder(const std::filesystem::path& path, std::string_view
 // once that many bytes of the file are written; nullopt restores real writes.
 void failWritesAfterBytesForTesting(std::optional<std::size_t> bytes);
 
+// Gives a file opened with O_TMPFILE (written whole by then) its name, replacing what is there
+// atomically. nullopt: /proc/self/fd is not mounted, and the file cannot be linked.
+std::optional<Status> linkUnnamedFile(int fd, const std::filesystem::path& path);
+
 struct NamedFile {
   std::string name;  // inside the folder
   std::string bytes;

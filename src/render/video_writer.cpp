@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "render/video_writer.h"
 
+#include "core/atomic_file.h"
+
 #include <fcntl.h>
 #include <poll.h>
 #include <spawn.h>
@@ -102,19 +104,28 @@ Expected<VideoWriter> VideoWriter::open(const fs::path& path, int width, int hei
   if (fs::exists(fs::symlink_status(path, ec)) && !fs::is_regular_file(path, ec))
     return videoError(path, "is not a regular file; illum writes the MP4 as one");
   const fs::path folder = fs::absolute(path, ec).parent_path();
-  std::string temporary = (folder / ".illum-video-XXXXXX").string();
-  const int temporaryFd = ::mkstemp(temporary.data());
-  if (temporaryFd < 0)
-    return videoError(path,
-                      "cannot write in " + folder.string() + " (" + std::strerror(errno) + ")");
-  const mode_t mask = ::umask(0);
-  ::umask(mask);
-  ::fchmod(temporaryFd, 0666 & ~mask);  // mkstemp's 0600 is too private for a video
-  ::close(temporaryFd);
-
+  // ffmpeg writes an unnamed file (O_TMPFILE) that illum holds and names only once it is a
+  // whole MP4, so that even a SIGKILL of illum leaves nothing beside the video. ffmpeg reaches
+  // it as its own descriptor 3; where the file system has no O_TMPFILE, a named temporary.
+  std::string temporary;
+  const int unnamed = ::open(folder.c_str(), O_TMPFILE | O_RDWR | O_CLOEXEC, 0666);
+  if (unnamed < 0) {
+    temporary = (folder / ".illum-video-XXXXXX").string();
+    const int temporaryFd = ::mkstemp(temporary.data());
+    if (temporaryFd < 0)
+      return videoError(path,
+                        "cannot write in " + folder.string() + " (" + std::strerror(errno) + ")");
+    const mode_t mask = ::umask(0);
+    ::umask(mask);
+    ::fchmod(temporaryFd, 0666 & ~mask);  // mkstemp's 0600 is too private for a video
+    ::close(temporaryFd);
+  }
   VideoWriter writer;
   writer.path_ = path;
   writer.temporary_ = temporary;
+  writer.unnamed_ = unnamed;
+  const std::string output =
+      unnamed >= 0 ? "file:/proc/self/fd/" + std::to_string(kUnnamedFd) : "file:" + temporary;
   writer.stopRequested_ = std::move(stopRequested);
   writer.width_ = width;
   writer.height_ = height;
@@ -133,8 +144,7 @@ Expected<VideoWriter> VideoWriter::open(const fs::path& path, int width, int hei
       // swscale's RGB to YUV is BT.601's matrix: tagged as such,
       // with BT.709 primaries (sRGB's) and the frames' transfer.
       "-colorspace", "smpte170m", "-color_primaries", "bt709", "-color_trc",
-      srgb ? "iec61966-2-1" : "linear", "-movflags", "+faststart", "-f", "mp4",
-      "file:" + temporary};
+      srgb ? "iec61966-2-1" : "linear", "-movflags", "+faststart", "-f", "mp4", output};
   std::vector<char*> argv;
   for (std::string& word : words) argv.push_back(word.data());
   argv.push_back(nullptr);
@@ -142,6 +152,7 @@ Expected<VideoWriter> VideoWriter::open(const fs::path& path, int width, int hei
   posix_spawn_file_actions_init(&actions);
   posix_spawn_file_actions_adddup2(&actions, fds[0], STDIN_FILENO);
   if (writer.log_ >= 0) posix_spawn_file_actions_adddup2(&actions, writer.log_, STDERR_FILENO);
+  if (unnamed >= 0) posix_spawn_file_actions_adddup2(&actions, unnamed, kUnnamedFd);
   const int spawned = posix_spawn(&writer.child_, argv[0], &actions, nullptr, argv.data(), environ);
   posix_spawn_file_actions_destroy(&actions);
   ::close(fds[0]);
@@ -164,6 +175,7 @@ VideoWriter& VideoWriter::operator=(VideoWriter&& other) noexcept {
     abandon();
     path_ = std::move(other.path_);
     temporary_ = std::exchange(other.temporary_, {});
+    unnamed_ = std::exchange(other.unnamed_, -1);
     stopRequested_ = std::move(other.stopRequested_);
     width_ = other.width_, height_ = other.height_, frames_ = other.frames_;
     pipe_ = std::exchange(other.pipe_, -1);
@@ -189,6 +201,7 @@ void VideoWriter::abandon() {
     std::error_code ec;
     fs::remove(std::exchange(temporary_, {}), ec);
   }
+  if (unnamed_ >= 0) ::close(std::exchange(unnamed_, -1));  // the unnamed file goes with it
   if (log_ >= 0) ::close(std::exchange(log_, -1));
 }
 
@@ -270,12 +283,20 @@ Status VideoWriter::finish() {
   if (pipe_ < 0) return videoError(path_, "the video is finished");
   ::close(std::exchange(pipe_, -1));
   Status waited = waitForFfmpeg();
+  // The MP4 as illum reaches it: its own descriptor of the unnamed file, or the temporary.
+  const std::string written =
+      unnamed_ >= 0 ? "/proc/self/fd/" + std::to_string(unnamed_) : temporary_.string();
   if (waited) {
-    if (auto fault = mp4Fault(temporary_))
+    if (auto fault = mp4Fault(written))
       waited =
           videoError(path_, "ffmpeg left a broken MP4 (it " + *fault + "); no video was written");
   }
-  if (waited) {
+  if (waited && unnamed_ >= 0) {
+    ::fsync(unnamed_);
+    const auto linked = linkUnnamedFile(unnamed_, path_);
+    if (linked && !*linked) waited = linked->error();
+    if (!linked) waited = videoError(path_, "cannot name the video: /proc/self/fd is missing");
+  } else if (waited) {
     if (const int fd = ::open(temporary_.c_str(), O_RDONLY | O_CLOEXEC); fd >= 0) {
       ::fsync(fd);
       ::close(fd);

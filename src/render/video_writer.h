@@ -67,7 +67,9 @@ class VideoWriter {
   std::function<bool()> stopRequested_;
   int width_ = 0, height_ = 0, frames_ = 0;
   int pipe_ = -1;
-  int log_ = -1;  // ffmpeg's stderr, an anonymous memory file
+  int log_ = -1;      // ffmpeg's stderr, an anonymous memory file
+  int unnamed_ = -1;  // the MP4 while ffmpeg writes it, without a name (O_TMPFILE)
+  static constexpr int kUnnamedFd = 3;  // ffmpeg's descriptor of it
   pid_t child_ = -1;
 };
 

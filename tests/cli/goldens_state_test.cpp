@@ -133,6 +133,20 @@ TEST_F(GoldensState, AGoldenOfAnotherSizeIsRefusedFromItsHeaderWithoutDecoding) 
   EXPECT_TRUE(contains(result.output, "phong.png: is 16384x16384 but ")) << result.output;
 }
 
+TEST_F(GoldensState, SceneNamesThatAreIllumsOwnFilesAreRefusedUpFront) {
+  for (const char* name : {"check-report.json.gltf", "illum-goldens.json.gltf"}) {
+    test::ScratchDir scenes;
+    fs::copy_file(kAssets / "torus.gltf", scenes / "torus.gltf");
+    fs::copy_file(kAssets / "torus.gltf", scenes / name);
+    const auto result = test::runIllum(
+        render({scenes.path().string(), "--check", goldens(), "--update", "--out", out() + "2"}));
+    EXPECT_EQ(result.exitCode, 2) << name << "\n" << result.output;
+    EXPECT_TRUE(contains(result.output, "the name of illum's own file beside them"))
+        << result.output;
+    EXPECT_FALSE(fs::exists(out() + "2")) << name;
+  }
+}
+
 TEST_F(GoldensState, AnUpdateWritesTheReportItIsAskedFor) {
   const fs::path report = scratch_ / "reports" / "update.json";
   const auto result = update({"--report", report.string()});
