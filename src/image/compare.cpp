@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <map>
 
 namespace illum {
@@ -322,14 +323,37 @@ Expected<CompareOutcome> comparePaths(const fs::path& reference, const fs::path&
   if (!referenceNames) return referenceNames.error();
   auto testNames = pngFileNames(test);
   if (!testNames) return testNames.error();
+  // illum's own diff images beside failed frames are not frames.
+  const auto isDiffImage = [](const std::string& name) {
+    for (const char* ending : kDiffImageEndings)
+      if (name.size() > std::strlen(ending) &&
+          name.compare(name.size() - std::strlen(ending), std::string::npos, ending) == 0)
+        return true;
+    return false;
+  };
   std::map<std::string, int> sides;  // bit 1: in the reference, bit 2: in the test
-  for (const std::string& name : *referenceNames) sides[name] |= 1;
-  for (const std::string& name : *testNames) sides[name] |= 2;
+  for (const std::string& name : *referenceNames)
+    if (!isDiffImage(name)) sides[name] |= 1;
+  for (const std::string& name : *testNames)
+    if (!isDiffImage(name)) sides[name] |= 2;
   if (sides.empty())
     return Error{ErrorKind::BadValue, reference.string(), "neither folder holds a PNG file"};
+  // A render's one frame is X-0000.png where its golden is X.png: those pair when neither
+  // name has a partner of its own.
+  std::vector<std::pair<std::string, std::string>> pairs;  // reference name, test name
+  for (auto& [name, side] : sides) {
+    if (side == 3) pairs.push_back({name, name});
+    if (side == 3 || side == 0 || name.size() < 4) continue;
+    const std::string first = name.substr(0, name.size() - 4) + "-0000.png";
+    if (const auto other = sides.find(first);
+        other != sides.end() && (other->second | side) == 3 && other->second != 3) {
+      pairs.push_back(side == 1 ? std::pair{name, first} : std::pair{first, name});
+      side = other->second = 0;  // paired
+    }
+  }
   // Every frame on one side only is found before any is compared: bad input fails fast.
   for (const auto& [name, side] : sides) {
-    if (side == 3) continue;
+    if (side == 3 || side == 0) continue;
     const bool inReference = side == 1;
     if (!options.allowMissing)
       return Error{ErrorKind::FileNotFound, ((inReference ? test : reference) / name).string(),
@@ -337,10 +361,14 @@ Expected<CompareOutcome> comparePaths(const fs::path& reference, const fs::path&
                        " folder has it (--allow-missing skips such frames)"};
     outcome.missing.push_back({name, inReference});
   }
-  for (const auto& [name, side] : sides)
-    if (side == 3)
-      if (Status status = compareOne(reference / name, test / name, name); !status)
-        return status.error();
+  if (pairs.empty())
+    return Error{ErrorKind::BadValue, test.string(),
+                 "no frame is in both folders (" + reference.string() +
+                     "): nothing was compared, which is no pass"};
+  std::sort(pairs.begin(), pairs.end());
+  for (const auto& [referenceName, testName] : pairs)
+    if (Status status = compareOne(reference / referenceName, test / testName, testName); !status)
+      return status.error();
   return outcome;
 }
 

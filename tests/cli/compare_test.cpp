@@ -198,6 +198,49 @@ TEST(CompareCli, AFrameOnOneSideIsBadInputUnlessAllowed) {
             std::string::npos);
 }
 
+TEST(CompareCli, ARendersOutputFolderIsCheckedAgainstItsGoldens) {
+  test::ScratchDir scratch;
+  const fs::path goldens = scratch / "goldens", out = scratch / "out";
+  const std::vector<std::string> render = {"render", "--size", "64x48",     "--model",
+                                           "phong",  "--out",  out.string()};
+  std::vector<std::string> update = render;
+  update.insert(update.end(), {"--check", goldens.string(), "--update"});
+  ASSERT_EQ(test::runIllum(update).exitCode, 0);
+  // The golden is phong.png, the frame phong-0000.png: one frame of one program.
+  const auto same = test::runIllum({"compare", goldens.string(), out.string()});
+  EXPECT_EQ(same.exitCode, 0) << same.output;
+  EXPECT_EQ(count(same.output, "phong-0000.png: max 0"), 1u) << same.output;
+  // A check that fails leaves its diff images beside the frames; compare does not take them
+  // for frames.
+  const fs::path gouraud = scratch / "gouraud";
+  ASSERT_EQ(
+      test::runIllum({"render", "--size", "64x48", "--model", "gouraud", "--out", gouraud.string()})
+          .exitCode,
+      0);
+  fs::copy_file(gouraud / "gouraud-0000.png", goldens / "phong.png",
+                fs::copy_options::overwrite_existing);
+  std::vector<std::string> check = render;
+  check.insert(check.end(), {"--check", goldens.string()});
+  ASSERT_EQ(test::runIllum(check).exitCode, 1);
+  ASSERT_TRUE(fs::exists(out / "phong-0000.diff.png"));
+  const auto failed = test::runIllum({"compare", goldens.string(), out.string()});
+  EXPECT_EQ(failed.exitCode, 1) << failed.output;
+  EXPECT_EQ(count(failed.output, ".diff.png"), 0u) << failed.output;
+  EXPECT_EQ(count(failed.output, "phong-0000.png: max"), 1u) << failed.output;
+}
+
+TEST(CompareCli, NothingComparedIsNoPassEvenWithAllowMissing) {
+  Folders folders;
+  fs::remove(folders.test / "phong.png");
+  fs::remove(folders.test / "gouraud.png");
+  fs::copy_file(kFrames / "default-blinn.png", folders.test / "blinn.png");
+  const auto result = test::runIllum(
+      {"compare", folders.reference.string(), folders.test.string(), "--allow-missing"});
+  EXPECT_EQ(result.exitCode, 2) << result.output;
+  EXPECT_NE(result.output.find("nothing was compared, which is no pass"), std::string::npos)
+      << result.output;
+}
+
 TEST(CompareCli, BadInputExitsWith2AndOneLine) {
   test::ScratchDir scratch;
   const std::string phong = (kFrames / "default-phong.png").string();
