@@ -51,10 +51,6 @@ Status checkCiRenderOptions(RenderJob& job) {
     return badOption("--thresholds-only", "needs at least one threshold (--max, --mean, ...)");
   if (job.format != FrameFormat::Png)
     return badOption("--check", "compares 8-bit PNG frames; drop --format png16 or exr");
-  std::error_code ec;
-  if (!job.check->update && !std::filesystem::is_directory(job.check->goldenDir, ec))
-    return Error{ErrorKind::FileNotFound, job.check->goldenDir.string(),
-                 "no such folder of goldens (--update makes it)"};
   return success();
 }
 

@@ -4,7 +4,8 @@
 find_package(GTest REQUIRED)
 find_program(ILLUM_GLSLANG_VALIDATOR glslangValidator REQUIRED)
 find_program(ILLUM_NODE node REQUIRED)
-find_program(ILLUM_SPIRV_VAL spirv-val REQUIRED)  # SPIRV-Tools: the exported SPIR-V is valid
+find_program(ILLUM_SPIRV_VAL spirv-val REQUIRED)
+find_program(ILLUM_XMLLINT xmllint REQUIRED)  # libxml2-utils: the JUnit files against a schema  # SPIRV-Tools: the exported SPIR-V is valid
 include(GoogleTest)
 
 # stb_image decodes the frames tests check: a decoder that is not illum's (Debian's libstb-dev).
@@ -85,8 +86,10 @@ add_executable(cli_tests
   cli/batch_test.cpp
   cli/data_safety_test.cpp
   cli/goldens_state_test.cpp
-  cli/video_safety_test.cpp)
+  cli/video_safety_test.cpp
+  cli/reports_test.cpp)
 target_link_libraries(cli_tests PRIVATE illum_test_support GTest::gtest_main illum_warnings)
+target_compile_definitions(cli_tests PRIVATE ILLUM_XMLLINT="${ILLUM_XMLLINT}")
 add_dependencies(cli_tests illum)
 gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 600)
 

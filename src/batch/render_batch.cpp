@@ -2,6 +2,7 @@
 #include "batch/render_batch.h"
 
 #include "choice/model_choice.h"
+#include "core/atomic_file.h"
 #include "core/output_plan.h"
 #include "render/golden_check.h"
 #include "scene/default_scene.h"
@@ -237,6 +238,35 @@ Expected<BatchPlan> planBatch(const RenderJob& job) {
   return plan;
 }
 
+namespace {
+
+// A run that stops before it renders still gives the CI job its JUnit file, with the error as
+// its one test case: the report step finds a file that says why. Only where the output plan
+// allows it (before the plan is made, a plan of the scenes named and the JUnit file alone).
+int reportBeforeRendering(const RenderJob& job, const BatchHooks& hooks, const Error& error,
+                          const OutputPlan* outputs) {
+  const int code = hooks.report(error);
+  if (!job.check || !job.check->junit) return code;
+  OutputPlan scenesOnly;
+  if (!outputs) {
+    for (const fs::path& scene : job.scenes) scenesOnly.read(scene, "a scene");
+    scenesOnly.write(*job.check->junit, "--junit");
+    if (!scenesOnly.check()) return code;
+  }
+  CompareOutcome outcome;
+  FrameComparison errored;
+  errored.name = error.subject.empty() ? std::string("illum render") : error.subject;
+  errored.error = displayText(error.line().substr(std::string("illum: error: ").size()));
+  errored.errorIsRuntime = exitCodeFor(error.kind) == kExitCouldNotRun;
+  outcome.frames.push_back(std::move(errored));
+  if (Status status = writeFileMakingFolder(*job.check->junit, compareReportJunit(outcome));
+      !status)
+    return std::max(code, hooks.report(status.error()));
+  return code;
+}
+
+}  // namespace
+
 int runRenderBatch(const RenderJob& job, const BatchHooks& hooks) {
   PhaseTimings timings;
   timings.add(Phase::Startup, hooks.startupSeconds);
@@ -246,14 +276,21 @@ int runRenderBatch(const RenderJob& job, const BatchHooks& hooks) {
     return code;
   };
   auto plan = planBatch(job);
-  if (!plan) return finish(hooks.report(plan.error()));
+  if (!plan) return finish(reportBeforeRendering(job, hooks, plan.error(), nullptr));
   auto outputs = planRenderOutputs(job, *plan);
+  // A plan that is refused writes nothing at all, not even the report.
   if (!outputs) return finish(hooks.report(outputs.error()));
+  std::error_code noFolder;
+  if (job.check && !job.check->update && !fs::is_directory(job.check->goldenDir, noFolder))
+    return finish(reportBeforeRendering(job, hooks,
+                                        {ErrorKind::FileNotFound, job.check->goldenDir.string(),
+                                         "no such folder of goldens (--update makes it)"},
+                                        &*outputs));
   // Read before the context, so a bad folder fails without a word from the driver.
   std::vector<ShaderFile> shaders = embeddedShaderFiles();
   if (job.shaderDir) {
     auto loaded = loadShaderFiles(*job.shaderDir);
-    if (!loaded) return finish(hooks.report(loaded.error()));
+    if (!loaded) return finish(reportBeforeRendering(job, hooks, loaded.error(), &*outputs));
     shaders = std::move(loaded.value());
   }
   const std::size_t count = plan->scenes.size();

@@ -113,6 +113,13 @@ Image sideBySide(const std::vector<std::pair<const Image*, const char*>>& panels
 
 }  // namespace
 
+std::vector<fs::path> diffImagePaths(const fs::path& folder, const std::string& name) {
+  std::vector<fs::path> paths;
+  for (const char* ending : kDiffImageEndings)
+    paths.push_back(folder / (fs::path(name).stem().string() + ending));
+  return paths;
+}
+
 Status writeDiffImages(const fs::path& folder, const std::string& name,
                        const ImageComparison& comparison, const ComparedPair& frames) {
   std::error_code ec;
@@ -286,6 +293,7 @@ Expected<FrameComparison> compareFiles(const fs::path& reference, const fs::path
       return status.error();
   FrameComparison frame =
       judgedFrame(name, reference, test, comparison.figures, options.thresholds);
+  if (options.diffDir) frame.diffImages = diffImagePaths(*options.diffDir, name);
   frame.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return frame;
 }

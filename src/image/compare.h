@@ -108,6 +108,7 @@ struct FrameComparison {
   std::string error;
   bool errorIsRuntime = false;   // the run could not go on (no GL, ...), not a bad input
   CompareThresholds thresholds;  // what the frame was checked against
+  std::vector<std::filesystem::path> diffImages;  // written for it, when it failed
   bool passed() const { return failures.empty() && error.empty(); }
 };
 
@@ -128,6 +129,11 @@ struct CompareOutcome {
   // Goldens no frame of the run can be checked against (their scene is gone): folders, named
   // relative to GOLDEN_DIR. They fail nothing; the report lists them.
   std::vector<std::string> stale;
+  // `render --check`: frames with no golden (each also an errored frame), the GL renderer of
+  // the run, and the warnings it printed (another renderer, size or frame count).
+  std::vector<std::filesystem::path> missingGoldens;
+  std::string renderer;
+  std::vector<std::string> warnings;
   bool passed() const;
   std::size_t count(bool (*which)(const FrameComparison&)) const;
 };
@@ -159,6 +165,9 @@ struct ComparedPair {
 
 // What writeDiffImages appends to a frame's stem.
 inline constexpr const char* kDiffImageEndings[] = {".diff.png", ".flip.png", ".compare.png"};
+// The diff images writeDiffImages writes for the frame `name` into folder.
+std::vector<std::filesystem::path> diffImagePaths(const std::filesystem::path& folder,
+                                                  const std::string& name);
 
 // Writes folder/<name's stem>.diff.png (the difference on the heat scale, white at the frame's
 // largest difference, which a strip below states), .flip.png (FLIP's error in magma) and

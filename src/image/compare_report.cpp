@@ -103,6 +103,12 @@ std::string compareReportJson(const CompareOutcome& outcome, const CompareOption
            ",\n     \"passed\": " + (frame.passed() ? "true" : "false") +
            (frame.error.empty() ? "" : ", \"error\": " + jsonString(frame.error)) +
            ", \"thresholds\": " + thresholdsJson(frame.thresholds);
+    if (!frame.diffImages.empty()) {
+      out += ",\n     \"diff_images\": [";
+      for (std::size_t j = 0; j < frame.diffImages.size(); ++j)
+        out += std::string(j ? ", " : "") + jsonString(frame.diffImages[j].string());
+      out += "]";
+    }
     // A frame that could not be compared has no figures, rather than figures of zero.
     if (frame.error.empty())
       out += ", \"width\": " + std::to_string(f.width) +
@@ -124,31 +130,55 @@ std::string compareReportJson(const CompareOutcome& outcome, const CompareOption
     out += "]}";
   }
   out += std::string(outcome.frames.empty() ? "" : "\n  ") + "],\n  \"missing\": [";
-  for (std::size_t i = 0; i < outcome.missing.size(); ++i) {
-    const MissingFrame& missing = outcome.missing[i];
-    out += std::string(i ? ", " : "") + "{\"name\": " + jsonString(missing.name) +
-           ", \"only_in\": \"" + (missing.inReference ? "reference" : "test") + "\"}";
+  std::string separator;
+  for (const MissingFrame& missing : outcome.missing) {
+    out += separator + "{\"name\": " + jsonString(missing.name) + ", \"only_in\": \"" +
+           (missing.inReference ? "reference" : "test") + "\"}";
+    separator = ", ";
+  }
+  // A frame rendered with no golden: only the run has it.
+  for (const std::filesystem::path& golden : outcome.missingGoldens) {
+    out += separator + "{\"name\": " + jsonString(golden.filename().string()) +
+           ", \"only_in\": \"test\", \"golden\": " + jsonString(golden.string()) + "}";
+    separator = ", ";
   }
   out += "],\n  \"stale\": [";
   for (std::size_t i = 0; i < outcome.stale.size(); ++i)
     out += std::string(i ? ", " : "") + jsonString(outcome.stale[i]);
+  out += "]";
+  if (!outcome.renderer.empty()) out += ",\n  \"renderer\": " + jsonString(outcome.renderer);
+  out += ",\n  \"warnings\": [";
+  for (std::size_t i = 0; i < outcome.warnings.size(); ++i)
+    out += std::string(i ? ", " : "") + jsonString(outcome.warnings[i]);
   return out + "]\n}\n";
 }
+
+namespace {
+
+std::string junitSeconds(double seconds) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3f", std::max(0.0, seconds));
+  return text;
+}
+
+}  // namespace
 
 std::string compareReportJunit(const CompareOutcome& outcome) {
   double seconds = 0.0;
   for (const FrameComparison& frame : outcome.frames) seconds += frame.seconds;
+  // Jenkins' strict schemas (junit-4, junit-10) allow `skipped` on a testsuite only, and read
+  // times as seconds with at most three decimals.
   const std::string counts =
       "tests=\"" + std::to_string(outcome.frames.size() + outcome.missing.size()) +
       "\" failures=\"" + std::to_string(outcome.count(isFailed)) + "\" errors=\"" +
-      std::to_string(outcome.count(isErrored)) + "\" skipped=\"" +
-      std::to_string(outcome.missing.size()) + "\" time=\"" + jsonNumber(seconds) + "\"";
+      std::to_string(outcome.count(isErrored)) + "\" time=\"" + junitSeconds(seconds) + "\"";
   std::string out =
       "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<testsuites name=\"illum compare\" " + counts +
-      ">\n  <testsuite name=\"illum compare\" " + counts + ">\n";
+      ">\n  <testsuite name=\"illum compare\" " + counts + " skipped=\"" +
+      std::to_string(outcome.missing.size()) + "\">\n";
   for (const FrameComparison& frame : outcome.frames) {
     out += "    <testcase classname=\"illum.compare\" name=\"" + xmlEscaped(frame.name) +
-           "\" time=\"" + jsonNumber(frame.seconds) + "\"";
+           "\" time=\"" + junitSeconds(frame.seconds) + "\"";
     if (frame.passed()) {
       out += "/>\n";
       continue;

@@ -41,22 +41,23 @@ GoldenChecker GoldenChecker::open(const RenderJob& job, PhaseTimings& timings,
   const std::string where = (job.check->goldenDir / kGoldenManifestName).string();
   // A run set up otherwise than the goldens fails every frame; say why once.
   if (made->width > 0 && (made->width != job.width || made->height != job.height))
-    log("warning: " + where + ": the goldens are " + std::to_string(made->width) + "x" +
-        std::to_string(made->height) + ", this run renders " + std::to_string(job.width) + "x" +
-        std::to_string(job.height) + " (give --size " + std::to_string(made->width) + "x" +
-        std::to_string(made->height) + ")");
+    checker.warn(where + ": the goldens are " + std::to_string(made->width) + "x" +
+                 std::to_string(made->height) + ", this run renders " + std::to_string(job.width) +
+                 "x" + std::to_string(job.height) + " (give --size " + std::to_string(made->width) +
+                 "x" + std::to_string(made->height) + ")");
   if (made->srgb != job.srgb)
-    log("warning: " + where + ": the goldens are " + (made->srgb ? "sRGB" : "linear") +
-        ", this run writes " + (job.srgb ? "sRGB" : "linear") + " frames (" +
-        (made->srgb ? "add --srgb" : "drop --srgb") + ")");
+    checker.warn(where + ": the goldens are " + (made->srgb ? "sRGB" : "linear") +
+                 ", this run writes " + (job.srgb ? "sRGB" : "linear") + " frames (" +
+                 (made->srgb ? "add --srgb" : "drop --srgb") + ")");
   if (made->frames > 0 && made->frames != job.frames)
-    log("warning: " + where + ": the goldens are of " + std::to_string(made->frames) +
-        " frame(s) a program, this run renders " + std::to_string(job.frames) + " (give --frames " +
-        std::to_string(made->frames) + ")");
+    checker.warn(where + ": the goldens are of " + std::to_string(made->frames) +
+                 " frame(s) a program, this run renders " + std::to_string(job.frames) +
+                 " (give --frames " + std::to_string(made->frames) + ")");
   for (const auto& [scene, thresholds] : made->scenes)
     if (std::find(checker.run_.allStems.begin(), checker.run_.allStems.end(), scene) ==
         checker.run_.allStems.end())
-      log("warning: " + where + ": scenes." + displayText(scene) +
+      checker.warn(
+          where + ": scenes." + displayText(scene) +
           ": no scene of this run is named so; its thresholds apply to nothing (a scene's name "
           "is its file name without the extension)");
   return checker;
@@ -78,16 +79,22 @@ std::string GoldenChecker::sceneKey(const fs::path& sceneFolder) const {
   return run_.allStems.size() == 1 ? run_.allStems.front() : std::string();
 }
 
+void GoldenChecker::warn(const std::string& text) {
+  log_("warning: " + text);
+  outcome_.warnings.push_back(text);
+}
+
 void GoldenChecker::noteRenderer() {
   renderer_ = gl::text(GL_RENDERER);
   glVersion_ = gl::text(GL_VERSION);
+  outcome_.renderer = renderer_ + ", OpenGL " + glVersion_;
   const std::string& renderer = renderer_;
   const std::string& glVersion = glVersion_;
   if (job_.check->update || !manifest_ || manifest_->renderer.empty()) return;
   if (manifest_->renderer != renderer || manifest_->glVersion != glVersion)
-    log_("warning: " + (job_.check->goldenDir / kGoldenManifestName).string() +
-         ": the goldens were made with " + manifest_->renderer + ", OpenGL " +
-         manifest_->glVersion + "; this run renders with " + renderer + ", OpenGL " + glVersion +
+    warn((job_.check->goldenDir / kGoldenManifestName).string() + ": the goldens were made with " +
+         manifest_->renderer + ", OpenGL " + manifest_->glVersion + "; this run renders with " +
+         renderer + ", OpenGL " + glVersion +
          ". Another renderer differs at silhouettes: see the README's \"Goldens from another "
          "renderer\" for thresholds that hold");
 }
@@ -114,7 +121,7 @@ void GoldenChecker::findStaleGoldens() {
   }
   std::sort(outcome_.stale.begin(), outcome_.stale.end());
   for (const std::string& stale : outcome_.stale)
-    log_("warning: " + (job_.check->goldenDir / stale).string() +
+    warn((job_.check->goldenDir / stale).string() +
          (stale.back() == '/'
               ? ": no scene of this run is named " + stale.substr(0, stale.size() - 1) +
                     ": stale goldens (delete the folder, or render its scene again)"
@@ -131,8 +138,7 @@ void GoldenChecker::recordError(const std::string& name, const Error& error) {
   errored.error = displayText(error.line().substr(std::string("illum: error: ").size()));
   errored.errorIsRuntime = exitCodeFor(error.kind) == kExitCouldNotRun;
   errored.thresholds = options_.thresholds;
-  std::printf("%s\n", frameSummary(errored).c_str());
-  std::fflush(stdout);
+  // Not printed: the caller reports the error, once, on stderr.
   outcome_.frames.push_back(std::move(errored));
 }
 
@@ -173,9 +179,11 @@ Status GoldenChecker::compareWithGolden(const RenderedFrame& frame, const fs::pa
       return success();
     }
     std::error_code ec;
-    if (!fs::exists(golden, ec))
+    if (!fs::exists(golden, ec)) {
+      outcome_.missingGoldens.push_back(golden);
       return Error{ErrorKind::FileNotFound, golden.string(),
                    "no golden for " + frame.path.string() + " (--update writes it)"};
+    }
     // The size from the header first: a golden of another size is not decoded at all.
     const ImageSize size{frame.image.width, frame.image.height};
     auto goldenSize = readPngSize(golden);
@@ -191,11 +199,13 @@ Status GoldenChecker::compareWithGolden(const RenderedFrame& frame, const fs::pa
     FrameComparison result =
         judgedFrame(name, golden, frame.path, comparison.figures, thresholdsFor(sceneFolder));
     // Only a failing frame leaves diff images, beside it.
-    if (!result.passed())
+    if (!result.passed()) {
       if (Status status = writeDiffImages(frame.path.parent_path(), frame.path.filename().string(),
                                           comparison, {*reference, frame.image, "golden", "new"});
           !status)
         return status;
+      result.diffImages = diffImagePaths(frame.path.parent_path(), frame.path.filename().string());
+    }
     if (manifest_ && !job_.check->thresholdsOnly && manifest_->scenes.count(sceneKey(sceneFolder)))
       scenesWithOwnThresholds_.insert(sceneKey(sceneFolder));
     result.seconds =
@@ -224,16 +234,16 @@ Status GoldenChecker::finish() {
           !status)
         return status;
     // A scene that failed to load is a test case of the reports, not a frame.
-    log_("checked " + std::to_string(outcome_.frames.size()) + " test case(s) against " +
-         job_.check->goldenDir.string() + " with thresholds " +
-         describeThresholds(options_.thresholds) + ownThresholds() + ": " +
-         outcomeCounts(outcome_) +
-         (outcome_.stale.empty()
-              ? ""
-              : ", " + std::to_string(outcome_.stale.size()) + " stale golden folder(s)") +
-         (outcome_.passed()    ? " (all within the thresholds)"
-          : failedFrames() > 0 ? "; diff images beside the failed frames"
-                               : ""));
+    log_(
+        "checked " + std::to_string(outcome_.frames.size()) + " test case(s) against " +
+        job_.check->goldenDir.string() + " with thresholds " +
+        describeThresholds(options_.thresholds) + ownThresholds() + ": " + outcomeCounts(outcome_) +
+        (outcome_.stale.empty()
+             ? ""
+             : ", " + std::to_string(outcome_.stale.size()) + " stale golden folder(s)") +
+        (outcome_.passed()    ? " (all within the thresholds)"
+         : failedFrames() > 0 ? "; diff images beside the failed frames, under " + job_.out.string()
+                              : ""));
     return success();
   });
 }

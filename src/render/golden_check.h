@@ -77,6 +77,8 @@ class GoldenChecker {
   // file, that scene's stem (one resolution, named alone or in a folder batch).
   std::string sceneKey(const std::filesystem::path& sceneFolder) const;
   void findStaleGoldens();
+  // A warning on stderr that the JSON report repeats.
+  void warn(const std::string& text);
   Status finishUpdate();
   // " (torus by the manifest's: max 20, mean 0.5)" for the scenes checked under their own.
   std::string ownThresholds() const;

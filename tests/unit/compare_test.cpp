@@ -76,9 +76,10 @@ TEST(Compare, AThresholdIsMetAtItsValueAndMissedAbove) {
 CompareOutcome sampleOutcome() {
   CompareOutcome outcome;
   outcome.folders = true;
-  FrameComparison good{"a.png", "ref/a.png", "test/a.png", {}, {}, 0.5, {}, false, {}};
-  FrameComparison bad{"b&<\"x\">.png", "ref/b.png", "test/b.png", {}, {{"max", 12, 4}}, 0.25, {},
-                      false,           {}};
+  FrameComparison good{"a.png", "ref/a.png", "test/a.png", {}, {}, 0.5, {}, false, {}, {}};
+  FrameComparison bad{
+      "b&<\"x\">.png", "ref/b.png", "test/b.png",       {}, {{"max", 12, 4}}, 0.25, {},
+      false,           {},          {"test/b.diff.png"}};
   bad.figures.max = 12;
   outcome.frames = {good, bad};
   outcome.missing = {{"c.png", true}};
@@ -100,6 +101,7 @@ TEST(Compare, JsonReportNamesTheFrameAndTheFigure) {
   EXPECT_NE(json.find("\"name\": \"b&<\\\"x\\\">.png\""), std::string::npos);  // escaped
   EXPECT_NE(json.find("{\"figure\": \"max\", \"value\": 12, \"threshold\": 4}"), std::string::npos);
   EXPECT_NE(json.find("{\"name\": \"c.png\", \"only_in\": \"reference\"}"), std::string::npos);
+  EXPECT_NE(json.find("\"diff_images\": [\"test/b.diff.png\"]"), std::string::npos) << json;
   EXPECT_EQ(count(json, "{"), count(json, "}"));
   EXPECT_EQ(count(json, "["), count(json, "]"));
 }
@@ -108,8 +110,9 @@ TEST(Compare, JunitHasOneTestcasePerFrameAndOneFailure) {
   const std::string xml = compareReportJunit(sampleOutcome());
   EXPECT_EQ(xml.rfind("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<testsuites", 0), 0u);
   EXPECT_NE(xml.find("<testsuite name=\"illum compare\" tests=\"3\" failures=\"1\" errors=\"0\" "
-                     "skipped=\"1\" time=\"0.75\">"),
-            std::string::npos);
+                     "time=\"0.750\" skipped=\"1\">"),
+            std::string::npos)
+      << xml;
   EXPECT_EQ(count(xml, "<testcase "), 3u);
   EXPECT_EQ(count(xml, "<failure "), 1u);
   EXPECT_NE(xml.find("name=\"b&amp;&lt;&quot;x&quot;&gt;.png\""), std::string::npos);
