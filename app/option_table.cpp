@@ -322,6 +322,15 @@ std::vector<OptionRow> renderRows() {
          checkOf(line).update = true;
          return success();
        }},
+      {"--update-missing", "",
+       "with `--check`: write only the goldens that do not exist yet, leaving every other golden "
+       "and the manifest as they are",
+       "",
+       [](CommandLine& line, const std::string&) {
+         checkOf(line).update = true;
+         checkOf(line).onlyMissing = true;
+         return success();
+       }},
   };
   for (OptionRow& row :
        thresholdRows("with `--check`: ", [](CommandLine& line) -> CompareThresholds& {

@@ -2,11 +2,13 @@
 #include "render/golden_check.h"
 
 #include "core/atomic_file.h"
+#include "core/file_read.h"
 #include "gl/gl.h"
 
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <cstring>
 
 namespace illum {
 namespace {
@@ -161,12 +163,7 @@ Status GoldenChecker::compareWithGolden(const RenderedFrame& frame, const fs::pa
     const fs::path golden =
         job_.check->goldenDir / goldenName(sceneFolder, frame.model, frame.frame, job_.frames);
     if (job_.check->update) {
-      std::error_code ec;
-      fs::create_directories(golden.parent_path(), ec);
-      if (ec)
-        return Error{ErrorKind::OutputFailed, golden.parent_path().string(),
-                     "cannot create the golden folder (" + ec.message() + ")"};
-      if (Status status = writePng(golden, frame.image, job_.srgb); !status) return status;
+      if (Status status = updateGolden(frame, golden); !status) return status;
       ++updated_;
       // In the JUnit file an updated golden is a passing test case.
       FrameComparison updated;
@@ -182,7 +179,7 @@ Status GoldenChecker::compareWithGolden(const RenderedFrame& frame, const fs::pa
     if (!fs::exists(golden, ec)) {
       outcome_.missingGoldens.push_back(golden);
       return Error{ErrorKind::FileNotFound, golden.string(),
-                   "no golden for " + frame.path.string() + " (--update writes it)"};
+                   "no golden for " + frame.path.string() + " (--update-missing adds it)"};
     }
     // The size from the header first: a golden of another size is not decoded at all.
     const ImageSize size{frame.image.width, frame.image.height};
@@ -248,12 +245,64 @@ Status GoldenChecker::finish() {
   });
 }
 
+namespace {
+
+// "max 12 levels over 340 pixels", or "size 64x48 -> 32x24": how a golden changed.
+std::string howItChanged(const Image& before, const Image& after) {
+  if (before.width != after.width || before.height != after.height)
+    return "size " + std::to_string(before.width) + "x" + std::to_string(before.height) + " -> " +
+           std::to_string(after.width) + "x" + std::to_string(after.height);
+  int largest = 0;
+  std::size_t pixels = 0;
+  for (std::size_t i = 0; i + 3 < before.rgba.size(); i += 4) {
+    int here = 0;
+    for (std::size_t c = 0; c < 4; ++c)
+      here = std::max(here, std::abs(int(before.rgba[i + c]) - int(after.rgba[i + c])));
+    largest = std::max(largest, here);
+    pixels += here > 0;
+  }
+  if (pixels == 0) return "the same pixels, another encoding";
+  return "max " + std::to_string(largest) + " levels over " + std::to_string(pixels) + " pixels";
+}
+
+}  // namespace
+
+Status GoldenChecker::updateGolden(const RenderedFrame& frame, const fs::path& golden) {
+  std::error_code ec;
+  const bool exists = fs::exists(fs::symlink_status(golden, ec));
+  if (exists && job_.check->onlyMissing) {
+    ++unchanged_;
+    return success();
+  }
+  const std::vector<std::uint8_t> bytes = encodePng(frame.image, job_.srgb);
+  if (exists) {
+    const auto old = readRegularFile(golden, std::uintmax_t(1) << 31);
+    if (old && old->size() == bytes.size() &&
+        std::memcmp(old->data(), bytes.data(), bytes.size()) == 0) {
+      ++unchanged_;
+      return success();
+    }
+    auto before = readPng(golden);
+    log_("changed " + golden.string() + ": " +
+         (before ? howItChanged(*before, frame.image) : "it could not be read before"));
+    ++changed_;
+  } else {
+    ++added_;
+  }
+  fs::create_directories(golden.parent_path(), ec);
+  if (ec)
+    return Error{ErrorKind::OutputFailed, golden.parent_path().string(),
+                 "cannot create the golden folder (" + ec.message() + ")"};
+  return writeFileAtomically(golden, bytes);
+}
+
 Status GoldenChecker::finishUpdate() {
   const fs::path manifestPath = job_.check->goldenDir / kGoldenManifestName;
   // A manifest that could not be read holds someone's thresholds: it is never replaced. An
   // update that stopped short leaves the manifest as it was, describing the goldens it made.
   const bool whole =
       !manifestError_ && (expectedFrames_ == 0 || updated_ == expectedFrames_) &&
+      !(job_.check->onlyMissing && manifest_) &&
       outcome_.count([](const FrameComparison& frame) { return !frame.error.empty(); }) == 0;
   if (whole) {
     // What the goldens were made with; the per-scene thresholds someone wrote stay.
@@ -279,14 +328,18 @@ Status GoldenChecker::finishUpdate() {
     if (Status status = writeFileMakingFolder(*job_.check->junit, compareReportJunit(outcome_));
         !status)
       return status;
+  const std::string counts = std::to_string(added_) + " new, " + std::to_string(changed_) +
+                             " changed, " + std::to_string(unchanged_) +
+                             (job_.check->onlyMissing ? " kept" : " unchanged");
   if (whole)
-    log_("updated " + std::to_string(updated_) + " golden(s) and " + kGoldenManifestName + " in " +
-         job_.check->goldenDir.string());
+    log_("updated " + std::to_string(updated_) + " golden(s) (" + counts + ") and " +
+         kGoldenManifestName + " in " + job_.check->goldenDir.string());
   else
-    log_("updated " + std::to_string(updated_) + " golden(s) in " + job_.check->goldenDir.string() +
-         "; " + kGoldenManifestName + " left as it was (" +
-         (manifestError_ ? std::string("it could not be read")
-                         : "the update stopped before every golden was written") +
+    log_("updated " + std::to_string(updated_) + " golden(s) (" + counts + ") in " +
+         job_.check->goldenDir.string() + "; " + kGoldenManifestName + " left as it was (" +
+         (manifestError_            ? std::string("it could not be read")
+          : job_.check->onlyMissing ? std::string("--update-missing keeps it")
+                                    : "the update stopped before every golden was written") +
          ")");
   return success();
 }

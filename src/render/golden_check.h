@@ -80,6 +80,8 @@ class GoldenChecker {
   // A warning on stderr that the JSON report repeats.
   void warn(const std::string& text);
   Status finishUpdate();
+  // Writes (or, when it is the same, keeps) one golden and says what changed.
+  Status updateGolden(const RenderedFrame& frame, const std::filesystem::path& golden);
   // " (torus by the manifest's: max 20, mean 0.5)" for the scenes checked under their own.
   std::string ownThresholds() const;
 
@@ -92,6 +94,8 @@ class GoldenChecker {
   CompareOptions options_;
   CompareOutcome outcome_;
   std::size_t updated_ = 0;
+  // What --update found: goldens new, changed (each said with its figure) and the same.
+  std::size_t added_ = 0, changed_ = 0, unchanged_ = 0;
   std::size_t expectedFrames_ = 0;          // what a whole --update writes (0: unknown)
   std::optional<GoldenManifest> manifest_;  // as read from GOLDEN_DIR
   std::string renderer_, glVersion_;

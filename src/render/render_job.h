@@ -41,8 +41,9 @@ struct Shard {
 struct GoldenCheck {
   std::filesystem::path goldenDir;
   bool update = false;
-  CompareThresholds thresholds;           // as given; thresholdsInEffect() adds the defaults
-  bool thresholdsOnly = false;            // --thresholds-only: the given ones alone
+  bool onlyMissing = false;      // --update-missing: write only the goldens that do not exist
+  CompareThresholds thresholds;  // as given; thresholdsInEffect() adds the defaults
+  bool thresholdsOnly = false;   // --thresholds-only: the given ones alone
   std::optional<double> pixelsPerDegree;  // --ppd: FLIP's viewing condition
   std::optional<std::filesystem::path> junit;
   // --report FILE: the JSON report (default OUT/check-report.json, written when a frame fails

@@ -147,6 +147,36 @@ TEST_F(GoldensState, SceneNamesThatAreIllumsOwnFilesAreRefusedUpFront) {
   }
 }
 
+TEST_F(GoldensState, AnUpdateSaysWhatIsNewWhatChangedAndByHowMuch) {
+  const auto same = update({"--model", "phong,blinn"});
+  EXPECT_TRUE(contains(same.output, "(1 new, 0 changed, 1 unchanged)")) << same.output;
+  std::string torus = test::fileBytes(scene());
+  const auto at = torus.find("\"shininess\"");
+  ASSERT_NE(at, std::string::npos);
+  torus.replace(at, torus.find_first_of(",}", at) - at, "\"shininess\": 3");
+  std::ofstream(scene()) << torus;
+  const auto drifted = update({"--model", "phong,blinn"});
+  EXPECT_TRUE(contains(drifted.output, "(0 new, 2 changed, 0 unchanged)")) << drifted.output;
+  EXPECT_TRUE(contains(drifted.output, "changed " + goldens() + "/phong.png: max "))
+      << drifted.output;
+}
+
+TEST_F(GoldensState, UpdateMissingAddsOnlyTheGoldensThatAreNotThere) {
+  const std::string phong = test::fileBytes(scratch_ / "goldens" / "phong.png");
+  const std::string manifestBefore = test::fileBytes(manifest());
+  // The scene drifts; --update-missing adds Blinn's golden and leaves Phong's as it was.
+  std::string torus = test::fileBytes(scene());
+  const auto at = torus.find("\"shininess\"");
+  torus.replace(at, torus.find_first_of(",}", at) - at, "\"shininess\": 3");
+  std::ofstream(scene()) << torus;
+  const auto result = update({"--model", "phong,blinn", "--update-missing"});
+  ASSERT_EQ(result.exitCode, 0) << result.output;
+  EXPECT_TRUE(contains(result.output, "(1 new, 0 changed, 1 kept)")) << result.output;
+  EXPECT_TRUE(fs::exists(scratch_ / "goldens" / "blinn.png"));
+  EXPECT_EQ(test::fileBytes(scratch_ / "goldens" / "phong.png"), phong);
+  EXPECT_EQ(test::fileBytes(manifest()), manifestBefore);
+}
+
 TEST_F(GoldensState, AnUpdateWritesTheReportItIsAskedFor) {
   const fs::path report = scratch_ / "reports" / "update.json";
   const auto result = update({"--report", report.string()});
