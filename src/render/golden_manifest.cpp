@@ -2,6 +2,7 @@
 #include "render/golden_manifest.h"
 
 #include "core/file_read.h"
+#include "scene/json_text.h"
 
 #include <nlohmann/json.hpp>
 
@@ -64,16 +65,16 @@ Expected<std::optional<GoldenManifest>> readGoldenManifest(const std::filesystem
     return std::optional<GoldenManifest>();
   auto bytes = readRegularFile(path, kMaxManifestBytes);
   if (!bytes) return bytes.error();
-  Json json;
-  try {
-    json = Json::parse(*bytes);
-  } catch (const Json::parse_error& error) {
-    return Error{ErrorKind::BadValue, path.string(),
-                 "is not valid JSON (at byte " + std::to_string(error.byte) + ")"};
-  } catch (const Json::exception&) {  // out_of_range: a number beyond double, such as 1e400
-    return Error{ErrorKind::BadValue, path.string(),
-                 "holds a number beyond the range of a double (such as 1e400)"};
-  }
+  auto manifest = parseGoldenManifest(*bytes, path.string());
+  if (!manifest) return manifest.error();
+  return std::optional<GoldenManifest>(std::move(manifest.value()));
+}
+
+Expected<GoldenManifest> parseGoldenManifest(std::string_view bytes, const std::string& name) {
+  const std::filesystem::path path = name;
+  auto document = parseJsonText(bytes, name, ErrorKind::BadValue);
+  if (!document) return document.error();
+  const Json json = std::move(document.value());
   if (!json.is_object())
     return Error{ErrorKind::BadValue, path.string(), "must hold one JSON object"};
   const auto bad = [&](const std::string& key, const std::string& what) {
@@ -125,7 +126,7 @@ Expected<std::optional<GoldenManifest>> readGoldenManifest(const std::filesystem
       manifest.scenes[scene] = *parsed;
     }
   }
-  return std::optional<GoldenManifest>(std::move(manifest));
+  return manifest;
 }
 
 std::string goldenManifestJson(const GoldenManifest& manifest) {

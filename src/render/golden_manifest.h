@@ -13,6 +13,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <string_view>
 
 namespace illum {
 
@@ -32,6 +33,9 @@ struct GoldenManifest {
 
 // Nothing when the folder has no manifest; bad input naming the field when it is malformed.
 Expected<std::optional<GoldenManifest>> readGoldenManifest(const std::filesystem::path& goldenDir);
+
+// The same from the file's bytes; `name` is the subject of any Error. (The fuzzer's entry.)
+Expected<GoldenManifest> parseGoldenManifest(std::string_view bytes, const std::string& name);
 
 std::string goldenManifestJson(const GoldenManifest& manifest);
 

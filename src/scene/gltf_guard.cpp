@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "scene/gltf_guard.h"
 
+#include "scene/json_text.h"
 #include "scene/scene.h"
 
 #include <nlohmann/json.hpp>
@@ -531,15 +532,9 @@ Status checkGltfBytes(std::string_view bytes, const std::string& name,
   while (!json.empty() && (json.back() == '\0' || json.back() == ' ')) json.remove_suffix(1);
   if (std::string fault = jsonTextFault(json); !fault.empty())
     return Error{ErrorKind::BadJson, name, fault};
-  Json document;
-  try {
-    document = Json::parse(json);
-  } catch (const Json::exception& error) {  // parse_error, and out_of_range for 1e400
-    // "[json.exception.parse_error.101] parse error at line 1, ...": the part after the tag.
-    const char* text = std::strchr(error.what(), ']');
-    return Error{ErrorKind::BadJson, name,
-                 std::string("not valid JSON: ") + (text ? text + 2 : error.what())};
-  }
+  auto parsed = parseJsonText(json, name, ErrorKind::BadJson);
+  if (!parsed) return parsed.error();
+  const Json document = std::move(parsed.value());
   if (!document.is_object())
     return Error{ErrorKind::BadJson, name, "the JSON is " + describe(document) + ", not an object"};
   // Each rule's path split once per process, not once per file.

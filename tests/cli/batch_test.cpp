@@ -490,8 +490,9 @@ TEST(Goldens, TheManifestSaysWhatMadeThemAndCarriesTheirThresholds) {
       render({scenes.path().string(), "--check", goldens.path().string(), "--out",
               out.path().string(), "--junit", (out / "new" / "junit.xml").string()}));
   EXPECT_EQ(notJson.exitCode, 2) << notJson.output;
-  EXPECT_NE(notJson.output.find("illum-goldens.json: is not valid JSON (at byte 26)"),
-            std::string::npos)
+  EXPECT_NE(
+      notJson.output.find("illum-goldens.json: not valid JSON: parse error at line 1, column 26"),
+      std::string::npos)
       << notJson.output;
   EXPECT_NE(test::fileBytes(out / "new" / "junit.xml").find("illum-goldens.json"),
             std::string::npos)

@@ -14,3 +14,8 @@ target_link_options(compile_log_fuzzer PRIVATE -fsanitize=fuzzer)
 add_executable(actions_fuzzer actions_fuzzer.cpp)
 target_link_libraries(actions_fuzzer PRIVATE illum_all)
 target_link_options(actions_fuzzer PRIVATE -fsanitize=fuzzer)
+
+# The goldens' manifest.
+add_executable(manifest_fuzzer manifest_fuzzer.cpp)
+target_link_libraries(manifest_fuzzer PRIVATE illum_render)
+target_link_options(manifest_fuzzer PRIVATE -fsanitize=fuzzer)
