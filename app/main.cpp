@@ -2,6 +2,7 @@
 #include "options.h"
 
 #include "batch/render_batch.h"
+#include "choice/model_choice.h"
 #include "core/atomic_file.h"
 #include "core/output_plan.h"
 #include "render/phase_timings.h"
@@ -236,6 +237,10 @@ int run(const std::vector<std::string>& arguments, double startupSeconds) {
       // Lecturers edit the repository's shaders live; an installed binary has none to watch.
       if (!viewer.shaderDir && std::filesystem::is_directory(ILLUM_SHADER_SOURCE_DIR))
         viewer.shaderDir = ILLUM_SHADER_SOURCE_DIR;
+      viewer.calibrationCache =
+          choice::usableCalibrationCache(viewerReads(commandLine->view.scene, scene->externalFiles,
+                                                     viewer.shaderDir, viewer.actions, false),
+                                         say);
       viewer.inputs = viewerReads(commandLine->view.scene, scene->externalFiles, viewer.shaderDir,
                                   viewer.actions);
       if (Status status = checkScriptedWrites(viewer.inputs, viewer.screenshot, viewer.actions);

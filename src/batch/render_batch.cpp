@@ -385,9 +385,9 @@ int runRenderBatch(const RenderJob& job, const BatchHooks& hooks) {
     }
     std::vector<ShadingModel> models = job.models;
     if (job.maxError) {
-      auto picked =
-          choice::pickForScene(*scene, builtIn, *job.maxError, job.width, job.height, job.srgb,
-                               choice::defaultCalibrationCache(), hooks.log, shaders);
+      auto picked = choice::pickForScene(
+          *scene, builtIn, *job.maxError, job.width, job.height, job.srgb,
+          choice::usableCalibrationCache(*outputs, hooks.log), hooks.log, shaders);
       if (!picked) return stopBatch(picked.error(), sceneName);
       models = {picked->model};
       if (builtIn) scene->meshes = defaultScene(picked->tessellation).meshes;

@@ -393,6 +393,19 @@ std::optional<std::filesystem::path> defaultCalibrationCache() {
   return std::nullopt;
 }
 
+std::optional<std::filesystem::path> usableCalibrationCache(
+    const OutputPlan& reads, const std::function<void(const std::string&)>& warn) {
+  const auto cache = defaultCalibrationCache();
+  if (!cache) return cache;
+  for (const std::filesystem::path& file : {*cache, cache->parent_path() / "cost-model.csv"})
+    if (Status status = reads.checkWrite(file, "the --max-error cache"); !status) {
+      warn("warning: " + status.error().message +
+           "; the --max-error cache is passed over: measured afresh, nothing cached");
+      return std::nullopt;
+    }
+  return cache;
+}
+
 SceneUnderTest sceneUnderTest(const Scene& scene, bool builtInScene) {
   if (!builtInScene) return {[scene](double) { return scene; }, {1.0}};
   return {[scene](double t) {

@@ -7,6 +7,7 @@
 #pragma once
 
 #include "core/error.h"
+#include "core/output_plan.h"
 #include "lighting/shading_model.h"
 #include "render/shader_library.h"
 #include "scene/scene.h"
@@ -110,5 +111,11 @@ ShadingModel referenceProgram(lighting::Lobe lobe);
 // $XDG_CACHE_HOME/illum/choice.csv, or ~/.cache/illum/choice.csv; none without a home. The cost
 // model is kept beside it, in cost-model.csv.
 std::optional<std::filesystem::path> defaultCalibrationCache();
+
+// The default cache, unless one of its files is a file the command reads (a scene's buffer
+// named choice.csv in the cache folder): then none, with a warning, so that the cache is never
+// written over an input.
+std::optional<std::filesystem::path> usableCalibrationCache(
+    const OutputPlan& reads, const std::function<void(const std::string&)>& warn);
 
 }  // namespace illum::choice

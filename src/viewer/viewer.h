@@ -30,6 +30,8 @@ struct ViewerOptions {
   // What the viewer reads (viewer_reads.h): no screenshot, save or recording may be written
   // over it.
   OutputPlan inputs;
+  // Where "auto" keeps its measurements: none when a file of it is one the viewer reads.
+  std::optional<std::filesystem::path> calibrationCache;
 };
 
 // Opens the viewer window on the scene and returns when it is closed. Without a display it

@@ -284,9 +284,9 @@ void Viewer::retessellate() {
 void Viewer::autoPick() {
   std::string said;
   const Viewport area = layout().scene;
-  auto picked = choice::pickForScene(
-      model_.scene, options_.builtInScene, model_.settings.autoError, area.width, area.height, true,
-      choice::defaultCalibrationCache(), [&said](const std::string& line) { said = line; });
+  auto picked = choice::pickForScene(model_.scene, options_.builtInScene, model_.settings.autoError,
+                                     area.width, area.height, true, options_.calibrationCache,
+                                     [&said](const std::string& line) { said = line; });
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   if (!picked) {
     info_.status = picked.error().line();

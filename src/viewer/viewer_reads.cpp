@@ -16,8 +16,8 @@ void readShaderFolder(OutputPlan& reads, const fs::path& folder) {
 
 OutputPlan viewerReads(const std::optional<fs::path>& scene,
                        const std::vector<fs::path>& sceneFiles,
-                       const std::optional<fs::path>& shaderDir,
-                       const std::vector<Action>& actions) {
+                       const std::optional<fs::path>& shaderDir, const std::vector<Action>& actions,
+                       bool withCache) {
   OutputPlan reads;
   if (scene) {
     reads.read(*scene, "the scene");
@@ -30,7 +30,7 @@ OutputPlan viewerReads(const std::optional<fs::path>& scene,
   for (const Action& action : actions)
     if (action.verb == Action::Verb::Reload && action.hasValue)
       readShaderFolder(reads, action.name);
-  if (const auto cache = choice::defaultCalibrationCache()) {
+  if (const auto cache = withCache ? choice::defaultCalibrationCache() : std::nullopt) {
     reads.read(*cache, "the --max-error cache");
     reads.read(cache->parent_path() / "cost-model.csv", "the --max-error cache");
   }

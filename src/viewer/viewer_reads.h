@@ -17,11 +17,12 @@
 namespace illum {
 
 // The scene file and every buffer and image it names (resolved as the loader resolves them),
-// the shader folder, every folder a script's `reload DIR` names, and the --max-error cache.
+// the shader folder, every folder a script's `reload DIR` names, and (withCache) the
+// --max-error cache.
 OutputPlan viewerReads(const std::optional<std::filesystem::path>& scene,
                        const std::vector<std::filesystem::path>& sceneFiles,
                        const std::optional<std::filesystem::path>& shaderDir,
-                       const std::vector<Action>& actions);
+                       const std::vector<Action>& actions, bool withCache = true);
 
 // The shader files the viewer would read from `folder`.
 void readShaderFolder(OutputPlan& reads, const std::filesystem::path& folder);

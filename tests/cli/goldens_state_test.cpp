@@ -228,6 +228,27 @@ TEST_F(MaxErrorCache, CoefficientsThatMakeNoSenseAreMeasuredAgain) {
   }
 }
 
+TEST_F(MaxErrorCache, ACacheFileThatTheSceneReadsIsNeverWritten) {
+  // The scene keeps its triangle in cache/illum/choice.csv: the cache's own name.
+  const fs::path folder = scratch_ / "cache" / "illum";
+  fs::create_directories(folder);
+  const float triangle[] = {-1, -1, 0, 1, -1, 0, 0, 1, 0};
+  std::ofstream(folder / "choice.csv", std::ios::binary)
+      .write(reinterpret_cast<const char*>(triangle), sizeof triangle);
+  std::ofstream(folder / "s.gltf") << R"({"asset": {"version": "2.0"}, "scenes": [{"nodes": [0]}],
+"nodes": [{"mesh": 0}], "meshes": [{"primitives": [{"attributes": {"POSITION": 0}}]}],
+"accessors": [{"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3",
+"min": [-1, -1, 0], "max": [1, 1, 0]}], "bufferViews": [{"buffer": 0, "byteLength": 36}],
+"buffers": [{"uri": "choice.csv", "byteLength": 36}]})";
+  const std::string before = test::fileBytes(folder / "choice.csv");
+  const auto result = test::runIllum({"render", (folder / "s.gltf").string(), "--max-error", "0.02",
+                                      "--size", "64x48", "--out", (scratch_ / "out").string()},
+                                     cacheHome() + " timeout -s KILL 120");
+  EXPECT_EQ(result.exitCode, 0) << result.output;
+  EXPECT_TRUE(contains(result.output, "the --max-error cache is passed over")) << result.output;
+  EXPECT_EQ(test::fileBytes(folder / "choice.csv"), before) << "the cache wrote over a buffer";
+}
+
 TEST_F(MaxErrorCache, AHomeThatIsGoneIsNotCreated) {
   const fs::path gone = scratch_ / "gone";
   const auto result = pick("env -u XDG_CACHE_HOME HOME='" + gone.string() + "'");
