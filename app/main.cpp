@@ -169,7 +169,18 @@ int compare(const CompareJob& job) {
         std::printf("%s\n", frameSummary(frame).c_str());
         std::fflush(stdout);
       });
-  if (!outcome) return fail(outcome.error());
+  if (!outcome) {
+    // The reports asked for still say why the comparison did not happen.
+    CompareOutcome failed;
+    FrameComparison errored;
+    errored.name = outcome.error().subject;
+    errored.error = displayText(outcome.error().line().substr(std::strlen("illum: error: ")));
+    failed.frames.push_back(std::move(errored));
+    if (job.report)
+      (void)writeFileMakingFolder(*job.report, compareReportJson(failed, job.options));
+    if (job.junit) (void)writeFileMakingFolder(*job.junit, compareReportJunit(failed));
+    return fail(outcome.error());
+  }
   for (const MissingFrame& missing : outcome->missing)
     say("warning: " + missing.name + ": only in the " +
         (missing.inReference ? "reference" : "test") + " folder, skipped");

@@ -360,7 +360,7 @@ std::vector<OptionRow> renderRows() {
                       [&](std::filesystem::path file) { checkOf(line).junit = file; });
        }});
   rows.push_back({"--report", "FILE", "with `--check`: the JSON report, written there on every run",
-                  "`OUT/check-report.json`, when a frame fails or errs",
+                  "`OUT/check-report.json`, on every run",
                   [](CommandLine& line, const std::string& text) {
                     return store(nonEmpty("--report", text, "a file name"),
                                  [&](std::filesystem::path file) { checkOf(line).report = file; });

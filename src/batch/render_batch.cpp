@@ -240,28 +240,35 @@ Expected<BatchPlan> planBatch(const RenderJob& job) {
 
 namespace {
 
-// A run that stops before it renders still gives the CI job its JUnit file, with the error as
-// its one test case: the report step finds a file that says why. Only where the output plan
-// allows it (before the plan is made, a plan of the scenes named and the JUnit file alone).
+// A run that stops before it renders still gives the CI job its JUnit file (and the JSON
+// report, when --report names it), with the error as its one test case: the report step finds
+// a file that says why. Only where the output plan allows it (before the plan is made, a plan
+// of the scenes named and the reports alone).
 int reportBeforeRendering(const RenderJob& job, const BatchHooks& hooks, const Error& error,
                           const OutputPlan* outputs) {
   const int code = hooks.report(error);
-  if (!job.check || !job.check->junit) return code;
+  if (!job.check || (!job.check->junit && !job.check->report)) return code;
   OutputPlan scenesOnly;
   if (!outputs) {
     for (const fs::path& scene : job.scenes) scenesOnly.read(scene, "a scene");
-    scenesOnly.write(*job.check->junit, "--junit");
+    if (job.check->junit) scenesOnly.write(*job.check->junit, "--junit");
+    if (job.check->report) scenesOnly.write(*job.check->report, "--report");
     if (!scenesOnly.check()) return code;
   }
   CompareOutcome outcome;
+  outcome.suite = "illum render --check";
   FrameComparison errored;
   errored.name = error.subject.empty() ? std::string("illum render") : error.subject;
   errored.error = displayText(error.line().substr(std::string("illum: error: ").size()));
   errored.errorIsRuntime = exitCodeFor(error.kind) == kExitCouldNotRun;
   outcome.frames.push_back(std::move(errored));
-  if (Status status = writeFileMakingFolder(*job.check->junit, compareReportJunit(outcome));
-      !status)
-    return std::max(code, hooks.report(status.error()));
+  const std::pair<const std::optional<fs::path>*, std::string> reports[] = {
+      {&job.check->junit, compareReportJunit(outcome)},
+      {&job.check->report, compareReportJson(outcome, CompareOptions{})}};
+  for (const auto& [path, text] : reports)
+    if (*path)
+      if (Status status = writeFileMakingFolder(**path, text); !status)
+        return std::max(code, hooks.report(status.error()));
   return code;
 }
 

@@ -20,6 +20,7 @@
 #include <iterator>
 #include <memory>
 #include <sstream>
+#include <utility>
 
 namespace illum::choice {
 namespace {
@@ -118,6 +119,25 @@ std::optional<std::string> cacheText(const std::filesystem::path& file) {
         displayText(bytes.error().line().substr(std::string("illum: error: ").size())).c_str());
   }
   return std::nullopt;
+}
+
+// Both files of the cache can be read (or are not there yet) and illum's folder can be made in
+// a cache root that exists; otherwise (said once, by cacheText or here) nothing is cached.
+bool cacheUsable(const std::filesystem::path& file) {
+  std::error_code ec;
+  const std::filesystem::path folder = file.parent_path();
+  if (!std::filesystem::is_directory(folder, ec) &&
+      (std::filesystem::exists(std::filesystem::symlink_status(folder, ec)) ||
+       !std::filesystem::is_directory(folder.parent_path(), ec))) {
+    static bool warned = false;
+    if (!std::exchange(warned, true))
+      std::fprintf(stderr,
+                   "illum: warning: %s: no folder for the --max-error cache (its root is missing, "
+                   "or it is not a folder); measured afresh, nothing cached\n",
+                   displayText(folder.string()).c_str());
+    return false;
+  }
+  return cacheText(file) && cacheText(folder / "cost-model.csv");
 }
 
 bool sane(double value, double most) {
@@ -582,9 +602,12 @@ Choice choose(const std::vector<Candidate>& candidates, double maxError) {
 
 Expected<Candidate> pickForScene(const Scene& scene, bool builtInScene, double maxError, int width,
                                  int height, bool srgb,
-                                 const std::optional<std::filesystem::path>& cacheFile,
+                                 const std::optional<std::filesystem::path>& requestedCache,
                                  const std::function<void(const std::string&)>& log,
                                  const std::vector<ShaderFile>& shaders) {
+  // Decided once, so that what is said ("cached in ...") is what is done.
+  const std::optional<std::filesystem::path> cacheFile =
+      requestedCache && cacheUsable(*requestedCache) ? requestedCache : std::nullopt;
   SceneUnderTest under = sceneUnderTest(scene, builtInScene);
   under.shaders = shaders;
   auto measured = measure(under, width, height, srgb, cacheFile);

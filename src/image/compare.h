@@ -123,6 +123,7 @@ struct MissingFrame {
 };
 
 struct CompareOutcome {
+  std::string suite = "illum compare";  // the JUnit testsuite's name
   bool folders = false;
   std::vector<FrameComparison> frames;
   std::vector<MissingFrame> missing;  // only with allowMissing

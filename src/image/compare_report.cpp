@@ -172,10 +172,10 @@ std::string compareReportJunit(const CompareOutcome& outcome) {
       "tests=\"" + std::to_string(outcome.frames.size() + outcome.missing.size()) +
       "\" failures=\"" + std::to_string(outcome.count(isFailed)) + "\" errors=\"" +
       std::to_string(outcome.count(isErrored)) + "\" time=\"" + junitSeconds(seconds) + "\"";
-  std::string out =
-      "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<testsuites name=\"illum compare\" " + counts +
-      ">\n  <testsuite name=\"illum compare\" " + counts + " skipped=\"" +
-      std::to_string(outcome.missing.size()) + "\">\n";
+  const std::string suite = xmlEscaped(outcome.suite);
+  std::string out = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<testsuites name=\"" + suite +
+                    "\" " + counts + ">\n  <testsuite name=\"" + suite + "\" " + counts +
+                    " skipped=\"" + std::to_string(outcome.missing.size()) + "\">\n";
   for (const FrameComparison& frame : outcome.frames) {
     out += "    <testcase classname=\"illum.compare\" name=\"" + xmlEscaped(frame.name) +
            "\" time=\"" + junitSeconds(frame.seconds) + "\"";

@@ -24,7 +24,9 @@ fs::path goldenName(const fs::path& sceneFolder, ShadingModel model, int frame, 
 
 GoldenChecker::GoldenChecker(const RenderJob& job, PhaseTimings& timings,
                              const std::function<void(const std::string&)>& log)
-    : job_(job), timings_(timings), log_(log) {}
+    : job_(job), timings_(timings), log_(log) {
+  outcome_.suite = "illum render --check";
+}
 
 GoldenChecker GoldenChecker::open(const RenderJob& job, PhaseTimings& timings,
                                   const std::function<void(const std::string&)>& log, Run run) {
@@ -219,7 +221,7 @@ Status GoldenChecker::finish() {
     if (job_.check->update) return finishUpdate();
     outcome_.folders = true;
     findStaleGoldens();
-    if (!outcome_.passed() || job_.check->report) {
+    {  // on every run: a passing run replaces an earlier failure's report
       const fs::path report = job_.check->report.value_or(job_.out / kCheckReportName);
       if (Status status = writeFileMakingFolder(report, compareReportJson(outcome_, options_));
           !status)

@@ -134,9 +134,11 @@ std::string goldenManifestJson(const GoldenManifest& manifest) {
   json["illum"] = manifest.illumVersion;
   json["renderer"] = manifest.renderer;
   json["gl_version"] = manifest.glVersion;
-  json["size"] = {manifest.width, manifest.height};
+  // What it does not know it leaves out, rather than writing a value its reader refuses (the
+  // manifest fuzzer's first finding: a size of 0x0 from a manifest that had none).
+  if (manifest.width > 0 && manifest.height > 0) json["size"] = {manifest.width, manifest.height};
   json["encoding"] = manifest.srgb ? "srgb" : "linear";
-  json["frames"] = manifest.frames;
+  if (manifest.frames > 0) json["frames"] = manifest.frames;
   json["thresholds"] = thresholdsJson(manifest.thresholds);
   Json scenes = Json::object();
   for (const auto& [scene, thresholds] : manifest.scenes)

@@ -46,8 +46,7 @@ struct GoldenCheck {
   bool thresholdsOnly = false;   // --thresholds-only: the given ones alone
   std::optional<double> pixelsPerDegree;  // --ppd: FLIP's viewing condition
   std::optional<std::filesystem::path> junit;
-  // --report FILE: the JSON report (default OUT/check-report.json, written when a frame fails
-  // or errs); given, it is written on every run.
+  // --report FILE: the JSON report, written on every run (default OUT/check-report.json).
   std::optional<std::filesystem::path> report;
 };
 

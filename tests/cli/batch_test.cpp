@@ -208,7 +208,8 @@ TEST(Check, TheProjectsGoldensPass) {
   if (!onLlvmpipe(result.output)) GTEST_SKIP() << "the goldens are llvmpipe's";
   EXPECT_EQ(result.exitCode, 0) << result.output;
   EXPECT_NE(result.output.find("all within the thresholds"), std::string::npos);
-  EXPECT_FALSE(fs::exists(out / "check-report.json"));  // reports only on failure
+  // The report says so on a passing run too, so no earlier failure's report is left to read.
+  EXPECT_NE(test::fileBytes(out / "check-report.json").find("\"passed\": true"), std::string::npos);
   EXPECT_FALSE(fs::exists(out / "phong-0000.diff.png"));
 }
 
@@ -228,7 +229,7 @@ TEST(Check, UpdateThenCheckPassesAndAChangedFrameFails) {
       test::runIllum(render({scenes.path().string(), "--check", goldens.path().string(), "--out",
                              out.path().string(), "--junit", (junit / "a.xml").string()}));
   EXPECT_EQ(pass.exitCode, 0) << pass.output;
-  EXPECT_FALSE(fs::exists(out / "check-report.json"));
+  EXPECT_NE(test::fileBytes(out / "check-report.json").find("\"passed\": true"), std::string::npos);
   // --report: written where asked, on a passing run too.
   const auto reported = test::runIllum(
       render({scenes.path().string(), "--check", goldens.path().string(), "--out",

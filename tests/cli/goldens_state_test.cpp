@@ -204,6 +204,7 @@ TEST_F(MaxErrorCache, AFifoAFolderOrADeviceThereIsPassedOverNeverBlockingOrAbort
   const auto result = pick(cacheHome());
   EXPECT_EQ(result.exitCode, 0) << result.output;
   EXPECT_TRUE(contains(result.output, "the --max-error cache is passed over")) << result.output;
+  EXPECT_FALSE(contains(result.output, "cached in")) << "it says it cached what it did not";
   EXPECT_TRUE(fs::is_fifo(cache("cost-model.csv")));
   EXPECT_TRUE(fs::is_directory(cache("choice.csv")));
   fs::remove(cache("cost-model.csv"));

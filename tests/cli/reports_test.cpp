@@ -65,9 +65,10 @@ TEST(Reports, EveryJunitFileHoldsToTheStrictJenkinsRules) {
       2);
   // Before anything is rendered: the goldens folder is not there.
   run(render({"--check", (scratch / "none").string(), "--out", out.string(), "--junit",
-              junit("early.xml")}),
+              junit("early.xml"), "--report", junit("early.json")}),
       2);
   EXPECT_TRUE(contains(test::fileBytes(junit("early.xml")), "no such folder of goldens"));
+  EXPECT_TRUE(contains(test::fileBytes(junit("early.json")), "no such folder of goldens"));
   fs::create_directories(scratch / "a");
   fs::create_directories(scratch / "b");
   fs::copy_file(kFrames / "default-phong.png", scratch / "a" / "phong.png");
@@ -76,8 +77,15 @@ TEST(Reports, EveryJunitFileHoldsToTheStrictJenkinsRules) {
   run({"compare", (scratch / "a").string(), (scratch / "b").string(), "--allow-missing", "--junit",
        junit("compare.xml")},
       1);
-  for (const char* name :
-       {"update.xml", "pass.xml", "missing.xml", "size.xml", "early.xml", "compare.xml"}) {
+  // A comparison that cannot happen still writes the reports asked for.
+  fs::create_directories(scratch / "c");
+  fs::copy_file(kFrames / "default-blinn.png", scratch / "c" / "blinn.png");
+  run({"compare", (scratch / "a").string(), (scratch / "c").string(), "--allow-missing", "--junit",
+       junit("nothing.xml"), "--report", junit("nothing.json")},
+      2);
+  EXPECT_TRUE(contains(test::fileBytes(junit("nothing.json")), "nothing was compared"));
+  for (const char* name : {"update.xml", "pass.xml", "missing.xml", "size.xml", "early.xml",
+                           "compare.xml", "nothing.xml"}) {
     ASSERT_TRUE(fs::exists(junit(name))) << name << " was not written";
     const auto checked = validate(junit(name));
     EXPECT_EQ(checked.exitCode, 0) << name << "\n"

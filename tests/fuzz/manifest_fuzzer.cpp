@@ -12,7 +12,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       std::string_view(reinterpret_cast<const char*>(data), size), "illum-goldens.json");
   // What parses writes back as JSON that parses again to the same thresholds.
   if (manifest) {
-    const auto again = illum::parseGoldenManifest(illum::goldenManifestJson(*manifest), "again");
+    const auto again =
+        illum::parseGoldenManifest(illum::goldenManifestJson(manifest.value()), "again");
     if (!again || again->scenes.size() != manifest->scenes.size()) __builtin_trap();
   }
   return 0;
