@@ -341,7 +341,9 @@ Status GoldenChecker::finishUpdate() {
          job_.check->goldenDir.string() + "; " + kGoldenManifestName + " left as it was (" +
          (manifestError_            ? std::string("it could not be read")
           : job_.check->onlyMissing ? std::string("--update-missing keeps it")
-                                    : "the update stopped before every golden was written") +
+                                    : "the update stopped before every golden was written; the "
+                                      "goldens are now of two runs until the same --update "
+                                      "finishes") +
          ")");
   return success();
 }

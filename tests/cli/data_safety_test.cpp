@@ -357,7 +357,7 @@ TEST(DataSafety, ADecodeThatRunsOutOfMemoryIsExitThree) {
 class ViewerWrites : public ::testing::Test {
  protected:
   void SetUp() override {
-    if (!std::getenv("DISPLAY")) GTEST_SKIP() << "no display: scripts/test runs these under Xvfb";
+    if (!test::canStartDisplays()) GTEST_SKIP() << "no Xvfb: scripts/setup --tests installs it";
   }
   test::ProcessResult view(std::vector<std::string> extra) {
     std::vector<std::string> arguments = {"view", "--size", "320x180"};

@@ -21,7 +21,7 @@ namespace {
 class Lesson : public ::testing::Test {
  protected:
   void SetUp() override {
-    if (!std::getenv("DISPLAY")) GTEST_SKIP() << "no display: scripts/test runs these under Xvfb";
+    if (!test::canStartDisplays()) GTEST_SKIP() << "no Xvfb: scripts/setup --tests installs it";
   }
   test::ProcessResult view(const std::string& size, const std::string& actions,
                            const std::string& environment = "timeout 120") {

@@ -57,7 +57,7 @@ std::map<fs::path, std::string> filesUnder(const fs::path& folder) {
 class ViewerSafety : public ::testing::Test {
  protected:
   void SetUp() override {
-    if (!std::getenv("DISPLAY")) GTEST_SKIP() << "no display: scripts/test runs these under Xvfb";
+    if (!test::canStartDisplays()) GTEST_SKIP() << "no Xvfb: scripts/setup --tests installs it";
   }
   // The viewer at 320x180, run in `folder` (relative names land there), bounded: a hang fails.
   test::ProcessResult view(const fs::path& folder, std::vector<std::string> arguments,
@@ -206,9 +206,10 @@ TEST_F(ViewerSafety, AnEditOfTheShaderFolderReloadsWithoutAKey) {
       replaceOutput(scratch_ / "b/per_pixel.frag", "0.0, 1.0, 0.0");
   };
   // runCommand, not runIllum: the shaders are the test's to change while illum runs.
+  const test::OwnDisplay display;
   const auto result =
-      test::runCommand("cd '" + scratch_.path().string() + "' && timeout -s KILL 120 '" +
-                           test::executable().string() +
+      test::runCommand("export DISPLAY=" + display.name() + "; cd '" + scratch_.path().string() +
+                           "' && timeout -s KILL 120 '" + test::executable().string() +
                            "' view --size 320x180 --shader-dir a --actions '" + script + "'",
                        edit);
   ASSERT_EQ(result.exitCode, 0) << result.output;

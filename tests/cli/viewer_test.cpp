@@ -50,7 +50,7 @@ std::pair<std::size_t, std::size_t> brighterAndDarker(const Image& a, const Imag
 class Viewer : public ::testing::Test {
  protected:
   void SetUp() override {
-    if (!std::getenv("DISPLAY")) GTEST_SKIP() << "no display: scripts/test runs these under Xvfb";
+    if (!test::canStartDisplays()) GTEST_SKIP() << "no Xvfb: scripts/setup --tests installs it";
   }
   // Runs the viewer on the built-in scene at 320x180 with the actions given.
   test::ProcessResult view(const std::string& actions, std::vector<std::string> extra = {}) {
@@ -446,7 +446,7 @@ TEST(View, EachCommandsHelpIsItsOwnAndTheViewersListsTheKeys) {
 }
 
 TEST(ViewerLongRun, TwoThousandFramesWithLightsOrbitingKeepMemoryAndObjectsFlat) {
-  if (!std::getenv("DISPLAY")) GTEST_SKIP() << "no display: scripts/test runs these under Xvfb";
+  if (!test::canStartDisplays()) GTEST_SKIP() << "no Xvfb: scripts/setup --tests installs it";
   const auto result =
       test::runIllum({"view", "--size", "160x90", "--actions",
                       "orbit-lights; wait 100; report; wait 1900; report; quit"},

@@ -172,10 +172,57 @@ class InputSnapshot {
 
 }  // namespace
 
+OwnDisplay::OwnDisplay() {
+  int pipeFds[2];
+  if (::pipe(pipeFds) != 0) return;
+  const std::string fd = std::to_string(pipeFds[1]);
+  const char* argv[] = {"Xvfb",         "-displayfd", fd.c_str(), "-screen",  "0",
+                        "1920x1080x24", "-nolisten",  "tcp",      "-noreset", nullptr};
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addclose(&actions, pipeFds[0]);
+  posix_spawn_file_actions_addopen(&actions, 2, "/dev/null", O_WRONLY, 0);
+  pid_t child = 0;
+  const int spawned =
+      posix_spawnp(&child, "Xvfb", &actions, nullptr, const_cast<char* const*>(argv), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  ::close(pipeFds[1]);
+  if (spawned != 0) {
+    ::close(pipeFds[0]);
+    return;
+  }
+  pid_ = child;
+  // Xvfb writes the number once it listens; an end of file means it exited.
+  std::string number;
+  char c = 0;
+  while (::read(pipeFds[0], &c, 1) == 1 && c != '\n') number += c;
+  ::close(pipeFds[0]);
+  if (!number.empty()) name_ = ":" + number;
+}
+
+OwnDisplay::~OwnDisplay() {
+  if (pid_ <= 0) return;
+  ::kill(pid_, SIGTERM);
+  int status = 0;
+  while (::waitpid(pid_, &status, 0) < 0 && errno == EINTR) {
+  }
+}
+
+bool canStartDisplays() {
+  static const bool found = runCommand("command -v Xvfb").exitCode == 0;
+  return found;
+}
+
 ProcessResult runIllum(const std::vector<std::string>& arguments, const std::string& environment,
                        const std::function<void(const std::string& line)>& onLine) {
   const InputSnapshot inputs(arguments);
+  const bool viewer = (arguments.empty() || arguments[0] == "view") &&
+                      std::find(arguments.begin(), arguments.end(), "--help") == arguments.end();
+  std::optional<OwnDisplay> display;
+  if (viewer) display.emplace();
   std::string line =
+      (display && !display->name().empty() ? "export DISPLAY=" + display->name() + "; "
+                                           : std::string()) +
       environment + (environment.empty() ? "" : " ") + "'" + executable().string() + "'";
   for (const std::string& argument : arguments) {
     std::string quoted;

@@ -39,12 +39,32 @@ struct ProcessResult {
   std::string output;  // stdout and stderr together
 };
 
+// A display of the caller's own for as long as it lives: a private Xvfb that picks a free
+// display number itself and says it on a pipe (-displayfd) once it accepts clients, so tests
+// run in parallel never race for one and never wait a fixed time. name() is empty when Xvfb
+// could not start.
+class OwnDisplay {
+ public:
+  OwnDisplay();
+  ~OwnDisplay();
+  OwnDisplay(const OwnDisplay&) = delete;
+  OwnDisplay& operator=(const OwnDisplay&) = delete;
+  const std::string& name() const { return name_; }  // ":12"
+
+ private:
+  int pid_ = -1;
+  std::string name_;
+};
+
+// Whether Xvfb is installed, so that window tests can have displays of their own.
+bool canStartDisplays();
+
 // Runs a shell command line; onLine, when given, sees each line of its output as it comes, so
 // a test can act while the command runs (edit a file once the viewer says it captured one).
 ProcessResult runCommand(const std::string& commandLine,
                          const std::function<void(const std::string& line)>& onLine = nullptr);
 // Runs illum with the arguments, each quoted for the shell; `environment` comes first as-is
-// ("LP_NUM_THREADS=1").
+// ("LP_NUM_THREADS=1"). The viewer (`view`, or no command) gets a display of its own.
 ProcessResult runIllum(const std::vector<std::string>& arguments,
                        const std::string& environment = "",
                        const std::function<void(const std::string& line)>& onLine = nullptr);
