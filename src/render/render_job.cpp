@@ -127,6 +127,13 @@ Status SceneRenderer::render(const Scene& scene, const std::vector<ShadingModel>
   const Bounds bounds = worldBounds(scene);
   const glm::dvec3 center = bounds.empty() ? glm::dvec3(0.0) : bounds.center();
 
+  // A long run says how far it is, every 100 frames (by count, so a script or a test can act on
+  // the line; a clock would make the lines differ between runs).
+  const auto progress = [&](ShadingModel model, int frame) {
+    if (job.frames >= 200 && (frame + 1) % 100 == 0 && frame + 1 < job.frames)
+      log(std::string(nameOf(model)) + ": " + std::to_string(frame + 1) + " of " +
+          std::to_string(job.frames) + " frames");
+  };
   for (ShadingModel model : models) {
     for (int frame = 0; frame < job.frames; ++frame) {
       if (stopRequested())
@@ -153,6 +160,7 @@ Status SceneRenderer::render(const Scene& scene, const std::vector<ShadingModel>
         if (models.size() > 1) captionFrame(shown, programInfo(model).name);
         if (Status status = video->write(shown.rgba); !status) return status;
         ++written;
+        progress(model, frame);
         continue;
       }
       RenderedFrame rendered{model, frame, framePath(folder, model, frame, job.format), {}};
@@ -163,6 +171,7 @@ Status SceneRenderer::render(const Scene& scene, const std::vector<ShadingModel>
           !status)
         return status;
       ++written;
+      progress(model, frame);
       if (job.frames == 1 || frame + 1 == job.frames)
         log("wrote " + (job.frames == 1 ? rendered.path.string()
                                         : framePath(folder, model, 0, job.format).string() +

@@ -76,9 +76,9 @@ TEST_P(Interrupt, StopsAtAFrameBoundaryWithOnlyWholeFrames) {
   const int signal = GetParam();
   test::ScratchDir out;
   // Interrupt once a few frames are out, so the stop lands mid-run.
-  const int status = test::interruptIllumOnceWritten(
-      {"render", "--frames", "5000", "--size", "320x180", "--out", out.path().string()}, out.path(),
-      5, signal);
+  const int status = test::interruptIllumAfter(
+      {"render", "--frames", "5000", "--size", "320x180", "--out", out.path().string()},
+      "of 5000 frames", 1, signal);
   ASSERT_TRUE(WIFEXITED(status)) << "killed by the signal instead of stopping";
   EXPECT_EQ(WEXITSTATUS(status), 128 + signal);
   std::size_t frames = 0;

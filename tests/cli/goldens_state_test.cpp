@@ -83,9 +83,9 @@ TEST_F(GoldensState, AnInterruptedUpdateLeavesTheManifestAsItWas) {
   const std::string before = test::fileBytes(manifest());
   // 400 frames at another size, stopped once the first few goldens are on disk.
   const int status =
-      test::interruptIllumOnceWritten(render({scene(), "--check", goldens(), "--update", "--out",
-                                              out(), "--frames", "400", "--size", "32x24"}),
-                                      scratch_ / "goldens", 4, SIGTERM);
+      test::interruptIllumAfter(render({scene(), "--check", goldens(), "--update", "--out", out(),
+                                        "--frames", "400", "--size", "32x24"}),
+                                "of 400 frames", 1, SIGTERM);
   ASSERT_TRUE(WIFEXITED(status)) << status;
   EXPECT_EQ(WEXITSTATUS(status), 128 + SIGTERM);
   EXPECT_EQ(test::fileBytes(manifest()), before)

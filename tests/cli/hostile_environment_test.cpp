@@ -126,9 +126,9 @@ TEST(HostileFiles, AFolderThatCannotBeCreatedIsNamedWithTheRealCause) {
 
 TEST(HostileEnvironment, SigkillMidRunLeavesOnlyWholeFrames) {
   test::ScratchDir out;
-  const int status = test::interruptIllumOnceWritten(
-      {"render", "--frames", "5000", "--size", "640x360", "--out", out.path().string()}, out.path(),
-      3, SIGKILL);
+  const int status = test::interruptIllumAfter(
+      {"render", "--frames", "5000", "--size", "640x360", "--out", out.path().string()},
+      "of 5000 frames", 1, SIGKILL);
   ASSERT_TRUE(WIFSIGNALED(status)) << "expected it killed, status " << status;
   std::size_t frames = 0;
   for (const auto& entry : std::filesystem::directory_iterator(out.path())) {

@@ -9,8 +9,6 @@
 #include <cstdlib>
 #include <fstream>
 
-#include <sys/wait.h>
-
 namespace illum {
 namespace {
 
@@ -41,8 +39,8 @@ target=${last#file:}
 case $ILLUM_FAKE_FFMPEG in
   trailer) cat >/dev/null; printf 'ftyp' >"$target"; echo "Error writing trailer: No space left on device" >&2; exit 0 ;;
   truncated) cat >/dev/null; printf '\000\000\000\020ftypisom\000\000\000\000\000\000\100\000mdat' >"$target"; exit 0 ;;
-  stall) exec sleep 600 ;;
-  started) printf 'ftyp' >"$target"; : >"$ILLUM_FAKE_STARTED/started"; cat >/dev/null ;;
+  stall) kill -TERM $PPID; exec sleep 600 ;;
+  started) printf 'ftyp' >"$target"; : >"$ILLUM_FAKE_STARTED/started"; kill -KILL $PPID; cat >/dev/null ;;
   args) cat >/dev/null; printf '%s\n' "$@" >"$ILLUM_FAKE_ARGS"; exit 1 ;;
 esac
 )";
@@ -84,13 +82,13 @@ TEST(DataSafety, FfmpegGetsAPathItCannotMisread) {
 TEST(DataSafety, AStalledFfmpegStopsOnSigterm) {
   test::ScratchDir scratch;
   const fs::path bin = fakeFfmpeg(scratch);
-  // SIGTERM to illum alone, as a CI runner or a user's kill sends it; ffmpeg keeps stalling.
+  // The stand-in stalls once it has sent illum SIGTERM, as a CI runner or a user's kill does:
+  // illum stops while ffmpeg keeps stalling.
   const auto result =
       test::runCommand("timeout -s KILL 60 sh -c 'ILLUM_FAKE_FFMPEG=stall PATH=" + bin.string() +
                        ":$PATH \"" + test::executable().string() +
                        "\" render --size 256x256 --model phong --frames 400 --video \"" +
-                       (scratch / "v.mp4").string() +
-                       "\" & pid=$!; sleep 3; kill -TERM $pid; wait $pid; " + "echo \"exit $?\"'");
+                       (scratch / "v.mp4").string() + "\"; echo \"exit $?\"'");
   EXPECT_TRUE(contains(result.output, "exit 143")) << result.output;
   EXPECT_TRUE(contains(result.output, "interrupted")) << result.output;
   EXPECT_EQ(test::entryCount(scratch.path()), 1u) << "a temporary or a video was left";
@@ -101,17 +99,12 @@ TEST(DataSafety, ASigkillDuringAVideoLeavesNothingBesideIt) {
   const fs::path bin = fakeFfmpeg(scratch);
   fs::create_directories(scratch / "out");
   fs::create_directories(scratch / "signal");
-  // The fake ffmpeg says it has written part of the MP4; illum is killed then.
-  const std::string path = std::getenv("PATH");
-  setenv("PATH", (bin.string() + ":" + path).c_str(), 1);
-  setenv("ILLUM_FAKE_FFMPEG", "started", 1);
-  setenv("ILLUM_FAKE_STARTED", (scratch / "signal").c_str(), 1);
-  const int status = test::interruptIllumOnceWritten(
-      tinyRender({"--frames", "400", "--video", (scratch / "out" / "v.mp4").string()}),
-      scratch / "signal", 1, SIGKILL);
-  setenv("PATH", path.c_str(), 1);
-  unsetenv("ILLUM_FAKE_FFMPEG");
-  EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL) << status;
+  // The stand-in writes part of the MP4, then kills illum, its parent.
+  const auto result =
+      run(tinyRender({"--frames", "400", "--video", (scratch / "out" / "v.mp4").string()}),
+          "ILLUM_FAKE_FFMPEG=started ILLUM_FAKE_STARTED=" + (scratch / "signal").string() +
+              " PATH=" + bin.string() + ":$PATH");
+  EXPECT_EQ(result.exitCode, 128 + SIGKILL) << result.output;
   EXPECT_EQ(test::entryCount(scratch / "signal"), 1u) << "ffmpeg never started";
   EXPECT_EQ(test::entryCount(scratch / "out"), 0u) << "a temporary or a partial video was left";
 }

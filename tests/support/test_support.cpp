@@ -21,9 +21,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include <chrono>
 #include <csignal>
-#include <thread>
 
 extern char** environ;
 
@@ -234,26 +232,50 @@ ProcessResult runIllum(const std::vector<std::string>& arguments, const std::str
   return result;
 }
 
-int interruptIllumOnceWritten(const std::vector<std::string>& arguments,
-                              const std::filesystem::path& folder, std::size_t entries,
-                              int signal) {
+int interruptIllumAfter(const std::vector<std::string>& arguments, const std::string& marker,
+                        std::size_t count, int signal) {
   const InputSnapshot inputs(arguments);
   const std::string program = executable().string();
   std::vector<char*> argv{const_cast<char*>(program.c_str())};
   for (const std::string& argument : arguments) argv.push_back(const_cast<char*>(argument.c_str()));
   argv.push_back(nullptr);
+  int pipeFds[2];
+  if (::pipe(pipeFds) != 0) return -1;
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, 2, "/dev/null", O_WRONLY, 0);
+  posix_spawn_file_actions_adddup2(&actions, pipeFds[1], 2);
+  posix_spawn_file_actions_addclose(&actions, pipeFds[0]);
   pid_t child = 0;
   const int spawned = posix_spawn(&child, program.c_str(), &actions, nullptr, argv.data(), environ);
   posix_spawn_file_actions_destroy(&actions);
-  if (spawned != 0) return -1;
-  for (int i = 0; i < 600 && entryCount(folder) < entries; ++i)
-    std::this_thread::sleep_for(std::chrono::milliseconds(50));
-  kill(child, signal);
+  ::close(pipeFds[1]);
+  if (spawned != 0) {
+    ::close(pipeFds[0]);
+    return -1;
+  }
+  // Read what illum says as it says it; the signal goes once the marker has come `count` times.
+  std::string pending;
+  std::size_t seen = 0;
+  bool sent = false;
+  std::array<char, 4096> buffer;
+  for (ssize_t n; (n = ::read(pipeFds[0], buffer.data(), buffer.size())) != 0;) {
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      break;
+    }
+    pending.append(buffer.data(), std::size_t(n));
+    for (std::size_t end; (end = pending.find('\n')) != std::string::npos;
+         pending.erase(0, end + 1))
+      seen += pending.substr(0, end).find(marker) != std::string::npos;
+    if (!sent && seen >= count) {
+      ::kill(child, signal);
+      sent = true;
+    }
+  }
+  ::close(pipeFds[0]);
   int status = 0;
-  waitpid(child, &status, 0);
+  while (::waitpid(child, &status, 0) < 0 && errno == EINTR) {
+  }
   inputs.expectUnchanged();
   return status;
 }

@@ -69,10 +69,11 @@ ProcessResult runIllum(const std::vector<std::string>& arguments,
                        const std::string& environment = "",
                        const std::function<void(const std::string& line)>& onLine = nullptr);
 
-// Starts illum with the arguments in the background, its stderr to /dev/null, once `folder`
-// holds `entries` entries (or after 30 s) sends it `signal`, and returns its wait status.
-int interruptIllumOnceWritten(const std::vector<std::string>& arguments,
-                              const std::filesystem::path& folder, std::size_t entries, int signal);
+// Starts illum with the arguments, reads its stderr as it comes, and once `count` lines have
+// held `marker` ("wrote ") sends it `signal`; returns its wait status. No timing: the signal
+// follows what illum said, and a run that ends first ends the wait.
+int interruptIllumAfter(const std::vector<std::string>& arguments, const std::string& marker,
+                        std::size_t count, int signal);
 
 std::optional<Image> readPng(const std::filesystem::path& path);
 
