@@ -69,8 +69,9 @@ add_executable(gl_tests
   support/test_scenes.cpp)
 target_link_libraries(gl_tests PRIVATE illum_reference illum_choice illum_test_support
                       nlohmann_json::nlohmann_json illum_warnings)
-# One process for the whole tier: a context is made once, not once per test.
-add_test(NAME gl_tests COMMAND gl_tests)
+# One CTest entry per test, named gl.<Suite>.<Test>, so that -R selects what it names and a
+# failure is reported by its name; each process makes its own context (tens of milliseconds).
+gtest_discover_tests(gl_tests TEST_PREFIX "gl." DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 600)
 
 add_executable(cli_tests
   cli/bad_input_test.cpp
