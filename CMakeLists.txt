@@ -50,6 +50,12 @@ endif()
 add_library(illum_warnings INTERFACE)
 target_compile_options(illum_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow
                        -Wnon-virtual-dtor -Wconversion -Wno-sign-conversion)
+# The builds CI runs (release, asan, fuzz) fail on any warning: a warning printed in every
+# build is one nobody reads. Off by default, so an untested compiler does not stop a user.
+option(ILLUM_WERROR "Treat warnings as errors" OFF)
+if(ILLUM_WERROR)
+  target_compile_options(illum_warnings INTERFACE -Werror)
+endif()
 if(ILLUM_SANITIZE)
   target_compile_options(illum_warnings INTERFACE -fsanitize=address,undefined
                          -fno-omit-frame-pointer -fno-sanitize-recover=undefined)

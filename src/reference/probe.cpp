@@ -97,7 +97,7 @@ std::vector<std::string> probeLines(const Probe& probe) {
   add("pixel %d %d of %dx%d, %s", probe.x, probe.y, probe.width, probe.height,
       std::string(nameOf(probe.model)).c_str());
   if (!probe.hit) {
-    add("background");
+    lines.emplace_back("background");
   } else {
     add("draw %d, triangle %zu, %s face", probe.draw, probe.triangle,
         probe.front ? "front" : "back");
