@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <map>
 
 namespace illum {
 namespace {
@@ -18,6 +19,58 @@ Error scriptError(const Action& action, const std::string& what) {
 }
 
 }  // namespace
+
+bool Viewer::applySetting(const std::string& name, double value) {
+  // One row per name of settableNames() (actions.cpp), which has checked the value's range.
+  using Setter = void (*)(Viewer&, double);
+  static const std::map<std::string, Setter> kSetters = {
+      {"k_ambient", [](Viewer& v, double x) { v.editedConstants().kAmbient = x; }},
+      {"k_diffuse", [](Viewer& v, double x) { v.editedConstants().kDiffuse = x; }},
+      {"k_specular", [](Viewer& v, double x) { v.editedConstants().kSpecular = x; }},
+      {"shininess", [](Viewer& v, double x) { v.editedConstants().shininess = x; }},
+      {"ambient", [](Viewer& v, double x) { v.model_.scene.ambient = glm::dvec3(x); }},
+      {"normalize", [](Viewer& v, double x) { v.editedConstants().normalized = x != 0.0; }},
+      {"exact-blinn-factor",
+       [](Viewer& v, double x) { v.editedConstants().form.exactBlinnFactor = x != 0.0; }},
+      {"specular-times-nl",
+       [](Viewer& v, double x) { v.editedConstants().form.specularTimesNoL = x != 0.0; }},
+      {"light-falloff",
+       [](Viewer& v, double x) {
+         v.model_.scene.lightFalloff = x != 0.0 ? LightFalloff::Gltf : LightFalloff::Lecture;
+       }},
+      {"incidence",
+       [](Viewer& v, double x) {
+         v.model_.settings.incidenceDegrees = float(x);
+         v.model_.settings.lobeFromProbe = false;
+       }},
+      {"log-scale", [](Viewer& v, double x) { v.model_.settings.lobeLogScale = x != 0.0; }},
+      {"across", [](Viewer& v, double x) { v.model_.settings.lobeAcross = x != 0.0; }},
+      {"fixed-scale", [](Viewer& v, double x) { v.model_.settings.lobeFixedScale = x != 0.0; }},
+      {"outer-ring", [](Viewer& v, double x) { v.model_.settings.lobeTop = float(x); }},
+      {"ui-scale", [](Viewer& v, double x) { v.model_.settings.uiScale = float(x); }},
+      {"pane-times", [](Viewer& v, double x) { v.model_.settings.paneTimes = x != 0.0; }},
+      {"pane-errors", [](Viewer& v, double x) { v.model_.settings.paneErrors = x != 0.0; }},
+      {"timings", [](Viewer& v, double x) { v.model_.settings.showTimings = x != 0.0; }},
+      {"keep-within", [](Viewer& v, double x) { v.model_.settings.keepConstraint = x != 0.0; }},
+      {"exposure", [](Viewer& v, double x) { v.model_.settings.exposureStops = float(x); }},
+      {"over-one", [](Viewer& v, double x) { v.model_.settings.markOverOne = x != 0.0; }},
+      {"heat", [](Viewer& v, double x) { v.model_.settings.differenceScale = float(x / 255.0); }},
+      {"mesh",
+       [](Viewer& v, double x) {
+         if (!v.options_.builtInScene) return;  // a scene file's meshes are its own
+         v.model_.settings.tessellation = float(x);
+         v.retessellate();
+       }},
+  };
+  const auto setter = kSetters.find(name);
+  if (setter == kSetters.end()) return false;
+  setter->second(*this, value);
+  return true;
+}
+
+lighting::MaterialConstants& Viewer::editedConstants() {
+  return model_.scene.materials[std::size_t(model_.settings.material)].constants;
+}
 
 Status Viewer::runActions(std::optional<CaptureRequest>& captureNow) {
   if (waitFrames_ > 0) {
@@ -45,45 +98,10 @@ Status Viewer::runActions(std::optional<CaptureRequest>& captureNow) {
         }
         waitFrames_ = std::max(0, action.count - 1);
         return success();
-      case Action::Verb::Set: {
-        lighting::MaterialConstants& c =
-            model_.scene.materials[std::size_t(model_.settings.material)].constants;
-        const double value = action.value;
-        if (action.name == "k_ambient") c.kAmbient = value;
-        if (action.name == "k_diffuse") c.kDiffuse = value;
-        if (action.name == "k_specular") c.kSpecular = value;
-        if (action.name == "shininess") c.shininess = value;
-        if (action.name == "ambient") model_.scene.ambient = glm::dvec3(value);
-        if (action.name == "normalize") c.normalized = value != 0.0;
-        if (action.name == "exact-blinn-factor") c.form.exactBlinnFactor = value != 0.0;
-        if (action.name == "specular-times-nl") c.form.specularTimesNoL = value != 0.0;
-        if (action.name == "light-falloff")
-          model_.scene.lightFalloff = value != 0.0 ? LightFalloff::Gltf : LightFalloff::Lecture;
-        if (action.name == "incidence") {
-          model_.settings.incidenceDegrees = float(std::clamp(value, 0.0, 89.0));
-          model_.settings.lobeFromProbe = false;
-        }
-        if (action.name == "log-scale") model_.settings.lobeLogScale = value != 0.0;
-        if (action.name == "across") model_.settings.lobeAcross = value != 0.0;
-        if (action.name == "fixed-scale") model_.settings.lobeFixedScale = value != 0.0;
-        if (action.name == "outer-ring")
-          model_.settings.lobeTop = float(std::clamp(value, 0.1, 1000.0));
-        if (action.name == "ui-scale") model_.settings.uiScale = float(std::clamp(value, 0.5, 3.0));
-        if (action.name == "pane-times") model_.settings.paneTimes = value != 0.0;
-        if (action.name == "pane-errors") model_.settings.paneErrors = value != 0.0;
-        if (action.name == "timings") model_.settings.showTimings = value != 0.0;
-        if (action.name == "keep-within") model_.settings.keepConstraint = value != 0.0;
-        if (action.name == "exposure")
-          model_.settings.exposureStops = float(std::clamp(value, -8.0, 8.0));
-        if (action.name == "over-one") model_.settings.markOverOne = value != 0.0;
-        if (action.name == "heat")
-          model_.settings.differenceScale = float(std::clamp(value, 2.55, 255.0) / 255.0);
-        if (action.name == "mesh" && options_.builtInScene) {
-          model_.settings.tessellation = float(std::clamp(value, 0.3, 4.0));
-          retessellate();
-        }
+      case Action::Verb::Set:
+        if (!applySetting(action.name, action.value))
+          return scriptError(action, "the viewer has no setter for '" + action.name + "'");
         break;
-      }
       case Action::Verb::AddLight:
         if (model_.scene.lights.size() >= kMaxLights)
           return scriptError(action, "the scene has " + std::to_string(kMaxLights) +

@@ -58,6 +58,10 @@ class Viewer {
     bool interactive = false;
   };
   Status runActions(std::optional<CaptureRequest>& capture);
+  // `set NAME VALUE`, the value already checked against its range; false for a name the
+  // viewer has no setter for.
+  bool applySetting(const std::string& name, double value);
+  lighting::MaterialConstants& editedConstants();  // the material the sliders edit
   void probeAt(double windowX, double windowY);
   void reloadShaders();
   // The shader folder polled: a change of its text reloads, without a key.

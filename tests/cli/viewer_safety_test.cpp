@@ -3,6 +3,7 @@
 // a file it reads, default names never replace an earlier session's files, and an edit of the
 // shader folder reloads the programs without a key. The real window under Xvfb.
 #include "test_support.h"
+#include "viewer/actions.h"
 
 #include <gtest/gtest.h>
 
@@ -245,6 +246,21 @@ TEST(ViewerDisplay, AStaleOrEmptyDisplayPointsToRenderAsAMissingOneDoes) {
         << result.output;
     EXPECT_EQ(std::count(result.output.begin(), result.output.end(), '\n'), 1) << result.output;
   }
+}
+
+TEST_F(ViewerSafety, EveryNameSetTakesHasASetterInTheViewer) {
+  // One script that sets every name the parser accepts, each to a value it accepts: a name the
+  // viewer's table lacks fails the script.
+  std::string script;
+  for (const std::string& name : settableNames())
+    for (const char* value : {"1", "3"})
+      if (parseActions("set " + name + " " + value)) {
+        script += "set " + name + " " + value + "; ";
+        break;
+      }
+  ASSERT_EQ(std::count(script.begin(), script.end(), ';'), std::ptrdiff_t(settableNames().size()));
+  const auto result = view(scratch_.path(), {"--actions", script + "quit"});
+  EXPECT_EQ(result.exitCode, 0) << result.output;
 }
 
 TEST_F(ViewerSafety, ASeventeenthLightIsRefusedNamingTheLimit) {
