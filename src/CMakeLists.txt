@@ -125,6 +125,8 @@ target_link_libraries(illum_render PUBLIC illum_gl illum_scene illum_image PRIVA
 # (timing in alternating frames, the exact analytic sphere) it is calibrated by.
 add_library(illum_choice STATIC
   choice/model_choice.cpp
+  choice/calibration_cache.cpp
+  choice/cost_model.cpp
   choice/measure.cpp
   choice/exact_sphere.cpp)
 target_link_libraries(illum_choice PUBLIC illum_render PRIVATE illum_warnings)

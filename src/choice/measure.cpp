@@ -1,6 +1,9 @@
 // SPDX-License-Identifier: MIT
 #include "choice/measure.h"
 
+#include "gl/render_target.h"
+#include "render/renderer.h"
+
 #include "gl/gl.h"
 #include "scene/shapes.h"
 
@@ -125,6 +128,30 @@ Accuracy compare(const std::vector<float>& frame, const ExactFrame& exact,
       double(worst.size());
   accuracy.highlightKept = peakExact > 0.0 ? peakFrame / peakExact : 0.0;
   return accuracy;
+}
+
+// Each pixel's draw, from an unlit frame whose colour is the draw's index; -1 for background.
+Expected<std::vector<int>> drawIndices(Renderer& renderer, const Scene& scene, const Camera& camera,
+                                       gl::RenderTarget& target) {
+  Scene indexed = scene;
+  indexed.background = glm::dvec3(-1.0);
+  indexed.materials.clear();
+  for (std::size_t d = 0; d < indexed.draws.size(); ++d) {
+    Material material;
+    material.constants.baseColor = glm::dvec3(double(d));
+    // As drawn: a double-sided surface seen from behind is pixels to measure, not background.
+    material.doubleSided = scene.materials[scene.draws[d].material].doubleSided;
+    indexed.materials.push_back(material);
+    indexed.draws[d].material = d;
+  }
+  target.bind();
+  if (Status status = renderer.drawUnlit(indexed, camera, {0, 0, target.width(), target.height()});
+      !status)
+    return status.error();
+  const std::vector<float> pixels = target.readRgba32F();
+  std::vector<int> draws(pixels.size() / 4);
+  for (std::size_t i = 0; i < draws.size(); ++i) draws[i] = int(std::lround(pixels[4 * i]));
+  return draws;
 }
 
 }  // namespace illum::choice

@@ -5,10 +5,18 @@
 #pragma once
 
 #include "choice/exact_sphere.h"
+#include "core/error.h"
 #include "scene/scene.h"
 
 #include <functional>
 #include <vector>
+
+namespace illum {
+class Renderer;
+namespace gl {
+class RenderTarget;
+}
+}  // namespace illum
 
 namespace illum::choice {
 
@@ -29,6 +37,10 @@ struct Timing {
 // the ratio of neighbours stays within a few percent while plain timings wander by 3-5x.
 // Each frame is timed by wall clock around glFinish.
 Timing alternate(const std::function<void()>& a, const std::function<void()>& b, int pairs);
+
+// Each pixel's draw, from an unlit frame whose colour is the draw's index; -1 for background.
+Expected<std::vector<int>> drawIndices(Renderer& renderer, const Scene& scene, const Camera& camera,
+                                       gl::RenderTarget& target);
 
 struct Accuracy {
   double rmse = 0.0, maxError = 0.0, p99 = 0.0, badShare = 0.0, highlightKept = 0.0;

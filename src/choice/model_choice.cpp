@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "choice/model_choice.h"
 
+#include "choice/calibration_cache.h"
 #include "choice/measure.h"
 #include "core/atomic_file.h"
 #include "core/file_read.h"
@@ -99,105 +100,6 @@ std::string cacheKey(const SceneUnderTest& under, int width, int height, bool sr
   return key;
 }
 
-// The cache's text: empty where there is no file yet, nothing where the cache cannot be used.
-// Only a regular file is read (opened without blocking): a FIFO there would block, a device
-// never end, a folder throw. Such a thing is passed over with one warning, measured afresh,
-// and not written over.
-std::optional<std::string> cacheText(const std::filesystem::path& file) {
-  constexpr std::uintmax_t kMaxCacheBytes = 16u << 20;
-  std::error_code ec;
-  if (!std::filesystem::exists(std::filesystem::symlink_status(file, ec))) return std::string();
-  auto bytes = readRegularFile(file, kMaxCacheBytes);
-  if (bytes) return std::move(bytes.value());
-  static std::vector<std::string> warned;
-  if (std::find(warned.begin(), warned.end(), file.string()) == warned.end()) {
-    warned.push_back(file.string());
-    std::fprintf(
-        stderr,
-        "illum: warning: %s; the --max-error cache is passed over: measured afresh, "
-        "nothing cached\n",
-        displayText(bytes.error().line().substr(std::string("illum: error: ").size())).c_str());
-  }
-  return std::nullopt;
-}
-
-// Both files of the cache can be read (or are not there yet) and illum's folder can be made in
-// a cache root that exists; otherwise (said once, by cacheText or here) nothing is cached.
-bool cacheUsable(const std::filesystem::path& file) {
-  std::error_code ec;
-  const std::filesystem::path folder = file.parent_path();
-  if (!std::filesystem::is_directory(folder, ec) &&
-      (std::filesystem::exists(std::filesystem::symlink_status(folder, ec)) ||
-       !std::filesystem::is_directory(folder.parent_path(), ec))) {
-    static bool warned = false;
-    if (!std::exchange(warned, true))
-      std::fprintf(stderr,
-                   "illum: warning: %s: no folder for the --max-error cache (its root is missing, "
-                   "or it is not a folder); measured afresh, nothing cached\n",
-                   displayText(folder.string()).c_str());
-    return false;
-  }
-  return cacheText(file) && cacheText(folder / "cost-model.csv");
-}
-
-bool sane(double value, double most) {
-  return std::isfinite(value) && value >= 0.0 && value <= most;
-}
-
-std::optional<Measurement> cached(const std::filesystem::path& file, const std::string& key,
-                                  std::size_t expected) {
-  Measurement measurement;
-  const auto text = cacheText(file);
-  if (!text) return std::nullopt;
-  std::istringstream in(*text);
-  for (std::string line; std::getline(in, line);) {
-    std::istringstream fields(line);
-    std::string rowKey, when, model;
-    std::getline(fields, rowKey, ',');
-    if (rowKey != key) continue;
-    std::getline(fields, when, ',');
-    std::getline(fields, model, ',');
-    const auto named = shadingModelNamed(model);
-    if (!named || !programInfo(*named).choosable) continue;
-    Candidate c;
-    c.model = *named;
-    char comma = 0;
-    if (fields >> c.tessellation >> comma >> c.work.triangles >> comma >> c.work.vertices >>
-        comma >> c.work.pixels >> comma >> c.work.lights >> comma >> c.loss.rmseLevels >> comma >>
-        c.loss.maxLevels >> comma >> c.loss.relative >> comma >> c.loss.pixels) {
-      // A row edited or corrupted into nonsense is measured again, not believed.
-      if (!sane(c.loss.rmseLevels, 255.0) || !sane(c.loss.maxLevels, 255.0) ||
-          !sane(c.loss.relative, 1e6) || !sane(c.tessellation, 64.0))
-        return std::nullopt;
-      measurement.candidates.push_back(c);
-      measurement.measuredAt = when;
-    }
-  }
-  if (measurement.candidates.size() != expected) return std::nullopt;
-  measurement.fromCache = true;
-  return measurement;
-}
-
-// Added to what is there (other scenes, sizes and drivers stay cached), the whole file replaced
-// at once. Best effort. Only illum's own folder is made: a cache root that does not exist (a
-// HOME that is gone) is not created.
-void appendToCache(const std::filesystem::path& file, const std::string& rows) {
-  const auto old = cacheText(file);
-  if (!old) return;
-  std::error_code ec;
-  std::filesystem::create_directory(file.parent_path(), ec);
-  (void)writeFileAtomically(file, *old + rows);
-}
-
-std::string utcNow() {
-  const std::time_t now = std::time(nullptr);
-  std::tm utc{};
-  gmtime_r(&now, &utc);
-  char text[32];
-  std::strftime(text, sizeof text, "%Y-%m-%d %H:%M UTC", &utc);
-  return text;
-}
-
 // 8-bit levels of a linear value as written. The sRGB curve is tabulated (linear between 4097
 // samples, within 0.01 levels of the formula): the choice encodes millions of values.
 class Encoder {
@@ -220,30 +122,6 @@ class Encoder {
   bool srgb_;
   double table_[kSamples];
 };
-
-// Each pixel's draw, from an unlit frame whose colour is the draw's index; -1 for background.
-Expected<std::vector<int>> drawIndices(Renderer& renderer, const Scene& scene, const Camera& camera,
-                                       gl::RenderTarget& target) {
-  Scene indexed = scene;
-  indexed.background = glm::dvec3(-1.0);
-  indexed.materials.clear();
-  for (std::size_t d = 0; d < indexed.draws.size(); ++d) {
-    Material material;
-    material.constants.baseColor = glm::dvec3(double(d));
-    // As drawn: a double-sided surface seen from behind is pixels to measure, not background.
-    material.doubleSided = scene.materials[scene.draws[d].material].doubleSided;
-    indexed.materials.push_back(material);
-    indexed.draws[d].material = d;
-  }
-  target.bind();
-  if (Status status = renderer.drawUnlit(indexed, camera, {0, 0, target.width(), target.height()});
-      !status)
-    return status.error();
-  const std::vector<float> pixels = target.readRgba32F();
-  std::vector<int> draws(pixels.size() / 4);
-  for (std::size_t i = 0; i < draws.size(); ++i) draws[i] = int(std::lround(pixels[4 * i]));
-  return draws;
-}
 
 // Pixels whose 3x3 neighbourhood sees one draw in this frame and the same one in the reference.
 std::vector<bool> interior(const std::vector<int>& draws, const std::vector<int>& reference,
@@ -293,137 +171,11 @@ double meanFlip(const std::vector<float>& frame,
 
 }  // namespace
 
-double predictedMs(const CostModel& model, const Work& work, ShadingModel program) {
-  const double lights = work.lights;
-  const double lighting = isPerVertex(program)
-                              ? model.perVertexLight * double(work.vertices) * lights
-                              : model.perPixelLight * double(work.pixels) * lights;
-  return model.perTriangle * double(work.triangles) + model.perPixel * double(work.pixels) +
-         lighting;
-}
-
-Expected<CostModel> measureCostModel(const std::optional<std::filesystem::path>& requestedCache) {
-  const std::optional<std::filesystem::path> cacheFile =
-      requestedCache ? std::optional(requestedCache->parent_path() / "cost-model.csv")
-                     : std::nullopt;
-  std::string key = "v1 " + gl::text(GL_RENDERER) + " " + gl::text(GL_VERSION);
-  for (char& c : key)
-    if (c == ',') c = ';';
-  if (const auto text = cacheFile ? cacheText(*cacheFile) : std::nullopt) {
-    std::istringstream in(*text);
-    for (std::string line; std::getline(in, line);) {
-      std::istringstream fields(line);
-      std::string rowKey, when;
-      std::getline(fields, rowKey, ',');
-      std::getline(fields, when, ',');
-      CostModel model;
-      char comma = 0;
-      // Milliseconds per triangle, vertex-light, pixel and pixel-light: a negative, non-finite
-      // or absurd one (a millisecond each) is measured again.
-      if (rowKey == key &&
-          fields >> model.perTriangle >> comma >> model.perVertexLight >> comma >> model.perPixel >>
-              comma >> model.perPixelLight &&
-          sane(model.perTriangle, 1.0) && sane(model.perVertexLight, 1.0) &&
-          sane(model.perPixel, 1.0) && sane(model.perPixelLight, 1.0)) {
-        model.measuredAt = when;
-        model.fromCache = true;
-        return model;
-      }
-    }
-  }
-  // Each coefficient from one pair of frames that differ only in what it prices, timed in
-  // alternation (medians of 9 pairs) on the benchmark sphere at 640x360.
-  const int width = 640, height = 360, pairs = 9;
-  auto target = gl::RenderTarget::create(width, height, gl::ColorFormat::Rgba32F);
-  if (!target) return target.error();
-  const Viewport whole{0, 0, width, height};
-  struct Setup {
-    Scene scene;
-    Renderer renderer;
-    Work work;
-  };
-  const auto setup = [&](int segments, int lights) -> Expected<std::unique_ptr<Setup>> {
-    auto made = std::make_unique<Setup>();
-    made->scene = benchScene(segments, lights, 32.0);
-    made->renderer.upload(made->scene);
-    auto draws = drawIndices(made->renderer, made->scene, *made->scene.camera, *target);
-    if (!draws) return draws.error();
-    made->work = {
-        made->scene.meshes[0].triangleCount(), made->scene.meshes[0].positions.size(),
-        std::size_t(std::count_if(draws->begin(), draws->end(), [](int d) { return d >= 0; })),
-        lights};
-    for (ShadingModel model : {ShadingModel::Gouraud, ShadingModel::Phong})
-      if (Status status = made->renderer.prepare(made->scene, model); !status)
-        return status.error();
-    return made;
-  };
-  const auto frame = [&](Setup& s, std::optional<ShadingModel> model) {
-    return [&s, model, &target, whole] {
-      target->bind();
-      if (model)
-        (void)s.renderer.draw(s.scene, *s.scene.camera, *model, whole);
-      else
-        (void)s.renderer.drawUnlit(s.scene, *s.scene.camera, whole);
-    };
-  };
-  auto coarse = setup(12, 1), fine = setup(192, 1), coarse8 = setup(12, 8), fine8 = setup(192, 8);
-  for (const auto* made : {&coarse, &fine, &coarse8, &fine8})
-    if (!*made) return made->error();
-  Setup &c1 = **coarse, &f1 = **fine, &c8 = **coarse8, &f8 = **fine8;
-  const auto difference = [&](Setup& a, std::optional<ShadingModel> am, Setup& b,
-                              std::optional<ShadingModel> bm) {
-    const Timing timing = alternate(frame(a, am), frame(b, bm), pairs);
-    return std::max(0.0, timing.medianA - timing.medianB);
-  };
-  CostModel model;
-  model.perTriangle = difference(f1, std::nullopt, c1, std::nullopt) /
-                      double(f1.work.triangles - c1.work.triangles);
-  const Timing unlit = alternate(
-      frame(c1, std::nullopt), [] {}, pairs);
-  model.perPixel = std::max(0.0, unlit.medianA - model.perTriangle * double(c1.work.triangles)) /
-                   double(std::max<std::size_t>(1, c1.work.pixels));
-  model.perVertexLight = difference(f8, ShadingModel::Gouraud, f1, ShadingModel::Gouraud) /
-                         (7.0 * double(f1.work.vertices));
-  model.perPixelLight = difference(c8, ShadingModel::Phong, c1, ShadingModel::Phong) /
-                        (7.0 * double(std::max<std::size_t>(1, c1.work.pixels)));
-  model.measuredAt = utcNow();
-  glBindFramebuffer(GL_FRAMEBUFFER, 0);
-  if (cacheFile) {
-    std::ostringstream row;
-    row.precision(9);
-    row << key << ',' << model.measuredAt << ',' << model.perTriangle << ',' << model.perVertexLight
-        << ',' << model.perPixel << ',' << model.perPixelLight << '\n';
-    appendToCache(*cacheFile, row.str());
-  }
-  return model;
-}
-
 ShadingModel referenceProgram(lighting::Lobe lobe) {
   for (const ProgramInfo& program : kPrograms)
     if (program.evaluation == Evaluation::PerPixel && program.unitNormal && program.lobe == lobe)
       return program.model;
   return ShadingModel::Phong;
-}
-
-std::optional<std::filesystem::path> defaultCalibrationCache() {
-  if (const char* cache = std::getenv("XDG_CACHE_HOME"); cache && *cache)
-    return std::filesystem::path(cache) / "illum" / "choice.csv";
-  if (const char* home = std::getenv("HOME"); home && *home)
-    return std::filesystem::path(home) / ".cache" / "illum" / "choice.csv";
-  return std::nullopt;
-}
-
-std::optional<std::filesystem::path> usableCalibrationCache(
-    const OutputPlan& reads, const std::function<void(const std::string&)>& warn) {
-  const auto cache = defaultCalibrationCache();
-  if (!cache) return cache;
-  for (const std::filesystem::path& file : {*cache, cache->parent_path() / "cost-model.csv"})
-    if (Status status = reads.checkWrite(file, "the --max-error cache"); !status) {
-      warn("warning: " + status.error().message +
-           "; the --max-error cache is passed over: measured afresh, nothing cached");
-      return std::nullopt;
-    }
-  return cache;
 }
 
 SceneUnderTest sceneUnderTest(const Scene& scene, bool builtInScene) {
