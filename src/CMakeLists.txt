@@ -50,6 +50,7 @@ add_library(illum_scene STATIC
   scene/gltf_accessors.cpp
   scene/gltf_reader.cpp
   scene/gltf_guard.cpp
+  scene/gltf_bytes.cpp
   scene/json_text.cpp
   scene/gltf_writer.cpp
   scene/lecture_assets.cpp)

@@ -35,6 +35,10 @@ std::optional<std::string> decodeFileUri(std::string_view uri, std::string& faul
 // What tinygltf 2.7 makes of the same URI before it asks for the file: '+' becomes a space.
 std::string tinygltfDecodedUri(std::string_view uri);
 
+// Why a data URI's base64 payload is not all base64 (a byte outside its alphabet, or after its
+// '=' padding), or "" when it is, or when the URI is not base64 at all.
+std::string base64Fault(const std::string& uri);
+
 // The whole pre-check: container (for GLB), nesting, the JSON syntax, the JSON types and
 // ranges of the core properties illum reads (an element named in every message), file URIs
 // well formed, and that extensionsRequired names only extensions illum implements. name is the
