@@ -49,6 +49,7 @@ add_library(illum_scene STATIC
   scene/gltf_loader.cpp
   scene/gltf_accessors.cpp
   scene/gltf_reader.cpp
+  scene/gltf_materials.cpp
   scene/gltf_guard.cpp
   scene/gltf_bytes.cpp
   scene/json_text.cpp
