@@ -201,9 +201,13 @@ void Viewer::reloadShaders() {
     info_.shaderError = "no shader folder to reload from (start with --shader-dir DIR)";
     return;
   }
-  readShaderFolder(options_.inputs, *shaderDir_);
-  watchedShaders_ = shaderText(*shaderDir_);
+  // Each folder joins the read set once, however often a lecture reloads it.
+  if (foldersRead_.insert(std::filesystem::absolute(*shaderDir_).lexically_normal()).second)
+    readShaderFolder(options_.inputs, *shaderDir_);
   auto files = loadShaderFiles(*shaderDir_);
+  watchedShaders_.clear();  // the text this reload compiles, read once
+  if (files)
+    for (const ShaderFile& file : *files) watchedShaders_.push_back(file.text);
   const Status status =
       files ? frameRenderer_->renderer().reloadShaders(std::move(files.value()), model_.scene)
             : Status(files.error());

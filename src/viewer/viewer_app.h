@@ -25,6 +25,7 @@
 #include <deque>
 #include <filesystem>
 #include <optional>
+#include <set>
 
 namespace illum {
 
@@ -90,7 +91,8 @@ class Viewer {
   std::optional<FrameRenderer> frameRenderer_;
   Recorder recorder_{options_.inputs};  // a reference: a later reload's folder counts too
   std::optional<std::filesystem::path> shaderDir_;
-  std::vector<std::string> watchedShaders_;  // the folder's text at the last reload
+  std::vector<std::string> watchedShaders_;      // the folder's text at the last reload
+  std::set<std::filesystem::path> foldersRead_;  // shader folders added to options_.inputs
   std::chrono::steady_clock::time_point lastShaderPoll_{};
   int reloads_ = 0;  // every reload, good or bad: `wait reload` waits for the next
   bool waitingForReload_ = false;
