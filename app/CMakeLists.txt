@@ -1,6 +1,7 @@
 # SPDX-License-Identifier: MIT
 # Argument parsing is a library of its own so the tests can check it without a process.
-add_library(illum_cli STATIC options.cpp option_table.cpp render_options.cpp)
+add_library(illum_cli STATIC options.cpp option_table.cpp option_values.cpp option_text.cpp
+            render_options.cpp)
 target_include_directories(illum_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(illum_cli PUBLIC illum_all PRIVATE illum_warnings)
 

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "option_table.h"
 
+#include "option_values.h"
 #include "render_options.h"
 
 #include "core/decimal.h"
@@ -12,78 +13,6 @@
 
 namespace illum {
 namespace {
-
-// All of text as a whole number in [min, max], or nothing.
-std::optional<int> wholeIn(const std::string& text, int min, int max) {
-  int value = 0;
-  const char* end = text.data() + text.size();
-  const auto [at, error] = std::from_chars(text.data(), end, value);
-  if (text.empty() || error != std::errc() || at != end || value < min || value > max)
-    return std::nullopt;
-  return value;
-}
-
-Expected<int> wholeNumber(const std::string& option, const std::string& text, int min, int max) {
-  if (const auto value = wholeIn(text, min, max)) return *value;
-  return badOption(option, "expected a whole number from " + std::to_string(min) + " to " +
-                               std::to_string(max) + ", got '" + text + "'");
-}
-
-constexpr int kMaxShards = 100000;
-
-// A finite number in [min, max].
-Expected<double> number(const std::string& option, const std::string& text, double min, double max,
-                        const std::string& expected) {
-  const auto value = decimalNumber(text);
-  if (!value || *value < min || *value > max)
-    return badOption(option, "expected " + expected + ", got '" + text + "'");
-  return *value;
-}
-
-Expected<std::filesystem::path> nonEmpty(const std::string& option, const std::string& text,
-                                         const std::string& what) {
-  if (text.empty()) return badOption(option, "expected " + what + ", got ''");
-  return std::filesystem::path(text);
-}
-
-Expected<std::filesystem::path> existingFolder(const std::string& option, const std::string& text) {
-  if (!std::filesystem::is_directory(text))
-    return badOption(option, "'" + text + "' is not a folder");
-  return std::filesystem::path(text);
-}
-
-// Stores a parsed value, or passes its error on.
-template <typename T, typename Store>
-Status store(Expected<T> parsed, Store&& into) {
-  if (!parsed) return parsed.error();
-  into(std::move(parsed.value()));
-  return success();
-}
-
-// "all", one program, or several separated by commas ("phong,blinn"), each once.
-Expected<std::vector<ShadingModel>> parseModels(const std::string& text) {
-  if (text == "all")
-    return std::vector<ShadingModel>(kAllShadingModels.begin(), kAllShadingModels.end());
-  std::vector<ShadingModel> models;
-  for (std::size_t start = 0; start <= text.size();) {
-    const std::size_t comma = std::min(text.find(',', start), text.size());
-    const std::string name = text.substr(start, comma - start);
-    const auto model = shadingModelNamed(name);
-    if (!model)
-      return badOption("--model", "unknown model '" + name + "' (expected " +
-                                      programNameList(", ") + " or all, or a list: phong,blinn)");
-    if (std::find(models.begin(), models.end(), *model) != models.end())
-      return badOption("--model", "'" + name + "' is listed twice");
-    models.push_back(*model);
-    start = comma + 1;
-  }
-  return models;
-}
-
-GoldenCheck& checkOf(CommandLine& line) {
-  if (!line.render.check) line.render.check.emplace();
-  return *line.render.check;
-}
 
 // The five thresholds, for `illum compare` and for `illum render --check` alike.
 std::vector<OptionRow> thresholdRows(const std::string& scope,
@@ -539,69 +468,7 @@ std::vector<CommandRow> buildCommandTable() {
   };
 }
 
-std::string withoutBackticks(std::string text) {
-  text.erase(std::remove(text.begin(), text.end(), '`'), text.end());
-  return text;
-}
-
-// Words filled to `width` columns, every line after the first indented by `indent`.
-std::string wrapped(const std::string& text, std::size_t indent, std::size_t firstColumn,
-                    std::size_t width = 96) {
-  std::string out;
-  std::size_t column = firstColumn;
-  for (std::size_t at = 0; at < text.size();) {
-    const std::size_t space = std::min(text.find(' ', at), text.size());
-    const std::string word = text.substr(at, space - at);
-    at = space + 1;
-    if (column > indent && column + 1 + word.size() > width) {
-      out += "\n" + std::string(indent, ' ');
-      column = indent;
-    } else if (column > indent || (column == indent && !out.empty() && out.back() != ' ')) {
-      out += ' ';
-      ++column;
-    }
-    out += word;
-    column += word.size();
-  }
-  return out;
-}
-
-std::string markdownCell(const std::string& text) {
-  std::string out;
-  for (char c : text) out += c == '|' ? std::string("\\|") : std::string(1, c);
-  return out;
-}
-
-std::string invocation(const OptionRow& row) {
-  return row.value.empty() ? row.name : row.name + " " + row.value;
-}
-
 }  // namespace
-
-Error badOption(const std::string& option, const std::string& message) {
-  return Error{ErrorKind::BadOption, option, message};
-}
-
-Expected<std::pair<int, int>> parseSize(const std::string& text) {
-  if (const auto x = text.find('x'); x != std::string::npos) {
-    const auto width = wholeIn(text.substr(0, x), 1, kMaxFrameSide);
-    const auto height = wholeIn(text.substr(x + 1), 1, kMaxFrameSide);
-    if (width && height) return std::pair{*width, *height};
-  }
-  return badOption("--size", "expected WxH with each side from 1 to " +
-                                 std::to_string(kMaxFrameSide) + ", got '" + text + "'");
-}
-
-Expected<Shard> parseShard(const std::string& text) {
-  if (const auto slash = text.find('/'); slash != std::string::npos) {
-    const auto count = wholeIn(text.substr(slash + 1), 1, kMaxShards);
-    const auto index = count ? wholeIn(text.substr(0, slash), 1, *count) : std::nullopt;
-    if (index) return Shard{*index, *count};
-  }
-  return badOption("--shard", "expected I/N with 1 <= I <= N <= " + std::to_string(kMaxShards) +
-                                  " (I counts from 1, as a CI matrix lists it), got '" + text +
-                                  "'");
-}
 
 const std::vector<CommandRow>& commandTable() {
   static const std::vector<CommandRow> table = buildCommandTable();
@@ -618,87 +485,6 @@ const OptionRow* findOption(const CommandRow& command, const std::string& name) 
   for (const OptionRow& row : command.options)
     if (row.name == name) return &row;
   return nullptr;
-}
-
-std::string usageFor(CommandLine::Command command) {
-  if (command == CommandLine::Command::Help) return usageText();
-  const CommandRow& row = commandRow(command);
-  std::string text = "usage: " + row.synopsis + "\n\n" +
-                     wrapped(withoutBackticks(row.description), 0, 0) + "\n\noptions:\n";
-  constexpr std::size_t kMeaningColumn = 22;
-  for (const OptionRow& option : row.options) {
-    std::string line = "  " + invocation(option);
-    if (line.size() + 1 < kMeaningColumn) {
-      line.resize(kMeaningColumn, ' ');
-    } else {
-      line += "\n" + std::string(kMeaningColumn, ' ');
-    }
-    std::string meaning = withoutBackticks(option.meaning);
-    if (!option.byDefault.empty())
-      meaning += " (default: " + withoutBackticks(option.byDefault) + ")";
-    text += line + wrapped(meaning, kMeaningColumn, kMeaningColumn) + "\n";
-  }
-  if (command == CommandLine::Command::View)
-    text += "\n" + actionsHelpText() + "\nkeys:\n" + keyHelpText();
-  text += "\nExit codes: illum --help.\n";
-  return text;
-}
-
-std::string usageText() {
-  std::string text =
-      "illum: the Phong illumination model, its Blinn-Phong variant and Gouraud shading\n\n"
-      "usage:\n";
-  for (const CommandRow& row : commandTable()) {
-    std::string line = "  " + row.synopsis;
-    line.resize(std::max<std::size_t>(line.size() + 2, 42), ' ');
-    text += line + wrapped(withoutBackticks(row.summary), 42, line.size()) + "\n";
-  }
-  text += "\nprograms (--model, export-shaders, bench, the viewer's number keys in this order):\n";
-  for (const ProgramInfo& program : kPrograms) {
-    std::string name(program.name);
-    name.resize(std::max<std::size_t>(name.size() + 2, 20), ' ');
-    text += "  " + name + std::string(program.label) +
-            (program.evaluation == Evaluation::PerVertex ? ", per vertex\n" : ", per pixel\n");
-  }
-  text +=
-      "\nEach command's own options: illum <command> --help. SCENE is a glTF 2.0 file (.gltf or "
-      ".glb).\n\nexit codes:\n";
-  for (const ExitCodeRow& row : exitCodeTable()) {
-    std::string code = "  " + std::string(row.code);
-    code.resize(12, ' ');
-    text += code + wrapped(withoutBackticks(row.meaning), 12, 12) + "\n";
-  }
-  return text;
-}
-
-std::string generatedMarkdown(const std::string& key) {
-  if (key == "exit codes") {
-    std::string text = "| exit | meaning |\n|---|---|\n";
-    for (const ExitCodeRow& row : exitCodeTable())
-      text += "| " + std::string(row.code) + " | " + markdownCell(row.meaning) + " |\n";
-    return text;
-  }
-  if (key == "commands") {
-    std::string text = "| command | does |\n|---|---|\n";
-    for (const CommandRow& row : commandTable())
-      text += "| `" + row.synopsis + "` | " + markdownCell(row.summary) + " |\n";
-    return text +
-           "| `illum --help`, `illum <command> --help`, `illum --version` | usage or the "
-           "version on stdout, exit 0 (`-h` and `illum help` too) |\n";
-  }
-  for (const CommandRow& row : commandTable()) {
-    if (key != "options " + row.word) continue;
-    std::string text = "| option | meaning | default |\n|---|---|---|\n";
-    for (const OptionRow& option : row.options) {
-      std::string byDefault = option.byDefault;
-      if (!byDefault.empty() && byDefault.find('`') == std::string::npos)
-        byDefault = "`" + byDefault + "`";
-      text += "| `" + markdownCell(invocation(option)) + "` | " + markdownCell(option.meaning) +
-              " | " + markdownCell(byDefault) + " |\n";
-    }
-    return text;
-  }
-  return "";
 }
 
 }  // namespace illum
