@@ -8,14 +8,8 @@
 
 namespace illum {
 
-// All of text as a whole number in [min, max], or nothing.
 std::optional<int> wholeIn(const std::string& text, int min, int max) {
-  int value = 0;
-  const char* end = text.data() + text.size();
-  const auto [at, error] = std::from_chars(text.data(), end, value);
-  if (text.empty() || error != std::errc() || at != end || value < min || value > max)
-    return std::nullopt;
-  return value;
+  return wholeNumberIn(text, min, max);
 }
 
 Expected<int> wholeNumber(const std::string& option, const std::string& text, int min, int max) {

@@ -16,4 +16,13 @@ std::optional<double> decimalNumber(std::string_view text) {
   return value;
 }
 
+std::optional<int> wholeNumberIn(std::string_view text, int min, int max) {
+  int value = 0;
+  const char* end = text.data() + text.size();
+  const auto [at, error] = std::from_chars(text.data(), end, value);
+  if (text.empty() || error != std::errc() || at != end || value < min || value > max)
+    return std::nullopt;
+  return value;
+}
+
 }  // namespace illum

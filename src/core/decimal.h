@@ -11,4 +11,7 @@ namespace illum {
 // spaces. One parser for every number of the command line and of --actions.
 std::optional<double> decimalNumber(std::string_view text);
 
+// All of `text` as a whole decimal number from min to max, or nothing.
+std::optional<int> wholeNumberIn(std::string_view text, int min, int max);
+
 }  // namespace illum

@@ -77,12 +77,7 @@ std::optional<double> finiteNumber(const std::string& word) {
 }
 
 std::optional<int> wholeNumber(const std::string& word, int min, int max) {
-  int value = 0;
-  const char* last = word.data() + word.size();
-  const auto [at, error] = std::from_chars(word.data(), last, value);
-  if (word.empty() || error != std::errc() || at != last || value < min || value > max)
-    return std::nullopt;
-  return value;
+  return wholeNumberIn(word, min, max);
 }
 
 template <typename List>

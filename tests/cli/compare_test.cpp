@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // `illum compare` as users run it: every exit code, the one-line errors, the reports and the
 // diff images, folder matching and --allow-missing.
+#include "cli_support.h"
 #include "test_support.h"
 
 #include <gtest/gtest.h>
@@ -212,13 +213,7 @@ TEST(CompareCli, ARendersOutputFolderIsCheckedAgainstItsGoldens) {
   EXPECT_EQ(count(same.output, "phong-0000.png: max 0"), 1u) << same.output;
   // A check that fails leaves its diff images beside the frames; compare does not take them
   // for frames.
-  const fs::path gouraud = scratch / "gouraud";
-  ASSERT_EQ(
-      test::runIllum({"render", "--size", "64x48", "--model", "gouraud", "--out", gouraud.string()})
-          .exitCode,
-      0);
-  fs::copy_file(gouraud / "gouraud-0000.png", goldens / "phong.png",
-                fs::copy_options::overwrite_existing);
+  ASSERT_TRUE(test::driftPhongsGolden(goldens, scratch.path()));
   std::vector<std::string> check = render;
   check.insert(check.end(), {"--check", goldens.string()});
   ASSERT_EQ(test::runIllum(check).exitCode, 1);

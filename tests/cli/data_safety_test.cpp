@@ -3,6 +3,7 @@
 // that alias inputs (by name, through links), names that would leave their folder, the video
 // path, all-or-nothing exports and reports that agree with the exit code. Every run goes
 // through test::runIllum, which also checks that no input file changed.
+#include "cli_support.h"
 #include "test_support.h"
 
 #include <gtest/gtest.h>
@@ -19,22 +20,13 @@ namespace {
 
 namespace fs = std::filesystem;
 
+using test::contains;
+using test::tinyRender;
+const auto run = [](const std::vector<std::string>& arguments, const std::string& env = "") {
+  return test::runBounded(arguments, env);
+};
+
 const fs::path kScene = test::sourceDir() / "assets" / "coarse-sphere.gltf";
-
-bool contains(const std::string& text, const std::string& part) {
-  return text.find(part) != std::string::npos;
-}
-
-std::vector<std::string> tinyRender(std::vector<std::string> extra) {
-  std::vector<std::string> arguments = {"render", "--size", "32x24", "--model", "phong"};
-  arguments.insert(arguments.end(), extra.begin(), extra.end());
-  return arguments;
-}
-
-// Bounded: a hang is a failure (exit 137), not a stuck suite.
-test::ProcessResult run(const std::vector<std::string>& arguments, const std::string& env = "") {
-  return test::runIllum(arguments, env + (env.empty() ? "" : " ") + "timeout -s KILL 60");
-}
 
 // goldens/phong-0000.png and phong-0001.png of the built-in scene.
 fs::path makeGoldens(const test::ScratchDir& scratch) {

@@ -2,6 +2,7 @@
 // What illum keeps between CI runs: the goldens' manifest is never replaced when it cannot be
 // read nor rewritten by an update that stopped short, a number beyond double is bad input, and
 // a scene's own thresholds and the frame count mean the same named alone or in a batch.
+#include "cli_support.h"
 #include "test_support.h"
 
 #include <gtest/gtest.h>
@@ -18,11 +19,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const fs::path kAssets = test::sourceDir() / "assets";
+using test::contains;
 
-bool contains(const std::string& text, const std::string& part) {
-  return text.find(part) != std::string::npos;
-}
+const fs::path kAssets = test::sourceDir() / "assets";
 
 std::vector<std::string> render(const std::vector<std::string>& extra) {
   std::vector<std::string> arguments = {"render", "--size", "64x48", "--model", "phong"};

@@ -2,6 +2,7 @@
 // The reports a CI job reads: the JUnit file of every kind of run holds to the rules of Jenkins'
 // strict schemas (tests/data/junit/jenkins-strict.xsd, checked with xmllint), and a run that
 // stops before rendering still writes it.
+#include "cli_support.h"
 #include "test_support.h"
 
 #include <gtest/gtest.h>
@@ -13,12 +14,10 @@ namespace {
 
 namespace fs = std::filesystem;
 
+using test::contains;
+
 const fs::path kSchema = test::sourceDir() / "tests" / "data" / "junit" / "jenkins-strict.xsd";
 const fs::path kFrames = test::sourceDir() / "tests" / "data" / "flip";
-
-bool contains(const std::string& text, const std::string& part) {
-  return text.find(part) != std::string::npos;
-}
 
 test::ProcessResult validate(const fs::path& xml) {
   return test::runCommand("'" ILLUM_XMLLINT "' --noout --schema '" + kSchema.string() + "' '" +
@@ -106,13 +105,7 @@ TEST(Reports, TheJsonNamesDiffImagesMissingGoldensAndTheRendererAndEachErrorIsOn
                 .exitCode,
             0);
   // phong drifts (its golden is Gouraud's frame); blinn has no golden.
-  const fs::path gouraud = scratch / "gouraud";
-  ASSERT_EQ(
-      test::runIllum({"render", "--size", "64x48", "--model", "gouraud", "--out", gouraud.string()})
-          .exitCode,
-      0);
-  fs::copy_file(gouraud / "gouraud-0000.png", goldens / "phong.png",
-                fs::copy_options::overwrite_existing);
+  ASSERT_TRUE(test::driftPhongsGolden(goldens, scratch.path()));
   const auto result = test::runIllum({"render", "--size", "64x48", "--model", "phong,blinn",
                                       "--check", goldens.string(), "--out", out.string()});
   EXPECT_EQ(result.exitCode, 2) << result.output;

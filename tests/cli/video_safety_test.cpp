@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // `render --video`'s promises: ffmpeg gets a path it cannot misread, a failed or stalled ffmpeg
 // leaves the old video and no temporary, and even SIGKILL leaves nothing beside the video.
+#include "cli_support.h"
 #include "test_support.h"
 
 #include <gtest/gtest.h>
@@ -14,20 +15,11 @@ namespace {
 
 namespace fs = std::filesystem;
 
-bool contains(const std::string& text, const std::string& part) {
-  return text.find(part) != std::string::npos;
-}
-
-std::vector<std::string> tinyRender(std::vector<std::string> extra) {
-  std::vector<std::string> arguments = {"render", "--size", "32x24", "--model", "phong"};
-  arguments.insert(arguments.end(), extra.begin(), extra.end());
-  return arguments;
-}
-
-// Bounded: a hang is a failure (exit 137), not a stuck suite.
-test::ProcessResult run(const std::vector<std::string>& arguments, const std::string& env = "") {
-  return test::runIllum(arguments, env + (env.empty() ? "" : " ") + "timeout -s KILL 60");
-}
+using test::contains;
+using test::tinyRender;
+const auto run = [](const std::vector<std::string>& arguments, const std::string& env = "") {
+  return test::runBounded(arguments, env);
+};
 
 // A stand-in for ffmpeg: its behaviour is the first word of ILLUM_FAKE_FFMPEG.
 fs::path fakeFfmpeg(const test::ScratchDir& scratch) {

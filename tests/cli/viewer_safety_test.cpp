@@ -2,6 +2,7 @@
 // The viewer keeps the command line's promises (docs/reliability.md): no write of its lands on
 // a file it reads, default names never replace an earlier session's files, and an edit of the
 // shader folder reloads the programs without a key. The real window under Xvfb.
+#include "cli_support.h"
 #include "test_support.h"
 #include "viewer/actions.h"
 
@@ -16,9 +17,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-bool contains(const std::string& text, const std::string& part) {
-  return text.find(part) != std::string::npos;
-}
+using test::contains;
 
 // A textured triangle whose buffer is tri.bin and whose image is tex.png, named in the file by
 // `imageUri` (percent-encoded, through a folder: the loader resolves it to tex.png).
