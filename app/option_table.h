@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: MIT
 //
 // One table per command: the parser reads it, and every command's --help, the top-level help
-// and the README's option tables are printed from it (a test keeps the README equal to it), so
-// what is accepted and what is documented cannot drift apart.
+// and docs/command-line.md's option tables are printed from it (a test keeps the README equal to
+// it), so what is accepted and what is documented cannot drift apart.
 #pragma once
 
 #include "options.h"

@@ -178,7 +178,7 @@ foreach(case "point:--mean:0.5:--bad-share:0.002" "directional:--mean:0.5:--bad-
                        TIMEOUT 240 LABELS examples)
 endforeach()
 
-# The README's advice for goldens checked on another renderer holds on the lecture scenes
+# docs/ci.md's advice for goldens checked on another renderer holds on the lecture scenes
 # (camera jitter and Mesa's softpipe within it, a 10% exponent change outside it).
 add_test(NAME cross_renderer_advice
          COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/cross-renderer ${PROJECT_SOURCE_DIR}/assets
@@ -186,11 +186,11 @@ add_test(NAME cross_renderer_advice
 set_tests_properties(cross_renderer_advice PROPERTIES
                      ENVIRONMENT "ILLUM=$<TARGET_FILE:illum>;ILLUM_CHECK_ADVICE=1;PATH=$ENV{PATH}")
 
-# The README's GitHub Actions workflow parses, passes GitHub's workflow schema, and its goldens
+# docs/ci.md's GitHub Actions workflow parses, passes GitHub's workflow schema, and its goldens
 # command and render step work as written on the lecture scenes.
 add_test(NAME readme_workflow
          COMMAND ${ILLUM_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/validator/workflow.mjs
-                 ${PROJECT_SOURCE_DIR}/README.md $<TARGET_FILE:illum> ${PROJECT_SOURCE_DIR}/assets
+                 ${PROJECT_SOURCE_DIR}/docs/ci.md $<TARGET_FILE:illum> ${PROJECT_SOURCE_DIR}/assets
                  ${PROJECT_BINARY_DIR}/test-output/workflow)
 
 # `cmake --install` gives a working illum: it renders from the installed path, with nothing of

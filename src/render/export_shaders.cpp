@@ -152,9 +152,8 @@ std::string banner(const ExportJob& job, const std::string& what,
     column += item.size();
   }
   out << "\n// illum's docs/model.md (section 5) says what each means.\n"
-      << "// Read illum's README.md, \"Use the shaders in your app\" ("
-      << (job.part == ExportPart::Library ? "#use-the-shaders-in-your-app"
-                                          : readmeSection(job.target))
+      << "// Read illum's docs/shaders.md, \"The shaders in your app\" ("
+      << (job.part == ExportPart::Library ? "#the-shaders-in-your-app" : readmeSection(job.target))
       << ").\n";
   return out.str();
 }

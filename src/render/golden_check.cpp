@@ -99,7 +99,7 @@ void GoldenChecker::noteRenderer() {
     warn((job_.check->goldenDir / kGoldenManifestName).string() + ": the goldens were made with " +
          manifest_->renderer + ", OpenGL " + manifest_->glVersion + "; this run renders with " +
          renderer + ", OpenGL " + glVersion +
-         ". Another renderer differs at silhouettes: see the README's \"Goldens from another "
+         ". Another renderer differs at silhouettes: see docs/ci.md, \"Goldens from another "
          "renderer\" for thresholds that hold");
 }
 

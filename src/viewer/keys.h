@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: MIT
 //
 // The viewer's keys, in one table: the key handler looks commands up in it, `--actions`
-// names keys from it, and `illum view --help` and the README's key table are printed from it
-// (a unit test holds the README to it).
+// names keys from it, and `illum view --help` and docs/lecture.md's key table are printed from it
+// (a unit test holds that file to it).
 #pragma once
 
 #include <optional>

@@ -118,7 +118,7 @@ TEST_P(ExportShaders, EveryFileValidatesWithGlslang) {
   EXPECT_NE(text.find("illum's phong program (Phong), fragment stage."), std::string::npos);
   EXPECT_NE(text.find("Made by illum " ILLUM_VERSION), std::string::npos);
   EXPECT_NE(text.find("// Set: "), std::string::npos);
-  EXPECT_NE(text.find("\"Use the shaders in your app\""), std::string::npos);
+  EXPECT_NE(text.find("docs/shaders.md, \"The shaders in your app\""), std::string::npos);
   EXPECT_NE(text.find("highp float illumPhongLobe(highp vec3 N, highp vec3 L, highp vec3 V, "
                       "highp float n)"),
             std::string::npos);

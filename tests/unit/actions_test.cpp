@@ -184,10 +184,10 @@ TEST(Actions, TheHelpListsEveryActionAndEveryKey) {
 }
 
 TEST(Keys, TheReadmeShowsTheKeyTableAsTheViewerHasIt) {
-  std::ifstream file(test::sourceDir() / "README.md");
+  std::ifstream file(test::sourceDir() / "docs" / "lecture.md");
   const std::string readme{std::istreambuf_iterator<char>(file), {}};
   EXPECT_NE(readme.find(keyMarkdownTable()), std::string::npos)
-      << "README.md's key table differs from keys.cpp; it should read:\n"
+      << "docs/lecture.md's key table differs from keys.cpp; it should read:\n"
       << keyMarkdownTable();
 }
 

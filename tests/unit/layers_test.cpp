@@ -138,8 +138,10 @@ TEST(Layers, TheTableHereIsTheTableInTheDocument) {
 // project's older word for them told a reader nothing, and the pattern below keeps it out.
 TEST(Docs, TheLectureNotesAreCalledByTheirName) {
   for (const char* file :
-       {"README.md", "docs/model.md", "docs/stability.md", "docs/bad-input.md",
-        "docs/architecture.md", "docs/charts/charts.gp", "scripts/render-docs"}) {
+       {"README.md", "docs/model.md", "docs/stability.md", "docs/bad-input.md", "docs/lecture.md",
+        "docs/shaders.md", "docs/accuracy.md", "docs/reliability.md", "docs/command-line.md",
+        "docs/ci.md", "docs/scenes.md", "docs/testing.md", "docs/architecture.md",
+        "docs/charts/charts.gp", "scripts/render-docs"}) {
     const std::string text = test::fileBytes(test::sourceDir() / file);
     ASSERT_FALSE(text.empty()) << file;
     std::smatch found;

@@ -44,7 +44,7 @@ std::vector<Block> generatedBlocks(const std::string& text) {
 TEST(OptionTable, TheReadmeAndTheDocsShowTheTable) {
   const bool update = std::getenv("ILLUM_UPDATE_GENERATED") != nullptr;
   std::set<std::string> keysInReadme;
-  for (const char* name : {"README.md", "docs/model.md"}) {
+  for (const char* name : {"docs/command-line.md", "docs/model.md"}) {
     const auto path = test::sourceDir() / name;
     const std::string text = test::fileBytes(path);
     std::string rewritten = text;
@@ -52,7 +52,7 @@ TEST(OptionTable, TheReadmeAndTheDocsShowTheTable) {
     for (auto block = blocks.rbegin(); block != blocks.rend(); ++block) {
       const std::string expected = generatedMarkdown(block->key);
       ASSERT_FALSE(expected.empty()) << name << ": unknown generated block '" << block->key << "'";
-      if (std::string(name) == "README.md") keysInReadme.insert(block->key);
+      if (std::string(name) == "docs/command-line.md") keysInReadme.insert(block->key);
       if (update) {
         rewritten.replace(block->bodyBegin, block->bodyEnd - block->bodyBegin, expected);
         continue;
@@ -65,7 +65,7 @@ TEST(OptionTable, TheReadmeAndTheDocsShowTheTable) {
   }
   for (const CommandRow& command : commandTable())
     EXPECT_EQ(keysInReadme.count("options " + command.word), 1u)
-        << "the README has no option table for " << command.word;
+        << "docs/command-line.md has no option table for " << command.word;
   EXPECT_EQ(keysInReadme.count("exit codes"), 1u);
   EXPECT_EQ(keysInReadme.count("commands"), 1u);
 }
