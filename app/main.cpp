@@ -228,14 +228,17 @@ int run(const std::vector<std::string>& arguments, double startupSeconds) {
     case CommandLine::Command::MakeAssets:
       return makeAssets(commandLine->assetsOut);
     case CommandLine::Command::Bench: {
-      // A compatibility profile, so the fixed-function peer can run beside the programs.
-      auto context = createHeadlessContext(Backend::Auto, nullptr, GlProfile::Compatibility);
-      if (!context) context = createHeadlessContext(Backend::Auto);
-      if (!context) return fail(context.error());
       BenchJob job = commandLine->bench;
+      const bool oneScene = job.scene || job.builtInScene;
+      // The matrix asks for a compatibility profile, so the fixed-function peer can run beside
+      // the programs; a scene's bench, the context --max-error picks in.
+      auto context = oneScene
+                         ? createHeadlessContext(Backend::Auto)
+                         : createHeadlessContext(Backend::Auto, nullptr, GlProfile::Compatibility);
+      if (!context && !oneScene) context = createHeadlessContext(Backend::Auto);
+      if (!context) return fail(context.error());
       job.context = context->get();
       job.executable = std::filesystem::read_symlink("/proc/self/exe");
-      const bool oneScene = job.scene || job.builtInScene;
       if (Status status = oneScene ? runSceneBench(job, say) : runBench(job, say); !status)
         return fail(status.error());
       return 0;

@@ -129,6 +129,7 @@ add_library(illum_choice STATIC
   choice/model_choice.cpp
   choice/calibration_cache.cpp
   choice/cost_model.cpp
+  choice/scene_fingerprint.cpp
   choice/measure.cpp
   choice/exact_sphere.cpp)
 target_link_libraries(illum_choice PUBLIC illum_render PRIVATE illum_warnings)

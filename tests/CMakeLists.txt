@@ -40,6 +40,7 @@ add_executable(unit_tests
   unit/shader_library_test.cpp
   unit/reference_renderer_test.cpp
   unit/model_choice_test.cpp
+  unit/scene_fingerprint_test.cpp
   unit/settings_test.cpp
   unit/panes_test.cpp
   unit/view_model_test.cpp
@@ -61,6 +62,7 @@ add_executable(gl_tests
   gl/long_run_test.cpp
   gl/glsl_twins_test.cpp
   gl/model_choice_test.cpp
+  gl/cost_model_test.cpp
   stability/stability_test.cpp
   stability/accepted_extremes_test.cpp
   stability/failure_figures_test.cpp
@@ -88,7 +90,8 @@ add_executable(cli_tests
   cli/data_safety_test.cpp
   cli/goldens_state_test.cpp
   cli/video_safety_test.cpp
-  cli/reports_test.cpp)
+  cli/reports_test.cpp
+  cli/cost_model_test.cpp)
 target_link_libraries(cli_tests PRIVATE illum_test_support GTest::gtest_main illum_warnings)
 target_compile_definitions(cli_tests PRIVATE ILLUM_XMLLINT="${ILLUM_XMLLINT}")
 add_dependencies(cli_tests illum)

@@ -60,6 +60,10 @@ bool sane(double value, double most) {
   return std::isfinite(value) && value >= 0.0 && value <= most;
 }
 
+bool positive(double value, double most) {
+  return sane(value, most) && value > 0.0;
+}
+
 std::optional<Measurement> cached(const std::filesystem::path& file, const std::string& key,
                                   std::size_t expected) {
   Measurement measurement;
@@ -94,15 +98,20 @@ std::optional<Measurement> cached(const std::filesystem::path& file, const std::
   return measurement;
 }
 
-// Added to what is there (other scenes, sizes and drivers stay cached), the whole file replaced
-// at once. Best effort. Only illum's own folder is made: a cache root that does not exist (a
-// HOME that is gone) is not created.
-void appendToCache(const std::filesystem::path& file, const std::string& rows) {
+// Other scenes, sizes and drivers stay cached; the key's old rows (a model that no longer holds,
+// losses that made no sense) go. The whole file is replaced at once. Best effort. Only illum's
+// own folder is made: a cache root that does not exist (a HOME that is gone) is not created.
+void replaceInCache(const std::filesystem::path& file, const std::string& key,
+                    const std::string& rows) {
   const auto old = cacheText(file);
   if (!old) return;
+  std::string kept;
+  std::istringstream in(*old);
+  for (std::string line; std::getline(in, line);)
+    if (line.compare(0, key.size() + 1, key + ",") != 0) kept += line + "\n";
   std::error_code ec;
   std::filesystem::create_directory(file.parent_path(), ec);
-  (void)writeFileAtomically(file, *old + rows);
+  (void)writeFileAtomically(file, kept + rows);
 }
 
 std::string utcNow() {

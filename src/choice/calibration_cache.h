@@ -21,11 +21,15 @@ std::optional<std::string> cacheText(const std::filesystem::path& file);
 bool cacheUsable(const std::filesystem::path& file);
 // A finite value from 0 to most: what a cached number must be to be believed.
 bool sane(double value, double most);
+// A finite value above 0, at most `most`: a cost, which is never free.
+bool positive(double value, double most);
 // The losses cached for `key`, when the file holds all `expected` candidates and each is sane.
 std::optional<Measurement> cached(const std::filesystem::path& file, const std::string& key,
                                   std::size_t expected);
-// Adds rows to the file, replacing it whole. Best effort.
-void appendToCache(const std::filesystem::path& file, const std::string& rows);
+// Puts rows in the file in place of those of the same key, replacing the file whole. Best
+// effort.
+void replaceInCache(const std::filesystem::path& file, const std::string& key,
+                    const std::string& rows);
 // "2026-12-25 09:40 UTC": when a measurement was made.
 std::string utcNow();
 

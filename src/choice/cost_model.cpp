@@ -1,17 +1,211 @@
 // SPDX-License-Identifier: MIT
 //
-// The machine's cost model: what a frame costs per triangle, pixel and light, measured in
-// alternating frames and kept in the --max-error cache.
+// The machine's cost model: what a frame costs per triangle, pixel and light, measured as ratios
+// against one floor frame and kept in the --max-error cache.
+#include "choice/cost_model.h"
+
 #include "choice/calibration_cache.h"
 #include "choice/measure.h"
 #include "gl/render_target.h"
 #include "render/renderer.h"
 
 #include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <functional>
 #include <memory>
 #include <sstream>
 
 namespace illum::choice {
+namespace {
+
+// The frames the model is measured on, at 640x360: the benchmark sphere coarse (12 segments)
+// and fine (256), each drawn with one light and with sixteen.
+constexpr int kWidth = 640, kHeight = 360, kCoarseSegments = 12, kFineSegments = 128;
+// A ratio is measured in rounds of pairs until its interval is this narrow, or the pairs run
+// out: a loaded machine takes more rounds, not a different answer.
+constexpr double kStableSpread = 0.03;
+constexpr int kPairsPerRound = 8, kMostPairs = 32;
+// A cached model is measured again when its check frame's ratio is off the prediction by more
+// than this: a busy machine stretches that ratio by 10% or so (the frames alternate), a model
+// that does not describe the machine is off by more.
+constexpr double kCheckTolerance = 0.5;
+
+// Half the width of the median's 95% interval (the order statistics n/2 -+ 0.98 sqrt(n)),
+// relative to the median.
+Ratio ratioOf(std::vector<double> ratios) {
+  std::sort(ratios.begin(), ratios.end());
+  const double n = double(ratios.size());
+  const double reach = 0.98 * std::sqrt(n);
+  const auto at = [&](double rank) { return ratios[std::size_t(std::clamp(rank, 0.0, n - 1.0))]; };
+  Ratio ratio;
+  ratio.median = percentile(ratios, 0.5);
+  ratio.spread =
+      ratio.median > 0.0
+          ? 0.5 * (at(std::ceil(n / 2.0 + reach)) - at(std::floor(n / 2.0 - reach))) / ratio.median
+          : 1.0;
+  return ratio;
+}
+
+// The shorter frame drawn `times` times (at most 16), so that it lasts about as long as the
+// longer one and a busy machine's interruptions land on both sides of a pair alike.
+std::function<void()> repeated(const std::function<void()>& frame, int times) {
+  return [frame, times = std::clamp(times, 1, 16)] {
+    for (int i = 0; i < times; ++i) {
+      frame();
+      glFinish();
+    }
+  };
+}
+
+Ratio stableRatio(const std::function<void()>& a, const std::function<void()>& b) {
+  const int repeats = std::clamp(int(std::lround(alternate(a, b, 3).ratio)), 1, 16);
+  const std::function<void()> longB = repeated(b, repeats);
+  std::vector<double> ratios;
+  Ratio ratio;
+  while (int(ratios.size()) < kMostPairs) {
+    const Timing timing = alternate(a, longB, kPairsPerRound);
+    for (std::size_t i = 0; i < timing.timesA.size(); ++i)
+      ratios.push_back(timing.timesA[i] / timing.timesB[i] * repeats);
+    ratio = ratioOf(ratios);
+    if (ratio.spread <= kStableSpread) break;
+  }
+  return ratio;
+}
+
+// The benchmark sphere with one light and with sixteen, uploaded once.
+struct Sphere {
+  Scene one, many;
+  Renderer renderer;
+  Work work;
+};
+
+Expected<std::unique_ptr<Sphere>> sphere(int segments, int manyLights, gl::RenderTarget& target) {
+  auto made = std::make_unique<Sphere>();
+  made->one = benchScene(segments, 1, 32.0);
+  made->many = benchScene(segments, manyLights, 32.0);
+  made->renderer.upload(made->one);
+  auto draws = drawIndices(made->renderer, made->one, *made->one.camera, target);
+  if (!draws) return draws.error();
+  made->work = {made->one.meshes[0].triangleCount(), made->one.meshes[0].positions.size(),
+                std::size_t(std::count(draws->begin(), draws->end(), 0)), 1};
+  for (ShadingModel model : {ShadingModel::Gouraud, ShadingModel::Phong})
+    if (Status status = made->renderer.prepare(made->one, model); !status) return status.error();
+  return made;
+}
+
+struct Frames {
+  std::unique_ptr<gl::RenderTarget> target;
+  std::unique_ptr<Sphere> coarse, fine;
+
+  std::function<void()> frame(Sphere& s, bool manyLights, std::optional<ShadingModel> model) {
+    return [this, &s, manyLights, model] {
+      const Scene& scene = manyLights ? s.many : s.one;
+      const Viewport whole{0, 0, kWidth, kHeight};
+      target->bind();
+      if (model)
+        (void)s.renderer.draw(scene, *scene.camera, *model, whole);
+      else
+        (void)s.renderer.drawUnlit(scene, *scene.camera, whole);
+    };
+  }
+  std::function<void()> floor() { return frame(*coarse, false, std::nullopt); }
+};
+
+Expected<Frames> frames(int manyLights) {
+  auto target = gl::RenderTarget::create(kWidth, kHeight, gl::ColorFormat::Rgba32F);
+  if (!target) return target.error();
+  Frames made;
+  made.target = std::make_unique<gl::RenderTarget>(std::move(target.value()));
+  auto coarse = sphere(kCoarseSegments, manyLights, *made.target);
+  if (!coarse) return coarse.error();
+  auto fine = sphere(kFineSegments, manyLights, *made.target);
+  if (!fine) return fine.error();
+  made.coarse = std::move(coarse.value());
+  made.fine = std::move(fine.value());
+  return made;
+}
+
+CostRatios measuredRatios(Frames& f) {
+  CostRatios r;
+  r.coarse = f.coarse->work;
+  r.fine = f.fine->work;
+  const Timing floor = alternate(
+      f.floor(), [] {}, kPairsPerRound);
+  r.floorMs = floor.medianA;
+  const auto gouraud = ShadingModel::Gouraud, phong = ShadingModel::Phong;
+  r.fineUnlit = stableRatio(f.frame(*f.fine, false, std::nullopt), f.floor());
+  r.fineGouraud = stableRatio(f.frame(*f.fine, false, gouraud), f.floor());
+  r.fineGouraudLights =
+      stableRatio(f.frame(*f.fine, true, gouraud), f.frame(*f.fine, false, gouraud));
+  r.coarsePhong = stableRatio(f.frame(*f.coarse, false, phong), f.floor());
+  r.coarsePhongLights =
+      stableRatio(f.frame(*f.coarse, true, phong), f.frame(*f.coarse, false, phong));
+  return r;
+}
+
+// The model's prediction of a check frame against the floor, and what the machine does now.
+bool stillHolds(const CostModel& model, Frames& f, std::string& why) {
+  Work many = f.fine->work;
+  many.lights = 16;
+  Work floorWork = f.coarse->work;
+  floorWork.lights = 0;
+  const double predicted = predictedMs(model, many, ShadingModel::Gouraud) /
+                           predictedMs(model, floorWork, ShadingModel::Gouraud);
+  const int repeats = std::clamp(int(std::lround(predicted)), 1, 16);
+  const double measured =
+      alternate(f.frame(*f.fine, true, ShadingModel::Gouraud), repeated(f.floor(), repeats), 3)
+          .ratio *
+      repeats;
+  if (std::abs(measured / predicted - 1.0) <= std::max(kCheckTolerance, 3.0 * model.spread))
+    return true;
+  char text[160];
+  std::snprintf(text, sizeof text,
+                "the cached model put a check frame at %.2f floor frames and it took %.2f",
+                predicted, measured);
+  why = text;
+  return false;
+}
+
+std::string modelKey() {
+  // The profile is left out: a core and a compatibility context draw these frames alike, and
+  // the bench and render must share one model.
+  std::string version = gl::text(GL_VERSION);
+  for (const char* profile : {" (Core Profile)", " (Compatibility Profile)"})
+    if (const auto at = version.find(profile); at != std::string::npos)
+      version.erase(at, std::char_traits<char>::length(profile));
+  std::string key = "v2 " + gl::text(GL_RENDERER) + " " + version;
+  std::replace(key.begin(), key.end(), ',', ';');
+  return key;
+}
+
+std::optional<CostModel> cachedModel(const std::filesystem::path& file, const std::string& key) {
+  const auto text = cacheText(file);
+  if (!text) return std::nullopt;
+  std::istringstream in(*text);
+  for (std::string line; std::getline(in, line);) {
+    std::istringstream fields(line);
+    std::string rowKey, when;
+    std::getline(fields, rowKey, ',');
+    std::getline(fields, when, ',');
+    CostModel model;
+    char comma = 0;
+    // A coefficient that is not positive, finite and below a millisecond is measured again.
+    if (rowKey == key &&
+        fields >> model.perTriangle >> comma >> model.perVertexLight >> comma >> model.perPixel >>
+            comma >> model.perPixelLight >> comma >> model.floorMs >> comma >> model.spread &&
+        positive(model.perTriangle, 1.0) && positive(model.perVertexLight, 1.0) &&
+        positive(model.perPixel, 1.0) && positive(model.perPixelLight, 1.0) &&
+        positive(model.floorMs, 1e4) && sane(model.spread, 1.0)) {
+      model.measuredAt = when;
+      model.fromCache = true;
+      return model;
+    }
+  }
+  return std::nullopt;
+}
+
+}  // namespace
 
 double predictedMs(const CostModel& model, const Work& work, ShadingModel program) {
   const double lights = work.lights;
@@ -22,98 +216,64 @@ double predictedMs(const CostModel& model, const Work& work, ShadingModel progra
          lighting;
 }
 
+double tieFraction(const CostModel& model) {
+  return std::max(0.05, model.spread);
+}
+
+CostModel costModelFrom(const CostRatios& r) {
+  const auto above = [](const Ratio& ratio, double base) {
+    return std::max(ratio.median - base, std::max(0.01, ratio.spread * ratio.median));
+  };
+  const double extraLights = double(std::max(1, r.manyLights - 1));
+  const double triangles = double(
+      std::max<std::size_t>(1, r.fine.triangles - std::min(r.fine.triangles, r.coarse.triangles)));
+  const double coarsePixels = double(std::max<std::size_t>(1, r.coarse.pixels));
+  // In floor frames first: the floor is the coarse sphere's triangles and pixels.
+  const double perTriangle = above(r.fineUnlit, 1.0) / triangles;
+  const double perPixel =
+      std::max(1.0 - perTriangle * double(r.coarse.triangles), 0.01) / coarsePixels;
+  const double perVertexLight = r.fineGouraud.median * above(r.fineGouraudLights, 1.0) /
+                                (extraLights * double(std::max<std::size_t>(1, r.fine.vertices)));
+  const double perPixelLight =
+      r.coarsePhong.median * above(r.coarsePhongLights, 1.0) / (extraLights * coarsePixels);
+  CostModel model;
+  model.floorMs = r.floorMs;
+  model.perTriangle = perTriangle * r.floorMs;
+  model.perPixel = perPixel * r.floorMs;
+  model.perVertexLight = perVertexLight * r.floorMs;
+  model.perPixelLight = perPixelLight * r.floorMs;
+  for (const Ratio* ratio :
+       {&r.fineUnlit, &r.fineGouraud, &r.fineGouraudLights, &r.coarsePhong, &r.coarsePhongLights})
+    model.spread = std::max(model.spread, ratio->spread);
+  return model;
+}
+
 Expected<CostModel> measureCostModel(const std::optional<std::filesystem::path>& requestedCache) {
   const std::optional<std::filesystem::path> cacheFile =
       requestedCache ? std::optional(requestedCache->parent_path() / "cost-model.csv")
                      : std::nullopt;
-  std::string key = "v1 " + gl::text(GL_RENDERER) + " " + gl::text(GL_VERSION);
-  for (char& c : key)
-    if (c == ',') c = ';';
-  if (const auto text = cacheFile ? cacheText(*cacheFile) : std::nullopt) {
-    std::istringstream in(*text);
-    for (std::string line; std::getline(in, line);) {
-      std::istringstream fields(line);
-      std::string rowKey, when;
-      std::getline(fields, rowKey, ',');
-      std::getline(fields, when, ',');
-      CostModel model;
-      char comma = 0;
-      // Milliseconds per triangle, vertex-light, pixel and pixel-light: a negative, non-finite
-      // or absurd one (a millisecond each) is measured again.
-      if (rowKey == key &&
-          fields >> model.perTriangle >> comma >> model.perVertexLight >> comma >> model.perPixel >>
-              comma >> model.perPixelLight &&
-          sane(model.perTriangle, 1.0) && sane(model.perVertexLight, 1.0) &&
-          sane(model.perPixel, 1.0) && sane(model.perPixelLight, 1.0)) {
-        model.measuredAt = when;
-        model.fromCache = true;
-        return model;
-      }
+  const std::string key = modelKey();
+  auto made = frames(16);
+  if (!made) return made.error();
+  Frames& f = *made;
+  std::string remeasured;
+  if (const auto model = cacheFile ? cachedModel(*cacheFile, key) : std::nullopt) {
+    if (stillHolds(*model, f, remeasured)) {
+      glBindFramebuffer(GL_FRAMEBUFFER, 0);
+      return *model;
     }
   }
-  // Each coefficient from one pair of frames that differ only in what it prices, timed in
-  // alternation (medians of 9 pairs) on the benchmark sphere at 640x360.
-  const int width = 640, height = 360, pairs = 9;
-  auto target = gl::RenderTarget::create(width, height, gl::ColorFormat::Rgba32F);
-  if (!target) return target.error();
-  const Viewport whole{0, 0, width, height};
-  struct Setup {
-    Scene scene;
-    Renderer renderer;
-    Work work;
-  };
-  const auto setup = [&](int segments, int lights) -> Expected<std::unique_ptr<Setup>> {
-    auto made = std::make_unique<Setup>();
-    made->scene = benchScene(segments, lights, 32.0);
-    made->renderer.upload(made->scene);
-    auto draws = drawIndices(made->renderer, made->scene, *made->scene.camera, *target);
-    if (!draws) return draws.error();
-    made->work = {
-        made->scene.meshes[0].triangleCount(), made->scene.meshes[0].positions.size(),
-        std::size_t(std::count_if(draws->begin(), draws->end(), [](int d) { return d >= 0; })),
-        lights};
-    for (ShadingModel model : {ShadingModel::Gouraud, ShadingModel::Phong})
-      if (Status status = made->renderer.prepare(made->scene, model); !status)
-        return status.error();
-    return made;
-  };
-  const auto frame = [&](Setup& s, std::optional<ShadingModel> model) {
-    return [&s, model, &target, whole] {
-      target->bind();
-      if (model)
-        (void)s.renderer.draw(s.scene, *s.scene.camera, *model, whole);
-      else
-        (void)s.renderer.drawUnlit(s.scene, *s.scene.camera, whole);
-    };
-  };
-  auto coarse = setup(12, 1), fine = setup(192, 1), coarse8 = setup(12, 8), fine8 = setup(192, 8);
-  for (const auto* made : {&coarse, &fine, &coarse8, &fine8})
-    if (!*made) return made->error();
-  Setup &c1 = **coarse, &f1 = **fine, &c8 = **coarse8, &f8 = **fine8;
-  const auto difference = [&](Setup& a, std::optional<ShadingModel> am, Setup& b,
-                              std::optional<ShadingModel> bm) {
-    const Timing timing = alternate(frame(a, am), frame(b, bm), pairs);
-    return std::max(0.0, timing.medianA - timing.medianB);
-  };
-  CostModel model;
-  model.perTriangle = difference(f1, std::nullopt, c1, std::nullopt) /
-                      double(f1.work.triangles - c1.work.triangles);
-  const Timing unlit = alternate(
-      frame(c1, std::nullopt), [] {}, pairs);
-  model.perPixel = std::max(0.0, unlit.medianA - model.perTriangle * double(c1.work.triangles)) /
-                   double(std::max<std::size_t>(1, c1.work.pixels));
-  model.perVertexLight = difference(f8, ShadingModel::Gouraud, f1, ShadingModel::Gouraud) /
-                         (7.0 * double(f1.work.vertices));
-  model.perPixelLight = difference(c8, ShadingModel::Phong, c1, ShadingModel::Phong) /
-                        (7.0 * double(std::max<std::size_t>(1, c1.work.pixels)));
+  CostModel model = costModelFrom(measuredRatios(f));
+  model.remeasured = remeasured;
   model.measuredAt = utcNow();
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   if (cacheFile) {
     std::ostringstream row;
     row.precision(9);
     row << key << ',' << model.measuredAt << ',' << model.perTriangle << ',' << model.perVertexLight
-        << ',' << model.perPixel << ',' << model.perPixelLight << '\n';
-    appendToCache(*cacheFile, row.str());
+        << ',' << model.perPixel << ',' << model.perPixelLight << ',' << model.floorMs << ','
+        << model.spread << '\n';
+    replaceInCache(*cacheFile, key, row.str());
   }
   return model;
 }

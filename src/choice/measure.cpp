@@ -92,6 +92,8 @@ Timing alternate(const std::function<void()>& a, const std::function<void()>& b,
   timing.p90A = percentile(as, 0.9);
   timing.medianB = percentile(bs, 0.5);
   timing.ratio = percentile(ratios, 0.5);
+  timing.timesA = std::move(as);
+  timing.timesB = std::move(bs);
   return timing;
 }
 

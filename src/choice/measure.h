@@ -31,6 +31,7 @@ double percentile(std::vector<double> values, double p);
 
 struct Timing {
   double medianA = 0.0, p10A = 0.0, p90A = 0.0, medianB = 0.0, ratio = 0.0, firstA = 0.0;
+  std::vector<double> timesA, timesB;  // ms, pair by pair
 };
 
 // Frames of A and B in alternation (A, B, A, B, ...) in this one process: on a shared machine

@@ -34,65 +34,15 @@ std::vector<ShadingModel> choosablePrograms() {
   return models;
 }
 
-// FNV-1a over everything a frame depends on, so a cached answer is never another scene's.
-class Fingerprint {
- public:
-  void bytes(const void* data, std::size_t size) {
-    const auto* p = static_cast<const unsigned char*>(data);
-    for (std::size_t i = 0; i < size; ++i) hash_ = (hash_ ^ p[i]) * 1099511628211ull;
-  }
-  template <typename T>
-  void value(const T& v) {
-    bytes(&v, sizeof v);
-  }
-  template <typename T>
-  void values(const std::vector<T>& v) {
-    value(v.size());
-    if (!v.empty()) bytes(v.data(), v.size() * sizeof(T));
-  }
-  std::uint64_t hash() const { return hash_; }
-
- private:
-  std::uint64_t hash_ = 14695981039346656037ull;
-};
-
-std::uint64_t fingerprint(const Scene& scene) {
-  Fingerprint f;
-  for (const Mesh& mesh : scene.meshes) {
-    f.values(mesh.positions);
-    f.values(mesh.normals);
-    f.values(mesh.indices);
-  }
-  for (const Material& m : scene.materials) {
-    const lighting::MaterialConstants& c = m.constants;
-    f.value(c.baseColor), f.value(c.kAmbient), f.value(c.kDiffuse), f.value(c.kSpecular);
-    f.value(c.shininess), f.value(c.normalized), f.value(m.doubleSided);
-    f.value(c.form.exactBlinnFactor), f.value(c.form.specularTimesNoL);
-    f.value(m.reference ? int(*m.reference) : -1);
-  }
-  for (const Draw& d : scene.draws) f.value(d.mesh), f.value(d.material), f.value(d.worldFromLocal);
-  for (const Light& l : scene.lights)
-    f.value(l.positionWorld), f.value(l.color), f.value(l.intensity);
-  const Camera camera = sceneCamera(scene);
-  f.value(camera.worldFromCamera), f.value(camera.projection), f.value(camera.yfov);
-  f.value(camera.ymag), f.value(camera.znear), f.value(camera.zfar.value_or(-1.0));
-  f.value(scene.ambient), f.value(scene.background);
-  return f.hash();
-}
-
 // The cache is a CSV whose first column is the key; commas in the renderer become ';'.
 std::string cacheKey(const SceneUnderTest& under, int width, int height, bool srgb) {
   std::uint64_t hash = 0;
-  for (double t : under.tessellations) hash = hash * 31 + fingerprint(under.sceneAt(t));
-  Fingerprint programs;
-  for (const ShaderFile& file : under.shaders) {
-    programs.bytes(file.name.data(), file.name.size());
-    programs.bytes(file.text.data(), file.text.size());
-  }
-  hash = hash * 31 + programs.hash();
+  for (double t : under.tessellations) hash = hash * 31 + sceneFingerprint(under.sceneAt(t));
+  for (const ShaderFile& file : under.shaders)
+    hash = hash * 31 + std::hash<std::string>{}(file.name + '\0' + file.text);
   char hex[17];
   std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(hash));
-  std::string key = "v3 " + gl::text(GL_RENDERER) + " " + gl::text(GL_VERSION) + " scene=" + hex +
+  std::string key = "v4 " + gl::text(GL_RENDERER) + " " + gl::text(GL_VERSION) + " scene=" + hex +
                     " size=" + std::to_string(width) + "x" + std::to_string(height) +
                     (srgb ? " srgb" : " linear");
   for (char& c : key)
@@ -188,6 +138,85 @@ SceneUnderTest sceneUnderTest(const Scene& scene, bool builtInScene) {
           {1.0, 2.0, 4.0, 8.0}};
 }
 
+namespace {
+
+// What the candidates are measured against: each material's own lobe per pixel on the finest
+// meshes, and which draw (and so which lobe) each pixel shows.
+struct Reference {
+  std::vector<std::vector<float>> frames{2};  // by lighting::Lobe
+  std::vector<int> draws;
+  std::vector<std::int8_t> lobes;  // per pixel: the material's lobe, or -1 for either
+};
+
+Status drawInto(Renderer& renderer, const Scene& scene, const Camera& camera, ShadingModel model,
+                gl::RenderTarget& target, std::vector<float>& pixels) {
+  if (Status status = renderer.prepare(scene, model); !status) return status;
+  target.bind();
+  if (Status status = renderer.draw(scene, camera, model, {0, 0, target.width(), target.height()});
+      !status)
+    return status;
+  target.readRgba32F(pixels);
+  return success();
+}
+
+Expected<Reference> referenceOf(const Scene& finest, const Camera& camera,
+                                const std::vector<ShaderFile>& shaders, gl::RenderTarget& target) {
+  Reference reference;
+  Renderer renderer(shaders);
+  renderer.upload(finest);
+  auto draws = drawIndices(renderer, finest, camera, target);
+  if (!draws) return draws.error();
+  reference.draws = std::move(draws.value());
+  for (lighting::Lobe lobe : {lighting::Lobe::Phong, lighting::Lobe::Blinn})
+    if (Status status = drawInto(renderer, finest, camera, referenceProgram(lobe), target,
+                                 reference.frames[std::size_t(lobe)]);
+        !status)
+      return status.error();
+  reference.lobes.assign(reference.draws.size(), -1);
+  for (std::size_t i = 0; i < reference.draws.size(); ++i)
+    if (const int draw = reference.draws[i]; draw >= 0)
+      if (const auto lobe = finest.materials[finest.draws[std::size_t(draw)].material].reference)
+        reference.lobes[i] = std::int8_t(*lobe);
+  return reference;
+}
+
+Loss lossOf(const std::vector<float>& frame, const Reference& reference,
+            const std::vector<bool>& inside, lighting::Lobe ownLobe, const Encoder& encoded) {
+  double squaredLevels = 0.0, squaredError = 0.0, squaredReference = 0.0;
+  Loss loss;
+  for (std::size_t i = 0; i < inside.size(); ++i) {
+    if (!inside[i]) continue;
+    const int lobe = reference.lobes[i] < 0 ? int(ownLobe) : reference.lobes[i];
+    const std::vector<float>& expected = reference.frames[std::size_t(lobe)];
+    for (std::size_t c = 0; c < 3; ++c) {
+      const double got = frame[4 * i + c], want = expected[4 * i + c];
+      const double levels = std::abs(encoded(got) - encoded(want));
+      squaredLevels += levels * levels;
+      loss.maxLevels = std::max(loss.maxLevels, levels);
+      squaredError += (got - want) * (got - want);
+      squaredReference += want * want;
+    }
+    ++loss.pixels;
+  }
+  if (loss.pixels > 0) loss.rmseLevels = std::sqrt(squaredLevels / (3.0 * double(loss.pixels)));
+  if (squaredReference > 0.0) loss.relative = std::sqrt(squaredError / squaredReference);
+  return loss;
+}
+
+Work workOf(const Scene& scene, const std::vector<int>& draws) {
+  Work work;
+  work.lights = int(scene.lights.size());
+  for (const Draw& draw : scene.draws) {
+    work.vertices += scene.meshes[draw.mesh].positions.size();
+    work.triangles += scene.meshes[draw.mesh].triangleCount();
+  }
+  work.pixels =
+      std::size_t(std::count_if(draws.begin(), draws.end(), [](int d) { return d >= 0; }));
+  return work;
+}
+
+}  // namespace
+
 Expected<Measurement> measure(const SceneUnderTest& under, int width, int height, bool srgb,
                               const std::optional<std::filesystem::path>& requestedCache,
                               const MeasureOptions& options) {
@@ -202,94 +231,46 @@ Expected<Measurement> measure(const SceneUnderTest& under, int width, int height
 
   auto target = gl::RenderTarget::create(width, height, gl::ColorFormat::Rgba32F);
   if (!target) return target.error();
-  const auto render = [&](Renderer& renderer, const Scene& scene, const Camera& camera,
-                          ShadingModel model) -> Expected<std::vector<float>> {
-    if (Status status = renderer.prepare(scene, model); !status) return status.error();
-    target->bind();
-    if (Status status = renderer.draw(scene, camera, model, {0, 0, width, height}); !status)
-      return status.error();
-    return target->readRgba32F();
-  };
-
-  // The reference: each material's own lobe, per pixel, on the finest meshes.
   const Scene finest = under.sceneAt(under.tessellations.back());
   const Camera camera = sceneCamera(finest);
-  std::vector<std::vector<float>> referenceFrames(2);  // by lighting::Lobe
-  std::vector<int> referenceDraws;
-  {
-    Renderer renderer(under.shaders);
-    renderer.upload(finest);
-    auto draws = drawIndices(renderer, finest, camera, *target);
-    if (!draws) return draws.error();
-    referenceDraws = std::move(draws.value());
-    for (lighting::Lobe lobe : {lighting::Lobe::Phong, lighting::Lobe::Blinn}) {
-      auto frame = render(renderer, finest, camera, referenceProgram(lobe));
-      if (!frame) return frame.error();
-      referenceFrames[std::size_t(lobe)] = std::move(frame.value());
-    }
-  }
+  auto reference = referenceOf(finest, camera, under.shaders, *target);
+  if (!reference) return reference.error();
 
   const auto encoder = std::make_unique<Encoder>(srgb);
   Measurement measurement;
   measurement.measuredAt = utcNow();
   std::ostringstream rows;
+  std::vector<float> frame;
   for (double tessellation : under.tessellations) {
-    const Scene scene = under.sceneAt(tessellation);
+    const bool finestMeshes = tessellation == under.tessellations.back();
+    const Scene scene = finestMeshes ? finest : under.sceneAt(tessellation);
     Renderer renderer(under.shaders);
     renderer.upload(scene);
-    auto draws = drawIndices(renderer, scene, camera, *target);
+    auto draws = finestMeshes ? Expected<std::vector<int>>(reference->draws)
+                              : drawIndices(renderer, scene, camera, *target);
     if (!draws) return draws.error();
-    const std::vector<bool> inside = interior(*draws, referenceDraws, width, height);
-    Work work;
-    work.lights = int(scene.lights.size());
-    for (const Draw& draw : scene.draws) {
-      work.vertices += scene.meshes[draw.mesh].positions.size();
-      work.triangles += scene.meshes[draw.mesh].triangleCount();
-    }
-    work.pixels =
-        std::size_t(std::count_if(draws->begin(), draws->end(), [](int d) { return d >= 0; }));
+    const std::vector<bool> inside = interior(*draws, reference->draws, width, height);
+    const Work work = workOf(scene, *draws);
     for (ShadingModel model : programs) {
       // The finest meshes' per-pixel frames are the references themselves.
-      const bool isReference = tessellation == under.tessellations.back() &&
-                               referenceProgram(programInfo(model).lobe) == model;
-      auto frame =
-          isReference
-              ? Expected<std::vector<float>>(referenceFrames[std::size_t(programInfo(model).lobe)])
-              : render(renderer, scene, camera, model);
-      if (!frame) return frame.error();
-      double squaredLevels = 0.0, squaredError = 0.0, squaredReference = 0.0;
-      const Encoder& encoded = *encoder;
-      Loss loss;
-      for (std::size_t i = 0; i < inside.size(); ++i) {
-        if (!inside[i]) continue;
-        const auto& reference =
-            finest.materials[finest.draws[std::size_t(referenceDraws[i])].material].reference;
-        const std::vector<float>& expected =
-            referenceFrames[std::size_t(reference.value_or(programInfo(model).lobe))];
-        for (std::size_t c = 0; c < 3; ++c) {
-          const double got = (*frame)[4 * i + c], want = expected[4 * i + c];
-          const double levels = std::abs(encoded(got) - encoded(want));
-          squaredLevels += levels * levels;
-          loss.maxLevels = std::max(loss.maxLevels, levels);
-          squaredError += (got - want) * (got - want);
-          squaredReference += want * want;
-        }
-        ++loss.pixels;
-      }
-      if (loss.pixels > 0) loss.rmseLevels = std::sqrt(squaredLevels / (3.0 * double(loss.pixels)));
+      const lighting::Lobe lobe = programInfo(model).lobe;
+      const bool isReference = finestMeshes && referenceProgram(lobe) == model;
+      if (!isReference)
+        if (Status status = drawInto(renderer, scene, camera, model, *target, frame); !status)
+          return status.error();
+      const std::vector<float>& drawn = isReference ? reference->frames[std::size_t(lobe)] : frame;
+      Loss loss = lossOf(drawn, *reference, inside, lobe, *encoder);
       if (options.flip)
-        loss.flipMean =
-            meanFlip(*frame, referenceFrames, referenceDraws, finest, model, inside, width, height);
-      if (squaredReference > 0.0) loss.relative = std::sqrt(squaredError / squaredReference);
-      const Candidate candidate{model, tessellation, work, loss, 0.0};
-      measurement.candidates.push_back(candidate);
+        loss.flipMean = meanFlip(drawn, reference->frames, reference->draws, finest, model, inside,
+                                 width, height);
+      measurement.candidates.push_back({model, tessellation, work, loss, 0.0});
       rows << key << ',' << measurement.measuredAt << ',' << nameOf(model) << ',' << tessellation
            << ',' << work.triangles << ',' << work.vertices << ',' << work.pixels << ','
            << work.lights << ',' << loss.rmseLevels << ',' << loss.maxLevels << ',' << loss.relative
            << ',' << loss.pixels << '\n';
     }
   }
-  if (cacheFile) appendToCache(*cacheFile, rows.str());
+  if (cacheFile) replaceInCache(*cacheFile, key, rows.str());
   return measurement;
 }
 
@@ -322,18 +303,14 @@ bool severalTessellations(const std::vector<Candidate>& candidates) {
 
 }  // namespace
 
-Choice choose(const std::vector<Candidate>& candidates, double maxError) {
+Choice choose(const std::vector<Candidate>& candidates, double maxError, double tie) {
   Choice choice;
   const bool tessellations = severalTessellations(candidates);
-  const Candidate* best = nullptr;
-  for (const Candidate& c : candidates) {
-    if (!withinBound(c, maxError)) continue;
-    if (!best || c.cost < best->cost ||
-        (c.cost == best->cost && c.loss.relative < best->loss.relative))
-      best = &c;
-  }
+  const Candidate* cheapest = nullptr;
+  for (const Candidate& c : candidates)
+    if (withinBound(c, maxError) && (!cheapest || c.cost < cheapest->cost)) cheapest = &c;
   char line[400];
-  if (!best) {
+  if (!cheapest) {
     std::snprintf(
         line, sizeof line,
         "no program%s keeps RMSE within %.3g levels and the unclamped error within %.3g%%",
@@ -341,12 +318,27 @@ Choice choose(const std::vector<Candidate>& candidates, double maxError) {
     choice.explanation = line;
     return choice;
   }
+  const auto tied = [&](const Candidate& c) { return c.cost <= cheapest->cost * (1.0 + tie); };
+  const Candidate* best = cheapest;
+  for (const Candidate& c : candidates)
+    if (withinBound(c, maxError) && tied(c) &&
+        (c.loss.relative < best->loss.relative ||
+         (c.loss.relative == best->loss.relative && c.cost < best->cost)))
+      best = &c;
   choice.picked = *best;
   choice.explanation = "picked " + describe(*best, tessellations);
-  // The candidate just below the pick in cost says why the pick costs what it does.
+  if (best != cheapest) {
+    std::snprintf(line, sizeof line,
+                  "; it ties with %s (costs within %.0f%%, what the cost model resolves) and "
+                  "its error is smaller",
+                  describe(*cheapest, tessellations).c_str(), 100.0 * tie);
+    choice.explanation += line;
+  }
+  // The candidate just below the pick in cost, and beyond the tie, says why the pick costs what
+  // it does.
   const Candidate* cheaper = nullptr;
   for (const Candidate& c : candidates)
-    if (c.cost < best->cost && (!cheaper || c.cost > cheaper->cost)) cheaper = &c;
+    if (c.cost < cheapest->cost && (!cheaper || c.cost > cheaper->cost)) cheaper = &c;
   if (cheaper)
     choice.explanation += "; the cheaper " + describe(*cheaper, tessellations) + " misses it";
   return choice;
@@ -389,16 +381,18 @@ Expected<Candidate> pickForScene(const Scene& scene, bool builtInScene, double m
       measured->measuredAt + (measured->fromCache ? ")" : "") +
       (cacheFile ? std::string(measured->fromCache ? ": " : ", cached in ") + cacheFile->string()
                  : std::string()));
+  if (!costs->remeasured.empty()) log("  " + costs->remeasured + ": the cost model measured again");
   log(std::string("  cost model ") +
       (costs->fromCache ? "read from the cache (measured " : "measured ") + costs->measuredAt +
-      (costs->fromCache ? ")" : "") + ": ms per frame = triangles x " +
-      shortNumber(costs->perTriangle) + " + pixels x " + shortNumber(costs->perPixel) +
-      " + lights x (vertices x " + shortNumber(costs->perVertexLight) +
-      " per vertex, or pixels x " + shortNumber(costs->perPixelLight) + " per pixel)");
+      (costs->fromCache ? ")" : "") + ", ties within " + shortNumber(100.0 * tieFraction(*costs)) +
+      "%: ms per frame = triangles x " + shortNumber(costs->perTriangle) + " + pixels x " +
+      shortNumber(costs->perPixel) + " + lights x (vertices x " +
+      shortNumber(costs->perVertexLight) + " per vertex, or pixels x " +
+      shortNumber(costs->perPixelLight) + " per pixel)");
   if (!candidates.empty() && candidates.front().loss.pixels == 0)
     log("warning: no interior pixel of the scene is in view, so every program meets any bound: "
         "the pick says nothing about the scene");
-  const Choice choice = choose(candidates, maxError);
+  const Choice choice = choose(candidates, maxError, tieFraction(*costs));
   log(bound + choice.explanation);
   if (choice.picked) return *choice.picked;
   const Candidate* best = nullptr;

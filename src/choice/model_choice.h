@@ -6,6 +6,7 @@
 // a scene needs"; the reference of each material: docs/model.md, section 7).
 #pragma once
 
+#include "choice/cost_model.h"
 #include "core/error.h"
 #include "core/output_plan.h"
 #include "lighting/shading_model.h"
@@ -13,6 +14,7 @@
 #include "scene/scene.h"
 
 #include <cstddef>
+#include <cstdint>
 #include <filesystem>
 #include <functional>
 #include <optional>
@@ -30,27 +32,6 @@ struct Loss {
   std::size_t pixels = 0;
   std::optional<double> flipMean;  // LDR-FLIP of the sRGB frames, when asked for
 };
-
-// What a frame draws, which the cost model prices.
-struct Work {
-  std::size_t triangles = 0;
-  std::size_t vertices = 0;
-  std::size_t pixels = 0;  // covered after the depth test
-  int lights = 0;
-};
-
-// The cost model: a frame's time predicted from what it draws, with coefficients measured once
-// per GL renderer and driver on the benchmark sphere (and cached), so the same scene gets the
-// same answer however busy the machine is. Per-vertex programs evaluate the lights at each
-// vertex, per-pixel ones at each covered pixel; every frame pays for its triangles and pixels.
-struct CostModel {
-  double perTriangle = 0.0, perVertexLight = 0.0, perPixel = 0.0, perPixelLight = 0.0;  // ms
-  std::string measuredAt;                                                               // UTC
-  bool fromCache = false;
-};
-double predictedMs(const CostModel& model, const Work& work, ShadingModel program);
-// Needs a current context.
-Expected<CostModel> measureCostModel(const std::optional<std::filesystem::path>& cacheFile);
 
 struct Candidate {
   ShadingModel model = ShadingModel::Phong;
@@ -93,8 +74,14 @@ struct Choice {
 };
 
 // The candidate of least cost whose RMSE is within 255 maxError levels and whose unclamped error
-// is within maxError; equal cost goes to the smaller unclamped error.
-Choice choose(const std::vector<Candidate>& candidates, double maxError);
+// is within maxError. Costs within `tie` (relative) of the least are a tie: a difference the cost
+// model cannot resolve. A tie goes to the smaller unclamped error.
+Choice choose(const std::vector<Candidate>& candidates, double maxError, double tie = 0.05);
+
+// A hash of every value of the scene a frame depends on: meshes with their colours and texture
+// coordinates, materials, textures and their samplers, lights with their type, falloff, range
+// and cones, camera, ambient and background. The loss cache's key, so no edit reuses old losses.
+std::uint64_t sceneFingerprint(const Scene& scene);
 
 // The --max-error (and the viewer's "auto") pick for a scene; the built-in scene's tessellation is
 // free (1, 2, 4 or 8 times its spheres). Logs each candidate, the pick and why; when nothing

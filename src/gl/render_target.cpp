@@ -105,14 +105,19 @@ std::vector<std::uint8_t> RenderTarget::readRgba8() const {
 }
 
 std::vector<float> RenderTarget::readRgba32F() const {
+  std::vector<float> pixels;
+  readRgba32F(pixels);
+  return pixels;
+}
+
+void RenderTarget::readRgba32F(std::vector<float>& pixels) const {
   assert(format_ == ColorFormat::Rgba32F);
-  std::vector<float> pixels(std::size_t(width_) * height_ * 4);
+  pixels.resize(std::size_t(width_) * height_ * 4);
   glBindFramebuffer(GL_READ_FRAMEBUFFER, framebuffer_.id());
   glReadBuffer(GL_COLOR_ATTACHMENT0);
   glPixelStorei(GL_PACK_ALIGNMENT, 4);
   glReadPixels(0, 0, width_, height_, GL_RGBA, GL_FLOAT, pixels.data());
   flipRows(pixels, std::size_t(width_) * 4, height_);
-  return pixels;
 }
 
 }  // namespace illum::gl

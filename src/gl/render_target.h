@@ -31,6 +31,8 @@ class RenderTarget {
   std::vector<std::uint8_t> readRgba8() const;
   // RGBA floats, row 0 at the top. Rgba32F targets only.
   std::vector<float> readRgba32F() const;
+  // The same into `pixels`, whose memory is reused: a frame read many times pays for it once.
+  void readRgba32F(std::vector<float>& pixels) const;
 
  private:
   RenderTarget() = default;

@@ -216,9 +216,12 @@ TEST_F(MaxErrorCache, AFifoAFolderOrADeviceThereIsPassedOverNeverBlockingOrAbort
 TEST_F(MaxErrorCache, CoefficientsThatMakeNoSenseAreMeasuredAgain) {
   ASSERT_EQ(pick(cacheHome()).exitCode, 0);
   const std::string row = test::fileBytes(cache("cost-model.csv"));
-  ASSERT_EQ(std::count(row.begin(), row.end(), ','), 5) << row;
+  ASSERT_EQ(std::count(row.begin(), row.end(), ','), 7) << row;
   const std::string fields = row.substr(0, row.find(',', row.find(',') + 1));  // key, when
-  for (const char* numbers : {"-1,-1,-1,-1", "1e308,1e308,1e308,1e308", "nan,1,1,1"}) {
+  // Four coefficients (a cost is never free), the floor frame's milliseconds, the spread.
+  for (const char* numbers :
+       {"-1,-1,-1,-1,1,0", "1e308,1e308,1e308,1e308,1,0", "nan,1e-5,1e-5,1e-5,1,0", "0,0,0,0,1,0",
+        "1e-5,1e-5,1e-5,1e-5,0,0", "1e-5,1e-5,1e-5,1e-5,1,-1", "1e-5,1e-5,1e-5,1e-5,1"}) {
     std::ofstream(cache("cost-model.csv")) << fields << "," << numbers << "\n";
     const auto result = pick(cacheHome());
     EXPECT_EQ(result.exitCode, 0) << result.output;

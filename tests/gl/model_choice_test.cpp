@@ -169,8 +169,10 @@ TEST_P(MaxErrorOnUnseenScenes, PicksTheCheapestFrameWithinTheBound) {
   ASSERT_TRUE(costs->fromCache);
   for (ShadingModel model : kAllShadingModels) {
     if (!programInfo(model).choosable) continue;
+    // Cheaper beyond the tie: a near tie may go to the pick for its smaller error.
     if (choice::predictedMs(*costs, picked->work, model) >=
-        choice::predictedMs(*costs, picked->work, picked->model))
+        choice::predictedMs(*costs, picked->work, picked->model) /
+            (1.0 + choice::tieFraction(*costs)))
       continue;
     const reference::Frame cheaper = reference::render(scene, *scene.camera, model, width, height);
     std::vector<double> values;
