@@ -91,7 +91,8 @@ add_executable(cli_tests
   cli/goldens_state_test.cpp
   cli/video_safety_test.cpp
   cli/reports_test.cpp
-  cli/cost_model_test.cpp)
+  cli/cost_model_test.cpp
+  cli/gpu_limits_test.cpp)
 target_link_libraries(cli_tests PRIVATE illum_test_support GTest::gtest_main illum_warnings)
 target_compile_definitions(cli_tests PRIVATE ILLUM_XMLLINT="${ILLUM_XMLLINT}")
 add_dependencies(cli_tests illum)

@@ -3,6 +3,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 
 namespace illum {
 
@@ -23,6 +24,12 @@ std::optional<int> wholeNumberIn(std::string_view text, int min, int max) {
   if (text.empty() || error != std::errc() || at != end || value < min || value > max)
     return std::nullopt;
   return value;
+}
+
+std::string decimalText(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", value);
+  return text;
 }
 
 }  // namespace illum

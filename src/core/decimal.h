@@ -2,6 +2,7 @@
 #pragma once
 
 #include <optional>
+#include <string>
 #include <string_view>
 
 namespace illum {
@@ -10,6 +11,9 @@ namespace illum {
 // "+4", "1e-3". Not what strtod takes besides: hexadecimal ("0x10"), "inf", "nan", leading
 // spaces. One parser for every number of the command line and of --actions.
 std::optional<double> decimalNumber(std::string_view text);
+
+// A number for a message: six significant digits, as %g writes them ("1e-08", "0.5").
+std::string decimalText(double value);
 
 // All of `text` as a whole decimal number from min to max, or nothing.
 std::optional<int> wholeNumberIn(std::string_view text, int min, int max);

@@ -3,6 +3,8 @@
 // A parsed glTF model into illum's plain Scene, every index, range and type checked on the way,
 // so nothing downstream sees a half-valid file.
 #include "scene/gltf_reader.h"
+
+#include "core/decimal.h"
 #include "scene/gltf_reader_parts.h"
 
 #include "scene/gltf_loader.h"
@@ -19,6 +21,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <map>
 #include <tuple>
 
@@ -403,9 +406,32 @@ Status Reader::read() {
   if (!model_.skins.empty())
     note("skins", "skins are ignored: meshes are drawn in their bind pose");
   if (scene_.draws.empty()) note("empty", "the scene has no triangles to draw");
+  keepWhatTheGpuResolves();
   if (auto fault = shadingRangeFault(scene_)) return Error{ErrorKind::BadValue, "", *fault};
   notes_.appendTo(scene_.warnings);
   return success();
+}
+
+// What the GPU cannot hold is changed here, with a note, so that every renderer and the CPU
+// reference draw the same scene: a znear the depth buffer cannot resolve at the scene's distance
+// (which drops the geometry in silence), a shininess below the smallest normal float (which the
+// GPU reads as 0, a lobe of 1 where it must be 0).
+void Reader::keepWhatTheGpuResolves() {
+  if (scene_.camera)
+    if (const double least = leastZnear(scene_, *scene_.camera); scene_.camera->znear < least) {
+      note("znear", "the camera's znear " + decimalText(scene_.camera->znear) +
+                        " is too small for a 24-bit depth buffer at the scene's distance; " +
+                        decimalText(least) + " used");
+      scene_.camera->znear = least;
+    }
+  for (Material& material : scene_.materials)
+    if (double& n = material.constants.shininess;
+        n > 0.0 && n < double(std::numeric_limits<float>::min())) {
+      note("shininess", "material '" + material.name + "': shininess " + decimalText(n) +
+                            " is below the smallest normal float, which the GPU reads as 0; 0 "
+                            "used");
+      n = 0.0;
+    }
 }
 
 }  // namespace gltf_reading

@@ -57,6 +57,7 @@ class Reader {
 
  private:
   Status readMaterials();
+  void keepWhatTheGpuResolves();
   Status readNodes(const std::vector<int>& roots);
   Status readNode(int index, const glm::dmat4& world);
   Status readPrimitive(int meshIndex, int primitiveIndex, const glm::dmat4& world);

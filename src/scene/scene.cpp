@@ -170,6 +170,21 @@ Camera sceneCamera(const Scene& scene) {
   return camera;
 }
 
+double leastZnear(const Scene& scene, const Camera& camera) {
+  const Bounds bounds = worldBounds(scene);
+  if (camera.projection == Camera::Projection::Orthographic || bounds.empty()) return 0.0;
+  const glm::dvec3 eye(camera.worldFromCamera[3]);
+  double farthest = 0.0;
+  for (int corner = 0; corner < 8; ++corner) {
+    const glm::dvec3 at(corner & 1 ? bounds.max.x : bounds.min.x,
+                        corner & 2 ? bounds.max.y : bounds.min.y,
+                        corner & 4 ? bounds.max.z : bounds.min.z);
+    farthest = std::max(farthest, glm::length(at - eye));
+  }
+  if (camera.zfar) farthest = std::min(farthest, *camera.zfar);
+  return std::ldexp(farthest, -16);
+}
+
 Camera orbited(const Camera& camera, glm::dvec3 center, double angleRadians) {
   Camera result = camera;
   const glm::dmat4 orbit = glm::translate(glm::dmat4(1.0), center) *

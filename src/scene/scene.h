@@ -173,6 +173,12 @@ Light addedLight(const Scene& scene);
 // The camera frame 0 uses: the scene's own, or one that frames its bounding box.
 Camera sceneCamera(const Scene& scene);
 
+// The smallest znear at which a 24-bit depth buffer still tells apart depths 1/256 of the
+// distance apart at the scene's farthest corner: that distance times 2^-16. A perspective
+// projection's depth crowds towards 1 as znear shrinks, until in float everything is at 1 and
+// fails the depth test. 0 for an orthographic camera, whose depth is linear.
+double leastZnear(const Scene& scene, const Camera& camera);
+
 // The camera turned about centre, around world +Y, by angleRadians (right-handed).
 Camera orbited(const Camera& camera, glm::dvec3 center, double angleRadians);
 

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <limits>
 #include <map>
 #include <optional>
 #include <sstream>
@@ -178,6 +179,10 @@ std::optional<std::string> parseOne(const std::vector<std::string>& words, Actio
                               action.name == "ambient";
       if (sceneValue && !(*value >= 0.0 && *value <= kMaxShadingValue))
         return action.name + " must be from 0 to 1e30, as in a scene file; got '" + words[2] + "'";
+      if (action.name == "shininess" && *value > 0.0 &&
+          *value < double(std::numeric_limits<float>::min()))
+        return "shininess " + words[2] +
+               " is below the smallest normal float, which the GPU reads as 0; set 0";
       // The viewer's own settings: a switch is 0 or 1, a slider takes its slider's range.
       struct Range {
         double min, max;
