@@ -222,7 +222,8 @@ std::vector<OptionRow> renderRows() {
              [&](double seconds) { line.render.seconds = seconds; });
        }},
       {"--timings", "",
-       "after the run, a line per phase on stderr: start-up, context, scene load, compile, draw, "
+       "after the run, a line per phase on stderr: start-up, context, scene load, pick "
+       "(--max-error), compile, draw, "
        "readback, encode, write, check, total",
        "",
        [](CommandLine& line, const std::string&) {

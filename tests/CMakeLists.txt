@@ -10,7 +10,7 @@ include(GoogleTest)
 
 # stb_image decodes the frames tests check: a decoder that is not illum's (Debian's libstb-dev).
 find_library(ILLUM_STB_LIBRARY stb REQUIRED)
-add_library(illum_test_support STATIC support/test_support.cpp)
+add_library(illum_test_support STATIC support/test_support.cpp support/generated_docs.cpp)
 target_include_directories(illum_test_support PUBLIC support)
 target_link_libraries(illum_test_support PUBLIC illum_all GTest::gtest PNG::PNG
                       ${ILLUM_STB_LIBRARY} PRIVATE illum_warnings)
@@ -41,6 +41,7 @@ add_executable(unit_tests
   unit/reference_renderer_test.cpp
   unit/model_choice_test.cpp
   unit/scene_fingerprint_test.cpp
+  unit/docs_figures_test.cpp
   unit/settings_test.cpp
   unit/panes_test.cpp
   unit/view_model_test.cpp

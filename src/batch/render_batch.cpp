@@ -392,9 +392,11 @@ int runRenderBatch(const RenderJob& job, const BatchHooks& hooks) {
     }
     std::vector<ShadingModel> models = job.models;
     if (job.maxError) {
-      auto picked = choice::pickForScene(
-          *scene, builtIn, *job.maxError, job.width, job.height, job.srgb,
-          choice::usableCalibrationCache(*outputs, hooks.log), hooks.log, shaders);
+      auto picked = timings.time(Phase::Pick, [&] {
+        return choice::pickForScene(*scene, builtIn, *job.maxError, job.width, job.height, job.srgb,
+                                    choice::usableCalibrationCache(*outputs, hooks.log), hooks.log,
+                                    shaders);
+      });
       if (!picked) return stopBatch(picked.error(), sceneName);
       models = {picked->model};
       if (builtIn) scene->meshes = defaultScene(picked->tessellation).meshes;

@@ -89,8 +89,8 @@ Expected<std::unique_ptr<Sphere>> sphere(int segments, int manyLights, gl::Rende
   if (!draws) return draws.error();
   made->work = {made->one.meshes[0].triangleCount(), made->one.meshes[0].positions.size(),
                 std::size_t(std::count(draws->begin(), draws->end(), 0)), 1};
-  for (ShadingModel model : {ShadingModel::Gouraud, ShadingModel::Phong})
-    if (Status status = made->renderer.prepare(made->one, model); !status) return status.error();
+  // The programs compile on their first frame, which alternate() leaves untimed: a cached
+  // model's check compiles only the two it draws.
   return made;
 }
 

@@ -12,8 +12,9 @@
 namespace illum {
 namespace {
 
-constexpr const char* kPhaseNames[kPhaseCount] = {
-    "start-up", "context", "scene load", "compile", "draw", "readback", "encode", "write", "check"};
+constexpr const char* kPhaseNames[kPhaseCount] = {"start-up", "context", "scene load", "pick",
+                                                  "compile",  "draw",    "readback",   "encode",
+                                                  "write",    "check"};
 
 }  // namespace
 

@@ -14,6 +14,7 @@ enum class Phase {
   Startup,    // exec to main: the kernel, the dynamic loader, static constructors
   Context,    // the headless GL context
   SceneLoad,  // reading and checking glTF files (the built-in scene: building it)
+  Pick,       // --max-error: the candidates' losses and the cost model, measured or cached
   Compile,    // compiling and linking the programs a scene needs (cached per light count)
   Draw,       // issuing the draws and waiting for them (glFinish)
   Readback,   // glReadPixels and the row flip
@@ -21,7 +22,7 @@ enum class Phase {
   Write,      // writing the files
   Check,      // --check: reading goldens, comparing, diff images and reports
 };
-inline constexpr int kPhaseCount = 9;
+inline constexpr int kPhaseCount = 10;
 
 class PhaseTimings {
  public:

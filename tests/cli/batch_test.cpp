@@ -397,8 +397,8 @@ TEST(Timings, PrintsALinePerPhase) {
   test::ScratchDir out;
   const auto result = test::runIllum(render({"--timings", "--out", out.path().string()}));
   ASSERT_EQ(result.exitCode, 0) << result.output;
-  for (const char* phase : {"start-up", "context", "scene load", "compile", "draw", "readback",
-                            "encode", "write", "check", "total"})
+  for (const char* phase : {"start-up", "context", "scene load", "pick", "compile", "draw",
+                            "readback", "encode", "write", "check", "total"})
     EXPECT_NE(result.output.find(std::string("illum: time: ") + phase), std::string::npos)
         << phase << " missing from:\n"
         << result.output;

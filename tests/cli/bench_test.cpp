@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // `illum bench --quick` as CI runs it: the CSV is complete and its figures make sense. No
 // timing is asserted except one ordering that holds by a wide margin.
+#include "generated_docs.h"
 #include "lighting/shading_model.h"
 #include "test_support.h"
 
@@ -14,38 +15,8 @@
 namespace illum {
 namespace {
 
-// Splits a CSV line, keeping quoted fields (the renderer string has commas) whole.
-std::vector<std::string> fields(const std::string& line) {
-  std::vector<std::string> out(1);
-  bool quoted = false;
-  for (char c : line) {
-    if (c == '"')
-      quoted = !quoted;
-    else if (c == ',' && !quoted)
-      out.emplace_back();
-    else
-      out.back() += c;
-  }
-  return out;
-}
-
 using Row = std::map<std::string, std::string>;
-
-std::vector<Row> readCsv(const std::filesystem::path& path) {
-  std::ifstream file(path);
-  std::string line;
-  std::getline(file, line);
-  const auto header = fields(line);
-  std::vector<Row> rows;
-  while (std::getline(file, line)) {
-    const auto values = fields(line);
-    EXPECT_EQ(values.size(), header.size()) << path << ": " << line;
-    Row row;
-    for (std::size_t i = 0; i < header.size() && i < values.size(); ++i) row[header[i]] = values[i];
-    rows.push_back(row);
-  }
-  return rows;
-}
+using test::readCsv;
 
 double number(const Row& row, const std::string& column) {
   return std::stod(row.at(column));

@@ -3,6 +3,7 @@
 // The option table is the one source of the parser, every --help and the README's tables.
 #include "option_table.h"
 
+#include "generated_docs.h"
 #include "test_support.h"
 
 #include <gtest/gtest.h>
@@ -18,56 +19,16 @@
 namespace illum {
 namespace {
 
-const std::string kBegin = "<!-- generated: ";
-const std::string kEnd = "<!-- end generated -->";
-
-// Each generated block of a file: its key and where its body starts and ends.
-struct Block {
-  std::string key;
-  std::size_t bodyBegin, bodyEnd;
-};
-
-std::vector<Block> generatedBlocks(const std::string& text) {
-  std::vector<Block> blocks;
-  for (std::size_t at = text.find(kBegin); at != std::string::npos;
-       at = text.find(kBegin, at + 1)) {
-    const std::size_t keyEnd = text.find(" -->\n", at);
-    const std::size_t end = text.find(kEnd, at);
-    if (keyEnd == std::string::npos || end == std::string::npos) break;
-    blocks.push_back(
-        {text.substr(at + kBegin.size(), keyEnd - at - kBegin.size()), keyEnd + 5, end});
-  }
-  return blocks;
-}
-
 // ILLUM_UPDATE_GENERATED=1 rewrites the blocks instead of failing on them.
 TEST(OptionTable, TheReadmeAndTheDocsShowTheTable) {
-  const bool update = std::getenv("ILLUM_UPDATE_GENERATED") != nullptr;
-  std::set<std::string> keysInReadme;
-  for (const char* name : {"docs/command-line.md", "docs/model.md"}) {
-    const auto path = test::sourceDir() / name;
-    const std::string text = test::fileBytes(path);
-    std::string rewritten = text;
-    const auto blocks = generatedBlocks(text);
-    for (auto block = blocks.rbegin(); block != blocks.rend(); ++block) {
-      const std::string expected = generatedMarkdown(block->key);
-      ASSERT_FALSE(expected.empty()) << name << ": unknown generated block '" << block->key << "'";
-      if (std::string(name) == "docs/command-line.md") keysInReadme.insert(block->key);
-      if (update) {
-        rewritten.replace(block->bodyBegin, block->bodyEnd - block->bodyBegin, expected);
-        continue;
-      }
-      EXPECT_EQ(text.substr(block->bodyBegin, block->bodyEnd - block->bodyBegin), expected)
-          << name << "'s block '" << block->key
-          << "' is not what the table says (ILLUM_UPDATE_GENERATED=1 rewrites it)";
-    }
-    if (update && rewritten != text) std::ofstream(path, std::ios::binary) << rewritten;
-  }
+  test::checkGeneratedBlocks(test::sourceDir() / "docs/model.md", generatedMarkdown);
+  const std::set<std::string> keys =
+      test::checkGeneratedBlocks(test::sourceDir() / "docs/command-line.md", generatedMarkdown);
   for (const CommandRow& command : commandTable())
-    EXPECT_EQ(keysInReadme.count("options " + command.word), 1u)
+    EXPECT_EQ(keys.count("options " + command.word), 1u)
         << "docs/command-line.md has no option table for " << command.word;
-  EXPECT_EQ(keysInReadme.count("exit codes"), 1u);
-  EXPECT_EQ(keysInReadme.count("commands"), 1u);
+  EXPECT_EQ(keys.count("exit codes"), 1u);
+  EXPECT_EQ(keys.count("commands"), 1u);
 }
 
 TEST(OptionTable, EveryCommandsHelpListsEveryOptionWithItsDefault) {
