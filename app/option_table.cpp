@@ -14,49 +14,6 @@
 namespace illum {
 namespace {
 
-// The five thresholds, for `illum compare` and for `illum render --check` alike.
-std::vector<OptionRow> thresholdRows(const std::string& scope,
-                                     CompareThresholds& (*thresholdsOf)(CommandLine&)) {
-  struct Figure {
-    const char* name;
-    const char* value;
-    const char* meaning;
-    std::optional<double> CompareThresholds::*field;
-    bool levels;
-  };
-  const CompareThresholds defaults = defaultThresholds();
-  const auto defaultOf = [&](std::optional<double> CompareThresholds::*field) -> std::string {
-    if (!(defaults.*field)) return "";
-    char text[32];
-    std::snprintf(text, sizeof text, "%g", *(defaults.*field));
-    return text;
-  };
-  std::vector<OptionRow> rows;
-  for (const Figure& figure : {
-           Figure{"--max", "M", "the largest difference allowed, in levels 0 to 255",
-                  &CompareThresholds::max, true},
-           Figure{"--mean", "M", "the mean difference allowed, in levels", &CompareThresholds::mean,
-                  true},
-           Figure{"--p99", "M", "the 99th-percentile difference allowed, in levels",
-                  &CompareThresholds::p99, true},
-           Figure{"--bad-share", "S", "the share of pixels more than 2 levels off allowed, 0 to 1",
-                  &CompareThresholds::badShare, false},
-           Figure{"--flip", "F", "the mean LDR-FLIP error allowed, 0 to 1",
-                  &CompareThresholds::flipMean, false},
-       }) {
-    const std::string name = figure.name;
-    const auto field = figure.field;
-    const bool levels = figure.levels;
-    rows.push_back({name, figure.value, scope + figure.meaning, defaultOf(field),
-                    [=](CommandLine& line, const std::string& text) {
-                      return store(levels ? number(name, text, 0.0, 255.0, "levels from 0 to 255")
-                                          : number(name, text, 0.0, 1.0, "a fraction from 0 to 1"),
-                                   [&](double value) { thresholdsOf(line).*field = value; });
-                    }});
-  }
-  return rows;
-}
-
 std::string programsList() {
   std::string list;
   for (const ProgramInfo& program : kPrograms) list += "`" + std::string(program.name) + "`, ";
@@ -112,6 +69,9 @@ std::vector<OptionRow> viewRows() {
        }},
   };
 }
+
+std::vector<OptionRow> renderVideoRows();
+std::vector<OptionRow> renderCheckRows();
 
 std::vector<OptionRow> renderRows() {
   std::vector<OptionRow> rows = {
@@ -194,6 +154,15 @@ std::vector<OptionRow> renderRows() {
          line.render.maxError = fraction;
          return success();
        }},
+  };
+  for (OptionRow& row : renderVideoRows()) rows.push_back(std::move(row));
+  for (OptionRow& row : renderCheckRows()) rows.push_back(std::move(row));
+  return rows;
+}
+
+// --video and its timing, --timings, --shard.
+std::vector<OptionRow> renderVideoRows() {
+  return {
       {"--video", "FILE.mp4",
        "write the frames as one H.264 MP4 instead of PNGs, through the `ffmpeg` program (exit 3 "
        "naming it when it is not installed); with more than one program, each program's orbit "
@@ -237,6 +206,12 @@ std::vector<OptionRow> renderRows() {
        [](CommandLine& line, const std::string& text) {
          return store(parseShard(text), [&](Shard shard) { line.render.shard = shard; });
        }},
+  };
+}
+
+// --check and what goes with it: the goldens, the thresholds, the reports.
+std::vector<OptionRow> renderCheckRows() {
+  std::vector<OptionRow> rows = {
       {"--check", "GOLDEN_DIR",
        "compare each frame with `GOLDEN_DIR/[<scene>/]<model>.png` (`<model>-<frame>.png` with "
        "`--frames`); exit 1 when one is over a threshold",

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <charconv>
+#include <cstdio>
 
 namespace illum {
 
@@ -87,6 +88,49 @@ Expected<Shard> parseShard(const std::string& text) {
   return badOption("--shard", "expected I/N with 1 <= I <= N <= " + std::to_string(kMaxShards) +
                                   " (I counts from 1, as a CI matrix lists it), got '" + text +
                                   "'");
+}
+
+// The five thresholds, for `illum compare` and for `illum render --check` alike.
+std::vector<OptionRow> thresholdRows(const std::string& scope,
+                                     CompareThresholds& (*thresholdsOf)(CommandLine&)) {
+  struct Figure {
+    const char* name;
+    const char* value;
+    const char* meaning;
+    std::optional<double> CompareThresholds::*field;
+    bool levels;
+  };
+  const CompareThresholds defaults = defaultThresholds();
+  const auto defaultOf = [&](std::optional<double> CompareThresholds::*field) -> std::string {
+    if (!(defaults.*field)) return "";
+    char text[32];
+    std::snprintf(text, sizeof text, "%g", *(defaults.*field));
+    return text;
+  };
+  std::vector<OptionRow> rows;
+  for (const Figure& figure : {
+           Figure{"--max", "M", "the largest difference allowed, in levels 0 to 255",
+                  &CompareThresholds::max, true},
+           Figure{"--mean", "M", "the mean difference allowed, in levels", &CompareThresholds::mean,
+                  true},
+           Figure{"--p99", "M", "the 99th-percentile difference allowed, in levels",
+                  &CompareThresholds::p99, true},
+           Figure{"--bad-share", "S", "the share of pixels more than 2 levels off allowed, 0 to 1",
+                  &CompareThresholds::badShare, false},
+           Figure{"--flip", "F", "the mean LDR-FLIP error allowed, 0 to 1",
+                  &CompareThresholds::flipMean, false},
+       }) {
+    const std::string name = figure.name;
+    const auto field = figure.field;
+    const bool levels = figure.levels;
+    rows.push_back({name, figure.value, scope + figure.meaning, defaultOf(field),
+                    [=](CommandLine& line, const std::string& text) {
+                      return store(levels ? number(name, text, 0.0, 255.0, "levels from 0 to 255")
+                                          : number(name, text, 0.0, 1.0, "a fraction from 0 to 1"),
+                                   [&](double value) { thresholdsOf(line).*field = value; });
+                    }});
+  }
+  return rows;
 }
 
 }  // namespace illum

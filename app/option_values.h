@@ -4,6 +4,7 @@
 // names and folders, each failing with a BadOption that names the option.
 #pragma once
 
+#include "option_table.h"
 #include "options.h"
 
 #include <filesystem>
@@ -28,6 +29,11 @@ Expected<std::filesystem::path> existingFolder(const std::string& option, const 
 Expected<std::vector<ShadingModel>> parseModels(const std::string& text);
 // The render command's --check options, made on first use.
 GoldenCheck& checkOf(CommandLine& line);
+
+// The five thresholds, for `illum compare` and for `illum render --check` alike: their rows,
+// each option's description starting with `scope`.
+std::vector<OptionRow> thresholdRows(const std::string& scope,
+                                     CompareThresholds& (*thresholdsOf)(CommandLine&));
 
 // Stores a parsed value, or passes its error on.
 template <typename T, typename Store>

@@ -272,169 +272,215 @@ int reportBeforeRendering(const RenderJob& job, const BatchHooks& hooks, const E
   return code;
 }
 
+// One run of a batch: its plan, the goldens' checker and the GL, and the worst exit code so far.
+// The exit codes rise with what the run could not tell: a batch that could not write a scene
+// (3) or read one (2) says so before it says a frame drifted (1), so the worst one wins.
+class BatchRun {
+ public:
+  BatchRun(const RenderJob& job, const BatchHooks& hooks) : job_(job), hooks_(hooks) {
+    timings_.add(Phase::Startup, hooks.startupSeconds);
+  }
+  int run();
+
+ private:
+  // Each returns the exit code when the run ends there, already finished.
+  std::optional<int> prepare();
+  std::optional<int> openChecker();
+  std::optional<int> renderScene(std::size_t index);
+  std::optional<int> makeContext(const std::string& sceneName);
+  int finish(int code);
+  // A failure that ends the whole batch still leaves reports that say so.
+  int stop(const Error& error, const std::string& scene);
+  std::string nameOfScene(std::size_t index) const;
+
+  const RenderJob& job_;
+  const BatchHooks& hooks_;
+  PhaseTimings timings_;
+  std::optional<BatchPlan> plan_;
+  std::optional<OutputPlan> outputs_;
+  std::vector<ShaderFile> shaders_ = embeddedShaderFiles();
+  std::optional<GoldenChecker> checker_;
+  std::unique_ptr<HeadlessContext> context_;
+  std::optional<SceneRenderer> renderer_;
+  std::size_t current_ = 0, failedScenes_ = 0;
+  int code_ = 0;
+};
+
+int BatchRun::finish(int code) {
+  if (job_.timings)
+    for (const std::string& line : timings_.lines()) hooks_.log("time: " + line);
+  return code;
+}
+
+std::string BatchRun::nameOfScene(std::size_t index) const {
+  return plan_->scenes[index].path.empty() ? std::string("(the built-in scene)")
+                                           : plan_->scenes[index].path.string();
+}
+
+int BatchRun::stop(const Error& error, const std::string& scene) {
+  const int stopped = hooks_.report(error);
+  if (checker_) {
+    checker_->recordError(scene, error);
+    // The scenes after it were meant to be checked too: each is an error of the reports.
+    for (std::size_t later = current_ + 1; later < plan_->scenes.size(); ++later)
+      checker_->recordError(nameOfScene(later), {error.kind, nameOfScene(later),
+                                                 "not rendered: the run stopped at " + scene +
+                                                     " (" + error.message + ")"});
+    if (Status status = checker_->finish(); !status) hooks_.report(status.error());
+  }
+  return finish(stopped);
+}
+
+std::optional<int> BatchRun::prepare() {
+  auto plan = planBatch(job_);
+  if (!plan) return finish(reportBeforeRendering(job_, hooks_, plan.error(), nullptr));
+  plan_.emplace(std::move(plan.value()));
+  auto outputs = planRenderOutputs(job_, *plan_);
+  // A plan that is refused writes nothing at all, not even the report.
+  if (!outputs) return finish(hooks_.report(outputs.error()));
+  outputs_.emplace(std::move(outputs.value()));
+  std::error_code noFolder;
+  if (job_.check && !job_.check->update && !fs::is_directory(job_.check->goldenDir, noFolder))
+    return finish(reportBeforeRendering(job_, hooks_,
+                                        {ErrorKind::FileNotFound, job_.check->goldenDir.string(),
+                                         "no such folder of goldens (--update makes it)"},
+                                        &*outputs_));
+  // Read before the context, so a bad folder fails without a word from the driver.
+  if (job_.shaderDir) {
+    auto loaded = loadShaderFiles(*job_.shaderDir);
+    if (!loaded) return finish(reportBeforeRendering(job_, hooks_, loaded.error(), &*outputs_));
+    shaders_ = std::move(loaded.value());
+  }
+  if (job_.shard)
+    hooks_.log("shard " + std::to_string(job_.shard->index) + "/" +
+               std::to_string(job_.shard->count) + ": " + std::to_string(plan_->scenes.size()) +
+               " of " + std::to_string(plan_->totalScenes) + " scene(s)");
+  return job_.check ? openChecker() : std::nullopt;
+}
+
+std::optional<int> BatchRun::openChecker() {
+  const bool wholeFolders =
+      !job_.scenes.empty() &&
+      std::all_of(job_.scenes.begin(), job_.scenes.end(), [](const fs::path& p) {
+        std::error_code ec;
+        return fs::is_directory(p, ec);
+      });
+  checker_.emplace(GoldenChecker::open(job_, timings_, hooks_.log,
+                                       {plan_->allStems, plan_->perSceneFolders, wholeFolders}));
+  checker_->expectFrames(plan_->scenes.size() * (job_.maxError ? 1 : job_.models.size()) *
+                         std::size_t(job_.frames));
+  if (const auto& bad = checker_->manifestError()) {
+    const int code = hooks_.report(*bad);
+    checker_->recordError(kGoldenManifestName, *bad);
+    if (Status status = checker_->finish(); !status) hooks_.report(status.error());
+    return finish(code);
+  }
+  return std::nullopt;
+}
+
+// The context waits for the first good scene, so a run whose scenes are all bad input fails
+// without touching the GL.
+std::optional<int> BatchRun::makeContext(const std::string& sceneName) {
+  std::string notes;
+  auto created =
+      timings_.time(Phase::Context, [&] { return createHeadlessContext(job_.backend, &notes); });
+  if (!notes.empty()) std::fputs(notes.c_str(), stderr);
+  if (!created) return stop(created.error(), sceneName);
+  context_ = std::move(created.value());
+  hooks_.log(context_->description());
+  if (checker_) checker_->noteRenderer();
+  auto made = SceneRenderer::create(job_, timings_, shaders_);
+  if (!made) return stop(made.error(), sceneName);
+  renderer_.emplace(std::move(made.value()));
+  return std::nullopt;
+}
+
+std::optional<int> BatchRun::renderScene(std::size_t index) {
+  current_ = index;
+  const BatchScene& entry = plan_->scenes[index];
+  const bool builtIn = entry.path.empty();
+  const std::string sceneName = nameOfScene(index);
+  if (plan_->perSceneFolders)
+    hooks_.log("[" + std::to_string(index + 1) + "/" + std::to_string(plan_->scenes.size()) + "] " +
+               sceneName);
+  auto scene = timings_.time(Phase::SceneLoad, [&]() -> Expected<Scene> {
+    if (builtIn) return defaultScene();
+    return loadGltfScene(entry.path);
+  });
+  if (!scene) {
+    code_ = std::max(code_, hooks_.report(scene.error()));
+    if (checker_) checker_->recordError(sceneName, scene.error());
+    ++failedScenes_;
+    return std::nullopt;
+  }
+  for (const std::string& warning : scene->warnings)
+    hooks_.log("warning: " + entry.path.string() + ": " + warning);
+  // What the scene read beside it, checked once more against every write. The plan knew them
+  // from the pre-check; should the parser have read another, nothing more is written, reports
+  // included.
+  for (const fs::path& buffer : scene->externalFiles)
+    if (Status safe = outputs_->checkRead(buffer, "a buffer of " + sceneName); !safe)
+      return finish(hooks_.report(safe.error()));
+  if (!context_)
+    if (const auto stopped = makeContext(sceneName)) return stopped;
+  std::vector<ShadingModel> models = job_.models;
+  if (job_.maxError) {
+    auto picked = timings_.time(Phase::Pick, [&] {
+      return choice::pickForScene(*scene, builtIn, *job_.maxError, job_.width, job_.height,
+                                  job_.srgb, choice::usableCalibrationCache(*outputs_, hooks_.log),
+                                  hooks_.log, shaders_);
+    });
+    if (!picked) return stop(picked.error(), sceneName);
+    models = {picked->model};
+    if (builtIn) scene->meshes = defaultScene(picked->tessellation).meshes;
+  }
+  const fs::path sceneFolder = plan_->perSceneFolders ? fs::path(entry.stem) : fs::path();
+  const auto checkFrame = [&](const RenderedFrame& frame) -> Status {
+    if (!checker_) return success();
+    if (Status status = checker_->check(frame, sceneFolder); !status) {
+      // A missing or mismatched golden fails that frame alone.
+      if (stopsTheBatch(status.error().kind)) return status;
+      code_ = std::max(code_, hooks_.report(status.error()));
+    }
+    return success();
+  };
+  if (Status status =
+          renderer_->render(*scene, models, sceneFolder.empty() ? job_.out : job_.out / sceneFolder,
+                            hooks_.log, hooks_.stopRequested, checkFrame);
+      !status) {
+    if (stopsTheBatch(status.error().kind)) return stop(status.error(), sceneName);
+    code_ = std::max(code_, hooks_.report(status.error()));
+    if (checker_) checker_->recordError(sceneName, status.error());
+    ++failedScenes_;
+  }
+  return std::nullopt;
+}
+
+int BatchRun::run() {
+  if (const auto ended = prepare()) return *ended;
+  const std::size_t count = plan_->scenes.size();
+  for (std::size_t i = 0; i < count; ++i)
+    if (const auto stopped = renderScene(i)) return *stopped;
+  if (checker_) {
+    if (Status status = checker_->finish(); !status)
+      code_ = std::max(code_, hooks_.report(status.error()));
+    if (checker_->failedFrames() > 0) code_ = std::max(code_, int(kExitCheckFailed));
+  }
+  if (plan_->perSceneFolders)
+    hooks_.log("rendered " + std::to_string(count - failedScenes_) + " of " +
+               std::to_string(count) + " scene(s)" +
+               (failedScenes_ ? "; " + std::to_string(failedScenes_) + " failed (above)" : ""));
+  finish(code_);
+  // A video writer's child is waited for and its file linked when it finishes; ending the
+  // process before its destructor would orphan a failed one, so videos take the long way.
+  if (hooks_.finishedEverything && !job_.video) hooks_.finishedEverything(code_);
+  return code_;
+}
+
 }  // namespace
 
 int runRenderBatch(const RenderJob& job, const BatchHooks& hooks) {
-  PhaseTimings timings;
-  timings.add(Phase::Startup, hooks.startupSeconds);
-  const auto finish = [&](int code) {
-    if (job.timings)
-      for (const std::string& line : timings.lines()) hooks.log("time: " + line);
-    return code;
-  };
-  auto plan = planBatch(job);
-  if (!plan) return finish(reportBeforeRendering(job, hooks, plan.error(), nullptr));
-  auto outputs = planRenderOutputs(job, *plan);
-  // A plan that is refused writes nothing at all, not even the report.
-  if (!outputs) return finish(hooks.report(outputs.error()));
-  std::error_code noFolder;
-  if (job.check && !job.check->update && !fs::is_directory(job.check->goldenDir, noFolder))
-    return finish(reportBeforeRendering(job, hooks,
-                                        {ErrorKind::FileNotFound, job.check->goldenDir.string(),
-                                         "no such folder of goldens (--update makes it)"},
-                                        &*outputs));
-  // Read before the context, so a bad folder fails without a word from the driver.
-  std::vector<ShaderFile> shaders = embeddedShaderFiles();
-  if (job.shaderDir) {
-    auto loaded = loadShaderFiles(*job.shaderDir);
-    if (!loaded) return finish(reportBeforeRendering(job, hooks, loaded.error(), &*outputs));
-    shaders = std::move(loaded.value());
-  }
-  const std::size_t count = plan->scenes.size();
-  if (job.shard)
-    hooks.log("shard " + std::to_string(job.shard->index) + "/" + std::to_string(job.shard->count) +
-              ": " + std::to_string(count) + " of " + std::to_string(plan->totalScenes) +
-              " scene(s)");
-
-  std::optional<GoldenChecker> checker;
-  if (job.check) {
-    const bool wholeFolders =
-        !job.scenes.empty() &&
-        std::all_of(job.scenes.begin(), job.scenes.end(), [](const fs::path& p) {
-          std::error_code ec;
-          return fs::is_directory(p, ec);
-        });
-    checker.emplace(GoldenChecker::open(job, timings, hooks.log,
-                                        {plan->allStems, plan->perSceneFolders, wholeFolders}));
-    checker->expectFrames(count * (job.maxError ? 1 : job.models.size()) * std::size_t(job.frames));
-    if (const auto& bad = checker->manifestError()) {
-      const int code = hooks.report(*bad);
-      checker->recordError(kGoldenManifestName, *bad);
-      if (Status status = checker->finish(); !status) hooks.report(status.error());
-      return finish(code);
-    }
-  }
-  // A failure that ends the whole batch still leaves reports that say so.
-  std::size_t current = 0;  // the scene the batch is at
-  const auto nameOfScene = [&](std::size_t index) {
-    return plan->scenes[index].path.empty() ? std::string("(the built-in scene)")
-                                            : plan->scenes[index].path.string();
-  };
-  const auto stopBatch = [&](const Error& error, const std::string& scene) {
-    const int stopped = hooks.report(error);
-    if (checker) {
-      checker->recordError(scene, error);
-      // The scenes after it were meant to be checked too: each is an error of the reports.
-      for (std::size_t later = current + 1; later < count; ++later)
-        checker->recordError(nameOfScene(later), {error.kind, nameOfScene(later),
-                                                  "not rendered: the run stopped at " + scene +
-                                                      " (" + error.message + ")"});
-      if (Status status = checker->finish(); !status) hooks.report(status.error());
-    }
-    return finish(stopped);
-  };
-  std::unique_ptr<HeadlessContext> context;
-  std::optional<SceneRenderer> renderer;
-  // The exit codes rise with what the run could not tell: a batch that could not write a scene
-  // (3) or read one (2) says so before it says a frame drifted (1), so the worst one wins.
-  int code = 0;
-  std::size_t failedScenes = 0;
-  for (std::size_t i = 0; i < count; ++i) {
-    current = i;
-    const BatchScene& entry = plan->scenes[i];
-    const bool builtIn = entry.path.empty();
-    const std::string sceneName = nameOfScene(i);
-    if (plan->perSceneFolders)
-      hooks.log("[" + std::to_string(i + 1) + "/" + std::to_string(count) + "] " + sceneName);
-    auto scene = timings.time(Phase::SceneLoad, [&]() -> Expected<Scene> {
-      if (builtIn) return defaultScene();
-      return loadGltfScene(entry.path);
-    });
-    if (!scene) {
-      code = std::max(code, hooks.report(scene.error()));
-      if (checker) checker->recordError(sceneName, scene.error());
-      ++failedScenes;
-      continue;
-    }
-    for (const std::string& warning : scene->warnings)
-      hooks.log("warning: " + entry.path.string() + ": " + warning);
-    // What the scene read beside it, checked once more against every write.
-    Status buffersSafe = success();
-    for (const fs::path& buffer : scene->externalFiles)
-      if (buffersSafe) buffersSafe = outputs->checkRead(buffer, "a buffer of " + sceneName);
-    // The plan knew them from the pre-check; should the parser have read another, nothing
-    // more is written, reports included.
-    if (!buffersSafe) return finish(hooks.report(buffersSafe.error()));
-    // The context waits for the first good scene, so a run whose scenes are all bad input
-    // fails without touching the GL.
-    if (!context) {
-      std::string notes;
-      auto created =
-          timings.time(Phase::Context, [&] { return createHeadlessContext(job.backend, &notes); });
-      if (!notes.empty()) std::fputs(notes.c_str(), stderr);
-      if (!created) return stopBatch(created.error(), sceneName);
-      context = std::move(created.value());
-      hooks.log(context->description());
-      if (checker) checker->noteRenderer();
-      auto made = SceneRenderer::create(job, timings, shaders);
-      if (!made) return stopBatch(made.error(), sceneName);
-      renderer.emplace(std::move(made.value()));
-    }
-    std::vector<ShadingModel> models = job.models;
-    if (job.maxError) {
-      auto picked = timings.time(Phase::Pick, [&] {
-        return choice::pickForScene(*scene, builtIn, *job.maxError, job.width, job.height, job.srgb,
-                                    choice::usableCalibrationCache(*outputs, hooks.log), hooks.log,
-                                    shaders);
-      });
-      if (!picked) return stopBatch(picked.error(), sceneName);
-      models = {picked->model};
-      if (builtIn) scene->meshes = defaultScene(picked->tessellation).meshes;
-    }
-    const fs::path sceneFolder = plan->perSceneFolders ? fs::path(entry.stem) : fs::path();
-    const auto checkFrame = [&](const RenderedFrame& frame) -> Status {
-      if (!checker) return success();
-      if (Status status = checker->check(frame, sceneFolder); !status) {
-        // A missing or mismatched golden fails that frame alone.
-        if (stopsTheBatch(status.error().kind)) return status;
-        code = std::max(code, hooks.report(status.error()));
-      }
-      return success();
-    };
-    if (Status status =
-            renderer->render(*scene, models, sceneFolder.empty() ? job.out : job.out / sceneFolder,
-                             hooks.log, hooks.stopRequested, checkFrame);
-        !status) {
-      if (stopsTheBatch(status.error().kind)) return stopBatch(status.error(), sceneName);
-      code = std::max(code, hooks.report(status.error()));
-      if (checker) checker->recordError(sceneName, status.error());
-      ++failedScenes;
-    }
-  }
-  if (checker) {
-    if (Status status = checker->finish(); !status)
-      code = std::max(code, hooks.report(status.error()));
-    if (checker->failedFrames() > 0) code = std::max(code, int(kExitCheckFailed));
-  }
-  if (plan->perSceneFolders)
-    hooks.log("rendered " + std::to_string(count - failedScenes) + " of " + std::to_string(count) +
-              " scene(s)" +
-              (failedScenes ? "; " + std::to_string(failedScenes) + " failed (above)" : ""));
-  finish(code);
-  // A video writer's child is waited for and its file linked when it finishes; ending the
-  // process before its destructor would orphan a failed one, so videos take the long way.
-  if (hooks.finishedEverything && !job.video) hooks.finishedEverything(code);
-  return code;
+  return BatchRun(job, hooks).run();
 }
 
 }  // namespace illum

@@ -63,6 +63,26 @@ std::string quoted(const std::string& text) {
 }
 
 // Everything a cell needs, uploaded once per tessellation and light count.
+// A whole `illum render` process for one 1080p frame, with Mesa's shader cache warm.
+Status processTarget(const BenchJob& job, std::ostringstream& csv) {
+  if (job.executable.empty()) return success();
+  const auto folder = job.out / "process-frame";
+  const std::string command = "'" + job.executable.string() +
+                              "' render --model phong --size 1920x1080 --out '" + folder.string() +
+                              "' >/dev/null 2>&1";
+  std::vector<double> seconds;
+  for (int i = 0; i < 4; ++i) {
+    const auto start = Clock::now();
+    if (std::system(command.c_str()) != 0)
+      return Error{ErrorKind::GlFailure, "bench", "the child illum render failed"};
+    if (i > 0) seconds.push_back(std::chrono::duration<double>(Clock::now() - start).count());
+  }
+  std::error_code ec;
+  std::filesystem::remove_all(folder, ec);
+  csv << "one illum render process 1080p s," << percentile(seconds, 0.5) << ",<= 0.35\n";
+  return success();
+}
+
 class Bench {
  public:
   explicit Bench(const std::function<void(const std::string&)>& log) : log_(log) {}
@@ -82,6 +102,9 @@ class Bench {
   const choice::ExactFrame& exact(const Scene& scene, int width, int height, lighting::Lobe lobe,
                                   bool specularOnly);
   Status targets(const BenchJob& job, std::ostringstream& csv);
+  Status noteTimerQuery();
+  // Highlight kept against tessellation, per shininess (error only, at 640x360, one light).
+  Status highlightCsv(std::ostringstream& csv);
 
   const std::function<void(const std::string&)>& log_;
   std::vector<Cell> cells_;
@@ -263,102 +286,41 @@ Status Bench::targets(const BenchJob& job, std::ostringstream& csv) {
   csv << "png encode 1080p ms," << percentile(encode, 0.5) << ",<= 40\n";
   csv << "capture 1080p 4-light phong fps," << 1000.0 / percentile(capture, 0.5) << ",>= 13\n";
 
-  // A whole `illum render` process for one 1080p frame, with Mesa's shader cache warm.
-  if (!job.executable.empty()) {
-    const auto folder = job.out / "process-frame";
-    const std::string command = "'" + job.executable.string() +
-                                "' render --model phong --size 1920x1080 --out '" +
-                                folder.string() + "' >/dev/null 2>&1";
-    std::vector<double> seconds;
-    for (int i = 0; i < 4; ++i) {
-      const auto start = Clock::now();
-      if (std::system(command.c_str()) != 0)
-        return Error{ErrorKind::GlFailure, "bench", "the child illum render failed"};
-      if (i > 0) seconds.push_back(std::chrono::duration<double>(Clock::now() - start).count());
-    }
-    std::error_code ec;
-    std::filesystem::remove_all(folder, ec);
-    csv << "one illum render process 1080p s," << percentile(seconds, 0.5) << ",<= 0.35\n";
-  }
+  return processTarget(job, csv);
+}
+
+// Mesa 22.3's llvmpipe answers about 0 for GL_TIME_ELAPSED: said, rather than used.
+Status Bench::noteTimerQuery() {
+  const Scene scene = benchScene(100, 4, 32.0);
+  Renderer r;
+  r.upload(scene);
+  auto target = gl::RenderTarget::create(640, 360, gl::ColorFormat::Rgba8);
+  if (!target) return target.error();
+  auto query = gl::Query::create();
+  const auto start = Clock::now();
+  glBeginQuery(GL_TIME_ELAPSED, query.id());
+  target->bind();
+  (void)r.draw(scene, *scene.camera, ShadingModel::Phong, {0, 0, 640, 360});
+  glEndQuery(GL_TIME_ELAPSED);
+  glFinish();
+  const double wall = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+  GLuint64 nanoseconds = 0;
+  glGetQueryObjectui64v(query.id(), GL_QUERY_RESULT, &nanoseconds);
+  char line[200];
+  std::snprintf(line, sizeof line, "bench: GL_TIME_ELAPSED read %.3f ms for a %.2f ms frame: %s",
+                double(nanoseconds) * 1e-6, wall,
+                double(nanoseconds) * 1e-6 > 0.1 * wall
+                    ? "usable, but wall time is what is reported"
+                    : "unusable here; wall time around glFinish is used");
+  log_(line);
   return success();
 }
 
-Status Bench::run(const BenchJob& job) {
-  std::error_code ec;
-  std::filesystem::create_directories(job.out, ec);
-  if (ec || !std::filesystem::is_directory(job.out))
-    return Error{ErrorKind::OutputFailed, job.out.string(), "cannot create the output folder"};
-  const std::string renderer = gl::text(GL_RENDERER), version = gl::text(GL_VERSION);
-  const std::string mesa =
-      version.find("Mesa") != std::string::npos ? version.substr(version.find("Mesa")) : version;
-  const char* threadsEnv = std::getenv("LP_NUM_THREADS");
-  const std::string threads =
-      threadsEnv ? threadsEnv : std::to_string(std::thread::hardware_concurrency());
-
-  // Triangles: about 100, 1k, 10k, 100k and (full run only) 1M.
-  const std::vector<int> segments =
-      job.quick ? std::vector<int>{10, 32, 100, 316} : std::vector<int>{10, 32, 100, 316, 1000};
-  const std::vector<int> lights = {1, 4, 8, 16};
-  const std::vector<std::pair<int, int>> sizes =
-      job.quick ? std::vector<std::pair<int, int>>{{640, 360}}
-                : std::vector<std::pair<int, int>>{{640, 360}, {1280, 720}, {1920, 1080}};
-  const int pairs = job.quick ? 4 : 15;
-  cellsTotal_ = segments.size() * lights.size() * sizes.size() * programs().size();
-  log_("bench: " + renderer + ", " + version + (job.quick ? "; quick matrix" : "; full matrix"));
-
-  // Mesa 22.3's llvmpipe answers about 0 for GL_TIME_ELAPSED: say so rather than use it.
-  {
-    const Scene scene = benchScene(100, 4, 32.0);
-    Renderer r;
-    r.upload(scene);
-    auto target = gl::RenderTarget::create(640, 360, gl::ColorFormat::Rgba8);
-    if (!target) return target.error();
-    auto query = gl::Query::create();
-    const auto start = Clock::now();
-    glBeginQuery(GL_TIME_ELAPSED, query.id());
-    target->bind();
-    (void)r.draw(scene, *scene.camera, ShadingModel::Phong, {0, 0, 640, 360});
-    glEndQuery(GL_TIME_ELAPSED);
-    glFinish();
-    const double wall = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-    GLuint64 nanoseconds = 0;
-    glGetQueryObjectui64v(query.id(), GL_QUERY_RESULT, &nanoseconds);
-    char line[200];
-    std::snprintf(line, sizeof line, "bench: GL_TIME_ELAPSED read %.3f ms for a %.2f ms frame: %s",
-                  double(nanoseconds) * 1e-6, wall,
-                  double(nanoseconds) * 1e-6 > 0.1 * wall
-                      ? "usable, but wall time is what is reported"
-                      : "unusable here; wall time around glFinish is used");
-    log_(line);
-  }
-
-  for (auto [width, height] : sizes)
-    for (int segment : segments)
-      for (int count : lights)
-        if (Status status = measure(segment, count, width, height, pairs, true); !status)
-          return status;
-
-  std::ostringstream csv;
-  csv << "program,triangles,segments,lights,width,height,shininess,ms_median,ms_p10,ms_p90,"
-         "first_frame_ms,ratio_to_flat,rmse,max_error,p99_error,bad_pixel_share,highlight_kept,"
-         "renderer,mesa_version,cpu,threads\n";
-  for (const Cell& cell : cells_) {
-    csv << cell.program << ',' << cell.triangles << ',' << cell.segments << ',' << cell.lights
-        << ',' << cell.width << ',' << cell.height << ",32," << cell.timing.medianA << ','
-        << cell.timing.p10A << ',' << cell.timing.p90A << ',' << cell.timing.firstA << ','
-        << cell.timing.ratio << ',' << cell.accuracy.rmse << ',' << cell.accuracy.maxError << ','
-        << cell.accuracy.p99 << ',' << cell.accuracy.badShare << ',' << cell.accuracy.highlightKept
-        << ',' << quoted(renderer) << ',' << quoted(mesa) << ',' << quoted(cpuName()) << ','
-        << threads << '\n';
-  }
-  if (Status status = writeFileAtomically(job.out / "bench.csv", csv.str()); !status) return status;
-
+Status Bench::highlightCsv(std::ostringstream& highlight) {
   // Highlight kept against tessellation, per shininess (error only, at 640x360, one light).
   // One highlight position flatters Gouraud, so the sphere is also turned by fractions of a
   // cell (8 steps in longitude, 4 in latitude) to sweep the highlight across it: the mean and
   // the worst of those, and the worst loss in levels, the exact peak times what was lost.
-  log_("bench: highlight kept against tessellation, swept across a cell");
-  std::ostringstream highlight;
   highlight << "program,segments,triangles,shininess,highlight_kept,rmse,kept_mean,kept_worst,"
                "lost_levels_worst\n";
   for (double n : {8.0, 32.0, 128.0, 512.0}) {
@@ -409,40 +371,66 @@ Status Bench::run(const BenchJob& job) {
       }
     }
   }
+  return success();
+}
+
+Status Bench::run(const BenchJob& job) {
+  std::error_code ec;
+  std::filesystem::create_directories(job.out, ec);
+  if (ec || !std::filesystem::is_directory(job.out))
+    return Error{ErrorKind::OutputFailed, job.out.string(), "cannot create the output folder"};
+  const std::string renderer = gl::text(GL_RENDERER), version = gl::text(GL_VERSION);
+  const std::string mesa =
+      version.find("Mesa") != std::string::npos ? version.substr(version.find("Mesa")) : version;
+  const char* threadsEnv = std::getenv("LP_NUM_THREADS");
+  const std::string threads =
+      threadsEnv ? threadsEnv : std::to_string(std::thread::hardware_concurrency());
+
+  // Triangles: about 100, 1k, 10k, 100k and (full run only) 1M.
+  const std::vector<int> segments =
+      job.quick ? std::vector<int>{10, 32, 100, 316} : std::vector<int>{10, 32, 100, 316, 1000};
+  const std::vector<int> lights = {1, 4, 8, 16};
+  const std::vector<std::pair<int, int>> sizes =
+      job.quick ? std::vector<std::pair<int, int>>{{640, 360}}
+                : std::vector<std::pair<int, int>>{{640, 360}, {1280, 720}, {1920, 1080}};
+  const int pairs = job.quick ? 4 : 15;
+  cellsTotal_ = segments.size() * lights.size() * sizes.size() * programs().size();
+  log_("bench: " + renderer + ", " + version + (job.quick ? "; quick matrix" : "; full matrix"));
+
+  if (Status status = noteTimerQuery(); !status) return status;
+
+  for (auto [width, height] : sizes)
+    for (int segment : segments)
+      for (int count : lights)
+        if (Status status = measure(segment, count, width, height, pairs, true); !status)
+          return status;
+
+  std::ostringstream csv;
+  csv << "program,triangles,segments,lights,width,height,shininess,ms_median,ms_p10,ms_p90,"
+         "first_frame_ms,ratio_to_flat,rmse,max_error,p99_error,bad_pixel_share,highlight_kept,"
+         "renderer,mesa_version,cpu,threads\n";
+  for (const Cell& cell : cells_) {
+    csv << cell.program << ',' << cell.triangles << ',' << cell.segments << ',' << cell.lights
+        << ',' << cell.width << ',' << cell.height << ",32," << cell.timing.medianA << ','
+        << cell.timing.p10A << ',' << cell.timing.p90A << ',' << cell.timing.firstA << ','
+        << cell.timing.ratio << ',' << cell.accuracy.rmse << ',' << cell.accuracy.maxError << ','
+        << cell.accuracy.p99 << ',' << cell.accuracy.badShare << ',' << cell.accuracy.highlightKept
+        << ',' << quoted(renderer) << ',' << quoted(mesa) << ',' << quoted(cpuName()) << ','
+        << threads << '\n';
+  }
+  if (Status status = writeFileAtomically(job.out / "bench.csv", csv.str()); !status) return status;
+
+  log_("bench: highlight kept against tessellation, swept across a cell");
+  std::ostringstream highlight;
+  if (Status status = highlightCsv(highlight); !status) return status;
   if (Status status = writeFileAtomically(job.out / "highlight.csv", highlight.str()); !status)
     return status;
 
   log_("bench: the Blinn exponent rule and the model's albedo (numerical integration)");
-  std::ostringstream rule;
-  rule << "psi_degrees,error_m4,best_m,error_best_m\n";
-  for (const auto& p : bench::blinnExponentRule(32.0))
-    rule << p.psiDegrees << ',' << p.errorAt4 << ',' << p.bestM << ',' << p.errorAtBest << '\n';
-  if (Status status = writeFileAtomically(job.out / "blinn_rule.csv", rule.str()); !status)
+  if (Status status = writeFileAtomically(job.out / "blinn_rule.csv", bench::blinnRuleCsv());
+      !status)
     return status;
-  std::ostringstream albedo;
-  using lighting::Lobe;
-  const lighting::ModelForm lecture, exactBlinn{true, false}, brdf{false, true},
-      exactBlinnBrdf{true, true};
-  const std::vector<bench::AlbedoColumn> columns = {
-      {"specular_n8", 8.0, Lobe::Phong, true, lecture},
-      {"specular_n32", 32.0, Lobe::Phong, true, lecture},
-      {"specular_n128", 128.0, Lobe::Phong, true, lecture},
-      {"blinn_n32", 32.0, Lobe::Blinn, true, lecture},
-      {"blinn_exact_n32", 32.0, Lobe::Blinn, true, exactBlinn},
-      {"unnormalized_phong_n32", 32.0, Lobe::Phong, false, lecture},
-      {"unnormalized_blinn_n32", 32.0, Lobe::Blinn, false, lecture},
-      {"phong_nol_n32", 32.0, Lobe::Phong, true, brdf},
-      {"blinn_exact_nol_n32", 32.0, Lobe::Blinn, true, exactBlinnBrdf},
-  };
-  albedo << "incidence_degrees,diffuse_kd1";
-  for (const auto& column : columns) albedo << ',' << column.name;
-  albedo << '\n';
-  for (const auto& p : bench::directionalAlbedo(columns)) {
-    albedo << p.incidenceDegrees << ',' << p.diffuse;
-    for (double specular : p.specular) albedo << ',' << specular;
-    albedo << '\n';
-  }
-  if (Status status = writeFileAtomically(job.out / "albedo.csv", albedo.str()); !status)
+  if (Status status = writeFileAtomically(job.out / "albedo.csv", bench::albedoCsv()); !status)
     return status;
 
   log_("bench: performance targets at 1920x1080");

@@ -6,6 +6,7 @@
 #include <glm/geometric.hpp>
 
 #include <cmath>
+#include <sstream>
 
 namespace illum::bench {
 namespace {
@@ -92,6 +93,41 @@ std::vector<AlbedoPoint> directionalAlbedo(const std::vector<AlbedoColumn>& colu
     points.push_back(point);
   }
   return points;
+}
+
+std::string blinnRuleCsv() {
+  std::ostringstream rule;
+  rule << "psi_degrees,error_m4,best_m,error_best_m\n";
+  for (const auto& p : blinnExponentRule(32.0))
+    rule << p.psiDegrees << ',' << p.errorAt4 << ',' << p.bestM << ',' << p.errorAtBest << '\n';
+  return rule.str();
+}
+
+std::string albedoCsv() {
+  std::ostringstream albedo;
+  using lighting::Lobe;
+  const lighting::ModelForm lecture, exactBlinn{true, false}, brdf{false, true},
+      exactBlinnBrdf{true, true};
+  const std::vector<AlbedoColumn> columns = {
+      {"specular_n8", 8.0, Lobe::Phong, true, lecture},
+      {"specular_n32", 32.0, Lobe::Phong, true, lecture},
+      {"specular_n128", 128.0, Lobe::Phong, true, lecture},
+      {"blinn_n32", 32.0, Lobe::Blinn, true, lecture},
+      {"blinn_exact_n32", 32.0, Lobe::Blinn, true, exactBlinn},
+      {"unnormalized_phong_n32", 32.0, Lobe::Phong, false, lecture},
+      {"unnormalized_blinn_n32", 32.0, Lobe::Blinn, false, lecture},
+      {"phong_nol_n32", 32.0, Lobe::Phong, true, brdf},
+      {"blinn_exact_nol_n32", 32.0, Lobe::Blinn, true, exactBlinnBrdf},
+  };
+  albedo << "incidence_degrees,diffuse_kd1";
+  for (const auto& column : columns) albedo << ',' << column.name;
+  albedo << '\n';
+  for (const auto& p : directionalAlbedo(columns)) {
+    albedo << p.incidenceDegrees << ',' << p.diffuse;
+    for (double specular : p.specular) albedo << ',' << specular;
+    albedo << '\n';
+  }
+  return albedo.str();
 }
 
 }  // namespace illum::bench

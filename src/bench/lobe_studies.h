@@ -40,4 +40,8 @@ struct AlbedoPoint {
 // Directional albedo: reflected flux over incoming flux, for light arriving at each angle.
 std::vector<AlbedoPoint> directionalAlbedo(const std::vector<AlbedoColumn>& columns);
 
+// blinn_rule.csv (n = 32) and albedo.csv, as `illum bench` writes them.
+std::string blinnRuleCsv();
+std::string albedoCsv();
+
 }  // namespace illum::bench

@@ -172,6 +172,62 @@ std::string matrixJson(const glm::dmat4& matrix) {
   return numbers(glm::value_ptr(matrix), 16);  // column-major, as glTF stores it
 }
 
+// A KHR_lights_punctual light.
+std::string lightJson(const Light& light) {
+  std::string entry = "{";
+  if (!light.name.empty()) entry += R"("name": )" + quoted(light.name) + ", ";
+  const char* type = light.type == lighting::LightType::Spot          ? "spot"
+                     : light.type == lighting::LightType::Directional ? "directional"
+                                                                      : "point";
+  entry += R"("type": ")" + std::string(type) + R"(", "color": )" + vector3(light.color) +
+           R"(, "intensity": )" + number(light.intensity);
+  if (light.range) entry += R"(, "range": )" + number(*light.range);
+  if (light.type == lighting::LightType::Spot)
+    entry += R"(, "spot": {"innerConeAngle": )" + number(light.innerConeAngle) +
+             R"(, "outerConeAngle": )" + number(light.outerConeAngle) + "}";
+  return entry + "}";
+}
+
+// The node that places light `index`.
+std::string lightNodeJson(const Light& light, std::size_t index) {
+  std::string node = R"({"translation": )" + vector3(light.positionWorld);
+  if (light.type != lighting::LightType::Point) {
+    // A rotation that turns the node's -Z onto the light's direction.
+    // (1 + u.v, u x v) normalized, u = -Z: exact however close v is to +Z, where GLM's
+    // two-vector constructor snaps to a half turn.
+    const glm::dvec3 from(0.0, 0.0, -1.0), to = light.directionWorld;
+    const double real = 1.0 + glm::dot(from, to);
+    const glm::dquat rotation = real > 0.0
+                                    ? glm::normalize(glm::dquat(real, glm::cross(from, to)))
+                                    : glm::dquat(0.0, 1.0, 0.0, 0.0);  // +Z: a half turn about X
+    const double xyzw[4] = {rotation.x, rotation.y, rotation.z, rotation.w};
+    node += R"(, "rotation": )" + numbers(xyzw, 4);
+  }
+  return node + R"(, "extensions": {"KHR_lights_punctual": {"light": )" + std::to_string(index) +
+         "}}}";
+}
+
+// Each texture is its own image, as a PNG of its sRGB texels, and its own sampler: the
+// "textures", "images" and "samplers" members.
+std::string texturesJson(const std::vector<Texture>& all) {
+  std::vector<std::string> textures, images, samplers;
+  for (std::size_t t = 0; t < all.size(); ++t) {
+    const Texture& texture = all[t];
+    textures.push_back(R"({"sampler": )" + std::to_string(t) + R"(, "source": )" +
+                       std::to_string(t) + "}");
+    images.push_back(R"({"uri": "data:image/png;base64,)" +
+                     base64(encodePng({texture.width, texture.height, texture.rgba}, true)) +
+                     "\"}");
+    samplers.push_back(R"({"magFilter": )" + std::to_string(texture.magFilter) +
+                       R"(, "minFilter": )" + std::to_string(texture.minFilter) + R"(, "wrapS": )" +
+                       std::to_string(texture.wrapS) + R"(, "wrapT": )" +
+                       std::to_string(texture.wrapT) + "}");
+  }
+  return "  \"textures\": [" + joined(textures, "    ") + "\n  ],\n" + "  \"images\": [" +
+         joined(images, "    ") + "\n  ],\n" + "  \"samplers\": [" + joined(samplers, "    ") +
+         "\n  ],\n";
+}
+
 }  // namespace
 
 std::string gltfText(const Scene& scene, const std::string& generator) {
@@ -207,34 +263,8 @@ std::string gltfText(const Scene& scene, const std::string& generator) {
   }
   for (const Material& material : scene.materials) materials.push_back(materialJson(material));
   for (std::size_t j = 0; j < scene.lights.size(); ++j) {
-    const Light& light = scene.lights[j];
-    std::string entry = "{";
-    if (!light.name.empty()) entry += R"("name": )" + quoted(light.name) + ", ";
-    const char* type = light.type == lighting::LightType::Spot          ? "spot"
-                       : light.type == lighting::LightType::Directional ? "directional"
-                                                                        : "point";
-    entry += R"("type": ")" + std::string(type) + R"(", "color": )" + vector3(light.color) +
-             R"(, "intensity": )" + number(light.intensity);
-    if (light.range) entry += R"(, "range": )" + number(*light.range);
-    if (light.type == lighting::LightType::Spot)
-      entry += R"(, "spot": {"innerConeAngle": )" + number(light.innerConeAngle) +
-               R"(, "outerConeAngle": )" + number(light.outerConeAngle) + "}";
-    lights.push_back(entry + "}");
-    std::string node = R"({"translation": )" + vector3(light.positionWorld);
-    if (light.type != lighting::LightType::Point) {
-      // A rotation that turns the node's -Z onto the light's direction.
-      // (1 + u.v, u x v) normalized, u = -Z: exact however close v is to +Z, where GLM's
-      // two-vector constructor snaps to a half turn.
-      const glm::dvec3 from(0.0, 0.0, -1.0), to = light.directionWorld;
-      const double real = 1.0 + glm::dot(from, to);
-      const glm::dquat rotation = real > 0.0
-                                      ? glm::normalize(glm::dquat(real, glm::cross(from, to)))
-                                      : glm::dquat(0.0, 1.0, 0.0, 0.0);  // +Z: a half turn about X
-      const double xyzw[4] = {rotation.x, rotation.y, rotation.z, rotation.w};
-      node += R"(, "rotation": )" + numbers(xyzw, 4);
-    }
-    nodes.push_back(node + R"(, "extensions": {"KHR_lights_punctual": {"light": )" +
-                    std::to_string(j) + "}}}");
+    lights.push_back(lightJson(scene.lights[j]));
+    nodes.push_back(lightNodeJson(scene.lights[j], j));
   }
   if (scene.camera)
     nodes.push_back(R"({"camera": 0, "matrix": )" + matrixJson(scene.camera->worldFromCamera) +
@@ -255,25 +285,7 @@ std::string gltfText(const Scene& scene, const std::string& generator) {
   if (!meshes.empty()) out << "  \"meshes\": [" << joined(meshes, "    ") << "\n  ],\n";
   if (!materials.empty()) out << "  \"materials\": [" << joined(materials, "    ") << "\n  ],\n";
   if (scene.camera) out << "  \"cameras\": [" << cameraJson(*scene.camera) << "],\n";
-  if (!scene.textures.empty()) {
-    // Each texture is its own image, as a PNG of its sRGB texels, and its own sampler.
-    std::vector<std::string> textures, images, samplers;
-    for (std::size_t t = 0; t < scene.textures.size(); ++t) {
-      const Texture& texture = scene.textures[t];
-      textures.push_back(R"({"sampler": )" + std::to_string(t) + R"(, "source": )" +
-                         std::to_string(t) + "}");
-      images.push_back(R"({"uri": "data:image/png;base64,)" +
-                       base64(encodePng({texture.width, texture.height, texture.rgba}, true)) +
-                       "\"}");
-      samplers.push_back(R"({"magFilter": )" + std::to_string(texture.magFilter) +
-                         R"(, "minFilter": )" + std::to_string(texture.minFilter) +
-                         R"(, "wrapS": )" + std::to_string(texture.wrapS) + R"(, "wrapT": )" +
-                         std::to_string(texture.wrapT) + "}");
-    }
-    out << "  \"textures\": [" << joined(textures, "    ") << "\n  ],\n";
-    out << "  \"images\": [" << joined(images, "    ") << "\n  ],\n";
-    out << "  \"samplers\": [" << joined(samplers, "    ") << "\n  ],\n";
-  }
+  if (!scene.textures.empty()) out << texturesJson(scene.textures);
   if (!lights.empty())
     out << "  \"extensions\": {\"KHR_lights_punctual\": {\"lights\": [" << joined(lights, "    ")
         << "\n  ]}},\n";

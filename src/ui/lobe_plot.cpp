@@ -65,7 +65,78 @@ std::vector<double> lobeRingValues(double top, bool logScale) {
   return values;
 }
 
-namespace {}  // namespace
+namespace {
+
+constexpr ImU32 kGrey = IM_COL32(110, 110, 110, 255), kWhite = IM_COL32(235, 235, 235, 255);
+constexpr ImU32 kRingText = IM_COL32(200, 200, 200, 255);
+constexpr ImU32 kPhongColor = IM_COL32(255, 150, 60, 255),
+                kBlinnColor = IM_COL32(80, 200, 255, 255);
+constexpr ImU32 kLightColor = IM_COL32(255, 230, 90, 255),
+                kViewColor = IM_COL32(120, 255, 120, 255);
+
+// Where the plot is on the screen: angles from N, radii in the outer ring's.
+struct PlotFrame {
+  ImVec2 origin;
+  float radius, font;
+
+  ImVec2 at(double angle, double r) const {
+    return ImVec2(origin.x + float(r * std::sin(angle)) * radius,
+                  origin.y - float(r * std::cos(angle)) * radius);
+  }
+  // A letter past the outer ring along its direction, within the room reserved above it.
+  ImVec2 labelAt(double angle) const {
+    const ImVec2 p = at(angle, 1.0);
+    return ImVec2(p.x + 0.7f * font * float(std::sin(angle)) - 0.3f * font,
+                  p.y - 0.7f * font * float(std::cos(angle)) - 0.5f * font);
+  }
+};
+
+// Each ring's value under the axis, right of the centre, where no curve reaches: the outer
+// ring's first, then each inner one that keeps a letter's room from the last drawn.
+void drawRingValues(ImDrawList* draw, const PlotFrame& plot, const std::vector<double>& rings) {
+  float freeTo = 1e9f;
+  for (std::size_t i = rings.size(); i-- > 0;) {
+    char value[24];
+    std::snprintf(value, sizeof value, "%.3g", rings[i]);
+    const float textWidth = ImGui::CalcTextSize(value).x;
+    const float x = plot.origin.x + float(0.25 * double(i + 1)) * plot.radius - 0.5f * textWidth;
+    if (x + textWidth > freeTo || x < plot.origin.x) continue;
+    draw->AddText({x, plot.origin.y + 0.15f * plot.font}, kRingText, value);
+    freeTo = x - plot.font;
+  }
+}
+
+// N, L, R and V. They meet at normal incidence or on a highlight: each letter moves right of any
+// already there, a third of a letter apart ("NV" touching reads as one word).
+void drawDirections(ImDrawList* draw, const PlotFrame& plot, const LobePlotInput& input,
+                    float thick) {
+  TakenRects letters;
+  const auto letter = [&](ImVec2 wanted, ImU32 color, const char* text) {
+    const ImVec2 size = ImGui::CalcTextSize(text);
+    const float gap = 0.3f * plot.font;
+    const glm::vec2 placed =
+        letters.place({wanted.x, wanted.y}, {size.x + gap, size.y}, {gap, 0.0f});
+    draw->AddText({placed.x, placed.y}, color, text);
+  };
+  draw->AddLine(plot.origin, plot.at(0.0, 1.0), kGrey, 1.0f);
+  if (input.cut == LobeCut::InPlane) {
+    letter(plot.labelAt(0.0), kWhite, "N");
+    draw->AddLine(plot.origin, plot.at(-input.incidenceRadians, 1.0), kLightColor, thick);
+    letter(plot.labelAt(-input.incidenceRadians), kLightColor, "L");
+    for (int dash = 0; dash < 10; dash += 2)  // the mirror direction R, dashed
+      draw->AddLine(plot.at(input.incidenceRadians, dash / 10.0),
+                    plot.at(input.incidenceRadians, (dash + 1) / 10.0), kWhite, thick);
+    letter(plot.labelAt(input.incidenceRadians), kWhite, "R");
+  } else {
+    letter(plot.labelAt(0.0), kWhite, "R");
+  }
+  if (input.viewRadians) {
+    draw->AddLine(plot.origin, plot.at(*input.viewRadians, 1.0), kViewColor, thick);
+    letter(plot.labelAt(*input.viewRadians), kViewColor, "V");
+  }
+}
+
+}  // namespace
 
 void drawLobePlot(const LobePlotInput& input, float height, bool explain) {
   const double blinnN = input.matchPhong ? 4.0 * input.shininess : input.shininess;
@@ -101,73 +172,23 @@ void drawLobePlot(const LobePlotInput& input, float height, bool explain) {
   const ImVec2 corner = ImGui::GetCursorScreenPos();
   const ImVec2 origin(corner.x + (beside ? plotRadius + font : 0.5f * width),
                       corner.y + plotRadius + 1.3f * font);
-  const auto at = [&](double angle, double r) {
-    return ImVec2(origin.x + float(r * std::sin(angle)) * plotRadius,
-                  origin.y - float(r * std::cos(angle)) * plotRadius);
-  };
-  // A letter past the outer ring along its direction, within the room reserved above it.
-  const auto labelAt = [&](double angle) {
-    const ImVec2 p = at(angle, 1.0);
-    return ImVec2(p.x + 0.7f * font * float(std::sin(angle)) - 0.3f * font,
-                  p.y - 0.7f * font * float(std::cos(angle)) - 0.5f * font);
-  };
-  const ImU32 grey = IM_COL32(110, 110, 110, 255), white = IM_COL32(235, 235, 235, 255);
-  const ImU32 ringText = IM_COL32(200, 200, 200, 255);
-  const ImU32 phongColor = IM_COL32(255, 150, 60, 255), blinnColor = IM_COL32(80, 200, 255, 255);
-  const ImU32 lightColor = IM_COL32(255, 230, 90, 255), viewColor = IM_COL32(120, 255, 120, 255);
+  const PlotFrame plot{origin, plotRadius, font};
   const float thick = std::max(2.0f, font / 8.0f);
   const bool inPlaneCut = input.cut == LobeCut::InPlane;
   // The surface (in the plane) or the line at right angles to R (across it), and the rings.
   draw->AddLine({origin.x - plotRadius, origin.y}, {origin.x + plotRadius, origin.y},
-                inPlaneCut ? white : grey, inPlaneCut ? thick : 1.0f);
+                inPlaneCut ? kWhite : kGrey, inPlaneCut ? thick : 1.0f);
   for (double ring : {0.25, 0.5, 0.75, 1.0})
     draw->PathArcTo(origin, float(ring) * plotRadius, float(kPi), float(2.0 * kPi), 48),
-        draw->PathStroke(grey, 0, 1.0f);
-  // Each ring's value under the axis, right of the centre, where no curve reaches: the outer
-  // ring's first, then each inner one that keeps a letter's room from the last drawn.
-  float freeTo = 1e9f;
-  const std::vector<double> rings = lobeRingValues(top, input.logScale);
-  for (std::size_t i = rings.size(); i-- > 0;) {
-    char value[24];
-    std::snprintf(value, sizeof value, "%.3g", rings[i]);
-    const float textWidth = ImGui::CalcTextSize(value).x;
-    const float x = origin.x + float(0.25 * double(i + 1)) * plotRadius - 0.5f * textWidth;
-    if (x + textWidth > freeTo || x < origin.x) continue;
-    draw->AddText({x, origin.y + 0.15f * font}, ringText, value);
-    freeTo = x - font;
-  }
-  // N, L, R and V meet at normal incidence or on a highlight: each letter moves right of any
-  // already there, a third of a letter apart ("NV" touching reads as one word).
-  TakenRects letters;
-  const auto letter = [&](ImVec2 wanted, ImU32 color, const char* text) {
-    const ImVec2 size = ImGui::CalcTextSize(text);
-    const float gap = 0.3f * font;
-    const glm::vec2 placed =
-        letters.place({wanted.x, wanted.y}, {size.x + gap, size.y}, {gap, 0.0f});
-    draw->AddText({placed.x, placed.y}, color, text);
-  };
-  draw->AddLine(origin, at(0.0, 1.0), grey, 1.0f);
-  if (inPlaneCut) {
-    letter(labelAt(0.0), white, "N");
-    draw->AddLine(origin, at(-input.incidenceRadians, 1.0), lightColor, thick);
-    letter(labelAt(-input.incidenceRadians), lightColor, "L");
-    for (int dash = 0; dash < 10; dash += 2)  // the mirror direction R, dashed
-      draw->AddLine(at(input.incidenceRadians, dash / 10.0),
-                    at(input.incidenceRadians, (dash + 1) / 10.0), white, thick);
-    letter(labelAt(input.incidenceRadians), white, "R");
-  } else {
-    letter(labelAt(0.0), white, "R");
-  }
-  if (input.viewRadians) {
-    draw->AddLine(origin, at(*input.viewRadians, 1.0), viewColor, thick);
-    letter(labelAt(*input.viewRadians), viewColor, "V");
-  }
+        draw->PathStroke(kGrey, 0, 1.0f);
+  drawRingValues(draw, plot, lobeRingValues(top, input.logScale));
+  drawDirections(draw, plot, input, thick);
   for (const auto* curve : {&phong, &blinn}) {
     std::vector<ImVec2> points;
     for (std::size_t i = 0; i < curve->angles.size(); ++i)
-      points.push_back(at(curve->angles[i], radius(curve->values[i])));
-    draw->AddPolyline(points.data(), int(points.size()), curve == &phong ? phongColor : blinnColor,
-                      0, thick);
+      points.push_back(plot.at(curve->angles[i], radius(curve->values[i])));
+    draw->AddPolyline(points.data(), int(points.size()),
+                      curve == &phong ? kPhongColor : kBlinnColor, 0, thick);
   }
   if (beside) {
     ImGui::Dummy({2.0f * (plotRadius + font), plotRadius + 2.6f * font});
@@ -177,8 +198,8 @@ void drawLobePlot(const LobePlotInput& input, float height, bool explain) {
   } else {
     ImGui::Dummy({width, plotRadius + 2.6f * font});
   }
-  wrappedText(figures[0], ImGui::ColorConvertU32ToFloat4(phongColor));
-  wrappedText(figures[1], ImGui::ColorConvertU32ToFloat4(blinnColor));
+  wrappedText(figures[0], ImGui::ColorConvertU32ToFloat4(kPhongColor));
+  wrappedText(figures[1], ImGui::ColorConvertU32ToFloat4(kBlinnColor));
   if (beside) ImGui::EndGroup();
   if (!explain) return;
   char paragraph[512];

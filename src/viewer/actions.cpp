@@ -119,6 +119,121 @@ std::optional<std::string> wordAndNumbers(const std::vector<std::string>& words,
   return std::nullopt;
 }
 
+// `set NAME VALUE`: the name (short or long) and a value in its range.
+std::optional<std::string> parseSet(const std::vector<std::string>& words, Action& action) {
+  action.name = lowered(words[1]);
+  // Short names beside the long ones; n is what the panel's slider calls the shininess.
+  static const std::map<std::string, std::string> kShortNames = {
+      {"k_a", "k_ambient"}, {"k_d", "k_diffuse"}, {"k_s", "k_specular"}, {"n", "shininess"}};
+  if (const auto alias = kShortNames.find(action.name); alias != kShortNames.end())
+    action.name = alias->second;
+  const auto& names = settableNames();
+  if (std::find(names.begin(), names.end(), action.name) == names.end())
+    return "cannot set '" + words[1] + "' (expected " + joined(names) + ", or k_a k_d k_s n)";
+  const auto value = finiteNumber(words[2]);
+  if (!value) return "expected a number, got '" + words[2] + "'";
+  // The scene's own numbers obey the loader's rule, so what the viewer saves loads again.
+  const bool sceneValue = action.name == "k_ambient" || action.name == "k_diffuse" ||
+                          action.name == "k_specular" || action.name == "shininess" ||
+                          action.name == "ambient";
+  if (sceneValue && !(*value >= 0.0 && *value <= kMaxShadingValue))
+    return action.name + " must be from 0 to 1e30, as in a scene file; got '" + words[2] + "'";
+  if (action.name == "shininess" && *value > 0.0 &&
+      *value < double(std::numeric_limits<float>::min()))
+    return "shininess " + words[2] +
+           " is below the smallest normal float, which the GPU reads as 0; set 0 or at least "
+           "1.2e-38";
+  // The viewer's own settings: a switch is 0 or 1, a slider takes its slider's range.
+  struct Range {
+    double min, max;
+  };
+  static const std::map<std::string, Range> kRanges = {
+      {"incidence", {0.0, 89.0}}, {"ui-scale", {0.5, 3.0}},  {"mesh", {0.3, 4.0}},
+      {"heat", {2.55, 255.0}},    {"exposure", {-8.0, 8.0}}, {"outer-ring", {0.1, 1000.0}}};
+  if (const auto range = kRanges.find(action.name); range != kRanges.end()) {
+    if (!(*value >= range->second.min && *value <= range->second.max)) {
+      char expected[96];
+      std::snprintf(expected, sizeof expected, "%s takes %g to %g, got '", action.name.c_str(),
+                    range->second.min, range->second.max);
+      return expected + words[2] + "'";
+    }
+  } else if (!sceneValue && *value != 0.0 && *value != 1.0) {
+    return action.name + " is a switch: 0 or 1, got '" + words[2] + "'";
+  }
+  action.value = *value;
+  action.hasValue = true;
+  return std::nullopt;
+}
+
+// `pane N program NAME`.
+std::optional<std::string> parsePane(const std::vector<std::string>& words, const char* usage,
+                                     Action& action) {
+  const auto index = wholeNumber(words[1], 0, 2);
+  if (!index) return "expected a pane from 0 to 2, got '" + words[1] + "'";
+  if (lowered(words[2]) != "program") return std::string("expected ") + usage;
+  const auto model = shadingModelNamed(lowered(words[3]));
+  if (!model) {
+    std::vector<std::string> names;
+    for (const ProgramInfo& program : kPrograms) names.emplace_back(program.name);
+    return "unknown program '" + words[3] + "' (expected " + joined(names) + ")";
+  }
+  action.count = *index;
+  action.model = *model;
+  return std::nullopt;
+}
+
+// `resize WxH`.
+std::optional<std::string> parseResize(const std::vector<std::string>& words, Action& action) {
+  const std::size_t x = words[1].find('x');
+  const auto width = wholeNumber(words[1].substr(0, x), 64, 16384);
+  const auto height =
+      x == std::string::npos ? std::nullopt : wholeNumber(words[1].substr(x + 1), 64, 16384);
+  if (!width || !height)
+    return "expected WxH with each side from 64 to 16384, got '" + words[1] + "'";
+  action.count = *width;
+  action.y = *height;
+  return std::nullopt;
+}
+
+// `light N SETTING NUMBERS...`.
+std::optional<std::string> parseLight(const std::vector<std::string>& words, Action& action) {
+  const auto index = wholeNumber(words[1], 0, int(kMaxLights) - 1);
+  if (!index)
+    return "expected a light's number from 0 to " + std::to_string(kMaxLights - 1) + ", got '" +
+           words[1] + "'";
+  action.count = *index;
+  // The loader's ranges, so that what the viewer saves loads again.
+  static const std::map<std::string, WordArguments> kWords = {
+      {"position", {3, -kMaxCoordinate, kMaxCoordinate, "within 1e18"}},
+      {"colour", {3, 0.0, kMaxShadingValue, "from 0 to 1e30"}},
+      {"intensity", {1, 0.0, kMaxShadingValue, "from 0 to 1e30"}},
+      {"on", {}},
+      {"off", {}}};
+  return wordAndNumbers(words, 2, kWords, "light setting", action);
+}
+
+// `probe X Y`.
+std::optional<std::string> parseProbe(const std::vector<std::string>& words, Action& action) {
+  const auto x = wholeNumber(words[1], 0, 1 << 16), y = wholeNumber(words[2], 0, 1 << 16);
+  if (!x || !y)
+    return "expected two whole numbers of pixels, got '" + words[1] + " " + words[2] + "'";
+  action.count = *x;
+  action.y = *y;
+  return std::nullopt;
+}
+
+// `wait N` frames, or `wait reload`.
+std::optional<std::string> parseWait(const std::vector<std::string>& words, Action& action) {
+  if (lowered(words[1]) == "reload") {
+    action.hasValue = true;
+    return std::nullopt;
+  }
+  const auto frames = wholeNumber(words[1], 0, 1000000);
+  if (!frames) return "expected a whole number of frames from 0 to 1000000, got '" + words[1] + "'";
+  action.count = *frames;
+  return std::nullopt;
+}
+
 // One action's words into `action`; the message without the position on failure.
 std::optional<std::string> parseOne(const std::vector<std::string>& words, Action& action) {
   const std::string verb = lowered(words[0]);
@@ -148,62 +263,12 @@ std::optional<std::string> parseOne(const std::vector<std::string>& words, Actio
         return "unknown key '" + first + "' (expected " + joined(names) + ")";
       }
       return std::nullopt;
-    case Action::Verb::Wait: {
+    case Action::Verb::Wait:
       if (auto bad = expect(1, 1)) return bad;
-      if (lowered(first) == "reload") {
-        action.hasValue = true;
-        return std::nullopt;
-      }
-      const auto frames = wholeNumber(first, 0, 1000000);
-      if (!frames)
-        return "expected a whole number of frames from 0 to 1000000, got '" + first + "'";
-      action.count = *frames;
-      return std::nullopt;
-    }
-    case Action::Verb::Set: {
+      return parseWait(words, action);
+    case Action::Verb::Set:
       if (auto bad = expect(2, 2)) return bad;
-      action.name = lowered(first);
-      // Short names beside the long ones; n is what the panel's slider calls the shininess.
-      static const std::map<std::string, std::string> kShortNames = {
-          {"k_a", "k_ambient"}, {"k_d", "k_diffuse"}, {"k_s", "k_specular"}, {"n", "shininess"}};
-      if (const auto alias = kShortNames.find(action.name); alias != kShortNames.end())
-        action.name = alias->second;
-      const auto& names = settableNames();
-      if (std::find(names.begin(), names.end(), action.name) == names.end())
-        return "cannot set '" + first + "' (expected " + joined(names) + ", or k_a k_d k_s n)";
-      const auto value = finiteNumber(words[2]);
-      if (!value) return "expected a number, got '" + words[2] + "'";
-      // The scene's own numbers obey the loader's rule, so what the viewer saves loads again.
-      const bool sceneValue = action.name == "k_ambient" || action.name == "k_diffuse" ||
-                              action.name == "k_specular" || action.name == "shininess" ||
-                              action.name == "ambient";
-      if (sceneValue && !(*value >= 0.0 && *value <= kMaxShadingValue))
-        return action.name + " must be from 0 to 1e30, as in a scene file; got '" + words[2] + "'";
-      if (action.name == "shininess" && *value > 0.0 &&
-          *value < double(std::numeric_limits<float>::min()))
-        return "shininess " + words[2] +
-               " is below the smallest normal float, which the GPU reads as 0; set 0";
-      // The viewer's own settings: a switch is 0 or 1, a slider takes its slider's range.
-      struct Range {
-        double min, max;
-      };
-      static const std::map<std::string, Range> kRanges = {
-          {"incidence", {0.0, 89.0}}, {"ui-scale", {0.5, 3.0}},  {"mesh", {0.3, 4.0}},
-          {"heat", {2.55, 255.0}},    {"exposure", {-8.0, 8.0}}, {"outer-ring", {0.1, 1000.0}}};
-      if (const auto range = kRanges.find(action.name); range != kRanges.end()) {
-        if (!(*value >= range->second.min && *value <= range->second.max)) {
-          char expected[96];
-          std::snprintf(expected, sizeof expected, "%s takes %g to %g, got '", action.name.c_str(),
-                        range->second.min, range->second.max);
-          return expected + words[2] + "'";
-        }
-      } else if (!sceneValue && *value != 0.0 && *value != 1.0) {
-        return action.name + " is a switch: 0 or 1, got '" + words[2] + "'";
-      }
-      action.value = *value;
-      action.hasValue = true;
-      return std::nullopt;
-    }
+      return parseSet(words, action);
     case Action::Verb::Panel:
       if (auto bad = expect(1, 1)) return bad;
       action.name = lowered(first);
@@ -219,27 +284,12 @@ std::optional<std::string> parseOne(const std::vector<std::string>& words, Actio
         return "unknown tab '" + first + "' (expected " + joined(names) + ")";
       return std::nullopt;
     }
-    case Action::Verb::Probe: {
+    case Action::Verb::Probe:
       if (auto bad = expect(2, 2)) return bad;
-      const auto x = wholeNumber(first, 0, 1 << 16), y = wholeNumber(words[2], 0, 1 << 16);
-      if (!x || !y)
-        return "expected two whole numbers of pixels, got '" + first + " " + words[2] + "'";
-      action.count = *x;
-      action.y = *y;
-      return std::nullopt;
-    }
-    case Action::Verb::Resize: {
+      return parseProbe(words, action);
+    case Action::Verb::Resize:
       if (auto bad = expect(1, 1)) return bad;
-      const std::size_t x = first.find('x');
-      const auto width = wholeNumber(first.substr(0, x), 64, 16384);
-      const auto height =
-          x == std::string::npos ? std::nullopt : wholeNumber(first.substr(x + 1), 64, 16384);
-      if (!width || !height)
-        return "expected WxH with each side from 64 to 16384, got '" + first + "'";
-      action.count = *width;
-      action.y = *height;
-      return std::nullopt;
-    }
+      return parseResize(words, action);
     case Action::Verb::Auto:
       if (auto bad = expect(0, 1)) return bad;
       if (arguments == 1) {
@@ -258,22 +308,9 @@ std::optional<std::string> parseOne(const std::vector<std::string>& words, Actio
       action.name = first;
       action.hasValue = arguments == 1;
       return std::nullopt;
-    case Action::Verb::Light: {
+    case Action::Verb::Light:
       if (arguments < 2) return std::string("expected ") + row->usage;
-      const auto index = wholeNumber(first, 0, int(kMaxLights) - 1);
-      if (!index)
-        return "expected a light's number from 0 to " + std::to_string(kMaxLights - 1) + ", got '" +
-               first + "'";
-      action.count = *index;
-      // The loader's ranges, so that what the viewer saves loads again.
-      static const std::map<std::string, WordArguments> kWords = {
-          {"position", {3, -kMaxCoordinate, kMaxCoordinate, "within 1e18"}},
-          {"colour", {3, 0.0, kMaxShadingValue, "from 0 to 1e30"}},
-          {"intensity", {1, 0.0, kMaxShadingValue, "from 0 to 1e30"}},
-          {"on", {}},
-          {"off", {}}};
-      return wordAndNumbers(words, 2, kWords, "light setting", action);
-    }
+      return parseLight(words, action);
     case Action::Verb::Camera: {
       if (arguments < 1) return std::string("expected ") + row->usage;
       static const std::map<std::string, WordArguments> kWords = {
@@ -283,21 +320,9 @@ std::optional<std::string> parseOne(const std::vector<std::string>& words, Actio
           {"reset", {}}};
       return wordAndNumbers(words, 1, kWords, "camera move", action);
     }
-    case Action::Verb::Pane: {
+    case Action::Verb::Pane:
       if (auto bad = expect(3, 3)) return bad;
-      const auto index = wholeNumber(first, 0, 2);
-      if (!index) return "expected a pane from 0 to 2, got '" + first + "'";
-      if (lowered(words[2]) != "program") return std::string("expected ") + row->usage;
-      const auto model = shadingModelNamed(lowered(words[3]));
-      if (!model) {
-        std::vector<std::string> names;
-        for (const ProgramInfo& program : kPrograms) names.emplace_back(program.name);
-        return "unknown program '" + words[3] + "' (expected " + joined(names) + ")";
-      }
-      action.count = *index;
-      action.model = *model;
-      return std::nullopt;
-    }
+      return parsePane(words, row->usage, action);
     case Action::Verb::AddLight:
     case Action::Verb::OrbitLights:
     case Action::Verb::Report:

@@ -44,18 +44,28 @@ Status FrameRenderer::ensureTargets(int width, int height) {
   return success();
 }
 
+namespace {
+
+// Mesa 22.3's llvmpipe answers about 0 for any pass: a timer that reads under a tenth of the wall
+// clock is not believed.
+std::string passTiming(double gpu, double wall) {
+  char timing[200];
+  if (gpu > 0.1 * wall)
+    std::snprintf(timing, sizeof timing, "scene pass %.2f ms GPU (timer query), %.2f ms wall", gpu,
+                  wall);
+  else
+    std::snprintf(timing, sizeof timing,
+                  "scene pass %.2f ms wall; the GL timer query reads %.3f ms, not believed", wall,
+                  gpu);
+  return timing;
+}
+
+}  // namespace
+
 Status FrameRenderer::draw(const Frame& f) {
   if (Status status = ensureTargets(f.width, f.height); !status) return status;
   const Scene& scene = f.scene;
   const ViewerSettings& settings = f.settings;
-  std::vector<glm::dvec3> markerPositions;
-  std::vector<glm::vec3> markerColors;
-  for (std::size_t j = 0; j < scene.lights.size(); ++j) {
-    markerPositions.push_back(scene.lights[j].positionWorld);
-    markerColors.emplace_back(settings.lights[j].enabled
-                                  ? glm::clamp(scene.lights[j].color, 0.0, 1.0)
-                                  : glm::dvec3(0.25));
-  }
   paneMilliseconds_.assign(f.panes.size(), 0.0);
 
   const auto drawPanes = [&](const gl::RenderTarget& target, bool reference) -> Status {
@@ -98,17 +108,7 @@ Status FrameRenderer::draw(const Frame& f) {
   GLuint64 nanoseconds = 0;
   glGetQueryObjectui64v(timer_->id(), GL_QUERY_RESULT, &nanoseconds);
   const double gpu = double(nanoseconds) * 1e-6;
-  char timing[200];
-  // Mesa 22.3's llvmpipe answers about 0 for any pass: a timer that reads under a tenth of
-  // the wall clock is not believed.
-  if (gpu > 0.1 * wall)
-    std::snprintf(timing, sizeof timing, "scene pass %.2f ms GPU (timer query), %.2f ms wall", gpu,
-                  wall);
-  else
-    std::snprintf(timing, sizeof timing,
-                  "scene pass %.2f ms wall; the GL timer query reads %.3f ms, not believed", wall,
-                  gpu);
-  timing_ = timing;
+  timing_ = passTiming(gpu, wall);
   if (!status) return status;
   paneErrors_.clear();
   if (measure) {  // a readback of both targets: only when asked
@@ -117,6 +117,22 @@ Status FrameRenderer::draw(const Frame& f) {
       paneErrors_.push_back(pane.shows == PaneShows::LobePlot
                                 ? std::nan("")
                                 : paneRmseLevels(drawn, phong, f.width, f.height, pane.viewport));
+  }
+  if (Status overlays = drawOverlays(f); !overlays) return overlays;
+  presentPanes(f);
+  return success();
+}
+
+Status FrameRenderer::drawOverlays(const Frame& f) {
+  const Scene& scene = f.scene;
+  const ViewerSettings& settings = f.settings;
+  std::vector<glm::dvec3> markerPositions;
+  std::vector<glm::vec3> markerColors;
+  for (std::size_t j = 0; j < scene.lights.size(); ++j) {
+    markerPositions.push_back(scene.lights[j].positionWorld);
+    markerColors.emplace_back(settings.lights[j].enabled
+                                  ? glm::clamp(scene.lights[j].color, 0.0, 1.0)
+                                  : glm::dvec3(0.25));
   }
   // The wireframe and the light markers go over the measured frame: they are no program's
   // error, and a marker inside a pane would count as one.
@@ -136,7 +152,12 @@ Status FrameRenderer::draw(const Frame& f) {
           !s)
         return s;
   }
+  return success();
+}
 
+void FrameRenderer::presentPanes(const Frame& f) {
+  const Scene& scene = f.scene;
+  const ViewerSettings& settings = f.settings;
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   PresentOptions present;
   present.differenceScale = settings.differenceScale;
@@ -155,7 +176,6 @@ Status FrameRenderer::draw(const Frame& f) {
     present.showDifference = pane.shows == PaneShows::Difference;
     presenter_->present(frame_->colorTexture(), reference_->colorTexture(), pane.viewport, present);
   }
-  return success();
 }
 
 }  // namespace illum

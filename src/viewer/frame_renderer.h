@@ -48,6 +48,9 @@ class FrameRenderer {
 
  private:
   Status ensureTargets(int width, int height);
+  // The wireframe and the light markers, over the measured frame; then each pane presented.
+  Status drawOverlays(const Frame& frame);
+  void presentPanes(const Frame& frame);
 
   std::optional<Renderer> renderer_;
   std::optional<Presenter> presenter_;

@@ -51,6 +51,51 @@ void Viewer::drawLobePane(const PaneRect& pane) {
   ImGui::End();
 }
 
+// The program, its state, and the pane's time and error when shown.
+std::string Viewer::paneCaption(const Pane& pane, std::size_t p, const std::string& state) {
+  std::string caption(programInfo(pane.model).label);
+  if (!state.empty()) caption += ", " + state;
+  if (pane.shows == PaneShows::Difference)
+    caption += pane.model == ShadingModel::Phong ? " - itself: black, nothing differs"
+                                                 : " - per-pixel Phong";
+  const std::vector<double>& paneMilliseconds = frameRenderer_->paneMilliseconds();
+  if (model_.settings.paneTimes && p < paneMilliseconds.size() && paneMilliseconds[p] > 0.0) {
+    char ms[32];
+    std::snprintf(ms, sizeof ms, "  %.1f\u00a0ms", paneMilliseconds[p]);
+    caption += ms;
+  }
+  if (p < frameRenderer_->paneErrors().size() && !std::isnan(frameRenderer_->paneErrors()[p])) {
+    char rmse[48];
+    std::snprintf(rmse, sizeof rmse, "  RMSE\u00a0%.2f", frameRenderer_->paneErrors()[p]);
+    caption += rmse;
+  }
+  return caption;
+}
+
+// The difference pane's scale: 0 to the levels the heat map's top colour means.
+void Viewer::drawHeatLegend(ImDrawList* draw, const Viewport& v,
+                            const std::optional<ImVec2>& heatCaption, float toWindow) {
+  const float size = ImGui::GetFontSize(), pad = 0.5f * size;
+  const float width = 0.35f * float(v.width) * toWindow, height = 0.8f * size;
+  // At the pane's top right, over what is usually background: the bottom holds the floor,
+  // whose error a lesson points at. Below the presenting panel's folded bar, if it is there.
+  const float paneTop = float(framebufferHeight_ - v.y - v.height) * toWindow;
+  // Under a caption long enough to reach it, and under the presenting panel's folded bar.
+  const float left = float(v.x + v.width) * toWindow - width - 2.0f * pad;
+  const float underCaption = heatCaption && heatCaption->x + pad > left ? heatCaption->y : 0.0f;
+  const float underBar = foldedBar_ && paneTop < foldedBar_->w ? foldedBar_->w : 0.0f;
+  const ImVec2 origin(left, std::max({paneTop, underCaption, underBar}) + 2.0f * pad);
+  char top[48];
+  std::snprintf(top, sizeof top, "%.0f levels", double(model_.settings.differenceScale * 255.0f));
+  draw->AddRectFilled({origin.x - pad, origin.y - pad},
+                      {origin.x + width + pad, origin.y + height + 1.6f * size},
+                      IM_COL32(0, 0, 0, 170));
+  drawHeatBar(draw, origin, width, height);
+  draw->AddText({origin.x, origin.y + height + 0.2f * size}, IM_COL32(255, 255, 255, 255), "0");
+  draw->AddText({origin.x + width - ImGui::CalcTextSize(top).x, origin.y + height + 0.2f * size},
+                IM_COL32(255, 255, 255, 255), top);
+}
+
 void Viewer::drawOverlay(const std::vector<Pane>& shown) {
   // In the picture's font, which follows the window and not the panel's presentation scale.
   ImGui::PushFont(pictureFont());
@@ -69,23 +114,8 @@ void Viewer::drawOverlay(const std::vector<Pane>& shown) {
       drawLobePane(rect);
       continue;
     }
-    std::string caption(programInfo(shown[p].model).label);
     const std::string state = paneState(model_.scene, model_.settings, shown[p].model);
-    if (!state.empty()) caption += ", " + state;
-    if (shown[p].shows == PaneShows::Difference)
-      caption += shown[p].model == ShadingModel::Phong ? " - itself: black, nothing differs"
-                                                       : " - per-pixel Phong";
-    const std::vector<double>& paneMilliseconds = frameRenderer_->paneMilliseconds();
-    if (model_.settings.paneTimes && p < paneMilliseconds.size() && paneMilliseconds[p] > 0.0) {
-      char ms[32];
-      std::snprintf(ms, sizeof ms, "  %.1f\u00a0ms", paneMilliseconds[p]);
-      caption += ms;
-    }
-    if (p < frameRenderer_->paneErrors().size() && !std::isnan(frameRenderer_->paneErrors()[p])) {
-      char rmse[48];
-      std::snprintf(rmse, sizeof rmse, "  RMSE\u00a0%.2f", frameRenderer_->paneErrors()[p]);
-      caption += rmse;
-    }
+    const std::string caption = paneCaption(shown[p], p, state);
     // One program in its default state needs no caption (the panel or the bar names it), and
     // its frame stays comparable pixel for pixel with `illum render`'s; a state the picture
     // would not show (4n, one term) is captioned. The light markers stay below the caption.
@@ -130,28 +160,8 @@ void Viewer::drawOverlay(const std::vector<Pane>& shown) {
   }
   if (probeMarkShown()) drawProbeMark(draw, probeMark_->at);
   // The difference view's scale on the picture too, where the room reads the heat map.
-  if (const Pane* heatPane = differencePane(shown)) {
-    const Viewport& v = heatPane->viewport;
-    const float size = ImGui::GetFontSize(), pad = 0.5f * size;
-    const float width = 0.35f * float(v.width) * toWindow, height = 0.8f * size;
-    // At the pane's top right, over what is usually background: the bottom holds the floor,
-    // whose error a lesson points at. Below the presenting panel's folded bar, if it is there.
-    const float paneTop = float(framebufferHeight_ - v.y - v.height) * toWindow;
-    // Under a caption long enough to reach it, and under the presenting panel's folded bar.
-    const float left = float(v.x + v.width) * toWindow - width - 2.0f * pad;
-    const float underCaption = heatCaption && heatCaption->x + pad > left ? heatCaption->y : 0.0f;
-    const float underBar = foldedBar_ && paneTop < foldedBar_->w ? foldedBar_->w : 0.0f;
-    const ImVec2 origin(left, std::max({paneTop, underCaption, underBar}) + 2.0f * pad);
-    char top[48];
-    std::snprintf(top, sizeof top, "%.0f levels", double(model_.settings.differenceScale * 255.0f));
-    draw->AddRectFilled({origin.x - pad, origin.y - pad},
-                        {origin.x + width + pad, origin.y + height + 1.6f * size},
-                        IM_COL32(0, 0, 0, 170));
-    drawHeatBar(draw, origin, width, height);
-    draw->AddText({origin.x, origin.y + height + 0.2f * size}, IM_COL32(255, 255, 255, 255), "0");
-    draw->AddText({origin.x + width - ImGui::CalcTextSize(top).x, origin.y + height + 0.2f * size},
-                  IM_COL32(255, 255, 255, 255), top);
-  }
+  if (const Pane* heatPane = differencePane(shown))
+    drawHeatLegend(draw, heatPane->viewport, heatCaption, toWindow);
   // A shader that failed to compile, and a write refused, are said on the picture, where the
   // room looks.
   const std::string banner = info_.shaderError +

@@ -72,15 +72,74 @@ lighting::MaterialConstants& Viewer::editedConstants() {
   return model_.scene.materials[std::size_t(model_.settings.material)].constants;
 }
 
-Status Viewer::runActions(std::optional<CaptureRequest>& captureNow) {
+// What the script waits for before its next action: frames it asked for, the shader folder's
+// next reload, or the window system's answer to a resize (the size it asked for, or another that
+// the window system settled on: a window larger than the screen is not kept).
+bool Viewer::scriptWaits() {
   if (waitFrames_ > 0) {
     --waitFrames_;
-    return success();
+    return true;
   }
   if (waitingForReload_) {
-    if (reloads_ == reloadsAtWait_) return success();
+    if (reloads_ == reloadsAtWait_) return true;
     waitingForReload_ = false;
   }
+  if (resizeTo_) {
+    const bool answered = windowWidth_ == resizeTo_->first && windowHeight_ == resizeTo_->second;
+    if (!answered && ++resizeWaits_ < kMostResizeFrames) return true;
+    resizeTo_.reset();
+    resizeWaits_ = 0;
+  }
+  return false;
+}
+
+Status Viewer::applyLight(const Action& action) {
+  if (std::size_t(action.count) >= model_.scene.lights.size())
+    return scriptError(action, "no light " + std::to_string(action.count) + " (the scene has " +
+                                   std::to_string(model_.scene.lights.size()) + ")");
+  Light& light = model_.scene.lights[std::size_t(action.count)];
+  const auto& v = action.numbers;
+  if (action.name == "position") light.positionWorld = {v[0], v[1], v[2]};
+  if (action.name == "colour") light.color = {v[0], v[1], v[2]};
+  if (action.name == "intensity") light.intensity = v[0];
+  if (action.name == "on" || action.name == "off")
+    model_.settings.lights[std::size_t(action.count)].enabled = action.name == "on";
+  return success();
+}
+
+// A script that records and cannot fails with the reason: its video is the point.
+Status Viewer::applyRecord(const Action& action) {
+  if (action.name == "stop")
+    return recorder_.recording() ? toggleRecording(std::nullopt) : success();
+  if (recorder_.recording()) return success();
+  return toggleRecording(action.hasValue ? std::optional<std::filesystem::path>(action.name)
+                                         : std::nullopt);
+}
+
+void Viewer::applyCamera(const Action& action) {
+  const auto& v = action.numbers;
+  constexpr double kRadians = lighting::kPi / 180.0;
+  if (action.name == "orbit") model_.orbit().orbit(v[0] * kRadians, v[1] * kRadians);
+  if (action.name == "zoom") model_.orbit().zoom(v[0]);
+  if (action.name == "pan") model_.orbit().pan(v[0], v[1]);
+  if (action.name == "reset") model_.orbitCamera.reset();
+}
+
+void Viewer::reportFrame() {
+  std::string errors;
+  for (double rmse : frameRenderer_->paneErrors())
+    if (!std::isnan(rmse)) errors += " " + std::to_string(rmse);
+  const Viewport picture = layout().scene;
+  std::fprintf(stderr,
+               "illum: frame %d: RSS %zu KiB, GL objects %ld, %s a frame; %s; picture %d,%d "
+               "%dx%d%s%s\n",
+               frameCount_, residentKiB(), gl::liveObjectCount(), info_.frameRate.c_str(),
+               info_.frameTime.c_str(), picture.x, picture.y, picture.width, picture.height,
+               errors.empty() ? "" : "; pane RMSE vs Phong", errors.c_str());
+}
+
+Status Viewer::runActions(std::optional<CaptureRequest>& captureNow) {
+  if (scriptWaits()) return success();
   while (!actions_.empty()) {
     const Action action = actions_.front();
     actions_.pop_front();
@@ -109,32 +168,15 @@ Status Viewer::runActions(std::optional<CaptureRequest>& captureNow) {
         model_.scene.lights.push_back(addedLight(model_.scene));
         model_.settings.lights.emplace_back();
         break;
-      case Action::Verb::Light: {
-        if (std::size_t(action.count) >= model_.scene.lights.size())
-          return scriptError(action, "no light " + std::to_string(action.count) +
-                                         " (the scene has " +
-                                         std::to_string(model_.scene.lights.size()) + ")");
-        Light& light = model_.scene.lights[std::size_t(action.count)];
-        const auto& v = action.numbers;
-        if (action.name == "position") light.positionWorld = {v[0], v[1], v[2]};
-        if (action.name == "colour") light.color = {v[0], v[1], v[2]};
-        if (action.name == "intensity") light.intensity = v[0];
-        if (action.name == "on" || action.name == "off")
-          model_.settings.lights[std::size_t(action.count)].enabled = action.name == "on";
+      case Action::Verb::Light:
+        if (Status status = applyLight(action); !status) return status;
         break;
-      }
       case Action::Verb::Pane:
         model_.settings.sideBySide[std::size_t(action.count)] = action.model;
         break;
-      case Action::Verb::Camera: {
-        const auto& v = action.numbers;
-        constexpr double kRadians = lighting::kPi / 180.0;
-        if (action.name == "orbit") model_.orbit().orbit(v[0] * kRadians, v[1] * kRadians);
-        if (action.name == "zoom") model_.orbit().zoom(v[0]);
-        if (action.name == "pan") model_.orbit().pan(v[0], v[1]);
-        if (action.name == "reset") model_.orbitCamera.reset();
+      case Action::Verb::Camera:
+        applyCamera(action);
         break;
-      }
       case Action::Verb::Panel:
         model_.settings.panel = action.name == "on"      ? PanelMode::Docked
                                 : action.name == "bar"   ? PanelMode::Bar
@@ -157,7 +199,7 @@ Status Viewer::runActions(std::optional<CaptureRequest>& captureNow) {
         break;
       case Action::Verb::Resize:
         glfwSetWindowSize(window_, action.count, action.y);
-        waitFrames_ = 2;  // the window system answers with the new size within a frame or two
+        resizeTo_ = {action.count, action.y};
         return success();
       case Action::Verb::Reload:
         if (action.hasValue) shaderDir_ = action.name;
@@ -173,17 +215,7 @@ Status Viewer::runActions(std::optional<CaptureRequest>& captureNow) {
             action.interactive};
         return success();
       case Action::Verb::Record:
-        // A script that records and cannot fails with the reason: its video is the point.
-        if (action.name == "stop") {
-          if (recorder_.recording())
-            if (Status status = toggleRecording(std::nullopt); !status) return status;
-        } else if (!recorder_.recording()) {
-          if (Status status = toggleRecording(
-                  action.hasValue ? std::optional<std::filesystem::path>(action.name)
-                                  : std::nullopt);
-              !status)
-            return status;
-        }
+        if (Status status = applyRecord(action); !status) return status;
         break;
       case Action::Verb::Auto:
         if (action.hasValue) model_.settings.autoError = float(action.value);
@@ -192,19 +224,9 @@ Status Viewer::runActions(std::optional<CaptureRequest>& captureNow) {
       case Action::Verb::OrbitLights:
         for (LightState& light : model_.settings.lights) light.orbiting = true;
         break;
-      case Action::Verb::Report: {
-        std::string errors;
-        for (double rmse : frameRenderer_->paneErrors())
-          if (!std::isnan(rmse)) errors += " " + std::to_string(rmse);
-        const Viewport picture = layout().scene;
-        std::fprintf(stderr,
-                     "illum: frame %d: RSS %zu KiB, GL objects %ld, %s a frame; %s; picture %d,%d "
-                     "%dx%d%s%s\n",
-                     frameCount_, residentKiB(), gl::liveObjectCount(), info_.frameRate.c_str(),
-                     info_.frameTime.c_str(), picture.x, picture.y, picture.width, picture.height,
-                     errors.empty() ? "" : "; pane RMSE vs Phong", errors.c_str());
+      case Action::Verb::Report:
+        reportFrame();
         break;
-      }
       case Action::Verb::Quit:
         quit_ = true;
         return success();

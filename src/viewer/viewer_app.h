@@ -49,6 +49,9 @@ class Viewer {
   Status drawFrame();
   Status drawScene(const std::vector<Pane>& panes);
   void drawOverlay(const std::vector<Pane>& panes);
+  std::string paneCaption(const Pane& pane, std::size_t index, const std::string& state);
+  void drawHeatLegend(ImDrawList* draw, const Viewport& pane,
+                      const std::optional<ImVec2>& captionEnd, float toWindow);
   // The lobe plot filling a pane (window units), captioned by its cut.
   void drawLobePane(const PaneRect& pane);
   void drawPanel();
@@ -59,6 +62,11 @@ class Viewer {
     bool interactive = false;
   };
   Status runActions(std::optional<CaptureRequest>& capture);
+  bool scriptWaits();
+  Status applyLight(const Action& action);
+  Status applyRecord(const Action& action);
+  void applyCamera(const Action& action);
+  void reportFrame();
   // `set NAME VALUE`, the value already checked against its range; false for a name the
   // viewer has no setter for.
   bool applySetting(const std::string& name, double value);
@@ -97,6 +105,10 @@ class Viewer {
   int reloads_ = 0;  // every reload, good or bad: `wait reload` waits for the next
   bool waitingForReload_ = false;
   int reloadsAtWait_ = 0;
+  // A scripted resize, until the window has that size or this many frames went by.
+  std::optional<std::pair<int, int>> resizeTo_;
+  int resizeWaits_ = 0;
+  static constexpr int kMostResizeFrames = 120;
   int saves_ = 0;  // the next illum-scene-N.gltf to try
   std::chrono::steady_clock::time_point writeErrorUntil_{};
   std::deque<Action> actions_;
