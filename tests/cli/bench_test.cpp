@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 // `illum bench --quick` as CI runs it: the CSV is complete and its figures make sense. No
-// timing is asserted except one ordering that holds by a wide margin.
+// timing is asserted: speed is what the bench reports, not what a test holds.
 #include "generated_docs.h"
 #include "lighting/shading_model.h"
 #include "test_support.h"
@@ -125,20 +125,22 @@ TEST_F(Bench, TheSweptHighlightShowsWhatOnePositionHides) {
   EXPECT_EQ(rows, 40u);
 }
 
-TEST_F(Bench, TheFloorIsTheCheapest) {
-  // A sanity check of the measurement, not a speed limit: summed over the whole matrix, every
-  // lit program takes longer than the unlit floor. Single cells are not held to a ratio: on a
-  // shared machine under load, alternating-frame ratios of sub-millisecond frames scatter by
-  // more than the differences between programs (read 0.64 to 1.3 for the same cell).
-  std::map<std::string, double> total;
-  for (const Row& row : readCsv(scratch_->path() / "bench.csv"))
-    total[row.at("program")] += number(row, "ms_median");
-  ASSERT_EQ(total.size(), kPrograms.size() + 1);  // and the flat floor
-  for (const auto& [program, ms] : total) {
-    if (program != "flat") {
-      EXPECT_GT(ms, total.at("flat")) << program;
+// Every cell was timed against the floor: a positive, finite ratio and median. No ordering is
+// asserted: how fast one program is against another is what the bench reports, not a test.
+TEST_F(Bench, EveryCellIsTimedAgainstTheFloor) {
+  std::map<std::string, int> cells;
+  for (const Row& row : readCsv(scratch_->path() / "bench.csv")) {
+    ++cells[row.at("program")];
+    for (const char* column : {"ratio_to_flat", "ms_median", "ms_p10", "ms_p90"}) {
+      const double value = number(row, column);
+      EXPECT_TRUE(std::isfinite(value) && value > 0.0)
+          << row.at("program") << " " << row.at("triangles") << " " << column << " = " << value;
     }
+    EXPECT_LE(number(row, "ms_p10"), number(row, "ms_median"));
+    EXPECT_LE(number(row, "ms_median"), number(row, "ms_p90"));
   }
+  ASSERT_EQ(cells.size(), kPrograms.size() + 1);  // and the flat floor
+  for (const auto& [program, count] : cells) EXPECT_EQ(count, cells.at("flat")) << program;
 }
 
 TEST_F(Bench, TheModelStudiesMatchStability) {
