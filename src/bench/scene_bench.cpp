@@ -29,6 +29,68 @@ std::string triangleCount(std::size_t triangles) {
                           : std::to_string((triangles + 500) / 1000) + "k";
 }
 
+// Each candidate's frames in alternation with the unlit floor, as the matrix times them: a CSV
+// row and a chart point each.
+Status timeCandidates(const BenchJob& job, const choice::SceneUnderTest& under,
+                      const choice::Measurement& measured, const choice::CostModel& costs,
+                      std::ostringstream& csv, std::vector<ChartPoint>& points,
+                      const std::function<void(const std::string&)>& log) {
+  // Time: frames in alternation with the unlit floor, as the matrix does.
+  auto target = gl::RenderTarget::create(job.width, job.height, gl::ColorFormat::Rgba8);
+  if (!target) return target.error();
+  const Camera camera = sceneCamera(under.sceneAt(under.tessellations.back()));
+  const std::string renderer = gl::text(GL_RENDERER);
+  csv << "program,tessellation,triangles,vertices,pixels,lights,predicted_ms,ms_median,ms_p10,ms_"
+         "p90,"
+         "rmse_levels,max_levels,unclamped_relative,flip_mean,interior_pixels,encoding,renderer\n";
+  const bool severalTessellations = under.tessellations.size() > 1;
+  std::size_t next = 0;
+  for (double tessellation : under.tessellations) {
+    const Scene variant = under.sceneAt(tessellation);
+    std::size_t triangles = 0;
+    for (const Draw& draw : variant.draws) triangles += variant.meshes[draw.mesh].triangleCount();
+    Renderer drawer;
+    drawer.upload(variant);
+    for (; next < measured.candidates.size() &&
+           measured.candidates[next].tessellation == tessellation;
+         ++next) {
+      const choice::Candidate& c = measured.candidates[next];
+      if (Status status = drawer.prepare(variant, c.model); !status) return status.error();
+      const Viewport all{0, 0, job.width, job.height};
+      const choice::Timing timing = choice::alternate(
+          [&] {
+            target->bind();
+            (void)drawer.draw(variant, camera, c.model, all);
+          },
+          [&] {
+            target->bind();
+            (void)drawer.drawUnlit(variant, camera, all);
+          },
+          job.quick ? 5 : 15);
+      char row[512];
+      std::snprintf(
+          row, sizeof row, "%s,%g,%zu,%zu,%zu,%d,%.4f,%.4f,%.4f,%.4f,%.4f,%.2f,%.6f,%.6f,%zu,%s,",
+          std::string(nameOf(c.model)).c_str(), c.tessellation, triangles, c.work.vertices,
+          c.work.pixels, c.work.lights, choice::predictedMs(costs, c.work, c.model), timing.medianA,
+          timing.p10A, timing.p90A, c.loss.rmseLevels, c.loss.maxLevels, c.loss.relative,
+          c.loss.flipMean.value_or(0.0), c.loss.pixels, job.srgb ? "srgb" : "linear");
+      csv << row << quoted(renderer) << '\n';
+      char label[96];
+      std::snprintf(label, sizeof label, "%s%s, %s tris", std::string(nameOf(c.model)).c_str(),
+                    severalTessellations ? (" x" + std::to_string(int(tessellation))).c_str() : "",
+                    triangleCount(triangles).c_str());
+      points.push_back({std::string(nameOf(c.model)), label, timing.medianA, c.loss.rmseLevels});
+      std::snprintf(
+          row, sizeof row,
+          "  %-34s %7.3f ms (model %7.3f)  RMSE %6.2f levels  unclamped %6.2f%%  FLIP %.4f", label,
+          timing.medianA, choice::predictedMs(costs, c.work, c.model), c.loss.rmseLevels,
+          100.0 * c.loss.relative, c.loss.flipMean.value_or(0.0));
+      log(row);
+    }
+  }
+  return success();
+}
+
 }  // namespace
 
 Status runSceneBench(const BenchJob& job, const std::function<void(const std::string&)>& log) {
@@ -61,63 +123,17 @@ Status runSceneBench(const BenchJob& job, const std::function<void(const std::st
   if (!measured) return measured.error();
   auto costs = choice::measureCostModel(choice::defaultCalibrationCache());
   if (!costs) return costs.error();
+  if (!costs->remeasured.empty()) log(costs->remeasured);
+  log(std::string("cost model ") +
+      (costs->fromCache ? "read from the cache (measured " : "measured ") + costs->measuredAt +
+      (costs->fromCache ? ")" : "") +
+      ": the predicted column is what --max-error and the viewer's auto use");
 
-  // Time: frames in alternation with the unlit floor, as the matrix does.
-  auto target = gl::RenderTarget::create(job.width, job.height, gl::ColorFormat::Rgba8);
-  if (!target) return target.error();
-  const Camera camera = sceneCamera(under.sceneAt(under.tessellations.back()));
-  const std::string renderer = gl::text(GL_RENDERER);
   std::ostringstream csv;
-  csv << "program,tessellation,triangles,vertices,pixels,lights,predicted_ms,ms_median,ms_p10,ms_"
-         "p90,"
-         "rmse_levels,max_levels,unclamped_relative,flip_mean,interior_pixels,encoding,renderer\n";
   std::vector<ChartPoint> points;
-  const bool severalTessellations = under.tessellations.size() > 1;
-  std::size_t next = 0;
-  for (double tessellation : under.tessellations) {
-    const Scene variant = under.sceneAt(tessellation);
-    std::size_t triangles = 0;
-    for (const Draw& draw : variant.draws) triangles += variant.meshes[draw.mesh].triangleCount();
-    Renderer drawer;
-    drawer.upload(variant);
-    for (; next < measured->candidates.size() &&
-           measured->candidates[next].tessellation == tessellation;
-         ++next) {
-      const choice::Candidate& c = measured->candidates[next];
-      if (Status status = drawer.prepare(variant, c.model); !status) return status.error();
-      const Viewport all{0, 0, job.width, job.height};
-      const choice::Timing timing = choice::alternate(
-          [&] {
-            target->bind();
-            (void)drawer.draw(variant, camera, c.model, all);
-          },
-          [&] {
-            target->bind();
-            (void)drawer.drawUnlit(variant, camera, all);
-          },
-          job.quick ? 5 : 15);
-      char row[512];
-      std::snprintf(row, sizeof row,
-                    "%s,%g,%zu,%zu,%zu,%d,%.4f,%.4f,%.4f,%.4f,%.4f,%.2f,%.6f,%.6f,%zu,%s,",
-                    std::string(nameOf(c.model)).c_str(), c.tessellation, triangles,
-                    c.work.vertices, c.work.pixels, c.work.lights,
-                    choice::predictedMs(*costs, c.work, c.model), timing.medianA, timing.p10A,
-                    timing.p90A, c.loss.rmseLevels, c.loss.maxLevels, c.loss.relative,
-                    c.loss.flipMean.value_or(0.0), c.loss.pixels, job.srgb ? "srgb" : "linear");
-      csv << row << quoted(renderer) << '\n';
-      char label[96];
-      std::snprintf(label, sizeof label, "%s%s, %s tris", std::string(nameOf(c.model)).c_str(),
-                    severalTessellations ? (" x" + std::to_string(int(tessellation))).c_str() : "",
-                    triangleCount(triangles).c_str());
-      points.push_back({std::string(nameOf(c.model)), label, timing.medianA, c.loss.rmseLevels});
-      std::snprintf(
-          row, sizeof row,
-          "  %-34s %7.3f ms (model %7.3f)  RMSE %6.2f levels  unclamped %6.2f%%  FLIP %.4f", label,
-          timing.medianA, choice::predictedMs(*costs, c.work, c.model), c.loss.rmseLevels,
-          100.0 * c.loss.relative, c.loss.flipMean.value_or(0.0));
-      log(row);
-    }
-  }
+  const std::string renderer = gl::text(GL_RENDERER);
+  if (Status status = timeCandidates(job, under, *measured, *costs, csv, points, log); !status)
+    return status;
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
 
   Chart chart;

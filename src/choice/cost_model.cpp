@@ -26,10 +26,14 @@ constexpr int kWidth = 640, kHeight = 360, kCoarseSegments = 12, kFineSegments =
 // out: a loaded machine takes more rounds, not a different answer.
 constexpr double kStableSpread = 0.03;
 constexpr int kPairsPerRound = 8, kMostPairs = 32;
-// A cached model is measured again when its check frame's ratio is off the prediction by more
-// than this: a busy machine stretches that ratio by 10% or so (the frames alternate), a model
-// that does not describe the machine is off by more.
-constexpr double kCheckTolerance = 0.5;
+// A cached model is measured again when a check frame's ratio is off the prediction by more than
+// this factor: a busy machine stretches the per-vertex frame's ratio by about 10% and the
+// per-pixel one's by up to 50% (llvmpipe's fragment threads lose their cores), a model that does
+// not describe the machine is off by more.
+constexpr double kCheckFactor = 2.0;
+// The widest tie: a model measured among other jobs can have a spread of 100%, which would make
+// every candidate a tie and the pick the most accurate one, whatever it costs.
+constexpr double kWidestTie = 0.1;
 
 // Half the width of the median's 95% interval (the order statistics n/2 -+ 0.98 sqrt(n)),
 // relative to the median.
@@ -145,26 +149,30 @@ CostRatios measuredRatios(Frames& f) {
 }
 
 // The model's prediction of a check frame against the floor, and what the machine does now.
+// Two check frames, each 3 pairs against the floor repeated to last as long: 16 lights at the
+// fine sphere's vertices, and at the coarse sphere's pixels.
 bool stillHolds(const CostModel& model, Frames& f, std::string& why) {
-  Work many = f.fine->work;
-  many.lights = 16;
   Work floorWork = f.coarse->work;
   floorWork.lights = 0;
-  const double predicted = predictedMs(model, many, ShadingModel::Gouraud) /
-                           predictedMs(model, floorWork, ShadingModel::Gouraud);
-  const int repeats = std::clamp(int(std::lround(predicted)), 1, 16);
-  const double measured =
-      alternate(f.frame(*f.fine, true, ShadingModel::Gouraud), repeated(f.floor(), repeats), 3)
-          .ratio *
-      repeats;
-  if (std::abs(measured / predicted - 1.0) <= std::max(kCheckTolerance, 3.0 * model.spread))
-    return true;
-  char text[160];
-  std::snprintf(text, sizeof text,
-                "the cached model put a check frame at %.2f floor frames and it took %.2f",
-                predicted, measured);
-  why = text;
-  return false;
+  const double floor = predictedMs(model, floorWork, ShadingModel::Gouraud);
+  for (const auto& [sphere, program] : {std::pair{f.fine.get(), ShadingModel::Gouraud},
+                                        std::pair{f.coarse.get(), ShadingModel::Phong}}) {
+    Work many = sphere->work;
+    many.lights = 16;
+    const double predicted = predictedMs(model, many, program) / floor;
+    const int repeats = std::clamp(int(std::lround(predicted)), 1, 16);
+    const double measured =
+        alternate(f.frame(*sphere, true, program), repeated(f.floor(), repeats), 3).ratio * repeats;
+    if (measured < predicted * kCheckFactor && measured > predicted / kCheckFactor) continue;
+    char text[200];
+    std::snprintf(text, sizeof text,
+                  "the cached model put a check frame (%s, 16 lights) at %.2f floor frames and it "
+                  "took %.2f: measured again",
+                  std::string(nameOf(program)).c_str(), predicted, measured);
+    why = text;
+    return false;
+  }
+  return true;
 }
 
 std::string modelKey() {
@@ -179,7 +187,9 @@ std::string modelKey() {
   return key;
 }
 
-std::optional<CostModel> cachedModel(const std::filesystem::path& file, const std::string& key) {
+// The key's row, when it makes sense; `why` says so when there is a row that does not.
+std::optional<CostModel> cachedModel(const std::filesystem::path& file, const std::string& key,
+                                     std::string& why) {
   const auto text = cacheText(file);
   if (!text) return std::nullopt;
   std::istringstream in(*text);
@@ -187,12 +197,12 @@ std::optional<CostModel> cachedModel(const std::filesystem::path& file, const st
     std::istringstream fields(line);
     std::string rowKey, when;
     std::getline(fields, rowKey, ',');
+    if (rowKey != key) continue;
     std::getline(fields, when, ',');
     CostModel model;
     char comma = 0;
     // A coefficient that is not positive, finite and below a millisecond is measured again.
-    if (rowKey == key &&
-        fields >> model.perTriangle >> comma >> model.perVertexLight >> comma >> model.perPixel >>
+    if (fields >> model.perTriangle >> comma >> model.perVertexLight >> comma >> model.perPixel >>
             comma >> model.perPixelLight >> comma >> model.floorMs >> comma >> model.spread &&
         positive(model.perTriangle, 1.0) && positive(model.perVertexLight, 1.0) &&
         positive(model.perPixel, 1.0) && positive(model.perPixelLight, 1.0) &&
@@ -201,6 +211,9 @@ std::optional<CostModel> cachedModel(const std::filesystem::path& file, const st
       model.fromCache = true;
       return model;
     }
+    why =
+        "the cached cost model's row is not a model (each coefficient a positive number of "
+        "milliseconds below 1, a spread from 0 to 1): measured again";
   }
   return std::nullopt;
 }
@@ -257,7 +270,7 @@ Expected<CostModel> measureCostModel(const std::optional<std::filesystem::path>&
   if (!made) return made.error();
   Frames& f = *made;
   std::string remeasured;
-  if (const auto model = cacheFile ? cachedModel(*cacheFile, key) : std::nullopt) {
+  if (const auto model = cacheFile ? cachedModel(*cacheFile, key, remeasured) : std::nullopt) {
     if (stillHolds(*model, f, remeasured)) {
       glBindFramebuffer(GL_FRAMEBUFFER, 0);
       return *model;
@@ -267,6 +280,14 @@ Expected<CostModel> measureCostModel(const std::optional<std::filesystem::path>&
   model.remeasured = remeasured;
   model.measuredAt = utcNow();
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  if (model.spread > kWidestTie) {
+    char text[200];
+    std::snprintf(text, sizeof text,
+                  "the cost model's spread is %.0f%%: measured among other jobs; delete %s on a "
+                  "quiet machine to measure it again",
+                  100.0 * model.spread, cacheFile ? cacheFile->string().c_str() : "the cache");
+    model.remeasured += (model.remeasured.empty() ? "" : "; ") + std::string(text);
+  }
   if (cacheFile) {
     std::ostringstream row;
     row.precision(9);

@@ -31,15 +31,16 @@ struct CostModel {
   double perTriangle = 0.0, perVertexLight = 0.0, perPixel = 0.0, perPixelLight = 0.0;  // ms
   double floorMs = 0.0;  // the floor frame when measured
   // How far apart two measurements' predictions may fall: the widest 95% interval of the
-  // ratios it was measured from, relative. Costs closer than this (or 5%) are a tie.
+  // ratios it was measured from, relative. Costs closer than this are a tie (5% to 10%).
   double spread = 0.0;
   std::string measuredAt;  // UTC
   bool fromCache = false;
-  std::string remeasured;  // why a cached model was measured again; empty otherwise
+  std::string remeasured;  // why a cached model was measured again, or is not to be trusted
 };
 double predictedMs(const CostModel& model, const Work& work, ShadingModel program);
 
-// Costs this close (relative) are a tie, which the smaller error wins.
+// Costs this close (relative) are a tie, which the smaller error wins: the model's spread, from
+// 5% to 10%.
 double tieFraction(const CostModel& model);
 
 // The frames the model is measured on (the benchmark sphere at 640x360): the floor frame is the

@@ -381,7 +381,7 @@ Expected<Candidate> pickForScene(const Scene& scene, bool builtInScene, double m
       measured->measuredAt + (measured->fromCache ? ")" : "") +
       (cacheFile ? std::string(measured->fromCache ? ": " : ", cached in ") + cacheFile->string()
                  : std::string()));
-  if (!costs->remeasured.empty()) log("  " + costs->remeasured + ": the cost model measured again");
+  if (!costs->remeasured.empty()) log("  " + costs->remeasured);
   log(std::string("  cost model ") +
       (costs->fromCache ? "read from the cache (measured " : "measured ") + costs->measuredAt +
       (costs->fromCache ? ")" : "") + ", ties within " + shortNumber(100.0 * tieFraction(*costs)) +

@@ -401,6 +401,12 @@ Status Reader::read() {
       note("emissive", "emissiveFactor is not in the model; ignored");
       break;
     }
+  for (const tinygltf::Material& material : model_.materials)
+    if (material.alphaMode != "OPAQUE") {
+      note("alpha", "alphaMode " + material.alphaMode +
+                        " is not in the model (no transparency, no cut-outs); drawn opaque");
+      break;
+    }
   if (!model_.animations.empty())
     note("animations", "animations are ignored: frames are still poses");
   if (!model_.skins.empty())
@@ -415,7 +421,7 @@ Status Reader::read() {
 // What the GPU cannot hold is changed here, with a note, so that every renderer and the CPU
 // reference draw the same scene: a znear the depth buffer cannot resolve at the scene's distance
 // (which drops the geometry in silence), a shininess below the smallest normal float (which the
-// GPU reads as 0, a lobe of 1 where it must be 0).
+// GPU reads as 0: a lobe of 1 where it must be 0).
 void Reader::keepWhatTheGpuResolves() {
   if (scene_.camera)
     if (const double least = leastZnear(scene_, *scene_.camera); scene_.camera->znear < least) {
@@ -424,13 +430,17 @@ void Reader::keepWhatTheGpuResolves() {
                         decimalText(least) + " used");
       scene_.camera->znear = least;
     }
+  // The lobe's limit as n falls to 0 is max(cos, 0)^n, 1 where the cosine is positive and 0
+  // elsewhere: FLT_MIN draws that, while the 0 the GPU would read draws 1 everywhere.
+  const double smallest = double(std::numeric_limits<float>::min());
   for (Material& material : scene_.materials)
-    if (double& n = material.constants.shininess;
-        n > 0.0 && n < double(std::numeric_limits<float>::min())) {
-      note("shininess", "material '" + material.name + "': shininess " + decimalText(n) +
-                            " is below the smallest normal float, which the GPU reads as 0; 0 "
-                            "used");
-      n = 0.0;
+    if (double& n = material.constants.shininess; n > 0.0 && n < smallest) {
+      note("shininess",
+           "material '" + material.name + "': shininess " + decimalText(n) +
+               " is below the smallest normal float, which the GPU reads as 0 (another "
+               "lobe); " +
+               decimalText(smallest) + " used");
+      n = smallest;
     }
 }
 

@@ -68,18 +68,25 @@ TEST_F(GpuLimits, AZnearTooSmallForTheDepthBufferIsRaisedWithANote) {
   }
 }
 
-TEST_F(GpuLimits, AShininessBelowTheSmallestFloatIsZeroForEveryRenderer) {
+// n below FLT_MIN is raised to it: the lobe's limit as n falls to 0 (1 where R.V > 0, 0
+// elsewhere), which the CPU reference draws for the tiny n too, not the 0 the GPU would read.
+TEST_F(GpuLimits, AShininessBelowTheSmallestFloatIsTheSmallestFloat) {
   const std::string specular = R"("k_specular": 0)";
-  const fs::path tiny = scene("tiny", specular, R"("k_specular": 0.5, "shininess": 1e-40)", "ball");
-  const fs::path zero = scene("zero", specular, R"("k_specular": 0.5, "shininess": 0)", "ball");
+  const auto withShininess = [&](const std::string& name, const std::string& n) {
+    return scene(name, specular, R"("k_specular": 0.5, "shininess": )" + n, "ball");
+  };
+  const fs::path tiny = withShininess("tiny", "1e-40"),
+                 smallest = withShininess("least", "1.2e-38"), zero = withShininess("zero", "0");
   const auto result = render(tiny);
   EXPECT_EQ(result.exitCode, 0) << result.output;
   EXPECT_TRUE(contains(result.output, "shininess 1e-40 is below the smallest normal float"))
       << result.output;
+  ASSERT_EQ(render(smallest).exitCode, 0);
   ASSERT_EQ(render(zero).exitCode, 0);
-  const auto a = frame(tiny), b = frame(zero);
-  ASSERT_TRUE(a && b);
-  EXPECT_EQ(a->rgba, b->rgba) << "n = 1e-40 is drawn as something other than n = 0";
+  const auto a = frame(tiny), b = frame(smallest), c = frame(zero);
+  ASSERT_TRUE(a && b && c);
+  EXPECT_EQ(a->rgba, b->rgba) << "n = 1e-40 is drawn as something other than n = 1.2e-38";
+  EXPECT_NE(a->rgba, c->rgba) << "n = 1e-40 is drawn as n = 0, another lobe";
 }
 
 }  // namespace

@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <cstdio>
 #include <fstream>
 #include <sstream>
 #include <thread>
@@ -57,6 +58,8 @@ TEST(CostModel, EveryCoefficientIsPositiveWithItsSpread) {
   EXPECT_GT(model->floorMs, 0.0);
   EXPECT_GT(model->spread, 0.0);
   EXPECT_LE(model->spread, 1.0);
+  EXPECT_GE(choice::tieFraction(*model), 0.05);
+  EXPECT_LE(choice::tieFraction(*model), 0.1);
   EXPECT_EQ(rows(cache / "cost-model.csv").size(), 1u);
 }
 
@@ -88,7 +91,9 @@ TEST(CostModel, AModelThatDoesNotDescribeTheMachineIsMeasuredAgain) {
   std::istringstream cells(before[0]);
   for (std::string cell; std::getline(cells, cell, ',');) fields.push_back(cell);
   ASSERT_EQ(fields.size(), 8u) << before[0];
-  fields[3] = std::to_string(std::stod(fields[3]) * 1000.0);
+  char scaled[32];
+  std::snprintf(scaled, sizeof scaled, "%.9g", std::stod(fields[3]) * 1000.0);
+  fields[3] = scaled;
   std::string wrong;
   for (const std::string& field : fields) wrong += (wrong.empty() ? "" : ",") + field;
   std::ofstream(cache / "cost-model.csv") << wrong << "\n";
@@ -96,11 +101,37 @@ TEST(CostModel, AModelThatDoesNotDescribeTheMachineIsMeasuredAgain) {
   auto model = choice::measureCostModel(cache / "choice.csv");
   ASSERT_TRUE(model) << model.error().line();
   EXPECT_FALSE(model->fromCache);
-  EXPECT_NE(model->remeasured.find("the cached model put a check frame at"), std::string::npos)
+  EXPECT_NE(model->remeasured.find("the cached model put a check frame (gouraud, 16 lights)"),
+            std::string::npos)
       << model->remeasured;
   const std::vector<std::string> after = rows(cache / "cost-model.csv");
   ASSERT_EQ(after.size(), 1u) << "the wrong row is still there beside the new one";
   EXPECT_NE(after[0], wrong);
+}
+
+// The per-pixel light's coefficient has a check frame of its own (Phong, 16 lights): priced a
+// hundred times too high or too low, the model is measured again.
+TEST(CostModel, APerPixelLightPricedWronglyIsMeasuredAgain) {
+  test::ScratchDir cache;
+  ASSERT_TRUE(choice::measureCostModel(cache / "choice.csv"));
+  const std::string row = rows(cache / "cost-model.csv").at(0);
+  std::vector<std::string> fields;
+  std::istringstream cells(row);
+  for (std::string cell; std::getline(cells, cell, ',');) fields.push_back(cell);
+  ASSERT_EQ(fields.size(), 8u) << row;
+  for (double factor : {100.0, 0.01}) {
+    std::vector<std::string> wrong = fields;
+    char scaled[32];
+    std::snprintf(scaled, sizeof scaled, "%.9g", std::stod(fields[5]) * factor);
+    wrong[5] = scaled;
+    std::string text;
+    for (const std::string& field : wrong) text += (text.empty() ? "" : ",") + field;
+    std::ofstream(cache / "cost-model.csv") << text << "\n";
+    auto model = choice::measureCostModel(cache / "choice.csv");
+    ASSERT_TRUE(model) << model.error().line();
+    EXPECT_FALSE(model->fromCache) << "per-pixel light x" << factor;
+    EXPECT_NE(model->remeasured.find("(phong, 16 lights)"), std::string::npos) << model->remeasured;
+  }
 }
 
 }  // namespace

@@ -90,7 +90,7 @@ TEST(Actions, EveryMistakeIsABadOptionNamingItsPosition) {
             std::string::npos);
   EXPECT_NE(errorOf("set shininess 1e31").find("shininess must be from 0 to 1e30"),
             std::string::npos);
-  // What the GPU would read as 0, and the CPU reference not: refused, as the loader flushes it.
+  // What the GPU would read as 0, and the CPU reference not: refused (the loader raises it).
   EXPECT_NE(errorOf("set n 1e-40").find("shininess 1e-40 is below the smallest normal float"),
             std::string::npos);
   EXPECT_TRUE(parseActions("set n 0; set n 1.2e-38"));

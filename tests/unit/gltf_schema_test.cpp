@@ -177,6 +177,24 @@ TEST_F(GltfSchema, ConstantsBeyondTheLectureNotesAdviceWarn) {
   EXPECT_NE(scene->warnings[0].find("k_diffuse + k_specular > 1"), std::string::npos);
 }
 
+TEST_F(GltfSchema, TransparencyIsSaidToBeDrawnOpaque) {
+  for (const char* mode : {"BLEND", "MASK"}) {
+    Parts parts;
+    parts.material = std::string(R"({"alphaMode": ")") + mode + R"("})";
+    auto scene = load(gltf(parts));
+    ASSERT_TRUE(scene) << scene.error().line();
+    ASSERT_EQ(scene->warnings.size(), 1u) << mode;
+    EXPECT_NE(scene->warnings[0].find(std::string("alphaMode ") + mode + " is not in the model"),
+              std::string::npos)
+        << scene->warnings[0];
+  }
+  Parts opaque;
+  opaque.material = R"({"alphaMode": "OPAQUE"})";
+  auto scene = load(gltf(opaque));
+  ASSERT_TRUE(scene) << scene.error().line();
+  EXPECT_TRUE(scene->warnings.empty());
+}
+
 TEST_F(GltfSchema, AMisspeltKeyIsNamedNotIgnored) {
   Parts parts;
   parts.material = R"({"extras": {"illum": {"refrence": "blinn"}}})";
