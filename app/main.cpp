@@ -5,6 +5,7 @@
 #include "choice/model_choice.h"
 #include "core/atomic_file.h"
 #include "core/output_plan.h"
+#include "core/version.h"
 #include "render/phase_timings.h"
 #include "scene/default_scene.h"
 #include "scene/gltf_loader.h"
@@ -208,7 +209,7 @@ int run(const std::vector<std::string>& arguments, double startupSeconds) {
       std::fputs(usageFor(commandLine->helpTopic).c_str(), stdout);
       return 0;
     case CommandLine::Command::Version:
-      std::printf("illum %s\n", ILLUM_VERSION);
+      std::printf("illum %s\n", illumVersion());
       return 0;
     case CommandLine::Command::Render:
       return render(commandLine->render, startupSeconds);

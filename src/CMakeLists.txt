@@ -3,7 +3,9 @@
 # lower layer that calls into a higher one does not link (and tests/unit/layers_test.cpp
 # checks the include graph against the same table). Only gl and the layers above know GL.
 
+configure_file(core/version.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/core/version.cpp @ONLY)
 add_library(illum_core STATIC
+  ${CMAKE_CURRENT_BINARY_DIR}/core/version.cpp
   core/error.cpp
   core/decimal.cpp
   core/atomic_file.cpp
@@ -166,6 +168,7 @@ add_library(illum_viewer STATIC
   viewer/panes.cpp
   ui/settings.cpp
   ui/panel.cpp
+  ui/heat_ramp.cpp
   ui/panel_tabs.cpp
   ui/lobe_plot.cpp
   ui/label_fit.cpp
@@ -176,7 +179,6 @@ target_link_libraries(illum_viewer PUBLIC illum_choice illum_reference
 # Everything, for the executable and the tests.
 add_library(illum_all INTERFACE)
 target_link_libraries(illum_all INTERFACE illum_batch illum_bench illum_viewer)
-target_compile_definitions(illum_core PUBLIC ILLUM_VERSION="${PROJECT_VERSION}")
 # `export-shaders --target vulkan` compiles SPIR-V with Khronos' glslang library (Debian's
 # glslang-dev, static); without it that target reports that it is missing.
 find_package(glslang CONFIG QUIET)

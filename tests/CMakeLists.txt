@@ -64,6 +64,7 @@ add_executable(gl_tests
   gl/glsl_twins_test.cpp
   gl/model_choice_test.cpp
   gl/cost_model_test.cpp
+  gl/heat_ramp_test.cpp
   stability/stability_test.cpp
   stability/accepted_extremes_test.cpp
   stability/failure_figures_test.cpp

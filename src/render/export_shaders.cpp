@@ -2,6 +2,7 @@
 #include "render/export_shaders.h"
 
 #include "core/atomic_file.h"
+#include "core/version.h"
 #include "render/export_spirv.h"
 #include "render/shader_interface.h"
 
@@ -122,7 +123,7 @@ std::string banner(const ExportJob& job, const std::string& what,
       << (job.part == ExportPart::Library
               ? "any GLSL 330, ES 300 or 450 shader, three.js chunks included"
               : hostName(job.target))
-      << ".\n// Made by illum " << ILLUM_VERSION << " (illum export-shaders --target "
+      << ".\n// Made by illum " << illumVersion() << " (illum export-shaders --target "
       << targetName(job.target) << (job.part == ExportPart::Library ? " --part library" : "")
       << " --lights " << job.lightCount << ").\n";
   for (std::size_t i = 0; i < set.size(); ++i)

@@ -3,6 +3,7 @@
 
 #include "core/atomic_file.h"
 #include "core/file_read.h"
+#include "core/version.h"
 #include "gl/gl.h"
 
 #include <algorithm>
@@ -309,7 +310,7 @@ Status GoldenChecker::finishUpdate() {
   if (whole) {
     // What the goldens were made with; the per-scene thresholds someone wrote stay.
     GoldenManifest made;
-    made.illumVersion = ILLUM_VERSION;
+    made.illumVersion = illumVersion();
     made.renderer = renderer_;
     made.glVersion = glVersion_;
     made.width = job_.width;

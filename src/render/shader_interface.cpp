@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "render/shader_interface.h"
 
+#include "core/version.h"
+
 #include <algorithm>
 #include <cctype>
 #include <map>
@@ -338,7 +340,7 @@ std::string uniformBlockHeader() {
   std::ostringstream out;
   out << "/* illum's uniform block IllumUniforms (the Vulkan target's GLSL 450, std140, set 0,\n"
          " * binding 0) as a C struct of the same layout. Made by illum "
-      << ILLUM_VERSION
+      << illumVersion()
       << ". C11 or C++11.\n"
          " * Define ILLUM_LIGHT_COUNT, as the shaders have it (export-shaders --lights), before\n"
          " * including it. A matN is N columns of 16 bytes: the floats of column c start at 4 c. "

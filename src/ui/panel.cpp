@@ -391,10 +391,6 @@ void drawHeatBar(ImDrawList* draw, ImVec2 origin, float width, float height) {
   }
 }
 
-glm::vec3 heatColor(float t) {
-  return glm::clamp(glm::vec3(3.0f * t, 3.0f * t - 1.0f, 3.0f * t - 2.0f), 0.0f, 1.0f);
-}
-
 PanelRequests drawPanel(ViewerSettings& settings, Scene& scene, const PanelInfo& info, float x,
                         float y, float width, float height) {
   PanelRequests requests;

@@ -5,6 +5,8 @@
 #include "ui/lobe_plot.h"
 #include "ui/settings.h"
 
+#include "ui/heat_ramp.h"
+
 #include <imgui.h>
 
 #include <optional>
@@ -92,8 +94,6 @@ struct TakenRects {
 // Puts the next item of `width` on this line if it fits, else on the next.
 void sameLineIfFits(float width);
 
-// The heat map's colour for t in 0..1, the same ramp as shaders/present.frag.
-glm::vec3 heatColor(float t);
 // That ramp, 0 at the left, as a bar of width x height from origin (screen pixels).
 void drawHeatBar(ImDrawList* draw, ImVec2 origin, float width, float height);
 

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // `illum render` for CI: batches of scenes in one process, --shard, --check and --update
 // against goldens, the float formats and --timings, with every exit code.
+#include "core/version.h"
 #include "image/exr.h"
 #include "test_support.h"
 
@@ -429,7 +430,8 @@ TEST(Goldens, TheManifestSaysWhatMadeThemAndCarriesTheirThresholds) {
   EXPECT_NE(manifest.find("\"renderer\": \"" + rendererLogged(update.output) + "\""),
             std::string::npos)
       << manifest;
-  EXPECT_NE(manifest.find("\"illum\": \"" ILLUM_VERSION "\""), std::string::npos) << manifest;
+  EXPECT_NE(manifest.find("\"illum\": \"" + std::string(illumVersion()) + "\""), std::string::npos)
+      << manifest;
   EXPECT_NE(manifest.find("\"encoding\": \"linear\""), std::string::npos) << manifest;
   EXPECT_NE(manifest.find("\"max\": 3.0"), std::string::npos) << manifest;
   EXPECT_NE(manifest.find("\"size\": [\n    64,\n    48\n  ]"), std::string::npos) << manifest;

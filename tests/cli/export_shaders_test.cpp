@@ -3,6 +3,7 @@
 // front end) sees it: the programs of every target (three.js's as three.js assembles them,
 // Vulkan's also as SPIR-V through spirv-val), and the library part pasted into a host's own
 // shader beside host code that uses the names illum used to take (PI, Material, position...).
+#include "core/version.h"
 #include "lighting/shading_model.h"
 #include "test_support.h"
 
@@ -116,7 +117,7 @@ TEST_P(ExportShaders, EveryFileValidatesWithGlslang) {
   EXPECT_EQ(text.rfind(first, 0), 0u) << text.substr(0, 200);
   // The header: what it is, which illum, what to set, where to read.
   EXPECT_NE(text.find("illum's phong program (Phong), fragment stage."), std::string::npos);
-  EXPECT_NE(text.find("Made by illum " ILLUM_VERSION), std::string::npos);
+  EXPECT_NE(text.find(std::string("Made by illum ") + illumVersion()), std::string::npos);
   EXPECT_NE(text.find("// Set: "), std::string::npos);
   EXPECT_NE(text.find("docs/shaders.md, \"The shaders in your app\""), std::string::npos);
   EXPECT_NE(text.find("highp float illumPhongLobe(highp vec3 N, highp vec3 L, highp vec3 V, "
