@@ -2,10 +2,9 @@
 #pragma once
 
 #include "reference/probe.h"
+#include "ui/heat_ramp.h"
 #include "ui/lobe_plot.h"
 #include "ui/settings.h"
-
-#include "ui/heat_ramp.h"
 
 #include <imgui.h>
 
