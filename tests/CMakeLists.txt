@@ -42,6 +42,7 @@ add_executable(unit_tests
   unit/model_choice_test.cpp
   unit/scene_fingerprint_test.cpp
   unit/docs_figures_test.cpp
+  unit/unit_size_test.cpp
   unit/settings_test.cpp
   unit/panes_test.cpp
   unit/view_model_test.cpp
