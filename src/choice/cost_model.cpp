@@ -26,10 +26,9 @@ constexpr int kWidth = 640, kHeight = 360, kCoarseSegments = 12, kFineSegments =
 // out: a loaded machine takes more rounds, not a different answer.
 constexpr double kStableSpread = 0.03;
 constexpr int kPairsPerRound = 8, kMostPairs = 32;
-// A cached model is measured again when a check frame's ratio is off the prediction by more than
-// this factor: a busy machine stretches the per-vertex frame's ratio by about 10% and the
-// per-pixel one's by up to 50% (llvmpipe's fragment threads lose their cores), a model that does
-// not describe the machine is off by more.
+// A cached model is measured again when a check's ratio is off the prediction by more than this
+// factor: a busy machine stretches the checks' ratios by about 10%, a model that does not
+// describe the machine is off by more.
 constexpr double kCheckFactor = 2.0;
 // The widest tie: a model measured among other jobs can have a spread of 100%, which would make
 // every candidate a tie and the pick the most accurate one, whatever it costs.
@@ -149,26 +148,38 @@ CostRatios measuredRatios(Frames& f) {
 }
 
 // The model's prediction of a check frame against the floor, and what the machine does now.
-// Two check frames, each 3 pairs against the floor repeated to last as long: 16 lights at the
-// fine sphere's vertices, and at the coarse sphere's pixels.
+// Two checks, each 3 pairs, the shorter side repeated to last as long: 16 lights at the fine
+// sphere's vertices against the floor, and 16 lights at the coarse sphere's pixels against one.
+// Each pair is of one kind of work (the vertex stage runs on one thread in llvmpipe, the
+// fragment stage on every core), so a busy machine stretches both sides alike.
 bool stillHolds(const CostModel& model, Frames& f, std::string& why) {
-  Work floorWork = f.coarse->work;
+  Work floorWork = f.coarse->work, many = f.fine->work, perPixelMany = f.coarse->work;
   floorWork.lights = 0;
-  const double floor = predictedMs(model, floorWork, ShadingModel::Gouraud);
-  for (const auto& [sphere, program] : {std::pair{f.fine.get(), ShadingModel::Gouraud},
-                                        std::pair{f.coarse.get(), ShadingModel::Phong}}) {
-    Work many = sphere->work;
-    many.lights = 16;
-    const double predicted = predictedMs(model, many, program) / floor;
-    const int repeats = std::clamp(int(std::lround(predicted)), 1, 16);
+  many.lights = perPixelMany.lights = 16;
+  const auto gouraud = ShadingModel::Gouraud, phong = ShadingModel::Phong;
+  struct Check {
+    const char* what;
+    std::function<void()> frame, base;
+    double predicted;
+  };
+  const Check checks[] = {
+      {"gouraud, 16 lights, against the floor", f.frame(*f.fine, true, gouraud), f.floor(),
+       predictedMs(model, many, gouraud) / predictedMs(model, floorWork, gouraud)},
+      {"phong, 16 lights, against 1", f.frame(*f.coarse, true, phong),
+       f.frame(*f.coarse, false, phong),
+       predictedMs(model, perPixelMany, phong) / predictedMs(model, f.coarse->work, phong)},
+  };
+  for (const Check& check : checks) {
+    const int repeats = std::clamp(int(std::lround(check.predicted)), 1, 16);
     const double measured =
-        alternate(f.frame(*sphere, true, program), repeated(f.floor(), repeats), 3).ratio * repeats;
-    if (measured < predicted * kCheckFactor && measured > predicted / kCheckFactor) continue;
+        alternate(check.frame, repeated(check.base, repeats), 3).ratio * repeats;
+    if (measured < check.predicted * kCheckFactor && measured > check.predicted / kCheckFactor)
+      continue;
     char text[200];
     std::snprintf(text, sizeof text,
-                  "the cached model put a check frame (%s, 16 lights) at %.2f floor frames and it "
-                  "took %.2f: measured again",
-                  std::string(nameOf(program)).c_str(), predicted, measured);
+                  "the cached model put a check frame (%s) at %.2f and it took %.2f: measured "
+                  "again",
+                  check.what, check.predicted, measured);
     why = text;
     return false;
   }
@@ -230,7 +241,7 @@ double predictedMs(const CostModel& model, const Work& work, ShadingModel progra
 }
 
 double tieFraction(const CostModel& model) {
-  return std::max(0.05, model.spread);
+  return std::clamp(model.spread, 0.05, kWidestTie);
 }
 
 CostModel costModelFrom(const CostRatios& r) {
@@ -259,6 +270,11 @@ CostModel costModelFrom(const CostRatios& r) {
        {&r.fineUnlit, &r.fineGouraud, &r.fineGouraudLights, &r.coarsePhong, &r.coarsePhongLights})
     model.spread = std::max(model.spread, ratio->spread);
   return model;
+}
+
+std::optional<CostModel> cachedCostModel(const std::filesystem::path& cacheFile) {
+  std::string unused;
+  return cachedModel(cacheFile.parent_path() / "cost-model.csv", modelKey(), unused);
 }
 
 Expected<CostModel> measureCostModel(const std::optional<std::filesystem::path>& requestedCache) {

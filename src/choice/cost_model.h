@@ -68,5 +68,8 @@ CostModel costModelFrom(const CostRatios& ratios);
 // cacheFile. A cached model is checked first with a few frames against the floor, as a ratio,
 // and measured again when the check is off by more than a busy machine explains.
 Expected<CostModel> measureCostModel(const std::optional<std::filesystem::path>& cacheFile);
+// The model cached beside cacheFile for the current context's GL, as it is, unchecked: the one
+// a pick just used.
+std::optional<CostModel> cachedCostModel(const std::filesystem::path& cacheFile);
 
 }  // namespace illum::choice

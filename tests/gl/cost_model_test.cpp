@@ -101,7 +101,7 @@ TEST(CostModel, AModelThatDoesNotDescribeTheMachineIsMeasuredAgain) {
   auto model = choice::measureCostModel(cache / "choice.csv");
   ASSERT_TRUE(model) << model.error().line();
   EXPECT_FALSE(model->fromCache);
-  EXPECT_NE(model->remeasured.find("the cached model put a check frame (gouraud, 16 lights)"),
+  EXPECT_NE(model->remeasured.find("the cached model put a check frame (gouraud, 16 lights"),
             std::string::npos)
       << model->remeasured;
   const std::vector<std::string> after = rows(cache / "cost-model.csv");
@@ -130,7 +130,8 @@ TEST(CostModel, APerPixelLightPricedWronglyIsMeasuredAgain) {
     auto model = choice::measureCostModel(cache / "choice.csv");
     ASSERT_TRUE(model) << model.error().line();
     EXPECT_FALSE(model->fromCache) << "per-pixel light x" << factor;
-    EXPECT_NE(model->remeasured.find("(phong, 16 lights)"), std::string::npos) << model->remeasured;
+    EXPECT_NE(model->remeasured.find("(phong, 16 lights, against 1)"), std::string::npos)
+        << model->remeasured;
   }
 }
 

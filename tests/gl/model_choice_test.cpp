@@ -164,9 +164,8 @@ TEST_P(MaxErrorOnUnseenScenes, PicksTheCheapestFrameWithinTheBound) {
   EXPECT_LE(got.relative, kSlack * test.budget) << nameOf(picked->model);
 
   // Every program of less work misses the bound, by the CPU reference's frame of it.
-  auto costs = choice::measureCostModel(cache / "choice.csv");
+  const auto costs = choice::cachedCostModel(cache / "choice.csv");
   ASSERT_TRUE(costs);
-  ASSERT_TRUE(costs->fromCache);
   for (ShadingModel model : kAllShadingModels) {
     if (!programInfo(model).choosable) continue;
     // Cheaper beyond the tie: a near tie may go to the pick for its smaller error.

@@ -76,11 +76,14 @@ TEST(ModelChoice, CostsWithinTheTieGoToTheSmallerError) {
   EXPECT_EQ(choose(over, 0.02, 0.05).picked->model, ShadingModel::Gouraud);
 }
 
-TEST(ModelChoice, TheTieIsTheModelsSpreadAndAtLeastFivePercent) {
+TEST(ModelChoice, TheTieIsTheModelsSpreadFromFiveToTenPercent) {
   CostModel model;
   EXPECT_DOUBLE_EQ(tieFraction(model), 0.05);
-  model.spread = 0.12;
-  EXPECT_DOUBLE_EQ(tieFraction(model), 0.12);
+  model.spread = 0.07;
+  EXPECT_DOUBLE_EQ(tieFraction(model), 0.07);
+  // A model measured among other jobs: its ties stay at 10%, or every candidate would tie.
+  model.spread = 1.0;
+  EXPECT_DOUBLE_EQ(tieFraction(model), 0.1);
 }
 
 CostRatios ratios(double fineUnlit, double fineGouraud, double gouraudLights, double coarsePhong,
