@@ -27,8 +27,8 @@ constexpr int kWidth = 640, kHeight = 360, kCoarseSegments = 12, kFineSegments =
 constexpr double kStableSpread = 0.03;
 constexpr int kPairsPerRound = 8, kMostPairs = 32;
 // A cached model is measured again when a check's ratio is off the prediction by more than this
-// factor: a busy machine stretches the checks' ratios by about 10%, a model that does not
-// describe the machine is off by more.
+// factor: a busy machine stretches both sides of a check alike, a model that does not describe
+// the machine is off by more.
 constexpr double kCheckFactor = 2.0;
 // The widest tie: a model measured among other jobs can have a spread of 100%, which would make
 // every candidate a tie and the pick the most accurate one, whatever it costs.
