@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "render/render_job.h"
 
+#include "scene/scene.h"
+
 #include "render/video_writer.h"
 
 #include "core/atomic_file.h"

@@ -11,7 +11,6 @@
 #include "lighting/shading_model.h"
 #include "render/phase_timings.h"
 #include "render/renderer.h"
-#include "scene/scene.h"
 
 #include <filesystem>
 #include <functional>
@@ -20,6 +19,8 @@
 #include <vector>
 
 namespace illum {
+
+struct Scene;
 
 // The largest frame side `illum render` accepts; the GL's own limit may be lower.
 inline constexpr int kMaxFrameSide = 16384;

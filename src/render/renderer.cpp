@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "render/renderer.h"
 
+#include "scene/scene.h"
+
 #include "gl/pass_state.h"
 #include "scene/shapes.h"
 

@@ -7,7 +7,9 @@
 #include "core/error.h"
 #include "gl/objects.h"
 #include "render/shader_library.h"
-#include "scene/scene.h"
+
+#include <glm/mat4x4.hpp>
+#include <glm/vec3.hpp>
 
 #include <map>
 #include <memory>
@@ -15,6 +17,10 @@
 #include <vector>
 
 namespace illum {
+
+struct Camera;
+struct Mesh;
+struct Scene;
 
 // A rectangle of the bound framebuffer, in pixels from its bottom-left corner.
 struct Viewport {

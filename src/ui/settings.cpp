@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "ui/settings.h"
 
+#include "scene/scene.h"
+
 #include <algorithm>
 #include <cstdio>
 #include <string>

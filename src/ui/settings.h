@@ -3,8 +3,8 @@
 // What the viewer's panel edits: plain values the viewer owns. The panel owns no GL objects.
 #pragma once
 
+#include "lighting/lighting.h"
 #include "lighting/shading_model.h"
-#include "scene/scene.h"
 
 #include <array>
 #include <optional>
@@ -12,6 +12,8 @@
 #include <vector>
 
 namespace illum {
+
+struct Scene;
 
 // Pair: the current program beside per-pixel Phong (Gouraud beside it when Phong is current).
 // Grid: every program. WithDifference: the current program beside its difference from Phong.

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "viewer/frame_renderer.h"
 
+#include "scene/scene.h"
+
 #include "gl/gl.h"
 #include "gl/pass_state.h"
 #include "render/shader_library.h"

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "viewer/panes.h"
 
+#include "scene/scene.h"
+
 #include <glm/gtc/matrix_transform.hpp>
 
 #include <algorithm>

@@ -3,7 +3,6 @@
 
 #include "core/error.h"
 #include "core/output_plan.h"
-#include "scene/scene.h"
 #include "viewer/actions.h"
 
 #include <filesystem>
@@ -12,6 +11,8 @@
 #include <vector>
 
 namespace illum {
+
+struct Scene;
 
 struct ViewerOptions {
   int width = 1280;  // window size in screen units

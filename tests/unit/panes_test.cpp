@@ -2,6 +2,7 @@
 // The viewer's layouts without a window: the grid shows every program of the table once,
 // inside the frame, with no two panes overlapping.
 #include "viewer/panes.h"
+#include "scene/scene.h"
 
 #include <gtest/gtest.h>
 
