@@ -80,6 +80,21 @@ TEST(CostModel, ACachedModelIsKeptBesideABusyCpu) {
                 1e-6 * choice::predictedMs(*quiet, work, program));
 }
 
+// The cached row (key, date, per-triangle, per-vertex-light, per-pixel, per-pixel-light, floor,
+// spread) with one field times `factor`.
+std::string scaledRow(const std::string& row, std::size_t field, double factor) {
+  std::vector<std::string> fields;
+  std::istringstream cells(row);
+  for (std::string cell; std::getline(cells, cell, ',');) fields.push_back(cell);
+  EXPECT_EQ(fields.size(), 8u) << row;
+  char scaled[32];
+  std::snprintf(scaled, sizeof scaled, "%.9g", std::stod(fields.at(field)) * factor);
+  fields.at(field) = scaled;
+  std::string text;
+  for (const std::string& cell : fields) text += (text.empty() ? "" : ",") + cell;
+  return text;
+}
+
 TEST(CostModel, AModelThatDoesNotDescribeTheMachineIsMeasuredAgain) {
   test::ScratchDir cache;
   ASSERT_TRUE(choice::measureCostModel(cache / "choice.csv"));
@@ -87,15 +102,7 @@ TEST(CostModel, AModelThatDoesNotDescribeTheMachineIsMeasuredAgain) {
   ASSERT_EQ(before.size(), 1u);
   // The same key and date, a per-vertex light priced a thousand times too high: its check frame
   // (16 lights at each vertex) is then predicted far slower than the machine draws it.
-  std::vector<std::string> fields;
-  std::istringstream cells(before[0]);
-  for (std::string cell; std::getline(cells, cell, ',');) fields.push_back(cell);
-  ASSERT_EQ(fields.size(), 8u) << before[0];
-  char scaled[32];
-  std::snprintf(scaled, sizeof scaled, "%.9g", std::stod(fields[3]) * 1000.0);
-  fields[3] = scaled;
-  std::string wrong;
-  for (const std::string& field : fields) wrong += (wrong.empty() ? "" : ",") + field;
+  const std::string wrong = scaledRow(before[0], 3, 1000.0);
   std::ofstream(cache / "cost-model.csv") << wrong << "\n";
 
   auto model = choice::measureCostModel(cache / "choice.csv");
@@ -115,18 +122,8 @@ TEST(CostModel, APerPixelLightPricedWronglyIsMeasuredAgain) {
   test::ScratchDir cache;
   ASSERT_TRUE(choice::measureCostModel(cache / "choice.csv"));
   const std::string row = rows(cache / "cost-model.csv").at(0);
-  std::vector<std::string> fields;
-  std::istringstream cells(row);
-  for (std::string cell; std::getline(cells, cell, ',');) fields.push_back(cell);
-  ASSERT_EQ(fields.size(), 8u) << row;
   for (double factor : {100.0, 0.01}) {
-    std::vector<std::string> wrong = fields;
-    char scaled[32];
-    std::snprintf(scaled, sizeof scaled, "%.9g", std::stod(fields[5]) * factor);
-    wrong[5] = scaled;
-    std::string text;
-    for (const std::string& field : wrong) text += (text.empty() ? "" : ",") + field;
-    std::ofstream(cache / "cost-model.csv") << text << "\n";
+    std::ofstream(cache / "cost-model.csv") << scaledRow(row, 5, factor) << "\n";
     auto model = choice::measureCostModel(cache / "choice.csv");
     ASSERT_TRUE(model) << model.error().line();
     EXPECT_FALSE(model->fromCache) << "per-pixel light x" << factor;
