@@ -57,6 +57,8 @@ if(ILLUM_WERROR)
   target_compile_options(illum_warnings INTERFACE -Werror)
 endif()
 if(ILLUM_SANITIZE)
+  # ILLUM_SANITIZED: what gcc says with __SANITIZE_ADDRESS__ and clang 14 does not.
+  target_compile_definitions(illum_warnings INTERFACE ILLUM_SANITIZED=1)
   target_compile_options(illum_warnings INTERFACE -fsanitize=address,undefined
                          -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   target_link_options(illum_warnings INTERFACE -fsanitize=address,undefined)

@@ -22,12 +22,11 @@
 #include <cstring>
 #include <set>
 
-#if defined(__SANITIZE_ADDRESS__)
-#define ILLUM_SANITIZED 1
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-#define ILLUM_SANITIZED 1
-#endif
+#if defined(ILLUM_SANITIZED)
+// OSMesa keeps a few bytes per context it never frees; LeakSanitizer attributes them to the
+// library (clang's runtime reports them, gcc's does not), so they are passed over by name.
+extern "C" const char* __lsan_default_suppressions();
+extern "C" const char* __lsan_default_suppressions() { return "leak:libOSMesa.so\n"; }
 #endif
 
 namespace illum {

@@ -25,7 +25,7 @@ double number(const Row& row, const std::string& column) {
 class Bench : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-#if defined(__SANITIZE_ADDRESS__)
+#if defined(ILLUM_SANITIZED)
     GTEST_SKIP() << "timings mean nothing under AddressSanitizer; the release run checks them";
 #endif
     scratch_ = new test::ScratchDir;
@@ -37,7 +37,7 @@ class Bench : public ::testing::Test {
     delete result_;
   }
   void SetUp() override {
-#if defined(__SANITIZE_ADDRESS__)
+#if defined(ILLUM_SANITIZED)
     GTEST_SKIP() << "timings mean nothing under AddressSanitizer; the release run checks them";
 #endif
     ASSERT_EQ(result_->exitCode, 0) << result_->output;

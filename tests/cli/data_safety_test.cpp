@@ -328,7 +328,7 @@ TEST(DataSafety, NamesThatAreNotUtf8AreEscapedInReportsAndErrors) {
 }
 
 TEST(DataSafety, ADecodeThatRunsOutOfMemoryIsExitThree) {
-#if defined(__SANITIZE_ADDRESS__)
+#if defined(ILLUM_SANITIZED)
   GTEST_SKIP() << "address-space limits mean nothing under ASan";
 #endif
   test::ScratchDir scratch;

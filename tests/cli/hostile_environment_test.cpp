@@ -164,7 +164,7 @@ TEST(HostileEnvironment, ABrokenGalliumDriverIsExitThreeNamingEachAttempt) {
 
 // ASan reserves terabytes of address space for its shadow, so an address-space limit is
 // meaningless under it.
-#if defined(__SANITIZE_ADDRESS__)
+#if defined(ILLUM_SANITIZED)
 #define ILLUM_UNDER_ASAN 1
 #else
 #define ILLUM_UNDER_ASAN 0

@@ -44,10 +44,10 @@ TEST(LongRun, TwoThousandFramesKeepMemoryAndObjectsFlat) {
   std::printf("RSS after 100 frames %zu KiB, after 2000 frames %zu KiB; GL objects %ld and %ld\n",
               rssAt100, rssAt2000, objectsAt100, gl::liveObjectCount());
   EXPECT_EQ(gl::liveObjectCount(), objectsAt100);
-#if defined(__SANITIZE_ADDRESS__)
+#if defined(ILLUM_SANITIZED)
   // ASan holds freed memory in quarantine (and this process cannot turn that off once it
   // runs), so RSS grows without a leak; LeakSanitizer checks for real leaks at exit.
-  std::printf("RSS bound not checked under AddressSanitizer\n");
+  std::printf("RSS bound of %zu KiB not checked under AddressSanitizer\n", kMaxGrowthKiB);
 #else
   EXPECT_LE(rssAt2000, rssAt100 + kMaxGrowthKiB);
 #endif
