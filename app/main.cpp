@@ -26,7 +26,9 @@
 // OSMesa keeps a few bytes per context it never frees; LeakSanitizer attributes them to the
 // library (clang's runtime reports them, gcc's does not), so they are passed over by name.
 extern "C" const char* __lsan_default_suppressions();
-extern "C" const char* __lsan_default_suppressions() { return "leak:libOSMesa.so\n"; }
+extern "C" const char* __lsan_default_suppressions() {
+  return "leak:libOSMesa.so\n";
+}
 #endif
 
 namespace illum {
