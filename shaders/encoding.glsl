@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 //
 // How a linear result is stored. illum's programs write linear values by default, as
-// `illum render` stores them. Define ILLUM_OUTPUT_SRGB to 1 before the programs for a target
+// illum render stores them. Define ILLUM_OUTPUT_SRGB to 1 before the programs for a target
 // that expects sRGB-encoded values (a canvas, an UNORM swapchain). A target with hardware
 // encoding (GL_FRAMEBUFFER_SRGB, an *_SRGB format) wants linear. An engine with an output
 // encoding of its own names its vec4 -> vec4 function in ILLUM_OUTPUT_FUNCTION (three.js's

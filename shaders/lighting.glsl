@@ -29,6 +29,9 @@
 #error "illum: #define ILLUM_LIGHT_COUNT (the number of point lights, 0..16) before this library"
 #endif
 #ifndef ILLUM_LIGHT_ARRAY_SIZE
+#if ILLUM_LIGHT_COUNT < 0 || ILLUM_LIGHT_COUNT > 16
+#error "illum: ILLUM_LIGHT_COUNT must be 0..16, the most lights illum's programs take"
+#endif
 #if ILLUM_LIGHT_COUNT > 0
 #define ILLUM_LIGHT_ARRAY_SIZE ILLUM_LIGHT_COUNT
 #else
@@ -49,7 +52,7 @@ const highp float ILLUM_PI = 3.14159265358979323846;
 const highp float ILLUM_MIN_DIRECTION_LENGTH2 = 1e-12;
 const highp float ILLUM_MIN_HALFWAY_LENGTH2 = 1e-6;
 
-// The specular lobes, the values of the `lobe` argument of illumSpecularLobe() and
+// The specular lobes, the values of the lobe argument of illumSpecularLobe() and
 // illumIlluminate().
 const int ILLUM_LOBE_PHONG = 0;
 const int ILLUM_LOBE_BLINN = 1;
@@ -139,7 +142,7 @@ highp float illumBlinnLobe(highp vec3 N, highp vec3 L, highp vec3 V, highp float
   return illumPowGuarded(NoH, n);
 }
 
-// The lobe named by `lobe` (an ILLUM_LOBE_* value): (5) or (7), with its normalization
+// The lobe named by the lobe argument (an ILLUM_LOBE_* value): (5) or (7), with its normalization
 // factor f(n), (9), (10) or (10e). The one place that chooses a lobe: a new one is a case here.
 highp float illumSpecularLobe(int lobe, highp vec3 N, highp vec3 L, highp vec3 V, highp float n,
                               out highp float factor) {

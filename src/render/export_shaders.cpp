@@ -125,7 +125,9 @@ std::string banner(const ExportJob& job, const std::string& what,
               : hostName(job.target))
       << ".\n// Made by illum " << illumVersion() << " (illum export-shaders --target "
       << targetName(job.target) << (job.part == ExportPart::Library ? " --part library" : "")
-      << " --lights " << job.lightCount << ").\n";
+      << " --lights " << job.lightCount << ").\n"
+      << "// Plain text to embed as it is, even in a JavaScript template literal: no backtick and "
+         "no dollar-brace.\n";
   for (std::size_t i = 0; i < set.size(); ++i)
     out << (i ? "//      " : "// Set: ") << set[i] << "\n";
   if (job.part == ExportPart::Library)

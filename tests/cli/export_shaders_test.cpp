@@ -211,6 +211,28 @@ std::string withDefine(const std::string& target, const std::string& file, bool 
   return file.substr(0, line) + define + file.substr(line);
 }
 
+// A light count beyond what the programs take is an #error naming the limit, not a program that
+// compiles in silence and reads past what illum ever sets.
+TEST(ExportShaders, ALightCountOutsideTheLimitIsAnError) {
+  test::ScratchDir scratch;
+  int tried = 0;
+  for (const auto& [path, text] : exportedFiles("es300", scratch / "out", "programs")) {
+    if (path.filename() != "phong.frag") continue;
+    for (const char* count : {"17", "-1"}) {
+      ++tried;
+      const std::filesystem::path assembled = scratch / (std::string("count") + count + ".frag");
+      writeText(assembled, withDefine("es300", text, true,
+                                      std::string("#define ILLUM_LIGHT_COUNT ") + count + "\n"));
+      const auto check = validate(assembled);
+      EXPECT_NE(check.exitCode, 0) << count;
+      EXPECT_NE(check.output.find("ILLUM_LIGHT_COUNT must be 0..16"), std::string::npos)
+          << count << ":\n"
+          << check.output;
+    }
+  }
+  EXPECT_EQ(tried, 2);
+}
+
 class Defines : public ::testing::TestWithParam<std::pair<std::string, std::string>> {};
 
 // Every #define of every exported file is guarded, its banner lists it, and each compiles when
@@ -298,6 +320,22 @@ TEST(ExportShaders, NoCommentHoldsASemicolon) {
           EXPECT_EQ(line.find(';', comment), std::string::npos)
               << target << " " << path.filename().string() << ":" << number << ": " << line;
         }
+      }
+}
+
+// The usual way to embed GLSL in JavaScript is a template literal: a backtick ends it and `${`
+// opens an expression, so neither is anywhere in an exported file, and each file says so.
+TEST(ExportShaders, EveryFileEmbedsInATemplateLiteral) {
+  test::ScratchDir scratch;
+  for (const char* target : {"glsl330", "es300", "three", "vulkan"})
+    for (const char* part : {"programs", "library"})
+      for (const auto& [path, text] :
+           exportedFiles(target, scratch / (std::string(target) + part), part)) {
+        if (path.extension() == ".spv") continue;
+        const std::string where = std::string(target) + " " + path.filename().string();
+        EXPECT_EQ(text.find('`'), std::string::npos) << where;
+        EXPECT_EQ(text.find("${"), std::string::npos) << where;
+        EXPECT_NE(text.find("no backtick and no dollar-brace"), std::string::npos) << where;
       }
 }
 
