@@ -64,7 +64,6 @@ add_executable(gl_tests
   gl/long_run_test.cpp
   gl/glsl_twins_test.cpp
   gl/model_choice_test.cpp
-  gl/cost_model_test.cpp
   gl/heat_ramp_test.cpp
   stability/stability_test.cpp
   stability/accepted_extremes_test.cpp
@@ -94,7 +93,6 @@ add_executable(cli_tests
   cli/goldens_state_test.cpp
   cli/video_safety_test.cpp
   cli/reports_test.cpp
-  cli/cost_model_test.cpp
   cli/gpu_limits_test.cpp)
 target_link_libraries(cli_tests PRIVATE illum_test_support GTest::gtest_main illum_warnings)
 target_compile_definitions(cli_tests PRIVATE ILLUM_XMLLINT="${ILLUM_XMLLINT}")
@@ -105,9 +103,19 @@ add_executable(peer_tests peer/fixed_function_test.cpp)
 target_link_libraries(peer_tests PRIVATE illum_reference illum_test_support illum_warnings)
 add_test(NAME peer_tests COMMAND peer_tests)
 
+# The cost model on the machine at hand, alone like the bench: its measurements beside other
+# tests would measure the other tests (one of them loads every core on purpose).
+add_executable(cost_tests gl/cost_model_test.cpp support/gl_support.cpp)
+target_link_libraries(cost_tests PRIVATE illum_reference illum_choice illum_test_support
+                      GTest::gtest_main illum_warnings)
+add_test(NAME cost_tests COMMAND cost_tests)
+set_tests_properties(cost_tests PROPERTIES RUN_SERIAL TRUE TIMEOUT 600)
+
 # The benchmark's own check: one process runs `illum bench --quick` once for all its tests,
 # alone, since frames timed beside other tests would measure the other tests.
-add_executable(bench_tests cli/bench_test.cpp)
+# The --max-error cache's tests run here too: a cached cost model is checked with timed frames,
+# which a neighbouring test would stretch.
+add_executable(bench_tests cli/bench_test.cpp cli/cost_model_test.cpp)
 target_link_libraries(bench_tests PRIVATE illum_test_support GTest::gtest_main illum_warnings)
 add_dependencies(bench_tests illum)
 add_test(NAME bench_tests COMMAND bench_tests)

@@ -148,14 +148,17 @@ CostRatios measuredRatios(Frames& f) {
 }
 
 // The model's prediction of a check frame against the floor, and what the machine does now.
-// Two checks, each 3 pairs, the shorter side repeated to last as long: 16 lights at the fine
-// sphere's vertices against the floor, and 16 lights at the coarse sphere's pixels against one.
-// Each pair is of one kind of work (the vertex stage runs on one thread in llvmpipe, the
-// fragment stage on every core), so a busy machine stretches both sides alike.
+// Two checks, each 3 pairs, the shorter side repeated to last as long: 16 lights against one at
+// the fine sphere's vertices (Gouraud), and at the coarse sphere's pixels (Phong). Each pair is
+// of one kind of work on one mesh (llvmpipe runs the vertex stage on one thread and the fragment
+// stage on every core), so a busy machine stretches both sides alike; a vertex frame against a
+// fragment-bound one would not be (measured: 4.2 quiet, 2.1 beside other jobs).
 bool stillHolds(const CostModel& model, Frames& f, std::string& why) {
-  Work floorWork = f.coarse->work, many = f.fine->work, perPixelMany = f.coarse->work;
-  floorWork.lights = 0;
-  many.lights = perPixelMany.lights = 16;
+  const auto ratio = [&](const Work& one, ShadingModel program) {
+    Work many = one;
+    many.lights = 16;
+    return predictedMs(model, many, program) / predictedMs(model, one, program);
+  };
   const auto gouraud = ShadingModel::Gouraud, phong = ShadingModel::Phong;
   struct Check {
     const char* what;
@@ -163,11 +166,10 @@ bool stillHolds(const CostModel& model, Frames& f, std::string& why) {
     double predicted;
   };
   const Check checks[] = {
-      {"gouraud, 16 lights, against the floor", f.frame(*f.fine, true, gouraud), f.floor(),
-       predictedMs(model, many, gouraud) / predictedMs(model, floorWork, gouraud)},
-      {"phong, 16 lights, against 1", f.frame(*f.coarse, true, phong),
-       f.frame(*f.coarse, false, phong),
-       predictedMs(model, perPixelMany, phong) / predictedMs(model, f.coarse->work, phong)},
+      {"gouraud, 16 lights against 1", f.frame(*f.fine, true, gouraud),
+       f.frame(*f.fine, false, gouraud), ratio(f.fine->work, gouraud)},
+      {"phong, 16 lights against 1", f.frame(*f.coarse, true, phong),
+       f.frame(*f.coarse, false, phong), ratio(f.coarse->work, phong)},
   };
   for (const Check& check : checks) {
     const int repeats = std::clamp(int(std::lround(check.predicted)), 1, 16);

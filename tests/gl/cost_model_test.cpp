@@ -64,6 +64,9 @@ TEST(CostModel, EveryCoefficientIsPositiveWithItsSpread) {
 }
 
 TEST(CostModel, ACachedModelIsKeptBesideABusyCpu) {
+#if defined(ILLUM_SANITIZED)
+  GTEST_SKIP() << "timings mean nothing under AddressSanitizer; the release run checks them";
+#endif
   test::ScratchDir cache;
   auto quiet = choice::measureCostModel(cache / "choice.csv");
   ASSERT_TRUE(quiet) << quiet.error().line();
@@ -100,16 +103,17 @@ TEST(CostModel, AModelThatDoesNotDescribeTheMachineIsMeasuredAgain) {
   ASSERT_TRUE(choice::measureCostModel(cache / "choice.csv"));
   const std::vector<std::string> before = rows(cache / "cost-model.csv");
   ASSERT_EQ(before.size(), 1u);
-  // The same key and date, a per-vertex light priced a thousand times too high: its check frame
-  // (16 lights at each vertex) is then predicted far slower than the machine draws it.
+  // The same key and date, a per-vertex light priced a thousand times too high: its check (16
+  // lights at each vertex against one) is then predicted far slower than the machine draws it.
   const std::string wrong = scaledRow(before[0], 3, 1000.0);
   std::ofstream(cache / "cost-model.csv") << wrong << "\n";
 
   auto model = choice::measureCostModel(cache / "choice.csv");
   ASSERT_TRUE(model) << model.error().line();
   EXPECT_FALSE(model->fromCache);
-  EXPECT_NE(model->remeasured.find("the cached model put a check frame (gouraud, 16 lights"),
-            std::string::npos)
+  EXPECT_NE(
+      model->remeasured.find("the cached model put a check frame (gouraud, 16 lights against 1)"),
+      std::string::npos)
       << model->remeasured;
   const std::vector<std::string> after = rows(cache / "cost-model.csv");
   ASSERT_EQ(after.size(), 1u) << "the wrong row is still there beside the new one";
@@ -127,7 +131,7 @@ TEST(CostModel, APerPixelLightPricedWronglyIsMeasuredAgain) {
     auto model = choice::measureCostModel(cache / "choice.csv");
     ASSERT_TRUE(model) << model.error().line();
     EXPECT_FALSE(model->fromCache) << "per-pixel light x" << factor;
-    EXPECT_NE(model->remeasured.find("(phong, 16 lights, against 1)"), std::string::npos)
+    EXPECT_NE(model->remeasured.find("(phong, 16 lights against 1)"), std::string::npos)
         << model->remeasured;
   }
 }
