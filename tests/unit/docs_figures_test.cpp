@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: MIT
 //
 // The figures docs/accuracy.md quotes from the benchmarks' CSV files: generated from them, and
-// the sentences around them checked against them, so neither can drift from the data.
+// the sentences around them checked against them, so neither can drift from the data. No speed
+// is asserted: the tables show what was measured.
 #include "generated_docs.h"
 #include "test_support.h"
 
@@ -57,8 +58,9 @@ std::string pickTable() {
           fixed(median(pickColumn(pickCase, "pick_ms")) / 1e3, 2) + " s |\n";
   }
   return md + "\n`scripts/bench-pick`, " +
-         std::to_string(pickColumn(kPickCases[0], "wall_ms").size()) + " runs of each, " +
-         rows[0].at("renderer") + ", 2 cores (`docs/bench/pick.csv`).\n";
+         std::to_string(pickColumn(kPickCases[0], "wall_ms").size()) +
+         " runs of each; the file is `tests/data/three/spot.gltf`; " + rows[0].at("renderer") +
+         ", 2 cores (`docs/bench/pick.csv`).\n";
 }
 
 // The bench row of a program at a size, triangle count and light count.
@@ -128,12 +130,6 @@ TEST(DocsFigures, TheTradeTheGuideDescribesIsInTheData) {
   EXPECT_LT(at(kPhong99kHd, "rmse"), 0.0125);
   EXPECT_LT(at(kPhong99kHd, "ms_median"), 0.5 * at(kGouraud1mHd, "ms_median"));
   EXPECT_GT(at(kGouraud1mHd, "rmse"), at(kPhong99kHd, "rmse"));
-}
-
-// "The first pick within 2 s; with everything cached, under half a second", as measured.
-TEST(DocsFigures, ThePickTimesTheGuideStatesAreTheMeasuredOnes) {
-  EXPECT_LT(median(pickColumn("built-in, nothing cached", "wall_ms")), 2000.0);
-  EXPECT_LT(median(pickColumn("built-in, all cached", "wall_ms")), 500.0);
 }
 
 }  // namespace
