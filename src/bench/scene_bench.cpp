@@ -123,7 +123,7 @@ Status runSceneBench(const BenchJob& job, const std::function<void(const std::st
   if (!measured) return measured.error();
   auto costs = choice::measureCostModel(choice::defaultCalibrationCache());
   if (!costs) return costs.error();
-  if (!costs->remeasured.empty()) log(costs->remeasured);
+  if (!costs->note.empty()) log(costs->note);
   log(std::string("cost model ") +
       (costs->fromCache ? "read from the cache (measured " : "measured ") + costs->measuredAt +
       (costs->fromCache ? ")" : "") +

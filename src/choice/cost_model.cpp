@@ -20,8 +20,9 @@ namespace illum::choice {
 namespace {
 
 // The frames the model is measured on, at 640x360: the benchmark sphere coarse (12 segments)
-// and fine (256), each drawn with one light and with sixteen.
+// and fine (128), each drawn with one light and with kManyLights.
 constexpr int kWidth = 640, kHeight = 360, kCoarseSegments = 12, kFineSegments = 128;
+constexpr int kManyLights = 16;
 // A ratio is measured in rounds of pairs until its interval is this narrow, or the pairs run
 // out: a loaded machine takes more rounds, not a different answer.
 constexpr double kStableSpread = 0.03;
@@ -50,10 +51,14 @@ Ratio ratioOf(std::vector<double> ratios) {
   return ratio;
 }
 
-// The shorter frame drawn `times` times (at most 16), so that it lasts about as long as the
-// longer one and a busy machine's interruptions land on both sides of a pair alike.
+// How many times the shorter frame of a pair is drawn to last about as long as the longer, so a
+// busy machine's interruptions land on both sides alike: their ratio, from 1 to 16.
+int repeatsFor(double ratio) {
+  return std::clamp(int(std::lround(ratio)), 1, 16);
+}
+
 std::function<void()> repeated(const std::function<void()>& frame, int times) {
-  return [frame, times = std::clamp(times, 1, 16)] {
+  return [frame, times] {
     for (int i = 0; i < times; ++i) {
       frame();
       glFinish();
@@ -62,7 +67,7 @@ std::function<void()> repeated(const std::function<void()>& frame, int times) {
 }
 
 Ratio stableRatio(const std::function<void()>& a, const std::function<void()>& b) {
-  const int repeats = std::clamp(int(std::lround(alternate(a, b, 3).ratio)), 1, 16);
+  const int repeats = repeatsFor(alternate(a, b, 3).ratio);
   const std::function<void()> longB = repeated(b, repeats);
   std::vector<double> ratios;
   Ratio ratio;
@@ -83,10 +88,10 @@ struct Sphere {
   Work work;
 };
 
-Expected<std::unique_ptr<Sphere>> sphere(int segments, int manyLights, gl::RenderTarget& target) {
+Expected<std::unique_ptr<Sphere>> sphere(int segments, gl::RenderTarget& target) {
   auto made = std::make_unique<Sphere>();
   made->one = benchScene(segments, 1, 32.0);
-  made->many = benchScene(segments, manyLights, 32.0);
+  made->many = benchScene(segments, kManyLights, 32.0);
   made->renderer.upload(made->one);
   auto draws = drawIndices(made->renderer, made->one, *made->one.camera, target);
   if (!draws) return draws.error();
@@ -115,14 +120,14 @@ struct Frames {
   std::function<void()> floor() { return frame(*coarse, false, std::nullopt); }
 };
 
-Expected<Frames> frames(int manyLights) {
+Expected<Frames> frames() {
   auto target = gl::RenderTarget::create(kWidth, kHeight, gl::ColorFormat::Rgba32F);
   if (!target) return target.error();
   Frames made;
   made.target = std::make_unique<gl::RenderTarget>(std::move(target.value()));
-  auto coarse = sphere(kCoarseSegments, manyLights, *made.target);
+  auto coarse = sphere(kCoarseSegments, *made.target);
   if (!coarse) return coarse.error();
-  auto fine = sphere(kFineSegments, manyLights, *made.target);
+  auto fine = sphere(kFineSegments, *made.target);
   if (!fine) return fine.error();
   made.coarse = std::move(coarse.value());
   made.fine = std::move(fine.value());
@@ -133,6 +138,7 @@ CostRatios measuredRatios(Frames& f) {
   CostRatios r;
   r.coarse = f.coarse->work;
   r.fine = f.fine->work;
+  r.manyLights = kManyLights;
   const Timing floor = alternate(
       f.floor(), [] {}, kPairsPerRound);
   r.floorMs = floor.medianA;
@@ -147,16 +153,16 @@ CostRatios measuredRatios(Frames& f) {
   return r;
 }
 
-// The model's prediction of a check frame against the floor, and what the machine does now.
-// Two checks, each 3 pairs, the shorter side repeated to last as long: 16 lights against one at
-// the fine sphere's vertices (Gouraud), and at the coarse sphere's pixels (Phong). Each pair is
-// of one kind of work on one mesh (llvmpipe runs the vertex stage on one thread and the fragment
-// stage on every core), so a busy machine stretches both sides alike; a vertex frame against a
-// fragment-bound one would not be (measured: 4.2 quiet, 2.1 beside other jobs).
+// Whether the model still describes the machine: two checks, each 3 pairs, the shorter side
+// repeated to last as long: 16 lights against one at the fine sphere's vertices (Gouraud), and at
+// the coarse sphere's pixels (Phong). Each pair is of one kind of work on one mesh (llvmpipe runs
+// the vertex stage on one thread and the fragment stage on every core), so a busy machine stretches
+// both sides alike; a vertex frame against a fragment-bound one would not be (measured: 4.2
+// quiet, 2.1 beside other jobs).
 bool stillHolds(const CostModel& model, Frames& f, std::string& why) {
   const auto ratio = [&](const Work& one, ShadingModel program) {
     Work many = one;
-    many.lights = 16;
+    many.lights = kManyLights;
     return predictedMs(model, many, program) / predictedMs(model, one, program);
   };
   const auto gouraud = ShadingModel::Gouraud, phong = ShadingModel::Phong;
@@ -172,7 +178,7 @@ bool stillHolds(const CostModel& model, Frames& f, std::string& why) {
        f.frame(*f.coarse, false, phong), ratio(f.coarse->work, phong)},
   };
   for (const Check& check : checks) {
-    const int repeats = std::clamp(int(std::lround(check.predicted)), 1, 16);
+    const int repeats = repeatsFor(check.predicted);
     const double measured =
         alternate(check.frame, repeated(check.base, repeats), 3).ratio * repeats;
     if (measured < check.predicted * kCheckFactor && measured > check.predicted / kCheckFactor)
@@ -284,18 +290,18 @@ Expected<CostModel> measureCostModel(const std::optional<std::filesystem::path>&
       requestedCache ? std::optional(requestedCache->parent_path() / "cost-model.csv")
                      : std::nullopt;
   const std::string key = modelKey();
-  auto made = frames(16);
+  auto made = frames();
   if (!made) return made.error();
   Frames& f = *made;
-  std::string remeasured;
-  if (const auto model = cacheFile ? cachedModel(*cacheFile, key, remeasured) : std::nullopt) {
-    if (stillHolds(*model, f, remeasured)) {
+  std::string note;
+  if (const auto model = cacheFile ? cachedModel(*cacheFile, key, note) : std::nullopt) {
+    if (stillHolds(*model, f, note)) {
       glBindFramebuffer(GL_FRAMEBUFFER, 0);
       return *model;
     }
   }
   CostModel model = costModelFrom(measuredRatios(f));
-  model.remeasured = remeasured;
+  model.note = note;
   model.measuredAt = utcNow();
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   if (model.spread > kWidestTie) {
@@ -304,7 +310,7 @@ Expected<CostModel> measureCostModel(const std::optional<std::filesystem::path>&
                   "the cost model's spread is %.0f%%: measured among other jobs; delete %s on a "
                   "quiet machine to measure it again",
                   100.0 * model.spread, cacheFile ? cacheFile->string().c_str() : "the cache");
-    model.remeasured += (model.remeasured.empty() ? "" : "; ") + std::string(text);
+    model.note += (model.note.empty() ? "" : "; ") + std::string(text);
   }
   if (cacheFile) {
     std::ostringstream row;

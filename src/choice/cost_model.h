@@ -35,7 +35,7 @@ struct CostModel {
   double spread = 0.0;
   std::string measuredAt;  // UTC
   bool fromCache = false;
-  std::string remeasured;  // why a cached model was measured again, or is not to be trusted
+  std::string note;  // why a cached model was measured again, or why a new one is not trusted
 };
 double predictedMs(const CostModel& model, const Work& work, ShadingModel program);
 

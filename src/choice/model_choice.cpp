@@ -35,10 +35,11 @@ std::vector<ShadingModel> choosablePrograms() {
 }
 
 // The cache is a CSV whose first column is the key; commas in the renderer become ';'.
-std::string cacheKey(const SceneUnderTest& under, int width, int height, bool srgb) {
+std::string cacheKey(const std::vector<Scene>& scenes, const std::vector<ShaderFile>& shaders,
+                     int width, int height, bool srgb) {
   std::uint64_t hash = 0;
-  for (double t : under.tessellations) hash = hash * 31 + sceneFingerprint(under.sceneAt(t));
-  for (const ShaderFile& file : under.shaders)
+  for (const Scene& scene : scenes) hash = hash * 31 + sceneFingerprint(scene);
+  for (const ShaderFile& file : shaders)
     hash = hash * 31 + std::hash<std::string>{}(file.name + '\0' + file.text);
   char hex[17];
   std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(hash));
@@ -224,14 +225,17 @@ Expected<Measurement> measure(const SceneUnderTest& under, int width, int height
   const std::vector<ShadingModel> programs = usual ? choosablePrograms() : options.programs;
   const std::optional<std::filesystem::path> cacheFile =
       usual ? requestedCache : std::optional<std::filesystem::path>();
-  const std::string key = cacheKey(under, width, height, srgb);
+  // Each tessellation's scene, built once: for the key, and for the frames on a miss.
+  std::vector<Scene> scenes;
+  for (double t : under.tessellations) scenes.push_back(under.sceneAt(t));
+  const std::string key = cacheKey(scenes, under.shaders, width, height, srgb);
   if (cacheFile)
     if (auto hit = cached(*cacheFile, key, programs.size() * under.tessellations.size()))
       return *hit;
 
   auto target = gl::RenderTarget::create(width, height, gl::ColorFormat::Rgba32F);
   if (!target) return target.error();
-  const Scene finest = under.sceneAt(under.tessellations.back());
+  const Scene& finest = scenes.back();
   const Camera camera = sceneCamera(finest);
   auto reference = referenceOf(finest, camera, under.shaders, *target);
   if (!reference) return reference.error();
@@ -241,9 +245,10 @@ Expected<Measurement> measure(const SceneUnderTest& under, int width, int height
   measurement.measuredAt = utcNow();
   std::ostringstream rows;
   std::vector<float> frame;
-  for (double tessellation : under.tessellations) {
-    const bool finestMeshes = tessellation == under.tessellations.back();
-    const Scene scene = finestMeshes ? finest : under.sceneAt(tessellation);
+  for (std::size_t t = 0; t < scenes.size(); ++t) {
+    const double tessellation = under.tessellations[t];
+    const bool finestMeshes = t + 1 == scenes.size();
+    const Scene& scene = scenes[t];
     Renderer renderer(under.shaders);
     renderer.upload(scene);
     auto draws = finestMeshes ? Expected<std::vector<int>>(reference->draws)
@@ -381,7 +386,7 @@ Expected<Candidate> pickForScene(const Scene& scene, bool builtInScene, double m
       measured->measuredAt + (measured->fromCache ? ")" : "") +
       (cacheFile ? std::string(measured->fromCache ? ": " : ", cached in ") + cacheFile->string()
                  : std::string()));
-  if (!costs->remeasured.empty()) log("  " + costs->remeasured);
+  if (!costs->note.empty()) log("  " + costs->note);
   log(std::string("  cost model ") +
       (costs->fromCache ? "read from the cache (measured " : "measured ") + costs->measuredAt +
       (costs->fromCache ? ")" : "") + ", ties within " + shortNumber(100.0 * tieFraction(*costs)) +

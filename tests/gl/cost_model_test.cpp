@@ -73,8 +73,8 @@ TEST(CostModel, ACachedModelIsKeptBesideABusyCpu) {
   const CpuLoad load;
   auto busy = choice::measureCostModel(cache / "choice.csv");
   ASSERT_TRUE(busy) << busy.error().line();
-  EXPECT_TRUE(busy->fromCache) << busy->remeasured;
-  EXPECT_EQ(busy->remeasured, "");
+  EXPECT_TRUE(busy->fromCache) << busy->note;
+  EXPECT_EQ(busy->note, "");
   // The same model, so the same predictions and the same pick.
   const choice::Work work{10000, 5000, 60000, 4};
   for (ShadingModel program : {ShadingModel::Gouraud, ShadingModel::Phong})
@@ -111,10 +111,9 @@ TEST(CostModel, AModelThatDoesNotDescribeTheMachineIsMeasuredAgain) {
   auto model = choice::measureCostModel(cache / "choice.csv");
   ASSERT_TRUE(model) << model.error().line();
   EXPECT_FALSE(model->fromCache);
-  EXPECT_NE(
-      model->remeasured.find("the cached model put a check frame (gouraud, 16 lights against 1)"),
-      std::string::npos)
-      << model->remeasured;
+  EXPECT_NE(model->note.find("the cached model put a check frame (gouraud, 16 lights against 1)"),
+            std::string::npos)
+      << model->note;
   const std::vector<std::string> after = rows(cache / "cost-model.csv");
   ASSERT_EQ(after.size(), 1u) << "the wrong row is still there beside the new one";
   EXPECT_NE(after[0], wrong);
@@ -131,8 +130,7 @@ TEST(CostModel, APerPixelLightPricedWronglyIsMeasuredAgain) {
     auto model = choice::measureCostModel(cache / "choice.csv");
     ASSERT_TRUE(model) << model.error().line();
     EXPECT_FALSE(model->fromCache) << "per-pixel light x" << factor;
-    EXPECT_NE(model->remeasured.find("(phong, 16 lights against 1)"), std::string::npos)
-        << model->remeasured;
+    EXPECT_NE(model->note.find("(phong, 16 lights against 1)"), std::string::npos) << model->note;
   }
 }
 
