@@ -303,40 +303,58 @@ INSTANTIATE_TEST_SUITE_P(
                       std::pair{"es300", "library"}),
     [](const auto& test) { return test.param.first + "_" + test.param.second; });
 
+// Every text file export-shaders writes, for every target and part: GLSL, and the Vulkan
+// target's C header of the uniform block.
+struct ExportedText {
+  std::string where;  // "es300 phong.frag"
+  std::filesystem::path path;
+  std::string text;
+};
+std::vector<ExportedText> everyExportedText(const std::filesystem::path& scratch) {
+  std::vector<ExportedText> all;
+  for (const char* target : {"glsl330", "es300", "three", "vulkan"})
+    for (const char* part : {"programs", "library"}) {
+      const auto out = scratch / (std::string(target) + part);
+      for (const auto& [path, text] : exportedFiles(target, out, part))
+        all.push_back({std::string(target) + " " + path.filename().string(), path, text});
+      if (std::filesystem::exists(out / "illum_uniforms.h"))
+        all.push_back({std::string(target) + " illum_uniforms.h", out / "illum_uniforms.h",
+                       test::fileBytes(out / "illum_uniforms.h")});
+    }
+  return all;
+}
+
 // Engines that split a GLSL 1.00-style source at ';' (Babylon.js's preprocessor does, even
 // inside a comment) see every exported file whole: no comment holds one.
 TEST(ExportShaders, NoCommentHoldsASemicolon) {
   test::ScratchDir scratch;
-  for (const char* target : {"glsl330", "es300", "three", "vulkan"})
-    for (const char* part : {"programs", "library"})
-      for (const auto& [path, text] :
-           exportedFiles(target, scratch / (std::string(target) + part), part)) {
-        std::istringstream lines(text);
-        int number = 0;
-        for (std::string line; std::getline(lines, line);) {
-          ++number;
-          const std::size_t comment = line.find("//");
-          if (comment == std::string::npos) continue;
-          EXPECT_EQ(line.find(';', comment), std::string::npos)
-              << target << " " << path.filename().string() << ":" << number << ": " << line;
-        }
-      }
+  for (const ExportedText& file : everyExportedText(scratch.path())) {
+    if (file.path.extension() == ".h") continue;  // C, not GLSL
+    std::istringstream lines(file.text);
+    int number = 0;
+    for (std::string line; std::getline(lines, line);) {
+      ++number;
+      const std::size_t comment = line.find("//");
+      if (comment == std::string::npos) continue;
+      EXPECT_EQ(line.find(';', comment), std::string::npos)
+          << file.where << ":" << number << ": " << line;
+    }
+  }
 }
 
 // The usual way to embed GLSL in JavaScript is a template literal: a backtick ends it and `${`
-// opens an expression, so neither is anywhere in an exported file, and each file says so.
+// opens an expression, so neither is anywhere in an exported file, and each GLSL file says so.
 TEST(ExportShaders, EveryFileEmbedsInATemplateLiteral) {
   test::ScratchDir scratch;
-  for (const char* target : {"glsl330", "es300", "three", "vulkan"})
-    for (const char* part : {"programs", "library"})
-      for (const auto& [path, text] :
-           exportedFiles(target, scratch / (std::string(target) + part), part)) {
-        if (path.extension() == ".spv") continue;
-        const std::string where = std::string(target) + " " + path.filename().string();
-        EXPECT_EQ(text.find('`'), std::string::npos) << where;
-        EXPECT_EQ(text.find("${"), std::string::npos) << where;
-        EXPECT_NE(text.find("no backtick and no dollar-brace"), std::string::npos) << where;
-      }
+  const std::vector<ExportedText> all = everyExportedText(scratch.path());
+  ASSERT_GT(all.size(), 40u);
+  for (const ExportedText& file : all) {
+    EXPECT_EQ(file.text.find('`'), std::string::npos) << file.where;
+    EXPECT_EQ(file.text.find("${"), std::string::npos) << file.where;
+    const bool glsl = file.path.extension() != ".h";
+    EXPECT_TRUE(!glsl || file.text.find("no backtick and no dollar-brace") != std::string::npos)
+        << file.where << " does not say it embeds as it is";
+  }
 }
 
 // Inside a host's `precision mediump float` shader (common on mobile), where a lobe of n = 256
