@@ -10,6 +10,9 @@
 
 #ifndef ILLUM_OUTPUT_SRGB
 #define ILLUM_OUTPUT_SRGB 0
+#elif (0 - ILLUM_OUTPUT_SRGB - 1) == 1  // defined with no value (-DILLUM_OUTPUT_SRGB): on
+#undef ILLUM_OUTPUT_SRGB
+#define ILLUM_OUTPUT_SRGB 1
 #endif
 
 // (13) The sRGB transfer function of one linear value in [0, 1]:

@@ -8,8 +8,8 @@
 // Before it, define the number of point lights (0..16), compiled in:
 //   #define ILLUM_LIGHT_COUNT 4
 // The light array's size, ILLUM_LIGHT_ARRAY_SIZE, follows from it (GLSL has no empty arrays).
-// Two readings of the model may be switched on the same way, both off unless defined (as 1 or
-// true, 0 or false, like the other switches):
+// Two readings of the model may be switched on the same way, both off unless defined. Every
+// switch is a number, 0 or 1, tested with #if (a define with no value, as -DILLUM_X, is 1):
 //   #define ILLUM_BLINN_FACTOR_EXACT 1  // Blinn's factor (10e), exact, instead of (10)
 //   #define ILLUM_SPECULAR_TIMES_NOL 1  // (4b) S times N.L: no hard edge at the terminator
 //
@@ -29,7 +29,9 @@
 #error "illum: #define ILLUM_LIGHT_COUNT (the number of point lights, 0..16) before this library"
 #endif
 #ifndef ILLUM_LIGHT_ARRAY_SIZE
-#if ILLUM_LIGHT_COUNT < 0 || ILLUM_LIGHT_COUNT > 16
+#if (0 - ILLUM_LIGHT_COUNT - 1) == 1  // true only for a define with no value
+#error "illum: ILLUM_LIGHT_COUNT needs a value, the number of point lights (0..16)"
+#elif ILLUM_LIGHT_COUNT < 0 || ILLUM_LIGHT_COUNT > 16
 #error "illum: ILLUM_LIGHT_COUNT must be 0..16, the most lights illum's programs take"
 #endif
 #if ILLUM_LIGHT_COUNT > 0
@@ -40,9 +42,15 @@
 #endif
 #ifndef ILLUM_BLINN_FACTOR_EXACT
 #define ILLUM_BLINN_FACTOR_EXACT 0
+#elif (0 - ILLUM_BLINN_FACTOR_EXACT - 1) == 1  // defined with no value: on
+#undef ILLUM_BLINN_FACTOR_EXACT
+#define ILLUM_BLINN_FACTOR_EXACT 1
 #endif
 #ifndef ILLUM_SPECULAR_TIMES_NOL
 #define ILLUM_SPECULAR_TIMES_NOL 0
+#elif (0 - ILLUM_SPECULAR_TIMES_NOL - 1) == 1
+#undef ILLUM_SPECULAR_TIMES_NOL
+#define ILLUM_SPECULAR_TIMES_NOL 1
 #endif
 
 const highp float ILLUM_PI = 3.14159265358979323846;
@@ -147,9 +155,11 @@ highp float illumBlinnLobe(highp vec3 N, highp vec3 L, highp vec3 V, highp float
 highp float illumSpecularLobe(int lobe, highp vec3 N, highp vec3 L, highp vec3 V, highp float n,
                               out highp float factor) {
   if (lobe == ILLUM_LOBE_BLINN) {
-    // bool(): a host may write 1 or true, as for ILLUM_UNIT_NORMAL. The branch folds away.
-    factor = bool(ILLUM_BLINN_FACTOR_EXACT) ? illumBlinnNormalizationExact(n)
-                                            : illumBlinnNormalization(n);
+#if ILLUM_BLINN_FACTOR_EXACT
+    factor = illumBlinnNormalizationExact(n);
+#else
+    factor = illumBlinnNormalization(n);
+#endif
     return illumBlinnLobe(N, L, V, n);
   }
   factor = illumPhongNormalization(n);
@@ -167,7 +177,11 @@ highp float illumSpecularTerm(highp vec3 N, highp vec3 L, highp vec3 V, highp fl
   highp float factor;
   highp float value = illumSpecularLobe(lobe, N, L, V, n, factor);
   if (value <= 0.0) return 0.0;  // a huge f(n) times a zero lobe stays exactly zero
-  return (normalized ? factor : 1.0) * value * (bool(ILLUM_SPECULAR_TIMES_NOL) ? NoL : 1.0);
+  highp float specular = (normalized ? factor : 1.0) * value;
+#if ILLUM_SPECULAR_TIMES_NOL
+  specular *= NoL;
+#endif
+  return specular;
 }
 
 // normalize(v), or fallback where v has no direction.

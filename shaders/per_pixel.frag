@@ -1,15 +1,20 @@
 // SPDX-License-Identifier: MIT
 // Per-pixel (Phong) shading: the model is evaluated at every fragment with the interpolated
 // normal, renormalized, since interpolation shortens it and flattens the highlight. With
-// ILLUM_UNIT_NORMAL false it is used as it is: the phong-unnormalized program shows that
-// mistake.
+// ILLUM_UNIT_NORMAL 0 it is used as it is: the phong-unnormalized program shows that mistake.
 
 // Its inputs, uniforms and output are declared before it, for each target, from one
 // description of the program's interface in illum.
 void main() {
   vec3 V = illumViewDirection(illumPositionView);
-  vec3 N = ILLUM_UNIT_NORMAL ? illumShadingNormal(illumNormalView, V) : illumNormalView;
-  if (ILLUM_DOUBLE_SIDED && !gl_FrontFacing) N = -N;
+#if ILLUM_UNIT_NORMAL
+  vec3 N = illumShadingNormal(illumNormalView, V);
+#else
+  vec3 N = illumNormalView;
+#endif
+#if ILLUM_DOUBLE_SIDED
+  if (!gl_FrontFacing) N = -N;
+#endif
   IllumMaterial material = illumMaterial;
 #if ILLUM_BASE_COLOR_INPUTS
   // glTF's base colour: the factor times COLOR_0 times the texture, here at the pixel.

@@ -31,15 +31,22 @@ void main() {
   shine.kAmbient = 0.0;
   shine.kDiffuse = 0.0;
   illumColorFront = illumLit(tinted, N, V, positionView);
-  illumColorBack = ILLUM_DOUBLE_SIDED ? illumLit(tinted, -N, V, positionView) : illumColorFront;
   illumSpecularFront = illumLit(shine, N, V, positionView);
-  illumSpecularBack =
-      ILLUM_DOUBLE_SIDED ? illumLit(shine, -N, V, positionView) : illumSpecularFront;
+#if ILLUM_DOUBLE_SIDED
+  illumColorBack = illumLit(tinted, -N, V, positionView);
+  illumSpecularBack = illumLit(shine, -N, V, positionView);
+#else
+  illumColorBack = illumColorFront;
+  illumSpecularBack = illumSpecularFront;
+#endif
   illumUv = illumTexCoord;
 #else
   illumColorFront = illumLit(illumMaterial, N, V, positionView);
-  illumColorBack =
-      ILLUM_DOUBLE_SIDED ? illumLit(illumMaterial, -N, V, positionView) : illumColorFront;
+#if ILLUM_DOUBLE_SIDED
+  illumColorBack = illumLit(illumMaterial, -N, V, positionView);
+#else
+  illumColorBack = illumColorFront;
+#endif
 #endif
   gl_Position = illumClipFromLocal * vec4(illumPosition, 1.0);
 }

@@ -4,8 +4,9 @@
 find_package(GTest REQUIRED)
 find_program(ILLUM_GLSLANG_VALIDATOR glslangValidator REQUIRED)
 find_program(ILLUM_NODE node REQUIRED)
-find_program(ILLUM_SPIRV_VAL spirv-val REQUIRED)
-find_program(ILLUM_XMLLINT xmllint REQUIRED)  # libxml2-utils: the JUnit files against a schema  # SPIRV-Tools: the exported SPIR-V is valid
+find_program(ILLUM_SPIRV_VAL spirv-val REQUIRED)  # SPIRV-Tools: the exported SPIR-V is valid
+find_program(ILLUM_GLSLC glslc REQUIRED)  # shaderc's glslc: the Vulkan programs, -Werror
+find_program(ILLUM_XMLLINT xmllint REQUIRED)  # libxml2-utils: the JUnit files against a schema
 include(GoogleTest)
 
 # stb_image decodes the frames tests check: a decoder that is not illum's (Debian's libstb-dev).
@@ -20,6 +21,7 @@ target_compile_definitions(illum_test_support PUBLIC
   ILLUM_TEST_OUTPUT_DIR="${PROJECT_BINARY_DIR}/test-output"
   ILLUM_GLSLANG_VALIDATOR="${ILLUM_GLSLANG_VALIDATOR}"
   ILLUM_SPIRV_VAL="${ILLUM_SPIRV_VAL}"
+  ILLUM_GLSLC="${ILLUM_GLSLC}"
   ILLUM_NODE="${ILLUM_NODE}")
 if(OSMESA_FOUND)
   target_compile_definitions(illum_test_support PUBLIC ILLUM_HAVE_OSMESA)
@@ -81,6 +83,7 @@ add_executable(cli_tests
   cli/bad_input_test.cpp
   cli/render_test.cpp
   cli/export_shaders_test.cpp
+  cli/export_switches_test.cpp
   cli/scenes_test.cpp
   cli/viewer_test.cpp
   cli/viewer_lesson_test.cpp

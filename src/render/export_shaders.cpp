@@ -60,18 +60,20 @@ std::vector<std::string> inputsToSet(GlslTarget target, Evaluation evaluation, b
     // Gouraud's fragment stage reads only the vertex stage's outputs: no block there.
     if (fragment && !lightsHere) return {"nothing (it reads the vertex stage's outputs)"};
     std::vector<std::string> items = {
-        "the uniform block IllumUniforms (set 0, binding 0, byte offsets below)"};
+        "the uniform block IllumUniforms (set ILLUM_UNIFORM_SET 0, binding ILLUM_UNIFORM_BINDING "
+        "0, "
+        "byte offsets below)"};
     if (!fragment)
       items.push_back(
-          "vertex attributes at location 0 illumPosition, location 1 illumNormal "
-          "(vec3, local space)");
+          "vertex attributes illumPosition at ILLUM_POSITION_LOCATION 0, illumNormal at "
+          "ILLUM_NORMAL_LOCATION 1 (vec3, local space)");
     return items;
   }
   // glTF's base colour inputs, switched off unless the host defines ILLUM_BASE_COLOR_INPUTS 1.
   const std::string baseColor =
       fragment ? "with ILLUM_BASE_COLOR_INPUTS 1 illumBaseColorMap (an sRGB texture)"
-               : "with ILLUM_BASE_COLOR_INPUTS 1 attributes at location 2 illumColor (COLOR_0, "
-                 "vec4) and 3 illumTexCoord (vec2)";
+               : "with ILLUM_BASE_COLOR_INPUTS 1 attributes illumColor (COLOR_0, vec4) at "
+                 "ILLUM_COLOR_LOCATION 2, illumTexCoord (vec2) at ILLUM_TEX_COORD_LOCATION 3";
   if (fragment) {
     if (target == GlslTarget::Three)
       return {lightsHere ? lighting : "nothing (it reads the vertex stage's outputs)"};
@@ -87,8 +89,8 @@ std::vector<std::string> inputsToSet(GlslTarget target, Evaluation evaluation, b
   } else {
     items.push_back("illumClipFromLocal, illumViewFromLocal, illumNormalViewFromLocal");
     items.push_back(
-        "attributes at location 0 illumPosition and 1 illumNormal (vec3, local "
-        "space)");
+        "attributes illumPosition at ILLUM_POSITION_LOCATION 0, illumNormal at "
+        "ILLUM_NORMAL_LOCATION 1 (vec3, local space)");
   }
   if (lightsHere) items.push_back(lighting);
   if (target != GlslTarget::Three) items.push_back(baseColor);

@@ -141,6 +141,20 @@ uniform mat3 normalMatrix;      // inverse transpose of modelViewMatrix's 3x3
 #endif
 )";
 
+// illumTexCoord: ILLUM_TEX_COORD_LOCATION, a name an engine defines to place the attribute.
+std::string locationMacro(const std::string& name) {
+  std::string macro = "ILLUM";
+  for (char c : name.substr(5)) {
+    if (std::isupper(static_cast<unsigned char>(c))) macro += '_';
+    macro += char(std::toupper(static_cast<unsigned char>(c)));
+  }
+  return macro + "_LOCATION";
+}
+
+std::string guarded(const std::string& macro, const std::string& value) {
+  return "#ifndef " + macro + "\n#define " + macro + " " + value + "\n#endif\n";
+}
+
 std::string declaration(const InterfaceVariable& variable) {
   return variable.type + " " + variable.name +
          (variable.lightArray ? "[ILLUM_LIGHT_ARRAY_SIZE]" : "");
@@ -204,8 +218,9 @@ BlockLayout buildLayout() {
 std::string offsetsComment() {
   const BlockLayout& layout = uniformBlockLayout();
   std::ostringstream out;
-  out << "// One uniform buffer, std140, at set 0, binding 0, read by both stages. Byte offsets\n"
-         "// (illum_uniforms.h, written beside these files, is the same as a C struct):\n";
+  out << "// One uniform buffer, std140, at set 0, binding 0 (ILLUM_UNIFORM_SET and _BINDING),\n"
+         "// read by both stages. Byte offsets (illum_uniforms.h, written beside these files, is\n"
+         "// the same as a C struct):\n";
   for (const BlockMember& member : layout.members) {
     std::string name = member.name;
     if (const auto at = name.find("[0]"); at != std::string::npos)
@@ -296,11 +311,13 @@ std::string interfaceDeclarations(Evaluation evaluation, bool fragment, GlslTarg
     }
     std::string declared;
     switch (variable.kind) {
-      case Kind::Attribute:
-        declared = line("layout(location = " + std::to_string(&variable - &variables[0]) + ") in " +
-                            declaration(variable) + ";",
+      case Kind::Attribute: {
+        const std::string macro = locationMacro(variable.name);
+        declared = guarded(macro, std::to_string(&variable - &variables[0])) +
+                   line("layout(location = " + macro + ") in " + declaration(variable) + ";",
                         variable.comment);
         break;
+      }
       case Kind::Uniform:
         if (target != GlslTarget::Vulkan)
           declared = line("uniform " + declaration(variable) + ";", variable.comment);
@@ -324,7 +341,10 @@ std::string interfaceDeclarations(Evaluation evaluation, bool fragment, GlslTarg
                                       : "#if " + variable.condition + "\n" + declared + "#endif\n";
   }
   if (target == GlslTarget::Vulkan && anyUniform) {
-    out += offsetsComment() + "layout(std140, set = 0, binding = 0) uniform IllumUniforms {\n";
+    out += offsetsComment() + guarded("ILLUM_UNIFORM_SET", "0") +
+           guarded("ILLUM_UNIFORM_BINDING", "0") +
+           "layout(std140, set = ILLUM_UNIFORM_SET, binding = ILLUM_UNIFORM_BINDING) uniform "
+           "IllumUniforms {\n";
     for (const InterfaceVariable& variable : programInterface(Evaluation::PerVertex))
       if (variable.kind == Kind::Uniform && variable.condition.empty())
         out += line("  " + declaration(variable) + ";",

@@ -29,7 +29,8 @@ std::string header(GlslTarget target) {
     case GlslTarget::Glsl330:
       return "#version 330 core\n";
     case GlslTarget::Vulkan:
-      return "#version 450\n";
+      // Precision changes nothing in 450, but glslc -Werror wants it said.
+      return "#version 450\nprecision highp float;\nprecision highp int;\n";
     case GlslTarget::Three:
       // three.js puts its own #version 300 es first (glslVersion: THREE.GLSL3); a
       // RawShaderMaterial gets no precision from it.
@@ -49,6 +50,14 @@ std::string guardedDefine(const std::string& name, const std::string& value,
   return "#ifndef " + name + "\n#define " + name + " " + value + "  // " + meaning + "\n#endif\n";
 }
 
+// A switch is 0 or 1, tested with #if. Defined with no value (glslc -DILLUM_X) it is on, as a C
+// compiler's -D makes it, where #if would otherwise see no expression: 0 - X - 1 is 1 only then.
+std::string switchDefine(const std::string& name, bool on, const std::string& meaning) {
+  return "#ifndef " + name + "\n#define " + name + (on ? " 1" : " 0") + "  // " + meaning +
+         "\n#elif (0 - " + name + " - 1) == 1  // defined with no value: on\n#undef " + name +
+         "\n#define " + name + " 1\n#endif\n";
+}
+
 // The switches one stage reads, and only those: a file lists what changes it.
 std::string variantConstants(const ProgramVariant& variant, bool fragment) {
   std::string out;
@@ -66,22 +75,21 @@ std::string variantConstants(const ProgramVariant& variant, bool fragment) {
     out += guardedDefine("ILLUM_LOBE", std::to_string(int(info.lobe)),
                          "the specular lobe: ILLUM_LOBE_PHONG 0, ILLUM_LOBE_BLINN 1");
   if (lit) {
-    out += guardedDefine("ILLUM_BLINN_FACTOR_EXACT", variant.form.exactBlinnFactor ? "1" : "0",
-                         "Blinn's factor: 0 (n+8)/(8 pi), 1 the exact one (10e)");
-    out += guardedDefine("ILLUM_SPECULAR_TIMES_NOL", variant.form.specularTimesNoL ? "1" : "0",
-                         "0: S as (4), 1: S times N.L (4b)");
-    out += guardedDefine("ILLUM_SHAPED_LIGHTS", variant.shapedLights ? "1" : "0",
-                         "1: glTF's lights, illumLightShapes (falloff, spot, directional)");
+    out += switchDefine("ILLUM_BLINN_FACTOR_EXACT", variant.form.exactBlinnFactor,
+                        "Blinn's factor: 0 (n+8)/(8 pi), 1 the exact one (10e)");
+    out += switchDefine("ILLUM_SPECULAR_TIMES_NOL", variant.form.specularTimesNoL,
+                        "0: S as (4), 1: S times N.L (4b)");
+    out += switchDefine("ILLUM_SHAPED_LIGHTS", variant.shapedLights,
+                        "1: glTF's lights, illumLightShapes (falloff, spot, directional)");
   }
   if (lit && info.evaluation == Evaluation::PerPixel)
-    out += guardedDefine("ILLUM_UNIT_NORMAL", info.unitNormal ? "true" : "false",
-                         "renormalize the interpolated normal");
-  out += guardedDefine("ILLUM_BASE_COLOR_INPUTS", variant.baseColorInputs ? "1" : "0",
-                       "1: C times COLOR_0 and illumBaseColorMap (glTF's base colour)");
+    out += switchDefine("ILLUM_UNIT_NORMAL", info.unitNormal,
+                        "1: renormalize the interpolated normal");
+  out += switchDefine("ILLUM_BASE_COLOR_INPUTS", variant.baseColorInputs,
+                      "1: C times COLOR_0 and illumBaseColorMap (glTF's base colour)");
   // Gouraud lights both sides at the vertices and picks one per fragment: set it alike in both.
   if (lit || info.evaluation == Evaluation::PerVertex)
-    out += guardedDefine("ILLUM_DOUBLE_SIDED", variant.doubleSided ? "true" : "false",
-                         "back faces lit with -N");
+    out += switchDefine("ILLUM_DOUBLE_SIDED", variant.doubleSided, "1: back faces lit with -N");
   return out;
 }
 
@@ -92,13 +100,13 @@ std::string variantConstants(const ProgramVariant& variant, bool fragment) {
 // the host defines ILLUM_OUTPUT_SRGB 0.
 std::string outputEncoding(GlslTarget target) {
   if (target != GlslTarget::Three)
-    return guardedDefine("ILLUM_OUTPUT_SRGB", "0", "0: write linear values, 1: sRGB-encoded (13)");
+    return switchDefine("ILLUM_OUTPUT_SRGB", false, "0: write linear values, 1: sRGB-encoded (13)");
   return "#if defined(textureCube) && !defined(ILLUM_OUTPUT_SRGB) && "
          "!defined(ILLUM_OUTPUT_FUNCTION)\n"
          "#define ILLUM_OUTPUT_FUNCTION linearToOutputTexel  // three encodes for its target\n"
          "#endif\n" +
-         guardedDefine("ILLUM_OUTPUT_SRGB", "1",
-                       "RawShaderMaterial: sRGB for a canvas, 0 for a linear target");
+         switchDefine("ILLUM_OUTPUT_SRGB", true,
+                      "RawShaderMaterial: sRGB for a canvas, 0 for a linear target");
 }
 
 }  // namespace

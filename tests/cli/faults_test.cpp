@@ -128,7 +128,7 @@ std::string renderWithABrokenFragmentShader(
 TEST(Faults, ShaderThatDoesNotCompileExitsWithTwoAndItsLine) {
   // A vec4 from a vec3 function: a type error.
   renderWithABrokenFragmentShader(
-      "vec3 N = ILLUM_UNIT_NORMAL ? illumShadingNormal(illumNormalView, V)",
+      "vec3 N = illumShadingNormal(illumNormalView, V)",
       [](std::string& text, std::size_t at) { text.replace(at, 3, "vec4"); });
 }
 

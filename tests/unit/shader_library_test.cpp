@@ -38,11 +38,12 @@ TEST(ShaderLibrary, ProgramsDifferInWhereAndWhichLobe) {
   EXPECT_FALSE(contains(prefix, "ILLUM_LIGHT_ARRAY_SIZE"))
       << "the library derives the array size; one define is the whole contract";
   EXPECT_TRUE(contains(blinn->fragment, "#define ILLUM_LOBE 1  //"));
-  EXPECT_TRUE(contains(blinn->fragment, "#define ILLUM_DOUBLE_SIDED true  //"));
-  EXPECT_TRUE(contains(blinn->fragment, "#define ILLUM_UNIT_NORMAL true  //"));
+  EXPECT_TRUE(contains(blinn->fragment, "#define ILLUM_DOUBLE_SIDED 1  //"));
+  EXPECT_TRUE(contains(blinn->fragment, "#define ILLUM_UNIT_NORMAL 1  //"));
   EXPECT_TRUE(contains(blinn->fragment, "#define ILLUM_OUTPUT_SRGB 0  //"));
-  EXPECT_TRUE(contains(blinn->fragment,
-                       "vec3 N = ILLUM_UNIT_NORMAL ? illumShadingNormal(illumNormalView, V)"));
+  EXPECT_TRUE(
+      contains(blinn->fragment,
+               "#if ILLUM_UNIT_NORMAL\n  vec3 N = illumShadingNormal(illumNormalView, V);"));
   EXPECT_FALSE(contains(blinn->fragment, "#line"));
 }
 
@@ -98,7 +99,10 @@ TEST(ShaderLibrary, VulkanSourcesHaveExplicitLayout) {
   ASSERT_TRUE(vulkan);
   for (const std::string* source : {&vulkan->vertex, &vulkan->fragment}) {
     EXPECT_EQ(source->rfind("#version 450\n", 0), 0u);
-    EXPECT_TRUE(contains(*source, "layout(std140, set = 0, binding = 0) uniform IllumUniforms {"));
+    EXPECT_TRUE(
+        contains(*source,
+                 "layout(std140, set = ILLUM_UNIFORM_SET, binding = ILLUM_UNIFORM_BINDING) uniform "
+                 "IllumUniforms {"));
     EXPECT_FALSE(contains(*source, "\nuniform "));
   }
   EXPECT_TRUE(contains(vulkan->vertex, "layout(location = 1) out vec3 illumNormalView;"));
