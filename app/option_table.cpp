@@ -324,18 +324,19 @@ std::vector<OptionRow> exportRows() {
   return {
       {"--target", "T",
        "`glsl330`, `es300` (WebGL2, Babylon.js), `three` (three.js ShaderMaterial or "
-       "RawShaderMaterial) or `vulkan` (GLSL 450 "
+       "RawShaderMaterial), `playcanvas` (a PlayCanvas ShaderMaterial) or `vulkan` (GLSL 450 "
        "and SPIR-V)",
        "glsl330",
        [](CommandLine& line, const std::string& text) {
-         for (GlslTarget target :
-              {GlslTarget::Glsl330, GlslTarget::Es300, GlslTarget::Three, GlslTarget::Vulkan})
+         for (GlslTarget target : {GlslTarget::Glsl330, GlslTarget::Es300, GlslTarget::Three,
+                                   GlslTarget::Vulkan, GlslTarget::PlayCanvas})
            if (text == targetName(target)) {
              line.exportShaders.target = target;
              return success();
            }
          return Status(badOption("--target", "unknown target '" + text +
-                                                 "' (expected glsl330, es300, three or vulkan)"));
+                                                 "' (expected glsl330, es300, three, playcanvas or "
+                                                 "vulkan)"));
        }},
       {"--part", "P",
        "`programs`: `DIR/<program>.vert` and `.frag` for every program (vulkan: and `.spv`, and "

@@ -111,6 +111,7 @@ endif()
 # render/: shader assembly, the Renderer, frames of one scene, export, the viewer's present pass.
 add_library(illum_render STATIC
   render/shader_library.cpp
+  render/playcanvas_form.cpp
   render/renderer.cpp
   render/render_job.cpp
   render/golden_check.cpp

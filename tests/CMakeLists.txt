@@ -144,7 +144,7 @@ set(ILLUM_EXAMPLE_ENVIRONMENT
   ILLUM_NODE=${ILLUM_NODE}
   ILLUM_EXAMPLE_OUTPUT=${PROJECT_BINARY_DIR}/test-output/examples)
 foreach(host gl33 vulkan webgl2 three three-shader three-linear three-composer babylon
-        three-lights three-lights-linear)
+        playcanvas three-lights three-lights-linear)
   set(programs phong blinn gouraud)
   if(host MATCHES "^three-lights")
     set(programs phong blinn)  # the bridge is a per-pixel fragment stage

@@ -30,6 +30,8 @@ std::string_view hostName(GlslTarget target) {
       return "three.js: ShaderMaterial or RawShaderMaterial with glslVersion: THREE.GLSL3";
     case GlslTarget::Vulkan:
       return "Vulkan (GLSL 450, and the .spv beside it is this file compiled)";
+    case GlslTarget::PlayCanvas:
+      return "PlayCanvas: ShaderMaterial's vertexGLSL and fragmentGLSL, on WebGL2";
   }
   return "";
 }
@@ -44,6 +46,8 @@ std::string_view readmeSection(GlslTarget target) {
       return "#threejs";
     case GlslTarget::Vulkan:
       return "#vulkan";
+    case GlslTarget::PlayCanvas:
+      return "#playcanvas";
   }
   return "";
 }
@@ -74,8 +78,9 @@ std::vector<std::string> inputsToSet(GlslTarget target, Evaluation evaluation, b
       fragment ? "with ILLUM_BASE_COLOR_INPUTS 1 illumBaseColorMap (an sRGB texture)"
                : "with ILLUM_BASE_COLOR_INPUTS 1 attributes illumColor (COLOR_0, vec4) at "
                  "ILLUM_COLOR_LOCATION 2, illumTexCoord (vec2) at ILLUM_TEX_COORD_LOCATION 3";
+  const bool hasBaseColor = target == GlslTarget::Glsl330 || target == GlslTarget::Es300;
   if (fragment) {
-    if (target == GlslTarget::Three)
+    if (!hasBaseColor)
       return {lightsHere ? lighting : "nothing (it reads the vertex stage's outputs)"};
     return {lightsHere ? lighting
                        : "nothing but the texture below (it reads the vertex stage's outputs)",
@@ -88,16 +93,19 @@ std::vector<std::string> inputsToSet(GlslTarget target, Evaluation evaluation, b
         "normalMatrix");
   } else {
     items.push_back("illumClipFromLocal, illumViewFromLocal, illumNormalViewFromLocal");
-    items.push_back(
-        "attributes illumPosition at ILLUM_POSITION_LOCATION 0, illumNormal at "
-        "ILLUM_NORMAL_LOCATION 1 (vec3, local space)");
+    items.push_back(target == GlslTarget::PlayCanvas
+                        ? "attributes illumPosition as SEMANTIC_POSITION, illumNormal as "
+                          "SEMANTIC_NORMAL (vec3, local space)"
+                        : "attributes illumPosition at ILLUM_POSITION_LOCATION 0, illumNormal at "
+                          "ILLUM_NORMAL_LOCATION 1 (vec3, local space)");
   }
   if (lightsHere) items.push_back(lighting);
-  if (target != GlslTarget::Three) items.push_back(baseColor);
+  if (hasBaseColor) items.push_back(baseColor);
   return items;
 }
 
-// The switches a file holds: every ILLUM_ name it guards with #ifndef or !defined().
+// The defines a file reads from its host: every ILLUM_ name it guards with #ifndef or tests with
+// defined() or #ifdef.
 std::vector<std::string> guardedSwitches(const std::string& source) {
   std::vector<std::string> names;
   const auto add = [&](std::size_t at) {
@@ -109,7 +117,7 @@ std::vector<std::string> guardedSwitches(const std::string& source) {
     if (name.rfind("ILLUM_", 0) == 0 && std::find(names.begin(), names.end(), name) == names.end())
       names.push_back(name);
   };
-  for (const std::string marker : {"#ifndef ", "!defined("})
+  for (const std::string marker : {"#ifndef ", "defined(", "#ifdef "})
     for (std::size_t at = source.find(marker); at != std::string::npos;
          at = source.find(marker, at + 1))
       add(at + marker.size());
@@ -139,10 +147,19 @@ std::string banner(const ExportJob& job, const std::string& what,
            "// outputColorSpace, render targets and EffectComposer) as long as ILLUM_OUTPUT_SRGB\n"
            "// is not defined. In a RawShaderMaterial, sRGB (ILLUM_OUTPUT_SRGB 1: define it 0\n"
            "// for a linear target).\n";
+  else if (fragment && job.target == GlslTarget::PlayCanvas)
+    out << "// Output: linear RGB into PlayCanvas's pcFragColor0, which reaches a canvas as it "
+           "is:\n"
+           "// material.setDefine('ILLUM_OUTPUT_SRGB', true) encodes it for one.\n";
   else if (fragment)
     out << "// Output: linear RGB (ILLUM_OUTPUT_SRGB 0), clamped by the framebuffer.\n";
+  if (job.target == GlslTarget::PlayCanvas)
+    out << "// Switches are on when defined and off when not (PlayCanvas reads #if X as defined "
+           "X):\n"
+           "// material.setDefine(name, true) or (name, false).\n";
   out << "// Defines, each overridable by defining it first ("
-      << (job.target == GlslTarget::Three || job.part == ExportPart::Library
+      << (job.target == GlslTarget::Three || job.target == GlslTarget::PlayCanvas ||
+                  job.part == ExportPart::Library
               ? "a #define before this file"
               : "after the #version line")
       << ", or an\n// engine's defines):";
@@ -182,6 +199,8 @@ std::string_view targetName(GlslTarget target) {
       return "three";
     case GlslTarget::Vulkan:
       return "vulkan";
+    case GlslTarget::PlayCanvas:
+      return "playcanvas";
   }
   return "";
 }

@@ -295,12 +295,16 @@ std::string interfaceDeclarations(Evaluation evaluation, bool fragment, GlslTarg
   for (const InterfaceVariable& variable : variables) {
     const bool here = fragment ? variable.inFragment : variable.inVertex;
     if (!here) continue;
-    if (!variable.condition.empty() &&
-        (target == GlslTarget::Vulkan || target == GlslTarget::Three)) {
+    if (!variable.condition.empty() && target != GlslTarget::Glsl330 &&
+        target != GlslTarget::Es300) {
+      const char* host = target == GlslTarget::Vulkan  ? "Vulkan"
+                         : target == GlslTarget::Three ? "three.js"
+                                                       : "PlayCanvas";
       if (refused.insert(variable.condition).second)
-        out += "#if " + variable.condition + "\n#error \"illum: the " +
-               (target == GlslTarget::Vulkan ? "Vulkan" : "three.js") + " target has no " +
-               variable.condition + ": define it 0\"\n#endif\n";
+        out += "#if " + variable.condition + "\n#error \"illum: the " + host + " target has no " +
+               variable.condition +
+               (target == GlslTarget::PlayCanvas ? ": leave it undefined" : ": define it 0") +
+               "\"\n#endif\n";
       continue;
     }
     anyUniform |= variable.kind == Kind::Uniform;
@@ -312,6 +316,10 @@ std::string interfaceDeclarations(Evaluation evaluation, bool fragment, GlslTarg
     std::string declared;
     switch (variable.kind) {
       case Kind::Attribute: {
+        if (target == GlslTarget::PlayCanvas) {  // PlayCanvas places them by semantic
+          declared = line("in " + declaration(variable) + ";", variable.comment);
+          break;
+        }
         const std::string macro = locationMacro(variable.name);
         declared = guarded(macro, std::to_string(&variable - &variables[0])) +
                    line("layout(location = " + macro + ") in " + declaration(variable) + ";",
@@ -333,8 +341,11 @@ std::string interfaceDeclarations(Evaluation evaluation, bool fragment, GlslTarg
         break;
       }
       case Kind::Output:
+        // PlayCanvas declares its own output, as three.js does for a ShaderMaterial.
         declared =
-            line("layout(location = 0) out " + declaration(variable) + ";", variable.comment);
+            target == GlslTarget::PlayCanvas
+                ? line("#define " + variable.name + " pcFragColor0", variable.comment)
+                : line("layout(location = 0) out " + declaration(variable) + ";", variable.comment);
         break;
     }
     out += variable.condition.empty() ? declared

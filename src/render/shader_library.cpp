@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "render/shader_library.h"
 
+#include "render/playcanvas_form.h"
 #include "render/shader_interface.h"
 
 #include "core/file_read.h"
@@ -35,6 +36,8 @@ std::string header(GlslTarget target) {
       // three.js puts its own #version 300 es first (glslVersion: THREE.GLSL3); a
       // RawShaderMaterial gets no precision from it.
       return "precision highp float;\nprecision highp int;\n";
+    case GlslTarget::PlayCanvas:
+      return "";  // PlayCanvas writes the version and precision itself
     case GlslTarget::Es300:
       break;
   }
@@ -59,7 +62,7 @@ std::string switchDefine(const std::string& name, bool on, const std::string& me
 }
 
 // The switches one stage reads, and only those: a file lists what changes it.
-std::string variantConstants(const ProgramVariant& variant, bool fragment) {
+std::string variantConstants(const ProgramVariant& variant, GlslTarget target, bool fragment) {
   std::string out;
   if (variant.uniformLightLoop)
     out +=
@@ -69,6 +72,10 @@ std::string variantConstants(const ProgramVariant& variant, bool fragment) {
   else
     out += guardedDefine("ILLUM_LIGHT_COUNT", std::to_string(variant.lightCount),
                          "point lights, compiled in: the size of illumLights");
+  // PlayCanvas reads an array's size only as a number, and compares numbers in #if as text.
+  if (target == GlslTarget::PlayCanvas)
+    out += guardedDefine("ILLUM_LIGHT_ARRAY_SIZE", std::to_string(std::max(variant.lightCount, 1)),
+                         "ILLUM_LIGHT_COUNT, or 1 for none: set both");
   const ProgramInfo& info = programInfo(variant.model);
   const bool lit = (info.evaluation == Evaluation::PerVertex) != fragment;
   if (lit)
@@ -166,11 +173,14 @@ Expected<ProgramSource> assembleProgram(const std::vector<ShaderFile>& files,
   };
   const Evaluation evaluation = programInfo(variant.model).evaluation;
   const auto stage = [&](bool isFragment, const ShaderFile& entry) {
-    return header(target) + variantConstants(variant, isFragment) +
+    return header(target) + variantConstants(variant, target, isFragment) +
            (isFragment ? outputEncoding(target) : std::string()) + part(1, library->text) +
            part(3, encoding->text) + interfaceDeclarations(evaluation, isFragment, target) +
            part(2, entry.text);
   };
+  if (target == GlslTarget::PlayCanvas)
+    return ProgramSource{inPlayCanvasForm(stage(false, *vertex)),
+                         inPlayCanvasForm(stage(true, *fragment))};
   return ProgramSource{stage(false, *vertex), stage(true, *fragment)};
 }
 

@@ -25,9 +25,16 @@ const std::vector<ShaderFile>& embeddedShaderFiles();
 Expected<std::vector<ShaderFile>> loadShaderFiles(const std::filesystem::path& folder);
 
 // Who compiles the sources: desktop GL 3.3 core (illum itself), WebGL2 / GLES 3.0, three.js
-// (ES 3.00 without the #version line, three's attribute and matrix names), or Vulkan (GLSL 450
-// with explicit set, binding and location, for SPIR-V).
-enum class GlslTarget { Glsl330, Es300, Three, Vulkan };
+// (ES 3.00 without the #version line, three's attribute and matrix names), Vulkan (GLSL 450
+// with explicit set, binding and location, for SPIR-V) or PlayCanvas (ES 3.00 in the form its
+// own preprocessor reads: no #version, no output declaration, switches defined or not).
+enum class GlslTarget { Glsl330, Es300, Three, Vulkan, PlayCanvas };
+
+// The on/off switches of the programs, each 0 or 1 (in the PlayCanvas target: defined or not).
+inline constexpr const char* kProgramSwitches[] = {
+    "ILLUM_BLINN_FACTOR_EXACT", "ILLUM_SPECULAR_TIMES_NOL", "ILLUM_SHAPED_LIGHTS",
+    "ILLUM_UNIT_NORMAL",        "ILLUM_BASE_COLOR_INPUTS",  "ILLUM_DOUBLE_SIDED",
+    "ILLUM_OUTPUT_SRGB"};
 
 // What a compiled program is specialised on. The light count is compiled in: on llvmpipe a
 // loop bounded by a uniform costs as much as its maximum, whatever the scene holds.

@@ -104,6 +104,18 @@ TEST_P(ExportShaders, EveryFileValidatesWithGlslang) {
         }
         continue;
       }
+      if (target == "playcanvas") {  // what PlayCanvas writes first, its output included
+        const std::filesystem::path assembled = scratch / ("pc-" + path.filename().string());
+        writeText(assembled,
+                  "#version 300 es\nprecision highp float;\nprecision highp int;\n" +
+                      std::string(path.extension() == ".frag"
+                                      ? "layout(location = 0) out highp vec4 pcFragColor0;\n"
+                                      : "") +
+                      test::fileBytes(path));
+        const auto check = validate(assembled);
+        EXPECT_EQ(check.exitCode, 0) << path << " after PlayCanvas's prefix:\n" << check.output;
+        continue;
+      }
       const auto check = validate(path, target == "vulkan" ? "-V -o /dev/null" : "");
       EXPECT_EQ(check.exitCode, 0) << path << " with " << lights << " lights:\n" << check.output;
     }
@@ -112,8 +124,9 @@ TEST_P(ExportShaders, EveryFileValidatesWithGlslang) {
   const std::string text = test::fileBytes(scratch / "1" / "phong.frag");
   const std::string first = target == "es300"    ? "#version 300 es\n"
                             : target == "vulkan" ? "#version 450\n"
-                            : target == "three"  ? "// illum's phong program"
-                                                 : "#version 330 core\n";
+                            : target == "three" || target == "playcanvas"
+                                ? "// illum's phong program"
+                                : "#version 330 core\n";
   EXPECT_EQ(text.rfind(first, 0), 0u) << text.substr(0, 200);
   // The header: what it is, which illum, what to set, where to read.
   EXPECT_NE(text.find("illum's phong program (Phong), fragment stage."), std::string::npos);
@@ -129,7 +142,7 @@ TEST_P(ExportShaders, EveryFileValidatesWithGlslang) {
 }
 
 INSTANTIATE_TEST_SUITE_P(EveryTarget, ExportShaders,
-                         ::testing::Values("glsl330", "es300", "three", "vulkan"));
+                         ::testing::Values("glsl330", "es300", "three", "vulkan", "playcanvas"));
 
 // The library part, pasted as it is after host code that defines the names a host is likely
 // to have (and illum's own used to be), compiles for every GLSL dialect; so does a three.js
@@ -318,7 +331,7 @@ struct ExportedText {
 };
 std::vector<ExportedText> everyExportedText(const std::filesystem::path& scratch) {
   std::vector<ExportedText> all;
-  for (const char* target : {"glsl330", "es300", "three", "vulkan"})
+  for (const char* target : {"glsl330", "es300", "three", "vulkan", "playcanvas"})
     for (const char* part : {"programs", "library"}) {
       const auto out = scratch / (std::string(target) + part);
       for (const auto& [path, text] : exportedFiles(target, out, part))
@@ -410,7 +423,7 @@ TEST(ExportShaders, TheLibraryStaysHighpInsideAMediumpShader) {
 // and byte offsets are promised only where the block that has them is.
 TEST(ExportShaders, EachHeaderNamesWhatItsFileDeclares) {
   test::ScratchDir scratch;
-  for (const char* target : {"glsl330", "es300", "three", "vulkan"})
+  for (const char* target : {"glsl330", "es300", "three", "vulkan", "playcanvas"})
     for (const auto& [path, text] : exportedFiles(target, scratch / target, "programs")) {
       const std::string name = std::string(target) + " " + path.filename().string();
       std::string set;

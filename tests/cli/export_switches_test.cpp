@@ -10,6 +10,7 @@
 #include <fstream>
 #include <regex>
 #include <set>
+#include <sstream>
 
 namespace illum {
 namespace {
@@ -171,6 +172,45 @@ TEST(Switches, TheOutputFunctionRecipeCompilesInEs) {
         << file.path.filename() << ": the host's function is not the output";
   }
   EXPECT_EQ(tried, 5u);
+}
+
+// The PlayCanvas target in the form PlayCanvas's own preprocessor reads: it takes `#if X` for
+// "X is defined" and refuses + and - in an #if, so no #if holds either, no switch is defined
+// off (ILLUM_LOBE is a number, not a switch), and a switch defined as
+// material.setDefine(name, true) writes it is on.
+TEST(Switches, PlayCanvasSwitchesAreDefinedOrNot) {
+  test::ScratchDir scratch;
+  std::size_t tried = 0;
+  for (const Exported& file : exportPrograms("playcanvas", scratch.path() / "out")) {
+    const std::string where = "playcanvas " + file.path.filename().string();
+    std::istringstream lines(file.text);
+    for (std::string line; std::getline(lines, line);) {
+      if (line.rfind("#if", 0) == 0 || line.rfind("#elif", 0) == 0) {
+        EXPECT_EQ(line.find_first_of("+-"), std::string::npos) << where << ": " << line;
+      }
+      EXPECT_FALSE(std::regex_search(line, std::regex(R"(^#define ILLUM_(?!LOBE )\w+ (0|false)\b)")))
+          << where << ": " << line;
+    }
+    // PlayCanvas writes its version line first; glslang's preprocessor then does what
+    // PlayCanvas's does with #ifdef.
+    const auto preprocessed = [&](const std::string& line) {
+      return compile(scratch.path(), "playcanvas", file.path,
+                     "#version 300 es\n" + line + "\n" + file.text, "-E");
+    };
+    const Compiled leftOut = preprocessed("// nothing defined here");
+    ASSERT_EQ(leftOut.exitCode, 0) << where << ":\n" << leftOut.output;
+    for (const char* name : {"ILLUM_BLINN_FACTOR_EXACT", "ILLUM_SPECULAR_TIMES_NOL",
+                             "ILLUM_DOUBLE_SIDED", "ILLUM_OUTPUT_SRGB"}) {
+      if (file.text.find(std::string("defined(") + name + ")") == std::string::npos &&
+          file.text.find(std::string("#ifdef ") + name) == std::string::npos)
+        continue;
+      ++tried;
+      const Compiled on = preprocessed(std::string("#define ") + name + " true");
+      ASSERT_EQ(on.exitCode, 0) << where << " with " << name << ":\n" << on.output;
+      EXPECT_TRUE(on.output != leftOut.output) << where << ": " << name << " on changes nothing";
+    }
+  }
+  EXPECT_GT(tried, 25u);
 }
 
 }  // namespace

@@ -6,7 +6,7 @@
 # three-linear (ShaderMaterial, outputColorSpace linear) or three-composer (ShaderMaterial
 # through EffectComposer, RenderPass and OutputPass), three-lights (the library lit by three's
 # own lights, examples/three/lights-bridge.js; three-lights-linear: under a linear output) or
-# babylon (Babylon.js ShaderMaterial).
+# babylon (Babylon.js ShaderMaterial) or playcanvas (PlayCanvas ShaderMaterial).
 # It writes the scene (examples/common/write_scene), renders it with the CPU reference
 # (reference_frame: float64, independent of the exported GLSL, so a bug in the lighting
 # library shows), exports the host's shaders with `illum export-shaders`, runs the host, and
@@ -25,6 +25,7 @@ case $host in
   vulkan) target=vulkan ;;
   webgl2) target=es300 ;;
   babylon) target=es300 srgb=(--srgb) ;;  # the page asks for sRGB through Babylon's defines
+  playcanvas) target=playcanvas srgb=(--srgb) ;;  # and through PlayCanvas's
   three | three-shader | three-composer | three-lights) target=three srgb=(--srgb) ;;  # sRGB
   three-linear | three-lights-linear) target=three ;;  # outputColorSpace linear: as they are
   *) echo "run_example.sh: unknown host $host" >&2; exit 2 ;;
@@ -51,15 +52,16 @@ case $host in
     cp -r "$ILLUM_SOURCE_DIR/examples/common" "$www/examples/"
     page=webgl2 material=raw output=canvas
     [[ $host == webgl2 ]] || page=three
-    [[ $host != babylon ]] || page=babylon
-    [[ $host == three || $host == webgl2 || $host == babylon ]] || material=shader
+    [[ $host != babylon && $host != playcanvas ]] || page=$host
+    [[ $host == three || $host == webgl2 || $host == babylon || $host == playcanvas ]] ||
+      material=shader
     [[ $host != three-linear && $host != three-lights-linear ]] || output=linear
     [[ $host != three-composer ]] || output=composer
     [[ $host != three-lights* ]] || material=lights
     mkdir -p "$www/examples/$page"
     cp "$ILLUM_SOURCE_DIR/examples/$page/"*.html "$www/examples/$page/"
     [[ $page != three ]] || cp "$ILLUM_SOURCE_DIR/examples/three/lights-bridge.js" "$www/examples/three/"
-    if [[ $page == three || $page == babylon ]]; then  # the engine as npm ci installed it
+    if [[ $page == three || $page == babylon || $page == playcanvas ]]; then  # npm ci's engine
       [[ -d $ILLUM_SOURCE_DIR/examples/$page/node_modules ]] || {
         echo "run_example.sh: examples/$page/node_modules is missing: run scripts/setup --tests" >&2
         exit 1
