@@ -217,7 +217,10 @@ int run(const std::vector<std::string>& arguments, double startupSeconds) {
     case CommandLine::Command::ExportShaders:
       if (Status status = exportShaders(commandLine->exportShaders, embeddedShaderFiles()); !status)
         return fail(status.error());
-      if (commandLine->exportShaders.part == ExportPart::Library)
+      if (commandLine->exportShaders.npmPackage)
+        say("wrote the npm package illum-shaders (every program, every target) to " +
+            commandLine->exportShaders.out.string());
+      else if (commandLine->exportShaders.part == ExportPart::Library)
         say("wrote the lighting library to " +
             (commandLine->exportShaders.out / kExportedLibraryFile).string());
       else

@@ -324,10 +324,12 @@ std::vector<OptionRow> exportRows() {
   return {
       {"--target", "T",
        "`glsl330`, `es300` (WebGL2, Babylon.js), `three` (three.js ShaderMaterial or "
-       "RawShaderMaterial), `playcanvas` (a PlayCanvas ShaderMaterial) or `vulkan` (GLSL 450 "
-       "and SPIR-V)",
+       "RawShaderMaterial), `playcanvas` (a PlayCanvas ShaderMaterial), `vulkan` (GLSL 450 "
+       "and SPIR-V), or `npm`: all of them as an npm package folder (`illum-shaders`)",
        "glsl330",
        [](CommandLine& line, const std::string& text) {
+         line.exportShaders.npmPackage = text == "npm";
+         if (line.exportShaders.npmPackage) return success();
          for (GlslTarget target : {GlslTarget::Glsl330, GlslTarget::Es300, GlslTarget::Three,
                                    GlslTarget::Vulkan, GlslTarget::PlayCanvas})
            if (text == targetName(target)) {
@@ -335,8 +337,8 @@ std::vector<OptionRow> exportRows() {
              return success();
            }
          return Status(badOption("--target", "unknown target '" + text +
-                                                 "' (expected glsl330, es300, three, playcanvas or "
-                                                 "vulkan)"));
+                                                 "' (expected glsl330, es300, three, playcanvas, "
+                                                 "vulkan or npm)"));
        }},
       {"--part", "P",
        "`programs`: `DIR/<program>.vert` and `.frag` for every program (vulkan: and `.spv`, and "

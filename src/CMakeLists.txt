@@ -112,6 +112,7 @@ endif()
 add_library(illum_render STATIC
   render/shader_library.cpp
   render/playcanvas_form.cpp
+  render/export_package.cpp
   render/renderer.cpp
   render/render_job.cpp
   render/golden_check.cpp

@@ -84,6 +84,7 @@ add_executable(cli_tests
   cli/render_test.cpp
   cli/export_shaders_test.cpp
   cli/export_switches_test.cpp
+  cli/export_package_test.cpp
   cli/scenes_test.cpp
   cli/viewer_test.cpp
   cli/viewer_lesson_test.cpp
@@ -144,7 +145,7 @@ set(ILLUM_EXAMPLE_ENVIRONMENT
   ILLUM_NODE=${ILLUM_NODE}
   ILLUM_EXAMPLE_OUTPUT=${PROJECT_BINARY_DIR}/test-output/examples)
 foreach(host gl33 vulkan webgl2 three three-shader three-linear three-composer babylon
-        playcanvas three-lights three-lights-linear)
+        playcanvas npm three-lights three-lights-linear)
   set(programs phong blinn gouraud)
   if(host MATCHES "^three-lights")
     set(programs phong blinn)  # the bridge is a per-pixel fragment stage

@@ -3,6 +3,7 @@
 
 #include "core/atomic_file.h"
 #include "core/version.h"
+#include "render/export_package.h"
 #include "render/export_spirv.h"
 #include "render/shader_interface.h"
 
@@ -239,6 +240,11 @@ Status exportShaders(const ExportJob& job, const std::vector<ShaderFile>& files)
   // Every file is made before any is written, so a failed compile or an occupied name leaves
   // the folder as it was.
   std::vector<NamedFile> exported;
+  if (job.npmPackage) {
+    auto package = npmPackageFiles(files, job.lightCount);
+    if (!package) return package.error();
+    return writeFileSet(job.out, *package, "--out");
+  }
   if (job.part == ExportPart::Library) {
     auto text = exportedSource(files, job, ShadingModel::Phong, false);
     if (!text) return text.error();

@@ -17,6 +17,7 @@ struct ExportJob {
   ExportPart part = ExportPart::Programs;
   std::filesystem::path out = "out/shaders";
   int lightCount = 4;
+  bool npmPackage = false;  // --target npm: every target, as an npm package (export_package.h)
 };
 
 // The target's name on the command line: glsl330, es300, three, vulkan.

@@ -6,7 +6,9 @@
 # three-linear (ShaderMaterial, outputColorSpace linear) or three-composer (ShaderMaterial
 # through EffectComposer, RenderPass and OutputPass), three-lights (the library lit by three's
 # own lights, examples/three/lights-bridge.js; three-lights-linear: under a linear output) or
-# babylon (Babylon.js ShaderMaterial) or playcanvas (PlayCanvas ShaderMaterial).
+# babylon (Babylon.js ShaderMaterial), playcanvas (PlayCanvas ShaderMaterial) or npm (the
+# webgl2 page with the programs imported from the npm package, installed into a fresh project
+# with npm install and bundled by esbuild).
 # It writes the scene (examples/common/write_scene), renders it with the CPU reference
 # (reference_frame: float64, independent of the exported GLSL, so a bug in the lighting
 # library shows), exports the host's shaders with `illum export-shaders`, runs the host, and
@@ -26,6 +28,7 @@ case $host in
   webgl2) target=es300 ;;
   babylon) target=es300 srgb=(--srgb) ;;  # the page asks for sRGB through Babylon's defines
   playcanvas) target=playcanvas srgb=(--srgb) ;;  # and through PlayCanvas's
+  npm) target=npm ;;
   three | three-shader | three-composer | three-lights) target=three srgb=(--srgb) ;;  # sRGB
   three-linear | three-lights-linear) target=three ;;  # outputColorSpace linear: as they are
   *) echo "run_example.sh: unknown host $host" >&2; exit 2 ;;
@@ -35,6 +38,17 @@ part=programs
 [[ $host != three-lights* ]] || part=library
 "$ILLUM_EXECUTABLE" export-shaders --target "$target" --part "$part" --lights "$lights" \
   --out "$work/shaders" >/dev/null
+if [[ $host == npm ]]; then
+  # A fresh project, as a user starts one: the package installed from its folder, a page
+  # script that imports it, bundled by esbuild (pinned in tests/browser).
+  mkdir -p "$work/project"
+  echo '{ "name": "illum-npm-host", "private": true, "type": "module" }' >"$work/project/package.json"
+  (cd "$work/project" && npm install --offline --no-audit --no-fund --silent "$work/shaders")
+  echo "import { es300 } from 'illum-shaders'; window.illumSources = es300.programs;" \
+    >"$work/project/main.js"
+  "$ILLUM_SOURCE_DIR/tests/browser/node_modules/.bin/esbuild" "$work/project/main.js" --bundle \
+    --format=iife --log-level=warning --outfile="$work/bundle.js"
+fi
 
 frame=$work/$host.png
 case $host in
@@ -51,7 +65,7 @@ case $host in
     mkdir -p "$www/examples"
     cp -r "$ILLUM_SOURCE_DIR/examples/common" "$www/examples/"
     page=webgl2 material=raw output=canvas
-    [[ $host == webgl2 ]] || page=three
+    [[ $host == webgl2 || $host == npm ]] || page=three
     [[ $host != babylon && $host != playcanvas ]] || page=$host
     [[ $host == three || $host == webgl2 || $host == babylon || $host == playcanvas ]] ||
       material=shader
@@ -73,6 +87,11 @@ case $host in
       exit 1
     }
     mv "$work/shaders" "$www/shaders"
+    if [[ $host == npm ]]; then  # the bundle runs first; the page then takes its programs
+      mv "$work/bundle.js" "$www/bundle.js"
+      sed -i 's|<script type="module">|<script src="/bundle.js"></script>\n&|' \
+        "$www/examples/webgl2/index.html"
+    fi
     cp "$work/scene.gltf" "$www/scene.gltf"
     query="scene=/scene.gltf&shaders=/shaders/&program=$program&size=320x240&ui=0&material=$material&output=$output"
     timeout 150 "$ILLUM_NODE" "$ILLUM_SOURCE_DIR/tests/browser/render_page.mjs" --root "$www" \
