@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "reference/probe.h"
 
+#include "reference/reference_renderer.h"
+
 #include <glm/geometric.hpp>
 
 #include <cstdio>

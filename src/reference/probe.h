@@ -5,11 +5,20 @@
 // lecture talks about, so what the panel prints is what the reference computes.
 #pragma once
 
-#include "reference/reference_renderer.h"
+#include "lighting/shading_model.h"
+
+#include <glm/vec3.hpp>
+
+#include <cstdint>
 
 #include <array>
 #include <string>
 #include <vector>
+
+namespace illum {
+struct Scene;
+struct Camera;
+}  // namespace illum
 
 namespace illum::reference {
 

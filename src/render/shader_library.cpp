@@ -5,7 +5,7 @@
 #include "render/shader_interface.h"
 
 #include "core/file_read.h"
-#include "scene/scene.h"
+#include "scene/limits.h"
 
 #include <algorithm>
 #include <cctype>

@@ -4,6 +4,8 @@
 #pragma once
 
 #include "lighting/lighting.h"
+#include "scene/camera.h"
+#include "scene/limits.h"
 
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
@@ -86,26 +88,6 @@ enum class LightFalloff {
   Gltf,     // KHR_lights_punctual: inverse square (14) with the range window (15)
 };
 
-struct Camera {
-  enum class Projection { Perspective, Orthographic };
-
-  glm::dmat4 worldFromCamera{1.0};  // the camera looks down its local -Z, +Y up (glTF)
-  Projection projection = Projection::Perspective;
-  double yfov = 0.7;  // radians, perspective
-  double ymag = 1.0;  // half height, orthographic
-  double znear = 0.05;
-  std::optional<double> zfar;  // none: infinite perspective (glTF)
-};
-
-struct Bounds {
-  glm::dvec3 min{1e300};
-  glm::dvec3 max{-1e300};
-
-  bool empty() const { return min.x > max.x; }
-  glm::dvec3 center() const { return 0.5 * (min + max); }
-  void add(glm::dvec3 point);
-};
-
 struct Scene {
   std::vector<Mesh> meshes;
   std::vector<Material> materials;
@@ -120,27 +102,6 @@ struct Scene {
   std::vector<std::string> warnings;  // things read but not used, repaired or skipped
   std::vector<std::filesystem::path> externalFiles;  // the buffers read beside the glTF file
 };
-
-inline constexpr std::size_t kMaxLights = 16;
-
-// Base colour textures: at most this many per scene, and this many texels (width times height)
-// in all, checked on each image's header before it is decoded: 32 Mi texels are 128 MiB of
-// RGBA, a third more on the GPU with the mipmaps.
-inline constexpr std::size_t kMaxTextures = 64;
-inline constexpr std::size_t kMaxTexels = std::size_t(32) << 20;
-
-// The shaders compute in float (largest 3.4e38). The largest material constant, shininess,
-// ambient or light intensity a scene may hold; far beyond any real scene.
-inline constexpr double kMaxShadingValue = 1e30;
-// The sharpest lobe a glTF roughness maps to (roughness below about 0.12): a sharper one would
-// be a highlight no pixel resolves.
-inline constexpr double kMaxPbrShininess = 10000.0;
-// The largest coordinate (a vertex in the world, a light, the camera): the shaders square
-// distances, and 1e18 squared is still 1e36.
-inline constexpr double kMaxCoordinate = 1e18;
-// The brightest value any pixel may reach, k_a I_a + sum over lights of I_in (k_d + k_s f(n)),
-// with the larger normalization f(n) = (n + 2) / (2 pi): every partial sum stays finite.
-inline constexpr double kMaxRadiance = 1e37;
 
 // Why a number of the scene would overflow float on the GPU (an element named: "materials[1]:
 // ..."), or nullopt. The loader refuses such scenes, and the viewer never makes one.
@@ -178,13 +139,6 @@ Camera sceneCamera(const Scene& scene);
 // projection's depth crowds towards 1 as znear shrinks, until in float everything is at 1 and
 // fails the depth test. 0 for an orthographic camera, whose depth is linear.
 double leastZnear(const Scene& scene, const Camera& camera);
-
-// The camera turned about centre, around world +Y, by angleRadians (right-handed).
-Camera orbited(const Camera& camera, glm::dvec3 center, double angleRadians);
-
-glm::dmat4 viewFromWorld(const Camera& camera);
-// OpenGL clip space, depth -1..1; aspect = width / height of the viewport.
-glm::dmat4 clipFromView(const Camera& camera, double aspect);
 
 // Normals from faces, weighted by area; zero-area faces do not contribute. A vertex that no
 // face gives a direction keeps a zero normal, which the shaders treat as facing the eye.

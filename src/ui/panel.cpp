@@ -4,6 +4,8 @@
 // widgets every tab shares.
 #include "ui/panel.h"
 
+#include "scene/scene.h"
+
 #include "ui/label_fit.h"
 #include "ui/ui_scale.h"
 

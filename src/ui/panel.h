@@ -7,6 +7,8 @@
 #include "ui/settings.h"
 
 #include <imgui.h>
+#include <glm/vec2.hpp>
+#include <glm/vec4.hpp>
 
 #include <optional>
 #include <string>

@@ -2,6 +2,8 @@
 //
 // The panel's tabs after the first: lights, the lobe plot, the pixel probe, the frame.
 #include "ui/label_fit.h"
+
+#include "scene/scene.h"
 #include "ui/lobe_plot.h"
 #include "ui/panel.h"
 

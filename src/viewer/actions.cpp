@@ -2,7 +2,7 @@
 #include "viewer/actions.h"
 
 #include "core/decimal.h"
-#include "scene/scene.h"
+#include "scene/limits.h"
 
 #include <algorithm>
 #include <charconv>

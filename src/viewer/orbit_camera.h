@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
-#include "scene/scene.h"
+#include "scene/camera.h"
 
 namespace illum {
 

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "viewer/overlay.h"
 
+#include "scene/scene.h"
+
 #include "ui/panel.h"
 #include "ui/ui_scale.h"
 

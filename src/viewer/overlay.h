@@ -4,7 +4,7 @@
 // light out of view. Only draw-list calls: no GL, no state.
 #pragma once
 
-#include "scene/scene.h"
+#include "scene/camera.h"
 #include "ui/panel.h"
 
 #include <glm/mat4x4.hpp>
@@ -19,6 +19,8 @@
 struct ImDrawList;
 
 namespace illum {
+
+struct Light;
 
 // A pane in ImGui's units, from the window's top left.
 struct PaneRect {

@@ -6,6 +6,7 @@
 // window: the tests drive it directly.
 #pragma once
 
+#include "scene/scene.h"
 #include "ui/settings.h"
 #include "viewer/orbit_camera.h"
 #include "viewer/panes.h"

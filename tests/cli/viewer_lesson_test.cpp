@@ -4,6 +4,7 @@
 // the grid as whole labelled views, the probe agreeing with the CPU reference and with
 // `illum render`, the lobe plot, the light markers, framing, the frame rate and recording.
 #include "reference/probe.h"
+#include "reference/reference_renderer.h"
 #include "scene/default_scene.h"
 #include "test_support.h"
 #include "viewer/panes.h"

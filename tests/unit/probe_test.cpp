@@ -3,6 +3,7 @@
 // pixel exactly, its terms add up to it, and Gouraud's value interpolates the three vertex
 // values it lists. The lobe plot's curves peak in the mirror direction, and 4n matches.
 #include "reference/probe.h"
+#include "reference/reference_renderer.h"
 #include "scene/default_scene.h"
 #include "ui/lobe_plot.h"
 #include "viewer/overlay.h"
