@@ -9,6 +9,7 @@ add_library(illum_core STATIC
   core/error.cpp
   core/decimal.cpp
   core/atomic_file.cpp
+  core/json_text.cpp
   core/file_read.cpp
   core/output_plan.cpp
   core/process_stats.cpp)

@@ -2,39 +2,15 @@
 // The JSON report and JUnit XML of `illum compare`.
 #include "image/compare.h"
 
+#include "core/json_text.h"
+
 #include <cstdio>
 
 namespace illum {
 namespace {
 
 std::string jsonString(const std::string& raw) {
-  const std::string text = displayText(raw);  // JSON holds Unicode text only
-  std::string out = "\"";
-  for (const char c : text) {
-    switch (c) {
-      case '"':
-        out += "\\\"";
-        break;
-      case '\\':
-        out += "\\\\";
-        break;
-      case '\n':
-        out += "\\n";
-        break;
-      case '\t':
-        out += "\\t";
-        break;
-      default:
-        if (static_cast<unsigned char>(c) < 0x20) {
-          char escaped[8];
-          std::snprintf(escaped, sizeof escaped, "\\u%04x", c);
-          out += escaped;
-        } else {
-          out += c;
-        }
-    }
-  }
-  return out + "\"";
+  return jsonQuoted(displayText(raw));  // JSON holds Unicode text only
 }
 
 // Enough digits to round-trip what a threshold was compared with.

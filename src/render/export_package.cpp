@@ -1,46 +1,15 @@
 // SPDX-License-Identifier: MIT
 #include "render/export_package.h"
 
+#include "core/json_text.h"
 #include "core/version.h"
 #include "lighting/shading_model.h"
-
-#include <cstdio>
 
 namespace illum {
 namespace {
 
 constexpr GlslTarget kPackageTargets[] = {GlslTarget::Glsl330, GlslTarget::Es300, GlslTarget::Three,
                                           GlslTarget::PlayCanvas, GlslTarget::Vulkan};
-
-// A JavaScript string literal: JSON's, which every JavaScript parser reads.
-std::string jsString(const std::string& text) {
-  std::string out = "\"";
-  for (const char c : text) {
-    switch (c) {
-      case '"':
-        out += "\\\"";
-        break;
-      case '\\':
-        out += "\\\\";
-        break;
-      case '\n':
-        out += "\\n";
-        break;
-      case '\t':
-        out += "\\t";
-        break;
-      default:
-        if (static_cast<unsigned char>(c) < 0x20) {
-          char escaped[8];
-          std::snprintf(escaped, sizeof escaped, "\\u%04x", c);
-          out += escaped;
-        } else {
-          out += c;
-        }
-    }
-  }
-  return out + "\"";
-}
 
 // gouraud-blinn: gouraudBlinn, the program's name as a JavaScript identifier.
 std::string identifier(std::string_view name) {
@@ -72,7 +41,8 @@ Expected<std::string> targetModule(const std::vector<ShaderFile>& files, GlslTar
     for (bool fragment : {false, true}) {
       auto text = exportedSource(files, job, model, fragment);
       if (!text) return text.error();
-      stages += std::string(fragment ? ", fragment: " : "vertex: ") + jsString(*text);
+      // A JSON string is a JavaScript string literal too.
+      stages += std::string(fragment ? ", fragment: " : "vertex: ") + jsonQuoted(*text);
     }
     out += "export const " + identifier(name) + " = { " + stages + " };\n";
     table += "  '" + name + "': " + identifier(name) + ",\n";
@@ -80,7 +50,7 @@ Expected<std::string> targetModule(const std::vector<ShaderFile>& files, GlslTar
   auto library = exportedSource(files, {target, ExportPart::Library, {}, lightCount},
                                 ShadingModel::Phong, false);
   if (!library) return library.error();
-  return out + table + "};\nexport const library = " + jsString(*library) + ";\n";
+  return out + table + "};\nexport const library = " + jsonQuoted(*library) + ";\n";
 }
 
 std::string typings() {

@@ -174,6 +174,10 @@ std::string banner(const ExportJob& job, const std::string& what,
     out << item;
     column += item.size();
   }
+  if (job.part == ExportPart::Programs && job.target != GlslTarget::Glsl330 &&
+      job.target != GlslTarget::Es300)
+    out << "\n// Not in this target: ILLUM_SHAPED_LIGHTS and ILLUM_BASE_COLOR_INPUTS (an #error if "
+           "on).";
   out << "\n// illum's docs/model.md (section 5) says what each means.\n"
       << "// Read illum's docs/shaders.md, \"The shaders in your app\" ("
       << (job.part == ExportPart::Library ? "#the-shaders-in-your-app" : readmeSection(job.target))

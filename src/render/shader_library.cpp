@@ -167,7 +167,8 @@ Expected<ProgramSource> assembleProgram(const std::vector<ShaderFile>& files,
     if (file == nullptr) return Error{ErrorKind::FileNotFound, name, "shader file missing"};
 
   // Part 1 is lighting.glsl, part 3 encoding.glsl and part 2 the entry file;
-  // describeCompileLog maps them back.
+  // describeCompileLog maps them back. Only the fragment stage encodes, so only it has part 3:
+  // a host's ILLUM_OUTPUT_FUNCTION, set for both stages, then need not exist in the vertex one.
   const auto part = [lineDirectives](int index, const std::string& text) {
     return (lineDirectives ? partLineDirective(index) : std::string("\n")) + text;
   };
@@ -175,8 +176,8 @@ Expected<ProgramSource> assembleProgram(const std::vector<ShaderFile>& files,
   const auto stage = [&](bool isFragment, const ShaderFile& entry) {
     return header(target) + variantConstants(variant, target, isFragment) +
            (isFragment ? outputEncoding(target) : std::string()) + part(1, library->text) +
-           part(3, encoding->text) + interfaceDeclarations(evaluation, isFragment, target) +
-           part(2, entry.text);
+           (isFragment ? part(3, encoding->text) : std::string()) +
+           interfaceDeclarations(evaluation, isFragment, target) + part(2, entry.text);
   };
   if (target == GlslTarget::PlayCanvas)
     return ProgramSource{inPlayCanvasForm(stage(false, *vertex)),
