@@ -20,6 +20,7 @@ mkdir -p "$work/www/examples/three"
   echo "compare_three.sh: examples/three/node_modules is missing: run scripts/setup --tests" >&2
   exit 1
 }
+cp -r "$ILLUM_SOURCE_DIR/examples/common" "$work/www/examples/"
 cp "$ILLUM_SOURCE_DIR/examples/three/gltf-lambert.html" "$work/www/examples/three/"
 ln -s "$ILLUM_SOURCE_DIR/examples/three/node_modules" "$work/www/examples/three/node_modules"
 cp "$(dirname "$scene")"/* "$work/www/"
