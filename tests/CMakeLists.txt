@@ -27,6 +27,13 @@ if(OSMESA_FOUND)
   target_compile_definitions(illum_test_support PUBLIC ILLUM_HAVE_OSMESA)
 endif()
 
+# The generated mutants of scripts/mutate --generated (tests/mutation/).
+add_library(illum_mutant_generator STATIC mutation/mutant_generator.cpp)
+target_include_directories(illum_mutant_generator PUBLIC mutation)
+target_link_libraries(illum_mutant_generator PRIVATE illum_warnings)
+add_executable(mutant_gen mutation/mutant_gen_main.cpp)
+target_link_libraries(mutant_gen PRIVATE illum_mutant_generator illum_warnings)
+
 add_executable(unit_tests
   unit/lighting_test.cpp
   unit/options_test.cpp
@@ -54,9 +61,11 @@ add_executable(unit_tests
   unit/probe_test.cpp
   unit/glsl_twins_test.cpp
   support/glsl_signatures.cpp
-  unit/ci_render_test.cpp)
+  unit/ci_render_test.cpp
+  unit/mutant_generator_test.cpp)
 target_link_libraries(unit_tests PRIVATE illum_cli illum_reference illum_test_support
-                      GTest::gtest_main PkgConfig::IMGUI PkgConfig::LIBJPEG illum_warnings)
+                      illum_mutant_generator GTest::gtest_main PkgConfig::IMGUI
+                      PkgConfig::LIBJPEG illum_warnings)
 gtest_discover_tests(unit_tests DISCOVERY_TIMEOUT 30)
 
 add_executable(gl_tests
