@@ -62,7 +62,8 @@ add_executable(unit_tests
   unit/glsl_twins_test.cpp
   support/glsl_signatures.cpp
   unit/ci_render_test.cpp
-  unit/mutant_generator_test.cpp)
+  unit/mutant_generator_test.cpp
+  unit/process_stats_test.cpp)
 target_link_libraries(unit_tests PRIVATE illum_cli illum_reference illum_test_support
                       illum_mutant_generator GTest::gtest_main PkgConfig::IMGUI
                       PkgConfig::LIBJPEG illum_warnings)
@@ -94,6 +95,7 @@ add_executable(cli_tests
   cli/export_shaders_test.cpp
   cli/export_switches_test.cpp
   cli/export_package_test.cpp
+  cli/reads_kept_test.cpp
   cli/scenes_test.cpp
   cli/viewer_test.cpp
   cli/viewer_lesson_test.cpp

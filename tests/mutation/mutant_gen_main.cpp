@@ -1,10 +1,11 @@
 // SPDX-License-Identifier: MIT
 // mutant_gen: writes generated mutants in tests/mutants.txt's format, for scripts/mutate.
-//   mutant_gen --folders FILE --count N --seed S [FOLDER ...]
+//   mutant_gen --folders FILE --count N --seed S [--equivalent FILE] [FOLDER ...]
 // FILE has one `FOLDER | CTEST REGEX` line per folder (tests/mutation/folders.txt): the tests
 // the folder's mutants run against. From each folder (or only those named), N mutants of its
 // .cpp and GLSL files (headers aside: a header's mutant rebuilds half the tree), chosen with
-// seed S. Run from the repository's root.
+// seed S, leaving out the mutants --equivalent lists (tests/mutation/equivalent.txt: a line
+// as it is and as a mutant has it, found to change nothing). Run from the repository's root.
 #include "mutant_generator.h"
 
 #include <algorithm>
@@ -12,6 +13,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <set>
 #include <sstream>
 #include <string>
 
@@ -50,14 +52,18 @@ int main(int argc, char** argv) {
   std::size_t count = 10;
   std::uint32_t seed = 1;
   std::vector<std::string> wanted;
+  std::string equivalentFile;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
-    if ((arg == "--folders" || arg == "--count" || arg == "--seed") && i + 1 >= argc)
+    if ((arg == "--folders" || arg == "--count" || arg == "--seed" || arg == "--equivalent") &&
+        i + 1 >= argc)
       return usage((arg + " needs a value").c_str());
     if (arg == "--folders") {
       folders = argv[++i];
     } else if (arg == "--count") {
       count = std::stoul(argv[++i]);
+    } else if (arg == "--equivalent") {
+      equivalentFile = argv[++i];
     } else if (arg == "--seed") {
       seed = std::uint32_t(std::stoul(argv[++i]));
     } else if (arg.rfind("--", 0) == 0) {
@@ -67,6 +73,16 @@ int main(int argc, char** argv) {
     }
   }
   if (folders.empty()) return usage("--folders is required");
+  // The (line, mutated line) pairs known to change nothing.
+  std::set<std::pair<std::string, std::string>> equivalent;
+  if (!equivalentFile.empty()) {
+    std::istringstream lines(readAll(equivalentFile));
+    std::string original;
+    for (std::string line; std::getline(lines, line);) {
+      if (line.rfind("-", 0) == 0) original = line.substr(1);
+      if (line.rfind("+", 0) == 0) equivalent.insert({original, line.substr(1)});
+    }
+  }
   std::istringstream table(readAll(folders));
   std::size_t folderCount = 0;
   for (std::string line; std::getline(table, line);) {
@@ -84,8 +100,8 @@ int main(int argc, char** argv) {
     std::sort(files.begin(), files.end());
     std::vector<illum::mutation::Mutant> all;
     for (const auto& file : files) {
-      auto mutants = illum::mutation::mutantsOf(file.string(), readAll(file));
-      all.insert(all.end(), mutants.begin(), mutants.end());
+      for (auto& mutant : illum::mutation::mutantsOf(file.string(), readAll(file)))
+        if (!equivalent.count({mutant.original, mutant.mutated})) all.push_back(std::move(mutant));
     }
     std::cout << "# " << folder << ": " << all.size() << " mutants in " << files.size()
               << " files, " << std::min(count, all.size()) << " chosen with seed " << seed << "\n";

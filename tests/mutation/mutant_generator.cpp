@@ -115,7 +115,8 @@ void calls(const std::string& line, const std::vector<bool>& code, std::vector<E
     if (close == std::string::npos || !allCode(code, open, close - open + 1)) continue;
     const std::string first =
         trimmed(line.substr(open + 1, (commas.empty() ? close : commas[0]) - open - 1));
-    const std::string bare = name.rfind("std::", 0) == 0 ? name.substr(5) : name;
+    const std::size_t scope = name.rfind("::");
+    const std::string bare = scope == std::string::npos ? name : name.substr(scope + 2);
     if ((bare == "min" || bare == "max" || bare == "clamp") && !commas.empty()) {
       out.push_back(
           {"bound-removed", line.substr(0, begin) + "(" + first + ")" + line.substr(close + 1)});
@@ -131,7 +132,14 @@ void calls(const std::string& line, const std::vector<bool>& code, std::vector<E
   }
 }
 
+// A row of a table of numbers (a colour map's entries): data, whose every value no test can be
+// asked to pin; its constants are not mutated.
+bool dataRow(const std::string& line) {
+  return line.find_first_not_of(" \t{},.-0123456789efx") == std::string::npos;
+}
+
 void constants(const std::string& line, const std::vector<bool>& code, std::vector<Edit>& out) {
+  if (dataRow(line)) return;
   for (std::size_t at = 0; at < line.size(); ++at) {
     if (!code[at] || !std::isdigit(static_cast<unsigned char>(line[at]))) continue;
     if (at > 0 && (isWordChar(line[at - 1]) || line[at - 1] == '.')) continue;

@@ -21,7 +21,8 @@ struct Mutant {
 
 // Every mutant of one file's text: relational and equality operators swapped (< and <=, > and
 // >=, == and !=), && and || swapped, a ! dropped, + and -, * and / swapped, an integer
-// constant off by one, a one-line `if (...) return` branch never taken, an expression
+// constant off by one (not in a row of a data table), a one-line `if (...) return` branch
+// never taken, an expression
 // statement deleted, the two arguments of a two-argument call swapped, a min, max or clamp
 // removed. Comments, preprocessor lines and string literals are left alone, and a line that
 // occurs more than once in the file is skipped (a mutant names its line by its text).

@@ -28,6 +28,8 @@ TEST(MutantGenerator, EachOperatorWhereItApplies) {
       "  total = std::clamp(a, 0, 255);\n"
       "  draw(first, second);\n"
       "  x = a == b || a >= 7;\n"
+      "  y = glm::dot(n, l);\n"
+      "    {9, 7, 32},      {10, 8, 34},\n"
       "}\n";
   EXPECT_TRUE(has(mutatedLines(code, "relational"), "  if (a <= b && !done) return a + b * 2;"));
   EXPECT_TRUE(has(mutatedLines(code, "relational"), "  x = a != b || a >= 7;"));
@@ -43,6 +45,10 @@ TEST(MutantGenerator, EachOperatorWhereItApplies) {
   EXPECT_TRUE(has(mutatedLines(code, "bound-removed"), "  total = (a);"));
   EXPECT_TRUE(has(mutatedLines(code, "arguments-swapped"), "  draw(second, first);"));
   EXPECT_TRUE(has(mutatedLines(code, "statement-deleted"), "  ;"));
+  // dot() is commutative, and a table's numbers are data.
+  EXPECT_FALSE(has(mutatedLines(code, "arguments-swapped"), "  y = glm::dot(l, n);"));
+  for (const Mutant& mutant : mutantsOf("x.cpp", code))
+    EXPECT_NE(mutant.original, "    {9, 7, 32},      {10, 8, 34},") << mutant.mutated;
 }
 
 TEST(MutantGenerator, CommentsStringsDirectivesAndRepeatedLinesAreLeftAlone) {
