@@ -63,7 +63,10 @@ add_executable(unit_tests
   support/glsl_signatures.cpp
   unit/ci_render_test.cpp
   unit/mutant_generator_test.cpp
-  unit/process_stats_test.cpp)
+  unit/process_stats_test.cpp
+  unit/measure_test.cpp
+  unit/messages_test.cpp
+  unit/docs_mutation_test.cpp)
 target_link_libraries(unit_tests PRIVATE illum_cli illum_reference illum_test_support
                       illum_mutant_generator GTest::gtest_main PkgConfig::IMGUI
                       PkgConfig::LIBJPEG illum_warnings)
