@@ -53,5 +53,33 @@ TEST(Chart, CrowdedLabelsNeitherOverlapNorLeaveThePlot) {
   }
 }
 
+// The axis runs to the first tick at or past the largest value, in steps of 1, 2 or 5 times a
+// power of ten, never a step past it.
+TEST(Chart, TicksEndAtTheFirstOneAtOrPastTheTop) {
+  for (const double top : {10.0, 7.3, 0.9, 125.0, 1.0}) {
+    const std::vector<double> ticks = niceTicks(top, 5);
+    ASSERT_GE(ticks.size(), 2u) << top;
+    EXPECT_EQ(ticks.front(), 0.0);
+    EXPECT_GE(ticks.back(), top);
+    EXPECT_LT(ticks[ticks.size() - 2], top) << top << ": a tick past the first one at the top";
+  }
+  EXPECT_EQ(niceTicks(10.0, 5), (std::vector<double>{0, 2, 4, 6, 8, 10}));
+}
+
+// The axis titles sit inside the canvas, the x title under the middle of the plot.
+TEST(Chart, TheAxisTitlesAreOnTheCanvas) {
+  const std::string svg =
+      svgChart({"title",
+                "frame time, ms",
+                "error, levels",
+                {{"phong", "phong", 1.0, 2.0}, {"gouraud", "gouraud", 3.0, 1.0}}});
+  const std::regex title(
+      R"re(<text x="([-0-9.e]+)" y="([-0-9.e]+)" text-anchor="middle">frame time, ms<)re");
+  std::smatch found;
+  ASSERT_TRUE(std::regex_search(svg, found, title)) << svg.substr(0, 2000);
+  const double x = std::stod(found[1]);
+  EXPECT_NEAR(x, 110 + (1200 - 110 - 40) / 2.0, 1.0);
+}
+
 }  // namespace
 }  // namespace illum
