@@ -135,5 +135,22 @@ TEST(Panes, AClickFindsItsPane) {
   EXPECT_EQ(paneAt(panes, 50, 50, 10), -1);  // on the panel
 }
 
+// A pane's RMSE counts the pane's pixels inside the frame only: one reaching past the frame's
+// top or left edge (a pane dragged half out of the window) reads nothing beyond it.
+TEST(Panes, ThePaneErrorCountsOnlyPixelsInsideTheFrame) {
+  const int width = 8, height = 6;
+  std::vector<float> frame(std::size_t(width) * height * 4, 0.5f);
+  std::vector<float> reference = frame;
+  // Two levels off in the frame's top rows (frame row 0 is the top) and left columns.
+  for (int y = 0; y < height; ++y)
+    for (int x = 0; x < width; ++x)
+      if (y < 2 && x < 3)
+        for (int c = 0; c < 3; ++c) frame[(std::size_t(y) * width + x) * 4 + c] += 2.0f / 255.0f;
+  // GL's viewport: y from the bottom. This pane covers rows 0..1 and columns 0..2 of the
+  // frame and reaches 4 rows above it and 5 columns left of it.
+  const Viewport pane{-5, 4, 8, 6};
+  EXPECT_NEAR(paneRmseLevels(frame, reference, width, height, pane), 2.0, 1e-3);
+}
+
 }  // namespace
 }  // namespace illum
