@@ -66,7 +66,8 @@ add_executable(unit_tests
   unit/process_stats_test.cpp
   unit/measure_test.cpp
   unit/messages_test.cpp
-  unit/docs_mutation_test.cpp)
+  unit/docs_mutation_test.cpp
+  unit/orbit_camera_test.cpp)
 target_link_libraries(unit_tests PRIVATE illum_cli illum_reference illum_test_support
                       illum_mutant_generator GTest::gtest_main PkgConfig::IMGUI
                       PkgConfig::LIBJPEG illum_warnings)

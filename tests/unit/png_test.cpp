@@ -204,5 +204,13 @@ TEST(PngReader, AMissingFileIsFileNotFound) {
   EXPECT_EQ(decoded.error().line(), "illum: error: /nonexistent/a.png: no such file");
 }
 
+// (13), the sRGB transfer function, at values from the sRGB standard's own tables.
+TEST(Png, SrgbEncodingIsTheStandardsCurve) {
+  EXPECT_NEAR(srgbEncoded(0.5), 0.735357, 1e-6);
+  EXPECT_NEAR(srgbEncoded(0.2), 0.484529, 1e-6);
+  EXPECT_NEAR(srgbEncoded(0.001), 0.01292, 1e-9);  // the linear toe
+  EXPECT_DOUBLE_EQ(srgbEncoded(1.0), 1.0);
+}
+
 }  // namespace
 }  // namespace illum
