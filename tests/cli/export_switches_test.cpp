@@ -188,7 +188,8 @@ TEST(Switches, PlayCanvasSwitchesAreDefinedOrNot) {
       if (line.rfind("#if", 0) == 0 || line.rfind("#elif", 0) == 0) {
         EXPECT_EQ(line.find_first_of("+-"), std::string::npos) << where << ": " << line;
       }
-      EXPECT_FALSE(std::regex_search(line, std::regex(R"(^#define ILLUM_(?!LOBE )\w+ (0|false)\b)")))
+      EXPECT_FALSE(
+          std::regex_search(line, std::regex(R"(^#define ILLUM_(?!LOBE )\w+ (0|false)\b)")))
           << where << ": " << line;
     }
     // PlayCanvas writes its version line first; glslang's preprocessor then does what
