@@ -151,10 +151,6 @@ std::string locationMacro(const std::string& name) {
   return macro + "_LOCATION";
 }
 
-std::string guarded(const std::string& macro, const std::string& value) {
-  return "#ifndef " + macro + "\n#define " + macro + " " + value + "\n#endif\n";
-}
-
 std::string declaration(const InterfaceVariable& variable) {
   return variable.type + " " + variable.name +
          (variable.lightArray ? "[ILLUM_LIGHT_ARRAY_SIZE]" : "");
@@ -274,6 +270,12 @@ std::string cMembers(const std::vector<std::pair<std::string, std::string>>& mem
 
 }  // namespace
 
+std::string guardedDefine(const std::string& name, const std::string& value,
+                          const std::string& meaning) {
+  return "#ifndef " + name + "\n#define " + name + " " + value +
+         (meaning.empty() ? "" : "  // " + meaning) + "\n#endif\n";
+}
+
 const std::vector<InterfaceVariable>& programInterface(Evaluation evaluation) {
   static const std::vector<InterfaceVariable> perVertex = build(Evaluation::PerVertex);
   static const std::vector<InterfaceVariable> perPixel = build(Evaluation::PerPixel);
@@ -321,7 +323,7 @@ std::string interfaceDeclarations(Evaluation evaluation, bool fragment, GlslTarg
           break;
         }
         const std::string macro = locationMacro(variable.name);
-        declared = guarded(macro, std::to_string(&variable - &variables[0])) +
+        declared = guardedDefine(macro, std::to_string(&variable - &variables[0])) +
                    line("layout(location = " + macro + ") in " + declaration(variable) + ";",
                         variable.comment);
         break;
@@ -352,8 +354,8 @@ std::string interfaceDeclarations(Evaluation evaluation, bool fragment, GlslTarg
                                       : "#if " + variable.condition + "\n" + declared + "#endif\n";
   }
   if (target == GlslTarget::Vulkan && anyUniform) {
-    out += offsetsComment() + guarded("ILLUM_UNIFORM_SET", "0") +
-           guarded("ILLUM_UNIFORM_BINDING", "0") +
+    out += offsetsComment() + guardedDefine("ILLUM_UNIFORM_SET", "0") +
+           guardedDefine("ILLUM_UNIFORM_BINDING", "0") +
            "layout(std140, set = ILLUM_UNIFORM_SET, binding = ILLUM_UNIFORM_BINDING) uniform "
            "IllumUniforms {\n";
     for (const InterfaceVariable& variable : programInterface(Evaluation::PerVertex))

@@ -36,6 +36,12 @@ const std::vector<InterfaceVariable>& programInterface(Evaluation evaluation);
 // The declarations one stage's source gets before its main().
 std::string interfaceDeclarations(Evaluation evaluation, bool fragment, GlslTarget target);
 
+// `#define name value` behind `#ifndef name`, so an engine that sets defines from outside
+// (three.js's `defines`, Babylon's, a `#define` before the file) overrides it instead of
+// redefining it; `meaning`, when given, as its comment.
+std::string guardedDefine(const std::string& name, const std::string& value,
+                          const std::string& meaning = "");
+
 // One member of the Vulkan target's uniform block, std140.
 struct BlockMember {
   std::string name;  // illumMaterial.kDiffuse, illumLights[j].position

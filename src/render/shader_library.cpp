@@ -46,13 +46,6 @@ std::string header(GlslTarget target) {
   return "#version 300 es\nprecision highp float;\nprecision highp int;\n";
 }
 
-// Every switch is guarded, so an engine that sets defines from outside (three.js's `defines`,
-// Babylon's, a `#define` before the file) overrides it instead of redefining it.
-std::string guardedDefine(const std::string& name, const std::string& value,
-                          const std::string& meaning) {
-  return "#ifndef " + name + "\n#define " + name + " " + value + "  // " + meaning + "\n#endif\n";
-}
-
 // A switch is 0 or 1, tested with #if. Defined with no value (glslc -DILLUM_X) it is on, as a C
 // compiler's -D makes it, where #if would otherwise see no expression: 0 - X - 1 is 1 only then.
 std::string switchDefine(const std::string& name, bool on, const std::string& meaning) {

@@ -116,13 +116,12 @@ TEST_P(Switches, EachIsANumberSetAsZeroOneNoValueOrLeftOut) {
       EXPECT_TRUE(noValue.output == on.output)
           << where << ": " << name << " with no value is not 1";
       // And the value that is not the file's compiles whole, not only through the preprocessor.
-      for (const char* value : {fileValue == "0" ? " 1" : " 0"}) {
-        const Compiled whole = compile(scratch.path(), target, file.path,
-                                       withLine(target, file.text, "#define " + name + value),
-                                       target == "vulkan" ? "-o /dev/null" : "");
-        EXPECT_EQ(whole.exitCode, 0) << where << " with " << name << value << ":\n" << whole.output;
-        ++tried;
-      }
+      const std::string other = fileValue == "0" ? " 1" : " 0";
+      const Compiled whole = compile(scratch.path(), target, file.path,
+                                     withLine(target, file.text, "#define " + name + other),
+                                     target == "vulkan" ? "-o /dev/null" : "");
+      EXPECT_EQ(whole.exitCode, 0) << where << " with " << name << other << ":\n" << whole.output;
+      ++tried;
     }
   }
   std::set<std::string> expected = {"ILLUM_BLINN_FACTOR_EXACT", "ILLUM_SPECULAR_TIMES_NOL",

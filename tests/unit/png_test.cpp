@@ -2,6 +2,7 @@
 // illum's PNG encoder, read back by libpng: an independent decoder.
 #include "image/png.h"
 #include "core/atomic_file.h"
+#include "scene/scene.h"
 #include "test_support.h"
 
 #include <gtest/gtest.h>
@@ -210,6 +211,14 @@ TEST(Png, SrgbEncodingIsTheStandardsCurve) {
   EXPECT_NEAR(srgbEncoded(0.2), 0.484529, 1e-6);
   EXPECT_NEAR(srgbEncoded(0.001), 0.01292, 1e-9);  // the linear toe
   EXPECT_DOUBLE_EQ(srgbEncoded(1.0), 1.0);
+}
+
+// docs/shaders.md: a host writing sRGB clears to illum's background encoded, about
+// (0.31, 0.31, 0.35).
+TEST(Png, TheDocumentedSrgbClearColourIsTheBackgroundEncoded) {
+  const glm::dvec3 background = Scene{}.background;
+  const double documented[] = {0.31, 0.31, 0.35};
+  for (int c = 0; c < 3; ++c) EXPECT_NEAR(srgbEncoded(background[c]), documented[c], 0.005) << c;
 }
 
 }  // namespace
